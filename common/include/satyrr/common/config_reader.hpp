@@ -1,0 +1,107 @@
+#pragma once
+// YAML configuration -> validated structs.
+//
+// Every value is read through a ConfigSection, which knows the file, the key path and the
+// line of each node. Reading a key marks it as used; finish() then rejects any key that was
+// not read, so a typo is an error rather than a silently ignored setting. All errors are
+// ConfigError, whose message names the file, the line and the key:
+//     robot.yaml:12: loop.rate_hz: must be > 0 (got -5)
+// Parsing happens at start-up only; nothing here is used inside a loop step.
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace satyrr::config {
+
+class ConfigError : public std::runtime_error {
+ public:
+  ConfigError(std::string file, int line, std::string key, const std::string& what);
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }  // 1-based; 0 when unknown
+  const std::string& key() const { return key_; }
+
+ private:
+  std::string file_;
+  int line_;
+  std::string key_;
+};
+
+// Closed or open numeric interval used to validate a value.
+struct Range {
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  bool min_inclusive = true;
+  bool max_inclusive = true;
+
+  static Range positive() { return {0.0, std::numeric_limits<double>::infinity(), false, true}; }
+  static Range non_negative() { return {0.0, std::numeric_limits<double>::infinity(), true, true}; }
+  static Range closed(double lo, double hi) { return {lo, hi, true, true}; }
+  static Range any() { return {}; }
+  bool contains(double v) const;
+  std::string describe() const;
+};
+
+class ConfigSection {
+ public:
+  // Loads a file; missing file, YAML syntax error, empty file or a non-mapping top level
+  // are ConfigErrors.
+  static ConfigSection load_file(const std::string& path);
+  static ConfigSection load_string(const std::string& text, const std::string& name);
+
+  // Child mapping. An absent key gives an empty section (all defaults).
+  ConfigSection section(const std::string& key);
+  bool has(const std::string& key) const;
+
+  double number(const std::string& key, double default_value, Range range = Range::any());
+  double required_number(const std::string& key, Range range = Range::any());
+  std::int64_t integer(const std::string& key, std::int64_t default_value, std::int64_t min,
+                       std::int64_t max);
+  bool boolean(const std::string& key, bool default_value);
+  std::string string(const std::string& key, const std::string& default_value);
+  // One of a fixed set of words.
+  std::string choice(const std::string& key, const std::string& default_value,
+                     const std::vector<std::string>& choices);
+  // A list of numbers. expected_size 0 means any length.
+  std::vector<double> numbers(const std::string& key, const std::vector<double>& default_value,
+                              std::size_t expected_size = 0, Range range = Range::any());
+  std::vector<std::int64_t> integers(const std::string& key,
+                                     const std::vector<std::int64_t>& default_value,
+                                     std::int64_t min, std::int64_t max);
+  std::vector<std::string> strings(const std::string& key,
+                                   const std::vector<std::string>& default_value);
+  // A list of mappings.
+  std::vector<ConfigSection> sections(const std::string& key);
+
+  // Rejects keys that were never read. Call once the section has been parsed.
+  void finish() const;
+
+  // Error at this section's line (or at `key`'s line when present).
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const;
+
+  const std::string& file() const { return file_; }
+  const std::string& path() const { return path_; }
+  int line() const;
+
+ private:
+  ConfigSection(YAML::Node node, std::string file, std::string path, bool present);
+  std::optional<YAML::Node> lookup(const std::string& key);
+  std::string full_key(const std::string& key) const;
+  int line_of(const std::string& key) const;
+  double to_double(const YAML::Node& n, const std::string& key) const;
+  void check_range(const std::string& key, double v, const Range& range) const;
+
+  YAML::Node node_;
+  std::string file_;
+  std::string path_;
+  bool present_;
+  std::shared_ptr<std::set<std::string>> used_;
+};
+
+}  // namespace satyrr::config

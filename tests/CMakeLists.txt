@@ -1,0 +1,2 @@
+# Tests by area; every test carries a CTest label (unit, sim, loopback, socketcan, fault).
+add_subdirectory(common)

@@ -1,0 +1,83 @@
+#include "satyrr/common/config_reader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using satyrr::config::ConfigError;
+using satyrr::config::ConfigSection;
+using satyrr::config::Range;
+
+namespace {
+
+ConfigError error_of(const std::string& yaml, void (*parse)(ConfigSection&)) {
+  try {
+    auto s = ConfigSection::load_string(yaml, "test.yaml");
+    parse(s);
+  } catch (const ConfigError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no ConfigError for:\n" << yaml;
+  return ConfigError("", 0, "", "");
+}
+
+void parse_loop(ConfigSection& s) {
+  auto loop = s.section("loop");
+  loop.number("rate_hz", 833.0, Range::positive());
+  loop.finish();
+  s.finish();
+}
+
+}  // namespace
+
+TEST(ConfigReader, reads_values_and_defaults) {
+  auto s = ConfigSection::load_string("a: 1.5\nb:\n  c: true\n", "t.yaml");
+  EXPECT_DOUBLE_EQ(s.number("a", 0.0), 1.5);
+  auto b = s.section("b");
+  EXPECT_TRUE(b.boolean("c", false));
+  EXPECT_EQ(b.integer("missing", 7, 0, 10), 7);
+  b.finish();
+  s.finish();
+}
+
+TEST(ConfigReader, unknown_nested_key_names_file_line_and_key) {
+  const auto e = error_of("loop:\n  rate_hz: 10\n  rate_hzz: 5\n", parse_loop);
+  EXPECT_EQ(e.file(), "test.yaml");
+  EXPECT_EQ(e.line(), 3);
+  EXPECT_EQ(e.key(), "loop.rate_hzz");
+  EXPECT_NE(std::string(e.what()).find("test.yaml:3: loop.rate_hzz: unknown key"), std::string::npos);
+}
+
+TEST(ConfigReader, out_of_range_value_is_rejected_with_its_line) {
+  const auto e = error_of("\nloop:\n  rate_hz: -5\n", parse_loop);
+  EXPECT_EQ(e.line(), 3);
+  EXPECT_EQ(e.key(), "loop.rate_hz");
+  EXPECT_NE(std::string(e.what()).find("must be > 0"), std::string::npos);
+}
+
+TEST(ConfigReader, nan_and_inf_and_wrong_type_are_rejected) {
+  EXPECT_EQ(error_of("loop:\n  rate_hz: .nan\n", parse_loop).key(), "loop.rate_hz");
+  EXPECT_EQ(error_of("loop:\n  rate_hz: .inf\n", parse_loop).key(), "loop.rate_hz");
+  EXPECT_EQ(error_of("loop:\n  rate_hz: fast\n", parse_loop).key(), "loop.rate_hz");
+  EXPECT_EQ(error_of("loop: 3\n", parse_loop).key(), "loop");
+}
+
+TEST(ConfigReader, syntax_error_and_empty_file_and_missing_file) {
+  EXPECT_THROW(ConfigSection::load_string("a: [1, 2\n", "x.yaml"), ConfigError);
+  EXPECT_THROW(ConfigSection::load_string("", "x.yaml"), ConfigError);
+  EXPECT_THROW(ConfigSection::load_string("- 1\n- 2\n", "x.yaml"), ConfigError);
+  try {
+    ConfigSection::load_file("/nonexistent/robot.yaml");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/robot.yaml"), std::string::npos);
+  }
+}
+
+TEST(ConfigReader, choice_and_fixed_size_lists) {
+  auto s = ConfigSection::load_string("mode: velocity\nk: [1, 2, 3]\n", "t.yaml");
+  EXPECT_EQ(s.choice("mode", "stop", {"stop", "velocity"}), "velocity");
+  EXPECT_THROW(s.numbers("k", {}, 4), ConfigError);
+  auto s2 = ConfigSection::load_string("mode: fly\n", "t.yaml");
+  EXPECT_THROW(s2.choice("mode", "stop", {"stop", "velocity"}), ConfigError);
+}
