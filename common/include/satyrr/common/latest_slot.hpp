@@ -48,7 +48,7 @@ class LatestSlot {
       std::atomic_thread_fence(std::memory_order_acquire);
       const std::uint64_t v2 = version_.load(std::memory_order_relaxed);
       if (v1 == v2) {
-        std::memcpy(&out, buf.data(), sizeof(T));
+        std::memcpy(static_cast<void*>(&out), buf.data(), sizeof(T));
         return v1 / 2;
       }
     }

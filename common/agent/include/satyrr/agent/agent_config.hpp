@@ -1,0 +1,28 @@
+#pragma once
+// Sections every agent config has: loop, realtime, dds.
+#include <string>
+
+#include "satyrr/common/config_reader.hpp"
+#include "satyrr/common/realtime.hpp"
+#include "satyrr/dds/dds_config.hpp"
+
+namespace satyrr::agent {
+
+struct LoopConfig {
+  double rate_hz = 1000.0;
+  double status_rate_hz = 5.0;  // status line and LinkStats
+};
+
+struct AgentBaseConfig {
+  LoopConfig loop;
+  RealtimeConfig realtime;
+  dds::DdsConfig dds;
+};
+
+LoopConfig parse_loop_config(config::ConfigSection s, double default_rate_hz);
+// Reads `loop`, `realtime` and `dds` from the top-level section `root`.
+AgentBaseConfig parse_agent_base_config(config::ConfigSection& root, double default_rate_hz);
+// Folder of a config file, for relative paths inside it.
+std::string config_dir_of(const std::string& path);
+
+}  // namespace satyrr::agent

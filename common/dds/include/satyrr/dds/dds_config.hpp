@@ -1,0 +1,26 @@
+#pragma once
+// DDS settings of an agent. QoS lives in Fast DDS XML profiles (deploy/dds/*.xml); the YAML
+// config picks a profile and may override only the peers' addresses and the network
+// interface of it (plus a test-only loss injection that no production config sets).
+#include <string>
+#include <vector>
+
+#include "satyrr/common/config_reader.hpp"
+
+namespace satyrr::dds {
+
+struct DdsConfig {
+  std::string profiles_file;            // absolute, resolved against the config file's folder
+  std::string participant_profile = "satyrr_loopback";
+  int domain_id = 0;
+  std::vector<std::string> initial_peers;  // IPv4 addresses of the peer host(s); empty: profile's
+  std::string interface_address;           // local IPv4 address to bind; empty: profile's
+  // Test only: Fast DDS's test_UDPv4Transport drops this percentage of DATA messages that
+  // this participant sends (replaces the profile's transports with UDPv4).
+  double test_drop_data_percent = 0.0;
+};
+
+// `config_dir` is the folder of the YAML file, for relative profile paths.
+DdsConfig parse_dds_config(config::ConfigSection s, const std::string& config_dir);
+
+}  // namespace satyrr::dds

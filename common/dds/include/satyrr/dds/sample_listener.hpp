@@ -1,0 +1,65 @@
+#pragma once
+// DataReader listener that takes every sample at arrival, on the DDS listener thread, and
+// hands it with its reception stamp to a handler (typically: a link monitor, then a
+// LatestSlot for the loop). The message buffer is a member, so taking allocates nothing for
+// bounded types. Deadline-missed and liveliness-lost events are counted for the link monitor.
+#include <fastdds/dds/core/status/DeadlineMissedStatus.hpp>
+#include <fastdds/dds/core/status/LivelinessChangedStatus.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+
+namespace satyrr::dds {
+
+inline std::int64_t to_ns(const eprosima::fastrtps::rtps::Time_t& t) {
+  return static_cast<std::int64_t>(t.seconds()) * 1'000'000'000LL + static_cast<std::int64_t>(t.nanosec());
+}
+
+template <typename Msg>
+class SampleListener : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  // handler(msg, reception_stamp_realtime_ns)
+  using Handler = std::function<void(const Msg&, std::int64_t)>;
+  explicit SampleListener(Handler handler) : handler_(std::move(handler)) {}
+
+  void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
+    while (reader->take_next_sample(&msg_, &info_) == ReturnCode_t::RETCODE_OK) {
+      if (info_.valid_data) handler_(msg_, to_ns(info_.reception_timestamp));
+    }
+  }
+  void on_requested_deadline_missed(eprosima::fastdds::dds::DataReader*,
+                                    const eprosima::fastdds::dds::RequestedDeadlineMissedStatus&) override {
+    deadline_missed_.fetch_add(1, std::memory_order_relaxed);
+  }
+  void on_liveliness_changed(eprosima::fastdds::dds::DataReader*,
+                             const eprosima::fastdds::dds::LivelinessChangedStatus& status) override {
+    if (status.not_alive_count_change > 0) {
+      liveliness_lost_.fetch_add(static_cast<std::uint32_t>(status.not_alive_count_change), std::memory_order_relaxed);
+    }
+    alive_writers_.store(status.alive_count, std::memory_order_relaxed);
+  }
+  void on_subscription_matched(eprosima::fastdds::dds::DataReader*,
+                               const eprosima::fastdds::dds::SubscriptionMatchedStatus& status) override {
+    matched_writers_.store(status.current_count, std::memory_order_relaxed);
+  }
+
+  std::uint32_t deadline_missed() const { return deadline_missed_.load(std::memory_order_relaxed); }
+  std::uint32_t liveliness_lost() const { return liveliness_lost_.load(std::memory_order_relaxed); }
+  std::int32_t matched_writers() const { return matched_writers_.load(std::memory_order_relaxed); }
+  std::int32_t alive_writers() const { return alive_writers_.load(std::memory_order_relaxed); }
+
+ private:
+  Handler handler_;
+  Msg msg_{};
+  eprosima::fastdds::dds::SampleInfo info_{};
+  std::atomic<std::uint32_t> deadline_missed_{0};
+  std::atomic<std::uint32_t> liveliness_lost_{0};
+  std::atomic<std::int32_t> matched_writers_{0};
+  std::atomic<std::int32_t> alive_writers_{0};
+};
+
+}  // namespace satyrr::dds

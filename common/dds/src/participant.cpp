@@ -1,0 +1,155 @@
+#include "satyrr/dds/participant.hpp"
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/test_UDPv4TransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+
+namespace satyrr::dds {
+namespace fdds = eprosima::fastdds::dds;
+using eprosima::fastrtps::rtps::IPLocator;
+using eprosima::fastrtps::rtps::Locator_t;
+
+namespace {
+
+// RTPS well-known ports (PB 7400, DG 250, d1 10, PG 2): metatraffic unicast port of a
+// participant, so unicast initial peers need no multicast to find each other.
+std::uint32_t metatraffic_unicast_port(int domain_id, int participant_id) {
+  return static_cast<std::uint32_t>(7400 + 250 * domain_id + 10 + 2 * participant_id);
+}
+
+Locator_t udpv4_locator(const std::string& address, std::uint32_t port) {
+  Locator_t loc;
+  loc.kind = LOCATOR_KIND_UDPv4;
+  IPLocator::setIPv4(loc, address);
+  loc.port = port;
+  return loc;
+}
+
+void load_profiles_once(const std::string& file) {
+  static std::mutex mutex;
+  static std::vector<std::string> loaded;
+  std::lock_guard<std::mutex> lock(mutex);
+  for (const auto& f : loaded) {
+    if (f == file) return;
+  }
+  if (fdds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(file) !=
+      ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error("Fast DDS could not load the XML profiles file " + file);
+  }
+  loaded.push_back(file);
+}
+
+void apply_overrides(const DdsConfig& cfg, int participant_id, fdds::DomainParticipantQos& qos) {
+  auto& builtin = qos.wire_protocol().builtin;
+  qos.wire_protocol().participant_id = participant_id;
+  // Peers from the YAML override, else the profile's addresses; either way their ports are
+  // recomputed for this domain id.
+  std::vector<std::string> peers = cfg.initial_peers;
+  if (peers.empty()) {
+    for (const auto& loc : builtin.initialPeersList) {
+      const std::string addr = IPLocator::ip_to_string(loc);
+      if (std::find(peers.begin(), peers.end(), addr) == peers.end()) peers.push_back(addr);
+    }
+  }
+  if (!peers.empty()) {
+    builtin.initialPeersList.clear();
+    for (const auto& peer : peers) {
+      // The peer's robot (0) and HMI (1) participants, and two spares.
+      for (int pid = 0; pid < 4; ++pid) {
+        builtin.initialPeersList.push_back(
+            udpv4_locator(peer, metatraffic_unicast_port(cfg.domain_id, pid)));
+      }
+    }
+  }
+  // A profile that lists metatraffic unicast locators disables multicast discovery; give
+  // them this participant's well-known port and, when configured, the chosen interface.
+  if (!builtin.metatrafficUnicastLocatorList.empty()) {
+    eprosima::fastrtps::rtps::LocatorList_t fixed;
+    for (auto loc : builtin.metatrafficUnicastLocatorList) {
+      if (!cfg.interface_address.empty()) IPLocator::setIPv4(loc, cfg.interface_address);
+      loc.port = metatraffic_unicast_port(cfg.domain_id, participant_id);
+      fixed.push_back(loc);
+    }
+    builtin.metatrafficUnicastLocatorList = fixed;
+  }
+  if (!cfg.interface_address.empty()) {
+    for (auto& t : qos.transport().user_transports) {
+      if (auto udp = std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(t)) {
+        udp->interfaceWhiteList = {cfg.interface_address};
+      }
+    }
+  }
+  if (cfg.test_drop_data_percent > 0.0) {
+    auto t = std::make_shared<eprosima::fastdds::rtps::test_UDPv4TransportDescriptor>();
+    t->dropDataMessagesPercentage = static_cast<std::uint8_t>(std::lround(cfg.test_drop_data_percent));
+    qos.transport().user_transports = {t};
+    qos.transport().use_builtin_transports = false;
+  }
+}
+
+}  // namespace
+
+Participant::Participant(const DdsConfig& cfg, const std::string& name, int participant_id)
+    : profiles_file_(cfg.profiles_file) {
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  load_profiles_once(cfg.profiles_file);
+  fdds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile(cfg.participant_profile, qos) != ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error("no participant profile '" + cfg.participant_profile + "' in " + cfg.profiles_file);
+  }
+  qos.name(name);
+  apply_overrides(cfg, participant_id, qos);
+  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(cfg.domain_id), qos);
+  if (participant_ == nullptr) {
+    throw std::runtime_error("could not create the DDS participant '" + name + "' on domain " +
+                             std::to_string(cfg.domain_id) + " from profile '" + cfg.participant_profile + "'");
+  }
+  publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  if (publisher_ == nullptr || subscriber_ == nullptr) {
+    throw std::runtime_error("could not create the DDS publisher/subscriber");
+  }
+}
+
+Participant::~Participant() {
+  if (participant_ != nullptr) {
+    participant_->delete_contained_entities();
+    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  }
+}
+
+fdds::Topic* Participant::topic(const std::string& name, fdds::TypeSupport type) {
+  if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error("could not register the DDS type of topic " + name);
+  }
+  auto* t = participant_->create_topic(name, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  if (t == nullptr) throw std::runtime_error("could not create the DDS topic " + name);
+  return t;
+}
+
+fdds::DataWriter* Participant::writer(fdds::Topic* t, const std::string& profile) {
+  auto* w = publisher_->create_datawriter_with_profile(t, profile);
+  if (w == nullptr) {
+    throw std::runtime_error("could not create a DataWriter with profile '" + profile + "' from " + profiles_file_);
+  }
+  return w;
+}
+
+fdds::DataReader* Participant::reader(fdds::Topic* t, const std::string& profile,
+                                      fdds::DataReaderListener* listener) {
+  auto* r = subscriber_->create_datareader_with_profile(t, profile, listener, fdds::StatusMask::all());
+  if (r == nullptr) {
+    throw std::runtime_error("could not create a DataReader with profile '" + profile + "' from " + profiles_file_);
+  }
+  return r;
+}
+
+}  // namespace satyrr::dds

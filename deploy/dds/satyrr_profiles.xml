@@ -1,0 +1,186 @@
+<?xml version="1.0" encoding="UTF-8" ?>
+<!-- SATYRR Fast DDS profiles (Fast DDS 2.9). QoS lives here, in the form Fast DDS users know.
+     1 kHz / 833 Hz streams: best effort, keep-last 1, data-sharing off (measured on the dev
+     machine: data-sharing at depth 1 lost 0.4-0.7 % of samples), a deadline and automatic
+     liveliness so a silent peer shows up as DDS events. LinkStats: reliable, keep-last 8. -->
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>satyrr_udpv4</transport_id>
+        <type>UDPv4</type>
+        <sendBufferSize>1048576</sendBufferSize>
+        <receiveBufferSize>1048576</receiveBufferSize>
+      </transport_descriptor>
+    </transport_descriptors>
+
+    <!-- Both agents on one machine: Fast DDS's builtin transports (shared memory + UDPv4). -->
+    <participant profile_name="satyrr_loopback">
+      <rtps>
+        <name>satyrr_loopback</name>
+      </rtps>
+    </participant>
+
+    <!-- Both agents on one machine over UDPv4 loopback only (what the loss-injection tests use). -->
+    <participant profile_name="satyrr_loopback_udp">
+      <rtps>
+        <name>satyrr_loopback_udp</name>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports><transport_id>satyrr_udpv4</transport_id></userTransports>
+      </rtps>
+    </participant>
+
+    <!-- Two hosts over UDPv4 only: no shared memory (two network namespaces on one host
+         share /dev/shm and would bypass the network under test), no multicast (often off on
+         robot networks): listing a metatraffic unicast locator disables multicast discovery;
+         the agent sets its port from the domain id and its participant id (robot 0, HMI 1).
+         The YAML config may override the addresses (dds.interface_address, dds.initial_peers). -->
+    <participant profile_name="satyrr_two_host_robot">
+      <rtps>
+        <name>satyrr_robot</name>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports><transport_id>satyrr_udpv4</transport_id></userTransports>
+        <builtin>
+          <metatrafficUnicastLocatorList>
+            <locator><udpv4><address>10.10.0.2</address></udpv4></locator>
+          </metatrafficUnicastLocatorList>
+          <initialPeersList>
+            <locator><udpv4><address>10.10.0.1</address><port>7410</port></udpv4></locator>
+            <locator><udpv4><address>10.10.0.1</address><port>7412</port></udpv4></locator>
+          </initialPeersList>
+        </builtin>
+      </rtps>
+    </participant>
+
+    <!-- Two hosts over UDPv4 only: no shared memory (two network namespaces on one host
+         share /dev/shm and would bypass the network under test), no multicast (often off on
+         robot networks): listing a metatraffic unicast locator disables multicast discovery;
+         the agent sets its port from the domain id and its participant id (robot 0, HMI 1).
+         The YAML config may override the addresses (dds.interface_address, dds.initial_peers). -->
+    <participant profile_name="satyrr_two_host_hmi">
+      <rtps>
+        <name>satyrr_hmi</name>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports><transport_id>satyrr_udpv4</transport_id></userTransports>
+        <builtin>
+          <metatrafficUnicastLocatorList>
+            <locator><udpv4><address>10.10.0.1</address></udpv4></locator>
+          </metatrafficUnicastLocatorList>
+          <initialPeersList>
+            <locator><udpv4><address>10.10.0.2</address><port>7410</port></udpv4></locator>
+            <locator><udpv4><address>10.10.0.2</address><port>7412</port></udpv4></locator>
+          </initialPeersList>
+        </builtin>
+      </rtps>
+    </participant>
+
+    <data_writer profile_name="command_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+        <deadline><period><sec>0</sec><nanosec>50000000</nanosec></period></deadline>
+        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>250000000</nanosec></announcement_period></liveliness>
+      </qos>
+    </data_writer>
+    <data_reader profile_name="command_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+        <deadline><period><sec>0</sec><nanosec>50000000</nanosec></period></deadline>
+        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>250000000</nanosec></announcement_period></liveliness>
+      </qos>
+    </data_reader>
+    <data_writer profile_name="state_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+        <deadline><period><sec>0</sec><nanosec>50000000</nanosec></period></deadline>
+        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>250000000</nanosec></announcement_period></liveliness>
+      </qos>
+    </data_writer>
+    <data_reader profile_name="state_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+        <deadline><period><sec>0</sec><nanosec>50000000</nanosec></period></deadline>
+        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>250000000</nanosec></announcement_period></liveliness>
+      </qos>
+    </data_reader>
+    <data_writer profile_name="force_feedback_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+    </data_writer>
+    <data_reader profile_name="force_feedback_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+    </data_reader>
+    <data_writer profile_name="hmi_state_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+    </data_writer>
+    <data_reader profile_name="hmi_state_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+    </data_reader>
+    <data_writer profile_name="link_stats_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>1000000</nanosec></max_blocking_time></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+    </data_writer>
+    <data_reader profile_name="link_stats_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+    </data_reader>
+  </profiles>
+</dds>

@@ -1,0 +1,19 @@
+# Whole-system tests: both agents as processes over real Fast DDS. Each test has its own DDS
+# domain id, so a parallel ctest never mixes their traffic.
+function(satyrr_agent_test name domain_id)
+  cmake_parse_arguments(A "" "TIMEOUT" "SOURCES;LABELS;LIBS" ${ARGN})
+  satyrr_add_gtest(${name} SOURCES ${A_SOURCES} LIBS satyrr::test_support yaml-cpp fastrtps ${A_LIBS}
+                   LABELS ${A_LABELS} TIMEOUT ${A_TIMEOUT})
+  target_compile_definitions(${name} PRIVATE
+    SATYRR_TEST_DOMAIN_ID=${domain_id}
+    SATYRR_ROBOT_AGENT="$<TARGET_FILE:robot_agent>"
+    SATYRR_HMI_AGENT="$<TARGET_FILE:hmi_agent>"
+    SATYRR_CONFIG_DIR="${PROJECT_SOURCE_DIR}/deploy/config"
+    SATYRR_PROFILES_FILE="${PROJECT_SOURCE_DIR}/deploy/dds/satyrr_profiles.xml")
+  add_dependencies(${name} robot_agent hmi_agent)
+endfunction()
+
+satyrr_agent_test(agents_exchange_commands_test 101 SOURCES agents_exchange_commands_test.cpp
+                  LABELS loopback TIMEOUT 90)
+satyrr_agent_test(bad_config_is_rejected_test 102 SOURCES bad_config_is_rejected_test.cpp
+                  LABELS loopback TIMEOUT 120)
