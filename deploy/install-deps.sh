@@ -1,0 +1,40 @@
+#!/bin/bash
+# Installs, from Debian's archive only, exactly the packages this project needs that are
+# missing; does nothing when all are present (idempotent). Run as root (or with sudo).
+#   deploy/install-deps.sh            build + test dependencies
+set -euo pipefail
+
+packages=(
+  # build
+  g++ cmake ninja-build pkg-config git
+  libfastrtps-dev fastddsgen libeigen3-dev libyaml-cpp-dev libcli11-dev libsystemd-dev
+  # tests
+  libgtest-dev libgmock-dev
+  # whole-system and network-fault tests (namespaces, veth, nftables, NFQUEUE)
+  iproute2 nftables libnetfilter-queue-dev procps
+  # SocketCAN tests inside a user-mode-linux guest (guest packages are fetched with
+  # apt-get download by the test harness, not installed) and packaging checks
+  cpio dpkg-dev file systemd
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+as_root=()
+if [ "$(id -u)" -ne 0 ]; then
+  command -v sudo >/dev/null || { echo "install-deps: need root (or sudo) to install: ${missing[*]}" >&2; exit 1; }
+  as_root=(sudo)
+fi
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+"${as_root[@]}" apt-get update -qq
+"${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,29 @@
+#!/bin/bash
+# The main job: robot_agent and hmi_agent on this machine over Fast DDS (loopback profile),
+# with simulated hardware; the HMI's live status line, then both agents' summaries.
+#   deploy/run-demo.sh [duration_s]      (default 20; Ctrl-C stops early)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+duration=${1:-20}
+deploy/build.sh >/dev/null
+log_dir=$(mktemp -d /tmp/satyrr-demo-XXXXXX)
+domain=$(( 10 + RANDOM % 200 ))
+build/robot_agent/robot_agent -c deploy/config/robot.yaml --domain-id "$domain" -q \
+  --summary-file "$log_dir/robot_summary.yaml" >"$log_dir/robot.log" 2>&1 &
+robot=$!
+trap 'kill -TERM $robot 2>/dev/null || true' EXIT
+trap 'true' INT   # Ctrl-C reaches hmi_agent, which stops cleanly; the script goes on
+echo "satyrr demo: robot_agent (pid $robot) and hmi_agent on DDS domain $domain for ${duration} s; logs in $log_dir"
+set +e
+build/hmi_agent/hmi_agent -c deploy/config/hmi.yaml --domain-id "$domain" --duration "$duration" \
+  --summary-file "$log_dir/hmi_summary.yaml"
+hmi_rc=$?
+kill -TERM "$robot" 2>/dev/null
+wait "$robot"
+robot_rc=$?
+set -e
+trap - EXIT
+echo
+cat "$log_dir/robot_summary.yaml" 2>/dev/null || { echo "robot_agent log:"; cat "$log_dir/robot.log"; }
+echo "satyrr demo: hmi_agent exit $hmi_rc, robot_agent exit $robot_rc"
+[ "$hmi_rc" -eq 0 ] && [ "$robot_rc" -eq 0 ]
