@@ -8,3 +8,4 @@ add_library(satyrr_common STATIC
 target_include_directories(satyrr_common PUBLIC include)
 target_link_libraries(satyrr_common PUBLIC yaml-cpp Threads::Threads PRIVATE satyrr::warnings)
 add_library(satyrr::common ALIAS satyrr_common)
+add_subdirectory(link)

@@ -1,0 +1,43 @@
+#pragma once
+// Configuration of the link monitor (one per agent), parsed from the `link:` section.
+//
+//   link:
+//     window_s: 2.0              # sliding window of the histograms and the window loss
+//     sub_windows: 8             # the window advances in steps of window_s / sub_windows
+//     clocks_synchronised: false # true: one-way latency = receive - send stamps directly
+//     replay_window: 1024        # seq numbers behind the newest that count as reordered
+//                                # (power of two); older ones are replays
+//     session_silence_s: 0.5     # another session replaces the current one only after
+//                                # the current one has been silent this long (0: never;
+//                                # then only StreamMonitor::request_session switches)
+//     publish_period_s: 0.1      # how often the owning threads recompute histogram summaries
+//     offset_filter_samples: 64  # clock offset = offset of the min-RTT echo among the last N
+#include <cstdint>
+
+#include "satyrr/common/config_reader.hpp"
+
+namespace satyrr::link {
+
+struct LinkMonitorConfig {
+  double window_s = 2.0;
+  int sub_windows = 8;
+  bool clocks_synchronised = false;
+  std::uint32_t replay_window = 1024;
+  double session_silence_s = 0.5;
+  double publish_period_s = 0.1;
+  int offset_filter_samples = 64;
+
+  static constexpr int kMaxSubWindows = 64;
+  static constexpr int kMaxOffsetFilterSamples = 1024;
+  static constexpr std::uint32_t kMaxReplayWindow = 1U << 16;
+
+  std::int64_t window_ns() const { return static_cast<std::int64_t>(window_s * 1e9); }
+  std::int64_t publish_period_ns() const { return static_cast<std::int64_t>(publish_period_s * 1e9); }
+  std::int64_t session_silence_ns() const { return static_cast<std::int64_t>(session_silence_s * 1e9); }
+};
+
+// Validates ranges (window_s > 0, 1 <= sub_windows <= 64, replay_window a power of two in
+// [64, 65536], publish_period_s in (0, window_s], ...) and calls finish(). Throws ConfigError.
+LinkMonitorConfig parse_link_monitor_config(config::ConfigSection s);
+
+}  // namespace satyrr::link
