@@ -1,1 +1,5 @@
-# placeholder
+satyrr_add_gtest(link_unit_tests
+  SOURCES sequence_tracker_test.cpp
+  LIBS satyrr::link
+  LABELS unit
+  TIMEOUT 60)
