@@ -5,3 +5,4 @@ target_compile_definitions(loop_lateness_bench PRIVATE
   SATYRR_ROBOT_AGENT="$<TARGET_FILE:robot_agent>" SATYRR_HMI_AGENT="$<TARGET_FILE:hmi_agent>"
   SATYRR_CONFIG_DIR="${PROJECT_SOURCE_DIR}/deploy/config")
 add_dependencies(loop_lateness_bench robot_agent hmi_agent)
+add_subdirectory(link)

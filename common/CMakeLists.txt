@@ -10,3 +10,4 @@ target_link_libraries(satyrr_common PUBLIC yaml-cpp Threads::Threads PRIVATE sat
 add_library(satyrr::common ALIAS satyrr_common)
 add_subdirectory(dds)
 add_subdirectory(agent)
+add_subdirectory(link)
