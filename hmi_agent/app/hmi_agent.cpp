@@ -6,15 +6,20 @@
 #include <fstream>
 #include <sstream>
 
+#include "satyrr/agent/link_publishing.hpp"
 #include "satyrr/agent/process.hpp"
 #include "satyrr/agent/status_printer.hpp"
 #include "satyrr/common/clock.hpp"
+#include "satyrr/link/link_format.hpp"
 
 namespace satyrr::hmi {
 namespace msg = satyrr::msg;
 
 HmiAgent::HmiAgent(HmiAgentConfig cfg, agent::AgentOptions options)
-    : cfg_(std::move(cfg)), options_(std::move(options)), session_id_(agent::new_session_id()) {
+    : cfg_(std::move(cfg)),
+      options_(std::move(options)),
+      session_id_(agent::new_session_id()),
+      link_(cfg_.base.link, link::LinkSide::kHmi, session_id_) {
   dds_ = std::make_unique<dds::Participant>(cfg_.base.dds, "satyrr_hmi_agent", 1);
   auto* cmd_topic = dds_->topic("satyrr/teleop_command",
                                 eprosima::fastdds::dds::TypeSupport(new msg::TeleopCommandPubSubType()));
@@ -24,6 +29,12 @@ HmiAgent::HmiAgent(HmiAgentConfig cfg, agent::AgentOptions options)
   state_listener_ = std::make_unique<dds::SampleListener<msg::RobotState>>(
       [this](const msg::RobotState& m, std::int64_t rx) { on_robot_state(m, rx); });
   dds_->reader(state_topic, "state_reader", state_listener_.get());
+  auto* link_topic = dds_->topic("satyrr/link_stats",
+                                 eprosima::fastdds::dds::TypeSupport(new msg::LinkStatsPubSubType()));
+  link_writer_ = dds_->writer(link_topic, "link_stats_writer");
+  // The robot's LinkStats are for operators and logs (the HMI's own monitor is local).
+  link_listener_ = std::make_unique<dds::SampleListener<msg::LinkStats>>([](const msg::LinkStats&, std::int64_t) {});
+  dds_->reader(link_topic, "link_stats_reader", link_listener_.get());
 }
 
 HmiAgent::~HmiAgent() {
@@ -33,8 +44,25 @@ HmiAgent::~HmiAgent() {
 
 // DDS listener thread.
 void HmiAgent::on_robot_state(const msg::RobotState& m, std::int64_t rx_realtime_ns) {
+  const auto& h = m.header();
+  const std::int64_t rx_mono = mono_now_ns();
+  const link::ArrivalVerdict v = link_.rx().on_arrival({h.session_id(), h.seq(), h.sample_stamp_realtime_ns(),
+                                                        h.send_stamp_realtime_ns(), rx_realtime_ns, rx_mono});
+  if (!link::should_use(v)) return;
   states_received_.fetch_add(1, std::memory_order_relaxed);
-  robot_session_.store(m.header().session_id(), std::memory_order_relaxed);
+  robot_session_.store(h.session_id(), std::memory_order_relaxed);
+  RobotStateSample s;
+  s.session_id = h.session_id();
+  s.seq = h.seq();
+  s.receive_mono_ns = rx_mono;
+  s.safety_state = static_cast<std::uint32_t>(m.safety_state());
+  s.safety_reason = m.safety_reason();
+  s.balance_valid = m.balance_valid();
+  s.pitch_rad = m.pitch_rad();
+  s.velocity_mps = m.velocity_mps();
+  s.position_m = m.position_m();
+  state_slot_.write(s);
+
   const auto& e = m.echo();
   if (!e.valid() || e.session_id() != session_id_) return;
   robot_rx_count_.store(m.cmd_received_count(), std::memory_order_relaxed);
@@ -42,9 +70,23 @@ void HmiAgent::on_robot_state(const msg::RobotState& m, std::int64_t rx_realtime
   robot_rx_highest_.store(m.cmd_highest_seq(), std::memory_order_relaxed);
   echoed_seq_.store(e.seq(), std::memory_order_relaxed);
   // t1 our send, t2 robot receive, t3 robot send, t4 our receive.
-  const std::int64_t rtt = (rx_realtime_ns - e.send_stamp_realtime_ns()) -
-                           (m.header().send_stamp_realtime_ns() - e.receive_stamp_realtime_ns());
-  last_rtt_ns_.store(rtt, std::memory_order_relaxed);
+  link_.on_echo(e.session_id(), e.seq(),
+                {e.send_stamp_realtime_ns(), e.receive_stamp_realtime_ns(), h.send_stamp_realtime_ns(), rx_realtime_ns},
+                rx_mono);
+}
+
+// Status thread.
+void HmiAgent::publish_link_stats() {
+  link_.note_deadline_missed(state_listener_->deadline_missed());
+  link_.note_liveliness_lost(state_listener_->liveliness_lost());
+  agent::fill_link_stats(link_.snapshot(), link_msg_);
+  auto& h = link_msg_.header();
+  h.session_id(session_id_);
+  h.seq(++link_seq_);
+  const std::int64_t now = realtime_now_ns();
+  h.sample_stamp_realtime_ns(now);
+  h.send_stamp_realtime_ns(now);
+  link_writer_->write(&link_msg_);
 }
 
 // Loop thread.
@@ -52,6 +94,8 @@ void HmiAgent::step(std::uint64_t /*cycle*/, std::int64_t deadline_mono_ns) {
   if (loop_start_mono_ns_ == 0) loop_start_mono_ns_ = deadline_mono_ns;
   const double t_s = static_cast<double>(deadline_mono_ns - loop_start_mono_ns_) * 1e-9;
   const ScriptOutput out = evaluate(cfg_.script, t_s);
+  const std::uint64_t writes = state_slot_.read(robot_);
+  if (writes > 0) link_.rx().on_use(writes, robot_.receive_mono_ns, mono_now_ns());
 
   command_msg_.mode(msg::COMMAND_MODE_VELOCITY);
   command_msg_.source(msg::INPUT_SOURCE_SCRIPTED);
@@ -83,10 +127,7 @@ std::string HmiAgent::status_line() const {
   os.precision(2);
   os << "hmi  sent " << sent << "  robot rx " << rx << "/" << span;
   if (span > 0) os << " (" << 100.0 * rx / span << " %)";
-  os << "  states " << states_received_.load() << "  rtt ";
-  const auto rtt = last_rtt_ns_.load();
-  if (rtt >= 0) os << static_cast<double>(rtt) * 1e-6 << " ms"; else os << "-";
-  os << "  overruns " << loop_->overruns();
+  os << "  overruns " << loop_->overruns() << "  | " << link::format_status(link_.snapshot());
   return os.str();
 }
 
@@ -112,6 +153,8 @@ void HmiAgent::print_summary() const {
   out << YAML::Key << "last_echoed_seq" << YAML::Value << echoed_seq_.load();
   out << YAML::EndMap;
   out << YAML::Key << "robot_states_received" << YAML::Value << states_received_.load();
+  out << YAML::Key << "link" << YAML::Value;
+  agent::emit_link_report(out, link_.report());
   out << YAML::EndMap << YAML::EndMap;
   std::printf("%s\n", out.c_str());
   if (!options_.summary_file.empty()) {
@@ -133,11 +176,16 @@ int HmiAgent::run() {
   for (;;) {
     const int sig = agent::wait_for_shutdown_signal(tick_ms);
     const std::int64_t now = mono_now_ns();
+    publish_link_stats();
     status.update(status_line(), now);
     if (sig != 0) break;
     if (options_.duration_s > 0.0 && static_cast<double>(now - start) * 1e-9 >= options_.duration_s) break;
   }
   loop_->stop();
+  dds_.reset();  // no listener callbacks after this: the monitor's final summaries are exact
+  link_.rx().refresh_arrival_summaries();
+  link_.rx().refresh_use_summaries();
+  link_.refresh_echo_summaries();
   status.finish();
   print_summary();
   return agent::kExitOk;

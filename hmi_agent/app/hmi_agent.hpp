@@ -1,6 +1,7 @@
 #pragma once
 // hmi_agent: the operator side. 1 kHz loop: read inputs -> compute the command -> publish
 // TeleopCommand after the step; RobotState is taken at arrival on the DDS listener thread.
+#include <satyrr_msgs/LinkStatsPubSubTypes.h>
 #include <satyrr_msgs/RobotStatePubSubTypes.h>
 #include <satyrr_msgs/TeleopCommandPubSubTypes.h>
 
@@ -11,7 +12,10 @@
 #include "satyrr/agent/loop_thread.hpp"
 #include "satyrr/agent/options.hpp"
 #include "satyrr/dds/participant.hpp"
+#include "robot_state_sample.hpp"
+#include "satyrr/common/latest_slot.hpp"
 #include "satyrr/dds/sample_listener.hpp"
+#include "satyrr/link/link_monitor.hpp"
 
 namespace satyrr::hmi {
 
@@ -24,6 +28,7 @@ class HmiAgent {
  private:
   void on_robot_state(const satyrr::msg::RobotState& msg, std::int64_t rx_realtime_ns);
   void step(std::uint64_t cycle, std::int64_t deadline_mono_ns);
+  void publish_link_stats();
   std::string status_line() const;
   void print_summary() const;
 
@@ -33,7 +38,17 @@ class HmiAgent {
 
   std::unique_ptr<dds::Participant> dds_;
   eprosima::fastdds::dds::DataWriter* command_writer_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* link_writer_ = nullptr;
   std::unique_ptr<dds::SampleListener<satyrr::msg::RobotState>> state_listener_;
+  std::unique_ptr<dds::SampleListener<satyrr::msg::LinkStats>> link_listener_;
+
+  // Counted at arrival on the state listener thread (with the echo: RTT and clock offset);
+  // used by the loop; published by the status thread.
+  link::LinkMonitor link_;
+  satyrr::msg::LinkStats link_msg_;
+  std::uint32_t link_seq_ = 0;
+  LatestSlot<RobotStateSample> state_slot_;
+  RobotStateSample robot_{};  // loop thread: newest state used
 
   // Loop thread.
   satyrr::msg::TeleopCommand command_msg_;
@@ -47,7 +62,6 @@ class HmiAgent {
   std::atomic<std::uint32_t> robot_rx_first_{0};
   std::atomic<std::uint32_t> robot_rx_highest_{0};
   std::atomic<std::uint32_t> echoed_seq_{0};
-  std::atomic<std::int64_t> last_rtt_ns_{-1};
 
   std::unique_ptr<agent::LoopThread> loop_;
 };

@@ -9,6 +9,7 @@ function(satyrr_agent_test name domain_id)
     SATYRR_ROBOT_AGENT="$<TARGET_FILE:robot_agent>"
     SATYRR_HMI_AGENT="$<TARGET_FILE:hmi_agent>"
     SATYRR_CONFIG_DIR="${PROJECT_SOURCE_DIR}/deploy/config"
+    SATYRR_TEST_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config"
     SATYRR_PROFILES_FILE="${PROJECT_SOURCE_DIR}/deploy/dds/satyrr_profiles.xml")
   add_dependencies(${name} robot_agent hmi_agent)
 endfunction()
@@ -17,3 +18,5 @@ satyrr_agent_test(agents_exchange_commands_test 101 SOURCES agents_exchange_comm
                   LABELS loopback TIMEOUT 90)
 satyrr_agent_test(bad_config_is_rejected_test 102 SOURCES bad_config_is_rejected_test.cpp
                   LABELS loopback TIMEOUT 120)
+satyrr_agent_test(link_monitor_measures_injected_loss_test 103 SOURCES link_monitor_measures_injected_loss_test.cpp
+                  LABELS loopback TIMEOUT 90)

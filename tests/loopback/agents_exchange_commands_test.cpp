@@ -38,8 +38,12 @@ TEST(AgentsLoopback, when_both_agents_run_10s_expect_at_least_99_5_percent_of_co
   EXPECT_GE(static_cast<double>(received) / static_cast<double>(span), 0.995)
       << received << " of " << span << " commands (seq " << first << ".." << highest << ", " << sent << " sent)";
   EXPECT_EQ(r["commands"]["session_id"].as<std::uint64_t>(), h["session_id"].as<std::uint64_t>());
-  EXPECT_GT(r["commands"]["used_by_loop"].as<std::uint64_t>(), 8000U);
+  // The 833 Hz loop consumes most of them (the rest are superseded in the latest-value slot).
+  EXPECT_GT(r["commands"]["used_by_loop"].as<std::uint64_t>(), 6000U);
   EXPECT_GT(h["robot_states_received"].as<std::uint64_t>(), 8000U);
+  // The robot's link monitor agrees: at most 0.5 % of the commands lost on the wire.
+  EXPECT_LE(r["link"]["loss_percent_total"].as<double>(), 0.5);
+  EXPECT_LE(h["link"]["loss_percent_total"].as<double>(), 0.5);
 }
 
 }  // namespace

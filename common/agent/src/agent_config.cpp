@@ -17,6 +17,7 @@ AgentBaseConfig parse_agent_base_config(config::ConfigSection& root, double defa
   c.loop = parse_loop_config(root.section("loop"), default_rate_hz);
   c.realtime = parse_realtime_config(root.section("realtime"));
   c.dds = dds::parse_dds_config(root.section("dds"), config_dir_of(root.file()));
+  c.link = link::parse_link_monitor_config(root.section("link"));
   return c;
 }
 

@@ -1,10 +1,11 @@
 #pragma once
-// Sections every agent config has: loop, realtime, dds.
+// Sections every agent config has: loop, realtime, dds, link.
 #include <string>
 
 #include "satyrr/common/config_reader.hpp"
 #include "satyrr/common/realtime.hpp"
 #include "satyrr/dds/dds_config.hpp"
+#include "satyrr/link/link_monitor_config.hpp"
 
 namespace satyrr::agent {
 
@@ -17,10 +18,11 @@ struct AgentBaseConfig {
   LoopConfig loop;
   RealtimeConfig realtime;
   dds::DdsConfig dds;
+  link::LinkMonitorConfig link;
 };
 
 LoopConfig parse_loop_config(config::ConfigSection s, double default_rate_hz);
-// Reads `loop`, `realtime` and `dds` from the top-level section `root`.
+// Reads `loop`, `realtime`, `dds` and `link` from the top-level section `root`.
 AgentBaseConfig parse_agent_base_config(config::ConfigSection& root, double default_rate_hz);
 // Folder of a config file, for relative paths inside it.
 std::string config_dir_of(const std::string& path);

@@ -1,0 +1,90 @@
+#include "satyrr/agent/link_publishing.hpp"
+
+namespace satyrr::agent {
+namespace {
+
+void fill(const link::LatencySummary& s, satyrr::msg::LatencySummary& out) {
+  out.valid(s.valid);
+  out.count(s.count);
+  out.p50_ms(s.p50_ms);
+  out.p99_ms(s.p99_ms);
+  out.p999_ms(s.p999_ms);
+  out.max_ms(s.max_ms);
+}
+
+satyrr::msg::OneWayMethod to_msg(link::OneWayMethod m) {
+  switch (m) {
+    case link::OneWayMethod::kSynchronisedClocks: return satyrr::msg::ONE_WAY_METHOD_SYNCHRONISED_CLOCKS;
+    case link::OneWayMethod::kOffsetEstimate: return satyrr::msg::ONE_WAY_METHOD_OFFSET_ESTIMATE;
+    default: return satyrr::msg::ONE_WAY_METHOD_NONE;
+  }
+}
+
+void emit(YAML::Emitter& out, const char* key, const link::LatencySummary& s) {
+  out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap;
+  out << YAML::Key << "valid" << YAML::Value << s.valid;
+  out << YAML::Key << "count" << YAML::Value << s.count;
+  out << YAML::Key << "p50_ms" << YAML::Value << s.p50_ms;
+  out << YAML::Key << "p99_ms" << YAML::Value << s.p99_ms;
+  out << YAML::Key << "p999_ms" << YAML::Value << s.p999_ms;
+  out << YAML::Key << "max_ms" << YAML::Value << s.max_ms;
+  out << YAML::EndMap;
+}
+
+}  // namespace
+
+void fill_link_stats(const link::LinkSnapshot& s, satyrr::msg::LinkStats& out) {
+  out.side(s.side == link::LinkSide::kHmi ? satyrr::msg::LINK_SIDE_HMI : satyrr::msg::LINK_SIDE_ROBOT);
+  auto& rx = out.rx();
+  rx.session_id(s.rx.session_id);
+  rx.received(s.rx.received);
+  rx.lost(s.rx.lost);
+  rx.superseded(s.rx.superseded);
+  rx.reordered(s.rx.reordered);
+  rx.duplicates(s.rx.duplicates);
+  rx.foreign_session(s.rx.foreign_session);
+  rx.replayed(s.rx.replayed);
+  rx.max_loss_run(s.rx.max_loss_run);
+  rx.loss_percent_window(s.rx.loss_percent_window);
+  rx.loss_percent_total(s.rx.loss_percent_total);
+  fill(s.rx.one_way, rx.one_way());
+  fill(s.rx.age_at_use, rx.age_at_use());
+  fill(s.rtt, out.rtt());
+  out.one_way_method(to_msg(s.one_way_method));
+  out.clock_offset_valid(s.clock_offset_valid);
+  out.clock_offset_ms(s.clock_offset_ms);
+  out.deadline_missed(s.deadline_missed);
+  out.liveliness_lost(s.liveliness_lost);
+}
+
+void emit_link_report(YAML::Emitter& out, const link::LinkReport& r) {
+  const auto& w = r.window;
+  out << YAML::BeginMap;
+  out << YAML::Key << "session_id" << YAML::Value << w.rx.session_id;
+  out << YAML::Key << "received" << YAML::Value << w.rx.received;
+  out << YAML::Key << "lost" << YAML::Value << w.rx.lost;
+  out << YAML::Key << "superseded" << YAML::Value << w.rx.superseded;
+  out << YAML::Key << "reordered" << YAML::Value << w.rx.reordered;
+  out << YAML::Key << "duplicates" << YAML::Value << w.rx.duplicates;
+  out << YAML::Key << "foreign_session" << YAML::Value << w.rx.foreign_session;
+  out << YAML::Key << "replayed" << YAML::Value << w.rx.replayed;
+  out << YAML::Key << "max_loss_run" << YAML::Value << w.rx.max_loss_run;
+  out << YAML::Key << "loss_percent_total" << YAML::Value << w.rx.loss_percent_total;
+  out << YAML::Key << "loss_percent_window" << YAML::Value << w.rx.loss_percent_window;
+  out << YAML::Key << "session_changes" << YAML::Value << r.session_changes;
+  out << YAML::Key << "one_way_method" << YAML::Value
+      << (w.one_way_method == link::OneWayMethod::kSynchronisedClocks ? "synchronised_clocks"
+          : w.one_way_method == link::OneWayMethod::kOffsetEstimate   ? "offset_estimate"
+                                                                      : "none");
+  out << YAML::Key << "clock_offset_valid" << YAML::Value << w.clock_offset_valid;
+  out << YAML::Key << "clock_offset_ms" << YAML::Value << w.clock_offset_ms;
+  emit(out, "one_way_total", r.one_way_total);
+  emit(out, "age_at_use_total", r.age_at_use_total);
+  emit(out, "rtt_total", r.rtt_total);
+  out << YAML::Key << "echoes" << YAML::Value << r.echoes;
+  out << YAML::Key << "deadline_missed" << YAML::Value << w.deadline_missed;
+  out << YAML::Key << "liveliness_lost" << YAML::Value << w.liveliness_lost;
+  out << YAML::EndMap;
+}
+
+}  // namespace satyrr::agent

@@ -1,0 +1,20 @@
+#pragma once
+// The HMI's plain copy of the newest RobotState, handed from the DDS listener to the loop
+// through a LatestSlot.
+#include <cstdint>
+
+namespace satyrr::hmi {
+
+struct RobotStateSample {
+  std::uint64_t session_id = 0;
+  std::uint32_t seq = 0;
+  std::int64_t receive_mono_ns = 0;
+  std::uint32_t safety_state = 0;  // satyrr::msg::SafetyState
+  std::uint32_t safety_reason = 0;
+  bool balance_valid = false;
+  double pitch_rad = 0.0;
+  double velocity_mps = 0.0;
+  double position_m = 0.0;
+};
+
+}  // namespace satyrr::hmi
