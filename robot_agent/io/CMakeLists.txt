@@ -1,0 +1,8 @@
+# satyrr::robot_io — Mini Cheetah codec, SocketCAN bus, motor manager, VN-100 parser and
+# serial backend, and the frame-level simulated devices. Pure codecs/parsers have no
+# sockets or clocks; the backends sit at the edges.
+add_library(satyrr_robot_io STATIC
+  src/mini_cheetah_codec.cpp)
+target_include_directories(satyrr_robot_io PUBLIC include)
+target_link_libraries(satyrr_robot_io PUBLIC satyrr::common satyrr::robot_devices PRIVATE satyrr::warnings)
+add_library(satyrr::robot_io ALIAS satyrr_robot_io)

@@ -1,0 +1,7 @@
+# Robot hardware I/O tests. unit: pure codecs/parsers and fakes; socketcan: real SocketCAN
+# (inside a user-mode-linux guest on kernels without AF_CAN, see tests/uml/README.md).
+satyrr_add_gtest(robot_io_codec_tests
+  SOURCES mini_cheetah_codec_test.cpp
+  LIBS satyrr::robot_io
+  LABELS unit
+  TIMEOUT 30)
