@@ -2,7 +2,9 @@
 # serial backend, and the frame-level simulated devices. Pure codecs/parsers have no
 # sockets or clocks; the backends sit at the edges.
 add_library(satyrr_robot_io STATIC
-  src/mini_cheetah_codec.cpp)
+  src/mini_cheetah_codec.cpp
+  src/vn100_packet.cpp
+  src/vn100_parser.cpp)
 target_include_directories(satyrr_robot_io PUBLIC include)
 target_link_libraries(satyrr_robot_io PUBLIC satyrr::common satyrr::robot_devices PRIVATE satyrr::warnings)
 add_library(satyrr::robot_io ALIAS satyrr_robot_io)

@@ -5,3 +5,8 @@ satyrr_add_gtest(robot_io_codec_tests
   LIBS satyrr::robot_io
   LABELS unit
   TIMEOUT 30)
+satyrr_add_gtest(robot_io_vn100_tests
+  SOURCES vn100_parser_test.cpp
+  LIBS satyrr::robot_io
+  LABELS unit
+  TIMEOUT 60)
