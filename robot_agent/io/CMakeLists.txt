@@ -4,7 +4,11 @@
 add_library(satyrr_robot_io STATIC
   src/mini_cheetah_codec.cpp
   src/vn100_packet.cpp
-  src/vn100_parser.cpp)
+  src/vn100_parser.cpp
+  src/can_budget.cpp
+  src/socketcan_bus.cpp
+  src/mini_cheetah_motor_set.cpp
+  src/sim_mini_cheetah_firmware.cpp)
 target_include_directories(satyrr_robot_io PUBLIC include)
 target_link_libraries(satyrr_robot_io PUBLIC satyrr::common satyrr::robot_devices PRIVATE satyrr::warnings)
 add_library(satyrr::robot_io ALIAS satyrr_robot_io)

@@ -10,3 +10,8 @@ satyrr_add_gtest(robot_io_vn100_tests
   LIBS satyrr::robot_io
   LABELS unit
   TIMEOUT 60)
+satyrr_add_gtest(robot_io_motor_manager_tests
+  SOURCES motor_manager_test.cpp
+  LIBS satyrr::robot_io
+  LABELS unit fault
+  TIMEOUT 30)
