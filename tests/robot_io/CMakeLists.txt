@@ -15,3 +15,37 @@ satyrr_add_gtest(robot_io_motor_manager_tests
   LIBS satyrr::robot_io
   LABELS unit fault
   TIMEOUT 30)
+
+# ---- socketcan: real SocketCAN on vcan0 -------------------------------------------------
+# On a kernel without AF_CAN (this machine, CI) the wrapper boots a user-mode-linux guest
+# (tests/uml) whose assets the uml_guest_assets fixture fetches into the build tree on the
+# first run (or: cmake --build build --target uml_guest).
+set(SATYRR_UML_GUEST_DIR ${CMAKE_BINARY_DIR}/uml-guest)
+set(SATYRR_UML_SCRIPTS ${PROJECT_SOURCE_DIR}/tests/uml)
+add_custom_target(uml_guest COMMAND ${SATYRR_UML_SCRIPTS}/prepare_guest.sh ${SATYRR_UML_GUEST_DIR}
+                  COMMENT "Preparing the user-mode-linux guest for socketcan tests" VERBATIM)
+add_test(NAME uml_guest_assets COMMAND ${SATYRR_UML_SCRIPTS}/prepare_guest.sh ${SATYRR_UML_GUEST_DIR})
+set_tests_properties(uml_guest_assets PROPERTIES FIXTURES_SETUP uml_guest LABELS socketcan TIMEOUT 600)
+
+function(robot_io_socketcan_test name)
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;DEPENDS;ENVIRONMENT" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main satyrr::warnings)
+  if(T_DEPENDS)
+    add_dependencies(${name} ${T_DEPENDS})
+  endif()
+  math(EXPR guest_timeout "${T_TIMEOUT} - 5")
+  add_test(NAME ${name}
+           COMMAND ${SATYRR_UML_SCRIPTS}/run_socketcan_test.sh ${SATYRR_UML_GUEST_DIR} ${guest_timeout}
+                   -- $<TARGET_FILE:${name}> ${T_ARGS})
+  set_tests_properties(${name} PROPERTIES LABELS socketcan TIMEOUT ${T_TIMEOUT} FIXTURES_REQUIRED uml_guest
+                                          RESOURCE_LOCK vcan0)
+  if(T_ENVIRONMENT)
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "${T_ENVIRONMENT}")
+  endif()
+endfunction()
+
+robot_io_socketcan_test(robot_io_socketcan_tests
+  SOURCES socketcan_bus_test.cpp
+  LIBS satyrr::robot_io
+  TIMEOUT 60)
