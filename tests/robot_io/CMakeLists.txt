@@ -49,3 +49,10 @@ robot_io_socketcan_test(robot_io_socketcan_tests
   SOURCES socketcan_bus_test.cpp
   LIBS satyrr::robot_io
   TIMEOUT 60)
+
+robot_io_socketcan_test(robot_io_sim_motors_tests
+  SOURCES sim_motors_process_test.cpp
+  LIBS satyrr::robot_io
+  DEPENDS satyrr_sim_motors
+  ENVIRONMENT SATYRR_SIM_MOTORS=$<TARGET_FILE:satyrr_sim_motors>
+  TIMEOUT 90)
