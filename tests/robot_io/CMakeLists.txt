@@ -56,3 +56,11 @@ robot_io_socketcan_test(robot_io_sim_motors_tests
   DEPENDS satyrr_sim_motors
   ENVIRONMENT SATYRR_SIM_MOTORS=$<TARGET_FILE:satyrr_sim_motors>
   TIMEOUT 90)
+
+satyrr_add_gtest(robot_io_config_tests
+  SOURCES robot_io_config_test.cpp
+  LIBS satyrr::robot_io
+  LABELS unit
+  TIMEOUT 30)
+target_compile_definitions(robot_io_config_tests PRIVATE
+  SATYRR_ROBOT_IO_YAML="${PROJECT_SOURCE_DIR}/deploy/config/robot_io.yaml")

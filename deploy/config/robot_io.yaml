@@ -1,0 +1,33 @@
+# Robot hardware I/O (parsed by satyrr::robot_io::parse_robot_io_config).
+can:
+  interface: can0          # vcan0 with satyrr_sim_motors
+  bitrate_bps: 1000000
+  master_id: 0             # the firmware's CAN_MASTER: replies arrive on this id
+  max_utilisation: 0.9     # 4 motors x 250 bits x 833 Hz = 83 % of 1 Mbit/s (worst-case stuffing)
+motors:
+  backend: real            # real | sim
+  cycle_rate_hz: 833
+  reply_deadline_s: 0.0008 # 4 commands + 4 replies take ~0.8-1.0 ms of bus time
+  fault_after_missed: 3    # consecutive cycles without a reply before kMotorFaultNoReply (1..3)
+  enable_reply_timeout_s: 0.05
+  enable_attempts: 3
+  zero_on_enable: false    # set-zero only with the robot held in its zero pose, at standstill
+  zero_max_speed_radps: 0.05
+  channels:                # robot::Motor order; ranges are the firmware build's (classic shown)
+    - {name: hip_left,    can_id: 1, direction: 1,  offset_rad: 0.0,
+       ranges: {position_max_rad: 12.5, velocity_max_radps: 65, kp_max_nm_per_rad: 500, kd_max_nm_s_per_rad: 5, torque_max_nm: 18}}
+    - {name: hip_right,   can_id: 2, direction: -1, offset_rad: 0.0,
+       ranges: {position_max_rad: 12.5, velocity_max_radps: 65, kp_max_nm_per_rad: 500, kd_max_nm_s_per_rad: 5, torque_max_nm: 18}}
+    - {name: wheel_left,  can_id: 3, direction: 1,  offset_rad: 0.0,
+       ranges: {position_max_rad: 12.5, velocity_max_radps: 65, kp_max_nm_per_rad: 500, kd_max_nm_s_per_rad: 5, torque_max_nm: 18}}
+    - {name: wheel_right, can_id: 4, direction: -1, offset_rad: 0.0,
+       ranges: {position_max_rad: 12.5, velocity_max_radps: 65, kp_max_nm_per_rad: 500, kd_max_nm_s_per_rad: 5, torque_max_nm: 18}}
+imu:
+  backend: real            # real | sim
+  port: /dev/ttyUSB0
+  baud: 921600             # a 38-byte packet at 200 Hz needs 76 kbit/s; 921600 keeps latency ~0.4 ms per packet
+  stale_after_s: 0.02
+  fault_after_s: 0.1
+  pitch_sign: 1            # robot pitch (forward lean positive) = sign * VN-100 pitch
+  pitch_rate_axis: y
+  pitch_rate_sign: 1

@@ -1,0 +1,36 @@
+#pragma once
+// Robot hardware I/O configuration (deploy/config/robot_io.yaml): CAN bus, per-motor CAN
+// ids, ranges and mapping, motor manager timing, IMU port, and the backend choice
+// (real | sim) per device. parse_robot_io_config validates ranges and cross-field
+// consistency (unique ids, the CAN budget, reply deadline shorter than a cycle) and throws
+// config::ConfigError naming file:line: key.
+#include <string>
+
+#include "satyrr/common/config_reader.hpp"
+#include "satyrr/robot_io/mini_cheetah_motor_set.hpp"
+
+namespace satyrr::robot_io {
+
+enum class DeviceBackend : std::uint8_t { kReal, kSim };
+
+struct ImuConfig {
+  DeviceBackend backend = DeviceBackend::kReal;
+  std::string port = "/dev/ttyUSB0";
+  int baud = 921600;              // VN-100 default 115200; 921600 leaves room for 200 Hz + more fields
+  double stale_after_s = 0.02;    // 4 samples at 200 Hz: degraded
+  double fault_after_s = 0.1;     // no sample for 20 periods: fault
+  double pitch_sign = 1.0;        // mounting: robot pitch = sign * VN pitch
+  int pitch_rate_axis = 1;        // 0 x, 1 y, 2 z of the sensor angular rate
+  double pitch_rate_sign = 1.0;
+};
+
+struct RobotIoConfig {
+  DeviceBackend motors_backend = DeviceBackend::kReal;
+  MotorManagerConfig motors;
+  ImuConfig imu;
+};
+
+MotorRanges parse_motor_ranges(config::ConfigSection s);
+RobotIoConfig parse_robot_io_config(config::ConfigSection s);
+
+}  // namespace satyrr::robot_io

@@ -1,0 +1,55 @@
+#include "satyrr/robot_io/robot_io_config.hpp"
+
+#include <gtest/gtest.h>
+
+using satyrr::config::ConfigError;
+using satyrr::config::ConfigSection;
+using namespace satyrr::robot_io;
+
+TEST(RobotIoConfig, when_deployed_file_parsed_expect_classic_ranges_and_ids) {
+  const auto c = parse_robot_io_config(ConfigSection::load_file(SATYRR_ROBOT_IO_YAML));
+  EXPECT_EQ(c.motors.bus_name, "can0");
+  EXPECT_EQ(c.motors.motors[3].can_id, 4U);
+  EXPECT_EQ(c.motors.motors[1].direction, -1.0);
+  EXPECT_EQ(c.motors.motors[0].ranges.torque_max_nm, 18.0);
+  EXPECT_EQ(c.imu.baud, 921600);
+  EXPECT_EQ(c.imu.port, "/dev/ttyUSB0");
+  EXPECT_EQ(c.motors_backend, DeviceBackend::kReal);
+}
+
+TEST(RobotIoConfig, when_can_ids_repeat_expect_error_naming_key) {
+  const std::string yaml = R"(motors:
+  channels:
+    - {name: hip_left, can_id: 1}
+    - {name: hip_right, can_id: 2}
+    - {name: wheel_left, can_id: 2}
+    - {name: wheel_right, can_id: 4}
+)";
+  try {
+    parse_robot_io_config(ConfigSection::load_string(yaml, "t.yaml"));
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("can_id"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("hip_right"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RobotIoConfig, when_rate_exceeds_can_budget_expect_clear_refusal) {
+  const std::string yaml = R"(motors:
+  cycle_rate_hz: 1500
+  reply_deadline_s: 0.0005
+  channels: [{name: hip_left}, {name: hip_right}, {name: wheel_left}, {name: wheel_right}]
+)";
+  try {
+    parse_robot_io_config(ConfigSection::load_string(yaml, "t.yaml"));
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("CAN budget"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RobotIoConfig, when_unknown_key_or_bad_baud_expect_error) {
+  EXPECT_THROW(parse_robot_io_config(ConfigSection::load_string("imu: {baud: 1000}\nmotors: {channels: [{}, {}, {}, {}]}\n", "t.yaml")),
+               ConfigError);
+  EXPECT_THROW(parse_robot_io_config(ConfigSection::load_string("can: {interfcae: can1}\n", "t.yaml")), ConfigError);
+}
