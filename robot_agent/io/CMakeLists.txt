@@ -9,7 +9,9 @@ add_library(satyrr_robot_io STATIC
   src/socketcan_bus.cpp
   src/mini_cheetah_motor_set.cpp
   src/sim_mini_cheetah_firmware.cpp
-  src/robot_io_config.cpp)
+  src/robot_io_config.cpp
+  src/serial_port.cpp
+  src/vn100_serial_imu.cpp)
 target_include_directories(satyrr_robot_io PUBLIC include)
 target_link_libraries(satyrr_robot_io PUBLIC satyrr::common satyrr::robot_devices PRIVATE satyrr::warnings)
 add_library(satyrr::robot_io ALIAS satyrr_robot_io)

@@ -64,3 +64,9 @@ satyrr_add_gtest(robot_io_config_tests
   TIMEOUT 30)
 target_compile_definitions(robot_io_config_tests PRIVATE
   SATYRR_ROBOT_IO_YAML="${PROJECT_SOURCE_DIR}/deploy/config/robot_io.yaml")
+
+satyrr_add_gtest(robot_io_serial_imu_tests
+  SOURCES vn100_serial_imu_test.cpp
+  LIBS satyrr::robot_io
+  LABELS unit
+  TIMEOUT 30)

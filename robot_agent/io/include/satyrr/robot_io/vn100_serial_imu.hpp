@@ -1,0 +1,35 @@
+#pragma once
+// robot::Imu over a VN-100 on a serial port: each poll() reads what the port has, feeds
+// the parser and maps the newest packet to an ImuSample using the mounting in ImuConfig
+// (pitch = pitch_sign * VN pitch in rad, pitch rate = sign * angular rate[axis]).
+// The sample is stamped with the poll time of the read that completed it; poll() returns
+// kDegraded when the newest sample is older than stale_after_s, kFault after fault_after_s
+// (or before any sample).
+#include <array>
+
+#include "satyrr/robot/imu.hpp"
+#include "satyrr/robot_io/robot_io_config.hpp"
+#include "satyrr/robot_io/serial_port.hpp"
+#include "satyrr/robot_io/vn100_parser.hpp"
+
+namespace satyrr::robot_io {
+
+// Maps one packet to the robot's sample (pure).
+void to_imu_sample(const Vn100Packet& p, const ImuConfig& mounting, robot::ImuSample& out);
+// Age-based status of the newest sample (pure).
+robot::DeviceStatus imu_status(const robot::ImuSample& s, std::int64_t now_mono_ns, const ImuConfig& c);
+
+class Vn100SerialImu final : public robot::Imu {
+ public:
+  explicit Vn100SerialImu(const ImuConfig& config);  // opens config.port at config.baud
+  robot::DeviceStatus poll(std::int64_t now_mono_ns, robot::ImuSample& latest) noexcept override;
+  const Vn100ParserStats& parser_stats() const { return parser_.stats(); }
+
+ private:
+  ImuConfig config_;
+  SerialPort port_;
+  Vn100Parser parser_;
+  std::array<std::uint8_t, 512> buffer_{};
+};
+
+}  // namespace satyrr::robot_io

@@ -1,0 +1,132 @@
+// The VN-100 serial backend end to end over a pseudo-terminal pair: the test writes real
+// binary packets into the master side, the backend reads the slave side.
+#include "satyrr/robot_io/vn100_serial_imu.hpp"
+
+#include <fcntl.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+using namespace satyrr::robot_io;
+using satyrr::robot::DeviceStatus;
+using satyrr::robot::ImuSample;
+
+namespace {
+
+struct Pty {
+  int master = -1;
+  std::string slave;
+  Pty() {
+    master = ::posix_openpt(O_RDWR | O_NOCTTY);
+    if (master >= 0 && ::grantpt(master) == 0 && ::unlockpt(master) == 0) slave = ::ptsname(master);
+  }
+  ~Pty() {
+    if (master >= 0) ::close(master);
+  }
+  void write_bytes(const std::uint8_t* p, std::size_t n) const { ASSERT_EQ(::write(master, p, n), static_cast<ssize_t>(n)); }
+};
+
+std::vector<std::uint8_t> packet(float pitch_deg, float rate_y) {
+  Vn100Packet p;
+  p.fields = kVn100TimeStartup | kVn100YawPitchRoll | kVn100AngularRate;
+  p.yaw_pitch_roll_deg = {0.0f, pitch_deg, 1.0f};
+  p.angular_rate_radps = {0.0f, rate_y, 0.5f};
+  std::vector<std::uint8_t> b(kVn100MaxPacketBytes);
+  b.resize(encode_vn100_packet(p, b.data(), b.size()));
+  return b;
+}
+
+// poll until the sample count reaches `count` (bytes through a pty arrive promptly; bounded).
+bool poll_until(Vn100SerialImu& imu, ImuSample& s, std::uint64_t count, std::int64_t now) {
+  for (int i = 0; i < 2000 && s.sample_count < count; ++i) {
+    imu.poll(now, s);
+    ::usleep(500);
+  }
+  return s.sample_count >= count;
+}
+
+ImuConfig config(const std::string& port) {
+  ImuConfig c;
+  c.port = port;
+  c.baud = 921600;
+  c.pitch_sign = -1.0;  // mounted backwards
+  return c;
+}
+
+}  // namespace
+
+TEST(Vn100SerialImu, when_opened_expect_raw_8n1_at_configured_baud) {
+  Pty pty;
+  ASSERT_FALSE(pty.slave.empty());
+  Vn100SerialImu imu(config(pty.slave));
+  const int probe = ::open(pty.slave.c_str(), O_RDWR | O_NOCTTY);  // sees the settings the backend left
+  ASSERT_GE(probe, 0);
+  termios t{};
+  ASSERT_EQ(::tcgetattr(probe, &t), 0);
+  ::close(probe);
+  EXPECT_EQ(t.c_cflag & CSIZE, static_cast<tcflag_t>(CS8));
+  EXPECT_EQ(t.c_cflag & (PARENB | CSTOPB | CRTSCTS), 0U);
+  EXPECT_EQ(t.c_lflag & (ICANON | ECHO | ISIG), 0U);
+  EXPECT_EQ(t.c_iflag & (IXON | ICRNL), 0U);
+  EXPECT_EQ(t.c_oflag & OPOST, 0U);
+  EXPECT_EQ(cfgetispeed(&t), static_cast<speed_t>(B921600));
+  EXPECT_EQ(cfgetospeed(&t), static_cast<speed_t>(B921600));
+  EXPECT_EQ(t.c_cc[VMIN], 0);
+}
+
+TEST(Vn100SerialImu, when_port_missing_expect_error_naming_it) {
+  try {
+    Vn100SerialImu imu(config("/dev/does-not-exist-ttyUSB9"));
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/dev/does-not-exist-ttyUSB9"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("No such file"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Vn100SerialImu, when_packet_arrives_in_partial_reads_expect_one_mapped_sample) {
+  Pty pty;
+  Vn100SerialImu imu(config(pty.slave));
+  ImuSample s;
+  EXPECT_EQ(imu.poll(1'000, s), DeviceStatus::kFault) << "no sample yet";
+  const auto b = packet(10.0f, 0.75f);
+  // first half, a poll in between (partial read), then the rest
+  pty.write_bytes(b.data(), 15);
+  ::usleep(2000);
+  imu.poll(2'000, s);
+  EXPECT_EQ(s.sample_count, 0U);
+  pty.write_bytes(b.data() + 15, b.size() - 15);
+  ASSERT_TRUE(poll_until(imu, s, 1, 3'000));
+  EXPECT_NEAR(s.pitch_rad, -10.0 * std::numbers::pi / 180.0, 1e-6);
+  EXPECT_NEAR(s.pitch_rate_radps, 0.75, 1e-6);
+  EXPECT_EQ(s.sample_stamp_mono_ns, 3'000);
+  EXPECT_EQ(imu.poll(3'000, s), DeviceStatus::kOk);
+}
+
+TEST(Vn100SerialImu, when_writer_stalls_expect_degraded_then_fault_then_recovery) {
+  Pty pty;
+  ImuConfig c = config(pty.slave);
+  Vn100SerialImu imu(c);
+  ImuSample s;
+  const auto b = packet(2.0f, 0.1f);
+  pty.write_bytes(b.data(), b.size());
+  ASSERT_TRUE(poll_until(imu, s, 1, 0));
+  // the writer stalls mid-packet: nothing new, the sample ages
+  const auto next = packet(3.0f, 0.2f);
+  pty.write_bytes(next.data(), 20);
+  EXPECT_EQ(imu.poll(10'000'000, s), DeviceStatus::kOk);
+  EXPECT_EQ(imu.poll(50'000'000, s), DeviceStatus::kDegraded);
+  EXPECT_EQ(imu.poll(200'000'000, s), DeviceStatus::kFault);
+  EXPECT_EQ(s.sample_count, 1U);
+  // it resumes: the stalled packet completes and is used
+  pty.write_bytes(next.data() + 20, next.size() - 20);
+  ASSERT_TRUE(poll_until(imu, s, 2, 210'000'000));
+  EXPECT_NEAR(s.pitch_rad, -3.0 * std::numbers::pi / 180.0, 1e-6);
+  EXPECT_EQ(imu.poll(210'000'000, s), DeviceStatus::kOk);
+  EXPECT_EQ(imu.parser_stats().crc_failures, 0U);
+}
