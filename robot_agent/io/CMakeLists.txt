@@ -1,0 +1,17 @@
+# satyrr::robot_io — Mini Cheetah codec, SocketCAN bus, motor manager, VN-100 parser and
+# serial backend, and the frame-level simulated devices. Pure codecs/parsers have no
+# sockets or clocks; the backends sit at the edges.
+add_library(satyrr_robot_io STATIC
+  src/mini_cheetah_codec.cpp
+  src/vn100_packet.cpp
+  src/vn100_parser.cpp
+  src/can_budget.cpp
+  src/socketcan_bus.cpp
+  src/mini_cheetah_motor_set.cpp
+  src/sim_mini_cheetah_firmware.cpp
+  src/robot_io_config.cpp
+  src/serial_port.cpp
+  src/vn100_serial_imu.cpp)
+target_include_directories(satyrr_robot_io PUBLIC include)
+target_link_libraries(satyrr_robot_io PUBLIC satyrr::common satyrr::robot_devices PRIVATE satyrr::warnings)
+add_library(satyrr::robot_io ALIAS satyrr_robot_io)
