@@ -1,1 +1,2 @@
 # hmi_agent
+add_subdirectory(core)

@@ -1,0 +1,8 @@
+# satyrr::hmi_core — pure HMI math: force plate, torso kinematics, spring, mappings, pipeline.
+add_library(satyrr_hmi_core STATIC
+  src/piecewise_mapping.cpp
+  src/tilt_derivative_filter.cpp
+  src/pilot_profile.cpp)
+target_include_directories(satyrr_hmi_core PUBLIC include)
+target_link_libraries(satyrr_hmi_core PUBLIC satyrr::common Eigen3::Eigen PRIVATE satyrr::warnings)
+add_library(satyrr::hmi_core ALIAS satyrr_hmi_core)
