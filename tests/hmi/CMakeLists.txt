@@ -4,3 +4,9 @@ satyrr_add_gtest(hmi_mapping_tests
   LABELS unit
   TIMEOUT 30)
 target_compile_definitions(hmi_mapping_tests PRIVATE SATYRR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+satyrr_add_gtest(hmi_force_plate_tests
+  SOURCES force_plate_test.cpp
+  LIBS satyrr::hmi_core
+  LABELS unit
+  TIMEOUT 30)
+target_compile_definitions(hmi_force_plate_tests PRIVATE SATYRR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

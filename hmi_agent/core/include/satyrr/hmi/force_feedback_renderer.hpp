@@ -1,0 +1,84 @@
+#pragma once
+// Force-feedback hook: turns a ForceFeedback sample (a wrench on the operator's torso, HMI
+// frame, at the torso point) into a generalised force on q = (p_x, gamma_h), added on top
+// of the virtual spring. The two-actuator device can render F_x and M_z only.
+// The default renders nothing. A sample older than max_age or marked invalid is gated out
+// through a ramp (ForceFeedbackGate), never dropped in one step.
+#include <Eigen/Dense>
+#include <cstdint>
+#include <memory>
+
+#include "satyrr/common/config_reader.hpp"
+#include "satyrr/hmi/torso_force_renderer.hpp"
+
+namespace satyrr::hmi {
+
+struct ForceFeedbackInput {
+  bool present = false;  // a sample has been received at all
+  bool valid = false;    // the sample's own valid flag
+  std::int64_t receive_stamp_mono_ns = 0;
+  double force_n[3] = {0.0, 0.0, 0.0};
+  double torque_nm[3] = {0.0, 0.0, 0.0};
+};
+
+class ForceFeedbackRenderer {
+ public:
+  virtual ~ForceFeedbackRenderer() = default;
+  // Generalised force (N, N m) for the current torso state. Called at 1 kHz: no allocation.
+  virtual Eigen::Vector2d render(const ForceFeedbackInput& in, const Eigen::Vector2d& q) noexcept = 0;
+};
+
+class NullForceFeedbackRenderer final : public ForceFeedbackRenderer {
+ public:
+  Eigen::Vector2d render(const ForceFeedbackInput&, const Eigen::Vector2d&) noexcept override {
+    return Eigen::Vector2d::Zero();
+  }
+};
+
+// Renders gain * (F_x, M_z) of the received wrench.
+class DirectWrenchRenderer final : public ForceFeedbackRenderer {
+ public:
+  explicit DirectWrenchRenderer(double gain) : gain_(gain) {}
+  Eigen::Vector2d render(const ForceFeedbackInput& in, const Eigen::Vector2d&) noexcept override {
+    return gain_ * Eigen::Vector2d(in.force_n[0], in.torque_nm[2]);
+  }
+
+ private:
+  double gain_;
+};
+
+struct ForceFeedbackConfig {
+  enum class Renderer { kNone, kDirect } renderer = Renderer::kNone;
+  double gain = 1.0;
+  double max_age_s = 0.05;
+  double ramp_in_s = 0.3;
+  double ramp_out_s = 0.3;
+};
+
+ForceFeedbackConfig parse_force_feedback(config::ConfigSection s);
+std::unique_ptr<ForceFeedbackRenderer> make_force_feedback_renderer(const ForceFeedbackConfig& c);
+
+// Freshness gate: ramps the feedback in while samples are present, valid and younger than
+// max_age_s, and out otherwise; holds the last good wrench while ramping out.
+class ForceFeedbackGate {
+ public:
+  explicit ForceFeedbackGate(const ForceFeedbackConfig& c) : config_(c), ramp_(c.ramp_in_s, c.ramp_out_s) {}
+  Eigen::Vector2d step(ForceFeedbackRenderer& renderer, const ForceFeedbackInput& in, const Eigen::Vector2d& q,
+                       std::int64_t now_mono_ns, double dt_s) noexcept {
+    const double age_s = static_cast<double>(now_mono_ns - in.receive_stamp_mono_ns) * 1e-9;
+    const bool fresh = in.present && in.valid && age_s <= config_.max_age_s && age_s >= -config_.max_age_s;
+    if (fresh) {
+      const Eigen::Vector2d tau = renderer.render(in, q);
+      if (tau.allFinite()) last_tau_ = tau;
+    }
+    return ramp_.step(fresh, dt_s) * last_tau_;
+  }
+  double ramp() const noexcept { return ramp_.value(); }
+
+ private:
+  ForceFeedbackConfig config_;
+  Ramp ramp_;
+  Eigen::Vector2d last_tau_ = Eigen::Vector2d::Zero();
+};
+
+}  // namespace satyrr::hmi
