@@ -1,2 +1,3 @@
 # hmi_agent
 add_subdirectory(core)
+add_subdirectory(sim)

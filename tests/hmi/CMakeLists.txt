@@ -10,3 +10,15 @@ satyrr_add_gtest(hmi_force_plate_tests
   LABELS unit
   TIMEOUT 30)
 target_compile_definitions(hmi_force_plate_tests PRIVATE SATYRR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+satyrr_add_gtest(hmi_spring_tests
+  SOURCES torso_spring_test.cpp
+  LIBS satyrr::hmi_sim
+  LABELS unit
+  TIMEOUT 60)
+target_compile_definitions(hmi_spring_tests PRIVATE SATYRR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+satyrr_add_gtest(hmi_pipeline_sim_tests
+  SOURCES pipeline_closed_loop_test.cpp
+  LIBS satyrr::hmi_sim
+  LABELS sim
+  TIMEOUT 60)
+target_compile_definitions(hmi_pipeline_sim_tests PRIVATE SATYRR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

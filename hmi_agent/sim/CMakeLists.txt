@@ -1,0 +1,7 @@
+# satyrr::hmi_sim — simulated pilot (body model + script) producing raw HMI sensor values.
+add_library(satyrr_hmi_sim STATIC
+  src/pilot_script.cpp
+  src/simulated_pilot.cpp)
+target_include_directories(satyrr_hmi_sim PUBLIC include)
+target_link_libraries(satyrr_hmi_sim PUBLIC satyrr::hmi_core PRIVATE satyrr::warnings)
+add_library(satyrr::hmi_sim ALIAS satyrr_hmi_sim)
