@@ -8,7 +8,8 @@ add_library(satyrr_hmi_core STATIC
   src/torso_force_renderer.cpp
   src/force_feedback_renderer.cpp
   src/hmi_config.cpp
-  src/hmi_pipeline.cpp)
+  src/hmi_pipeline.cpp
+  src/lean_calibration.cpp)
 target_include_directories(satyrr_hmi_core PUBLIC include)
 target_link_libraries(satyrr_hmi_core PUBLIC satyrr::common Eigen3::Eigen PRIVATE satyrr::warnings)
 add_library(satyrr::hmi_core ALIAS satyrr_hmi_core)

@@ -1,5 +1,5 @@
 satyrr_add_gtest(hmi_mapping_tests
-  SOURCES mapping_test.cpp pilot_profile_test.cpp
+  SOURCES mapping_test.cpp pilot_profile_test.cpp lean_calibration_test.cpp
   LIBS satyrr::hmi_core
   LABELS unit
   TIMEOUT 30)
