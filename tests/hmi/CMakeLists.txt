@@ -22,3 +22,8 @@ satyrr_add_gtest(hmi_pipeline_sim_tests
   LABELS sim
   TIMEOUT 60)
 target_compile_definitions(hmi_pipeline_sim_tests PRIVATE SATYRR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+satyrr_add_gtest(hmi_io_unit_tests
+  SOURCES iocontroller_protocol_test.cpp joystick_test.cpp
+  LIBS satyrr::hmi_io
+  LABELS unit
+  TIMEOUT 30)

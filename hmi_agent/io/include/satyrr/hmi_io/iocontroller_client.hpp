@@ -1,0 +1,48 @@
+#pragma once
+// HmiDevice backend for the lab's I/O controller (the paper's cRIO), over UDP protocol v1
+// (IOCONTROLLER_PROTOCOL.md). Non-blocking: read() drains the socket and keeps the newest
+// valid sensor frame; older or repeated sequence numbers are "late" and dropped; frames that
+// fail to decode are "corrupted"; sequence gaps are "lost" (a gap later filled by a late
+// frame is not counted as lost). The sample is stamped at reception with the caller's
+// CLOCK_MONOTONIC `now` and CLOCK_REALTIME (the controller's own clock is not ours).
+#include <cstdint>
+#include <string>
+
+#include "satyrr/hmi_io/hmi_device.hpp"
+#include "satyrr/hmi_io/iocontroller_protocol.hpp"
+
+namespace satyrr::hmi_io {
+
+struct IoControllerConfig {
+  std::string remote_host = "127.0.0.1";
+  std::uint16_t remote_port = 47100;
+  std::uint16_t local_port = 47101;  // 0: any
+  double max_age_s = 0.02;
+};
+
+class IoControllerClient final : public HmiDevice {
+ public:
+  explicit IoControllerClient(const IoControllerConfig& c);  // throws std::system_error
+  ~IoControllerClient() override;
+  IoControllerClient(const IoControllerClient&) = delete;
+  IoControllerClient& operator=(const IoControllerClient&) = delete;
+
+  DeviceStatus read(satyrr::hmi::HmiRawSample& sample, std::int64_t now_mono_ns) noexcept override;
+  DeviceStatus write(const std::array<double, 2>& force_n, bool enable_drives, std::int64_t now_mono_ns) noexcept override;
+  DeviceCounters counters() const noexcept override { return counters_; }
+  std::uint32_t last_echo_command_seq() const noexcept { return last_.echo_command_seq; }
+  std::uint16_t local_port() const noexcept { return local_port_; }
+
+ private:
+  int fd_ = -1;
+  IoControllerConfig config_;
+  std::uint16_t local_port_ = 0;
+  DeviceCounters counters_;
+  SensorFrame last_;
+  bool have_last_ = false;
+  std::uint64_t window_ = 0;  // bit k: seq (last_.seq - k) received
+  std::int64_t last_rx_mono_ns_ = 0;
+  std::uint32_t command_seq_ = 0;
+};
+
+}  // namespace satyrr::hmi_io
