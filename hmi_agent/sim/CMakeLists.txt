@@ -5,3 +5,5 @@ add_library(satyrr_hmi_sim STATIC
 target_include_directories(satyrr_hmi_sim PUBLIC include)
 target_link_libraries(satyrr_hmi_sim PUBLIC satyrr::hmi_core PRIVATE satyrr::warnings)
 add_library(satyrr::hmi_sim ALIAS satyrr_hmi_sim)
+add_executable(satyrr_iocontroller_sim app/iocontroller_sim_main.cpp)
+target_link_libraries(satyrr_iocontroller_sim PRIVATE satyrr::hmi_sim satyrr::hmi_io CLI11::CLI11 satyrr::warnings)

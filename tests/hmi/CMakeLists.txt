@@ -27,3 +27,12 @@ satyrr_add_gtest(hmi_io_unit_tests
   LIBS satyrr::hmi_io
   LABELS unit
   TIMEOUT 30)
+target_compile_definitions(hmi_io_unit_tests PRIVATE SATYRR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+satyrr_add_gtest(hmi_iocontroller_udp_tests
+  SOURCES iocontroller_udp_test.cpp
+  LIBS satyrr::hmi_io
+  LABELS loopback
+  TIMEOUT 30)
+add_dependencies(hmi_iocontroller_udp_tests satyrr_iocontroller_sim)
+target_compile_definitions(hmi_iocontroller_udp_tests PRIVATE SATYRR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SATYRR_IOSIM_EXE="$<TARGET_FILE:satyrr_iocontroller_sim>")

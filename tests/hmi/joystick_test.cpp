@@ -61,3 +61,25 @@ TEST(Joystick, a_joystick_that_sent_no_initial_state_is_not_trusted) {
   EXPECT_FALSE(joystick_state(p, JoystickAxes{}, true).connected);
   EXPECT_THROW(JoystickDevice("/nonexistent/js9", JoystickAxes{}), std::system_error);
 }
+
+#include "satyrr/hmi_io/hmi_setup.hpp"
+#include "satyrr/hmi_io/sim_hmi_device.hpp"
+
+TEST(HmiSetup, shipped_config_builds_the_sim_device_and_it_feeds_the_pipeline) {
+  const auto setup = load_hmi_setup(SATYRR_SOURCE_DIR "/deploy/config/hmi_devices.yaml",
+                                    SATYRR_SOURCE_DIR "/deploy/config/pilots/pilot_b.yaml");
+  EXPECT_EQ(setup.backend, HmiSetup::Backend::kSim);
+  satyrr::hmi::HmiPipeline pipeline(setup.core);
+  auto dev = make_hmi_device(setup, 0.001);
+  satyrr::hmi::HmiStepInput in;
+  satyrr::hmi::HmiStepOutput out;
+  for (int k = 1; k <= 100; ++k) {
+    in.now_mono_ns = k * 1'000'000LL;
+    ASSERT_EQ(dev->read(in.raw, in.now_mono_ns), DeviceStatus::kOk);
+    pipeline.step(in, 0.001, out);
+    dev->write(out.actuator_force_n, true, in.now_mono_ns);
+  }
+  EXPECT_EQ(out.mode, satyrr::hmi::CommandMode::kVelocity);
+  EXPECT_FALSE(out.nobody_on_plate);
+  EXPECT_NEAR(out.wrench.force_n.z(), 75.0 * 9.81, 1.0);
+}

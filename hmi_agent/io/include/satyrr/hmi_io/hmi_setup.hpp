@@ -1,0 +1,30 @@
+#pragma once
+// Loads hmi_devices.yaml + a pilot profile into the core config and the backend choices,
+// and builds the configured HmiDevice. For hmi_agent's main:
+//   auto setup = load_hmi_setup(devices_path, pilot_path);
+//   HmiPipeline pipeline(setup.core);
+//   auto device = make_hmi_device(setup, 0.001);
+//   std::optional<JoystickDevice> joy; if (setup.core.pilot.source == InputSource::kJoystick) joy.emplace(setup.joystick_device, setup.joystick_axes);
+#include <memory>
+#include <string>
+
+#include "satyrr/hmi/hmi_config.hpp"
+#include "satyrr/hmi_io/hmi_device.hpp"
+#include "satyrr/hmi_io/iocontroller_client.hpp"
+#include "satyrr/hmi_io/joystick.hpp"
+
+namespace satyrr::hmi_io {
+
+struct HmiSetup {
+  satyrr::hmi::HmiConfig core;
+  enum class Backend { kSim, kIoController } backend = Backend::kSim;
+  IoControllerConfig iocontroller;
+  std::string sim_script;  // empty: stand upright
+  std::string joystick_device = "/dev/input/js0";
+  JoystickAxes joystick_axes;
+};
+
+HmiSetup load_hmi_setup(const std::string& devices_path, const std::string& pilot_path);
+std::unique_ptr<HmiDevice> make_hmi_device(const HmiSetup& s, double period_s);
+
+}  // namespace satyrr::hmi_io
