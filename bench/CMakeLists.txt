@@ -6,3 +6,5 @@ target_compile_definitions(loop_lateness_bench PRIVATE
   SATYRR_CONFIG_DIR="${PROJECT_SOURCE_DIR}/deploy/config")
 add_dependencies(loop_lateness_bench robot_agent hmi_agent)
 add_subdirectory(link)
+# bench
+add_subdirectory(hmi)
