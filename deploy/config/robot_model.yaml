@@ -1,0 +1,78 @@
+# SATYRR physical model, balance control and plant simulation.
+# Sections: model (read by parse_robot_model), control (parse_control_config),
+# sim (parse_sim_config). Unknown keys are errors. Units are in the key names.
+# Sign convention: x forward, pitch theta positive when the body leans toward +x.
+
+model:
+  gravity_mps2: 9.81
+  # Paper: robot weighs 6.8 kg in total. Assumed split: 2 x 0.35 kg wheels (hub, tyre,
+  # half the motor housing), 6.1 kg carried by the axles (torso, battery, legs, motors).
+  body_mass_kg: 6.1
+  wheel_mass_kg: 0.35
+  # Assumed: torso+legs about its CoM, ~ m (0.25 m height)^2 / 3.
+  body_pitch_inertia_kgm2: 0.12
+  # Assumed: torso ~0.25 m x 0.15 m slab about the vertical axis.
+  body_yaw_inertia_kgm2: 0.06
+  # Assumed: one wheel about its axle: 0.35 kg disc (6e-4) + Mini Cheetah rotor reflected
+  # through 6:1 (~9e-4).
+  wheel_inertia_kgm2: 1.5e-3
+  # Assumed 0.06 m: 30 rad/s x 0.06 m = 1.8 m/s, so the paper's 1.4 m/s top speed keeps a
+  # 22 % margin (the paper: "its wheel size and maximum motor speed" limit it to 1.4 m/s).
+  wheel_radius_m: 0.06
+  # Assumed track width r_c between wheel contact points.
+  wheel_separation_m: 0.26
+  # Assumed: equal links of 0.14 m (fully extended hip-to-wheel 0.28 m).
+  leg_link_length_m: 0.14
+  # Assumed: one leg (links, pulley, reflected hip rotor) about the hip axis.
+  leg_inertia_kgm2: 0.01
+  # Assumed: body CoM 0.08 m above the hip axis; with h = 0.22 m, L = 0.30 m.
+  com_above_hip_m: 0.08
+  # Paper: nominal hip height 0.28 m above ground = h + wheel radius -> h = 0.22 m.
+  nominal_height_m: 0.22
+  # Paper: Mini Cheetah actuators, 24 N m peak, 30 rad/s, 6:1.
+  motor_peak_torque_nm: 24.0
+  motor_max_speed_radps: 30.0
+  # Assumed: full torque up to 20 rad/s, linearly derated to 0 at 30 rad/s (back-EMF on 24 V).
+  motor_torque_knee_radps: 20.0
+  gear_ratio: 6.0
+  # Physics: the wheel torque reacts on the body. false = eq. (1) exactly as printed.
+  wheel_torque_reacts_on_body: true
+
+control:
+  # Paper: controller at 833 Hz (the DARE uses this period, ZOH).
+  loop_rate_hz: 833
+  lqr:
+    # dare: K from Q, R below for this model; fixed: K below as given.
+    gain_source: dare
+    # Tuned in simulation so a 1.0 m/s step settles within 5 % in < 2 s with the wheel
+    # torque well inside 24 N m (see tests/control/balance_sim_test.cpp).
+    q_diag: [400.0, 100.0, 100.0, 1.0]   # on [x_w - x_des (m), theta (rad), xd_w (m/s), thetad (rad/s)]
+    r: 0.02                              # on u, the wheel force (N)
+    # Paper: K = [-180, -640, -120, -70] (T_s 1 ms, u = -K q); accepted with gain_source: fixed.
+    k: [-180.0, -640.0, -120.0, -70.0]
+  height:
+    height_des_m: 0.22          # = model.nominal_height_m
+    kp_nm_per_rad: 100.0        # paper
+    kd_nm_s_per_rad: 1.0        # paper
+  yaw:
+    kp_nm_per_rad: 1.0          # paper
+    kd_nm_s_per_rad: 0.1        # paper
+    max_error_rad: 0.5          # assumed: yaw reference never runs further ahead (no wind-up)
+  reference:
+    top_speed_mps: 1.4          # paper's top speed; must stay <= 0.9 x 30 rad/s x r
+    accel_limit_mps2: 1.2       # assumed: velocity-mode slew, a 0.15 rad lean at most
+    max_position_error_m: 0.25  # assumed: x_des is dragged along beyond this (no wind-up)
+    max_yaw_rate_radps: 2.0     # assumed
+    yaw_accel_limit_radps2: 6.0 # assumed
+    max_tilt_rad: 0.087         # assumed: 5 deg; the paper's pilot used 1.5 deg at most
+    tilt_rate_limit_radps: 0.5  # assumed: tilt commands slew no faster than this
+  limits:
+    wheel_torque_nm: 24.0       # paper: actuator peak
+    hip_torque_nm: 24.0         # paper: actuator peak
+    speed_limit_radps: 30.0     # paper: actuator top speed
+  estimator:
+    imu_max_age_s: 0.05         # VN-100 at 200 Hz: 5 ms nominal, 10 missed samples = stale
+    extrapolate_pitch: true     # theta += thetad * sample age
+  fall:
+    pitch_limit_rad: 0.6        # assumed: ~35 deg is not recoverable with 24 N m
+    damping_kd_nm_s_per_rad: 0.5

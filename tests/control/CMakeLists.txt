@@ -1,0 +1,7 @@
+satyrr_add_gtest(control_unit_tests
+  SOURCES wip_model_test.cpp dare_test.cpp balance_gain_test.cpp config_test.cpp
+  LIBS satyrr::robot_control
+  LABELS unit
+  TIMEOUT 60)
+target_compile_definitions(control_unit_tests PRIVATE
+  SATYRR_ROBOT_MODEL_YAML="${PROJECT_SOURCE_DIR}/deploy/config/robot_model.yaml")
