@@ -61,6 +61,7 @@ control:
   reference:
     top_speed_mps: 1.4          # paper's top speed; must stay <= 0.9 x 30 rad/s x r
     accel_limit_mps2: 1.2       # assumed: velocity-mode slew, a 0.15 rad lean at most
+    jerk_limit_mps3: 8.0        # assumed: the lean builds up over 0.15 s, not in one step
     max_position_error_m: 0.25  # assumed: x_des is dragged along beyond this (no wind-up)
     max_yaw_rate_radps: 2.0     # assumed
     yaw_accel_limit_radps2: 6.0 # assumed

@@ -69,6 +69,7 @@ ControlConfig parse_control_config(ConfigSection s, const RobotModel& model) {
                                 std::to_string(wheel_speed_limit_mps) + " m/s)");
   }
   rc.accel_limit_mps2 = r.number("accel_limit_mps2", rc.accel_limit_mps2, Range::positive());
+  rc.jerk_limit_mps3 = r.number("jerk_limit_mps3", rc.jerk_limit_mps3, Range::positive());
   rc.max_position_error_m = r.number("max_position_error_m", rc.max_position_error_m, Range::positive());
   rc.max_yaw_rate_radps = r.number("max_yaw_rate_radps", rc.max_yaw_rate_radps, Range::positive());
   rc.yaw_accel_limit_radps2 = r.number("yaw_accel_limit_radps2", rc.yaw_accel_limit_radps2, Range::positive());

@@ -35,6 +35,7 @@ struct YawConfig {
 struct ReferenceConfig {
   double top_speed_mps = 1.4;            // cap on xd_des (paper's top speed)
   double accel_limit_mps2 = 1.2;         // velocity mode slew rate of xd_des
+  double jerk_limit_mps3 = 8.0;          // velocity mode slew rate of xdd_des (smooth lean)
   double max_position_error_m = 0.25;    // x_des is dragged along beyond this (no wind-up)
   double max_yaw_rate_radps = 2.0;
   double yaw_accel_limit_radps2 = 6.0;
