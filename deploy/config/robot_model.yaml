@@ -46,7 +46,7 @@ control:
     gain_source: dare
     # Tuned in simulation so a 1.0 m/s step settles within 5 % in < 2 s with the wheel
     # torque well inside 24 N m (see tests/control/balance_sim_test.cpp).
-    q_diag: [400.0, 100.0, 100.0, 1.0]   # on [x_w - x_des (m), theta (rad), xd_w (m/s), thetad (rad/s)]
+    q_diag: [400.0, 100.0, 400.0, 1.0]   # on [x_w - x_des (m), theta (rad), xd_w (m/s), thetad (rad/s)]
     r: 0.02                              # on u, the wheel force (N)
     # Paper: K = [-180, -640, -120, -70] (T_s 1 ms, u = -K q); accepted with gain_source: fixed.
     k: [-180.0, -640.0, -120.0, -70.0]
@@ -60,8 +60,11 @@ control:
     max_error_rad: 0.5          # assumed: yaw reference never runs further ahead (no wind-up)
   reference:
     top_speed_mps: 1.4          # paper's top speed; must stay <= 0.9 x 30 rad/s x r
-    accel_limit_mps2: 1.2       # assumed: velocity-mode slew, a 0.15 rad lean at most
-    jerk_limit_mps3: 8.0        # assumed: the lean builds up over 0.15 s, not in one step
+    # Velocity-mode slew. The jerk limit sets the lean rate thd = (1 + kappa) jerk / g, and
+    # the wheel overshoots the CoM by ~(J / m_o L) thd while the body un-leans: with 8 m/s^3
+    # a 1.0 m/s step peaked at 1.54 m/s (wheel), with 2 m/s^3 at 1.02 m/s (settled 1.7 s).
+    accel_limit_mps2: 1.5       # assumed: at most a ~11 deg lean
+    jerk_limit_mps3: 2.0        # tuned in simulation, see above
     max_position_error_m: 0.25  # assumed: x_des is dragged along beyond this (no wind-up)
     max_yaw_rate_radps: 2.0     # assumed
     yaw_accel_limit_radps2: 6.0 # assumed

@@ -6,3 +6,9 @@ satyrr_add_gtest(control_unit_tests
   TIMEOUT 60)
 target_compile_definitions(control_unit_tests PRIVATE
   SATYRR_ROBOT_MODEL_YAML="${PROJECT_SOURCE_DIR}/deploy/config/robot_model.yaml")
+
+satyrr_add_gtest(control_sim_tests
+  SOURCES balance_sim_test.cpp plant_test.cpp
+  LIBS satyrr::robot_sim satyrr::robot_control
+  LABELS sim
+  TIMEOUT 300)

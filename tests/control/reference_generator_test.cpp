@@ -32,9 +32,10 @@ void run(sc::ReferenceGenerator& g, const sc::ReferenceCommand& c, int n) {
 TEST(ReferenceGenerator, velocity_mode_respects_accel_and_jerk_limits_and_does_not_overshoot) {
   const sc::ControlConfig cfg = config();
   sc::ReferenceGenerator g(cfg);
-  double prev_v = 0.0, prev_a = 0.0, max_v = 0.0;
+  double prev_v = 0.0, prev_a = 0.0, max_v = 0.0, integral_m = 0.0;
   for (int i = 0; i < 3 * 833; ++i) {
     const sc::Reference& r = g.update(velocity(1.0), g.reference().x_m, 0.0, kDt);
+    integral_m += r.xd_mps * kDt;
     EXPECT_LE(std::abs(r.xd_mps - prev_v), cfg.reference.accel_limit_mps2 * kDt + 1e-12);
     EXPECT_LE(std::abs(r.xdd_mps2 - prev_a), 2.0 * cfg.reference.jerk_limit_mps3 * kDt) << "step " << i;
     prev_v = r.xd_mps;
@@ -43,7 +44,7 @@ TEST(ReferenceGenerator, velocity_mode_respects_accel_and_jerk_limits_and_does_n
   }
   EXPECT_DOUBLE_EQ(g.reference().xd_mps, 1.0);
   EXPECT_LE(max_v, 1.0);
-  EXPECT_NEAR(g.reference().x_m, 1.0 * 3.0 - 1.0 / 1.2 / 2 - 0.075, 0.1) << "x_des integrates xd_des";
+  EXPECT_NEAR(g.reference().x_m, integral_m, 1e-9) << "x_des integrates xd_des";
 }
 
 TEST(ReferenceGenerator, velocity_above_top_speed_is_capped_and_supervisor_cap_lowers_it) {

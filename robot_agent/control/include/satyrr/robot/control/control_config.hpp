@@ -14,7 +14,7 @@ enum class GainSource { kDare, kFixed };
 struct LqrConfig {
   GainSource source = GainSource::kDare;
   // Cost on q = [x_w - x_des, th - th_ref, xd_w - xd_des, thd - thd_ref] and on u (N^2).
-  std::array<double, 4> q_diag{400.0, 100.0, 100.0, 1.0};
+  std::array<double, 4> q_diag{400.0, 100.0, 400.0, 1.0};
   double r = 0.02;
   // Fixed gain (source kFixed), u = -K q. The paper's K (T_s 1 ms, its own model).
   std::array<double, 4> k{-180.0, -640.0, -120.0, -70.0};
@@ -34,8 +34,8 @@ struct YawConfig {
 
 struct ReferenceConfig {
   double top_speed_mps = 1.4;            // cap on xd_des (paper's top speed)
-  double accel_limit_mps2 = 1.2;         // velocity mode slew rate of xd_des
-  double jerk_limit_mps3 = 8.0;          // velocity mode slew rate of xdd_des (smooth lean)
+  double accel_limit_mps2 = 1.5;         // velocity mode slew rate of xd_des
+  double jerk_limit_mps3 = 2.0;          // velocity mode slew rate of xdd_des (smooth lean)
   double max_position_error_m = 0.25;    // x_des is dragged along beyond this (no wind-up)
   double max_yaw_rate_radps = 2.0;
   double yaw_accel_limit_radps2 = 6.0;

@@ -1,0 +1,35 @@
+#pragma once
+// Settings of the plant simulation (the `sim:` section of robot_model.yaml).
+#include <cstdint>
+
+#include "satyrr/common/config_reader.hpp"
+#include "satyrr/robot/control/robot_model.hpp"
+
+namespace satyrr::robot::sim {
+
+struct SimConfig {
+  // The simulated robot's parameters (the `model:` section); the Plant multiplies body mass
+  // and inertias by the mismatch scales below.
+  control::RobotModel plant;
+  double integration_rate_hz = 20000.0;       // RK4 substeps per second (>= 10 kHz)
+  double actuation_delay_s = 0.0005;          // command -> torque at the shaft
+  double wheel_viscous_friction_nm_s_per_rad = 0.005;
+  double wheel_coulomb_friction_nm = 0.03;
+  double hip_viscous_friction_nm_s_per_rad = 0.05;
+  int encoder_counts_per_rev = 4096;          // 12-bit
+  bool encoder_on_rotor = true;               // resolution divided by the gear ratio
+  double imu_rate_hz = 200.0;                 // VN-100 output rate, sample and hold
+  double imu_pitch_noise_rad = 0.001;         // 1 sigma, white
+  double imu_rate_noise_radps = 0.005;        // 1 sigma, white (pitch and yaw rate)
+  std::uint64_t seed = 1;                     // IMU noise: runs are reproducible
+  double initial_pitch_rad = 0.0;
+  double mass_scale = 1.0;                    // plant body mass / model body mass
+  double inertia_scale = 1.0;                 // plant body inertias / model inertias
+};
+
+// Reads the `sim:` section; the plant starts from `model` and applies the scales.
+SimConfig parse_sim_config(config::ConfigSection section, const control::RobotModel& model);
+// Every default, the plant equal to `model`.
+SimConfig default_sim_config(const control::RobotModel& model);
+
+}  // namespace satyrr::robot::sim

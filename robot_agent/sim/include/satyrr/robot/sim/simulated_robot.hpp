@@ -1,0 +1,49 @@
+#pragma once
+// SimulatedRobot: owns the plant and its direct device backends; the physics advances only
+// in tick(), so the caller decides the time base.
+//
+//   SimulatedRobot sim(parse_sim_config(root.section("sim"), model), origin_mono_ns);
+//   MotorSet& motors = sim.motors();  Imu& imu = sim.imu();
+//   loop:  now = lock-step ? sim.now_mono_ns() : clock now
+//          motors.cycle(cmd, now, reading); imu.poll(now, sample);
+//          controller.step(...);  cmd = out.command;
+//          sim.tick(period_s)          // lock-step: exactly the loop period
+//                                      // real time: the measured time since the last tick
+// Lock-step is deterministic (fixed seed, integer-ns time, no clocks or threads): the same
+// inputs give bit-identical runs, independent of how busy the machine is. IMU samples are
+// taken inside tick() at exact multiples of 1 / imu_rate_hz.
+// Time: now_mono_ns() = origin_mono_ns + plant time. Other backends (frame-level CAN
+// motors) drive plant() directly and use imu() / tick() unchanged.
+#include <cstdint>
+
+#include "satyrr/robot/sim/plant.hpp"
+#include "satyrr/robot/sim/sim_devices.hpp"
+
+namespace satyrr::robot::sim {
+
+class SimulatedRobot {
+ public:
+  explicit SimulatedRobot(const SimConfig& config, std::int64_t origin_mono_ns = 0);
+  SimulatedRobot(const SimulatedRobot&) = delete;
+  SimulatedRobot& operator=(const SimulatedRobot&) = delete;
+
+  void tick(double period_s) noexcept;
+  void tick_ns(std::int64_t period_ns) noexcept;
+
+  MotorSet& motors() { return motors_; }
+  Imu& imu() { return imu_; }
+  Plant& plant() { return plant_; }
+  const Plant& plant() const { return plant_; }
+  PlantState truth() const { return plant_.state(); }
+  std::int64_t now_mono_ns() const { return origin_mono_ns_ + plant_.time_ns(); }
+
+ private:
+  Plant plant_;
+  SimMotorSet motors_;
+  SimImu imu_;
+  std::int64_t origin_mono_ns_;
+  std::int64_t imu_period_ns_;
+  std::int64_t next_imu_ns_ = 0;  // plant time of the next IMU sample
+};
+
+}  // namespace satyrr::robot::sim

@@ -1,0 +1,102 @@
+// The plant and its direct backends on their own (label sim).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "satyrr/robot/sim/simulated_robot.hpp"
+
+namespace sc = satyrr::robot::control;
+namespace ss = satyrr::robot::sim;
+using satyrr::robot::index;
+using satyrr::robot::Motor;
+
+namespace {
+ss::SimConfig config() { return ss::default_sim_config(sc::RobotModel{}); }
+constexpr double kPeriod = 1.0 / 833.0;
+}  // namespace
+
+TEST(Plant, when_unactuated_from_forward_lean_expect_falls_forward_and_wheel_rolls_back) {
+  ss::SimConfig c = config();
+  c.initial_pitch_rad = 0.05;
+  ss::SimulatedRobot sim(c);
+  for (int i = 0; i < 250; ++i) sim.tick(kPeriod);
+  EXPECT_LT(sim.truth().x_m, 0.0) << "the free wheel rolls backward under a falling body";
+  for (int i = 0; i < 583; ++i) sim.tick(kPeriod);
+  EXPECT_GT(sim.truth().pitch_rad, 0.5) << "an unbalanced WIP falls in the direction it leans";
+}
+
+TEST(Plant, when_motors_hold_gravity_torque_expect_legs_stay_at_height) {
+  ss::SimConfig c = config();
+  c.actuation_delay_s = 0.0;  // the held stance is an unstable equilibrium: no delay
+  ss::SimulatedRobot sim(c);
+  const sc::RobotModel& m = sim.plant().model();
+  const double th1 = sc::hip_angle_for_height_rad(m, m.nominal_height_m);
+  const double tau = -m.body_mass_kg * m.gravity_mps2 * m.leg_link_length_m * std::sin(th1);
+  for (int i = 0; i < 416; ++i) {
+    sim.plant().set_motor_torques({tau, tau, 0.0, 0.0});
+    sim.tick(kPeriod);
+  }
+  EXPECT_NEAR(sim.truth().height_m, m.nominal_height_m, 1e-4) << "J_c^T F_g balances the body weight";
+  for (int i = 0; i < 416; ++i) {
+    sim.plant().set_motor_torques({0.0, 0.0, 0.0, 0.0});
+    sim.tick(kPeriod);
+  }
+  EXPECT_LT(sim.truth().height_m, m.nominal_height_m - 0.05) << "without hip torque the legs fold";
+  EXPECT_GT(sim.truth().height_m, 0.0) << "down to the hard stop, not through it";
+}
+
+TEST(Plant, actuation_delay_holds_torque_back_and_limits_clamp_it) {
+  ss::SimConfig c = config();
+  c.actuation_delay_s = 0.002;
+  ss::Plant plant(c);
+  plant.set_motor_torques({0.0, 0.0, 50.0, 0.0});
+  plant.advance(1'000'000);
+  EXPECT_EQ(plant.joint_states()[index(Motor::kWheelLeft)].torque_nm, 0.0) << "not yet: 2 ms delay";
+  plant.advance(1'500'000);
+  EXPECT_DOUBLE_EQ(plant.joint_states()[index(Motor::kWheelLeft)].torque_nm, 24.0) << "clamped to the 24 N m peak";
+  EXPECT_DOUBLE_EQ(plant.peak_requested_torque_nm(), 50.0);
+}
+
+TEST(SimDevices, encoder_readings_are_quantised_to_12_bits_on_the_rotor) {
+  ss::SimConfig c = config();
+  c.initial_pitch_rad = 0.0123;
+  ss::SimulatedRobot sim(c);
+  sim.motors().enable();
+  satyrr::robot::MotorSetReading r;
+  sim.motors().cycle({}, sim.now_mono_ns(), r);
+  const double step = 2 * M_PI / (4096 * 6.0);
+  const double p = r.motors[index(Motor::kWheelLeft)].position_rad;
+  EXPECT_NEAR(p / step, std::round(p / step), 1e-6);
+  EXPECT_NEAR(p, -0.0123, step / 2 + 1e-12) << "wheel angle relative to the body";
+  EXPECT_TRUE(r.motors[0].fresh);
+}
+
+TEST(SimDevices, disabled_motors_apply_no_torque_and_report_not_enabled) {
+  ss::SimulatedRobot sim(config());
+  satyrr::robot::MotorSetReading r;
+  satyrr::robot::MotorSetCommand cmd;
+  cmd.motors[index(Motor::kWheelLeft)].torque_ff_nm = 5.0;
+  EXPECT_EQ(sim.motors().cycle(cmd, 0, r), satyrr::robot::DeviceStatus::kDegraded);
+  sim.tick(0.01);
+  EXPECT_EQ(sim.plant().joint_states()[index(Motor::kWheelLeft)].torque_nm, 0.0);
+  EXPECT_EQ(r.motor_faults[0], satyrr::robot::kMotorFaultNotEnabled);
+}
+
+TEST(SimDevices, imu_samples_at_200hz_with_its_own_stamp_and_seeded_noise) {
+  ss::SimulatedRobot sim(config(), 5'000'000'000);
+  satyrr::robot::ImuSample s;
+  std::uint64_t first = 0;
+  ASSERT_EQ(sim.imu().poll(sim.now_mono_ns(), s), satyrr::robot::DeviceStatus::kOk);
+  first = s.sample_count;
+  for (int i = 0; i < 834; ++i) sim.tick(kPeriod);  // just over 1 s
+  sim.imu().poll(sim.now_mono_ns(), s);
+  EXPECT_EQ(s.sample_count - first, 200u) << "200 Hz";
+  EXPECT_EQ((s.sample_stamp_mono_ns - 5'000'000'000) % 5'000'000, 0) << "stamped at its 5 ms sample instant";
+  EXPECT_LE(sim.now_mono_ns() - s.sample_stamp_mono_ns, 5'000'000) << "sample-and-hold age below one IMU period";
+  ss::SimulatedRobot again(config(), 5'000'000'000);
+  for (int i = 0; i < 834; ++i) again.tick(kPeriod);
+  satyrr::robot::ImuSample s2;
+  again.imu().poll(again.now_mono_ns(), s2);
+  EXPECT_EQ(s.pitch_rad, s2.pitch_rad) << "same seed, same noise";
+  EXPECT_NE(s.pitch_rad, sim.truth().pitch_rad) << "noise is applied";
+}
