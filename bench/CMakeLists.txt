@@ -1,1 +1,2 @@
 # bench
+add_subdirectory(control)

@@ -80,3 +80,20 @@ control:
   fall:
     pitch_limit_rad: 0.6        # assumed: ~35 deg is not recoverable with 24 N m
     damping_kd_nm_s_per_rad: 0.5
+
+sim:
+  # The plant uses the model section above; these are the simulation's own settings.
+  integration_rate_hz: 20000        # RK4 substeps (issue: >= 10 kHz); 24 per 833 Hz tick
+  actuation_delay_s: 0.0005         # assumed: CAN transfer + firmware current loop
+  wheel_viscous_friction_nm_s_per_rad: 0.005  # assumed: bearings + gearbox
+  wheel_coulomb_friction_nm: 0.03   # assumed: gearbox stiction (smoothed, tanh)
+  hip_viscous_friction_nm_s_per_rad: 0.05     # assumed
+  encoder_counts_per_rev: 4096      # paper: 12-bit encoders
+  encoder_on_rotor: true            # Mini Cheetah: the encoder reads the rotor (before 6:1)
+  imu_rate_hz: 200                  # paper: VN-100 at 200 Hz, sample and hold
+  imu_pitch_noise_rad: 0.001        # assumed: ~0.06 deg, 1 sigma
+  imu_rate_noise_radps: 0.005       # assumed: 1 sigma
+  seed: 1                           # IMU noise seed: lock-step runs are reproducible
+  initial_pitch_rad: 0.0
+  mass_scale: 1.0                   # plant body mass / model (mismatch studies)
+  inertia_scale: 1.0                # plant body inertias / model

@@ -12,3 +12,5 @@ satyrr_add_gtest(control_sim_tests
   LIBS satyrr::robot_sim satyrr::robot_control
   LABELS sim
   TIMEOUT 300)
+target_compile_definitions(control_sim_tests PRIVATE
+  SATYRR_ROBOT_MODEL_YAML="${PROJECT_SOURCE_DIR}/deploy/config/robot_model.yaml")

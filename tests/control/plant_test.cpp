@@ -5,6 +5,8 @@
 
 #include "satyrr/robot/sim/simulated_robot.hpp"
 
+#include "satyrr/common/config_reader.hpp"
+
 namespace sc = satyrr::robot::control;
 namespace ss = satyrr::robot::sim;
 using satyrr::robot::index;
@@ -99,4 +101,15 @@ TEST(SimDevices, imu_samples_at_200hz_with_its_own_stamp_and_seeded_noise) {
   again.imu().poll(again.now_mono_ns(), s2);
   EXPECT_EQ(s.pitch_rad, s2.pitch_rad) << "same seed, same noise";
   EXPECT_NE(s.pitch_rad, sim.truth().pitch_rad) << "noise is applied";
+}
+
+TEST(SimConfig, deployed_yaml_sim_section_parses_and_rejects_slow_integration) {
+  auto root = satyrr::config::ConfigSection::load_file(SATYRR_ROBOT_MODEL_YAML);
+  const sc::RobotModel m = sc::parse_robot_model(root.section("model"));
+  const ss::SimConfig c = ss::parse_sim_config(root.section("sim"), m);
+  EXPECT_GE(c.integration_rate_hz, 10000.0);
+  EXPECT_EQ(c.encoder_counts_per_rev, 4096);
+  EXPECT_DOUBLE_EQ(c.imu_rate_hz, 200.0);
+  auto slow = satyrr::config::ConfigSection::load_string("integration_rate_hz: 2000\n", "s.yaml");
+  EXPECT_THROW(ss::parse_sim_config(slow, m), satyrr::config::ConfigError);
 }
