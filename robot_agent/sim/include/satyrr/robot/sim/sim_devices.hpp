@@ -33,7 +33,7 @@ class SimMotorSet final : public MotorSet {
 
 class SimImu final : public Imu {
  public:
-  SimImu(const SimConfig& config);
+  explicit SimImu(const SimConfig& config);
   DeviceStatus poll(std::int64_t now_mono_ns, ImuSample& latest) noexcept override;
   // Takes a sample of the true state at stamp_mono_ns (called by SimulatedRobot::tick).
   void sample(const PlantState& truth, std::int64_t stamp_mono_ns) noexcept;
