@@ -8,3 +8,4 @@ add_dependencies(loop_lateness_bench robot_agent hmi_agent)
 add_subdirectory(link)
 # bench
 add_subdirectory(hmi)
+add_subdirectory(control)
