@@ -1,0 +1,61 @@
+#pragma once
+// Thresholds of the safety supervisor (section `safety:` of robot.yaml). Defaults are for
+// the 833 Hz robot loop (1.2 ms step) talking to a 1 kHz HMI stream; each is justified
+// where it is set, in safety_config.cpp.
+#include <string>
+
+#include "satyrr/common/config_reader.hpp"
+
+namespace satyrr::robot::safety {
+
+enum class ArmTrigger { kRisingEdge, kHold };
+
+struct ArmConfig {
+  ArmTrigger trigger = ArmTrigger::kRisingEdge;
+  double hold_s = 0.5;                    // kHold: arm_request held this long
+  double max_forward_velocity_mps = 0.05;  // |command| below these to arm
+  double max_yaw_rate_radps = 0.1;
+  double max_tilt_rad = 0.02;             // acceleration mode: operator standing upright
+  double max_tilt_rate_radps = 0.2;
+};
+
+// Absolute limits beyond which a command value is absurd (not merely clamped): the
+// command is rejected and the robot safe-stops with kCommandOutOfRange.
+struct CommandLimits {
+  double forward_velocity_mps = 2.0;
+  double yaw_rate_radps = 4.0;
+  double tilt_rad = 0.35;
+  double tilt_rate_radps = 5.0;
+  double tilt_accel_radps2 = 100.0;
+};
+
+struct SafetyConfig {
+  double command_stale_s = 0.1;
+  double session_timeout_s = 1.0;
+  double degrade_loss_percent = 20.0;
+  double degrade_latency_p99_ms = 40.0;
+  double recover_loss_percent = 10.0;
+  double recover_latency_p99_ms = 25.0;
+  double recover_hold_s = 1.0;
+  double max_speed_mps = 1.4;
+  double degraded_speed_cap_mps = 0.5;
+  double safe_stop_decel_mps2 = 1.0;
+  double estop_decel_mps2 = 2.0;
+  double estop_max_stop_s = 2.0;
+  double standstill_speed_mps = 0.05;
+  double imu_stale_s = 0.05;
+  double torque_limit_hold_s = 0.5;
+  double speed_limit_hold_s = 0.5;
+  double fault_clear_hold_s = 1.0;
+  double upright_hold_s = 1.0;
+  ArmConfig arm;
+  CommandLimits command_limits;
+  // E-stop latch file; a relative path is taken relative to the config file's folder.
+  std::string latch_file = "estop_latch";
+};
+
+// Validates ranges and cross-field consistency; throws config::ConfigError naming
+// file:line: key. Calls finish() on every section it reads.
+SafetyConfig parse_safety_config(config::ConfigSection s);
+
+}  // namespace satyrr::robot::safety

@@ -1,0 +1,107 @@
+#pragma once
+// Plain input and output of SafetySupervisor::step, filled by the robot agent's loop from
+// the command slot, the link monitor, the device layer and the balance controller.
+// Trivially copyable: no strings, no containers.
+#include <cstdint>
+#include <limits>
+
+#include "satyrr/robot/safety/estop_latch.hpp"
+#include "satyrr/robot/safety/safety_state.hpp"
+
+namespace satyrr::robot::safety {
+
+enum class CommandKind : std::uint8_t { kStop = 0, kVelocity = 1, kAcceleration = 2 };
+
+// The newest TeleopCommand as the loop sees it (raw values: the supervisor checks them).
+struct CommandInput {
+  bool present = false;          // a command has been received at all
+  double age_s = 0.0;            // now - reception stamp (robot monotonic clock)
+  std::uint64_t session_id = 0;  // StreamHeader.session_id (never 0 when present)
+  std::uint32_t seq = 0;
+  CommandKind kind = CommandKind::kStop;
+  double forward_velocity_mps = 0.0;
+  double yaw_rate_radps = 0.0;
+  double tilt_des_rad = 0.0;
+  double tilt_des_rate_radps = 0.0;
+  double tilt_des_accel_radps2 = 0.0;
+  bool arm_request = false;
+};
+
+// From the link monitor (robot side). An invalid metric is no evidence either way; NaN
+// counts as invalid.
+struct LinkInput {
+  bool loss_valid = false;
+  double loss_percent_window = 0.0;
+  bool latency_valid = false;
+  double latency_p99_ms = 0.0;  // one-way when available, else RTT
+};
+
+struct EstopInput {
+  bool hmi_estop = false;        // HMI's latched e-stop flag (reliable, durable topic)
+  bool hmi_reset = false;        // HMI's explicit reset request (acts on its rising edge)
+  bool local_estop = false;      // local e-stop input asserted (the cause, while held)
+  bool local_reset = false;      // local reset input (acts on its rising edge)
+  std::uint64_t ended_session_id = 0;  // a session that announced its end (0: none)
+};
+
+struct DeviceInput {
+  std::uint32_t motor_silent_mask = 0;  // bit i: motor i did not answer (robot I/O)
+  double imu_age_s = std::numeric_limits<double>::infinity();  // since last IMU sample
+  bool can_bus_off = false;
+  bool torque_saturated = false;  // controller: a torque limit clipped this step
+  bool speed_saturated = false;   // controller: a motor speed limit reached this step
+};
+
+struct ControllerInput {
+  bool ready = false;   // balance controller up: estimate valid, robot within engage window
+  bool fallen = false;  // controller's fall detector
+  double measured_forward_speed_mps = 0.0;
+};
+
+struct SafetyInput {
+  std::int64_t now_mono_ns = 0;
+  CommandInput command;
+  LinkInput link;
+  EstopInput estop;
+  DeviceInput devices;
+  ControllerInput controller;
+};
+
+// Bits of SafetyOutput::fault_flags (RobotState.device_fault_flags): bits 0..7 are
+// motor_silent_mask, these above.
+inline constexpr std::uint32_t kFaultImuStale = 1u << 8;
+inline constexpr std::uint32_t kFaultCanBusOff = 1u << 9;
+inline constexpr std::uint32_t kFaultTorqueLimitHeld = 1u << 10;
+inline constexpr std::uint32_t kFaultSpeedLimitHeld = 1u << 11;
+inline constexpr std::uint32_t kFaultFallen = 1u << 12;
+
+struct SafetyCounters {
+  std::uint64_t transitions = 0;
+  std::uint64_t rejected_foreign_commands = 0;  // distinct (session, seq) rejected
+  std::uint64_t invalid_commands = 0;           // distinct commands non-finite/out of range
+  std::uint64_t refused_estop_resets = 0;       // reset edges while a cause persisted
+};
+
+struct SafetyOutput {
+  SafetyState state = SafetyState::kIdle;
+  SafetyReason reason = SafetyReason::kStartup;  // reason of the last transition
+  MotorMode motor_mode = MotorMode::kDamped;
+  // The command of this step may drive the reference generator.
+  bool commands_drive = false;
+  SafetyReason command_status = SafetyReason::kNoCommand;  // kNone when it drives
+  // Reference generator: speed cap (full, degraded or 0) and, when ramp_to_zero, ramp
+  // the reference velocity to 0 at ramp_decel_mps2. A lowered cap is also approached at
+  // ramp_decel_mps2, never by a step.
+  double speed_cap_mps = 0.0;
+  bool ramp_to_zero = true;
+  double ramp_decel_mps2 = 0.0;
+  bool standstill = false;  // |measured speed| < standstill_speed_mps
+  std::uint64_t controller_session_id = 0;  // 0: nobody holds control
+  EstopLatch latch;
+  bool latch_changed = false;     // latch differs from the previous step
+  std::uint64_t latch_version = 0;  // +1 on every latch change (status thread saves on change)
+  std::uint32_t fault_flags = 0;
+  SafetyCounters counters;
+};
+
+}  // namespace satyrr::robot::safety

@@ -1,0 +1,88 @@
+#pragma once
+// The robot's safety supervisor: one state machine stepped once per 833 Hz loop step.
+//
+//   IDLE --ready & standstill--> BALANCING --fresh own command, near zero, arm--> TELEOPERATED
+//   TELEOPERATED <--loss/latency above / below for hold--> DEGRADED (speed capped)
+//   TELEOPERATED|DEGRADED --stale, session ended, bad value--> SAFE_STOP (ramp to 0, balancing)
+//   SAFE_STOP --standstill & fresh own command, near zero, arm--> TELEOPERATED
+//   any --fault--> FAULTED (damped) --clear for hold--> IDLE
+//   any --fall--> FALLEN (damped) --upright for hold--> IDLE
+//   any --e-stop latch--> ESTOPPED (controlled stop, then damped) --every latch reset--> BALANCING|IDLE
+// Full table with thresholds: robot_agent/safety/SAFETY.md.
+//
+// Pure: time comes in as SafetyInput::now_mono_ns; step() does no allocation, lock, I/O,
+// log or throw. The e-stop latch is persisted by the caller outside the loop whenever
+// SafetyOutput::latch_version changes (see EstopLatchSaver).
+#include <cstdint>
+
+#include "satyrr/robot/safety/estop_latch.hpp"
+#include "satyrr/robot/safety/safety_config.hpp"
+#include "satyrr/robot/safety/safety_io.hpp"
+#include "satyrr/robot/safety/safety_state.hpp"
+
+namespace satyrr::robot::safety {
+
+class SafetySupervisor {
+ public:
+  // `restored`: the latch loaded from the EstopLatchStore at setup. When latched, the
+  // supervisor starts in ESTOPPED (kEstopRestored), motors damped. `store_corrupt`: the
+  // store could not be read; the supervisor starts latched by both authorities
+  // (kLatchStoreCorrupt) and reports a latch change so the store is rewritten.
+  explicit SafetySupervisor(const SafetyConfig& cfg, EstopLatch restored = {},
+                            bool store_corrupt = false);
+
+  void step(const SafetyInput& in, SafetyOutput& out) noexcept;
+
+  SafetyState state() const noexcept { return state_; }
+  SafetyReason reason() const noexcept { return reason_; }
+  const SafetyConfig& config() const noexcept { return cfg_; }
+
+ private:
+  struct CommandView;
+  void update_latch(const SafetyInput& in) noexcept;
+  void update_control(const SafetyInput& in, CommandView& v) noexcept;
+  SafetyReason device_fault(const SafetyInput& in, std::uint32_t& flags) noexcept;
+  bool link_bad(const LinkInput& l, SafetyReason& why) const noexcept;
+  bool link_good(const LinkInput& l) const noexcept;
+  bool arm_possible(const SafetyInput& in, const CommandView& v) const noexcept;
+  bool arm_triggered(const SafetyInput& in, const CommandView& v, bool possible) noexcept;
+  void enter(SafetyState s, SafetyReason why, std::int64_t now_ns) noexcept;
+  void fill_output(const SafetyInput& in, const CommandView& v, std::uint32_t flags,
+                   SafetyOutput& out) const noexcept;
+
+  SafetyConfig cfg_;
+  SafetyState state_ = SafetyState::kIdle;
+  SafetyReason reason_ = SafetyReason::kStartup;
+  bool active_ = false;  // motors balancing (ESTOPPED: still in its controlled stop)
+
+  EstopLatch latch_;
+  std::uint64_t latch_version_ = 0;
+  std::uint64_t saved_step_version_ = 0;  // latch_version_ at the end of the last step
+  bool prev_hmi_reset_ = true;  // "held" until seen low: a reset held at start does not act
+  bool prev_local_reset_ = true;
+  std::int64_t estop_entered_ns_ = 0;
+
+  std::uint64_t controller_session_ = 0;
+  std::int64_t controller_last_rx_ns_ = 0;
+  bool session_ended_event_ = false;
+  bool session_timeout_event_ = false;
+
+  std::uint64_t arm_session_ = 0;
+  bool last_arm_level_ = true;  // unknown counts as held: an edge needs a low first
+  std::int64_t arm_hold_since_ns_ = -1;
+
+  std::int64_t torque_sat_since_ns_ = -1;
+  std::int64_t speed_sat_since_ns_ = -1;
+  std::int64_t recover_since_ns_ = -1;
+  std::int64_t clear_since_ns_ = -1;
+
+  std::uint64_t last_foreign_session_ = 0;
+  std::uint32_t last_foreign_seq_ = 0;
+  std::uint64_t last_invalid_session_ = 0;
+  std::uint32_t last_invalid_seq_ = 0;
+  bool counted_invalid_ = false;
+  bool counted_foreign_ = false;
+  SafetyCounters counters_;
+};
+
+}  // namespace satyrr::robot::safety

@@ -1,0 +1,6 @@
+satyrr_add_gtest(robot_safety_unit_tests
+  SOURCES
+    safety_supervisor_test.cpp
+  LIBS satyrr::robot_safety
+  LABELS unit
+  TIMEOUT 30)
