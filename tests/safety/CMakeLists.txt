@@ -1,6 +1,8 @@
 satyrr_add_gtest(robot_safety_unit_tests
   SOURCES
     safety_supervisor_test.cpp
+    safety_link_test.cpp
+    safety_estop_test.cpp
   LIBS satyrr::robot_safety
   LABELS unit
   TIMEOUT 30)
