@@ -15,6 +15,10 @@ constexpr std::uint64_t kSessionB = 0xB0B;
 class SupervisorTest : public ::testing::Test {
  protected:
   void SetUp() override {
+    in = SafetyInput{};
+    out = SafetyOutput{};
+    streaming = false;
+    session = 0;
     in.now_mono_ns = 1'000'000'000;
     in.devices.imu_age_s = 0.002;
     in.controller.ready = true;
