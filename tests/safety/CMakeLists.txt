@@ -6,6 +6,10 @@ satyrr_add_gtest(robot_safety_unit_tests
     safety_session_test.cpp
     safety_fault_test.cpp
     safety_command_test.cpp
+    safety_config_test.cpp
+    estop_latch_store_test.cpp
   LIBS satyrr::robot_safety
   LABELS unit
   TIMEOUT 30)
+target_compile_definitions(robot_safety_unit_tests PRIVATE
+  SATYRR_SAFETY_EXAMPLE_YAML="${PROJECT_SOURCE_DIR}/robot_agent/safety/robot_safety.example.yaml")

@@ -1,0 +1,36 @@
+# The robot agent's `safety:` section (paste into deploy/config/robot.yaml). Every key is
+# optional; the values shown are the defaults, justified in robot_agent/safety/src/safety_config.cpp
+# and listed per transition in robot_agent/safety/SAFETY.md.
+safety:
+  command_stale_s: 0.1          # controlling session's newest command older -> SAFE_STOP
+  session_timeout_s: 1.0        # controlling session silent this long -> control released
+  degrade_loss_percent: 20      # window loss above -> DEGRADED
+  degrade_latency_p99_ms: 40    # p99 latency above -> DEGRADED
+  recover_loss_percent: 10      # both below (latency when measured) ...
+  recover_latency_p99_ms: 25
+  recover_hold_s: 1.0           # ... for this long -> TELEOPERATED
+  max_speed_mps: 1.4            # speed cap when TELEOPERATED (paper's top speed)
+  degraded_speed_cap_mps: 0.5   # speed cap when DEGRADED
+  safe_stop_decel_mps2: 1.0     # reference ramp to zero in SAFE_STOP / BALANCING
+  estop_decel_mps2: 2.0         # reference ramp to zero in ESTOPPED (controlled stop)
+  estop_max_stop_s: 2.0         # damp after this even if not yet standing still
+  standstill_speed_mps: 0.05    # |measured speed| below = standing still
+  imu_stale_s: 0.05             # IMU sample older -> FAULTED (imu stale)
+  torque_limit_hold_s: 0.5      # torque saturation held longer -> FAULTED
+  speed_limit_hold_s: 0.5       # motor speed limit held longer -> FAULTED
+  fault_clear_hold_s: 1.0       # FAULTED -> IDLE once faults gone this long
+  upright_hold_s: 1.0           # FALLEN -> IDLE once upright this long
+  latch_file: estop_latch       # e-stop latch store; relative to this file's folder
+  arm:
+    trigger: rising_edge        # rising_edge | hold
+    hold_s: 0.5                 # hold: arm_request held this long
+    max_forward_velocity_mps: 0.05   # command must be near zero to arm
+    max_yaw_rate_radps: 0.1
+    max_tilt_rad: 0.02
+    max_tilt_rate_radps: 0.2
+  command_limits:               # absolute limits: beyond -> SAFE_STOP (command out of range)
+    forward_velocity_mps: 2.0
+    yaw_rate_radps: 4.0
+    tilt_rad: 0.35
+    tilt_rate_radps: 5.0
+    tilt_accel_radps2: 100.0
