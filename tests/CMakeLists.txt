@@ -2,3 +2,4 @@
 add_subdirectory(support)
 add_subdirectory(common)
 add_subdirectory(loopback)
+add_subdirectory(deploy)

@@ -1,6 +1,7 @@
 # satyrr::agent — what both agents' mains share: options, signals, loop thread, status line.
 add_library(satyrr_agent STATIC src/agent_config.cpp src/loop_thread.cpp src/options.cpp
-                                src/process.cpp src/status_printer.cpp)
+                                src/process.cpp src/status_printer.cpp
+                                src/systemd_notify.cpp)
 target_include_directories(satyrr_agent PUBLIC include)
 target_link_libraries(satyrr_agent PUBLIC satyrr::common satyrr::dds CLI11::CLI11 PRIVATE satyrr::warnings)
 add_library(satyrr::agent ALIAS satyrr_agent)
