@@ -1,3 +1,36 @@
 # deploy: host check program, install layout (binaries, /etc/satyrr configs, systemd units,
 # CAN bring-up) and the Debian package (packaging/SatyrrPackaging.cmake, included last).
+#   cmake --install build --prefix /usr         the layout the package has
+#   DESTDIR=/scratch cmake --install build      the same below a scratch root
+# Configs go to the absolute /etc/satyrr (the agents' default -c path) whatever the prefix.
 add_subdirectory(host_check)
+
+include(GNUInstallDirs)
+set(SATYRR_INSTALL_CONFDIR "/etc/satyrr" CACHE PATH "Where the configs are installed (absolute)")
+set(SATYRR_INSTALL_UNITDIR "lib/systemd/system" CACHE STRING "systemd system units, below the prefix")
+set(SATYRR_INSTALL_LIBEXECDIR "${CMAKE_INSTALL_LIBEXECDIR}/satyrr")
+set(SATYRR_INSTALL_DOCDIR "${CMAKE_INSTALL_DATAROOTDIR}/doc/satyrr")
+
+install(TARGETS robot_agent hmi_agent satyrr_host_check RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(PROGRAMS can/satyrr-can-up DESTINATION ${SATYRR_INSTALL_LIBEXECDIR})
+
+# Configs (conffiles in the package): hardware defaults, simulation profile, DDS profiles.
+install(FILES packaging/etc/robot.yaml packaging/etc/hmi.yaml can/can.conf DESTINATION ${SATYRR_INSTALL_CONFDIR})
+install(FILES config/sim/robot.yaml config/sim/hmi.yaml DESTINATION ${SATYRR_INSTALL_CONFDIR}/sim)
+install(FILES dds/satyrr_profiles.xml DESTINATION ${SATYRR_INSTALL_CONFDIR}/dds)
+
+# systemd units: their paths follow the prefix used at install time (cpack: /usr), so they
+# are filled in by the install step itself rather than at configure time.
+foreach(unit satyrr-robot-agent.service satyrr-hmi-agent.service satyrr-can@.service)
+  install(CODE "
+    set(BINDIR \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}\")
+    set(LIBEXECDIR \"\${CMAKE_INSTALL_PREFIX}/${SATYRR_INSTALL_LIBEXECDIR}\")
+    set(DOCDIR \"\${CMAKE_INSTALL_PREFIX}/${SATYRR_INSTALL_DOCDIR}\")
+    set(dest \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${SATYRR_INSTALL_UNITDIR}/${unit}\")
+    message(STATUS \"Installing: \${dest}\")
+    configure_file(\"${CMAKE_CURRENT_SOURCE_DIR}/systemd/${unit}.in\" \"\${dest}\" @ONLY)
+    file(CHMOD \"\${dest}\" PERMISSIONS OWNER_READ OWNER_WRITE GROUP_READ WORLD_READ)")
+endforeach()
+install(FILES packaging/satyrr.sysusers DESTINATION lib/sysusers.d RENAME satyrr.conf)
+install(FILES DEPLOYMENT.md DESTINATION ${SATYRR_INSTALL_DOCDIR})
+install(FILES systemd/cpu-affinity.conf DESTINATION ${SATYRR_INSTALL_DOCDIR}/examples)

@@ -15,6 +15,8 @@ packages=(
   # SocketCAN tests inside a user-mode-linux guest (guest packages are fetched with
   # apt-get download by the test harness, not installed) and packaging checks
   cpio dpkg-dev file systemd
+  # deployment tests: Fast DDS discovery server (fast-discovery-server)
+  fastdds-tools
 )
 
 missing=()
