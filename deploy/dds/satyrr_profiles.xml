@@ -74,6 +74,71 @@
       </rtps>
     </participant>
 
+    <!-- Discovery-server option (larger networks, no multicast): Fast DDS's own discovery
+         server brokers discovery; data still flows peer to peer. Run the server on one
+         computer (here the HMI's, 10.10.0.1, UDP 11811):
+           fast-discovery-server -x satyrr_ds_server@/etc/satyrr/dds/satyrr_profiles.xml
+         (Debian package fastdds-tools), and give the agents the client profiles. The GUID
+         prefix below is the one `fast-discovery-server -i 0` uses. With a discovery server
+         the DDS domain id does not separate systems: give each system its own server port.
+         Change the address (and port) in all three profiles together. -->
+    <participant profile_name="satyrr_ds_server">
+      <rtps>
+        <name>satyrr_ds_server</name>
+        <prefix>44.53.00.5f.45.50.52.4f.53.49.4d.41</prefix>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports><transport_id>satyrr_udpv4</transport_id></userTransports>
+        <builtin>
+          <discovery_config>
+            <discoveryProtocol>SERVER</discoveryProtocol>
+          </discovery_config>
+          <metatrafficUnicastLocatorList>
+            <locator><udpv4><address>10.10.0.1</address><port>11811</port></udpv4></locator>
+          </metatrafficUnicastLocatorList>
+        </builtin>
+      </rtps>
+    </participant>
+
+    <participant profile_name="satyrr_ds_client_robot">
+      <rtps>
+        <name>satyrr_robot</name>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports><transport_id>satyrr_udpv4</transport_id></userTransports>
+        <builtin>
+          <discovery_config>
+            <discoveryProtocol>CLIENT</discoveryProtocol>
+            <discoveryServersList>
+              <RemoteServer prefix="44.53.00.5f.45.50.52.4f.53.49.4d.41">
+                <metatrafficUnicastLocatorList>
+                  <locator><udpv4><address>10.10.0.1</address><port>11811</port></udpv4></locator>
+                </metatrafficUnicastLocatorList>
+              </RemoteServer>
+            </discoveryServersList>
+          </discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+
+    <participant profile_name="satyrr_ds_client_hmi">
+      <rtps>
+        <name>satyrr_hmi</name>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports><transport_id>satyrr_udpv4</transport_id></userTransports>
+        <builtin>
+          <discovery_config>
+            <discoveryProtocol>CLIENT</discoveryProtocol>
+            <discoveryServersList>
+              <RemoteServer prefix="44.53.00.5f.45.50.52.4f.53.49.4d.41">
+                <metatrafficUnicastLocatorList>
+                  <locator><udpv4><address>10.10.0.1</address><port>11811</port></udpv4></locator>
+                </metatrafficUnicastLocatorList>
+              </RemoteServer>
+            </discoveryServersList>
+          </discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+
     <data_writer profile_name="command_writer">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>

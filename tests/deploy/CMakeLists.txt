@@ -28,3 +28,6 @@ satyrr_deploy_test(host_check_fake_machines_exit_status_test 30
   ${_deploy_tests}/host_check_fake_machine_test.sh $<TARGET_FILE:satyrr_host_check> ${CMAKE_CURRENT_BINARY_DIR}/fake_machines)
 satyrr_deploy_test(can_up_applies_configured_bitrate_test 30
   ${_deploy_tests}/can_up_dry_run_test.sh ${PROJECT_SOURCE_DIR}/deploy/can/satyrr-can-up)
+satyrr_deploy_test(agents_discover_through_discovery_server_test 60
+  ${_deploy_tests}/discovery_server_test.sh $<TARGET_FILE:robot_agent> $<TARGET_FILE:hmi_agent>
+  ${PROJECT_SOURCE_DIR}/deploy/dds/satyrr_profiles.xml ${CMAKE_CURRENT_BINARY_DIR}/discovery_server 21811)
