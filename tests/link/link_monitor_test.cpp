@@ -105,7 +105,9 @@ TEST(LinkMonitor, three_threads_hand_over_without_tearing) {
   satyrr::LatestSlot<Slot> latest;
   constexpr std::uint32_t kN = 100000;
   std::atomic<bool> done{false};
+  std::atomic<bool> snapshot_reader_started{false};
   std::thread listener([&] {
+    while (!snapshot_reader_started) std::this_thread::yield();  // overlap the three threads
     for (std::uint32_t s = 1; s <= kN; ++s) {
       if (s % 10 == 5) continue;  // 10 % lost
       Arrival a;
@@ -129,6 +131,7 @@ TEST(LinkMonitor, three_threads_hand_over_without_tearing) {
   });
   std::uint64_t last_received = 0;
   int reads = 0;
+  snapshot_reader_started = true;
   while (!done) {
     const LinkSnapshot s = m.snapshot();
     EXPECT_GE(s.rx.received, last_received);
