@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
   std::printf("loop wake-up lateness, %.0f s, SCHED_FIFO priority %d (agents: deploy/config/*.yaml)\n", duration_s,
               priority);
   satyrr::testing::ChildProcess robot(SATYRR_ROBOT_AGENT, {"-c", SATYRR_CONFIG_DIR "/robot.yaml", "--domain-id", dom,
-                                                           "--duration", d, "-q", "--summary-file", dir + "/r.yaml"},
+                                                           "--duration", d, "-q", "--summary-file", dir + "/r.yaml", "--state-dir", dir},
                                       dir + "/robot");
   satyrr::testing::ChildProcess hmi(SATYRR_HMI_AGENT, {"-c", SATYRR_CONFIG_DIR "/hmi.yaml", "--domain-id", dom,
                                                        "--duration", d, "-q", "--summary-file", dir + "/h.yaml"},

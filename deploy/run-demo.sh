@@ -8,7 +8,7 @@ duration=${1:-20}
 deploy/build.sh >/dev/null
 log_dir=$(mktemp -d /tmp/satyrr-demo-XXXXXX)
 domain=$(( 10 + RANDOM % 200 ))
-build/robot_agent/robot_agent -c deploy/config/robot.yaml --domain-id "$domain" -q \
+build/robot_agent/robot_agent -c deploy/config/robot.yaml --domain-id "$domain" -q --state-dir "$log_dir" \
   --summary-file "$log_dir/robot_summary.yaml" >"$log_dir/robot.log" 2>&1 &
 robot=$!
 trap 'kill -TERM $robot 2>/dev/null || true' EXIT

@@ -3,11 +3,18 @@ add_library(satyrr_robot_devices INTERFACE)
 target_include_directories(satyrr_robot_devices INTERFACE devices/include)
 add_library(satyrr::robot_devices ALIAS satyrr_robot_devices)
 
-add_executable(robot_agent app/main.cpp app/robot_agent.cpp app/robot_config.cpp)
-target_include_directories(robot_agent PRIVATE app)
-target_link_libraries(robot_agent PRIVATE satyrr::agent satyrr::dds satyrr::idl satyrr::robot_devices satyrr::warnings)
+
 add_subdirectory(io)
 add_subdirectory(sim_motors)
 add_subdirectory(control)
 add_subdirectory(sim)
 add_subdirectory(safety)
+
+# The agent: a pure step (robot_core) over the control and safety cores, devices chosen by
+# config, a thin main.
+add_library(satyrr_robot_app STATIC app/robot_core.cpp app/robot_config.cpp app/robot_devices.cpp)
+target_include_directories(satyrr_robot_app PUBLIC app)
+target_link_libraries(satyrr_robot_app PUBLIC satyrr::agent satyrr::robot_control satyrr::robot_safety
+                      satyrr::robot_sim satyrr::robot_io satyrr::robot_devices PRIVATE satyrr::warnings)
+add_executable(robot_agent app/main.cpp app/robot_agent.cpp app/robot_report.cpp)
+target_link_libraries(robot_agent PRIVATE satyrr_robot_app satyrr::dds satyrr::idl satyrr::warnings)

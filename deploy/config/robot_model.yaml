@@ -63,7 +63,7 @@ control:
     # Velocity-mode slew. The jerk limit sets the lean rate thd = (1 + kappa) jerk / g, and
     # the wheel overshoots the CoM by ~(J / m_o L) thd while the body un-leans: with 8 m/s^3
     # a 1.0 m/s step peaked at 1.54 m/s (wheel), with 2 m/s^3 at 1.02 m/s (settled 1.7 s).
-    accel_limit_mps2: 1.5       # assumed: at most a ~11 deg lean
+    accel_limit_mps2: 1.2       # assumed: keeps the lean below ~9 deg (1.5 reached 10.9 deg)
     jerk_limit_mps3: 2.0        # tuned in simulation, see above
     max_position_error_m: 0.25  # assumed: x_des is dragged along beyond this (no wind-up)
     max_yaw_rate_radps: 2.0     # assumed

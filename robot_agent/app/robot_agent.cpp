@@ -1,19 +1,18 @@
 #include "robot_agent.hpp"
 
+#include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
-
-#include <yaml-cpp/yaml.h>
+#include <filesystem>
 
 #include "satyrr/agent/link_publishing.hpp"
 #include "satyrr/agent/process.hpp"
 #include "satyrr/agent/status_printer.hpp"
+#include "satyrr/agent/systemd_notify.hpp"
 #include "satyrr/common/clock.hpp"
-#include "satyrr/link/link_format.hpp"
 
 namespace satyrr::robot {
 namespace msg = satyrr::msg;
+namespace fdds = eprosima::fastdds::dds;
 
 namespace {
 
@@ -25,33 +24,61 @@ CommandMode to_mode(msg::CommandMode m) {
   }
 }
 
+template <typename PubSub>
+fdds::Topic* make_topic(dds::Participant& p, const char* name) {
+  return p.topic(name, fdds::TypeSupport(new PubSub()));
+}
+
 }  // namespace
 
 RobotAgent::RobotAgent(RobotAgentConfig cfg, agent::AgentOptions options)
     : cfg_(std::move(cfg)),
       options_(std::move(options)),
       session_id_(agent::new_session_id()),
+      period_ns_(static_cast<std::int64_t>(std::llround(1e9 / cfg_.base.loop.rate_hz))),
+      start_mono_ns_(mono_now_ns()),
       link_(cfg_.base.link, link::LinkSide::kRobot, session_id_) {
+  // E-stop latch: restored before anything can move.
+  std::string latch_file = cfg_.safety.latch_file;
+  if (!options_.state_dir.empty()) {
+    latch_file = (std::filesystem::path(options_.state_dir) / std::filesystem::path(latch_file).filename()).string();
+  }
+  latch_store_ = std::make_unique<safety::FileEstopLatchStore>(latch_file);
+  const safety::LatchLoadResult latch = latch_store_->load();
+  if (latch.status == safety::LatchLoadStatus::kCorrupt) {
+    std::fprintf(stderr, "robot_agent: e-stop latch %s unreadable (%s): starting e-stopped\n", latch_file.c_str(),
+                 latch.detail.c_str());
+  } else if (latch.latch.latched()) {
+    std::fprintf(stderr, "robot_agent: e-stop latch %s restored: starting e-stopped\n", latch_file.c_str());
+  }
+  latch_saver_ = std::make_unique<safety::EstopLatchSaver>(*latch_store_);
+  core_ = std::make_unique<RobotCore>(cfg_.control, cfg_.safety, latch.latch,
+                                      latch.status == safety::LatchLoadStatus::kCorrupt);
+  devices_ = std::make_unique<RobotDevices>(cfg_, start_mono_ns_);
+  devices_->motors().enable();
+
   dds_ = std::make_unique<dds::Participant>(cfg_.base.dds, "satyrr_robot_agent", 0);
-  auto* cmd_topic = dds_->topic("satyrr/teleop_command",
-                                eprosima::fastdds::dds::TypeSupport(new msg::TeleopCommandPubSubType()));
-  auto* state_topic = dds_->topic("satyrr/robot_state",
-                                  eprosima::fastdds::dds::TypeSupport(new msg::RobotStatePubSubType()));
+  auto* cmd_topic = make_topic<msg::TeleopCommandPubSubType>(*dds_, "satyrr/teleop_command");
+  auto* state_topic = make_topic<msg::RobotStatePubSubType>(*dds_, "satyrr/robot_state");
+  auto* op_topic = make_topic<msg::OperatorControlPubSubType>(*dds_, "satyrr/operator_control");
+  auto* link_topic = make_topic<msg::LinkStatsPubSubType>(*dds_, "satyrr/link_stats");
   state_writer_ = dds_->writer(state_topic, "state_writer");
+  link_writer_ = dds_->writer(link_topic, "link_stats_writer");
   command_listener_ = std::make_unique<dds::SampleListener<msg::TeleopCommand>>(
       [this](const msg::TeleopCommand& m, std::int64_t rx) { on_command(m, rx); });
-  dds_->reader(cmd_topic, "command_reader", command_listener_.get());
-  auto* link_topic = dds_->topic("satyrr/link_stats",
-                                 eprosima::fastdds::dds::TypeSupport(new msg::LinkStatsPubSubType()));
-  link_writer_ = dds_->writer(link_topic, "link_stats_writer");
+  operator_listener_ = std::make_unique<dds::SampleListener<msg::OperatorControl>>(
+      [this](const msg::OperatorControl& m, std::int64_t) { on_operator(m); });
   link_listener_ = std::make_unique<dds::SampleListener<msg::LinkStats>>(
       [this](const msg::LinkStats& m, std::int64_t) { on_peer_link_stats(m); });
+  dds_->reader(cmd_topic, "command_reader", command_listener_.get());
+  dds_->reader(op_topic, "operator_control_reader", operator_listener_.get());
   dds_->reader(link_topic, "link_stats_reader", link_listener_.get());
 }
 
 RobotAgent::~RobotAgent() {
   if (loop_) loop_->stop();
   dds_.reset();  // listeners must outlive their readers
+  if (devices_) devices_->motors().disable();
 }
 
 // DDS listener thread: count at arrival, hand the newest sample to the loop.
@@ -66,10 +93,13 @@ void RobotAgent::on_command(const msg::TeleopCommand& m, std::int64_t rx_realtim
     rx_first_seq_.store(h.seq(), std::memory_order_relaxed);
   }
   if (v == link::ArrivalVerdict::kLate) rx_unique_.fetch_add(1, std::memory_order_relaxed);
+  // Another session's commands are counted by the monitor (foreign_session) and never
+  // reach the loop, so they cannot crowd out the controlling session's stream; once the
+  // controlling session has been silent for link.session_silence_s the monitor adopts the
+  // new one, and the supervisor passes control only after its own session timeout.
   if (!link::should_use(v)) return;
   rx_highest_seq_.store(h.seq(), std::memory_order_relaxed);
   rx_unique_.fetch_add(1, std::memory_order_relaxed);
-
   CommandSample s;
   s.session_id = h.session_id();
   s.seq = h.seq();
@@ -87,38 +117,13 @@ void RobotAgent::on_command(const msg::TeleopCommand& m, std::int64_t rx_realtim
   command_slot_.write(s);
 }
 
-// Loop thread: read -> (estimate -> control) -> write. Publishing after the step is a
-// best-effort, keep-last-1 write that does not block.
-void RobotAgent::step(std::uint64_t /*cycle*/, std::int64_t /*deadline_mono_ns*/) {
-  CommandSample cmd;
-  const std::uint64_t writes = command_slot_.read(cmd);
-  const bool have_command = writes > 0;
-  if (have_command) link_.rx().on_use(writes, cmd.receive_mono_ns, mono_now_ns());
-  if (have_command && (cmd.seq != last_command_.seq || cmd.session_id != last_command_.session_id)) {
-    last_command_ = cmd;
-    commands_used_.fetch_add(1, std::memory_order_relaxed);
-  }
-
-  auto& echo = state_msg_.echo();
-  echo.valid(have_command);
-  echo.session_id(last_command_.session_id);
-  echo.seq(last_command_.seq);
-  echo.send_stamp_realtime_ns(last_command_.send_stamp_realtime_ns);
-  echo.receive_stamp_realtime_ns(last_command_.receive_stamp_realtime_ns);
-  state_msg_.cmd_received_count(rx_unique_.load(std::memory_order_relaxed));
-  state_msg_.cmd_first_seq(rx_first_seq_.load(std::memory_order_relaxed));
-  state_msg_.cmd_highest_seq(rx_highest_seq_.load(std::memory_order_relaxed));
-  state_msg_.safety_state(msg::SAFETY_STATE_IDLE);
-  state_msg_.balance_valid(false);  // filled by the balance controller
-  state_msg_.loop_overruns(static_cast<std::uint32_t>(loop_->overruns()));
-
-  auto& h = state_msg_.header();
-  h.session_id(session_id_);
-  h.seq(++state_seq_);
-  const std::int64_t now_rt = realtime_now_ns();
-  h.sample_stamp_realtime_ns(now_rt);
-  h.send_stamp_realtime_ns(now_rt);
-  state_writer_->write(&state_msg_);
+void RobotAgent::on_operator(const msg::OperatorControl& m) {
+  OperatorSample s;
+  s.session_id = m.header().session_id();
+  s.estop = m.estop();
+  s.estop_reset_count = m.estop_reset_count();
+  s.session_ended = m.session_ended();
+  operator_slot_.write(s);
 }
 
 // Listener thread of LinkStats: the HMI's offset estimate (robot - hmi) gives our one-way
@@ -126,6 +131,121 @@ void RobotAgent::step(std::uint64_t /*cycle*/, std::int64_t /*deadline_mono_ns*/
 void RobotAgent::on_peer_link_stats(const msg::LinkStats& m) {
   if (m.side() != msg::LINK_SIDE_HMI) return;
   link_.adopt_peer_clock_offset(m.clock_offset_valid(), m.clock_offset_ms());
+}
+
+// Loop thread: read devices -> RobotCore (safety, estimate, balance) -> write. The motors'
+// cycle sends the previous step's command and returns their replies. Publishing after the
+// step is a best-effort, keep-last-1 write that does not block.
+void RobotAgent::step(std::uint64_t /*cycle*/, std::int64_t deadline_mono_ns) {
+  const std::int64_t now = mono_now_ns();
+  const std::int64_t device_now = devices_->device_now_mono_ns(now);
+  devices_->motors().cycle(motor_command_, device_now, in_.motors);
+  devices_->imu().poll(device_now, in_.imu);
+
+  const std::uint64_t writes = command_slot_.read(in_.command);
+  in_.command_present = writes > 0;
+  if (in_.command_present) {
+    link_.rx().on_use(writes, in_.command.receive_mono_ns, now);
+    if (in_.command.seq != last_command_.seq || in_.command.session_id != last_command_.session_id) {
+      commands_used_.fetch_add(1, std::memory_order_relaxed);
+    }
+    last_command_ = in_.command;
+  }
+  const link::LinkSnapshot& ls = link_snapshot_ = link_.snapshot();
+  in_.link.loss_valid = ls.rx.received + ls.rx.lost >= 50;
+  in_.link.loss_percent_window = ls.rx.loss_percent_window;
+  in_.link.latency_valid = ls.rx.one_way.valid;
+  in_.link.latency_p99_ms = ls.rx.one_way.p99_ms;
+
+  OperatorSample op;
+  if (operator_slot_.read(op) > 0) {
+    in_.estop.hmi_estop = op.estop;
+    in_.estop.hmi_reset = op.estop_reset_count != last_reset_count_;
+    last_reset_count_ = op.estop_reset_count;
+    in_.estop.ended_session_id = op.session_ended ? op.session_id : 0;
+  } else {
+    in_.estop.hmi_reset = false;
+  }
+  in_.estop.local_estop = local_estop_.load(std::memory_order_relaxed);
+  in_.estop.local_reset = local_reset_.exchange(false, std::memory_order_relaxed);
+  in_.now_mono_ns = now;
+  in_.device_now_mono_ns = device_now;
+  in_.dt_s = static_cast<double>(period_ns_) * 1e-9;
+
+  core_->step(in_, out_);
+  motor_command_ = out_.motors;
+  devices_->tick(period_ns_, deadline_mono_ns);
+
+  fill_state(out_);
+  state_writer_->write(&state_msg_);
+}
+
+void RobotAgent::fill_state(const RobotStepOutput& out) {
+  const auto& est = out.control.estimate;
+  const auto& so = out.safety;
+  const auto state = static_cast<std::uint32_t>(so.state);
+  telemetry_.loop_time_ns = mono_now_ns() - start_mono_ns_;
+  if (state != last_state_) {
+    transitions_.push({telemetry_.loop_time_ns, state, static_cast<std::uint32_t>(so.reason), est.xd_mps});
+    last_state_ = state;
+  }
+  telemetry_.safety_state = state;
+  telemetry_.safety_reason = static_cast<std::uint32_t>(so.reason);
+  telemetry_.command_status = static_cast<std::uint32_t>(so.command_status);
+  telemetry_.motors_damped = so.motor_mode == safety::MotorMode::kDamped;
+  telemetry_.estimate_valid = est.valid;
+  telemetry_.pitch_rad = est.pitch_rad;
+  telemetry_.velocity_mps = est.xd_mps;
+  telemetry_.velocity_des_mps = out.control.reference.xd_mps;
+  telemetry_.position_m = est.x_m;
+  telemetry_.yaw_rad = est.yaw_rad;
+  if (est.valid) telemetry_.max_abs_pitch_rad = std::max(telemetry_.max_abs_pitch_rad, std::abs(est.pitch_rad));
+  if (const auto* sim = devices_->simulation()) {
+    telemetry_.max_abs_true_pitch_rad = std::max(telemetry_.max_abs_true_pitch_rad, std::abs(sim->truth().pitch_rad));
+  }
+  telemetry_.fell = telemetry_.fell || out.control.fallen;
+  telemetry_.device_faults = so.fault_flags;
+  for (std::size_t i = 0; i < kMotorCount; ++i) telemetry_.device_faults |= in_.motors.motor_faults[i] << (4 * i);
+  telemetry_.device_faults |= in_.motors.bus_faults << 16;
+  telemetry_.controller_session_id = so.controller_session_id;
+  telemetry_.rejected_foreign_commands = so.counters.rejected_foreign_commands + link_snapshot_.rx.foreign_session;
+  telemetry_.latch = so.latch;
+  telemetry_.latch_version = so.latch_version;
+  telemetry_slot_.write(telemetry_);
+
+  auto& echo = state_msg_.echo();
+  echo.valid(in_.command_present && last_command_.session_id == rx_session_.load(std::memory_order_relaxed));
+  echo.session_id(last_command_.session_id);
+  echo.seq(last_command_.seq);
+  echo.send_stamp_realtime_ns(last_command_.send_stamp_realtime_ns);
+  echo.receive_stamp_realtime_ns(last_command_.receive_stamp_realtime_ns);
+  state_msg_.cmd_received_count(rx_unique_.load(std::memory_order_relaxed));
+  state_msg_.cmd_first_seq(rx_first_seq_.load(std::memory_order_relaxed));
+  state_msg_.cmd_highest_seq(rx_highest_seq_.load(std::memory_order_relaxed));
+  state_msg_.safety_state(static_cast<msg::SafetyState>(state));
+  state_msg_.safety_reason(static_cast<std::uint32_t>(so.reason));
+  state_msg_.motors_damped(telemetry_.motors_damped);
+  state_msg_.controller_session_id(so.controller_session_id);
+  state_msg_.rejected_foreign_commands(static_cast<std::uint32_t>(telemetry_.rejected_foreign_commands));
+  state_msg_.balance_valid(est.valid);
+  state_msg_.pitch_rad(est.pitch_rad);
+  state_msg_.pitch_rate_radps(est.pitch_rate_radps);
+  state_msg_.position_m(est.x_m);
+  state_msg_.velocity_mps(est.xd_mps);
+  state_msg_.yaw_rad(est.yaw_rad);
+  state_msg_.yaw_rate_radps(est.yaw_rate_radps);
+  state_msg_.height_m(est.height_m);
+  state_msg_.velocity_des_mps(out.control.reference.xd_mps);
+  state_msg_.wheel_torque_nm({out.control.wheel_torque_nm[0], out.control.wheel_torque_nm[1]});
+  state_msg_.hip_torque_nm({out.control.hip_torque_nm[0], out.control.hip_torque_nm[1]});
+  state_msg_.device_fault_flags(telemetry_.device_faults);
+  state_msg_.loop_overruns(static_cast<std::uint32_t>(loop_->overruns()));
+  auto& h = state_msg_.header();
+  h.session_id(session_id_);
+  h.seq(++state_seq_);
+  const std::int64_t now_rt = realtime_now_ns();
+  h.sample_stamp_realtime_ns(now_rt);
+  h.send_stamp_realtime_ns(now_rt);
 }
 
 // Status thread.
@@ -142,72 +262,67 @@ void RobotAgent::publish_link_stats() {
   link_writer_->write(&link_msg_);
 }
 
-std::string RobotAgent::status_line() const {
-  std::ostringstream os;
-  os << "robot  cycles " << loop_->cycles() << "  overruns " << loop_->overruns() << "  cmd rx "
-     << rx_unique_.load() << "/" << rx_highest_seq_.load() << "  used " << commands_used_.load()
-     << "  hmi " << (command_listener_->matched_writers() > 0 ? "matched" : "none") << "  | "
-     << link::format_status(link_.snapshot());
-  return os.str();
-}
-
-void RobotAgent::print_summary() const {
-  const LoopStats st = loop_->stats();
-  YAML::Emitter out;
-  out.SetDoublePrecision(6);
-  out << YAML::BeginMap << YAML::Key << "robot_agent" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "session_id" << YAML::Value << session_id_;
-  out << YAML::Key << "loop" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "rate_hz" << YAML::Value << cfg_.base.loop.rate_hz;
-  out << YAML::Key << "cycles" << YAML::Value << st.cycles;
-  out << YAML::Key << "overruns" << YAML::Value << st.overruns;
-  out << YAML::Key << "lateness_us_p50" << YAML::Value << static_cast<double>(st.lateness_ns.quantile(0.5)) / 1e3;
-  out << YAML::Key << "lateness_us_p99" << YAML::Value << static_cast<double>(st.lateness_ns.quantile(0.99)) / 1e3;
-  out << YAML::Key << "lateness_us_max" << YAML::Value << static_cast<double>(st.lateness_ns.max()) / 1e3;
-  out << YAML::Key << "step_us_p99" << YAML::Value << static_cast<double>(st.step_ns.quantile(0.99)) / 1e3;
-  out << YAML::EndMap;
-  out << YAML::Key << "commands" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "session_id" << YAML::Value << rx_session_.load();
-  out << YAML::Key << "received_unique" << YAML::Value << rx_unique_.load();
-  out << YAML::Key << "first_seq" << YAML::Value << rx_first_seq_.load();
-  out << YAML::Key << "highest_seq" << YAML::Value << rx_highest_seq_.load();
-  out << YAML::Key << "used_by_loop" << YAML::Value << commands_used_.load();
-  out << YAML::EndMap;
-  out << YAML::Key << "link" << YAML::Value;
-  agent::emit_link_report(out, link_.report());
-  out << YAML::EndMap << YAML::EndMap;
-  std::printf("%s\n", out.c_str());
-  if (!options_.summary_file.empty()) {
-    std::ofstream f(options_.summary_file);
-    f << out.c_str() << "\n";
+// Status thread: the local e-stop input (file I/O never happens in the loop).
+void RobotAgent::poll_local_estop() {
+  const std::string& f = cfg_.devices.local_estop_file;
+  if (f.empty()) return;
+  std::error_code ec;
+  local_estop_.store(std::filesystem::exists(f, ec), std::memory_order_relaxed);
+  const std::string reset = f + ".reset";
+  if (std::filesystem::exists(reset, ec)) {
+    std::filesystem::remove(reset, ec);
+    local_reset_.store(true, std::memory_order_relaxed);
   }
 }
 
 int RobotAgent::run() {
-  const auto period_ns = static_cast<std::int64_t>(1e9 / cfg_.base.loop.rate_hz);
-  loop_ = std::make_unique<agent::LoopThread>(
-      period_ns, cfg_.base.realtime, [this](std::uint64_t c, std::int64_t d) { step(c, d); });
+  loop_ = std::make_unique<agent::LoopThread>(period_ns_, cfg_.base.realtime,
+                                              [this](std::uint64_t c, std::int64_t d) { step(c, d); });
   loop_->start();
   for (const auto& w : loop_->realtime_warnings()) std::fprintf(stderr, "robot_agent: warning: %s\n", w.c_str());
+  std::fprintf(stderr, "robot_agent: %s, %.0f Hz, session %016llx\n", devices_->description(),
+               cfg_.base.loop.rate_hz, static_cast<unsigned long long>(session_id_));
 
+  agent::SystemdNotifier notifier = agent::SystemdNotifier::from_environment();
+  agent::LoopProgressGate gate;
+  notifier.ready();
   agent::StatusPrinter status(!options_.quiet, 1.0);
-  const std::int64_t start = mono_now_ns();
   const int tick_ms = static_cast<int>(1000.0 / cfg_.base.loop.status_rate_hz);
+  RobotTelemetry t{};
+  std::string latch_error;
   for (;;) {
     const int sig = agent::wait_for_shutdown_signal(tick_ms);
     const std::int64_t now = mono_now_ns();
+    poll_local_estop();
     publish_link_stats();
-    status.update(status_line(), now);
+    telemetry_slot_.read(t);
+    SafetyTransition tr;
+    while (transitions_.pop(tr)) transition_log_.push_back(tr);
+    if (!latch_saver_->poll(t.latch, t.latch_version, &latch_error)) {
+      std::fprintf(stderr, "robot_agent: cannot save the e-stop latch: %s\n", latch_error.c_str());
+    }
+    if (gate.progressed(loop_->cycles())) notifier.watchdog();
+    const std::string line = status_line(t);
+    notifier.status(line);
+    status.update(line, now);
     if (sig != 0) break;
-    if (options_.duration_s > 0.0 && static_cast<double>(now - start) * 1e-9 >= options_.duration_s) break;
+    if (options_.duration_s > 0.0 && static_cast<double>(now - start_mono_ns_) * 1e-9 >= options_.duration_s) break;
   }
+  notifier.stopping();
   loop_->stop();
+  telemetry_slot_.read(t);
+  SafetyTransition tr;
+  while (transitions_.pop(tr)) transition_log_.push_back(tr);
+  latch_saver_->poll(t.latch, t.latch_version, &latch_error);
+  devices_->motors().disable();
   dds_.reset();  // no listener callbacks after this: the monitor's final summaries are exact
   link_.rx().refresh_arrival_summaries();
   link_.rx().refresh_use_summaries();
   status.finish();
-  print_summary();
-  return agent::kExitOk;
+  print_summary(t);
+  const auto state = static_cast<safety::SafetyState>(t.safety_state);
+  return state == safety::SafetyState::kFaulted || state == safety::SafetyState::kFallen ? agent::kExitSafetyStop
+                                                                                         : agent::kExitOk;
 }
 
 }  // namespace satyrr::robot

@@ -1,11 +1,34 @@
 #include "robot_config.hpp"
 
+#include <cmath>
+#include <filesystem>
+
 namespace satyrr::robot {
 
 RobotAgentConfig load_robot_agent_config(const std::string& path) {
   auto root = config::ConfigSection::load_file(path);
   RobotAgentConfig c;
   c.base = agent::parse_agent_base_config(root, 833.0);
+
+  std::filesystem::path model_path(root.string("model_file", "robot_model.yaml"));
+  if (model_path.is_relative()) model_path = std::filesystem::path(agent::config_dir_of(path)) / model_path;
+  c.model_file = model_path.lexically_normal().string();
+  auto model_root = config::ConfigSection::load_file(c.model_file);
+  c.model = control::parse_robot_model(model_root.section("model"));
+  c.control = control::parse_control_config(model_root.section("control"), c.model);
+  c.sim = sim::parse_sim_config(model_root.section("sim"), c.model);
+  model_root.finish();
+  if (std::abs(c.control.loop_period_s * c.base.loop.rate_hz - 1.0) > 1e-3) {
+    root.section("loop").fail("rate_hz", "must equal control.loop_rate_hz of " + c.model_file +
+                                             " (the gain is discretised at that period)");
+  }
+
+  auto devices = root.section("devices");
+  c.devices.sim_lock_step = devices.choice("sim_time", "lock_step", {"lock_step", "real_time"}) == "lock_step";
+  c.devices.local_estop_file = devices.string("local_estop_file", "");
+  devices.finish();
+  c.io = robot_io::parse_robot_io_config(root.section("io"));
+  c.safety = safety::parse_safety_config(root.section("safety"));
   root.finish();
   return c;
 }

@@ -13,7 +13,7 @@ TEST(AgentsLoopback, when_both_agents_run_10s_expect_at_least_99_5_percent_of_co
   const std::string dir = satyrr::testing::make_temp_dir("loopback");
   const std::string domain = std::to_string(SATYRR_TEST_DOMAIN_ID);
   ChildProcess robot(SATYRR_ROBOT_AGENT, {"-c", SATYRR_CONFIG_DIR "/robot.yaml", "--domain-id", domain,
-                                          "--duration", "14", "-q", "--summary-file", dir + "/robot.yaml"},
+                                          "--duration", "14", "-q", "--summary-file", dir + "/robot.yaml", "--state-dir", dir},
                      dir + "/robot");
   ChildProcess hmi(SATYRR_HMI_AGENT, {"-c", SATYRR_CONFIG_DIR "/hmi.yaml", "--domain-id", domain,
                                       "--duration", "12", "-q", "--summary-file", dir + "/hmi.yaml"},

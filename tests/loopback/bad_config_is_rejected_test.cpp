@@ -6,8 +6,10 @@
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <filesystem>
 #include <thread>
 
 #include "satyrr/testing/process.hpp"
@@ -26,14 +28,19 @@ class DiscoveryCounter : public fdds::DomainParticipantListener {
   std::atomic<int> count{0};
 };
 
-const char* kRobotBase =
-    "loop:\n"
-    "  rate_hz: 833\n"
-    "realtime:\n"
-    "  sched_fifo_priority: 0\n"
-    "dds:\n"
-    "  profiles_file: " SATYRR_PROFILES_FILE "\n"
-    "  participant_profile: satyrr_loopback\n";
+// A copy of deploy/config and deploy/dds in the test's folder: the bad configs sit beside
+// the real ones, so their relative paths (model file, profiles) resolve as in production.
+std::string copy_deploy_tree(const std::string& dir) {
+  namespace fs = std::filesystem;
+  fs::copy(SATYRR_CONFIG_DIR, dir + "/config", fs::copy_options::recursive);
+  fs::copy(fs::path(SATYRR_PROFILES_FILE).parent_path(), dir + "/dds", fs::copy_options::recursive);
+  return dir + "/config";
+}
+
+std::string base_config_of(const std::string& agent) {
+  return satyrr::testing::read_file(std::string(SATYRR_CONFIG_DIR) + (agent == SATYRR_ROBOT_AGENT ? "/robot.yaml" : "/hmi.yaml"));
+}
+int lines_of(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
 struct BadConfig {
   const char* name;
@@ -42,10 +49,9 @@ struct BadConfig {
   bool missing = false;
 };
 
-std::vector<BadConfig> bad_configs() {
-  const std::string base = kRobotBase;
+std::vector<BadConfig> bad_configs(const std::string& base) {
   return {
-      {"unknown_top_level_key", base + "bogus: 1\n", ":8: bogus: unknown key"},
+      {"unknown_top_level_key", base + "bogus: 1\n", ":" + std::to_string(lines_of(base) + 1) + ": bogus: unknown key"},
       {"unknown_nested_key", "loop:\n  rate_hz: 833\n  rate_hzz: 5\n", ":3: loop.rate_hzz: unknown key"},
       {"wrong_type", "loop:\n  rate_hz: fast\n", ":2: loop.rate_hz: must be a number"},
       {"negative_rate", "loop:\n  rate_hz: -5\n", ":2: loop.rate_hz: must be in"},
@@ -59,8 +65,8 @@ std::vector<BadConfig> bad_configs() {
       {"bad_boolean", "realtime:\n  lock_memory: maybe\n", ":2: realtime.lock_memory: must be true or false"},
       {"domain_out_of_range", "dds:\n  domain_id: -1\n", ":2: dds.domain_id: must be in [0, 232]"},
       {"missing_profiles_file", "dds:\n  profiles_file: /nonexistent/profiles.xml\n", ":2: dds.profiles_file: no such file"},
-      {"bad_peer_address", std::string("dds:\n  profiles_file: ") + SATYRR_PROFILES_FILE + "\n  initial_peers: [robot.local]\n",
-       ":3: dds.initial_peers: 'robot.local' is not an IPv4 address"},
+      {"bad_peer_address", "dds:\n  initial_peers: [robot.local]\n",
+       ":2: dds.initial_peers: 'robot.local' is not an IPv4 address"},
       {"missing_file", "", ": cannot open", true},
   };
 }
@@ -70,15 +76,15 @@ TEST(BadConfig, when_config_is_malformed_expect_exit_2_naming_file_line_and_key_
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   auto* participant = factory->create_participant(SATYRR_TEST_DOMAIN_ID, fdds::PARTICIPANT_QOS_DEFAULT, &watcher);
   ASSERT_NE(participant, nullptr);
-  const std::string dir = satyrr::testing::make_temp_dir("badcfg");
+  const std::string dir = copy_deploy_tree(satyrr::testing::make_temp_dir("badcfg"));
   const std::string domain = std::to_string(SATYRR_TEST_DOMAIN_ID);
 
-  for (const auto& bad : bad_configs()) {
-    for (const char* agent : {SATYRR_ROBOT_AGENT, SATYRR_HMI_AGENT}) {
+  for (const char* agent : {SATYRR_ROBOT_AGENT, SATYRR_HMI_AGENT}) {
+    for (const auto& bad : bad_configs(base_config_of(agent))) {
       SCOPED_TRACE(std::string(bad.name) + " / " + agent);
       const std::string path = dir + "/" + bad.name + ".yaml";
       if (!bad.missing) satyrr::testing::write_file(path, bad.text);
-      ChildProcess p(agent, {"-c", path, "--domain-id", domain, "--duration", "1", "-q"}, dir + "/" + bad.name);
+      ChildProcess p(agent, {"-c", path, "--domain-id", domain, "--duration", "1", "-q", "--state-dir", dir}, dir + "/" + bad.name);
       const auto rc = p.wait(20);
       ASSERT_TRUE(rc.has_value());
       EXPECT_EQ(*rc, 2) << p.stderr_text();
@@ -90,8 +96,8 @@ TEST(BadConfig, when_config_is_malformed_expect_exit_2_naming_file_line_and_key_
   EXPECT_EQ(watcher.count.load(), 0) << "a rejected agent created a DDS participant";
 
   // Positive control: the watcher does see an agent that starts.
-  satyrr::testing::write_file(dir + "/good.yaml", kRobotBase);
-  ChildProcess good(SATYRR_ROBOT_AGENT, {"-c", dir + "/good.yaml", "--domain-id", domain, "--duration", "1.5", "-q"},
+  ChildProcess good(SATYRR_ROBOT_AGENT, {"-c", dir + "/robot.yaml", "--domain-id", domain, "--duration", "1.5", "-q",
+                                         "--state-dir", dir},
                     dir + "/good");
   ASSERT_TRUE(good.wait(20).has_value());
   std::this_thread::sleep_for(std::chrono::milliseconds(300));

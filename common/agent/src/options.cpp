@@ -18,6 +18,7 @@ AgentOptions parse_agent_options(int argc, char** argv, const std::string& name,
   app.add_option("--duration", o.duration_s, "stop after this many seconds (0: run until SIGINT/SIGTERM)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--summary-file", o.summary_file, "also write the exit summary (YAML) to this file");
+  app.add_option("--state-dir", o.state_dir, "folder for persistent state such as the e-stop latch");
   app.add_flag("-q,--quiet", o.quiet, "no live status line");
   app.footer(
       "Exit status: 0 clean shutdown, 1 setup or runtime error, 2 bad command line or config\n"

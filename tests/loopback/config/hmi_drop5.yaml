@@ -1,5 +1,6 @@
-# TEST CONFIG: hmi_agent over UDPv4 loopback with 5 % of its sent DATA dropped in its own
-# transport (link-monitor loss test). Never use this on a robot.
+# TEST CONFIG: 5 % of the DATA this agent sends is dropped in its own transport
+# (link-monitor loss test). Never use this on a robot.
+# hmi_agent configuration: loopback on one machine with simulated hardware.
 loop:
   rate_hz: 1000           # the paper's HMI loop
   status_rate_hz: 5

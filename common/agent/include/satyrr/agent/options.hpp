@@ -10,6 +10,7 @@ struct AgentOptions {
   std::optional<int> domain_id;  // overrides dds.domain_id (tests give each their own)
   double duration_s = 0.0;       // 0: run until SIGINT/SIGTERM
   std::string summary_file;      // also write the exit summary (YAML) here
+  std::string state_dir;         // folder for persistent state (e-stop latch); overrides the config's
   bool quiet = false;            // no live status line
 };
 

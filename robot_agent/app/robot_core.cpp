@@ -1,0 +1,117 @@
+#include "robot_core.hpp"
+
+#include <cmath>
+
+namespace satyrr::robot {
+namespace {
+
+safety::CommandKind to_kind(CommandMode m) {
+  switch (m) {
+    case CommandMode::kVelocity: return safety::CommandKind::kVelocity;
+    case CommandMode::kAcceleration: return safety::CommandKind::kAcceleration;
+    default: return safety::CommandKind::kStop;
+  }
+}
+
+control::ReferenceMode to_reference_mode(CommandMode m) {
+  switch (m) {
+    case CommandMode::kVelocity: return control::ReferenceMode::kVelocity;
+    case CommandMode::kAcceleration: return control::ReferenceMode::kAcceleration;
+    default: return control::ReferenceMode::kStop;
+  }
+}
+
+constexpr std::uint32_t kMotorSilentBits = kMotorFaultNoReply;
+
+}  // namespace
+
+RobotCore::RobotCore(const control::ControlConfig& control, const safety::SafetyConfig& safety,
+                     safety::EstopLatch restored_latch, bool latch_store_corrupt)
+    : controller_(control),
+      supervisor_(safety, restored_latch, latch_store_corrupt),
+      // A fallen robot that has been stood up again (well inside the fall limit) gets a
+      // fresh controller; the supervisor still requires IDLE -> BALANCING -> arm.
+      upright_reset_pitch_rad_(0.25 * control.fall.pitch_limit_rad) {}
+
+void RobotCore::step(const RobotStepInput& in, RobotStepOutput& out) noexcept {
+  // 1. Safety, from this step's inputs and the controller's previous status.
+  safety::SafetyInput s;
+  s.now_mono_ns = in.now_mono_ns;
+  s.command.present = in.command_present;
+  if (in.command_present) {
+    const CommandSample& c = in.command;
+    s.command.age_s = static_cast<double>(in.now_mono_ns - c.receive_mono_ns) * 1e-9;
+    s.command.session_id = c.session_id;
+    s.command.seq = c.seq;
+    s.command.kind = to_kind(c.mode);
+    s.command.forward_velocity_mps = c.forward_velocity_mps;
+    s.command.yaw_rate_radps = c.yaw_rate_radps;
+    s.command.tilt_des_rad = c.tilt_des_rad;
+    s.command.tilt_des_rate_radps = c.tilt_des_rate_radps;
+    s.command.tilt_des_accel_radps2 = c.tilt_des_accel_radps2;
+    s.command.arm_request = c.arm_request;
+  }
+  s.link = in.link;
+  s.estop = in.estop;
+  for (std::size_t i = 0; i < kMotorCount; ++i) {
+    if (in.motors.motor_faults[i] & kMotorSilentBits) s.devices.motor_silent_mask |= 1U << i;
+  }
+  s.devices.can_bus_off = (in.motors.bus_faults & kBusFaultBusOff) != 0;
+  // Before the first IMU sample the controller is simply not ready (IDLE, motors damped);
+  // from then on a sample that stops coming is a stale-IMU fault.
+  s.devices.imu_age_s = last_status_.estimate.valid ? last_status_.estimate.imu_age_s : 0.0;
+  s.devices.torque_saturated = last_status_.wheel_torque_saturated || last_status_.hip_torque_saturated;
+  s.devices.speed_saturated = last_status_.speed_limited;
+  s.controller.ready = last_status_.estimate.valid && !last_status_.fallen;
+  s.controller.fallen = last_status_.fallen;
+  s.controller.measured_forward_speed_mps = last_status_.estimate.xd_mps;
+  supervisor_.step(s, out.safety);
+  const safety::SafetyOutput& so = out.safety;
+
+  // 2. The reference the controller may follow.
+  control::ReferenceCommand ref;
+  ref.valid = true;
+  if (so.commands_drive && in.command_present) {
+    const CommandSample& c = in.command;
+    ref.mode = to_reference_mode(c.mode);
+    ref.forward_velocity_mps = c.forward_velocity_mps;
+    ref.yaw_rate_radps = c.yaw_rate_radps;
+    ref.tilt_des_rad = c.tilt_des_rad;
+    ref.tilt_des_rate_radps = c.tilt_des_rate_radps;
+    ref.tilt_des_accel_radps2 = c.tilt_des_accel_radps2;
+  } else {
+    ref.mode = control::ReferenceMode::kStop;  // ramps the speed reference to zero
+  }
+  ref.speed_cap_mps = so.speed_cap_mps;
+
+  // 3. Balance.
+  control::ControlInput ci;
+  ci.motors = in.motors;
+  ci.imu = in.imu;
+  ci.command = ref;
+  ci.now_mono_ns = in.device_now_mono_ns;
+  ci.dt_s = in.dt_s;
+  control::ControlOutput co;
+  controller_.step(ci, co);
+  out.control = co.status;
+  out.motors = co.command;
+  out.controller_reset = false;
+
+  // 4. The supervisor's motor mode has the last word: damped, never limp.
+  if (so.motor_mode == safety::MotorMode::kDamped) {
+    for (auto& m : out.motors.motors) {
+      m = MotorCommand{};
+      m.kd_nm_s_per_rad = controller_.config().fall.damping_kd_nm_s_per_rad;
+    }
+    out.control.wheel_torque_nm = {0.0, 0.0};
+    out.control.hip_torque_nm = {0.0, 0.0};
+    if (so.state == safety::SafetyState::kIdle && co.status.fallen && co.status.estimate.valid &&
+        std::abs(co.status.estimate.pitch_rad) < upright_reset_pitch_rad_) {
+      controller_.reset();
+      out.controller_reset = true;
+    }
+  }
+  last_status_ = out.control;
+}
+
+}  // namespace satyrr::robot

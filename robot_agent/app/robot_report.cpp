@@ -1,0 +1,97 @@
+// robot_agent's status line and exit summary (status thread; allocation is fine here).
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "robot_agent.hpp"
+#include "satyrr/agent/link_publishing.hpp"
+#include "satyrr/link/link_format.hpp"
+
+namespace satyrr::robot {
+namespace {
+
+const char* state_name(std::uint32_t s) { return safety::to_string(static_cast<safety::SafetyState>(s)); }
+const char* reason_name(std::uint32_t r) { return safety::to_string(static_cast<safety::SafetyReason>(r)); }
+constexpr double kRadToDeg = 57.29577951308232;
+
+}  // namespace
+
+std::string RobotAgent::status_line(const RobotTelemetry& t) const {
+  std::ostringstream os;
+  os.setf(std::ios::fixed);
+  os.precision(2);
+  os << "robot " << state_name(t.safety_state) << " (" << reason_name(t.safety_reason) << ")  v "
+     << t.velocity_mps << "/" << t.velocity_des_mps << " m/s  x " << t.position_m << " m  pitch "
+     << t.pitch_rad * kRadToDeg << " deg  cmd rx " << rx_unique_.load() << "  overruns " << loop_->overruns()
+     << "  | " << link::format_status(link_.snapshot());
+  return os.str();
+}
+
+void RobotAgent::print_summary(const RobotTelemetry& t) const {
+  const LoopStats st = loop_->stats();
+  YAML::Emitter out;
+  out.SetDoublePrecision(6);
+  out << YAML::BeginMap << YAML::Key << "robot_agent" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "session_id" << YAML::Value << session_id_;
+  out << YAML::Key << "devices" << YAML::Value << devices_->description();
+  out << YAML::Key << "loop" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "rate_hz" << YAML::Value << cfg_.base.loop.rate_hz;
+  out << YAML::Key << "cycles" << YAML::Value << st.cycles;
+  out << YAML::Key << "overruns" << YAML::Value << st.overruns;
+  out << YAML::Key << "lateness_us_p50" << YAML::Value << static_cast<double>(st.lateness_ns.quantile(0.5)) / 1e3;
+  out << YAML::Key << "lateness_us_p99" << YAML::Value << static_cast<double>(st.lateness_ns.quantile(0.99)) / 1e3;
+  out << YAML::Key << "lateness_us_max" << YAML::Value << static_cast<double>(st.lateness_ns.max()) / 1e3;
+  out << YAML::Key << "step_us_p50" << YAML::Value << static_cast<double>(st.step_ns.quantile(0.5)) / 1e3;
+  out << YAML::Key << "step_us_p99" << YAML::Value << static_cast<double>(st.step_ns.quantile(0.99)) / 1e3;
+  out << YAML::EndMap;
+  out << YAML::Key << "commands" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "session_id" << YAML::Value << rx_session_.load();
+  out << YAML::Key << "received_unique" << YAML::Value << rx_unique_.load();
+  out << YAML::Key << "first_seq" << YAML::Value << rx_first_seq_.load();
+  out << YAML::Key << "highest_seq" << YAML::Value << rx_highest_seq_.load();
+  out << YAML::Key << "used_by_loop" << YAML::Value << commands_used_.load();
+  out << YAML::EndMap;
+  out << YAML::Key << "safety" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "state" << YAML::Value << state_name(t.safety_state);
+  out << YAML::Key << "reason" << YAML::Value << reason_name(t.safety_reason);
+  out << YAML::Key << "motors_damped" << YAML::Value << t.motors_damped;
+  out << YAML::Key << "controller_session_id" << YAML::Value << t.controller_session_id;
+  out << YAML::Key << "rejected_foreign_commands" << YAML::Value << t.rejected_foreign_commands;
+  out << YAML::Key << "device_fault_flags" << YAML::Value << t.device_faults;
+  out << YAML::Key << "estop_latched_hmi" << YAML::Value << t.latch.hmi;
+  out << YAML::Key << "estop_latched_local" << YAML::Value << t.latch.local;
+  out << YAML::Key << "transitions" << YAML::Value << YAML::BeginSeq;
+  for (const auto& tr : transition_log_) {
+    out << YAML::Flow << YAML::BeginMap;
+    out << YAML::Key << "t_s" << YAML::Value << static_cast<double>(tr.loop_time_ns) * 1e-9;
+    out << YAML::Key << "state" << YAML::Value << state_name(tr.state);
+    out << YAML::Key << "reason" << YAML::Value << reason_name(tr.reason);
+    out << YAML::Key << "velocity_mps" << YAML::Value << tr.velocity_mps;
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+  out << YAML::EndMap;
+  out << YAML::Key << "balance" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "max_abs_pitch_deg" << YAML::Value << t.max_abs_pitch_rad * kRadToDeg;
+  if (devices_->simulation() != nullptr) {
+    out << YAML::Key << "max_abs_true_pitch_deg" << YAML::Value << t.max_abs_true_pitch_rad * kRadToDeg;
+  }
+  out << YAML::Key << "fell" << YAML::Value << t.fell;
+  out << YAML::Key << "final_velocity_mps" << YAML::Value << t.velocity_mps;
+  out << YAML::Key << "distance_m" << YAML::Value << t.position_m;
+  out << YAML::Key << "final_yaw_rad" << YAML::Value << t.yaw_rad;
+  out << YAML::EndMap;
+  out << YAML::Key << "link" << YAML::Value;
+  agent::emit_link_report(out, link_.report());
+  out << YAML::EndMap << YAML::EndMap;
+  std::printf("%s\n", out.c_str());
+  if (!options_.summary_file.empty()) {
+    std::ofstream f(options_.summary_file);
+    f << out.c_str() << "\n";
+  }
+}
+
+}  // namespace satyrr::robot
