@@ -3,7 +3,7 @@
 # (Common.idl) is never written by two commands at once.
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
-set(idl_names Common TeleopCommand RobotState LinkStats ForceFeedback OperatorControl)
+set(idl_names Common TeleopCommand RobotState LinkStats ForceFeedback OperatorControl HmiState)
 set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/gen/satyrr_msgs)
 set(idl_files)
 set(gen_sources)

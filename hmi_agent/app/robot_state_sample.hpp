@@ -15,6 +15,8 @@ struct RobotStateSample {
   double pitch_rad = 0.0;
   double velocity_mps = 0.0;
   double position_m = 0.0;
+  std::uint64_t controller_session_id = 0;
+  bool motors_damped = true;
 };
 
 }  // namespace satyrr::hmi

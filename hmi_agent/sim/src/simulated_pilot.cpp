@@ -31,7 +31,7 @@ void SimulatedPilot::advance(double dt_s) noexcept {
   const Eigen::Vector2d mass(body_.torso_mass_kg, body_.twist_inertia_kgm2);
   const Eigen::Vector2d w(2.0 * std::numbers::pi * body_.lean_bandwidth_hz, 2.0 * std::numbers::pi * body_.twist_bandwidth_hz);
   for (int k = 0; k < n; ++k) {
-    const PilotTarget tgt = script_.target_at(t_s_);
+    const PilotTarget tgt = has_override_ ? override_ : script_.target_at(t_s_);
     on_plate_ = tgt.on_plate;
     const Eigen::Vector2d tau = device_tau();
     Eigen::Vector2d u = Eigen::Vector2d::Zero();

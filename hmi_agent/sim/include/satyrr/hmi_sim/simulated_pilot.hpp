@@ -43,6 +43,13 @@ class SimulatedPilot {
                  unsigned seed = 1);
 
   void set_actuator_forces(double left_n, double right_n) noexcept { force_ << left_n, right_n; }
+  // A live target (e.g. a simulated operator watching the robot) replaces the script while
+  // set; clear_target_override() returns to the script.
+  void set_target_override(const PilotTarget& target) noexcept {
+    override_ = target;
+    has_override_ = true;
+  }
+  void clear_target_override() noexcept { has_override_ = false; }
   void set_state(const Eigen::Vector2d& q, const Eigen::Vector2d& qdot) noexcept;
   void advance(double dt_s) noexcept;
   // Raw sensor values of the current state (stamped by the caller).
@@ -59,6 +66,8 @@ class SimulatedPilot {
   satyrr::hmi::HmiConfig config_;
   PilotBodyParams body_;
   PilotScript script_;
+  PilotTarget override_{};
+  bool has_override_ = false;
   satyrr::hmi::ForcePlate plate_;
   satyrr::hmi::TorsoKinematics kin_;
   std::mt19937 rng_;

@@ -1,0 +1,57 @@
+#include "operator_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace satyrr::hmi {
+namespace {
+
+constexpr double kGravity = 9.81;
+
+template <typename Map>
+double invert(const Map& map, double output) {
+  double lo = -map.input_max;
+  double hi = map.input_max;
+  if (output >= map(hi)) return hi;
+  if (output <= map(lo)) return lo;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (map(mid) < output ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace
+
+OperatorGoalConfig parse_operator_goal_config(config::ConfigSection s) {
+  OperatorGoalConfig c;
+  c.enabled = s.boolean("enabled", c.enabled);
+  c.distance_m = s.number("distance_m", c.distance_m, config::Range::closed(-50.0, 50.0));
+  c.cruise_speed_mps = s.number("cruise_speed_mps", c.cruise_speed_mps, config::Range::closed(0.05, 1.4));
+  c.approach_gain_per_s = s.number("approach_gain_per_s", c.approach_gain_per_s, config::Range::closed(0.05, 10.0));
+  c.speed_gain_per_s = s.number("speed_gain_per_s", c.speed_gain_per_s, config::Range::closed(0.05, 20.0));
+  c.arrive_tolerance_m = s.number("arrive_tolerance_m", c.arrive_tolerance_m, config::Range::closed(0.0, 1.0));
+  s.finish();
+  return c;
+}
+
+double invert_two_slope(const TwoSlopeMap& map, double output) { return invert(map, output); }
+double invert_tilt(const TiltMap& map, double output) { return invert(map, output); }
+
+double operator_lean_target_m(const OperatorGoalConfig& goal, const PilotProfile& pilot, const OperatorView& view) {
+  if (!goal.enabled || !view.robot_valid || !view.robot_driving) return 0.0;
+  const double left_m = goal.distance_m - view.position_m;
+  double v_des = std::clamp(goal.approach_gain_per_s * left_m, -goal.cruise_speed_mps, goal.cruise_speed_mps);
+  if (std::abs(left_m) < goal.arrive_tolerance_m) v_des = 0.0;
+  if (pilot.mapping == MappingMode::kVelocity) {
+    if (v_des == 0.0) return 0.0;
+    return invert_two_slope(pilot.velocity, v_des);
+  }
+  // Acceleration mapping: lean to ask for the acceleration that closes the speed error.
+  const double tilt_r = (goal.speed_gain_per_s * (v_des - view.velocity_mps)) / kGravity;
+  if (std::abs(left_m) < goal.arrive_tolerance_m && std::abs(view.velocity_mps) < 0.05) return 0.0;
+  const double theta_h = invert_tilt(pilot.tilt, tilt_r);
+  return pilot.pivot_height_m * std::tan(theta_h);
+}
+
+}  // namespace satyrr::hmi
