@@ -89,6 +89,42 @@ ConfigSection ConfigSection::load_file(const std::string& path) {
   return load_string(ss.str(), path);
 }
 
+ConfigSection ConfigSection::load_file(const std::string& path, const std::vector<std::string>& overrides) {
+  ConfigSection root = load_file(path);
+  for (const auto& o : overrides) {
+    const auto eq = o.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw ConfigError("--set " + o, 0, "", "an override must look like key.path=value");
+    }
+    const std::string key = o.substr(0, eq);
+    YAML::Node value;
+    try {
+      value = YAML::Load(o.substr(eq + 1));
+    } catch (const YAML::Exception& e) {
+      throw ConfigError("--set " + o, 0, key, "YAML syntax error: " + e.msg);
+    }
+    // Walk (and create) the mappings along the dotted path.
+    std::vector<YAML::Node> chain{root.node_};
+    std::size_t start = 0;
+    for (;;) {
+      const auto dot = key.find('.', start);
+      const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+      if (part.empty()) throw ConfigError("--set " + o, 0, key, "empty key in the path");
+      YAML::Node parent = chain.back();
+      if (!parent.IsMap() && !parent.IsNull()) {
+        throw ConfigError("--set " + o, 0, key, "'" + part + "' is under a value that is not a mapping");
+      }
+      if (dot == std::string::npos) {
+        parent[part] = value;
+        break;
+      }
+      chain.push_back(parent[part]);
+      start = dot + 1;
+    }
+  }
+  return root;
+}
+
 std::string ConfigSection::full_key(const std::string& key) const {
   return path_.empty() ? key : path_ + "." + key;
 }

@@ -14,8 +14,8 @@ std::string resolve(const std::string& dir, const std::string& p) {
 
 }  // namespace
 
-HmiAgentConfig load_hmi_agent_config(const std::string& path) {
-  auto root = config::ConfigSection::load_file(path);
+HmiAgentConfig load_hmi_agent_config(const std::string& path, const std::vector<std::string>& overrides) {
+  auto root = config::ConfigSection::load_file(path, overrides);
   const std::string dir = agent::config_dir_of(path);
   HmiAgentConfig c;
   c.base = agent::parse_agent_base_config(root, 1000.0);

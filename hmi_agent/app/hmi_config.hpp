@@ -1,6 +1,7 @@
 #pragma once
 // hmi_agent's configuration file (deploy/config/hmi.yaml).
 #include <string>
+#include <vector>
 
 #include "operator_model.hpp"
 #include "satyrr/agent/agent_config.hpp"
@@ -31,6 +32,6 @@ struct HmiAgentConfig {
 };
 
 // Throws config::ConfigError naming file, line and key.
-HmiAgentConfig load_hmi_agent_config(const std::string& path);
+HmiAgentConfig load_hmi_agent_config(const std::string& path, const std::vector<std::string>& overrides = {});
 
 }  // namespace satyrr::hmi

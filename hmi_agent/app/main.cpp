@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
 
   hmi::HmiAgentConfig cfg;
   try {
-    cfg = hmi::load_hmi_agent_config(options.config_path);
+    cfg = hmi::load_hmi_agent_config(options.config_path, options.overrides);
     if (options.domain_id) cfg.base.dds.domain_id = *options.domain_id;
   } catch (const config::ConfigError& e) {
     std::fprintf(stderr, "hmi_agent: config error: %s\n", e.what());

@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
 
   robot::RobotAgentConfig cfg;
   try {
-    cfg = robot::load_robot_agent_config(options.config_path);
+    cfg = robot::load_robot_agent_config(options.config_path, options.overrides);
     if (options.domain_id) cfg.base.dds.domain_id = *options.domain_id;
   } catch (const config::ConfigError& e) {
     std::fprintf(stderr, "robot_agent: config error: %s\n", e.what());

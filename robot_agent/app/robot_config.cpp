@@ -5,8 +5,8 @@
 
 namespace satyrr::robot {
 
-RobotAgentConfig load_robot_agent_config(const std::string& path) {
-  auto root = config::ConfigSection::load_file(path);
+RobotAgentConfig load_robot_agent_config(const std::string& path, const std::vector<std::string>& overrides) {
+  auto root = config::ConfigSection::load_file(path, overrides);
   RobotAgentConfig c;
   c.base = agent::parse_agent_base_config(root, 833.0);
 

@@ -3,6 +3,7 @@
 // the robot model + controller + plant simulation (`model_file`, default robot_model.yaml),
 // the devices (`io`), and the safety supervisor (`safety`).
 #include <string>
+#include <vector>
 
 #include "satyrr/agent/agent_config.hpp"
 #include "satyrr/robot/control/control_config.hpp"
@@ -32,6 +33,6 @@ struct RobotAgentConfig {
 };
 
 // Throws config::ConfigError naming file, line and key.
-RobotAgentConfig load_robot_agent_config(const std::string& path);
+RobotAgentConfig load_robot_agent_config(const std::string& path, const std::vector<std::string>& overrides = {});
 
 }  // namespace satyrr::robot

@@ -19,6 +19,7 @@ AgentOptions parse_agent_options(int argc, char** argv, const std::string& name,
       ->check(CLI::NonNegativeNumber);
   app.add_option("--summary-file", o.summary_file, "also write the exit summary (YAML) to this file");
   app.add_option("--state-dir", o.state_dir, "folder for persistent state such as the e-stop latch");
+  app.add_option("--set", o.overrides, "override a config value: key.path=value (YAML), repeatable");
   app.add_flag("-q,--quiet", o.quiet, "no live status line");
   app.footer(
       "Exit status: 0 clean shutdown, 1 setup or runtime error, 2 bad command line or config\n"

@@ -54,6 +54,10 @@ class ConfigSection {
   // are ConfigErrors.
   static ConfigSection load_file(const std::string& path);
   static ConfigSection load_string(const std::string& text, const std::string& name);
+  // As load_file, then applies command-line overrides "a.b.c=value" (value in YAML syntax,
+  // e.g. "goal.enabled=false", "realtime.cpu_affinity=[1]"); a malformed override is a
+  // ConfigError naming it. Overridden keys are validated like any other.
+  static ConfigSection load_file(const std::string& path, const std::vector<std::string>& overrides);
 
   // Child mapping. An absent key gives an empty section (all defaults).
   ConfigSection section(const std::string& key);

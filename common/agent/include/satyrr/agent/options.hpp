@@ -2,6 +2,7 @@
 // Command line shared by both agents.
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace satyrr::agent {
 
@@ -11,6 +12,7 @@ struct AgentOptions {
   double duration_s = 0.0;       // 0: run until SIGINT/SIGTERM
   std::string summary_file;      // also write the exit summary (YAML) here
   std::string state_dir;         // folder for persistent state (e-stop latch); overrides the config's
+  std::vector<std::string> overrides;  // --set key.path=value (applied to the config file)
   bool quiet = false;            // no live status line
 };
 
