@@ -5,7 +5,10 @@ can:
   master_id: 0             # the firmware's CAN_MASTER: replies arrive on this id
   max_utilisation: 0.9     # 4 motors x 250 bits x 833 Hz = 83 % of 1 Mbit/s (worst-case stuffing)
 motors:
-  backend: real            # real | sim
+  # real: SocketCAN on can.interface | sim_can: simulated Mini Cheetah firmware answering
+  # real frames on the in-process virtual bus (satyrr::robot_sim_io) | sim_plant: the plant
+  # simulation directly, no frames
+  backend: real
   cycle_rate_hz: 833
   reply_deadline_s: 0.0008 # 4 commands + 4 replies take ~0.8-1.0 ms of bus time
   fault_after_missed: 3    # consecutive cycles without a reply before kMotorFaultNoReply (1..3)
@@ -23,7 +26,9 @@ motors:
     - {name: wheel_right, can_id: 4, direction: -1, offset_rad: 0.0,
        ranges: {position_max_rad: 12.5, velocity_max_radps: 65, kp_max_nm_per_rad: 500, kd_max_nm_s_per_rad: 5, torque_max_nm: 18}}
 imu:
-  backend: real            # real | sim
+  # real: VN-100 on the serial port | sim_packets: simulated VN-100 binary packets through
+  # the same parser (satyrr::robot_sim_io) | sim_plant: the plant simulation directly
+  backend: real
   port: /dev/ttyUSB0
   baud: 921600             # a 38-byte packet at 200 Hz needs 76 kbit/s; 921600 keeps latency ~0.4 ms per packet
   stale_after_s: 0.02

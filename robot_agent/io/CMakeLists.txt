@@ -1,5 +1,6 @@
 # satyrr::robot_io — Mini Cheetah codec, SocketCAN bus, motor manager, VN-100 parser and
-# serial backend, and the frame-level simulated devices. Pure codecs/parsers have no
+# serial backend, and the simulated Mini Cheetah firmware (the frame-level simulated
+# devices over the plant are satyrr::robot_sim_io, robot_agent/sim_io). Pure codecs/parsers have no
 # sockets or clocks; the backends sit at the edges.
 add_library(satyrr_robot_io STATIC
   src/mini_cheetah_codec.cpp
@@ -11,6 +12,7 @@ add_library(satyrr_robot_io STATIC
   src/sim_mini_cheetah_firmware.cpp
   src/robot_io_config.cpp
   src/serial_port.cpp
+  src/vn100_imu_sample.cpp
   src/vn100_serial_imu.cpp)
 target_include_directories(satyrr_robot_io PUBLIC include)
 target_link_libraries(satyrr_robot_io PUBLIC satyrr::common satyrr::robot_devices PRIVATE satyrr::warnings)

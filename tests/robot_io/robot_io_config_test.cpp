@@ -14,7 +14,8 @@ TEST(RobotIoConfig, when_deployed_file_parsed_expect_classic_ranges_and_ids) {
   EXPECT_EQ(c.motors.motors[0].ranges.torque_max_nm, 18.0);
   EXPECT_EQ(c.imu.baud, 921600);
   EXPECT_EQ(c.imu.port, "/dev/ttyUSB0");
-  EXPECT_EQ(c.motors_backend, DeviceBackend::kReal);
+  EXPECT_EQ(c.motors_backend, MotorBackend::kReal);
+  EXPECT_EQ(c.imu.backend, ImuBackend::kReal);
 }
 
 TEST(RobotIoConfig, when_can_ids_repeat_expect_error_naming_key) {
@@ -52,4 +53,23 @@ TEST(RobotIoConfig, when_unknown_key_or_bad_baud_expect_error) {
   EXPECT_THROW(parse_robot_io_config(ConfigSection::load_string("imu: {baud: 1000}\nmotors: {channels: [{}, {}, {}, {}]}\n", "t.yaml")),
                ConfigError);
   EXPECT_THROW(parse_robot_io_config(ConfigSection::load_string("can: {interfcae: can1}\n", "t.yaml")), ConfigError);
+}
+
+TEST(RobotIoConfig, when_backends_named_expect_each_device_gets_its_own) {
+  const std::string channels = "  channels: [{name: hip_left}, {name: hip_right}, {name: wheel_left}, {name: wheel_right}]\n";
+  auto parse = [&](const std::string& motors, const std::string& imu) {
+    return parse_robot_io_config(ConfigSection::load_string(
+        "motors:\n  backend: " + motors + "\n" + channels + "imu: {backend: " + imu + "}\n", "t.yaml"));
+  };
+  const auto a = parse("sim_can", "sim_packets");
+  EXPECT_EQ(a.motors_backend, MotorBackend::kSimCan);
+  EXPECT_EQ(a.imu.backend, ImuBackend::kSimPackets);
+  const auto b = parse("sim_plant", "sim_plant");
+  EXPECT_EQ(b.motors_backend, MotorBackend::kSimPlant);
+  EXPECT_EQ(b.imu.backend, ImuBackend::kSimPlant);
+  const auto c = parse("real", "real");
+  EXPECT_EQ(c.motors_backend, MotorBackend::kReal);
+  EXPECT_EQ(c.imu.backend, ImuBackend::kReal);
+  EXPECT_THROW(parse("sim", "real"), ConfigError) << "the old name 'sim' is ambiguous: refused";
+  EXPECT_THROW(parse("real", "sim_can"), ConfigError) << "sim_can is a motor backend, not an IMU one";
 }

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "satyrr/common/clock.hpp"
 #include "satyrr/robot_io/can_budget.hpp"
 
 namespace satyrr::robot_io {
@@ -68,7 +67,7 @@ bool MiniCheetahMotorSet::exchange(std::size_t i, const CanFrame& frame, std::in
                                    MotorReply& reply) noexcept {
   if (bus_.send(frame) != CanIoStatus::kOk) return false;
   ++stats_[i].commands_sent;
-  const std::int64_t deadline = mono_now_ns() + timeout_ns;
+  const std::int64_t deadline = bus_.now_mono_ns() + timeout_ns;
   CanFrame in;
   while (bus_.receive(in, deadline) == CanIoStatus::kOk) {
     if (motor_of(in) != static_cast<int>(i)) {
@@ -87,7 +86,7 @@ bool MiniCheetahMotorSet::exchange(std::size_t i, const CanFrame& frame, std::in
 
 void MiniCheetahMotorSet::enable() {
   const std::int64_t timeout = to_ns_i(config_.enable_reply_timeout_s);
-  drain(mono_now_ns());
+  drain(bus_.now_mono_ns());
   for (std::size_t i = 0; i < kMotorCount; ++i) {
     const auto& m = config_.motors[i];
     MotorReply reply;

@@ -10,8 +10,13 @@ using config::ConfigSection;
 using config::Range;
 
 namespace {
-DeviceBackend backend(ConfigSection& s) {
-  return s.choice("backend", "real", {"real", "sim"}) == "sim" ? DeviceBackend::kSim : DeviceBackend::kReal;
+MotorBackend motor_backend(ConfigSection& s) {
+  const std::string b = s.choice("backend", "real", {"real", "sim_can", "sim_plant"});
+  return b == "sim_can" ? MotorBackend::kSimCan : b == "sim_plant" ? MotorBackend::kSimPlant : MotorBackend::kReal;
+}
+ImuBackend imu_backend(ConfigSection& s) {
+  const std::string b = s.choice("backend", "real", {"real", "sim_packets", "sim_plant"});
+  return b == "sim_packets" ? ImuBackend::kSimPackets : b == "sim_plant" ? ImuBackend::kSimPlant : ImuBackend::kReal;
 }
 double sign(ConfigSection& s, const std::string& key) {
   const double v = s.number(key, 1.0);
@@ -42,7 +47,7 @@ RobotIoConfig parse_robot_io_config(ConfigSection s) {
   can.finish();
 
   auto motors = s.section("motors");
-  c.motors_backend = backend(motors);
+  c.motors_backend = motor_backend(motors);
   m.cycle_rate_hz = motors.number("cycle_rate_hz", 833.0, Range::positive());
   m.reply_deadline_s = motors.number("reply_deadline_s", 0.0008, Range::positive());
   m.fault_after_missed = static_cast<int>(motors.integer("fault_after_missed", 3, 1, 3));
@@ -79,7 +84,7 @@ RobotIoConfig parse_robot_io_config(ConfigSection s) {
   motors.finish();
 
   auto imu = s.section("imu");
-  c.imu.backend = backend(imu);
+  c.imu.backend = imu_backend(imu);
   c.imu.port = imu.string("port", c.imu.port);
   c.imu.baud = static_cast<int>(imu.integer("baud", 921600, 9600, 921600));
   switch (c.imu.baud) {

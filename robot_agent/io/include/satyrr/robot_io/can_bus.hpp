@@ -4,6 +4,7 @@
 // Everything here is called inside the loop: no allocation, lock, log or throw.
 #include <cstdint>
 
+#include "satyrr/common/clock.hpp"
 #include "satyrr/robot/motor_set.hpp"
 #include "satyrr/robot_io/can_frame.hpp"
 
@@ -28,6 +29,10 @@ class CanBus {
   // robot::BusFault bits seen since the last clear.
   virtual std::uint32_t bus_faults() const noexcept = 0;
   virtual void clear_bus_faults() noexcept = 0;
+  // The time base receive() deadlines are in: CLOCK_MONOTONIC for real buses, simulated
+  // time for the in-process VirtualCanBus. The motor manager's enable / disable exchanges
+  // take their deadlines from here; cycle() uses the `now` it is given.
+  virtual std::int64_t now_mono_ns() const noexcept { return mono_now_ns(); }
 };
 
 }  // namespace satyrr::robot_io

@@ -1,7 +1,11 @@
 #pragma once
 // Robot hardware I/O configuration (deploy/config/robot_io.yaml): CAN bus, per-motor CAN
 // ids, ranges and mapping, motor manager timing, IMU port, and the backend choice
-// (real | sim) per device. parse_robot_io_config validates ranges and cross-field
+// per device:
+//   motors.backend: real (SocketCAN) | sim_can (Mini Cheetah frames on the in-process
+//                   VirtualCanBus, satyrr::robot_sim_io) | sim_plant (sim::SimMotorSet)
+//   imu.backend:    real (serial VN-100) | sim_packets (VN-100 binary packets into the
+//                   parser, satyrr::robot_sim_io) | sim_plant (sim::SimImu) parse_robot_io_config validates ranges and cross-field
 // consistency (unique ids, the CAN budget, reply deadline shorter than a cycle) and throws
 // config::ConfigError naming file:line: key.
 #include <string>
@@ -11,10 +15,11 @@
 
 namespace satyrr::robot_io {
 
-enum class DeviceBackend : std::uint8_t { kReal, kSim };
+enum class MotorBackend : std::uint8_t { kReal, kSimCan, kSimPlant };
+enum class ImuBackend : std::uint8_t { kReal, kSimPackets, kSimPlant };
 
 struct ImuConfig {
-  DeviceBackend backend = DeviceBackend::kReal;
+  ImuBackend backend = ImuBackend::kReal;
   std::string port = "/dev/ttyUSB0";
   int baud = 921600;              // VN-100 default 115200; 921600 leaves room for 200 Hz + more fields
   double stale_after_s = 0.02;    // 4 samples at 200 Hz: degraded
@@ -25,7 +30,7 @@ struct ImuConfig {
 };
 
 struct RobotIoConfig {
-  DeviceBackend motors_backend = DeviceBackend::kReal;
+  MotorBackend motors_backend = MotorBackend::kReal;
   MotorManagerConfig motors;
   ImuConfig imu;
 };

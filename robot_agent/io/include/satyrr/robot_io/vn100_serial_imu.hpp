@@ -1,7 +1,7 @@
 #pragma once
 // robot::Imu over a VN-100 on a serial port: each poll() reads what the port has, feeds
-// the parser and maps the newest packet to an ImuSample using the mounting in ImuConfig
-// (pitch = pitch_sign * VN pitch in rad, pitch rate = sign * angular rate[axis]).
+// the parser and maps the newest packet to an ImuSample with accept_vn100_packet
+// (vn100_imu_sample.hpp: the mapping the simulated packet IMU shares).
 // The sample is stamped with the poll time of the read that completed it; poll() returns
 // kDegraded when the newest sample is older than stale_after_s, kFault after fault_after_s
 // (or before any sample).
@@ -10,14 +10,10 @@
 #include "satyrr/robot/imu.hpp"
 #include "satyrr/robot_io/robot_io_config.hpp"
 #include "satyrr/robot_io/serial_port.hpp"
+#include "satyrr/robot_io/vn100_imu_sample.hpp"
 #include "satyrr/robot_io/vn100_parser.hpp"
 
 namespace satyrr::robot_io {
-
-// Maps one packet to the robot's sample (pure).
-void to_imu_sample(const Vn100Packet& p, const ImuConfig& mounting, robot::ImuSample& out);
-// Age-based status of the newest sample (pure).
-robot::DeviceStatus imu_status(const robot::ImuSample& s, std::int64_t now_mono_ns, const ImuConfig& c);
 
 class Vn100SerialImu final : public robot::Imu {
  public:
