@@ -1,0 +1,32 @@
+#include "satyrr/robot_sim_io/frame_level_sim_devices.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace satyrr::robot_sim_io {
+
+namespace {
+const SimBusConfig& checked(const SimBusConfig& bus, const robot_io::RobotIoConfig& io) {
+  if (2.0 * bus.latency_s >= io.motors.reply_deadline_s) {
+    throw std::invalid_argument("simulated CAN bus: round trip 2 x latency_s = " + std::to_string(2.0 * bus.latency_s) +
+                                " s misses motors.reply_deadline_s = " + std::to_string(io.motors.reply_deadline_s) +
+                                " s on every cycle");
+  }
+  return bus;
+}
+}  // namespace
+
+FrameLevelSimDevices::FrameLevelSimDevices(const robot_io::RobotIoConfig& io, const SimBusConfig& bus,
+                                           robot::sim::SimulatedRobot& robot)
+    : robot_(robot),
+      joints_(robot, io.motors.motors),
+      bus_(joints_, joints_, io.motors, checked(bus, io)),
+      motors_(bus_, io.motors),
+      imu_(robot.imu(), io.imu, bus.imu, bus.seed) {}
+
+void FrameLevelSimDevices::tick(double period_s) noexcept {
+  bus_.service(robot_.now_mono_ns());
+  robot_.tick(period_s);
+}
+
+}  // namespace satyrr::robot_sim_io
