@@ -58,7 +58,8 @@ class FrameLevelLoop {
     dev_.motors().enable();
   }
 
-  // One loop step; false when a per-cycle invariant of the bus broke (see frames_ok()).
+  // One loop step in the agent's order; counts cycles that broke "one command, at most one
+  // reply per motor" in frame_count_violations().
   robot::DeviceStatus step(const sc::ReferenceCommand& command) {
     const std::int64_t now = robot_.now_mono_ns();
     const sio::VirtualBusStats before = dev_.bus().stats();
