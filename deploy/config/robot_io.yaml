@@ -7,7 +7,7 @@ can:
 motors:
   # real: SocketCAN on can.interface | sim_can: simulated Mini Cheetah firmware answering
   # real frames on the in-process virtual bus (satyrr::robot_sim_io) | sim_plant: the plant
-  # simulation directly, no frames
+  # simulation directly, no frames (sim: former name of sim_plant)
   backend: real
   cycle_rate_hz: 833
   reply_deadline_s: 0.0008 # 4 commands + 4 replies take ~0.8-1.0 ms of bus time
@@ -27,7 +27,7 @@ motors:
        ranges: {position_max_rad: 12.5, velocity_max_radps: 65, kp_max_nm_per_rad: 500, kd_max_nm_s_per_rad: 5, torque_max_nm: 18}}
 imu:
   # real: VN-100 on the serial port | sim_packets: simulated VN-100 binary packets through
-  # the same parser (satyrr::robot_sim_io) | sim_plant: the plant simulation directly
+  # the same parser (satyrr::robot_sim_io) | sim_plant: the plant simulation directly (or sim)
   backend: real
   port: /dev/ttyUSB0
   baud: 921600             # a 38-byte packet at 200 Hz needs 76 kbit/s; 921600 keeps latency ~0.4 ms per packet

@@ -14,8 +14,8 @@ TEST(RobotIoConfig, when_deployed_file_parsed_expect_classic_ranges_and_ids) {
   EXPECT_EQ(c.motors.motors[0].ranges.torque_max_nm, 18.0);
   EXPECT_EQ(c.imu.baud, 921600);
   EXPECT_EQ(c.imu.port, "/dev/ttyUSB0");
-  EXPECT_EQ(c.motors_backend, MotorBackend::kReal);
-  EXPECT_EQ(c.imu.backend, ImuBackend::kReal);
+  EXPECT_EQ(c.motors_backend, DeviceBackend::kReal);
+  EXPECT_EQ(c.imu.backend, DeviceBackend::kReal);
 }
 
 TEST(RobotIoConfig, when_can_ids_repeat_expect_error_naming_key) {
@@ -62,14 +62,17 @@ TEST(RobotIoConfig, when_backends_named_expect_each_device_gets_its_own) {
         "motors:\n  backend: " + motors + "\n" + channels + "imu: {backend: " + imu + "}\n", "t.yaml"));
   };
   const auto a = parse("sim_can", "sim_packets");
-  EXPECT_EQ(a.motors_backend, MotorBackend::kSimCan);
-  EXPECT_EQ(a.imu.backend, ImuBackend::kSimPackets);
+  EXPECT_EQ(a.motors_backend, DeviceBackend::kSimCan);
+  EXPECT_EQ(a.imu.backend, DeviceBackend::kSimPackets);
   const auto b = parse("sim_plant", "sim_plant");
-  EXPECT_EQ(b.motors_backend, MotorBackend::kSimPlant);
-  EXPECT_EQ(b.imu.backend, ImuBackend::kSimPlant);
+  EXPECT_EQ(b.motors_backend, DeviceBackend::kSimPlant);
+  EXPECT_EQ(b.imu.backend, DeviceBackend::kSimPlant);
   const auto c = parse("real", "real");
-  EXPECT_EQ(c.motors_backend, MotorBackend::kReal);
-  EXPECT_EQ(c.imu.backend, ImuBackend::kReal);
-  EXPECT_THROW(parse("sim", "real"), ConfigError) << "the old name 'sim' is ambiguous: refused";
+  EXPECT_EQ(c.motors_backend, DeviceBackend::kReal);
+  EXPECT_EQ(c.imu.backend, DeviceBackend::kReal);
+  const auto d = parse("sim", "sim");
+  EXPECT_EQ(d.motors_backend, DeviceBackend::kSimPlant) << "sim: the former name of sim_plant";
+  EXPECT_EQ(d.imu.backend, DeviceBackend::kSimPlant);
+  EXPECT_THROW(parse("sim_packets", "real"), ConfigError) << "sim_packets is an IMU backend, not a motor one";
   EXPECT_THROW(parse("real", "sim_can"), ConfigError) << "sim_can is a motor backend, not an IMU one";
 }

@@ -10,13 +10,15 @@ using config::ConfigSection;
 using config::Range;
 
 namespace {
-MotorBackend motor_backend(ConfigSection& s) {
-  const std::string b = s.choice("backend", "real", {"real", "sim_can", "sim_plant"});
-  return b == "sim_can" ? MotorBackend::kSimCan : b == "sim_plant" ? MotorBackend::kSimPlant : MotorBackend::kReal;
+DeviceBackend motor_backend(ConfigSection& s) {
+  const std::string b = s.choice("backend", "real", {"real", "sim_can", "sim_plant", "sim"});
+  if (b == "sim_can") return DeviceBackend::kSimCan;
+  return b == "real" ? DeviceBackend::kReal : DeviceBackend::kSimPlant;
 }
-ImuBackend imu_backend(ConfigSection& s) {
-  const std::string b = s.choice("backend", "real", {"real", "sim_packets", "sim_plant"});
-  return b == "sim_packets" ? ImuBackend::kSimPackets : b == "sim_plant" ? ImuBackend::kSimPlant : ImuBackend::kReal;
+DeviceBackend imu_backend(ConfigSection& s) {
+  const std::string b = s.choice("backend", "real", {"real", "sim_packets", "sim_plant", "sim"});
+  if (b == "sim_packets") return DeviceBackend::kSimPackets;
+  return b == "real" ? DeviceBackend::kReal : DeviceBackend::kSimPlant;
 }
 double sign(ConfigSection& s, const std::string& key) {
   const double v = s.number(key, 1.0);

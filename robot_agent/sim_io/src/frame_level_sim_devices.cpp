@@ -29,4 +29,9 @@ void FrameLevelSimDevices::tick(double period_s) noexcept {
   robot_.tick(period_s);
 }
 
+void FrameLevelSimDevices::tick_ns(std::int64_t period_ns) noexcept {
+  bus_.service(robot_.now_mono_ns());
+  robot_.tick_ns(period_ns);
+}
+
 }  // namespace satyrr::robot_sim_io

@@ -5,7 +5,8 @@
 //   motors.backend: real (SocketCAN) | sim_can (Mini Cheetah frames on the in-process
 //                   VirtualCanBus, satyrr::robot_sim_io) | sim_plant (sim::SimMotorSet)
 //   imu.backend:    real (serial VN-100) | sim_packets (VN-100 binary packets into the
-//                   parser, satyrr::robot_sim_io) | sim_plant (sim::SimImu) parse_robot_io_config validates ranges and cross-field
+//                   parser, satyrr::robot_sim_io) | sim_plant (sim::SimImu)
+//   (sim: the former name of sim_plant, accepted for both) parse_robot_io_config validates ranges and cross-field
 // consistency (unique ids, the CAN budget, reply deadline shorter than a cycle) and throws
 // config::ConfigError naming file:line: key.
 #include <string>
@@ -15,11 +16,12 @@
 
 namespace satyrr::robot_io {
 
-enum class MotorBackend : std::uint8_t { kReal, kSimCan, kSimPlant };
-enum class ImuBackend : std::uint8_t { kReal, kSimPackets, kSimPlant };
+// One enum for both devices; the parser accepts per device only its own names.
+// `sim` (and kSim) is the former name of sim_plant, still accepted.
+enum class DeviceBackend : std::uint8_t { kReal, kSimPlant, kSimCan, kSimPackets, kSim = kSimPlant };
 
 struct ImuConfig {
-  ImuBackend backend = ImuBackend::kReal;
+  DeviceBackend backend = DeviceBackend::kReal;
   std::string port = "/dev/ttyUSB0";
   int baud = 921600;              // VN-100 default 115200; 921600 leaves room for 200 Hz + more fields
   double stale_after_s = 0.02;    // 4 samples at 200 Hz: degraded
@@ -30,7 +32,7 @@ struct ImuConfig {
 };
 
 struct RobotIoConfig {
-  MotorBackend motors_backend = MotorBackend::kReal;
+  DeviceBackend motors_backend = DeviceBackend::kReal;
   MotorManagerConfig motors;
   ImuConfig imu;
 };

@@ -41,6 +41,7 @@ class FrameLevelSimDevices {
   robot::MotorSet& motors() { return motors_; }
   robot::Imu& imu() { return imu_; }
   void tick(double period_s) noexcept;
+  void tick_ns(std::int64_t period_ns) noexcept;  // = bus().service(now) + robot.tick_ns()
 
   // For tests, fault injection and diagnostics.
   robot_io::MiniCheetahMotorSet& motor_manager() { return motors_; }
