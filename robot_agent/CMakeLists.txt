@@ -8,6 +8,7 @@ add_subdirectory(io)
 add_subdirectory(sim_motors)
 add_subdirectory(control)
 add_subdirectory(sim)
+add_subdirectory(sim_io)
 add_subdirectory(safety)
 
 # The agent: a pure step (robot_core) over the control and safety cores, devices chosen by

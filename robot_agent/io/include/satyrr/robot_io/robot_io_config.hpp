@@ -1,7 +1,12 @@
 #pragma once
 // Robot hardware I/O configuration (deploy/config/robot_io.yaml): CAN bus, per-motor CAN
 // ids, ranges and mapping, motor manager timing, IMU port, and the backend choice
-// (real | sim) per device. parse_robot_io_config validates ranges and cross-field
+// per device:
+//   motors.backend: real (SocketCAN) | sim_can (Mini Cheetah frames on the in-process
+//                   VirtualCanBus, satyrr::robot_sim_io) | sim_plant (sim::SimMotorSet)
+//   imu.backend:    real (serial VN-100) | sim_packets (VN-100 binary packets into the
+//                   parser, satyrr::robot_sim_io) | sim_plant (sim::SimImu)
+//   (sim: the former name of sim_plant, accepted for both) parse_robot_io_config validates ranges and cross-field
 // consistency (unique ids, the CAN budget, reply deadline shorter than a cycle) and throws
 // config::ConfigError naming file:line: key.
 #include <string>
@@ -11,7 +16,9 @@
 
 namespace satyrr::robot_io {
 
-enum class DeviceBackend : std::uint8_t { kReal, kSim };
+// One enum for both devices; the parser accepts per device only its own names.
+// `sim` (and kSim) is the former name of sim_plant, still accepted.
+enum class DeviceBackend : std::uint8_t { kReal, kSimPlant, kSimCan, kSimPackets, kSim = kSimPlant };
 
 struct ImuConfig {
   DeviceBackend backend = DeviceBackend::kReal;
