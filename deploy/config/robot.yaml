@@ -21,7 +21,9 @@ model_file: robot_model.yaml
 devices:
   sim_time: lock_step        # simulated plant: exactly one loop period per step
   local_estop_file: ""       # e.g. /run/satyrr/estop: e-stop asserted while it exists
-# Devices: motors and IMU backends (real | sim), CAN ids and ranges, IMU port.
+# Devices. Backends: motors real | sim_can | sim_plant, IMU real | sim_packets | sim_plant.
+# The demo runs the plant behind real Mini Cheetah CAN frames (the real motor manager over
+# a virtual bus) and real VN-100 binary packets (the real parser): the frame level.
 io:
   can:
     interface: can0          # vcan0 with satyrr_sim_motors
@@ -29,7 +31,7 @@ io:
     master_id: 0             # the firmware's CAN_MASTER: replies arrive on this id
     max_utilisation: 0.9     # 4 motors x 250 bits x 833 Hz = 83 % of 1 Mbit/s (worst-case stuffing)
   motors:
-    backend: sim             # real | sim
+    backend: sim_can
     cycle_rate_hz: 833
     reply_deadline_s: 0.0008 # 4 commands + 4 replies take ~0.8-1.0 ms of bus time
     fault_after_missed: 3    # consecutive cycles without a reply before kMotorFaultNoReply (1..3)
@@ -37,17 +39,19 @@ io:
     enable_attempts: 3
     zero_on_enable: false    # set-zero only with the robot held in its zero pose, at standstill
     zero_max_speed_radps: 0.05
-    channels:                # robot::Motor order; ranges are the firmware build's (classic shown)
+    channels:                # robot::Motor order; ranges are the firmware build's. Wheels: a
+                           # build with P_MAX 95.5 rad (+-15 turns, 5.7 m of travel); with the
+                           # classic 12.5 rad the wheel angle saturates after 0.75 m.
       - {name: hip_left,    can_id: 1, direction: 1,  offset_rad: 0.0,
          ranges: {position_max_rad: 12.5, velocity_max_radps: 65, kp_max_nm_per_rad: 500, kd_max_nm_s_per_rad: 5, torque_max_nm: 18}}
       - {name: hip_right,   can_id: 2, direction: -1, offset_rad: 0.0,
          ranges: {position_max_rad: 12.5, velocity_max_radps: 65, kp_max_nm_per_rad: 500, kd_max_nm_s_per_rad: 5, torque_max_nm: 18}}
       - {name: wheel_left,  can_id: 3, direction: 1,  offset_rad: 0.0,
-         ranges: {position_max_rad: 12.5, velocity_max_radps: 65, kp_max_nm_per_rad: 500, kd_max_nm_s_per_rad: 5, torque_max_nm: 18}}
+         ranges: {position_max_rad: 95.5, velocity_max_radps: 65, kp_max_nm_per_rad: 500, kd_max_nm_s_per_rad: 5, torque_max_nm: 18}}
       - {name: wheel_right, can_id: 4, direction: -1, offset_rad: 0.0,
-         ranges: {position_max_rad: 12.5, velocity_max_radps: 65, kp_max_nm_per_rad: 500, kd_max_nm_s_per_rad: 5, torque_max_nm: 18}}
+         ranges: {position_max_rad: 95.5, velocity_max_radps: 65, kp_max_nm_per_rad: 500, kd_max_nm_s_per_rad: 5, torque_max_nm: 18}}
   imu:
-    backend: sim             # real | sim
+    backend: sim_packets
     port: /dev/ttyUSB0
     baud: 921600             # a 38-byte packet at 200 Hz needs 76 kbit/s; 921600 keeps latency ~0.4 ms per packet
     stale_after_s: 0.02
@@ -55,6 +59,11 @@ io:
     pitch_sign: 1            # robot pitch (forward lean positive) = sign * VN-100 pitch
     pitch_rate_axis: y
     pitch_rate_sign: 1
+# The virtual CAN bus and VN-100 byte stream of sim_can / sim_packets.
+sim_bus:
+  latency_s: 0.0001          # one way, per frame
+  drop_probability: 0.0
+  firmware_timeout_s: 0.05   # the motors' own CAN timeout: zero torque after it (limp)
 # Safety supervisor: every transition and threshold is in robot_agent/safety/SAFETY.md.
 safety:
   command_stale_s: 0.1          # controlling session's newest command older -> SAFE_STOP

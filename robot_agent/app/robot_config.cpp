@@ -26,8 +26,25 @@ RobotAgentConfig load_robot_agent_config(const std::string& path, const std::vec
   auto devices = root.section("devices");
   c.devices.sim_lock_step = devices.choice("sim_time", "lock_step", {"lock_step", "real_time"}) == "lock_step";
   c.devices.local_estop_file = devices.string("local_estop_file", "");
+  auto inject = devices.section("inject");
+  const std::string motor = inject.choice("silent_motor", "none",
+                                          {"none", "hip_left", "hip_right", "wheel_left", "wheel_right"});
+  c.devices.inject_silent_motor = motor == "hip_left" ? 0 : motor == "hip_right" ? 1 : motor == "wheel_left" ? 2
+                                  : motor == "wheel_right" ? 3 : -1;
+  c.devices.inject_silent_after_s = inject.number("silent_after_s", -1.0, config::Range::closed(-1.0, 3600.0));
+  c.devices.inject_imu_stop_after_s = inject.number("imu_stop_after_s", -1.0, config::Range::closed(-1.0, 3600.0));
+  inject.finish();
   devices.finish();
   c.io = robot_io::parse_robot_io_config(root.section("io"));
+  c.sim_bus = robot_sim_io::parse_sim_bus_config(root.section("sim_bus"));
+  const bool sim_devices = c.io.motors_backend != robot_io::DeviceBackend::kReal &&
+                           c.io.imu.backend != robot_io::DeviceBackend::kReal;
+  if ((c.devices.inject_silent_motor >= 0 || c.devices.inject_imu_stop_after_s >= 0.0) && !sim_devices) {
+    root.section("devices").section("inject").fail("", "fault injection needs simulated motors and IMU");
+  }
+  if (c.devices.inject_silent_motor >= 0 && c.io.motors_backend != robot_io::DeviceBackend::kSimCan) {
+    root.section("devices").section("inject").fail("silent_motor", "a silent motor needs io.motors.backend: sim_can");
+  }
   c.safety = safety::parse_safety_config(root.section("safety"));
   root.finish();
   return c;

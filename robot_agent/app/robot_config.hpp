@@ -11,6 +11,7 @@
 #include "satyrr/robot/safety/safety_config.hpp"
 #include "satyrr/robot/sim/sim_config.hpp"
 #include "satyrr/robot_io/robot_io_config.hpp"
+#include "satyrr/robot_sim_io/sim_bus_config.hpp"
 
 namespace satyrr::robot {
 
@@ -19,6 +20,11 @@ struct DevicesConfig {
   // Local e-stop input on the robot computer: asserted while this file exists; reset by
   // creating "<file>.reset" (consumed) once the e-stop file is gone. Empty: none.
   std::string local_estop_file;
+  // Test-only fault injection into simulated devices (never on hardware): a motor that
+  // stops answering on the virtual CAN bus, an IMU whose samples stop. < 0: never.
+  int inject_silent_motor = -1;       // robot::Motor index
+  double inject_silent_after_s = -1.0;
+  double inject_imu_stop_after_s = -1.0;
 };
 
 struct RobotAgentConfig {
@@ -29,6 +35,7 @@ struct RobotAgentConfig {
   sim::SimConfig sim;
   DevicesConfig devices;
   robot_io::RobotIoConfig io;
+  robot_sim_io::SimBusConfig sim_bus;  // the virtual CAN bus and VN-100 stream (sim_can / sim_packets)
   safety::SafetyConfig safety;
 };
 

@@ -3,7 +3,9 @@
 // SocketCAN and a VN-100 over a serial port, or the plant simulation behind the same
 // MotorSet / Imu interfaces. With simulated devices the plant advances in tick(): by exactly
 // one loop period per step in lock-step (deterministic: a busy machine's scheduling hiccups
-// never become physics), or by the measured elapsed time in real-time mode.
+// never become physics), or by the measured elapsed time in real-time mode. The simulation
+// is reached either directly (sim_plant) or through the real Mini Cheetah motor manager over
+// a virtual CAN bus and the real VN-100 parser (sim_can / sim_packets): the frame level.
 #include <memory>
 
 #include "robot_config.hpp"
@@ -13,6 +15,9 @@
 
 namespace satyrr::robot_io {
 class CanBus;
+}
+namespace satyrr::robot_sim_io {
+class FrameLevelSimDevices;
 }
 
 namespace satyrr::robot {
@@ -36,11 +41,15 @@ class RobotDevices {
 
  private:
   std::unique_ptr<sim::SimulatedRobot> sim_;
+  std::unique_ptr<robot_sim_io::FrameLevelSimDevices> frames_;  // sim_can / sim_packets
   std::unique_ptr<robot_io::CanBus> bus_;
   std::unique_ptr<MotorSet> motors_;
   std::unique_ptr<Imu> imu_;
   bool lock_step_ = true;
+  DevicesConfig inject_;
+  std::int64_t origin_mono_ns_ = 0;
   std::int64_t last_tick_mono_ns_ = 0;
+  bool silenced_ = false;
   const char* description_ = "";
 };
 
