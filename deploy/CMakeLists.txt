@@ -15,8 +15,10 @@ install(TARGETS robot_agent hmi_agent satyrr_host_check RUNTIME DESTINATION ${CM
 install(PROGRAMS can/satyrr-can-up DESTINATION ${SATYRR_INSTALL_LIBEXECDIR})
 
 # Configs (conffiles in the package): hardware defaults, simulation profile, DDS profiles.
-install(FILES packaging/etc/robot.yaml packaging/etc/hmi.yaml can/can.conf DESTINATION ${SATYRR_INSTALL_CONFDIR})
-install(FILES config/sim/robot.yaml config/sim/hmi.yaml DESTINATION ${SATYRR_INSTALL_CONFDIR}/sim)
+install(FILES packaging/etc/robot.yaml packaging/etc/hmi.yaml packaging/etc/hmi_devices.yaml can/can.conf
+              config/robot_model.yaml DESTINATION ${SATYRR_INSTALL_CONFDIR})
+install(FILES config/pilots/pilot_a.yaml config/pilots/pilot_b.yaml DESTINATION ${SATYRR_INSTALL_CONFDIR}/pilots)
+install(FILES config/sim/robot.yaml config/sim/hmi.yaml config/hmi_devices.yaml DESTINATION ${SATYRR_INSTALL_CONFDIR}/sim)
 install(FILES dds/satyrr_profiles.xml DESTINATION ${SATYRR_INSTALL_CONFDIR}/dds)
 
 # systemd units: their paths follow the prefix used at install time (cpack: /usr), so they

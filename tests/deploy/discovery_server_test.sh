@@ -16,13 +16,10 @@ n=$(grep -c '<address>10.10.0.1</address><port>11811</port>' "$profiles")
 [ "$n" -eq 3 ] || fail "expected the server locator 10.10.0.1:11811 in 3 profiles, found $n"
 sed "s#<address>10.10.0.1</address><port>11811</port>#<address>127.0.0.1</address><port>$port</port>#" \
   "$profiles" > "$work/profiles.xml"
-for side in robot hmi; do
-  cat > "$work/$side.yaml" <<YAML
-loop: { rate_hz: $([ $side = robot ] && echo 833 || echo 1000), status_rate_hz: 5 }
-realtime: { sched_fifo_priority: 0, cpu_affinity: [], lock_memory: false }
-dds: { profiles_file: profiles.xml, participant_profile: satyrr_ds_client_$side, domain_id: 0 }
-YAML
-done
+# The shipped configs, with the discovery-server client profiles set on the command line.
+config_dir="$(cd "$(dirname "$profiles")/../config" && pwd)"
+common=(--set realtime.sched_fifo_priority=0 --set realtime.lock_memory=false --set dds.domain_id=0
+        --set "dds.profiles_file=$work/profiles.xml")
 
 server_pid=
 cleanup() { [ -z "$server_pid" ] || kill "$server_pid" 2>/dev/null || true; }
@@ -30,9 +27,11 @@ trap cleanup EXIT
 
 run_pair() {  # run_pair TAG -> prints "states used"
   local tag="$1"
-  "$robot" -c "$work/robot.yaml" --duration 6 -q --summary-file "$work/$tag-robot.yaml" >"$work/$tag-robot.out" 2>&1 &
+  "$robot" -c "$config_dir/robot.yaml" "${common[@]}" --set dds.participant_profile=satyrr_ds_client_robot \
+    --state-dir "$work" --duration 6 -q --summary-file "$work/$tag-robot.yaml" >"$work/$tag-robot.out" 2>&1 &
   local rpid=$!
-  "$hmi" -c "$work/hmi.yaml" --duration 4 -q --summary-file "$work/$tag-hmi.yaml" >"$work/$tag-hmi.out" 2>&1 \
+  "$hmi" -c "$config_dir/hmi.yaml" "${common[@]}" --set dds.participant_profile=satyrr_ds_client_hmi \
+    --duration 4 -q --summary-file "$work/$tag-hmi.yaml" >"$work/$tag-hmi.out" 2>&1 \
     || { cat "$work/$tag-hmi.out"; fail "$tag: hmi_agent failed"; }
   wait $rpid || { cat "$work/$tag-robot.out"; fail "$tag: robot_agent failed"; }
   echo "$(awk '$1 == "robot_states_received:" {print $2}' "$work/$tag-hmi.yaml")" \

@@ -1,7 +1,8 @@
-# /etc/satyrr/sim/hmi.yaml: hmi_agent with simulated operator devices, both agents on one
-# computer over DDS loopback (see sim/robot.yaml).
+# hmi_agent, simulation profile (installed as /etc/satyrr/sim/hmi.yaml): the simulated pilot
+# drives the simulated robot 4 m and stops.
+#   hmi_agent -c /etc/satyrr/sim/hmi.yaml
 loop:
-  rate_hz: 1000
+  rate_hz: 1000           # the paper's HMI loop
   status_rate_hz: 5
 realtime:
   sched_fifo_priority: 80
@@ -12,6 +13,27 @@ dds:
   profiles_file: ../dds/satyrr_profiles.xml
   participant_profile: satyrr_loopback
   domain_id: 42
+link:
+  window_s: 2.0
+  clocks_synchronised: true  # one machine: one clock (two computers: only with chrony/PTP)
+# Operator input: "devices" (force plate + torso actuators through the pipeline; the
+# backend — simulated pilot or the I/O controller — is chosen in the devices file) or
+# "scripted" (the velocity profile below, for link tests).
+input: devices
+devices_file: hmi_devices.yaml
+pilot_file: ../pilots/pilot_b.yaml
+operator:
+  auto_arm: true             # the simulated operator arms whenever the robot waits for it
+  fifo: ""                   # e.g. /run/satyrr/hmi.fifo: "arm", "estop", "reset" lines
+  arm_pulse_s: 0.2
+  link_timeout_s: 0.5        # no RobotState this long: link down (stop, drop force feedback)
+  hmi_state_rate_hz: 100
+# The simulated operator drives to a mark and stops there (simulated pilot only).
+goal:
+  enabled: true
+  distance_m: 4.0
+  cruise_speed_mps: 0.8
+# Scripted command profile (input: scripted).
 script:
   repeat: true
   points:

@@ -1,12 +1,11 @@
-# /etc/satyrr/hmi.yaml: hmi_agent on the HMI (operator) computer, real hardware, two hosts.
-# Installed by the satyrr package as a conffile (your edits survive upgrades). The simulation
-# profile is /etc/satyrr/sim/hmi.yaml. Every key is validated at start-up.
+# hmi_agent on the HMI computer (installed as /etc/satyrr/hmi.yaml): the force plate and torso
+# actuators through the I/O controller (hmi_devices.yaml), the robot computer over UDPv4.
 loop:
   rate_hz: 1000           # the paper's HMI loop
   status_rate_hz: 5
 realtime:
   sched_fifo_priority: 80
-  cpu_affinity: []        # the loop's isolated CPU, e.g. [3] with isolcpus=3
+  cpu_affinity: []
   lock_memory: true
   rttime_limit_s: 0.5
 dds:
@@ -16,8 +15,31 @@ dds:
   # This computer's address on the robot network and the robot computer's address.
   interface_address: 10.10.0.1
   initial_peers: [10.10.0.2]
-# Scripted command profile: stands still until the operator devices drive the HMI.
+link:
+  window_s: 2.0
+  clocks_synchronised: false # true only when chrony/PTP keeps the two computers in sync
+# Operator input: "devices" (force plate + torso actuators through the pipeline; the
+# backend — simulated pilot or the I/O controller — is chosen in the devices file) or
+# "scripted" (the velocity profile below, for link tests).
+input: devices
+devices_file: hmi_devices.yaml
+pilot_file: pilots/pilot_b.yaml
+operator:
+  auto_arm: false            # the operator arms explicitly: echo arm > /run/satyrr/hmi.fifo
+  fifo: /run/satyrr/hmi.fifo # "arm", "estop", "reset" lines (RuntimeDirectory of the unit)
+  arm_pulse_s: 0.2
+  link_timeout_s: 0.5        # no RobotState this long: link down (stop, drop force feedback)
+  hmi_state_rate_hz: 100
+# The simulated operator drives to a mark and stops there (simulated pilot only).
+goal:
+  enabled: false
+  distance_m: 4.0
+  cruise_speed_mps: 0.8
+# Scripted command profile (input: scripted).
 script:
   repeat: true
   points:
     - { t_s: 0.0, forward_velocity_mps: 0.0 }
+    - { t_s: 2.0, forward_velocity_mps: 0.5 }
+    - { t_s: 6.0, forward_velocity_mps: 0.5, yaw_rate_radps: 0.3 }
+    - { t_s: 8.0, forward_velocity_mps: 0.0 }
