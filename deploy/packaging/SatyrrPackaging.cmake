@@ -24,8 +24,10 @@ set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION TRUE)
 
 # Every file under /etc is a conffile: dpkg keeps the administrator's edits on upgrade.
 set(_satyrr_conffiles
-    /etc/satyrr/robot.yaml /etc/satyrr/hmi.yaml /etc/satyrr/can.conf
-    /etc/satyrr/sim/robot.yaml /etc/satyrr/sim/hmi.yaml /etc/satyrr/dds/satyrr_profiles.xml)
+    /etc/satyrr/robot.yaml /etc/satyrr/robot_model.yaml /etc/satyrr/hmi.yaml /etc/satyrr/hmi_devices.yaml
+    /etc/satyrr/pilots/pilot_a.yaml /etc/satyrr/pilots/pilot_b.yaml /etc/satyrr/can.conf
+    /etc/satyrr/sim/robot.yaml /etc/satyrr/sim/hmi.yaml /etc/satyrr/sim/hmi_devices.yaml
+    /etc/satyrr/dds/satyrr_profiles.xml)
 list(JOIN _satyrr_conffiles "\n" _satyrr_conffiles_text)
 file(WRITE ${CMAKE_BINARY_DIR}/deploy/packaging/conffiles "${_satyrr_conffiles_text}\n")
 set(CPACK_DEBIAN_PACKAGE_CONTROL_EXTRA

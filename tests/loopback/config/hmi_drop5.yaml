@@ -25,3 +25,4 @@ script:
     - { t_s: 8.0, forward_velocity_mps: 0.0 }
 link:
   clocks_synchronised: false   # estimate the offset from the echo (it must come out ~0 here)
+input: scripted   # the scripted velocity profile below (a link test needs no pilot)
