@@ -1,0 +1,163 @@
+#include "scenario_checks.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace satyrr::fault {
+namespace {
+
+std::string fmt(double v, int prec = 2) {
+  std::ostringstream o;
+  o.setf(std::ios::fixed);
+  o.precision(prec);
+  o << v;
+  return o.str();
+}
+
+void add(std::vector<Check>& out, const std::string& name, bool ok, const std::string& detail) {
+  out.push_back({name, ok, false, detail});
+}
+void missing(std::vector<Check>& out, const std::string& name, const std::string& keys) {
+  out.push_back({name, false, true, "not yet available: the agents do not report " + keys});
+}
+
+struct Transition {
+  double t_s;
+  std::string state;
+};
+
+std::vector<Transition> transitions(const YAML::Node& safety) {
+  std::vector<Transition> v;
+  for (const auto& t : safety["transitions"]) v.push_back({t["t_s"].as<double>(), t["state"].as<std::string>()});
+  return v;
+}
+
+// First transition into `state` at or after t0 (seconds, robot clock); < 0 if none.
+double first_into(const std::vector<Transition>& v, const std::string& state, double t0) {
+  for (const auto& t : v) {
+    if (t.t_s >= t0 && t.state == state) return t.t_s;
+  }
+  return -1.0;
+}
+
+void check_safety(const Scenario& s, const ScenarioResult& r, std::vector<Check>& out) {
+  const YAML::Node rs = r.robot_summary;
+  const YAML::Node safety = rs ? rs["safety"] : YAML::Node();
+  const YAML::Node balance = rs ? rs["balance"] : YAML::Node();
+  if (balance && balance["max_abs_pitch_deg"] && balance["fell"]) {
+    const double pitch = balance["max_abs_pitch_deg"].as<double>();
+    add(out, "robot never falls (|pitch| < 10 deg)", pitch < 10.0 && !balance["fell"].as<bool>(),
+        "max |pitch| " + fmt(pitch) + " deg, fell " + balance["fell"].as<std::string>());
+  } else {
+    missing(out, "robot never falls (|pitch| < 10 deg)", "robot_agent.balance.{max_abs_pitch_deg, fell}");
+  }
+  if (!safety || !safety["state"] || !safety["transitions"]) {
+    missing(out, "supervisor outcome: " + describe_expect(s.expect), "robot_agent.safety.{state, transitions}");
+  } else {
+    const auto tr = transitions(safety);
+    const std::string final_state = safety["state"].as<std::string>();
+    std::ostringstream seen;
+    for (const auto& t : tr) seen << t.state << "@" << fmt(t.t_s, 2) << " ";
+    const double arm = std::max(0.0, r.arm_t_s);
+    switch (s.expect) {
+      case Expect::kTeleoperated: {
+        const bool bad = first_into(tr, "degraded", arm + 0.5) >= 0.0 || first_into(tr, "safe_stop", arm + 0.5) >= 0.0;
+        add(out, "stays teleoperated", !bad && final_state == "teleoperated", "transitions " + seen.str());
+        break;
+      }
+      case Expect::kDegraded: {
+        const double on = std::max(r.fault_on_t_s, 0.0);
+        const double deg = first_into(tr, "degraded", on);
+        add(out, "degraded within 3 s of the fault", deg >= 0.0 && deg <= on + 3.0, "transitions " + seen.str());
+        if (r.fault_off_t_s > 0.0 && s.duration_s > 0.0) {
+          const double back = first_into(tr, "teleoperated", r.fault_off_t_s);
+          add(out, "recovers to teleoperated within 5 s of the fault lifting",
+              back >= 0.0 && back <= r.fault_off_t_s + 5.0, "lifted at " + fmt(r.fault_off_t_s) + " s");
+        }
+        break;
+      }
+      case Expect::kSafeStopThenRearm: {
+        const double stop = first_into(tr, "safe_stop", r.fault_on_t_s);
+        add(out, "safe_stop within 0.5 s of the blackout", stop >= 0.0 && stop <= r.fault_on_t_s + 0.5,
+            "blackout at " + fmt(r.fault_on_t_s) + " s, transitions " + seen.str());
+        const double early = first_into(tr, "teleoperated", r.fault_on_t_s);
+        add(out, "no teleoperation before the operator re-arms", early < 0.0 || early >= r.rearm_t_s,
+            "re-armed at " + fmt(r.rearm_t_s) + " s");
+        add(out, "teleoperated within 1.5 s of re-arming", early >= r.rearm_t_s && early <= r.rearm_t_s + 1.5,
+            "teleoperated again at " + fmt(early) + " s");
+        if (!r.operator_fifo) missing(out, "operator re-arm through the HMI", "hmi_agent --operator-fifo");
+        break;
+      }
+    }
+  }
+  if (!r.hmi_summary || !r.hmi_summary["safety_state"]) {
+    missing(out, "HMI sees the robot's safety state", "hmi_agent.safety_state");
+  } else if (safety && safety["state"]) {
+    add(out, "HMI sees the robot's final safety state",
+        r.hmi_summary["safety_state"].as<std::string>() == safety["state"].as<std::string>(),
+        "hmi " + r.hmi_summary["safety_state"].as<std::string>());
+  }
+}
+
+}  // namespace
+
+double loss_tolerance_pp(double wire_percent) { return std::max(0.5, 0.15 * wire_percent); }
+double delay_tolerance_ms(double injected_ms) { return std::max(1.0, 0.2 * injected_ms); }
+
+std::vector<Check> check_scenario(const Scenario& s, const ScenarioResult& r, const ScenarioResult* baseline) {
+  std::vector<Check> out;
+  for (const auto& note : r.notes) add(out, "harness", false, note);
+  add(out, "no process crashes (both exit 0)", r.robot_status == 0 && r.hmi_status == 0,
+      "robot " + std::to_string(r.robot_status) + ", hmi " + std::to_string(r.hmi_status));
+  for (const auto* d : {&r.command, &r.state}) {
+    const std::string name = d == &r.command ? "command" : "state";
+    add(out, name + " traffic went through the veth (egress and ingress counters)",
+        d->sent > 1000 && d->arrived > 1000,
+        "sent " + std::to_string(d->sent) + ", arrived " + std::to_string(d->arrived));
+    const double tol = loss_tolerance_pp(d->wire_loss_percent);
+    add(out, name + " loss: monitor within " + fmt(tol) + " pp of the wire",
+        std::fabs(d->loss_percent - d->wire_loss_percent) <= tol,
+        "monitor " + fmt(d->loss_percent) + " %, wire " + fmt(d->wire_loss_percent) + " %");
+  }
+  if (s.kind == FaultKind::kDelay) {
+    const double base_cmd = baseline ? baseline->command.one_way_p50_ms : 0.0;
+    const double base_state = baseline ? baseline->state.one_way_p50_ms : 0.0;
+    if (s.direction != Direction::kBoth) {
+      const bool cmd = s.direction == Direction::kCommand;
+      const DirectionResult& d = cmd ? r.command : r.state;
+      const DirectionResult& other = cmd ? r.state : r.command;
+      const double injected = d.delayer.ran ? d.delayer.hold_p50_ms : s.delay.delay_ms;
+      const double added = d.one_way_p50_ms - (cmd ? base_cmd : base_state);
+      add(out, "added one-way delay within " + fmt(delay_tolerance_ms(injected)) + " ms of the injected",
+          d.one_way_valid && std::fabs(added - injected) <= delay_tolerance_ms(injected),
+          "monitor +" + fmt(added) + " ms, injected (held p50) " + fmt(injected) + " ms, asked " + fmt(s.delay.delay_ms));
+      const double other_added = other.one_way_p50_ms - (cmd ? base_state : base_cmd);
+      add(out, "the other direction gains < 1 ms", std::fabs(other_added) < 1.0, "+" + fmt(other_added) + " ms");
+    } else {
+      const double injected = (r.command.delayer.ran ? r.command.delayer.hold_p50_ms : s.delay.delay_ms) +
+                              (r.state.delayer.ran ? r.state.delayer.hold_p50_ms : s.delay.delay_ms);
+      const double added = r.rtt_p50_ms - (baseline ? baseline->rtt_p50_ms : 0.0);
+      add(out, "added RTT within " + fmt(delay_tolerance_ms(injected)) + " ms of the injected round trip",
+          r.rtt_valid && std::fabs(added - injected) <= delay_tolerance_ms(injected),
+          "monitor +" + fmt(added) + " ms, injected " + fmt(injected) + " ms");
+    }
+  }
+  if (s.kind == FaultKind::kReorder) {
+    const DelayerCounts& d = r.command.delayer;
+    add(out, "the delayer reordered packets", d.ran && d.overtaken > 0, std::to_string(d.overtaken) + " overtaken");
+  }
+  if (s.kind == FaultKind::kDuplicate) {
+    const DelayerCounts& d = r.command.delayer;
+    add(out, "the duplicates reached the robot's host", d.ran && d.duplicated > 0 && r.command.copies == d.duplicated,
+        std::to_string(d.duplicated) + " sent, " + std::to_string(r.command.copies) + " on the wire");
+  }
+  if (r.command.delayer.ran || r.state.delayer.ran) {
+    add(out, "fault_delayer had no errors", r.command.delayer.errors + r.state.delayer.errors == 0,
+        std::to_string(r.command.delayer.errors + r.state.delayer.errors) + " errors");
+  }
+  check_safety(s, r, out);
+  return out;
+}
+
+}  // namespace satyrr::fault

@@ -1,0 +1,29 @@
+#pragma once
+// The assertions of issue 8 on one scenario's result (pure): processes, traffic through the
+// veth, monitor loss vs wire loss per direction, added one-way delay / RTT vs the injected
+// delay, the supervisor's outcome and the balance. A check whose input the agents do not yet
+// report is `not_available` and counts as a failure, never as a pass.
+#include <string>
+#include <vector>
+
+#include "scenario.hpp"
+
+namespace satyrr::fault {
+
+struct Check {
+  std::string name;
+  bool passed = false;
+  bool not_available = false;
+  std::string detail;
+};
+
+// Tolerance of the loss comparison: max(0.5 percentage points, 15 % of the wire value).
+double loss_tolerance_pp(double wire_percent);
+// Tolerance of the delay comparison: max(1 ms, 20 % of the injected delay).
+double delay_tolerance_ms(double injected_ms);
+
+// `baseline` is the no-fault scenario's result (its one-way p50 and RTT p50 are subtracted),
+// nullptr when it did not run.
+std::vector<Check> check_scenario(const Scenario& s, const ScenarioResult& r, const ScenarioResult* baseline);
+
+}  // namespace satyrr::fault
