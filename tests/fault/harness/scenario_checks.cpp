@@ -115,10 +115,19 @@ std::vector<Check> check_scenario(const Scenario& s, const ScenarioResult& r, co
     add(out, name + " traffic went through the veth (egress and ingress counters)",
         d->sent > 1000 && d->arrived > 1000,
         "sent " + std::to_string(d->sent) + ", arrived " + std::to_string(d->arrived));
-    const double tol = loss_tolerance_pp(d->wire_loss_percent);
-    add(out, name + " loss: monitor within " + fmt(tol) + " pp of the wire",
-        std::fabs(d->loss_percent - d->wire_loss_percent) <= tol,
-        "monitor " + fmt(d->loss_percent) + " %, wire " + fmt(d->wire_loss_percent) + " %");
+    // Fast DDS's best-effort reader discards a sample older than one it already delivered:
+    // an overtaken packet never reaches the listener and the monitor counts it as lost.
+    double expected = d->wire_loss_percent;
+    std::string how = "wire";
+    if (d->delayer.ran && d->delayer.overtaken > 0 && s.kind == FaultKind::kReorder && d->sent > 0) {
+      expected += 100.0 * static_cast<double>(d->delayer.overtaken) / static_cast<double>(d->sent);
+      how = "wire + overtaken (discarded late by DDS)";
+    }
+    const double tol = loss_tolerance_pp(expected);
+    add(out, name + " loss: monitor within " + fmt(tol) + " pp of the " + how,
+        std::fabs(d->loss_percent - expected) <= tol,
+        "monitor " + fmt(d->loss_percent) + " %, expected " + fmt(expected) + " %, wire drop " +
+            fmt(d->wire_loss_percent) + " %");
   }
   if (s.kind == FaultKind::kDelay) {
     const double base_cmd = baseline ? baseline->command.one_way_p50_ms : 0.0;
@@ -151,6 +160,8 @@ std::vector<Check> check_scenario(const Scenario& s, const ScenarioResult& r, co
     const DelayerCounts& d = r.command.delayer;
     add(out, "the duplicates reached the robot's host", d.ran && d.duplicated > 0 && r.command.copies == d.duplicated,
         std::to_string(d.duplicated) + " sent, " + std::to_string(r.command.copies) + " on the wire");
+    add(out, "the robot's DDS reader delivers no duplicate to the monitor", r.command.duplicates == 0.0,
+        std::to_string(static_cast<long long>(r.command.duplicates)) + " duplicates seen by the monitor");
   }
   if (r.command.delayer.ran || r.state.delayer.ran) {
     add(out, "fault_delayer had no errors", r.command.delayer.errors + r.state.delayer.errors == 0,
