@@ -1,15 +1,16 @@
 # TEST CONFIG: robot_agent as the "robot" host of the network-fault suite (tests/fault):
-# its own network namespace, UDPv4 only over a veth pair (10.77.0.2 here, the HMI at
-# 10.77.0.1). Both namespaces share one clock, so the link monitor takes one-way latency
-# straight from the stamps. The harness passes --domain-id per scenario.
+# simulated robot in lock-step, its own network namespace, UDPv4 only over a veth pair
+# (10.77.0.2 here, the HMI at 10.77.0.1). Both namespaces share one clock. The harness
+# copies this file into the scenario's folder (paths starting ../../../ become absolute)
+# and passes --domain-id per scenario.
 loop:
   rate_hz: 833            # the paper's robot loop (1.2 ms)
-  status_rate_hz: 5
+  status_rate_hz: 5       # status line and LinkStats
 realtime:
-  sched_fifo_priority: 80
-  cpu_affinity: []
+  sched_fifo_priority: 80 # 0 keeps SCHED_OTHER; refused without rights -> warning only
+  cpu_affinity: []        # e.g. [1] for an isolated CPU
   lock_memory: true
-  rttime_limit_s: 0.5
+  rttime_limit_s: 0.5     # a runaway SCHED_FIFO loop gets SIGXCPU after this CPU time
 dds:
   profiles_file: ../../../deploy/dds/satyrr_profiles.xml
   participant_profile: satyrr_two_host_robot
@@ -17,4 +18,78 @@ dds:
   initial_peers: [10.77.0.1]
   domain_id: 42
 link:
-  clocks_synchronised: true   # two namespaces, one kernel clock
+  window_s: 2.0              # sliding window of the loss and latency figures
+  clocks_synchronised: true  # two namespaces, one kernel clock
+# Robot model, controller gains and the plant simulation (sections model, control, sim).
+model_file: ../../../deploy/config/robot_model.yaml
+devices:
+  sim_time: lock_step        # simulated plant: exactly one loop period per step
+  local_estop_file: ""       # e.g. /run/satyrr/estop: e-stop asserted while it exists
+# Devices: motors and IMU backends (real | sim), CAN ids and ranges, IMU port.
+io:
+  can:
+    interface: can0          # vcan0 with satyrr_sim_motors
+    bitrate_bps: 1000000
+    master_id: 0             # the firmware's CAN_MASTER: replies arrive on this id
+    max_utilisation: 0.9     # 4 motors x 250 bits x 833 Hz = 83 % of 1 Mbit/s (worst-case stuffing)
+  motors:
+    backend: sim             # real | sim
+    cycle_rate_hz: 833
+    reply_deadline_s: 0.0008 # 4 commands + 4 replies take ~0.8-1.0 ms of bus time
+    fault_after_missed: 3    # consecutive cycles without a reply before kMotorFaultNoReply (1..3)
+    enable_reply_timeout_s: 0.05
+    enable_attempts: 3
+    zero_on_enable: false    # set-zero only with the robot held in its zero pose, at standstill
+    zero_max_speed_radps: 0.05
+    channels:                # robot::Motor order; ranges are the firmware build's (classic shown)
+      - {name: hip_left,    can_id: 1, direction: 1,  offset_rad: 0.0,
+         ranges: {position_max_rad: 12.5, velocity_max_radps: 65, kp_max_nm_per_rad: 500, kd_max_nm_s_per_rad: 5, torque_max_nm: 18}}
+      - {name: hip_right,   can_id: 2, direction: -1, offset_rad: 0.0,
+         ranges: {position_max_rad: 12.5, velocity_max_radps: 65, kp_max_nm_per_rad: 500, kd_max_nm_s_per_rad: 5, torque_max_nm: 18}}
+      - {name: wheel_left,  can_id: 3, direction: 1,  offset_rad: 0.0,
+         ranges: {position_max_rad: 12.5, velocity_max_radps: 65, kp_max_nm_per_rad: 500, kd_max_nm_s_per_rad: 5, torque_max_nm: 18}}
+      - {name: wheel_right, can_id: 4, direction: -1, offset_rad: 0.0,
+         ranges: {position_max_rad: 12.5, velocity_max_radps: 65, kp_max_nm_per_rad: 500, kd_max_nm_s_per_rad: 5, torque_max_nm: 18}}
+  imu:
+    backend: sim             # real | sim
+    port: /dev/ttyUSB0
+    baud: 921600             # a 38-byte packet at 200 Hz needs 76 kbit/s; 921600 keeps latency ~0.4 ms per packet
+    stale_after_s: 0.02
+    fault_after_s: 0.1
+    pitch_sign: 1            # robot pitch (forward lean positive) = sign * VN-100 pitch
+    pitch_rate_axis: y
+    pitch_rate_sign: 1
+# Safety supervisor: every transition and threshold is in robot_agent/safety/SAFETY.md.
+safety:
+  command_stale_s: 0.1          # controlling session's newest command older -> SAFE_STOP
+  session_timeout_s: 1.0        # controlling session silent this long -> control released
+  degrade_loss_percent: 20      # window loss above -> DEGRADED
+  degrade_latency_p99_ms: 40    # p99 latency above -> DEGRADED
+  recover_loss_percent: 10      # both below (latency when measured) ...
+  recover_latency_p99_ms: 25
+  recover_hold_s: 1.0           # ... for this long -> TELEOPERATED
+  max_speed_mps: 1.4            # speed cap when TELEOPERATED (paper's top speed)
+  degraded_speed_cap_mps: 0.5   # speed cap when DEGRADED
+  safe_stop_decel_mps2: 1.0     # reference ramp to zero in SAFE_STOP / BALANCING
+  estop_decel_mps2: 2.0         # reference ramp to zero in ESTOPPED (controlled stop)
+  estop_max_stop_s: 2.0         # damp after this even if not yet standing still
+  standstill_speed_mps: 0.05    # |measured speed| below = standing still
+  imu_stale_s: 0.05             # IMU sample older -> FAULTED (imu stale)
+  torque_limit_hold_s: 0.5      # torque saturation held longer -> FAULTED
+  speed_limit_hold_s: 0.5       # motor speed limit held longer -> FAULTED
+  fault_clear_hold_s: 1.0       # FAULTED -> IDLE once faults gone this long
+  upright_hold_s: 1.0           # FALLEN -> IDLE once upright this long
+  latch_file: estop_latch       # e-stop latch store; relative to this file's folder (or --state-dir)
+  arm:
+    trigger: rising_edge        # rising_edge | hold
+    hold_s: 0.5                 # hold: arm_request held this long
+    max_forward_velocity_mps: 0.05   # command must be near zero to arm
+    max_yaw_rate_radps: 0.1
+    max_tilt_rad: 0.02
+    max_tilt_rate_radps: 0.2
+  command_limits:               # absolute limits: beyond -> SAFE_STOP (command out of range)
+    forward_velocity_mps: 2.0
+    yaw_rate_radps: 4.0
+    tilt_rad: 0.35
+    tilt_rate_radps: 5.0
+    tilt_accel_radps2: 100.0

@@ -1,6 +1,7 @@
 #include "scenario_checks.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <sstream>
 
@@ -27,9 +28,15 @@ struct Transition {
   std::string state;
 };
 
+// State names compared in lower case ("TELEOPERATED" and "teleoperated" are the same).
+std::string lower(std::string v) {
+  for (auto& c : v) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return v;
+}
+
 std::vector<Transition> transitions(const YAML::Node& safety) {
   std::vector<Transition> v;
-  for (const auto& t : safety["transitions"]) v.push_back({t["t_s"].as<double>(), t["state"].as<std::string>()});
+  for (const auto& t : safety["transitions"]) v.push_back({t["t_s"].as<double>(), lower(t["state"].as<std::string>())});
   return v;
 }
 
@@ -56,7 +63,7 @@ void check_safety(const Scenario& s, const ScenarioResult& r, std::vector<Check>
     missing(out, "supervisor outcome: " + describe_expect(s.expect), "robot_agent.safety.{state, transitions}");
   } else {
     const auto tr = transitions(safety);
-    const std::string final_state = safety["state"].as<std::string>();
+    const std::string final_state = lower(safety["state"].as<std::string>());
     std::ostringstream seen;
     for (const auto& t : tr) seen << t.state << "@" << fmt(t.t_s, 2) << " ";
     const double arm = std::max(0.0, r.arm_t_s);
@@ -95,7 +102,7 @@ void check_safety(const Scenario& s, const ScenarioResult& r, std::vector<Check>
     missing(out, "HMI sees the robot's safety state", "hmi_agent.safety_state");
   } else if (safety && safety["state"]) {
     add(out, "HMI sees the robot's final safety state",
-        r.hmi_summary["safety_state"].as<std::string>() == safety["state"].as<std::string>(),
+        lower(r.hmi_summary["safety_state"].as<std::string>()) == lower(safety["state"].as<std::string>()),
         "hmi " + r.hmi_summary["safety_state"].as<std::string>());
   }
 }

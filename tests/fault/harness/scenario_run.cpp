@@ -62,9 +62,10 @@ std::pair<std::uint64_t, std::uint64_t> qdisc_sent_dropped(const std::string& ns
 
 std::string config_text(const std::string& base_file, const std::string& profiles, const std::string& extra) {
   std::string t = satyrr::testing::read_file(base_file);
-  const std::string rel = "../../../deploy/dds/satyrr_profiles.xml";
-  const auto at = t.find(rel);
-  if (at != std::string::npos) t.replace(at, rel.size(), profiles);
+  // Paths relative to tests/fault/config/ that reach the source root become absolute.
+  const std::string root = profiles.substr(0, profiles.rfind("/deploy/dds/"));
+  const std::string rel = "../../../";
+  for (auto at = t.find(rel); at != std::string::npos; at = t.find(rel, at)) t.replace(at, rel.size(), root + "/");
   return t + extra;
 }
 
