@@ -59,7 +59,11 @@ void check_safety(const Scenario& s, const ScenarioResult& r, std::vector<Check>
   } else {
     missing(out, "robot never falls (|pitch| < 10 deg)", "robot_agent.balance.{max_abs_pitch_deg, fell}");
   }
-  if (!safety || !safety["state"] || !safety["transitions"]) {
+  if (!r.operator_fifo) {
+    missing(out, "supervisor outcome: " + describe_expect(s.expect),
+            "hmi_agent --operator-fifo (without arming the robot stays BALANCING; saw " +
+                (safety && safety["state"] ? safety["state"].as<std::string>() : std::string("nothing")) + ")");
+  } else if (!safety || !safety["state"] || !safety["transitions"]) {
     missing(out, "supervisor outcome: " + describe_expect(s.expect), "robot_agent.safety.{state, transitions}");
   } else {
     const auto tr = transitions(safety);
@@ -139,7 +143,14 @@ std::vector<Check> check_scenario(const Scenario& s, const ScenarioResult& r, co
   if (s.kind == FaultKind::kDelay) {
     const double base_cmd = baseline ? baseline->command.one_way_p50_ms : 0.0;
     const double base_state = baseline ? baseline->state.one_way_p50_ms : 0.0;
-    if (s.direction != Direction::kBoth) {
+    if (!s.whole_run()) {
+      // A fault for part of the run: the run's p50 is the fault-free one; its p99 is the fault's.
+      const DirectionResult& d = s.affects(Direction::kCommand) ? r.command : r.state;
+      const double injected = d.delayer.ran ? d.delayer.hold_p99_ms : s.delay.delay_ms;
+      add(out, "one-way p99 within " + fmt(delay_tolerance_ms(injected)) + " ms of the injected p99",
+          d.one_way_valid && std::fabs(d.one_way_p99_ms - injected) <= delay_tolerance_ms(injected),
+          "monitor p99 " + fmt(d.one_way_p99_ms) + " ms, held p99 " + fmt(injected) + " ms");
+    } else if (s.direction != Direction::kBoth) {
       const bool cmd = s.direction == Direction::kCommand;
       const DirectionResult& d = cmd ? r.command : r.state;
       const DirectionResult& other = cmd ? r.state : r.command;

@@ -321,8 +321,10 @@ ScenarioResult run_scenario(const Scenario& s, int domain_id, const RunEnv& env,
     d.meta_dropped = rx.at("rx_meta_drop").packets;
     if (d.dropped > 0 && d.arrived > 0) {
       d.wire_loss_percent = 100.0 * static_cast<double>(d.dropped) / static_cast<double>(d.arrived);
-    } else if (d.tbf_dropped > 0) {
-      d.wire_loss_percent = 100.0 * static_cast<double>(d.tbf_dropped) / static_cast<double>(d.tbf_sent + d.tbf_dropped);
+    } else if (d.tbf_dropped > 0 && d.sent > 0) {
+      // tbf's own counters include discovery; the user port's egress/ingress counters do not.
+      d.wire_loss_percent = std::max(0.0, 100.0 * (static_cast<double>(d.sent) - static_cast<double>(d.arrived)) /
+                                              static_cast<double>(d.sent));
     } else if (d.netem_sent > 0 && d.sent > 0) {
       const double lost = static_cast<double>(d.sent) + static_cast<double>(d.copies) - static_cast<double>(d.arrived);
       d.wire_loss_percent = std::max(0.0, 100.0 * lost / static_cast<double>(d.sent));

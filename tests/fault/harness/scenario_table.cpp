@@ -78,6 +78,7 @@ std::vector<Scenario> build() {
   cap.rate_kbit = 1500.0;
   cap.tbf_latency_ms = 10.0;
   cap.expect = Expect::kDegraded;
+  cap.start_s = 1.0;  // after discovery: a starved link also starves discovery's reliable traffic
   t.push_back(cap);
   return t;
 }
