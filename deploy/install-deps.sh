@@ -11,7 +11,7 @@ packages=(
   # tests
   libgtest-dev libgmock-dev
   # whole-system and network-fault tests (namespaces, veth, nftables, NFQUEUE)
-  iproute2 nftables libnetfilter-queue-dev procps
+  iproute2 nftables iptables libnetfilter-queue-dev procps
   # SocketCAN tests inside a user-mode-linux guest (guest packages are fetched with
   # apt-get download by the test harness, not installed) and packaging checks
   cpio dpkg-dev file systemd

@@ -184,7 +184,11 @@ void HmiAgent::step(std::uint64_t /*cycle*/, std::int64_t deadline_mono_ns) {
 void HmiAgent::compute_command(std::int64_t now, double t_s, bool link_up) {
   std::uint32_t stop = msg::HMI_STOP_NONE;
   if (cfg_.input == InputKind::kScripted) {
-    const ScriptOutput o = evaluate(cfg_.script, t_s);
+    // The scripted operator behaves like a person: it stands still (zero command) while the
+    // robot waits to be armed, and plays its profile from the moment the robot is driven.
+    const bool driving = link_up && robot_driving(robot_.safety_state);
+    if (driving && script_start_s_ < 0.0) script_start_s_ = t_s;
+    const ScriptOutput o = driving && script_start_s_ >= 0.0 ? evaluate(cfg_.script, t_s - script_start_s_) : ScriptOutput{};
     command_msg_.mode(msg::COMMAND_MODE_VELOCITY);
     command_msg_.source(msg::INPUT_SOURCE_SCRIPTED);
     command_msg_.forward_velocity_mps(o.forward_velocity_mps);

@@ -91,6 +91,7 @@ class HmiAgent {
   std::atomic<std::uint32_t> command_seq_{0};
   std::uint32_t hmi_state_seq_ = 0;
   std::int64_t loop_start_mono_ns_ = 0;
+  double script_start_s_ = -1.0;  // loop time when the robot was first driven (scripted input)
   RobotStateSample robot_{};
   std::uint32_t last_robot_state_ = 0xFFFFFFFFU;
   std::uint32_t hmi_state_every_ = 10;

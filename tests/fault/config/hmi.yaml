@@ -16,6 +16,8 @@ dds:
   initial_peers: [10.77.0.2]
   domain_id: 42
 # A steady command: the robot must track it through every fault that is meant to be ridden out.
+# The scripted operator: its profile runs while the robot is driven (from the arm on).
+input: scripted
 script:
   repeat: false
   points:

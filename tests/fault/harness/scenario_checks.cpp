@@ -61,7 +61,7 @@ void check_safety(const Scenario& s, const ScenarioResult& r, std::vector<Check>
   }
   if (!r.operator_fifo) {
     missing(out, "supervisor outcome: " + describe_expect(s.expect),
-            "hmi_agent --operator-fifo (without arming the robot stays BALANCING; saw " +
+            "hmi_agent operator.fifo (without arming the robot stays BALANCING; saw " +
                 (safety && safety["state"] ? safety["state"].as<std::string>() : std::string("nothing")) + ")");
   } else if (!safety || !safety["state"] || !safety["transitions"]) {
     missing(out, "supervisor outcome: " + describe_expect(s.expect), "robot_agent.safety.{state, transitions}");
@@ -97,17 +97,17 @@ void check_safety(const Scenario& s, const ScenarioResult& r, std::vector<Check>
             "re-armed at " + fmt(r.rearm_t_s) + " s");
         add(out, "teleoperated within 1.5 s of re-arming", early >= r.rearm_t_s && early <= r.rearm_t_s + 1.5,
             "teleoperated again at " + fmt(early) + " s");
-        if (!r.operator_fifo) missing(out, "operator re-arm through the HMI", "hmi_agent --operator-fifo");
+        if (!r.operator_fifo) missing(out, "operator re-arm through the HMI", "hmi_agent operator.fifo");
         break;
       }
     }
   }
-  if (!r.hmi_summary || !r.hmi_summary["safety_state"]) {
-    missing(out, "HMI sees the robot's safety state", "hmi_agent.safety_state");
+  if (!r.hmi_summary || !r.hmi_summary["robot"] || !r.hmi_summary["robot"]["safety_state"]) {
+    missing(out, "HMI sees the robot's safety state", "hmi_agent.robot.safety_state");
   } else if (safety && safety["state"]) {
     add(out, "HMI sees the robot's final safety state",
-        lower(r.hmi_summary["safety_state"].as<std::string>()) == lower(safety["state"].as<std::string>()),
-        "hmi " + r.hmi_summary["safety_state"].as<std::string>());
+        lower(r.hmi_summary["robot"]["safety_state"].as<std::string>()) == lower(safety["state"].as<std::string>()),
+        "hmi " + r.hmi_summary["robot"]["safety_state"].as<std::string>());
   }
 }
 

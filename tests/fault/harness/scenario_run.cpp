@@ -118,7 +118,7 @@ bool netem_available(const NetnsPair& pair) {
 }
 
 bool hmi_has_operator_fifo(const std::string& hmi_agent) {
-  return run_command({hmi_agent, "--help"}).output.find("--operator-fifo") != std::string::npos;
+  return run_command({hmi_agent, "--help"}).output.find("--set") != std::string::npos;
 }
 
 ScenarioResult run_scenario(const Scenario& s, int domain_id, const RunEnv& env, const NetnsPair& pair) {
@@ -236,8 +236,7 @@ ScenarioResult run_scenario(const Scenario& s, int domain_id, const RunEnv& env,
   if (r.operator_fifo) {
     if (mkfifo(fifo.c_str(), 0600) != 0) throw std::runtime_error("mkfifo " + fifo + " failed");
     fifo_fd = open(fifo.c_str(), O_RDWR | O_NONBLOCK);  // never blocks, keeps the pipe open
-    hmi_extra = "operator:\n  auto_arm: false\n";
-    hmi_fifo_args = {"--operator-fifo", fifo};
+    hmi_fifo_args = {"--set", "operator.fifo=" + fifo, "--set", "operator.auto_arm=false"};
   }
   auto operator_says = [&](const char* line) {
     if (fifo_fd >= 0 && write(fifo_fd, line, std::strlen(line)) < 0) r.notes.push_back("operator FIFO write failed");
@@ -250,7 +249,7 @@ ScenarioResult run_scenario(const Scenario& s, int domain_id, const RunEnv& env,
   const auto robot_start = Clock::now();
   auto robot_t = [&] { return std::chrono::duration<double>(Clock::now() - robot_start).count(); };
   Child robot_p(robot.ns, {env.robot_agent, "-c", dir + "/robot.yaml", "--domain-id", domain, "-q", "--summary-file",
-                           dir + "/robot_summary.yaml"},
+                           dir + "/robot_summary.yaml", "--state-dir", dir},
                 dir + "/robot");
   std::vector<std::string> hmi_args = {env.hmi_agent, "-c", dir + "/hmi.yaml", "--domain-id", domain, "-q",
                                        "--summary-file", dir + "/hmi_summary.yaml"};

@@ -20,7 +20,7 @@ struct RunEnv {
 // "netem" when `tc qdisc add ... netem` works in the namespace (and SATYRR_FAULT_NO_NETEM is
 // unset), "fallback" otherwise.
 bool netem_available(const NetnsPair& pair);
-// Whether the HMI takes --operator-fifo (its --help lists it).
+// Whether the HMI takes operator commands through a FIFO (operator.fifo, set with --set).
 bool hmi_has_operator_fifo(const std::string& hmi_agent);
 
 ScenarioResult run_scenario(const Scenario& s, int domain_id, const RunEnv& env, const NetnsPair& pair);
