@@ -118,7 +118,12 @@ ConfigSection ConfigSection::load_file(const std::string& path, const std::vecto
         parent[part] = value;
         break;
       }
-      chain.push_back(parent[part]);
+      YAML::Node child = parent[part];
+      if (!child.IsDefined() || child.IsNull()) {
+        parent[part] = YAML::Node(YAML::NodeType::Map);
+        child = parent[part];
+      }
+      chain.push_back(child);
       start = dot + 1;
     }
   }

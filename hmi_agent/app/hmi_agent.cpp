@@ -39,6 +39,7 @@ msg::InputSource to_msg(InputSource s) {
 }
 
 constexpr std::int64_t kAutoArmDelayNs = 300'000'000;
+constexpr std::int64_t kAutoArmRepeatNs = 1'000'000'000;
 
 bool robot_driving(std::uint32_t s) {
   return s == msg::SAFETY_STATE_TELEOPERATED || s == msg::SAFETY_STATE_DEGRADED;
@@ -156,16 +157,17 @@ void HmiAgent::step(std::uint64_t /*cycle*/, std::int64_t deadline_mono_ns) {
   compute_command(now, t_s, link_up);
 
   // Arming: the operator's explicit "arm" (FIFO), or the simulated operator's automatic arm
-  // each time the robot starts waiting for it (a rising edge of arm_request).
-  if (link_up && robot_.safety_state != last_robot_state_) {
-    if (cfg_.op.auto_arm && robot_waits_for_arm(robot_.safety_state)) {
-      // Like an operator: a moment after the robot is ready (the robot must first have seen
-      // arm_request low in this session's stream: arming acts on a rising edge).
-      const std::int64_t start = now + kAutoArmDelayNs;
-      arm_from_mono_ns_.store(start, std::memory_order_relaxed);
-      arm_until_mono_ns_.store(start + static_cast<std::int64_t>(cfg_.op.arm_pulse_s * 1e9), std::memory_order_relaxed);
-    }
+  // while the robot waits for it: a short press a moment after the robot is ready (the robot
+  // must first have seen arm_request low in this session's stream: arming acts on a rising
+  // edge), repeated every second until the robot is driven — as a person would press again.
+  if (robot_.safety_state != last_robot_state_) {
+    next_auto_arm_mono_ns_ = now + kAutoArmDelayNs;
     last_robot_state_ = robot_.safety_state;
+  }
+  if (cfg_.op.auto_arm && link_up && robot_waits_for_arm(robot_.safety_state) && now >= next_auto_arm_mono_ns_) {
+    arm_from_mono_ns_.store(now, std::memory_order_relaxed);
+    arm_until_mono_ns_.store(now + static_cast<std::int64_t>(cfg_.op.arm_pulse_s * 1e9), std::memory_order_relaxed);
+    next_auto_arm_mono_ns_ = now + kAutoArmRepeatNs;
   }
   const bool arm = now >= arm_from_mono_ns_.load(std::memory_order_relaxed) &&
                    now < arm_until_mono_ns_.load(std::memory_order_relaxed);

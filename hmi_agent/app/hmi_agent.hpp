@@ -94,6 +94,7 @@ class HmiAgent {
   double script_start_s_ = -1.0;  // loop time when the robot was first driven (scripted input)
   RobotStateSample robot_{};
   std::uint32_t last_robot_state_ = 0xFFFFFFFFU;
+  std::int64_t next_auto_arm_mono_ns_ = 0;
   std::uint32_t hmi_state_every_ = 10;
   std::uint64_t steps_ = 0;
   std::atomic<bool> link_up_{false};

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 using satyrr::config::ConfigError;
 using satyrr::config::ConfigSection;
@@ -80,4 +81,19 @@ TEST(ConfigReader, choice_and_fixed_size_lists) {
   EXPECT_THROW(s.numbers("k", {}, 4), ConfigError);
   auto s2 = ConfigSection::load_string("mode: fly\n", "t.yaml");
   EXPECT_THROW(s2.choice("mode", "stop", {"stop", "velocity"}), ConfigError);
+}
+
+TEST(ConfigReader, command_line_overrides_replace_and_create_nested_keys) {
+  const std::string path = ::testing::TempDir() + "/override.yaml";
+  {
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    std::fputs("loop:\n  rate_hz: 833\ndevices: {sim_time: lock_step}\n", f);
+    std::fclose(f);
+  }
+  auto s = ConfigSection::load_file(path, {"loop.rate_hz=500", "devices.inject.silent_after_s=3", "new_list=[1, 2]"});
+  EXPECT_DOUBLE_EQ(s.section("loop").number("rate_hz", 0.0), 500.0);
+  EXPECT_DOUBLE_EQ(s.section("devices").section("inject").number("silent_after_s", 0.0), 3.0);
+  EXPECT_EQ(s.numbers("new_list", {}).size(), 2U);
+  EXPECT_THROW(ConfigSection::load_file(path, {"no_equals_sign"}), ConfigError);
+  EXPECT_THROW(ConfigSection::load_file(path, {"loop.rate_hz.deeper=1"}), ConfigError);
 }

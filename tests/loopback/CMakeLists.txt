@@ -20,3 +20,5 @@ satyrr_agent_test(bad_config_is_rejected_test 102 SOURCES bad_config_is_rejected
                   LABELS loopback TIMEOUT 120)
 satyrr_agent_test(link_monitor_measures_injected_loss_test 103 SOURCES link_monitor_measures_injected_loss_test.cpp
                   LABELS loopback TIMEOUT 90)
+satyrr_agent_test(safety_system_test 110 SOURCES safety_system_test.cpp LIBS satyrr::test_dds
+                  LABELS loopback TIMEOUT 300)

@@ -1,0 +1,64 @@
+#pragma once
+// A test's own view of the system over real DDS: records every RobotState and HmiState the
+// agents publish on a domain (with the test's receive time), and can publish TeleopCommand
+// and OperatorControl as a third party (an intruding HMI, malformed commands).
+#include <satyrr_msgs/HmiState.h>
+#include <satyrr_msgs/RobotState.h>
+#include <satyrr_msgs/TeleopCommand.h>
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+namespace satyrr::testing {
+
+struct RobotStateRecord {
+  double t_s = 0.0;  // since the observer started
+  std::uint64_t session_id = 0;
+  std::uint32_t state = 0;  // satyrr::msg::SafetyState
+  std::uint32_t reason = 0;
+  bool balance_valid = false;
+  double pitch_rad = 0.0;
+  double velocity_mps = 0.0;
+  double position_m = 0.0;
+  bool motors_damped = false;
+  std::uint64_t controller_session_id = 0;
+  std::uint32_t rejected_foreign_commands = 0;
+  std::uint32_t device_fault_flags = 0;
+  std::uint64_t echo_session_id = 0;
+};
+
+struct HmiStateRecord {
+  double t_s = 0.0;
+  std::uint64_t session_id = 0;
+  bool link_up = false;
+  bool estop = false;
+  double actuator_force_n[2] = {0.0, 0.0};
+  double feedback_ramp = 0.0;
+};
+
+class DdsObserver {
+ public:
+  DdsObserver(int domain_id, const std::string& profiles_file);
+  ~DdsObserver();
+
+  double now_s() const;
+  std::vector<RobotStateRecord> robot_states() const;
+  std::vector<HmiStateRecord> hmi_states() const;
+  // Waits up to timeout_s for a RobotState satisfying pred; returns it (t_s < 0: none).
+  RobotStateRecord wait_robot(const std::function<bool(const RobotStateRecord&)>& pred, double timeout_s) const;
+  HmiStateRecord wait_hmi(const std::function<bool(const HmiStateRecord&)>& pred, double timeout_s) const;
+
+  // Third-party publishing (an HMI of this test's own).
+  void publish_command(satyrr::msg::TeleopCommand& cmd);
+  void publish_force_feedback(bool valid, double force_x_n, double torque_z_nm);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace satyrr::testing

@@ -1,0 +1,150 @@
+#include "satyrr/testing/dds_observer.hpp"
+
+#include <satyrr_msgs/ForceFeedbackPubSubTypes.h>
+#include <satyrr_msgs/HmiStatePubSubTypes.h>
+#include <satyrr_msgs/RobotStatePubSubTypes.h>
+#include <satyrr_msgs/TeleopCommandPubSubTypes.h>
+
+#include <ctime>
+#include <stdexcept>
+#include <thread>
+
+#include "satyrr/dds/participant.hpp"
+#include "satyrr/dds/sample_listener.hpp"
+
+namespace satyrr::testing {
+namespace fdds = eprosima::fastdds::dds;
+namespace msg = satyrr::msg;
+
+struct DdsObserver::Impl {
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  mutable std::mutex mutex;
+  std::vector<RobotStateRecord> robot;
+  std::vector<HmiStateRecord> hmi;
+  std::unique_ptr<dds::Participant> participant;
+  std::unique_ptr<dds::SampleListener<msg::RobotState>> robot_listener;
+  std::unique_ptr<dds::SampleListener<msg::HmiState>> hmi_listener;
+  fdds::DataWriter* command_writer = nullptr;
+  fdds::DataWriter* ff_writer = nullptr;
+  msg::ForceFeedback ff;
+  std::uint32_t ff_seq = 0;
+
+  double now_s() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); }
+};
+
+DdsObserver::DdsObserver(int domain_id, const std::string& profiles_file) : impl_(std::make_unique<Impl>()) {
+  dds::DdsConfig cfg;
+  cfg.profiles_file = profiles_file;
+  cfg.participant_profile = "satyrr_loopback";
+  cfg.domain_id = domain_id;
+  impl_->participant = std::make_unique<dds::Participant>(cfg, "satyrr_test_observer", 5);
+  auto& p = *impl_->participant;
+  auto* state_topic = p.topic("satyrr/robot_state", fdds::TypeSupport(new msg::RobotStatePubSubType()));
+  auto* hmi_topic = p.topic("satyrr/hmi_state", fdds::TypeSupport(new msg::HmiStatePubSubType()));
+  auto* cmd_topic = p.topic("satyrr/teleop_command", fdds::TypeSupport(new msg::TeleopCommandPubSubType()));
+  auto* ff_topic = p.topic("satyrr/force_feedback", fdds::TypeSupport(new msg::ForceFeedbackPubSubType()));
+  Impl* impl = impl_.get();
+  impl_->robot_listener = std::make_unique<dds::SampleListener<msg::RobotState>>([impl](const msg::RobotState& m, std::int64_t) {
+    RobotStateRecord r;
+    r.t_s = impl->now_s();
+    r.session_id = m.header().session_id();
+    r.state = static_cast<std::uint32_t>(m.safety_state());
+    r.reason = m.safety_reason();
+    r.balance_valid = m.balance_valid();
+    r.pitch_rad = m.pitch_rad();
+    r.velocity_mps = m.velocity_mps();
+    r.position_m = m.position_m();
+    r.motors_damped = m.motors_damped();
+    r.controller_session_id = m.controller_session_id();
+    r.rejected_foreign_commands = m.rejected_foreign_commands();
+    r.device_fault_flags = m.device_fault_flags();
+    r.echo_session_id = m.echo().session_id();
+    std::lock_guard<std::mutex> lock(impl->mutex);
+    impl->robot.push_back(r);
+  });
+  impl_->hmi_listener = std::make_unique<dds::SampleListener<msg::HmiState>>([impl](const msg::HmiState& m, std::int64_t) {
+    HmiStateRecord r;
+    r.t_s = impl->now_s();
+    r.session_id = m.header().session_id();
+    r.link_up = m.link_up();
+    r.estop = m.estop();
+    r.actuator_force_n[0] = m.actuator_force_n()[0];
+    r.actuator_force_n[1] = m.actuator_force_n()[1];
+    r.feedback_ramp = m.feedback_ramp();
+    std::lock_guard<std::mutex> lock(impl->mutex);
+    impl->hmi.push_back(r);
+  });
+  p.reader(state_topic, "state_reader", impl_->robot_listener.get());
+  p.reader(hmi_topic, "hmi_state_reader", impl_->hmi_listener.get());
+  impl_->command_writer = p.writer(cmd_topic, "command_writer");
+  impl_->ff_writer = p.writer(ff_topic, "force_feedback_writer");
+}
+
+DdsObserver::~DdsObserver() { impl_->participant.reset(); }
+
+double DdsObserver::now_s() const { return impl_->now_s(); }
+
+std::vector<RobotStateRecord> DdsObserver::robot_states() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->robot;
+}
+
+std::vector<HmiStateRecord> DdsObserver::hmi_states() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->hmi;
+}
+
+RobotStateRecord DdsObserver::wait_robot(const std::function<bool(const RobotStateRecord&)>& pred, double timeout_s) const {
+  const double end = now_s() + timeout_s;
+  std::size_t seen = 0;
+  while (now_s() < end) {
+    {
+      std::lock_guard<std::mutex> lock(impl_->mutex);
+      for (; seen < impl_->robot.size(); ++seen) {
+        if (pred(impl_->robot[seen])) return impl_->robot[seen];
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  RobotStateRecord none;
+  none.t_s = -1.0;
+  return none;
+}
+
+HmiStateRecord DdsObserver::wait_hmi(const std::function<bool(const HmiStateRecord&)>& pred, double timeout_s) const {
+  const double end = now_s() + timeout_s;
+  std::size_t seen = 0;
+  while (now_s() < end) {
+    {
+      std::lock_guard<std::mutex> lock(impl_->mutex);
+      for (; seen < impl_->hmi.size(); ++seen) {
+        if (pred(impl_->hmi[seen])) return impl_->hmi[seen];
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  HmiStateRecord none;
+  none.t_s = -1.0;
+  return none;
+}
+
+void DdsObserver::publish_command(msg::TeleopCommand& cmd) {
+  timespec ts{};
+  clock_gettime(CLOCK_REALTIME, &ts);
+  const std::int64_t now = static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000LL + ts.tv_nsec;
+  cmd.header().sample_stamp_realtime_ns(now);
+  cmd.header().send_stamp_realtime_ns(now);
+  impl_->command_writer->write(&cmd);
+}
+
+void DdsObserver::publish_force_feedback(bool valid, double force_x_n, double torque_z_nm) {
+  auto& f = impl_->ff;
+  f.valid(valid);
+  f.force_n({force_x_n, 0.0, 0.0});
+  f.torque_nm({0.0, 0.0, torque_z_nm});
+  f.header().session_id(77);
+  f.header().seq(++impl_->ff_seq);
+  impl_->ff_writer->write(&f);
+}
+
+}  // namespace satyrr::testing
