@@ -47,7 +47,13 @@ double operator_lean_target_m(const OperatorGoalConfig& goal, const PilotProfile
     if (v_des == 0.0) return 0.0;
     return invert_two_slope(pilot.velocity, v_des);
   }
-  // Acceleration mapping: lean to ask for the acceleration that closes the speed error.
+  // Acceleration mapping: the robot can only brake at g * theta_R_max, so the operator plans
+  // the stop like a driver: no faster than the speed it can shed in the distance left
+  // (at 60 % of the maximum deceleration, keeping a margin), then asks for the acceleration
+  // that closes the speed error.
+  const double brake_mps2 = 0.6 * kGravity * pilot.tilt.output_max;
+  const double v_brake = std::sqrt(2.0 * brake_mps2 * std::abs(left_m));
+  v_des = std::clamp(v_des, -v_brake, v_brake);
   const double tilt_r = (goal.speed_gain_per_s * (v_des - view.velocity_mps)) / kGravity;
   if (std::abs(left_m) < goal.arrive_tolerance_m && std::abs(view.velocity_mps) < 0.05) return 0.0;
   const double theta_h = invert_tilt(pilot.tilt, tilt_r);

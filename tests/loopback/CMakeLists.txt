@@ -22,3 +22,5 @@ satyrr_agent_test(link_monitor_measures_injected_loss_test 103 SOURCES link_moni
                   LABELS loopback TIMEOUT 90)
 satyrr_agent_test(safety_system_test 110 SOURCES safety_system_test.cpp LIBS satyrr::test_dds
                   LABELS loopback TIMEOUT 300)
+satyrr_agent_test(hmi_system_test 120 SOURCES hmi_system_test.cpp LIBS satyrr::test_dds satyrr::hmi_io
+                  LABELS loopback TIMEOUT 300)

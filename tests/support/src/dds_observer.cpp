@@ -21,6 +21,8 @@ struct DdsObserver::Impl {
   mutable std::mutex mutex;
   std::vector<RobotStateRecord> robot;
   std::vector<HmiStateRecord> hmi;
+  std::vector<CommandRecord> commands;
+  std::unique_ptr<dds::SampleListener<msg::TeleopCommand>> command_listener;
   std::unique_ptr<dds::Participant> participant;
   std::unique_ptr<dds::SampleListener<msg::RobotState>> robot_listener;
   std::unique_ptr<dds::SampleListener<msg::HmiState>> hmi_listener;
@@ -71,9 +73,25 @@ DdsObserver::DdsObserver(int domain_id, const std::string& profiles_file) : impl
     r.actuator_force_n[0] = m.actuator_force_n()[0];
     r.actuator_force_n[1] = m.actuator_force_n()[1];
     r.feedback_ramp = m.feedback_ramp();
+    r.p_x_input_m = m.p_x_input_m();
+    r.theta_h_rad = m.theta_h_rad();
+    r.stop_reason = static_cast<std::uint32_t>(m.stop_reason());
     std::lock_guard<std::mutex> lock(impl->mutex);
     impl->hmi.push_back(r);
   });
+  impl_->command_listener = std::make_unique<dds::SampleListener<msg::TeleopCommand>>([impl](const msg::TeleopCommand& m, std::int64_t) {
+    CommandRecord r;
+    r.t_s = impl->now_s();
+    r.session_id = m.header().session_id();
+    r.seq = m.header().seq();
+    r.mode = static_cast<std::uint32_t>(m.mode());
+    r.forward_velocity_mps = m.forward_velocity_mps();
+    r.tilt_des_rad = m.tilt_des_rad();
+    r.arm_request = m.arm_request();
+    std::lock_guard<std::mutex> lock(impl->mutex);
+    impl->commands.push_back(r);
+  });
+  p.reader(cmd_topic, "command_reader", impl_->command_listener.get());
   p.reader(state_topic, "state_reader", impl_->robot_listener.get());
   p.reader(hmi_topic, "hmi_state_reader", impl_->hmi_listener.get());
   impl_->command_writer = p.writer(cmd_topic, "command_writer");
@@ -92,6 +110,11 @@ std::vector<RobotStateRecord> DdsObserver::robot_states() const {
 std::vector<HmiStateRecord> DdsObserver::hmi_states() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
   return impl_->hmi;
+}
+
+std::vector<CommandRecord> DdsObserver::commands() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->commands;
 }
 
 RobotStateRecord DdsObserver::wait_robot(const std::function<bool(const RobotStateRecord&)>& pred, double timeout_s) const {

@@ -38,6 +38,25 @@ struct HmiStateRecord {
   bool estop = false;
   double actuator_force_n[2] = {0.0, 0.0};
   double feedback_ramp = 0.0;
+  double p_x_input_m = 0.0;
+  double theta_h_rad = 0.0;
+  std::uint32_t stop_reason = 0;
+};
+
+struct CommandRecord {
+  double t_s = 0.0;
+  std::uint64_t session_id = 0;
+  std::uint32_t seq = 0;
+  std::uint32_t mode = 0;  // satyrr::msg::CommandMode
+  double forward_velocity_mps = 0.0;
+  double tilt_des_rad = 0.0;
+  bool arm_request = false;
+};
+
+struct HmiPxRecord {
+  double t_s = 0.0;
+  double p_x_input_m = 0.0;
+  double theta_h_rad = 0.0;
 };
 
 class DdsObserver {
@@ -48,6 +67,7 @@ class DdsObserver {
   double now_s() const;
   std::vector<RobotStateRecord> robot_states() const;
   std::vector<HmiStateRecord> hmi_states() const;
+  std::vector<CommandRecord> commands() const;  // TeleopCommand as any subscriber sees it
   // Waits up to timeout_s for a RobotState satisfying pred; returns it (t_s < 0: none).
   RobotStateRecord wait_robot(const std::function<bool(const RobotStateRecord&)>& pred, double timeout_s) const;
   HmiStateRecord wait_hmi(const std::function<bool(const HmiStateRecord&)>& pred, double timeout_s) const;
