@@ -37,6 +37,7 @@ RobotAgent::RobotAgent(RobotAgentConfig cfg, agent::AgentOptions options)
       session_id_(agent::new_session_id()),
       period_ns_(static_cast<std::int64_t>(std::llround(1e9 / cfg_.base.loop.rate_hz))),
       start_mono_ns_(mono_now_ns()),
+      start_realtime_ns_(realtime_now_ns()),
       link_(cfg_.base.link, link::LinkSide::kRobot, session_id_) {
   // E-stop latch: restored before anything can move.
   std::string latch_file = cfg_.safety.latch_file;

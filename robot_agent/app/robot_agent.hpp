@@ -57,6 +57,7 @@ class RobotAgent {
   std::uint64_t session_id_;
   std::int64_t period_ns_;
   std::int64_t start_mono_ns_;
+  std::int64_t start_realtime_ns_;
 
   std::unique_ptr<safety::FileEstopLatchStore> latch_store_;
   std::unique_ptr<safety::EstopLatchSaver> latch_saver_;

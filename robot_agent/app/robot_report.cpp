@@ -37,6 +37,8 @@ void RobotAgent::print_summary(const RobotTelemetry& t) const {
   out << YAML::BeginMap << YAML::Key << "robot_agent" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "session_id" << YAML::Value << session_id_;
   out << YAML::Key << "devices" << YAML::Value << devices_->description();
+  // Wall clock at t_s = 0 of the times below (to align them with other hosts' logs).
+  out << YAML::Key << "start_realtime_ns" << YAML::Value << start_realtime_ns_;
   out << YAML::Key << "loop" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "rate_hz" << YAML::Value << cfg_.base.loop.rate_hz;
   out << YAML::Key << "cycles" << YAML::Value << st.cycles;

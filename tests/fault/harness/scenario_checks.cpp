@@ -34,13 +34,21 @@ std::string lower(std::string v) {
   return v;
 }
 
-std::vector<Transition> transitions(const YAML::Node& safety) {
+// The robot's transitions on the harness clock (robot_t), up to the end of the HMI session
+// (what follows is the planned end of the run, not the scenario).
+std::vector<Transition> transitions(const YAML::Node& rs, const ScenarioResult& r) {
+  const double offset =
+      rs["start_realtime_ns"] ? static_cast<double>(rs["start_realtime_ns"].as<std::int64_t>()) * 1e-9 - r.robot_start_unix_s : 0.0;
   std::vector<Transition> v;
-  for (const auto& t : safety["transitions"]) v.push_back({t["t_s"].as<double>(), lower(t["state"].as<std::string>())});
+  for (const auto& t : rs["safety"]["transitions"]) {
+    const double t_s = t["t_s"].as<double>() + offset;
+    if (r.hmi_stop_t_s > 0.0 && t_s >= r.hmi_stop_t_s) break;
+    v.push_back({t_s, lower(t["state"].as<std::string>())});
+  }
   return v;
 }
 
-// First transition into `state` at or after t0 (seconds, robot clock); < 0 if none.
+// First transition into `state` at or after t0 (seconds, harness clock); < 0 if none.
 double first_into(const std::vector<Transition>& v, const std::string& state, double t0) {
   for (const auto& t : v) {
     if (t.t_s >= t0 && t.state == state) return t.t_s;
@@ -66,8 +74,8 @@ void check_safety(const Scenario& s, const ScenarioResult& r, std::vector<Check>
   } else if (!safety || !safety["state"] || !safety["transitions"]) {
     missing(out, "supervisor outcome: " + describe_expect(s.expect), "robot_agent.safety.{state, transitions}");
   } else {
-    const auto tr = transitions(safety);
-    const std::string final_state = lower(safety["state"].as<std::string>());
+    const auto tr = transitions(rs, r);
+    const std::string final_state = tr.empty() ? lower(safety["state"].as<std::string>()) : tr.back().state;
     std::ostringstream seen;
     for (const auto& t : tr) seen << t.state << "@" << fmt(t.t_s, 2) << " ";
     const double arm = std::max(0.0, r.arm_t_s);

@@ -247,6 +247,7 @@ ScenarioResult run_scenario(const Scenario& s, int domain_id, const RunEnv& env,
   if (s.kind != FaultKind::kNone && s.whole_run()) fault_on();
   const std::string domain = std::to_string(domain_id);
   const auto robot_start = Clock::now();
+  r.robot_start_unix_s = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
   auto robot_t = [&] { return std::chrono::duration<double>(Clock::now() - robot_start).count(); };
   Child robot_p(robot.ns, {env.robot_agent, "-c", dir + "/robot.yaml", "--domain-id", domain, "-q", "--summary-file",
                            dir + "/robot_summary.yaml", "--state-dir", dir},
@@ -292,6 +293,7 @@ ScenarioResult run_scenario(const Scenario& s, int domain_id, const RunEnv& env,
     fault_off();
     r.fault_off_t_s = robot_t();
   }
+  r.hmi_stop_t_s = robot_t();
   hmi_p->signal(SIGTERM);
   const auto hs = hmi_p->wait(10.0);
   robot_p->signal(SIGTERM);
