@@ -277,12 +277,7 @@ void HmiAgent::publish_operator_control(bool session_ended) {
   operator_msg_.estop(estop_.load(std::memory_order_relaxed));
   operator_msg_.estop_reset_count(estop_reset_count_);
   operator_msg_.session_ended(session_ended);
-  auto& h = operator_msg_.header();
-  h.session_id(session_id_);
-  h.seq(++operator_seq_);
-  const std::int64_t now = realtime_now_ns();
-  h.sample_stamp_realtime_ns(now);
-  h.send_stamp_realtime_ns(now);
+  agent::stamp_header(operator_msg_.header(), session_id_, operator_seq_);
   operator_writer_->write(&operator_msg_);
 }
 
@@ -308,16 +303,8 @@ void HmiAgent::handle_operator_words() {
 }
 
 void HmiAgent::publish_link_stats() {
-  link_.note_deadline_missed(state_listener_->deadline_missed());
-  link_.note_liveliness_lost(state_listener_->liveliness_lost());
-  agent::fill_link_stats(link_.snapshot(), link_msg_);
-  auto& h = link_msg_.header();
-  h.session_id(session_id_);
-  h.seq(++link_seq_);
-  const std::int64_t now = realtime_now_ns();
-  h.sample_stamp_realtime_ns(now);
-  h.send_stamp_realtime_ns(now);
-  link_writer_->write(&link_msg_);
+  agent::publish_link_stats(link_, state_listener_->deadline_missed(), state_listener_->liveliness_lost(), session_id_,
+                            link_seq_, link_msg_, *link_writer_);
 }
 
 int HmiAgent::run() {

@@ -46,15 +46,8 @@ void HmiAgent::print_summary() const {
   out << YAML::BeginMap << YAML::Key << "hmi_agent" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "session_id" << YAML::Value << session_id_;
   out << YAML::Key << "input" << YAML::Value << (cfg_.input == InputKind::kScripted ? "scripted" : "devices");
-  out << YAML::Key << "loop" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "rate_hz" << YAML::Value << cfg_.base.loop.rate_hz;
-  out << YAML::Key << "cycles" << YAML::Value << st.cycles;
-  out << YAML::Key << "overruns" << YAML::Value << st.overruns;
-  out << YAML::Key << "lateness_us_p50" << YAML::Value << static_cast<double>(st.lateness_ns.quantile(0.5)) / 1e3;
-  out << YAML::Key << "lateness_us_p99" << YAML::Value << static_cast<double>(st.lateness_ns.quantile(0.99)) / 1e3;
-  out << YAML::Key << "lateness_us_max" << YAML::Value << static_cast<double>(st.lateness_ns.max()) / 1e3;
-  out << YAML::Key << "step_us_p99" << YAML::Value << static_cast<double>(st.step_ns.quantile(0.99)) / 1e3;
-  out << YAML::EndMap;
+  out << YAML::Key << "loop" << YAML::Value;
+  agent::emit_loop_stats(out, st, cfg_.base.loop.rate_hz);
   out << YAML::Key << "commands" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "sent" << YAML::Value << command_seq_.load();
   out << YAML::Key << "robot_received_unique" << YAML::Value << robot_rx_count_.load();

@@ -241,26 +241,13 @@ void RobotAgent::fill_state(const RobotStepOutput& out) {
   state_msg_.hip_torque_nm({out.control.hip_torque_nm[0], out.control.hip_torque_nm[1]});
   state_msg_.device_fault_flags(telemetry_.device_faults);
   state_msg_.loop_overruns(static_cast<std::uint32_t>(loop_->overruns()));
-  auto& h = state_msg_.header();
-  h.session_id(session_id_);
-  h.seq(++state_seq_);
-  const std::int64_t now_rt = realtime_now_ns();
-  h.sample_stamp_realtime_ns(now_rt);
-  h.send_stamp_realtime_ns(now_rt);
+  agent::stamp_header(state_msg_.header(), session_id_, state_seq_);
 }
 
 // Status thread.
 void RobotAgent::publish_link_stats() {
-  link_.note_deadline_missed(command_listener_->deadline_missed());
-  link_.note_liveliness_lost(command_listener_->liveliness_lost());
-  agent::fill_link_stats(link_.snapshot(), link_msg_);
-  auto& h = link_msg_.header();
-  h.session_id(session_id_);
-  h.seq(++link_seq_);
-  const std::int64_t now = realtime_now_ns();
-  h.sample_stamp_realtime_ns(now);
-  h.send_stamp_realtime_ns(now);
-  link_writer_->write(&link_msg_);
+  agent::publish_link_stats(link_, command_listener_->deadline_missed(), command_listener_->liveliness_lost(), session_id_,
+                            link_seq_, link_msg_, *link_writer_);
 }
 
 // Status thread: the local e-stop input (file I/O never happens in the loop).

@@ -39,16 +39,8 @@ void RobotAgent::print_summary(const RobotTelemetry& t) const {
   out << YAML::Key << "devices" << YAML::Value << devices_->description();
   // Wall clock at t_s = 0 of the times below (to align them with other hosts' logs).
   out << YAML::Key << "start_realtime_ns" << YAML::Value << start_realtime_ns_;
-  out << YAML::Key << "loop" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "rate_hz" << YAML::Value << cfg_.base.loop.rate_hz;
-  out << YAML::Key << "cycles" << YAML::Value << st.cycles;
-  out << YAML::Key << "overruns" << YAML::Value << st.overruns;
-  out << YAML::Key << "lateness_us_p50" << YAML::Value << static_cast<double>(st.lateness_ns.quantile(0.5)) / 1e3;
-  out << YAML::Key << "lateness_us_p99" << YAML::Value << static_cast<double>(st.lateness_ns.quantile(0.99)) / 1e3;
-  out << YAML::Key << "lateness_us_max" << YAML::Value << static_cast<double>(st.lateness_ns.max()) / 1e3;
-  out << YAML::Key << "step_us_p50" << YAML::Value << static_cast<double>(st.step_ns.quantile(0.5)) / 1e3;
-  out << YAML::Key << "step_us_p99" << YAML::Value << static_cast<double>(st.step_ns.quantile(0.99)) / 1e3;
-  out << YAML::EndMap;
+  out << YAML::Key << "loop" << YAML::Value;
+  agent::emit_loop_stats(out, st, cfg_.base.loop.rate_hz);
   out << YAML::Key << "commands" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "session_id" << YAML::Value << rx_session_.load();
   out << YAML::Key << "received_unique" << YAML::Value << rx_unique_.load();

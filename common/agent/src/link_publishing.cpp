@@ -1,5 +1,7 @@
 #include "satyrr/agent/link_publishing.hpp"
 
+#include "satyrr/common/clock.hpp"
+
 namespace satyrr::agent {
 namespace {
 
@@ -85,6 +87,38 @@ void emit_link_report(YAML::Emitter& out, const link::LinkReport& r) {
   out << YAML::Key << "deadline_missed" << YAML::Value << w.deadline_missed;
   out << YAML::Key << "liveliness_lost" << YAML::Value << w.liveliness_lost;
   out << YAML::EndMap;
+}
+
+void emit_loop_stats(YAML::Emitter& out, const LoopStats& st, double rate_hz) {
+  auto us = [](std::int64_t ns) { return static_cast<double>(ns) / 1e3; };
+  out << YAML::BeginMap;
+  out << YAML::Key << "rate_hz" << YAML::Value << rate_hz;
+  out << YAML::Key << "cycles" << YAML::Value << st.cycles;
+  out << YAML::Key << "overruns" << YAML::Value << st.overruns;
+  out << YAML::Key << "lateness_us_p50" << YAML::Value << us(st.lateness_ns.quantile(0.5));
+  out << YAML::Key << "lateness_us_p99" << YAML::Value << us(st.lateness_ns.quantile(0.99));
+  out << YAML::Key << "lateness_us_max" << YAML::Value << us(st.lateness_ns.max());
+  out << YAML::Key << "step_us_p50" << YAML::Value << us(st.step_ns.quantile(0.5));
+  out << YAML::Key << "step_us_p99" << YAML::Value << us(st.step_ns.quantile(0.99));
+  out << YAML::EndMap;
+}
+
+void stamp_header(satyrr::msg::StreamHeader& h, std::uint64_t session_id, std::uint32_t& seq) {
+  h.session_id(session_id);
+  h.seq(++seq);
+  const std::int64_t now = realtime_now_ns();
+  h.sample_stamp_realtime_ns(now);
+  h.send_stamp_realtime_ns(now);
+}
+
+void publish_link_stats(link::LinkMonitor& monitor, std::uint32_t deadline_missed, std::uint32_t liveliness_lost,
+                        std::uint64_t session_id, std::uint32_t& seq, satyrr::msg::LinkStats& msg,
+                        eprosima::fastdds::dds::DataWriter& writer) {
+  monitor.note_deadline_missed(deadline_missed);
+  monitor.note_liveliness_lost(liveliness_lost);
+  fill_link_stats(monitor.snapshot(), msg);
+  stamp_header(msg.header(), session_id, seq);
+  writer.write(&msg);
 }
 
 }  // namespace satyrr::agent

@@ -4,6 +4,11 @@
 #include <satyrr_msgs/LinkStats.h>
 #include <yaml-cpp/yaml.h>
 
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <satyrr_msgs/Common.h>
+
+#include "satyrr/common/loop_timer.hpp"
+#include "satyrr/link/link_monitor.hpp"
 #include "satyrr/link/link_snapshot.hpp"
 
 namespace satyrr::agent {
@@ -11,5 +16,15 @@ namespace satyrr::agent {
 void fill_link_stats(const link::LinkSnapshot& s, satyrr::msg::LinkStats& out);
 // Emits the report as a YAML map value (the caller has written the key).
 void emit_link_report(YAML::Emitter& out, const link::LinkReport& r);
+// Emits a loop's timing as a YAML map value (rate, cycles, overruns, lateness, step time).
+void emit_loop_stats(YAML::Emitter& out, const LoopStats& st, double rate_hz);
+
+// Stamps a stream header: session, next sequence number, sample and send time = now.
+void stamp_header(satyrr::msg::StreamHeader& h, std::uint64_t session_id, std::uint32_t& seq);
+
+// Status thread: Fast DDS's own signals into the monitor, then its snapshot on LinkStats.
+void publish_link_stats(link::LinkMonitor& monitor, std::uint32_t deadline_missed, std::uint32_t liveliness_lost,
+                        std::uint64_t session_id, std::uint32_t& seq, satyrr::msg::LinkStats& msg,
+                        eprosima::fastdds::dds::DataWriter& writer);
 
 }  // namespace satyrr::agent
