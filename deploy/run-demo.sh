@@ -5,7 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 duration=${1:-20}
-deploy/build.sh >/dev/null
+deploy/build.sh
 log_dir=$(mktemp -d /tmp/satyrr-demo-XXXXXX)
 domain=$(( 10 + RANDOM % 200 ))
 build/robot_agent/robot_agent -c deploy/config/robot.yaml --domain-id "$domain" -q --state-dir "$log_dir" \
