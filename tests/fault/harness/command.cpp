@@ -68,8 +68,10 @@ std::string run_checked(const std::vector<std::string>& argv, const std::string&
   return r.output;
 }
 
+// nsenter switches only the network namespace: unlike `ip netns exec` it needs no mount
+// changes, so it also works where / is not a mount point (a chroot, some containers).
 std::vector<std::string> in_netns(const std::string& ns, std::vector<std::string> argv) {
-  std::vector<std::string> full = {"ip", "netns", "exec", ns};
+  std::vector<std::string> full = {"nsenter", "--net=/run/netns/" + ns, "--"};
   full.insert(full.end(), argv.begin(), argv.end());
   return full;
 }
@@ -77,6 +79,13 @@ std::vector<std::string> in_netns(const std::string& ns, std::vector<std::string
 }  // namespace satyrr::fault
 
 namespace satyrr::fault {
+std::string nsenter_program() {
+  for (const char* p : {"/usr/bin/nsenter", "/bin/nsenter", "/usr/sbin/nsenter"}) {
+    if (access(p, X_OK) == 0) return p;
+  }
+  throw std::runtime_error("util-linux's `nsenter` not found");
+}
+
 std::string ip_program() {
   for (const char* p : {"/usr/sbin/ip", "/sbin/ip", "/usr/bin/ip", "/bin/ip"}) {
     if (access(p, X_OK) == 0) return p;

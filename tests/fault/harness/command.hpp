@@ -21,4 +21,5 @@ std::vector<std::string> in_netns(const std::string& ns, std::vector<std::string
 namespace satyrr::fault {
 // Absolute path of iproute2's `ip` (children are started with posix_spawn, no PATH search).
 std::string ip_program();
+std::string nsenter_program();
 }  // namespace satyrr::fault

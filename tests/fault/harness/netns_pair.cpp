@@ -113,17 +113,17 @@ NetnsPair::NetnsPair() : names_(netns_names_for(getpid())) {
     run_checked({"ip", "netns", "add", names_.robot_ns});
     run_checked({"ip", "link", "add", names_.hmi_if, "netns", names_.hmi_ns, "type", "veth", "peer", "name",
                  names_.robot_if, "netns", names_.robot_ns});
-    run_checked({"ip", "-n", names_.hmi_ns, "addr", "add", std::string(kHmiAddress) + "/24", "dev", names_.hmi_if});
-    run_checked({"ip", "-n", names_.robot_ns, "addr", "add", std::string(kRobotAddress) + "/24", "dev", names_.robot_if});
-    for (const auto* ns : {&names_.hmi_ns, &names_.robot_ns}) run_checked({"ip", "-n", *ns, "link", "set", "lo", "up"});
-    run_checked({"ip", "-n", names_.hmi_ns, "link", "set", names_.hmi_if, "up"});
-    run_checked({"ip", "-n", names_.robot_ns, "link", "set", names_.robot_if, "up"});
+    run_checked(in_netns(names_.hmi_ns, {"ip", "addr", "add", std::string(kHmiAddress) + "/24", "dev", names_.hmi_if}));
+    run_checked(in_netns(names_.robot_ns, {"ip", "addr", "add", std::string(kRobotAddress) + "/24", "dev", names_.robot_if}));
+    for (const auto* ns : {&names_.hmi_ns, &names_.robot_ns}) run_checked(in_netns(*ns, {"ip", "link", "set", "lo", "up"}));
+    run_checked(in_netns(names_.hmi_ns, {"ip", "link", "set", names_.hmi_if, "up"}));
+    run_checked(in_netns(names_.robot_ns, {"ip", "link", "set", names_.robot_if, "up"}));
     // Fast DDS lists the interfaces once at start: an agent started before the veth is
     // operational never uses it (seen here: the first run after creation never discovered).
     const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(5);
     for (;;) {
-      const std::string h = run_command({"ip", "-n", names_.hmi_ns, "-o", "link", "show", names_.hmi_if}).output;
-      const std::string r = run_command({"ip", "-n", names_.robot_ns, "-o", "link", "show", names_.robot_if}).output;
+      const std::string h = run_command(in_netns(names_.hmi_ns, {"ip", "-o", "link", "show", names_.hmi_if})).output;
+      const std::string r = run_command(in_netns(names_.robot_ns, {"ip", "-o", "link", "show", names_.robot_if})).output;
       if (h.find("LOWER_UP") != std::string::npos && r.find("LOWER_UP") != std::string::npos) break;
       if (std::chrono::steady_clock::now() > until) throw std::runtime_error("veth pair never came up: " + h + r);
       std::this_thread::sleep_for(std::chrono::milliseconds(20));

@@ -31,9 +31,9 @@ struct Host {
 class Child {
  public:
   Child(const std::string& ns, const std::vector<std::string>& argv, const std::string& log) {
-    std::vector<std::string> args = {"netns", "exec", ns};
+    std::vector<std::string> args = {"--net=/run/netns/" + ns, "--"};
     args.insert(args.end(), argv.begin(), argv.end());
-    proc_ = std::make_unique<ChildProcess>(ip_program(), args, log);
+    proc_ = std::make_unique<ChildProcess>(nsenter_program(), args, log);
     NetnsPair::register_child(proc_->pid());
   }
   ~Child() { NetnsPair::unregister_child(proc_->pid()); }
