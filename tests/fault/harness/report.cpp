@@ -59,7 +59,7 @@ std::string format_report(const std::vector<ReportRow>& rows, const std::string&
       << "  robot monitor (cmd):     " << monitor(r.command) << "\n"
       << "  hmi monitor (state):     " << monitor(r.state) << "; rtt p50 " << f("%.2f", r.rtt_p50_ms) << " ms\n";
     const YAML::Node safety = r.robot_summary ? r.robot_summary["safety"] : YAML::Node();
-    o << "  supervisor:              "
+    o << "  supervisor at exit:      "
       << (safety && safety["state"] ? safety["state"].as<std::string>() : std::string("(not reported)")) << "\n";
     o << "  outcome: " << (fails == 0 && na == 0 ? "PASS" : fails > 0 ? "FAIL" : "INCOMPLETE") << " (" << fails
       << " failed, " << na << " not yet available)\n";
