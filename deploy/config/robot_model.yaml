@@ -66,6 +66,7 @@ control:
     accel_limit_mps2: 1.2       # assumed: keeps the lean below ~9 deg (1.5 reached 10.9 deg)
     jerk_limit_mps3: 2.0        # tuned in simulation, see above
     max_position_error_m: 0.25  # assumed: x_des is dragged along beyond this (no wind-up)
+    stop_max_position_error_m: 0.05  # stop mode: at most 5 cm of roll-back after a stop
     max_yaw_rate_radps: 2.0     # assumed
     yaw_accel_limit_radps2: 6.0 # assumed
     max_tilt_rad: 0.087         # assumed: 5 deg; the paper's pilot used 1.5 deg at most

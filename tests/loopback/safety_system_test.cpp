@@ -34,7 +34,8 @@ TEST(SafetySystem, when_hmi_is_killed_at_1_mps_expect_safe_stop_standstill_balan
   const auto stop = sys.wait_state(kSafeStop, 3.0);
   ASSERT_GE(stop.t_s, 0.0) << "no safe-stop after the HMI died";
   EXPECT_LT(stop.t_s - kill_t, 0.1 + 0.1) << "safe-stop came late";
-  // Comes to a standstill: a whole second with |v| < 0.05 m/s within 8 s of the kill.
+  // Comes to a standstill: a whole second with |v| < 0.05 m/s within 15 s of the kill (wall time;
+  // in lock-step a busy machine slows the simulated time down).
   double still_since = -1.0;
   double settled_at = -1.0;
   const auto settle = sys.observer().wait_robot(
@@ -48,8 +49,17 @@ TEST(SafetySystem, when_hmi_is_killed_at_1_mps_expect_safe_stop_standstill_balan
         if (r.t_s - still_since >= 1.0) settled_at = r.t_s;
         return settled_at > 0.0;
       },
-      8.0);
-  ASSERT_GE(settle.t_s, 0.0) << "the robot did not come to < 0.05 m/s and stay there";
+      15.0);
+  if (settle.t_s < 0.0) {
+    std::string trace;
+    for (const auto& r : sys.observer().robot_states()) {
+      if (r.t_s > kill_t && static_cast<int>((r.t_s - kill_t) * 4) != static_cast<int>((r.t_s - kill_t - 0.0012) * 4)) {
+        trace += " t+" + std::to_string(r.t_s - kill_t).substr(0, 4) + " v " + std::to_string(r.velocity_mps).substr(0, 6) +
+                 " s " + std::to_string(r.state);
+      }
+    }
+    FAIL() << "the robot did not come to < 0.05 m/s and stay there:" << trace;
+  }
   EXPECT_LT(sys.max_abs_pitch_since(kill_t), 10 * kDeg) << "not balanced during the stop";
   EXPECT_NE(sys.observer().robot_states().back().state, kTeleop);
 

@@ -71,6 +71,10 @@ ControlConfig parse_control_config(ConfigSection s, const RobotModel& model) {
   rc.accel_limit_mps2 = r.number("accel_limit_mps2", rc.accel_limit_mps2, Range::positive());
   rc.jerk_limit_mps3 = r.number("jerk_limit_mps3", rc.jerk_limit_mps3, Range::positive());
   rc.max_position_error_m = r.number("max_position_error_m", rc.max_position_error_m, Range::positive());
+  rc.stop_max_position_error_m = r.number("stop_max_position_error_m", rc.stop_max_position_error_m, Range::positive());
+  if (rc.stop_max_position_error_m > rc.max_position_error_m) {
+    r.fail("stop_max_position_error_m", "must not exceed max_position_error_m");
+  }
   rc.max_yaw_rate_radps = r.number("max_yaw_rate_radps", rc.max_yaw_rate_radps, Range::positive());
   rc.yaw_accel_limit_radps2 = r.number("yaw_accel_limit_radps2", rc.yaw_accel_limit_radps2, Range::positive());
   rc.max_tilt_rad = r.number("max_tilt_rad", rc.max_tilt_rad, Range::closed(0.0, 0.35));

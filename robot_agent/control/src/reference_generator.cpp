@@ -140,7 +140,8 @@ const Reference& ReferenceGenerator::update(const ReferenceCommand& c, double x_
       break;
   }
   ref_.x_m += ref_.xd_mps * dt_s;
-  ref_.x_m = std::clamp(ref_.x_m, x_est_m - cfg_.max_position_error_m, x_est_m + cfg_.max_position_error_m);
+  const double window_m = mode_ == ReferenceMode::kStop ? cfg_.stop_max_position_error_m : cfg_.max_position_error_m;
+  ref_.x_m = std::clamp(ref_.x_m, x_est_m - window_m, x_est_m + window_m);
 
   if (mode_ == ReferenceMode::kStop) {
     yaw_rate_target_radps_ = 0.0;

@@ -37,6 +37,9 @@ struct ReferenceConfig {
   double accel_limit_mps2 = 1.5;         // velocity mode slew rate of xd_des
   double jerk_limit_mps3 = 2.0;          // velocity mode slew rate of xdd_des (smooth lean)
   double max_position_error_m = 0.25;    // x_des is dragged along beyond this (no wind-up)
+  // While stopping (stop mode) the wheel overshoots the decelerating reference; a tighter
+  // window keeps x_des with the robot, so it does not roll back to where x_des stopped.
+  double stop_max_position_error_m = 0.05;
   double max_yaw_rate_radps = 2.0;
   double yaw_accel_limit_radps2 = 6.0;
   double max_tilt_rad = 0.087;           // acceleration mode |th_R^des| cap (5 deg)
