@@ -13,14 +13,8 @@
 
 namespace satyrr::hmi {
 namespace msg = satyrr::msg;
-namespace fdds = eprosima::fastdds::dds;
 
 namespace {
-
-template <typename PubSub>
-fdds::Topic* make_topic(dds::Participant& p, const char* name) {
-  return p.topic(name, fdds::TypeSupport(new PubSub()));
-}
 
 msg::CommandMode to_msg(CommandMode m) {
   switch (m) {
@@ -68,12 +62,12 @@ HmiAgent::HmiAgent(HmiAgentConfig cfg, agent::AgentOptions options)
   if (!cfg_.op.fifo.empty()) fifo_ = std::make_unique<OperatorFifo>(cfg_.op.fifo);
 
   dds_ = std::make_unique<dds::Participant>(cfg_.base.dds, "satyrr_hmi_agent", 1);
-  auto* cmd_topic = make_topic<msg::TeleopCommandPubSubType>(*dds_, "satyrr/teleop_command");
-  auto* state_topic = make_topic<msg::RobotStatePubSubType>(*dds_, "satyrr/robot_state");
-  auto* link_topic = make_topic<msg::LinkStatsPubSubType>(*dds_, "satyrr/link_stats");
-  auto* op_topic = make_topic<msg::OperatorControlPubSubType>(*dds_, "satyrr/operator_control");
-  auto* ff_topic = make_topic<msg::ForceFeedbackPubSubType>(*dds_, "satyrr/force_feedback");
-  auto* hmi_topic = make_topic<msg::HmiStatePubSubType>(*dds_, "satyrr/hmi_state");
+  auto* cmd_topic = dds_->topic<msg::TeleopCommandPubSubType>("satyrr/teleop_command");
+  auto* state_topic = dds_->topic<msg::RobotStatePubSubType>("satyrr/robot_state");
+  auto* link_topic = dds_->topic<msg::LinkStatsPubSubType>("satyrr/link_stats");
+  auto* op_topic = dds_->topic<msg::OperatorControlPubSubType>("satyrr/operator_control");
+  auto* ff_topic = dds_->topic<msg::ForceFeedbackPubSubType>("satyrr/force_feedback");
+  auto* hmi_topic = dds_->topic<msg::HmiStatePubSubType>("satyrr/hmi_state");
   command_writer_ = dds_->writer(cmd_topic, "command_writer");
   link_writer_ = dds_->writer(link_topic, "link_stats_writer");
   operator_writer_ = dds_->writer(op_topic, "operator_control_writer");

@@ -12,7 +12,6 @@
 
 namespace satyrr::robot {
 namespace msg = satyrr::msg;
-namespace fdds = eprosima::fastdds::dds;
 
 namespace {
 
@@ -22,11 +21,6 @@ CommandMode to_mode(msg::CommandMode m) {
     case msg::COMMAND_MODE_ACCELERATION: return CommandMode::kAcceleration;
     default: return CommandMode::kStop;
   }
-}
-
-template <typename PubSub>
-fdds::Topic* make_topic(dds::Participant& p, const char* name) {
-  return p.topic(name, fdds::TypeSupport(new PubSub()));
 }
 
 }  // namespace
@@ -59,10 +53,10 @@ RobotAgent::RobotAgent(RobotAgentConfig cfg, agent::AgentOptions options)
   devices_->motors().enable();
 
   dds_ = std::make_unique<dds::Participant>(cfg_.base.dds, "satyrr_robot_agent", 0);
-  auto* cmd_topic = make_topic<msg::TeleopCommandPubSubType>(*dds_, "satyrr/teleop_command");
-  auto* state_topic = make_topic<msg::RobotStatePubSubType>(*dds_, "satyrr/robot_state");
-  auto* op_topic = make_topic<msg::OperatorControlPubSubType>(*dds_, "satyrr/operator_control");
-  auto* link_topic = make_topic<msg::LinkStatsPubSubType>(*dds_, "satyrr/link_stats");
+  auto* cmd_topic = dds_->topic<msg::TeleopCommandPubSubType>("satyrr/teleop_command");
+  auto* state_topic = dds_->topic<msg::RobotStatePubSubType>("satyrr/robot_state");
+  auto* op_topic = dds_->topic<msg::OperatorControlPubSubType>("satyrr/operator_control");
+  auto* link_topic = dds_->topic<msg::LinkStatsPubSubType>("satyrr/link_stats");
   state_writer_ = dds_->writer(state_topic, "state_writer");
   link_writer_ = dds_->writer(link_topic, "link_stats_writer");
   command_listener_ = std::make_unique<dds::SampleListener<msg::TeleopCommand>>(

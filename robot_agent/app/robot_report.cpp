@@ -81,11 +81,7 @@ void RobotAgent::print_summary(const RobotTelemetry& t) const {
   out << YAML::Key << "link" << YAML::Value;
   agent::emit_link_report(out, link_.report());
   out << YAML::EndMap << YAML::EndMap;
-  std::printf("%s\n", out.c_str());
-  if (!options_.summary_file.empty()) {
-    std::ofstream f(options_.summary_file);
-    f << out.c_str() << "\n";
-  }
+  agent::write_summary(out, options_.summary_file);
 }
 
 }  // namespace satyrr::robot

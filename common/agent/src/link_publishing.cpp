@@ -1,5 +1,8 @@
 #include "satyrr/agent/link_publishing.hpp"
 
+#include <cstdio>
+#include <fstream>
+
 #include "satyrr/common/clock.hpp"
 
 namespace satyrr::agent {
@@ -101,6 +104,15 @@ void emit_loop_stats(YAML::Emitter& out, const LoopStats& st, double rate_hz) {
   out << YAML::Key << "step_us_p50" << YAML::Value << us(st.step_ns.quantile(0.5));
   out << YAML::Key << "step_us_p99" << YAML::Value << us(st.step_ns.quantile(0.99));
   out << YAML::EndMap;
+}
+
+void write_summary(const YAML::Emitter& summary, const std::string& path) {
+  std::printf("%s\n", summary.c_str());
+  if (!path.empty()) {
+    std::ofstream f(path);
+    f << summary.c_str() << "\n";
+    if (!f) std::fprintf(stderr, "cannot write the summary file %s\n", path.c_str());
+  }
 }
 
 void stamp_header(satyrr::msg::StreamHeader& h, std::uint64_t session_id, std::uint32_t& seq) {

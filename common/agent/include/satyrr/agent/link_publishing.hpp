@@ -19,6 +19,9 @@ void emit_link_report(YAML::Emitter& out, const link::LinkReport& r);
 // Emits a loop's timing as a YAML map value (rate, cycles, overruns, lateness, step time).
 void emit_loop_stats(YAML::Emitter& out, const LoopStats& st, double rate_hz);
 
+// Prints the exit summary and, when `path` is not empty, writes it there too.
+void write_summary(const YAML::Emitter& summary, const std::string& path);
+
 // Stamps a stream header: session, next sequence number, sample and send time = now.
 void stamp_header(satyrr::msg::StreamHeader& h, std::uint64_t session_id, std::uint32_t& seq);
 

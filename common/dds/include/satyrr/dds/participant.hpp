@@ -28,6 +28,11 @@ class Participant {
   Participant& operator=(const Participant&) = delete;
 
   eprosima::fastdds::dds::Topic* topic(const std::string& name, eprosima::fastdds::dds::TypeSupport type);
+  // The topic of a generated type, e.g. topic<satyrr::msg::RobotStatePubSubType>("satyrr/robot_state").
+  template <typename PubSubType>
+  eprosima::fastdds::dds::Topic* topic(const std::string& name) {
+    return topic(name, eprosima::fastdds::dds::TypeSupport(new PubSubType()));
+  }
   // Endpoint QoS from the XML profile named `profile` (e.g. "command_writer").
   eprosima::fastdds::dds::DataWriter* writer(eprosima::fastdds::dds::Topic* t, const std::string& profile);
   eprosima::fastdds::dds::DataReader* reader(eprosima::fastdds::dds::Topic* t, const std::string& profile,
