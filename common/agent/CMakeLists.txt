@@ -1,7 +1,7 @@
 # satyrr::agent — what both agents' mains share: options, signals, loop thread, status line.
 add_library(satyrr_agent STATIC src/agent_config.cpp src/loop_thread.cpp src/options.cpp
                                 src/process.cpp src/status_printer.cpp src/link_publishing.cpp
-                                src/systemd_notify.cpp)
+                                src/systemd_notify.cpp src/status_loop.cpp)
 target_include_directories(satyrr_agent PUBLIC include)
 target_link_libraries(satyrr_agent PUBLIC satyrr::common satyrr::dds satyrr::link satyrr::idl yaml-cpp CLI11::CLI11 PRIVATE satyrr::warnings)
 add_library(satyrr::agent ALIAS satyrr_agent)

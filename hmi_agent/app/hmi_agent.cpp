@@ -7,8 +7,7 @@
 
 #include "satyrr/agent/link_publishing.hpp"
 #include "satyrr/agent/process.hpp"
-#include "satyrr/agent/status_printer.hpp"
-#include "satyrr/agent/systemd_notify.hpp"
+#include "satyrr/agent/status_loop.hpp"
 #include "satyrr/common/clock.hpp"
 
 namespace satyrr::hmi {
@@ -307,38 +306,21 @@ int HmiAgent::run() {
   loop_->start();
   for (const auto& w : loop_->realtime_warnings()) std::fprintf(stderr, "hmi_agent: warning: %s\n", w.c_str());
 
-  agent::SystemdNotifier notifier = agent::SystemdNotifier::from_environment();
-  agent::LoopProgressGate gate;
-  notifier.ready();
-  agent::StatusPrinter status(!options_.quiet, 1.0);
-  const std::int64_t start = mono_now_ns();
-  const int tick_ms = static_cast<int>(1000.0 / cfg_.base.loop.status_rate_hz);
   int ticks = 0;
-  for (;;) {
-    const int sig = agent::wait_for_shutdown_signal(tick_ms);
-    const std::int64_t now = mono_now_ns();
+  agent::run_status_loop(cfg_.base.loop, options_, *loop_, mono_now_ns(), [&] {
     handle_operator_words();
     if (++ticks % std::max(1, static_cast<int>(cfg_.base.loop.status_rate_hz / 2.0)) == 0) {
       publish_operator_control(false);  // ~2 Hz heartbeat of the reliable, durable topic
     }
     publish_link_stats();
-    if (gate.progressed(loop_->cycles())) notifier.watchdog();
-    const std::string line = status_line();
-    notifier.status(line);
-    status.update(line, now);
-    if (sig != 0) break;
-    if (options_.duration_s > 0.0 && static_cast<double>(now - start) * 1e-9 >= options_.duration_s) break;
-  }
-  notifier.stopping();
+    return status_line();
+  });
   // Announce the end of this session so control can pass to another HMI at once.
   publish_operator_control(true);
   operator_writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 200'000'000));
   loop_->stop();
   dds_.reset();  // no listener callbacks after this: the monitor's final summaries are exact
-  link_.rx().refresh_arrival_summaries();
-  link_.rx().refresh_use_summaries();
-  link_.refresh_echo_summaries();
-  status.finish();
+  link_.refresh_summaries();
   print_summary();
   return agent::kExitOk;
 }

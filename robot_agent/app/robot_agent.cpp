@@ -6,8 +6,7 @@
 
 #include "satyrr/agent/link_publishing.hpp"
 #include "satyrr/agent/process.hpp"
-#include "satyrr/agent/status_printer.hpp"
-#include "satyrr/agent/systemd_notify.hpp"
+#include "satyrr/agent/status_loop.hpp"
 #include "satyrr/common/clock.hpp"
 
 namespace satyrr::robot {
@@ -265,42 +264,25 @@ int RobotAgent::run() {
   std::fprintf(stderr, "robot_agent: %s, %.0f Hz, session %016llx\n", devices_->description(),
                cfg_.base.loop.rate_hz, static_cast<unsigned long long>(session_id_));
 
-  agent::SystemdNotifier notifier = agent::SystemdNotifier::from_environment();
-  agent::LoopProgressGate gate;
-  notifier.ready();
-  agent::StatusPrinter status(!options_.quiet, 1.0);
-  const int tick_ms = static_cast<int>(1000.0 / cfg_.base.loop.status_rate_hz);
   RobotTelemetry t{};
   std::string latch_error;
-  for (;;) {
-    const int sig = agent::wait_for_shutdown_signal(tick_ms);
-    const std::int64_t now = mono_now_ns();
-    poll_local_estop();
-    publish_link_stats();
+  auto drain_and_save = [&] {
     telemetry_slot_.read(t);
     SafetyTransition tr;
     while (transitions_.pop(tr)) transition_log_.push_back(tr);
-    if (!latch_saver_->poll(t.latch, t.latch_version, &latch_error)) {
-      std::fprintf(stderr, "robot_agent: cannot save the e-stop latch: %s\n", latch_error.c_str());
-    }
-    if (gate.progressed(loop_->cycles())) notifier.watchdog();
-    const std::string line = status_line(t);
-    notifier.status(line);
-    status.update(line, now);
-    if (sig != 0) break;
-    if (options_.duration_s > 0.0 && static_cast<double>(now - start_mono_ns_) * 1e-9 >= options_.duration_s) break;
-  }
-  notifier.stopping();
+    return latch_saver_->poll(t.latch, t.latch_version, &latch_error);
+  };
+  agent::run_status_loop(cfg_.base.loop, options_, *loop_, start_mono_ns_, [&] {
+    poll_local_estop();
+    publish_link_stats();
+    if (!drain_and_save()) std::fprintf(stderr, "robot_agent: cannot save the e-stop latch: %s\n", latch_error.c_str());
+    return status_line(t);
+  });
   loop_->stop();
-  telemetry_slot_.read(t);
-  SafetyTransition tr;
-  while (transitions_.pop(tr)) transition_log_.push_back(tr);
-  latch_saver_->poll(t.latch, t.latch_version, &latch_error);
+  drain_and_save();
   devices_->motors().disable();
   dds_.reset();  // no listener callbacks after this: the monitor's final summaries are exact
-  link_.rx().refresh_arrival_summaries();
-  link_.rx().refresh_use_summaries();
-  status.finish();
+  link_.refresh_summaries();
   print_summary(t);
   const auto state = static_cast<safety::SafetyState>(t.safety_state);
   return state == safety::SafetyState::kFaulted || state == safety::SafetyState::kFallen ? agent::kExitSafetyStop

@@ -48,6 +48,12 @@ class LinkMonitor {
   bool on_echo(std::uint64_t echo_session_id, std::uint32_t echo_seq, const EchoStamps& stamps,
                std::int64_t receive_mono_ns) noexcept;
   void refresh_echo_summaries() noexcept;
+  // At exit, once no listener or loop calls can come: all summaries (arrival, use, echo) exact.
+  void refresh_summaries() noexcept {
+    rx_.refresh_arrival_summaries();
+    rx_.refresh_use_summaries();
+    refresh_echo_summaries();
+  }
 
   // Offset writer on the side without an echo.
   void adopt_peer_clock_offset(bool valid, double peer_reported_offset_ms) noexcept;
