@@ -71,7 +71,6 @@ struct ScenarioResult {
   double fault_on_t_s = -1.0, fault_off_t_s = -1.0, arm_t_s = -1.0, rearm_t_s = -1.0;
   double hmi_stop_t_s = -1.0;       // when the harness stopped the HMI (its session ends then)
   double robot_start_unix_s = 0.0;  // wall clock at robot_t() == 0, to align the robot's own times
-  bool operator_fifo = false;  // the HMI takes operator commands
   YAML::Node robot_summary, hmi_summary;
   std::vector<std::string> notes;
 };

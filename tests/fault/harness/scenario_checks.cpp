@@ -67,11 +67,7 @@ void check_safety(const Scenario& s, const ScenarioResult& r, std::vector<Check>
   } else {
     missing(out, "robot never falls (|pitch| < 10 deg)", "robot_agent.balance.{max_abs_pitch_deg, fell}");
   }
-  if (!r.operator_fifo) {
-    missing(out, "supervisor outcome: " + describe_expect(s.expect),
-            "hmi_agent operator.fifo (without arming the robot stays BALANCING; saw " +
-                (safety && safety["state"] ? safety["state"].as<std::string>() : std::string("nothing")) + ")");
-  } else if (!safety || !safety["state"] || !safety["transitions"]) {
+  if (!safety || !safety["state"] || !safety["transitions"]) {
     missing(out, "supervisor outcome: " + describe_expect(s.expect), "robot_agent.safety.{state, transitions}");
   } else {
     const auto tr = transitions(rs, r);
@@ -105,7 +101,6 @@ void check_safety(const Scenario& s, const ScenarioResult& r, std::vector<Check>
             "re-armed at " + fmt(r.rearm_t_s) + " s");
         add(out, "teleoperated within 1.5 s of re-arming", early >= r.rearm_t_s && early <= r.rearm_t_s + 1.5,
             "teleoperated again at " + fmt(early) + " s");
-        if (!r.operator_fifo) missing(out, "operator re-arm through the HMI", "hmi_agent operator.fifo");
         break;
       }
     }

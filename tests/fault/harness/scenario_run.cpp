@@ -60,13 +60,13 @@ std::pair<std::uint64_t, std::uint64_t> qdisc_sent_dropped(const std::string& ns
   return {0, 0};
 }
 
-std::string config_text(const std::string& base_file, const std::string& profiles, const std::string& extra) {
+std::string config_text(const std::string& base_file, const std::string& profiles) {
   std::string t = satyrr::testing::read_file(base_file);
   // Paths relative to tests/fault/config/ that reach the source root become absolute.
   const std::string root = profiles.substr(0, profiles.rfind("/deploy/dds/"));
   const std::string rel = "../../../";
   for (auto at = t.find(rel); at != std::string::npos; at = t.find(rel, at)) t.replace(at, rel.size(), root + "/");
-  return t + extra;
+  return t;
 }
 
 DelayerCounts read_delayer(const std::string& file) {
@@ -115,10 +115,6 @@ bool netem_available(const NetnsPair& pair) {
       run_command(in_netns(n.hmi_ns, {"tc", "qdisc", "add", "dev", n.hmi_if, "root", "netem", "delay", "1ms"})).status == 0;
   if (ok) run_command(in_netns(n.hmi_ns, {"tc", "qdisc", "del", "dev", n.hmi_if, "root"}));
   return ok;
-}
-
-bool hmi_has_operator_fifo(const std::string& hmi_agent) {
-  return run_command({hmi_agent, "--help"}).output.find("--set") != std::string::npos;
 }
 
 ScenarioResult run_scenario(const Scenario& s, int domain_id, const RunEnv& env, const NetnsPair& pair) {
@@ -228,21 +224,17 @@ ScenarioResult run_scenario(const Scenario& s, int domain_id, const RunEnv& env,
     }
   };
 
-  r.operator_fifo = hmi_has_operator_fifo(env.hmi_agent);
+  // The harness is the operator: it arms (and re-arms) through the HMI's operator FIFO.
   const std::string fifo = dir + "/operator.fifo";
-  int fifo_fd = -1;
-  std::string hmi_extra;
-  std::vector<std::string> hmi_fifo_args;
-  if (r.operator_fifo) {
-    if (mkfifo(fifo.c_str(), 0600) != 0) throw std::runtime_error("mkfifo " + fifo + " failed");
-    fifo_fd = open(fifo.c_str(), O_RDWR | O_NONBLOCK);  // never blocks, keeps the pipe open
-    hmi_fifo_args = {"--set", "operator.fifo=" + fifo, "--set", "operator.auto_arm=false"};
-  }
+  if (mkfifo(fifo.c_str(), 0600) != 0) throw std::runtime_error("mkfifo " + fifo + " failed");
+  const int fifo_fd = open(fifo.c_str(), O_RDWR | O_NONBLOCK);  // never blocks, keeps the pipe open
+  if (fifo_fd < 0) throw std::runtime_error("cannot open " + fifo);
+  const std::vector<std::string> hmi_fifo_args = {"--set", "operator.fifo=" + fifo, "--set", "operator.auto_arm=false"};
   auto operator_says = [&](const char* line) {
-    if (fifo_fd >= 0 && write(fifo_fd, line, std::strlen(line)) < 0) r.notes.push_back("operator FIFO write failed");
+    if (write(fifo_fd, line, std::strlen(line)) < 0) r.notes.push_back("operator FIFO write failed");
   };
-  satyrr::testing::write_file(dir + "/robot.yaml", config_text(env.config_dir + "/robot.yaml", env.profiles_file, ""));
-  satyrr::testing::write_file(dir + "/hmi.yaml", config_text(env.config_dir + "/hmi.yaml", env.profiles_file, hmi_extra));
+  satyrr::testing::write_file(dir + "/robot.yaml", config_text(env.config_dir + "/robot.yaml", env.profiles_file));
+  satyrr::testing::write_file(dir + "/hmi.yaml", config_text(env.config_dir + "/hmi.yaml", env.profiles_file));
 
   if (s.kind != FaultKind::kNone && s.whole_run()) fault_on();
   const std::string domain = std::to_string(domain_id);
@@ -302,7 +294,7 @@ ScenarioResult run_scenario(const Scenario& s, int domain_id, const RunEnv& env,
   r.robot_status = rs.value_or(-1);
   r.hmi_stderr = hmi_p->stderr_text();
   r.robot_stderr = robot_p->stderr_text();
-  if (fifo_fd >= 0) close(fifo_fd);
+  close(fifo_fd);
   for (auto& d : delayers) {
     (*d)->signal(SIGTERM);
     if (!(*d)->wait(5.0)) r.notes.push_back("fault_delayer did not stop on SIGTERM");

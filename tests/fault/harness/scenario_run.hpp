@@ -20,8 +20,6 @@ struct RunEnv {
 // "netem" when `tc qdisc add ... netem` works in the namespace (and SATYRR_FAULT_NO_NETEM is
 // unset), "fallback" otherwise.
 bool netem_available(const NetnsPair& pair);
-// Whether the HMI takes operator commands through a FIFO (operator.fifo, set with --set).
-bool hmi_has_operator_fifo(const std::string& hmi_agent);
 
 ScenarioResult run_scenario(const Scenario& s, int domain_id, const RunEnv& env, const NetnsPair& pair);
 
