@@ -53,8 +53,8 @@ Endpoints make(int domain, int pid, const char* out_topic, const char* in_topic,
 int pong(int domain) {
   Endpoints* self = nullptr;
   msg::TeleopCommand echo;
-  Endpoints e = make(domain, 3, "bench/pong", "bench/ping", [&](const msg::TeleopCommand& m, std::int64_t) {
-    echo = m;
+  Endpoints e = make(domain, 3, "bench/pong", "bench/ping", [&](const satyrr::dds::Received<msg::TeleopCommand>& r) {
+    echo = r.sample;
     if (self) self->w->write(&echo);
   });
   self = &e;
@@ -87,8 +87,8 @@ int main(int argc, char** argv) {
   satyrr::Histogram half_rtt;
   std::atomic<std::int64_t> sent_ns{0};
   std::atomic<std::uint32_t> sent_seq{0};
-  Endpoints e = make(bench_domain, 4, "bench/ping", "bench/pong", [&](const msg::TeleopCommand& m, std::int64_t) {
-    if (m.header().seq() == sent_seq.load()) half_rtt.record((satyrr::mono_now_ns() - sent_ns.load()) / 2);
+  Endpoints e = make(bench_domain, 4, "bench/ping", "bench/pong", [&](const satyrr::dds::Received<msg::TeleopCommand>& r) {
+    if (r.sample.header().seq() == sent_seq.load()) half_rtt.record((satyrr::mono_now_ns() - sent_ns.load()) / 2);
   });
   std::this_thread::sleep_for(std::chrono::seconds(2));  // discovery on both sides
   msg::TeleopCommand ping;

@@ -72,11 +72,11 @@ HmiAgent::HmiAgent(HmiAgentConfig cfg, agent::AgentOptions options)
   operator_writer_ = dds_->writer(op_topic, "operator_control_writer");
   hmi_state_writer_ = dds_->writer(hmi_topic, "hmi_state_writer");
   state_listener_ = std::make_unique<dds::SampleListener<msg::RobotState>>(
-      [this](const msg::RobotState& m, std::int64_t rx) { on_robot_state(m, rx); });
+      [this](const dds::Received<msg::RobotState>& r) { on_robot_state(r.sample, r.rx_realtime_ns); });
   // The robot's LinkStats are for operators and logs (the HMI's own monitor is local).
-  link_listener_ = std::make_unique<dds::SampleListener<msg::LinkStats>>([](const msg::LinkStats&, std::int64_t) {});
+  link_listener_ = std::make_unique<dds::SampleListener<msg::LinkStats>>([](const dds::Received<msg::LinkStats>&) {});
   ff_listener_ = std::make_unique<dds::SampleListener<msg::ForceFeedback>>(
-      [this](const msg::ForceFeedback& m, std::int64_t) { on_force_feedback(m); });
+      [this](const dds::Received<msg::ForceFeedback>& r) { on_force_feedback(r.sample); });
   dds_->reader(state_topic, "state_reader", state_listener_.get());
   dds_->reader(link_topic, "link_stats_reader", link_listener_.get());
   dds_->reader(ff_topic, "force_feedback_reader", ff_listener_.get());

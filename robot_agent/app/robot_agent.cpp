@@ -59,11 +59,11 @@ RobotAgent::RobotAgent(RobotAgentConfig cfg, agent::AgentOptions options)
   state_writer_ = dds_->writer(state_topic, "state_writer");
   link_writer_ = dds_->writer(link_topic, "link_stats_writer");
   command_listener_ = std::make_unique<dds::SampleListener<msg::TeleopCommand>>(
-      [this](const msg::TeleopCommand& m, std::int64_t rx) { on_command(m, rx); });
+      [this](const dds::Received<msg::TeleopCommand>& r) { on_command(r.sample, r.rx_realtime_ns); });
   operator_listener_ = std::make_unique<dds::SampleListener<msg::OperatorControl>>(
-      [this](const msg::OperatorControl& m, std::int64_t) { on_operator(m); });
+      [this](const dds::Received<msg::OperatorControl>& r) { on_operator(r.sample); });
   link_listener_ = std::make_unique<dds::SampleListener<msg::LinkStats>>(
-      [this](const msg::LinkStats& m, std::int64_t) { on_peer_link_stats(m); });
+      [this](const dds::Received<msg::LinkStats>& r) { on_peer_link_stats(r.sample); });
   dds_->reader(cmd_topic, "command_reader", command_listener_.get());
   dds_->reader(op_topic, "operator_control_reader", operator_listener_.get());
   dds_->reader(link_topic, "link_stats_reader", link_listener_.get());

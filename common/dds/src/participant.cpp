@@ -127,6 +127,13 @@ Participant::~Participant() {
 }
 
 fdds::Topic* Participant::topic(const std::string& name, fdds::TypeSupport type) {
+  // One topic per name: a topic both read and written is created once.
+  if (auto* existing = dynamic_cast<fdds::Topic*>(participant_->lookup_topicdescription(name))) {
+    if (existing->get_type_name() != type.get_type_name()) {
+      throw std::runtime_error("DDS topic " + name + " exists with type " + existing->get_type_name());
+    }
+    return existing;
+  }
   if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
     throw std::runtime_error("could not register the DDS type of topic " + name);
   }

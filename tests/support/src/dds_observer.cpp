@@ -46,7 +46,8 @@ DdsObserver::DdsObserver(int domain_id, const std::string& profiles_file) : impl
   auto* cmd_topic = p.topic("satyrr/teleop_command", fdds::TypeSupport(new msg::TeleopCommandPubSubType()));
   auto* ff_topic = p.topic("satyrr/force_feedback", fdds::TypeSupport(new msg::ForceFeedbackPubSubType()));
   Impl* impl = impl_.get();
-  impl_->robot_listener = std::make_unique<dds::SampleListener<msg::RobotState>>([impl](const msg::RobotState& m, std::int64_t) {
+  impl_->robot_listener = std::make_unique<dds::SampleListener<msg::RobotState>>([impl](const dds::Received<msg::RobotState>& rx) {
+    const msg::RobotState& m = rx.sample;
     RobotStateRecord r;
     r.t_s = impl->now_s();
     r.session_id = m.header().session_id();
@@ -64,7 +65,8 @@ DdsObserver::DdsObserver(int domain_id, const std::string& profiles_file) : impl
     std::lock_guard<std::mutex> lock(impl->mutex);
     impl->robot.push_back(r);
   });
-  impl_->hmi_listener = std::make_unique<dds::SampleListener<msg::HmiState>>([impl](const msg::HmiState& m, std::int64_t) {
+  impl_->hmi_listener = std::make_unique<dds::SampleListener<msg::HmiState>>([impl](const dds::Received<msg::HmiState>& rx) {
+    const msg::HmiState& m = rx.sample;
     HmiStateRecord r;
     r.t_s = impl->now_s();
     r.session_id = m.header().session_id();
@@ -79,7 +81,8 @@ DdsObserver::DdsObserver(int domain_id, const std::string& profiles_file) : impl
     std::lock_guard<std::mutex> lock(impl->mutex);
     impl->hmi.push_back(r);
   });
-  impl_->command_listener = std::make_unique<dds::SampleListener<msg::TeleopCommand>>([impl](const msg::TeleopCommand& m, std::int64_t) {
+  impl_->command_listener = std::make_unique<dds::SampleListener<msg::TeleopCommand>>([impl](const dds::Received<msg::TeleopCommand>& rx) {
+    const msg::TeleopCommand& m = rx.sample;
     CommandRecord r;
     r.t_s = impl->now_s();
     r.session_id = m.header().session_id();

@@ -27,6 +27,7 @@ class Participant {
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;
 
+  // The topic `name` (created on first use; the same Topic for every later call).
   eprosima::fastdds::dds::Topic* topic(const std::string& name, eprosima::fastdds::dds::TypeSupport type);
   // The topic of a generated type, e.g. topic<satyrr::msg::RobotStatePubSubType>("satyrr/robot_state").
   template <typename PubSubType>

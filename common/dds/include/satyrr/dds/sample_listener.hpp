@@ -1,7 +1,8 @@
 #pragma once
 // DataReader listener that takes every sample at arrival, on the DDS listener thread, and
-// hands it with its reception stamp to a handler (typically: a link monitor, then a
-// LatestSlot for the loop). The message buffer is a member, so taking allocates nothing for
+// hands it to a handler as one Received<Msg>: the sample, the writer that wrote it and its
+// reception stamps (typically: writer binding and a link monitor, then a LatestSlot for the
+// loop). The message buffer is a member, so taking allocates nothing for
 // bounded types. Deadline-missed and liveliness-lost events are counted for the link monitor.
 #include <fastdds/dds/core/status/DeadlineMissedStatus.hpp>
 #include <fastdds/dds/core/status/LivelinessChangedStatus.hpp>
@@ -9,9 +10,14 @@
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
+#include <time.h>
+
 #include <atomic>
+#include <cstring>
 #include <cstdint>
 #include <functional>
+
+#include "satyrr/common/writer_id.hpp"
 
 namespace satyrr::dds {
 
@@ -19,16 +25,37 @@ inline std::int64_t to_ns(const eprosima::fastrtps::rtps::Time_t& t) {
   return static_cast<std::int64_t>(t.seconds()) * 1'000'000'000LL + static_cast<std::int64_t>(t.nanosec());
 }
 
+inline WriterId to_writer_id(const eprosima::fastrtps::rtps::GUID_t& g) {
+  WriterId id;
+  std::memcpy(id.guid.data(), g.guidPrefix.value, 12);
+  std::memcpy(id.guid.data() + 12, g.entityId.value, 4);
+  return id;
+}
+
+// What the DDS edge hands over for each sample that arrives.
+template <typename Msg>
+struct Received {
+  const Msg& sample;
+  WriterId writer;                  // DataWriter GUID (SampleInfo publication handle)
+  std::int64_t rx_realtime_ns = 0;  // DDS reception stamp (this host's realtime clock)
+  std::int64_t rx_mono_ns = 0;      // this host's monotonic clock when the listener took it
+};
+
 template <typename Msg>
 class SampleListener : public eprosima::fastdds::dds::DataReaderListener {
  public:
-  // handler(msg, reception_stamp_realtime_ns)
-  using Handler = std::function<void(const Msg&, std::int64_t)>;
+  using Handler = std::function<void(const Received<Msg>&)>;
   explicit SampleListener(Handler handler) : handler_(std::move(handler)) {}
 
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
     while (reader->take_next_sample(&msg_, &info_) == ReturnCode_t::RETCODE_OK) {
-      if (info_.valid_data) handler_(msg_, to_ns(info_.reception_timestamp));
+      if (!info_.valid_data) continue;
+      timespec mono{};
+      clock_gettime(CLOCK_MONOTONIC, &mono);
+      const Received<Msg> r{msg_, to_writer_id(eprosima::fastrtps::rtps::iHandle2GUID(info_.publication_handle)),
+                            to_ns(info_.reception_timestamp),
+                            static_cast<std::int64_t>(mono.tv_sec) * 1'000'000'000LL + mono.tv_nsec};
+      handler_(r);
     }
   }
   void on_requested_deadline_missed(eprosima::fastdds::dds::DataReader*,
