@@ -9,3 +9,4 @@ add_subdirectory(link)
 # bench
 add_subdirectory(hmi)
 add_subdirectory(control)
+add_subdirectory(wire)

@@ -17,6 +17,9 @@ packages=(
   cpio dpkg-dev file systemd
   # deployment tests: Fast DDS discovery server (fast-discovery-server)
   fastdds-tools
+  # interoperability test: a CycloneDDS C client built with idlc from idl/ (tests/interop),
+  # and ddsperf for hand checks
+  cyclonedds-dev cyclonedds-tools
 )
 
 missing=()
