@@ -10,12 +10,13 @@ add_subdirectory(control)
 add_subdirectory(sim)
 add_subdirectory(sim_io)
 add_subdirectory(safety)
+add_subdirectory(loop)
 
-# The agent: a pure step (robot_core) over the control and safety cores, devices chosen by
-# config, a thin main.
+# The agent: RobotLoop over a pure step (robot_core: the control and safety cores) and the
+# devices chosen by config; its DDS edge; a thin main.
 add_library(satyrr_robot_app STATIC app/robot_core.cpp app/robot_config.cpp app/robot_devices.cpp)
 target_include_directories(satyrr_robot_app PUBLIC app)
-target_link_libraries(satyrr_robot_app PUBLIC satyrr::agent satyrr::robot_control satyrr::robot_safety
+target_link_libraries(satyrr_robot_app PUBLIC satyrr::agent satyrr::robot_loop satyrr::robot_control satyrr::robot_safety
                       satyrr::robot_sim satyrr::robot_io satyrr::robot_sim_io satyrr::robot_devices PRIVATE satyrr::warnings)
-add_executable(robot_agent app/main.cpp app/robot_agent.cpp app/robot_report.cpp)
+add_executable(robot_agent app/main.cpp app/robot_agent.cpp app/robot_dds_edge.cpp app/robot_report.cpp)
 target_link_libraries(robot_agent PRIVATE satyrr_robot_app satyrr::dds satyrr::idl satyrr::warnings)

@@ -1,6 +1,8 @@
 // Prints (1) the time of one BalanceController::step (estimate + reference + LQR + PD +
 // limits), p50/p99/max in ns over many steps of a closed-loop run, and (2) the lock-step
-// plant simulation's speed as a multiple of real time. No assertions: figures only.
+// plant simulation's speed as a multiple of real time. The loop is the agent's RobotLoop
+// (ControllerCore on a direct reference, over the SimulatedRobot); the core's step and the
+// plant's tick are timed by decorators. No assertions: figures only.
 //   control_bench [seconds_of_simulated_time]   (default 20)
 #include <time.h>
 
@@ -10,10 +12,13 @@
 
 #include "satyrr/common/histogram.hpp"
 #include "satyrr/robot/control/balance_controller.hpp"
+#include "satyrr/robot/loop/controller_core.hpp"
+#include "satyrr/robot/loop/robot_loop.hpp"
 #include "satyrr/robot/sim/simulated_robot.hpp"
 
 namespace sc = satyrr::robot::control;
 namespace ss = satyrr::robot::sim;
+namespace sr = satyrr::robot;
 
 namespace {
 std::int64_t mono_ns() {
@@ -21,6 +26,42 @@ std::int64_t mono_ns() {
   clock_gettime(CLOCK_MONOTONIC, &ts);
   return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
 }
+
+// ControllerCore with its step timed.
+class TimedControllerCore {
+ public:
+  explicit TimedControllerCore(const sc::ControlConfig& config) : core_(config) {}
+  void step(const sr::RobotStepInput& in, sr::RobotStepOutput& out) noexcept {
+    const std::int64_t t0 = mono_ns();
+    core_.step(in, out);
+    step_ns.record(mono_ns() - t0);
+  }
+  void set_reference(const sc::ReferenceCommand& r) noexcept { core_.set_reference(r); }
+  satyrr::Histogram step_ns;
+
+ private:
+  sr::ControllerCore core_;
+};
+
+// The SimulatedRobot with its tick timed.
+class TimedTickDevices final : public sr::LoopDevices {
+ public:
+  explicit TimedTickDevices(ss::SimulatedRobot& sim) : sim_(sim) {}
+  sr::MotorSet& motors() override { return sim_.motors(); }
+  sr::Imu& imu() override { return sim_.imu(); }
+  std::int64_t device_now_mono_ns(std::int64_t now_mono_ns) const noexcept override {
+    return sim_.device_now_mono_ns(now_mono_ns);
+  }
+  void tick(std::int64_t period_ns, std::int64_t now_mono_ns) noexcept override {
+    const std::int64_t t0 = mono_ns();
+    sim_.tick(period_ns, now_mono_ns);
+    tick_total_ns += mono_ns() - t0;
+  }
+  std::int64_t tick_total_ns = 0;
+
+ private:
+  ss::SimulatedRobot& sim_;
+};
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -30,15 +71,10 @@ int main(int argc, char** argv) {
   ss::SimConfig sim_cfg = ss::default_sim_config(model);
   sim_cfg.initial_pitch_rad = 0.05;
   ss::SimulatedRobot sim(sim_cfg);
-  sc::BalanceController ctl(cfg);
+  TimedTickDevices devices(sim);
+  sr::RobotLoop<TimedControllerCore> loop(devices, sr::loop_period_from_seconds(cfg.loop_period_s), cfg);
   sim.motors().enable();
 
-  satyrr::Histogram step_ns;
-  std::int64_t tick_total_ns = 0;
-  satyrr::robot::MotorSetCommand cmd{};
-  satyrr::robot::MotorSetReading reading{};
-  satyrr::robot::ImuSample imu{};
-  sc::ControlOutput out{};
   sc::ReferenceCommand ref;
   ref.valid = true;
   const auto steps = static_cast<long>(sim_seconds / cfg.loop_period_s);
@@ -47,24 +83,15 @@ int main(int argc, char** argv) {
     // A varied scenario: stand, drive, turn, stop.
     const double t = static_cast<double>(i) * cfg.loop_period_s;
     const double phase = std::fmod(t, 10.0);
-    ref.mode = phase < 2.0 ? sc::ReferenceMode::kStop : sc::ReferenceMode::kVelocity;
-    ref.forward_velocity_mps = phase < 6.0 ? 1.0 : -0.5;
-    ref.yaw_rate_radps = phase > 4.0 && phase < 8.0 ? 0.8 : 0.0;
-    const std::int64_t now = sim.now_mono_ns();
-    sim.motors().cycle(cmd, now, reading);
-    sim.imu().poll(now, imu);
-    const sc::ControlInput in{reading, imu, ref, now, cfg.loop_period_s};
-    const std::int64_t t0 = mono_ns();
-    ctl.step(in, out);
-    const std::int64_t t1 = mono_ns();
-    cmd = out.command;
-    sim.tick(cfg.loop_period_s);
-    const std::int64_t t2 = mono_ns();
-    step_ns.record(t1 - t0);
-    tick_total_ns += t2 - t1;
+    ref.setpoint.mode = phase < 2.0 ? satyrr::TeleopMode::kStop : satyrr::TeleopMode::kVelocity;
+    ref.setpoint.forward_velocity_mps = phase < 6.0 ? 1.0 : -0.5;
+    ref.setpoint.yaw_rate_radps = phase > 4.0 && phase < 8.0 ? 0.8 : 0.0;
+    loop.core().set_reference(ref);
+    loop.step(sim.now_mono_ns(), sim.now_mono_ns());
   }
   const double wall_s = static_cast<double>(mono_ns() - wall_start) * 1e-9;
-  const double plant_s = static_cast<double>(tick_total_ns) * 1e-9;
+  const double plant_s = static_cast<double>(devices.tick_total_ns) * 1e-9;
+  const satyrr::Histogram& step_ns = loop.core().step_ns;
   std::printf("control step (estimate+reference+LQR+PD+limits): n=%llu p50=%lld ns p99=%lld ns max=%lld ns\n",
               static_cast<unsigned long long>(step_ns.count()), static_cast<long long>(step_ns.quantile(0.5)),
               static_cast<long long>(step_ns.quantile(0.99)), static_cast<long long>(step_ns.max()));
@@ -74,6 +101,6 @@ int main(int argc, char** argv) {
               static_cast<int>(std::ceil(cfg.loop_period_s * sim_cfg.integration_rate_hz - 1e-9)),
               sim_seconds / plant_s);
   std::printf("final state: pitch %.3f deg, x %.2f m, fallen %d\n", sim.truth().pitch_rad * 57.29578,
-              sim.truth().x_m, out.status.fallen ? 1 : 0);
+              sim.truth().x_m, loop.output().control.fallen ? 1 : 0);
   return 0;
 }

@@ -5,22 +5,6 @@
 namespace satyrr::robot {
 namespace {
 
-safety::CommandKind to_kind(CommandMode m) {
-  switch (m) {
-    case CommandMode::kVelocity: return safety::CommandKind::kVelocity;
-    case CommandMode::kAcceleration: return safety::CommandKind::kAcceleration;
-    default: return safety::CommandKind::kStop;
-  }
-}
-
-control::ReferenceMode to_reference_mode(CommandMode m) {
-  switch (m) {
-    case CommandMode::kVelocity: return control::ReferenceMode::kVelocity;
-    case CommandMode::kAcceleration: return control::ReferenceMode::kAcceleration;
-    default: return control::ReferenceMode::kStop;
-  }
-}
-
 constexpr std::uint32_t kMotorSilentBits = kMotorFaultNoReply;
 
 }  // namespace
@@ -43,13 +27,7 @@ void RobotCore::step(const RobotStepInput& in, RobotStepOutput& out) noexcept {
     s.command.age_s = static_cast<double>(in.now_mono_ns - c.receive_mono_ns) * 1e-9;
     s.command.session_id = c.session_id;
     s.command.seq = c.seq;
-    s.command.kind = to_kind(c.mode);
-    s.command.forward_velocity_mps = c.forward_velocity_mps;
-    s.command.yaw_rate_radps = c.yaw_rate_radps;
-    s.command.tilt_des_rad = c.tilt_des_rad;
-    s.command.tilt_des_rate_radps = c.tilt_des_rate_radps;
-    s.command.tilt_des_accel_radps2 = c.tilt_des_accel_radps2;
-    s.command.arm_request = c.arm_request;
+    s.command.setpoint = c.setpoint;
   }
   s.link = in.link;
   s.estop = in.estop;
@@ -68,20 +46,11 @@ void RobotCore::step(const RobotStepInput& in, RobotStepOutput& out) noexcept {
   supervisor_.step(s, out.safety);
   const safety::SafetyOutput& so = out.safety;
 
-  // 2. The reference the controller may follow.
+  // 2. The reference the controller may follow: the operator's set-point when the supervisor
+  //    lets it drive, else stop (ramps the speed reference to zero).
   control::ReferenceCommand ref;
   ref.valid = true;
-  if (so.commands_drive && in.command_present) {
-    const CommandSample& c = in.command;
-    ref.mode = to_reference_mode(c.mode);
-    ref.forward_velocity_mps = c.forward_velocity_mps;
-    ref.yaw_rate_radps = c.yaw_rate_radps;
-    ref.tilt_des_rad = c.tilt_des_rad;
-    ref.tilt_des_rate_radps = c.tilt_des_rate_radps;
-    ref.tilt_des_accel_radps2 = c.tilt_des_accel_radps2;
-  } else {
-    ref.mode = control::ReferenceMode::kStop;  // ramps the speed reference to zero
-  }
+  if (so.commands_drive && in.command_present) ref.setpoint = in.command.setpoint;
   ref.speed_cap_mps = so.speed_cap_mps;
 
   // 3. Balance.

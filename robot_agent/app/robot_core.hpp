@@ -7,32 +7,11 @@
 //          -> reference command (operator's, capped; or stop ramp)
 //          -> BalanceController (estimate, LQR, height/yaw PD, limits, fall detection)
 //          -> damping override when the supervisor says so
-#include <cstdint>
-
-#include "command_sample.hpp"
 #include "satyrr/robot/control/balance_controller.hpp"
+#include "satyrr/robot/loop/robot_step.hpp"
 #include "satyrr/robot/safety/safety_supervisor.hpp"
 
 namespace satyrr::robot {
-
-struct RobotStepInput {
-  MotorSetReading motors;
-  ImuSample imu;
-  std::int64_t device_now_mono_ns = 0;  // clock of the device stamps (plant time in lock-step)
-  std::int64_t now_mono_ns = 0;         // the robot computer's clock (command ages, timeouts)
-  double dt_s = 0.0;
-  bool command_present = false;
-  CommandSample command;                // newest command of any session (valid if present)
-  safety::LinkInput link;
-  safety::EstopInput estop;
-};
-
-struct RobotStepOutput {
-  MotorSetCommand motors;
-  control::ControlStatus control;
-  safety::SafetyOutput safety;
-  bool controller_reset = false;        // the fall latch was cleared this step (robot upright again)
-};
 
 class RobotCore {
  public:

@@ -10,6 +10,7 @@
 
 #include "robot_config.hpp"
 #include "satyrr/robot/imu.hpp"
+#include "satyrr/robot/loop_devices.hpp"
 #include "satyrr/robot/motor_set.hpp"
 #include "satyrr/robot/sim/simulated_robot.hpp"
 
@@ -22,18 +23,18 @@ class FrameLevelSimDevices;
 
 namespace satyrr::robot {
 
-class RobotDevices {
+class RobotDevices final : public LoopDevices {
  public:
   // Setup only: opens sockets and ports (throws with the device and errno text).
   explicit RobotDevices(const RobotAgentConfig& cfg, std::int64_t origin_mono_ns);
-  ~RobotDevices();
+  ~RobotDevices() override;
 
-  MotorSet& motors() { return *motors_; }
-  Imu& imu() { return *imu_; }
+  MotorSet& motors() override { return *motors_; }
+  Imu& imu() override { return *imu_; }
   // Clock of the device stamps: plant time in lock-step, else the robot computer's clock.
-  std::int64_t device_now_mono_ns(std::int64_t now_mono_ns) const noexcept;
+  std::int64_t device_now_mono_ns(std::int64_t now_mono_ns) const noexcept override;
   // After each step: advance the plant (no-op for real hardware). No allocation.
-  void tick(std::int64_t period_ns, std::int64_t now_mono_ns) noexcept;
+  void tick(std::int64_t period_ns, std::int64_t now_mono_ns) noexcept override;
   // Ground truth of the simulated plant, nullptr on real hardware.
   const sim::SimulatedRobot* simulation() const { return sim_.get(); }
   sim::SimulatedRobot* simulation() { return sim_.get(); }

@@ -25,8 +25,8 @@ std::string RobotAgent::status_line(const RobotTelemetry& t) const {
   os.precision(2);
   os << "robot " << state_name(t.safety_state) << " (" << reason_name(t.safety_reason) << ")  v "
      << t.velocity_mps << "/" << t.velocity_des_mps << " m/s  x " << t.position_m << " m  pitch "
-     << t.pitch_rad * kRadToDeg << " deg  cmd rx " << rx_unique_.load() << "  overruns " << loop_->overruns()
-     << "  | " << link::format_status(link_.snapshot());
+     << t.pitch_rad * kRadToDeg << " deg  cmd rx " << edge_->command_counts().received_unique << "  overruns "
+     << loop_->overruns() << "  | " << link::format_status(edge_->link().snapshot());
   return os.str();
 }
 
@@ -35,18 +35,19 @@ void RobotAgent::print_summary(const RobotTelemetry& t) const {
   YAML::Emitter out;
   out.SetDoublePrecision(6);
   out << YAML::BeginMap << YAML::Key << "robot_agent" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "session_id" << YAML::Value << session_id_;
+  out << YAML::Key << "session_id" << YAML::Value << id_.session_id;
   out << YAML::Key << "devices" << YAML::Value << devices_->description();
   // Wall clock at t_s = 0 of the times below (to align them with other hosts' logs).
-  out << YAML::Key << "start_realtime_ns" << YAML::Value << start_realtime_ns_;
+  out << YAML::Key << "start_realtime_ns" << YAML::Value << id_.start_realtime_ns;
   out << YAML::Key << "loop" << YAML::Value;
   agent::emit_loop_stats(out, st, cfg_.base.loop.rate_hz);
+  const CommandCounts c = edge_->command_counts();
   out << YAML::Key << "commands" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "session_id" << YAML::Value << rx_session_.load();
-  out << YAML::Key << "received_unique" << YAML::Value << rx_unique_.load();
-  out << YAML::Key << "first_seq" << YAML::Value << rx_first_seq_.load();
-  out << YAML::Key << "highest_seq" << YAML::Value << rx_highest_seq_.load();
-  out << YAML::Key << "used_by_loop" << YAML::Value << commands_used_.load();
+  out << YAML::Key << "session_id" << YAML::Value << c.session_id;
+  out << YAML::Key << "received_unique" << YAML::Value << c.received_unique;
+  out << YAML::Key << "first_seq" << YAML::Value << c.first_seq;
+  out << YAML::Key << "highest_seq" << YAML::Value << c.highest_seq;
+  out << YAML::Key << "used_by_loop" << YAML::Value << c.used_by_loop;
   out << YAML::EndMap;
   out << YAML::Key << "safety" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "state" << YAML::Value << state_name(t.safety_state);
@@ -79,7 +80,7 @@ void RobotAgent::print_summary(const RobotTelemetry& t) const {
   out << YAML::Key << "final_yaw_rad" << YAML::Value << t.yaw_rad;
   out << YAML::EndMap;
   out << YAML::Key << "link" << YAML::Value;
-  agent::emit_link_report(out, link_.report());
+  agent::emit_link_report(out, edge_->link().report());
   out << YAML::EndMap << YAML::EndMap;
   agent::write_summary(out, options_.summary_file);
 }

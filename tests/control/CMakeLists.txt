@@ -9,7 +9,7 @@ target_compile_definitions(control_unit_tests PRIVATE
 
 satyrr_add_gtest(control_sim_tests
   SOURCES balance_sim_test.cpp plant_test.cpp
-  LIBS satyrr::robot_sim satyrr::robot_control
+  LIBS satyrr::robot_loop satyrr::robot_sim satyrr::robot_control
   LABELS sim
   TIMEOUT 300)
 target_compile_definitions(control_sim_tests PRIVATE

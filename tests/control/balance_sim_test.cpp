@@ -72,8 +72,8 @@ TEST(BalanceSim, when_paper_k_commanded_1mps_expect_within_5pct_in_3s_balanced) 
 TEST(BalanceSim, when_tilt_1p5deg_commanded_expect_acceleration_g_theta_until_speed_cap) {
   ClosedLoop loop(default_control(), default_sim());
   sc::ReferenceCommand c;
-  c.mode = sc::ReferenceMode::kAcceleration;
-  c.tilt_des_rad = 1.5 * kDeg;
+  c.setpoint.mode = satyrr::TeleopMode::kAcceleration;
+  c.setpoint.tilt_des_rad = 1.5 * kDeg;
   c.valid = true;
   loop.run(8.0, c);
   // Least-squares slope of the true wheel velocity over 1..4.5 s (before the 1.4 m/s cap).
@@ -87,7 +87,7 @@ TEST(BalanceSim, when_tilt_1p5deg_commanded_expect_acceleration_g_theta_until_sp
     stv += s.t_s * s.truth.xd_mps;
   }
   const double slope = (n * stv - st * sv) / (n * stt - st * st);
-  const double expected = 9.81 * c.tilt_des_rad;
+  const double expected = 9.81 * c.setpoint.tilt_des_rad;
   EXPECT_NEAR(slope, expected, 0.15 * expected) << "xdd should be g * theta_R^des = " << expected << " m/s^2";
   EXPECT_NEAR(loop.trace.back().truth.xd_mps, 1.4, 0.05) << "speed must end at the cap";
   EXPECT_LT(loop.max_abs_pitch_rad(), 0.1);

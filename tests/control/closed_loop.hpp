@@ -1,11 +1,14 @@
 #pragma once
-// Test harness: BalanceController on the lock-step SimulatedRobot, through the device
-// interfaces exactly as the agent's loop uses them, recording the ground truth.
+// Test harness: BalanceController on the lock-step SimulatedRobot, run by the agent's own
+// loop (RobotLoop with ControllerCore: a direct reference, no safety supervisor), recording
+// the ground truth.
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include "satyrr/robot/control/balance_controller.hpp"
+#include "satyrr/robot/loop/controller_core.hpp"
+#include "satyrr/robot/loop/robot_loop.hpp"
 #include "satyrr/robot/sim/simulated_robot.hpp"
 
 namespace satyrr::test {
@@ -22,26 +25,22 @@ struct Sample {
 class ClosedLoop {
  public:
   ClosedLoop(const sc::ControlConfig& control, const ss::SimConfig& sim)
-      : period_s_(control.loop_period_s), sim_(sim), ctl_(control) {
+      : sim_(sim), loop_(sim_, robot::loop_period_from_seconds(control.loop_period_s), control) {
     sim_.motors().enable();
   }
 
   void step(const sc::ReferenceCommand& command) {
-    const std::int64_t now = sim_.now_mono_ns();
-    sim_.motors().cycle(cmd_, now, reading_);
-    sim_.imu().poll(now, imu_);
-    ctl_.step({reading_, imu_, command, now, period_s_}, out_);
-    cmd_ = out_.command;
-    sim_.tick(period_s_);
-    trace.push_back({sim_.plant().time_s(), sim_.truth(), out_.status});
+    loop_.core().set_reference(command);
+    loop_.step(sim_.now_mono_ns(), sim_.now_mono_ns());
+    trace.push_back({sim_.plant().time_s(), sim_.truth(), loop_.output().control});
   }
   void run(double seconds, const sc::ReferenceCommand& command) {
-    const auto n = static_cast<int>(std::lround(seconds / period_s_));
+    const auto n = static_cast<int>(std::lround(seconds / loop_.period().dt_s));
     for (int i = 0; i < n; ++i) step(command);
   }
 
   ss::SimulatedRobot& sim() { return sim_; }
-  sc::BalanceController& controller() { return ctl_; }
+  sc::BalanceController& controller() { return loop_.core().controller(); }
 
   // Queries over the trace.
   double max_abs_pitch_rad() const {
@@ -75,27 +74,22 @@ class ClosedLoop {
   std::vector<Sample> trace;
 
  private:
-  double period_s_;
   ss::SimulatedRobot sim_;
-  sc::BalanceController ctl_;
-  robot::MotorSetCommand cmd_{};
-  robot::MotorSetReading reading_{};
-  robot::ImuSample imu_{};
-  sc::ControlOutput out_{};
+  robot::RobotLoop<robot::ControllerCore> loop_;
 };
 
 inline sc::ReferenceCommand stop_command() {
   sc::ReferenceCommand c;
-  c.mode = sc::ReferenceMode::kStop;
+  c.setpoint.mode = TeleopMode::kStop;
   c.valid = true;
   return c;
 }
 
 inline sc::ReferenceCommand velocity_command(double v_mps, double yaw_rate_radps = 0.0) {
   sc::ReferenceCommand c;
-  c.mode = sc::ReferenceMode::kVelocity;
-  c.forward_velocity_mps = v_mps;
-  c.yaw_rate_radps = yaw_rate_radps;
+  c.setpoint.mode = TeleopMode::kVelocity;
+  c.setpoint.forward_velocity_mps = v_mps;
+  c.setpoint.yaw_rate_radps = yaw_rate_radps;
   c.valid = true;
   return c;
 }

@@ -13,9 +13,9 @@ constexpr double kDt = 1.0 / 833.0;
 
 sc::ReferenceCommand velocity(double v, double yaw_rate = 0.0) {
   sc::ReferenceCommand c;
-  c.mode = sc::ReferenceMode::kVelocity;
-  c.forward_velocity_mps = v;
-  c.yaw_rate_radps = yaw_rate;
+  c.setpoint.mode = satyrr::TeleopMode::kVelocity;
+  c.setpoint.forward_velocity_mps = v;
+  c.setpoint.yaw_rate_radps = yaw_rate;
   c.valid = true;
   return c;
 }
@@ -80,12 +80,12 @@ TEST(ReferenceGenerator, acceleration_mode_integrates_acc_eqn_until_cap_and_inva
   const sc::ControlConfig cfg = config();
   sc::ReferenceGenerator g(cfg);
   sc::ReferenceCommand c;
-  c.mode = sc::ReferenceMode::kAcceleration;
-  c.tilt_des_rad = 1.5 * M_PI / 180.0;
+  c.setpoint.mode = satyrr::TeleopMode::kAcceleration;
+  c.setpoint.tilt_des_rad = 1.5 * M_PI / 180.0;
   c.valid = true;
   run(g, c, 833);
-  EXPECT_NEAR(g.reference().xdd_mps2, 9.81 * c.tilt_des_rad, 1e-9) << "accEqn with constant tilt";
-  EXPECT_GT(g.reference().tilt_rad, c.tilt_des_rad) << "with reaction torque the model needs a bit more lean";
+  EXPECT_NEAR(g.reference().xdd_mps2, 9.81 * c.setpoint.tilt_des_rad, 1e-9) << "accEqn with constant tilt";
+  EXPECT_GT(g.reference().tilt_rad, c.setpoint.tilt_des_rad) << "with reaction torque the model needs a bit more lean";
   run(g, c, 10 * 833);
   EXPECT_NEAR(g.reference().xd_mps, 1.4, 1e-9) << "integrated speed capped";
   EXPECT_TRUE(g.reference().speed_capped);

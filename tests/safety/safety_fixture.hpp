@@ -64,16 +64,16 @@ class SupervisorTest : public ::testing::Test {
   void start_stream(std::uint64_t id) {
     streaming = true;
     session = id;
-    in.command.kind = CommandKind::kVelocity;
-    in.command.forward_velocity_mps = 0.0;
-    in.command.arm_request = false;
+    in.command.setpoint.mode = TeleopMode::kVelocity;
+    in.command.setpoint.forward_velocity_mps = 0.0;
+    in.command.setpoint.arm_request = false;
   }
   void stop_stream() { streaming = false; }
   // Release then press arm (a rising edge) with the stream of session `id`.
   void arm_edge() {
-    in.command.arm_request = false;
+    in.command.setpoint.arm_request = false;
     tick();
-    in.command.arm_request = true;
+    in.command.setpoint.arm_request = true;
     tick();
   }
   void to_teleoperated(std::uint64_t id = kSessionA) {
@@ -82,7 +82,7 @@ class SupervisorTest : public ::testing::Test {
     start_stream(id);
     arm_edge();
     ASSERT_EQ(out.state, SafetyState::kTeleoperated) << to_string(out.reason);
-    in.command.arm_request = false;
+    in.command.setpoint.arm_request = false;
   }
 
   SafetyConfig cfg;

@@ -8,7 +8,7 @@ TEST_F(SupervisorTest, when_second_session_sends_while_first_controls_expect_rej
   to_teleoperated(kSessionA);
   const auto before = out.counters.rejected_foreign_commands;
   session = kSessionB;  // B's commands now fill the slot
-  in.command.arm_request = false;
+  in.command.setpoint.arm_request = false;
   for (int i = 0; i < 10; ++i) tick();
   EXPECT_EQ(out.counters.rejected_foreign_commands, before + 10);
   EXPECT_FALSE(out.commands_drive);

@@ -54,7 +54,7 @@ TEST_F(SupervisorTest, when_fresh_near_zero_command_and_arm_edge_expect_teleoper
 TEST_F(SupervisorTest, when_arm_held_from_first_command_of_session_expect_no_arm_until_released) {
   tick();
   start_stream(kSessionA);
-  in.command.arm_request = true;  // stuck button: never seen released
+  in.command.setpoint.arm_request = true;  // stuck button: never seen released
   run_for(2.0);
   EXPECT_EQ(out.state, SafetyState::kBalancing) << "a held arm is not an explicit arm";
   arm_edge();
@@ -64,10 +64,10 @@ TEST_F(SupervisorTest, when_arm_held_from_first_command_of_session_expect_no_arm
 TEST_F(SupervisorTest, when_arm_command_velocity_at_threshold_expect_refused_below_accepted) {
   tick();
   start_stream(kSessionA);
-  in.command.forward_velocity_mps = 0.05;  // not < 0.05
+  in.command.setpoint.forward_velocity_mps = 0.05;  // not < 0.05
   arm_edge();
   EXPECT_EQ(out.state, SafetyState::kBalancing);
-  in.command.forward_velocity_mps = -0.049;
+  in.command.setpoint.forward_velocity_mps = -0.049;
   arm_edge();
   EXPECT_EQ(out.state, SafetyState::kTeleoperated);
 }
@@ -75,10 +75,10 @@ TEST_F(SupervisorTest, when_arm_command_velocity_at_threshold_expect_refused_bel
 TEST_F(SupervisorTest, when_arm_command_yaw_rate_not_near_zero_expect_refused) {
   tick();
   start_stream(kSessionA);
-  in.command.yaw_rate_radps = 0.1;
+  in.command.setpoint.yaw_rate_radps = 0.1;
   arm_edge();
   EXPECT_EQ(out.state, SafetyState::kBalancing);
-  in.command.yaw_rate_radps = 0.099;
+  in.command.setpoint.yaw_rate_radps = 0.099;
   arm_edge();
   EXPECT_EQ(out.state, SafetyState::kTeleoperated);
 }
@@ -86,12 +86,12 @@ TEST_F(SupervisorTest, when_arm_command_yaw_rate_not_near_zero_expect_refused) {
 TEST_F(SupervisorTest, when_arm_in_acceleration_mode_expect_tilt_must_be_near_zero) {
   tick();
   start_stream(kSessionA);
-  in.command.kind = CommandKind::kAcceleration;
-  in.command.forward_velocity_mps = 0.0;
-  in.command.tilt_des_rad = 0.02;  // not < 0.02
+  in.command.setpoint.mode = TeleopMode::kAcceleration;
+  in.command.setpoint.forward_velocity_mps = 0.0;
+  in.command.setpoint.tilt_des_rad = 0.02;  // not < 0.02
   arm_edge();
   EXPECT_EQ(out.state, SafetyState::kBalancing);
-  in.command.tilt_des_rad = 0.019;
+  in.command.setpoint.tilt_des_rad = 0.019;
   arm_edge();
   EXPECT_EQ(out.state, SafetyState::kTeleoperated);
 }
@@ -101,9 +101,9 @@ TEST_F(SupervisorTest, when_arm_edge_on_stale_command_expect_refused) {
   in.command.present = true;
   in.command.session_id = kSessionA;
   in.command.age_s = 0.101;
-  in.command.arm_request = false;
+  in.command.setpoint.arm_request = false;
   sup->step(in, out);
-  in.command.arm_request = true;
+  in.command.setpoint.arm_request = true;
   in.now_mono_ns += kStepNs;
   sup->step(in, out);
   EXPECT_EQ(out.state, SafetyState::kBalancing);
@@ -122,7 +122,7 @@ TEST_F(SupervisorTest, when_hold_trigger_expect_arm_only_after_hold_time) {
   make();
   tick();
   start_stream(kSessionA);
-  in.command.arm_request = true;
+  in.command.setpoint.arm_request = true;
   run_for(0.45);
   EXPECT_EQ(out.state, SafetyState::kBalancing) << "held 0.45 s < 0.5 s";
   run_for(0.06);
@@ -135,11 +135,11 @@ TEST_F(SupervisorTest, when_hold_trigger_released_midway_expect_hold_restarts) {
   make();
   tick();
   start_stream(kSessionA);
-  in.command.arm_request = true;
+  in.command.setpoint.arm_request = true;
   run_for(0.4);
-  in.command.arm_request = false;
+  in.command.setpoint.arm_request = false;
   tick();
-  in.command.arm_request = true;
+  in.command.setpoint.arm_request = true;
   run_for(0.4);
   EXPECT_EQ(out.state, SafetyState::kBalancing);
 }
@@ -162,7 +162,7 @@ TEST_F(SupervisorTest, when_command_age_just_below_deadline_expect_teleoperated_
 
 TEST_F(SupervisorTest, when_command_stale_expect_safe_stop_within_deadline) {
   to_teleoperated();
-  in.command.forward_velocity_mps = 1.0;
+  in.command.setpoint.forward_velocity_mps = 1.0;
   in.controller.measured_forward_speed_mps = 1.0;
   run_for(0.1);
   stop_stream();
@@ -192,13 +192,13 @@ TEST_F(SupervisorTest, when_safe_stopped_and_standing_still_expect_stays_balanci
 
 TEST_F(SupervisorTest, when_stream_returns_after_safe_stop_expect_explicit_arm_needed) {
   to_teleoperated();
-  in.command.arm_request = true;  // operator keeps the arm button pressed throughout
+  in.command.setpoint.arm_request = true;  // operator keeps the arm button pressed throughout
   tick();
   stop_stream();
   run_for(0.2);
   ASSERT_EQ(out.state, SafetyState::kSafeStop);
   start_stream(kSessionA);
-  in.command.arm_request = true;
+  in.command.setpoint.arm_request = true;
   run_for(1.0);
   EXPECT_EQ(out.state, SafetyState::kSafeStop) << "fresh stream alone must not resume";
   arm_edge();

@@ -114,22 +114,15 @@ TEST(FrameLevelBalance, when_same_run_on_frame_level_and_direct_plant_backends_e
   const DeployedConfigs c = deployed_configs();
   FrameLevelLoop frames(c, realistic_bus());
   ss::SimulatedRobot direct(c.sim);
-  sc::BalanceController ctl(c.control);
+  satyrr::robot::RobotLoop<satyrr::robot::ControllerCore> direct_loop(
+      direct, satyrr::robot::loop_period_from_seconds(c.control.loop_period_s), c.control);
   direct.motors().enable();
-  satyrr::robot::MotorSetCommand cmd{};
-  satyrr::robot::MotorSetReading reading{};
-  satyrr::robot::ImuSample imu{};
-  sc::ControlOutput out{};
   double max_pitch_diff = 0.0, max_xd_diff = 0.0;
   for (int k = 0; k < 4 * 833; ++k) {
     const auto v = velocity(k < 833 ? 0.0 : 0.5);
     frames.step(v);
-    const std::int64_t now = direct.now_mono_ns();
-    direct.motors().cycle(cmd, now, reading);
-    direct.imu().poll(now, imu);
-    ctl.step({reading, imu, v, now, c.control.loop_period_s}, out);
-    cmd = out.command;
-    direct.tick(c.control.loop_period_s);
+    direct_loop.core().set_reference(v);
+    direct_loop.step(direct.now_mono_ns(), direct.now_mono_ns());
     max_pitch_diff = std::max(max_pitch_diff, std::abs(frames.robot().truth().pitch_rad - direct.truth().pitch_rad));
     max_xd_diff = std::max(max_xd_diff, std::abs(frames.robot().truth().xd_mps - direct.truth().xd_mps));
   }

@@ -9,7 +9,7 @@ namespace {
 
 double sign(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }
 
-bool finite(const ReferenceCommand& c) {
+bool finite(const TeleopSetpoint& c) {
   return std::isfinite(c.forward_velocity_mps) && std::isfinite(c.yaw_rate_radps) &&
          std::isfinite(c.tilt_des_rad) && std::isfinite(c.tilt_des_rate_radps) &&
          std::isfinite(c.tilt_des_accel_radps2);
@@ -40,7 +40,7 @@ void ReferenceGenerator::reset(double x_m, double yaw_rad) noexcept {
   velocity_target_mps_ = 0.0;
   yaw_rate_target_radps_ = 0.0;
   tilt_des_rad_ = 0.0;
-  mode_ = ReferenceMode::kStop;
+  mode_ = TeleopMode::kStop;
 }
 
 void ReferenceGenerator::velocity_slew(double target_mps, double dt_s) noexcept {
@@ -68,7 +68,7 @@ void ReferenceGenerator::velocity_slew(double target_mps, double dt_s) noexcept 
   ref_.tilt_accel_radps2 = 0.0;
 }
 
-void ReferenceGenerator::acceleration_step(const ReferenceCommand& c, bool usable, double cap,
+void ReferenceGenerator::acceleration_step(const TeleopSetpoint& c, bool usable, double cap,
                                            double dt_s) noexcept {
   if (std::abs(ref_.xd_mps) > cap + 1e-9) {  // the cap was lowered: come down smoothly
     velocity_slew(sign(ref_.xd_mps) * cap, dt_s);
@@ -115,38 +115,38 @@ void ReferenceGenerator::acceleration_step(const ReferenceCommand& c, bool usabl
 const Reference& ReferenceGenerator::update(const ReferenceCommand& c, double x_est_m,
                                             double yaw_est_rad, double dt_s) noexcept {
   if (!(dt_s > 0.0) || !std::isfinite(dt_s)) return ref_;
-  const bool usable = c.valid && finite(c);
+  const bool usable = c.valid && finite(c.setpoint);
   double cap = cfg_.top_speed_mps;
   if (std::isfinite(c.speed_cap_mps) && c.speed_cap_mps > 0.0) cap = std::min(cap, c.speed_cap_mps);
   ref_.speed_cap_mps = cap;
   ref_.speed_capped = false;
-  if (usable) mode_ = c.mode;
+  if (usable) mode_ = c.setpoint.mode;
 
   switch (mode_) {
-    case ReferenceMode::kStop:
+    case TeleopMode::kStop:
       velocity_target_mps_ = 0.0;
       velocity_slew(0.0, dt_s);
       break;
-    case ReferenceMode::kVelocity: {
-      if (usable) velocity_target_mps_ = c.forward_velocity_mps;
+    case TeleopMode::kVelocity: {
+      if (usable) velocity_target_mps_ = c.setpoint.forward_velocity_mps;
       const double target = std::clamp(velocity_target_mps_, -cap, cap);
       velocity_slew(target, dt_s);
       ref_.speed_capped = target != velocity_target_mps_ && std::abs(ref_.xd_mps) >= cap - 1e-9;
       break;
     }
-    case ReferenceMode::kAcceleration:
-      acceleration_step(c, usable, cap, dt_s);
+    case TeleopMode::kAcceleration:
+      acceleration_step(c.setpoint, usable, cap, dt_s);
       velocity_target_mps_ = ref_.xd_mps;
       break;
   }
   ref_.x_m += ref_.xd_mps * dt_s;
-  const double window_m = mode_ == ReferenceMode::kStop ? cfg_.stop_max_position_error_m : cfg_.max_position_error_m;
+  const double window_m = mode_ == TeleopMode::kStop ? cfg_.stop_max_position_error_m : cfg_.max_position_error_m;
   ref_.x_m = std::clamp(ref_.x_m, x_est_m - window_m, x_est_m + window_m);
 
-  if (mode_ == ReferenceMode::kStop) {
+  if (mode_ == TeleopMode::kStop) {
     yaw_rate_target_radps_ = 0.0;
   } else if (usable) {
-    yaw_rate_target_radps_ = std::clamp(c.yaw_rate_radps, -cfg_.max_yaw_rate_radps, cfg_.max_yaw_rate_radps);
+    yaw_rate_target_radps_ = std::clamp(c.setpoint.yaw_rate_radps, -cfg_.max_yaw_rate_radps, cfg_.max_yaw_rate_radps);
   }
   slew(ref_.yaw_rate_radps, yaw_rate_target_radps_, cfg_.yaw_accel_limit_radps2 * dt_s);
   ref_.yaw_rad += ref_.yaw_rate_radps * dt_s;

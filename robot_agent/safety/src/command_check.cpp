@@ -4,7 +4,8 @@
 
 namespace satyrr::robot::safety {
 
-SafetyReason check_command_values(const CommandInput& c, const CommandLimits& l) noexcept {
+SafetyReason check_command_values(const CommandInput& in, const CommandLimits& l) noexcept {
+  const TeleopSetpoint& c = in.setpoint;
   const double v[5] = {c.forward_velocity_mps, c.yaw_rate_radps, c.tilt_des_rad,
                        c.tilt_des_rate_radps, c.tilt_des_accel_radps2};
   const double lim[5] = {l.forward_velocity_mps, l.yaw_rate_radps, l.tilt_rad, l.tilt_rate_radps,
@@ -16,13 +17,14 @@ SafetyReason check_command_values(const CommandInput& c, const CommandLimits& l)
   return SafetyReason::kNone;
 }
 
-bool command_near_zero(const CommandInput& c, const ArmConfig& a) noexcept {
-  switch (c.kind) {
-    case CommandKind::kStop: return true;
-    case CommandKind::kVelocity:
+bool command_near_zero(const CommandInput& in, const ArmConfig& a) noexcept {
+  const TeleopSetpoint& c = in.setpoint;
+  switch (c.mode) {
+    case TeleopMode::kStop: return true;
+    case TeleopMode::kVelocity:
       return std::fabs(c.forward_velocity_mps) < a.max_forward_velocity_mps &&
              std::fabs(c.yaw_rate_radps) < a.max_yaw_rate_radps;
-    case CommandKind::kAcceleration:
+    case TeleopMode::kAcceleration:
       return std::fabs(c.tilt_des_rad) < a.max_tilt_rad &&
              std::fabs(c.tilt_des_rate_radps) < a.max_tilt_rate_radps &&
              std::fabs(c.yaw_rate_radps) < a.max_yaw_rate_radps;

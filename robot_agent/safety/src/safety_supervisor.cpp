@@ -180,12 +180,12 @@ bool SafetySupervisor::arm_triggered(const SafetyInput& in, const CommandView& v
       arm_session_ = c.session_id;
       last_arm_level_ = true;  // a new session must show arm released before it counts
     }
-    edge = c.arm_request && !last_arm_level_;
-    last_arm_level_ = c.arm_request;
+    edge = c.setpoint.arm_request && !last_arm_level_;
+    last_arm_level_ = c.setpoint.arm_request;
   } else if (!v.foreign) {
     last_arm_level_ = true;  // stream stale or absent: require a fresh release + press
   }
-  const bool hold = held_for(possible && v.own && v.fresh && c.arm_request, in.now_mono_ns,
+  const bool hold = held_for(possible && v.own && v.fresh && c.setpoint.arm_request, in.now_mono_ns,
                              arm_hold_since_ns_, cfg_.arm.hold_s);
   if (!possible) return false;
   return cfg_.arm.trigger == ArmTrigger::kRisingEdge ? edge : hold;

@@ -17,9 +17,11 @@
 //         dev.tick(period_s);                          // = bus.service(now) + robot.tick()
 // dev.tick() is robot.tick() plus the firmware's own timeout check between frames; calling
 // robot.tick() directly is equivalent while cycle() runs every step.
+// As LoopDevices (RobotLoop's devices) it is lock-step like the SimulatedRobot it drives.
 // Construction throws std::invalid_argument on an inconsistent config (e.g. a round trip
 // 2 x latency_s that misses the reply deadline on every cycle).
 #include "satyrr/robot/imu.hpp"
+#include "satyrr/robot/loop_devices.hpp"
 #include "satyrr/robot/motor_set.hpp"
 #include "satyrr/robot/sim/simulated_robot.hpp"
 #include "satyrr/robot_io/mini_cheetah_motor_set.hpp"
@@ -31,17 +33,21 @@
 
 namespace satyrr::robot_sim_io {
 
-class FrameLevelSimDevices {
+class FrameLevelSimDevices final : public robot::LoopDevices {
  public:
   // `robot` must outlive this object.
   FrameLevelSimDevices(const robot_io::RobotIoConfig& io, const SimBusConfig& bus, robot::sim::SimulatedRobot& robot);
   FrameLevelSimDevices(const FrameLevelSimDevices&) = delete;
   FrameLevelSimDevices& operator=(const FrameLevelSimDevices&) = delete;
 
-  robot::MotorSet& motors() { return motors_; }
-  robot::Imu& imu() { return imu_; }
+  robot::MotorSet& motors() override { return motors_; }
+  robot::Imu& imu() override { return imu_; }
   void tick(double period_s) noexcept;
   void tick_ns(std::int64_t period_ns) noexcept;  // = bus().service(now) + robot.tick_ns()
+  std::int64_t device_now_mono_ns(std::int64_t /*now_mono_ns*/) const noexcept override {
+    return robot_.now_mono_ns();
+  }
+  void tick(std::int64_t period_ns, std::int64_t /*now_mono_ns*/) noexcept override { tick_ns(period_ns); }
 
   // For tests, fault injection and diagnostics.
   robot_io::MiniCheetahMotorSet& motor_manager() { return motors_; }

@@ -1,19 +1,17 @@
 #pragma once
-// Operator reference (plain mirror of TeleopCommand after the safety supervisor) and the
-// reference the balance controller tracks.
+// The operator's set-point after the safety supervisor, and the reference the balance
+// controller tracks.
 #include <cstdint>
+
+#include "satyrr/common/teleop_setpoint.hpp"
 
 namespace satyrr::robot::control {
 
-enum class ReferenceMode : std::uint8_t { kStop, kVelocity, kAcceleration };
-
 struct ReferenceCommand {
-  ReferenceMode mode = ReferenceMode::kStop;
-  double forward_velocity_mps = 0.0;     // velocity mode: desired wheel velocity
-  double yaw_rate_radps = 0.0;           // both modes
-  double tilt_des_rad = 0.0;             // acceleration mode: theta_R^des (forward positive)
-  double tilt_des_rate_radps = 0.0;
-  double tilt_des_accel_radps2 = 0.0;
+  // velocity mode: forward_velocity_mps is the desired wheel velocity; acceleration mode:
+  // tilt_des_rad is theta_R^des (forward positive) with its two derivatives; yaw rate in
+  // both. arm_request is the supervisor's, not the controller's.
+  TeleopSetpoint setpoint;
   // > 0: lowers the configured top speed (the safety supervisor's cap); 0: no extra cap.
   double speed_cap_mps = 0.0;
   // false: missing or stale command. The reference then never jumps: velocity mode holds

@@ -30,7 +30,7 @@ class ReferenceGenerator {
 
  private:
   void velocity_slew(double target_mps, double dt_s) noexcept;
-  void acceleration_step(const ReferenceCommand& command, bool usable, double cap, double dt_s) noexcept;
+  void acceleration_step(const TeleopSetpoint& command, bool usable, double cap, double dt_s) noexcept;
 
   ReferenceConfig cfg_;
   double max_yaw_error_rad_ = 0.5;
@@ -40,7 +40,7 @@ class ReferenceGenerator {
   double velocity_target_mps_ = 0.0;   // held across invalid commands
   double yaw_rate_target_radps_ = 0.0;
   double tilt_des_rad_ = 0.0;          // theta_R^des state (acceleration mode)
-  ReferenceMode mode_ = ReferenceMode::kStop;  // last valid mode
+  TeleopMode mode_ = TeleopMode::kStop;  // last valid mode
 };
 
 }  // namespace satyrr::robot::control

@@ -5,12 +5,11 @@
 #include <cstdint>
 #include <limits>
 
+#include "satyrr/common/teleop_setpoint.hpp"
 #include "satyrr/robot/safety/estop_latch.hpp"
 #include "satyrr/robot/safety/safety_state.hpp"
 
 namespace satyrr::robot::safety {
-
-enum class CommandKind : std::uint8_t { kStop = 0, kVelocity = 1, kAcceleration = 2 };
 
 // The newest TeleopCommand as the loop sees it (raw values: the supervisor checks them).
 struct CommandInput {
@@ -18,13 +17,7 @@ struct CommandInput {
   double age_s = 0.0;            // now - reception stamp (robot monotonic clock)
   std::uint64_t session_id = 0;  // StreamHeader.session_id (never 0 when present)
   std::uint32_t seq = 0;
-  CommandKind kind = CommandKind::kStop;
-  double forward_velocity_mps = 0.0;
-  double yaw_rate_radps = 0.0;
-  double tilt_des_rad = 0.0;
-  double tilt_des_rate_radps = 0.0;
-  double tilt_des_accel_radps2 = 0.0;
-  bool arm_request = false;
+  TeleopSetpoint setpoint;
 };
 
 // From the link monitor (robot side). An invalid metric is no evidence either way; NaN

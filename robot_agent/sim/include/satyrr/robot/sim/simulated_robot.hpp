@@ -14,14 +14,17 @@
 // taken inside tick() at exact multiples of 1 / imu_rate_hz.
 // Time: now_mono_ns() = origin_mono_ns + plant time. Other backends (frame-level CAN
 // motors) drive plant() directly and use imu() / tick() unchanged.
+// As LoopDevices (RobotLoop's devices) it is lock-step: the device clock is plant time and
+// each step advances the plant by exactly the loop period.
 #include <cstdint>
 
+#include "satyrr/robot/loop_devices.hpp"
 #include "satyrr/robot/sim/plant.hpp"
 #include "satyrr/robot/sim/sim_devices.hpp"
 
 namespace satyrr::robot::sim {
 
-class SimulatedRobot {
+class SimulatedRobot final : public LoopDevices {
  public:
   explicit SimulatedRobot(const SimConfig& config, std::int64_t origin_mono_ns = 0);
   SimulatedRobot(const SimulatedRobot&) = delete;
@@ -30,8 +33,10 @@ class SimulatedRobot {
   void tick(double period_s) noexcept;
   void tick_ns(std::int64_t period_ns) noexcept;
 
-  MotorSet& motors() { return motors_; }
-  Imu& imu() { return imu_; }
+  MotorSet& motors() override { return motors_; }
+  Imu& imu() override { return imu_; }
+  std::int64_t device_now_mono_ns(std::int64_t /*now_mono_ns*/) const noexcept override { return now_mono_ns(); }
+  void tick(std::int64_t period_ns, std::int64_t /*now_mono_ns*/) noexcept override { tick_ns(period_ns); }
   Plant& plant() { return plant_; }
   const Plant& plant() const { return plant_; }
   PlantState truth() const { return plant_.state(); }

@@ -1,0 +1,162 @@
+#include "robot_dds_edge.hpp"
+
+#include "satyrr/agent/link_publishing.hpp"
+
+namespace satyrr::robot {
+namespace msg = satyrr::msg;
+
+static_assert(static_cast<int>(TeleopMode::kStop) == msg::COMMAND_MODE_STOP);
+static_assert(static_cast<int>(TeleopMode::kVelocity) == msg::COMMAND_MODE_VELOCITY);
+static_assert(static_cast<int>(TeleopMode::kAcceleration) == msg::COMMAND_MODE_ACCELERATION);
+
+TeleopSetpoint to_setpoint(const msg::TeleopCommand& m) noexcept {
+  TeleopSetpoint s;
+  const auto mode = static_cast<std::uint32_t>(m.mode());
+  s.mode = mode <= static_cast<std::uint32_t>(TeleopMode::kAcceleration) ? static_cast<TeleopMode>(mode)
+                                                                          : TeleopMode::kStop;
+  s.forward_velocity_mps = m.forward_velocity_mps();
+  s.yaw_rate_radps = m.yaw_rate_radps();
+  s.tilt_des_rad = m.tilt_des_rad();
+  s.tilt_des_rate_radps = m.tilt_des_rate_radps();
+  s.tilt_des_accel_radps2 = m.tilt_des_accel_radps2();
+  s.arm_request = m.arm_request();
+  return s;
+}
+
+CommandSample to_command_sample(const dds::Received<msg::TeleopCommand>& r) noexcept {
+  const auto& h = r.sample.header();
+  CommandSample s;
+  s.session_id = h.session_id();
+  s.seq = h.seq();
+  s.sample_stamp_realtime_ns = h.sample_stamp_realtime_ns();
+  s.send_stamp_realtime_ns = h.send_stamp_realtime_ns();
+  s.receive_stamp_realtime_ns = r.rx_realtime_ns;
+  s.receive_mono_ns = r.rx_mono_ns;
+  s.writer = r.writer;
+  s.setpoint = to_setpoint(r.sample);
+  return s;
+}
+
+OperatorSample to_operator_sample(const msg::OperatorControl& m) noexcept {
+  OperatorSample s;
+  s.session_id = m.header().session_id();
+  s.estop = m.estop();
+  s.estop_reset_count = m.estop_reset_count();
+  s.session_ended = m.session_ended();
+  return s;
+}
+
+RobotDdsEdge::RobotDdsEdge(const dds::DdsConfig& dds, const link::LinkMonitorConfig& link, std::uint64_t session_id)
+    : session_id_(session_id), link_(link, link::LinkSide::kRobot, session_id) {
+  dds_ = std::make_unique<dds::Participant>(dds, "satyrr_robot_agent", 0);
+  state_writer_ = dds_->writer(dds_->topic<msg::RobotStatePubSubType>("satyrr/robot_state"), "state_writer");
+  link_writer_ = dds_->writer(dds_->topic<msg::LinkStatsPubSubType>("satyrr/link_stats"), "link_stats_writer");
+  commands_ = std::make_unique<dds::ReaderEndpoint<msg::TeleopCommandPubSubType>>(
+      *dds_, "satyrr/teleop_command", "command_reader", [this](const auto& r) { on_command(r); });
+  operator_ = std::make_unique<dds::ReaderEndpoint<msg::OperatorControlPubSubType>>(
+      *dds_, "satyrr/operator_control", "operator_control_reader", [this](const auto& r) { on_operator(r); });
+  peer_link_ = std::make_unique<dds::ReaderEndpoint<msg::LinkStatsPubSubType>>(
+      *dds_, "satyrr/link_stats", "link_stats_reader", [this](const auto& r) { on_link_stats(r); });
+}
+
+RobotDdsEdge::~RobotDdsEdge() { close(); }
+
+void RobotDdsEdge::close() {
+  if (!dds_) return;
+  dds_.reset();  // the readers go before their listeners (owned by the endpoints)
+  link_.refresh_summaries();
+}
+
+// Listener thread: count at arrival, hand the newest sample to the loop.
+void RobotDdsEdge::on_command(const dds::Received<msg::TeleopCommand>& r) {
+  const CommandSample s = to_command_sample(r);
+  const link::ArrivalVerdict v = link_.rx().on_arrival({s.session_id, s.seq, s.sample_stamp_realtime_ns,
+                                                        s.send_stamp_realtime_ns, s.receive_stamp_realtime_ns,
+                                                        s.receive_mono_ns});
+  if (v == link::ArrivalVerdict::kUseNewSession) {
+    rx_session_.store(s.session_id, std::memory_order_relaxed);
+    rx_unique_.store(0, std::memory_order_relaxed);
+    rx_first_seq_.store(s.seq, std::memory_order_relaxed);
+  }
+  if (v == link::ArrivalVerdict::kLate) rx_unique_.fetch_add(1, std::memory_order_relaxed);
+  // Another session's commands are counted by the monitor (foreign_session) and never
+  // reach the loop, so they cannot crowd out the controlling session's stream; once the
+  // controlling session has been silent for link.session_silence_s the monitor adopts the
+  // new one, and the supervisor passes control only after its own session timeout.
+  if (!link::should_use(v)) return;
+  rx_highest_seq_.store(s.seq, std::memory_order_relaxed);
+  rx_unique_.fetch_add(1, std::memory_order_relaxed);
+  command_slot_.write(s);
+}
+
+void RobotDdsEdge::on_operator(const dds::Received<msg::OperatorControl>& r) {
+  operator_slot_.write(to_operator_sample(r.sample));
+}
+
+// The HMI's offset estimate (robot - hmi) gives our one-way latency when the clocks are not
+// declared synchronised.
+void RobotDdsEdge::on_link_stats(const dds::Received<msg::LinkStats>& r) {
+  if (r.sample.side() != msg::LINK_SIDE_HMI) return;
+  link_.adopt_peer_clock_offset(r.sample.clock_offset_valid(), r.sample.clock_offset_ms());
+}
+
+void RobotDdsEdge::read_inputs(std::int64_t now_mono_ns, RobotLoopInputs& in) noexcept {
+  const std::uint64_t writes = command_slot_.read(in.command);
+  in.command_present = command_present_ = writes > 0;
+  if (in.command_present) {
+    link_.rx().on_use(writes, in.command.receive_mono_ns, now_mono_ns);
+    if (in.command.seq != last_command_.seq || in.command.session_id != last_command_.session_id) {
+      commands_used_.fetch_add(1, std::memory_order_relaxed);
+    }
+    last_command_ = in.command;
+  }
+  in.link = link_.snapshot();
+  in.operator_present = operator_slot_.read(in.operator_sample) > 0;
+}
+
+void RobotDdsEdge::publish_state(const RobotStepOutput& out, const RobotTelemetry& t, std::uint64_t loop_overruns) {
+  const auto& est = out.control.estimate;
+  const auto& so = out.safety;
+  auto& echo = state_msg_.echo();
+  echo.valid(command_present_ && last_command_.session_id == rx_session_.load(std::memory_order_relaxed));
+  echo.session_id(last_command_.session_id);
+  echo.seq(last_command_.seq);
+  echo.send_stamp_realtime_ns(last_command_.send_stamp_realtime_ns);
+  echo.receive_stamp_realtime_ns(last_command_.receive_stamp_realtime_ns);
+  state_msg_.cmd_received_count(rx_unique_.load(std::memory_order_relaxed));
+  state_msg_.cmd_first_seq(rx_first_seq_.load(std::memory_order_relaxed));
+  state_msg_.cmd_highest_seq(rx_highest_seq_.load(std::memory_order_relaxed));
+  state_msg_.safety_state(static_cast<msg::SafetyState>(so.state));
+  state_msg_.safety_reason(static_cast<std::uint32_t>(so.reason));
+  state_msg_.motors_damped(t.motors_damped);
+  state_msg_.controller_session_id(so.controller_session_id);
+  state_msg_.rejected_foreign_commands(static_cast<std::uint32_t>(t.rejected_foreign_commands));
+  state_msg_.balance_valid(est.valid);
+  state_msg_.pitch_rad(est.pitch_rad);
+  state_msg_.pitch_rate_radps(est.pitch_rate_radps);
+  state_msg_.position_m(est.x_m);
+  state_msg_.velocity_mps(est.xd_mps);
+  state_msg_.yaw_rad(est.yaw_rad);
+  state_msg_.yaw_rate_radps(est.yaw_rate_radps);
+  state_msg_.height_m(est.height_m);
+  state_msg_.velocity_des_mps(out.control.reference.xd_mps);
+  state_msg_.wheel_torque_nm({out.control.wheel_torque_nm[0], out.control.wheel_torque_nm[1]});
+  state_msg_.hip_torque_nm({out.control.hip_torque_nm[0], out.control.hip_torque_nm[1]});
+  state_msg_.device_fault_flags(t.device_faults);
+  state_msg_.loop_overruns(static_cast<std::uint32_t>(loop_overruns));
+  agent::stamp_header(state_msg_.header(), session_id_, state_seq_);
+  state_writer_->write(&state_msg_);
+}
+
+void RobotDdsEdge::publish_link_stats() {
+  agent::publish_link_stats(link_, commands_->listener().deadline_missed(), commands_->listener().liveliness_lost(),
+                            session_id_, link_seq_, link_msg_, *link_writer_);
+}
+
+CommandCounts RobotDdsEdge::command_counts() const {
+  return {rx_session_.load(std::memory_order_relaxed), rx_unique_.load(std::memory_order_relaxed),
+          rx_first_seq_.load(std::memory_order_relaxed), rx_highest_seq_.load(std::memory_order_relaxed),
+          commands_used_.load(std::memory_order_relaxed)};
+}
+
+}  // namespace satyrr::robot

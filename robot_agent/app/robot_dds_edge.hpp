@@ -1,0 +1,101 @@
+#pragma once
+// The robot agent's DDS edge, the one place that sees the IDL types:
+//   listener threads: each TeleopCommand, OperatorControl and LinkStats sample arrives as a
+//     dds::Received (sample, writer, reception stamps). A command is counted at arrival (link
+//     monitor, rx counters) and converted once to a CommandSample (TeleopSetpoint + arrival
+//     metadata) for the loop's LatestSlot; another session's commands never reach the loop.
+//     OperatorControl becomes an OperatorSample; the HMI's LinkStats give the monitor the
+//     clock offset.
+//   loop thread: read_inputs() hands RobotLoop the newest samples and the link snapshot
+//     (counting the use); publish_state() writes RobotState after each step.
+//   status thread: publish_link_stats(); command_counts() and link() for the status line.
+#include <satyrr_msgs/LinkStatsPubSubTypes.h>
+#include <satyrr_msgs/OperatorControlPubSubTypes.h>
+#include <satyrr_msgs/RobotStatePubSubTypes.h>
+#include <satyrr_msgs/TeleopCommandPubSubTypes.h>
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+
+#include "robot_telemetry.hpp"
+#include "satyrr/common/latest_slot.hpp"
+#include "satyrr/dds/participant.hpp"
+#include "satyrr/dds/reader_endpoint.hpp"
+#include "satyrr/link/link_monitor.hpp"
+#include "satyrr/robot/loop/command_sample.hpp"
+#include "satyrr/robot/loop/robot_loop.hpp"
+
+namespace satyrr::robot {
+
+// The IDL's values as plain structs, once per sample (an unknown mode is stop).
+TeleopSetpoint to_setpoint(const satyrr::msg::TeleopCommand& m) noexcept;
+CommandSample to_command_sample(const dds::Received<satyrr::msg::TeleopCommand>& r) noexcept;
+OperatorSample to_operator_sample(const satyrr::msg::OperatorControl& m) noexcept;
+
+// TeleopCommand counters of the session in use (RobotState and the exit summary).
+struct CommandCounts {
+  std::uint64_t session_id = 0;
+  std::uint32_t received_unique = 0;  // distinct commands of the session (late ones included)
+  std::uint32_t first_seq = 0;
+  std::uint32_t highest_seq = 0;
+  std::uint64_t used_by_loop = 0;     // distinct commands the loop stepped with
+};
+
+class RobotDdsEdge {
+ public:
+  // Setup only (throws like dds::Participant).
+  RobotDdsEdge(const dds::DdsConfig& dds, const link::LinkMonitorConfig& link, std::uint64_t session_id);
+  ~RobotDdsEdge();
+  RobotDdsEdge(const RobotDdsEdge&) = delete;
+  RobotDdsEdge& operator=(const RobotDdsEdge&) = delete;
+
+  // Loop thread, once per step: the newest command (counted as used by the link monitor at
+  // `now_mono_ns`), the newest operator sample and the link snapshot.
+  void read_inputs(std::int64_t now_mono_ns, RobotLoopInputs& in) noexcept;
+  // Loop thread, after each step: RobotState (best effort, keep-last 1: does not block).
+  void publish_state(const RobotStepOutput& out, const RobotTelemetry& t, std::uint64_t loop_overruns);
+
+  // Status thread.
+  void publish_link_stats();
+  CommandCounts command_counts() const;
+  const link::LinkMonitor& link() const { return link_; }
+  // Shutdown: the participant goes, so no listener callback comes after this, and the
+  // monitor's summaries are made exact.
+  void close();
+
+ private:
+  void on_command(const dds::Received<satyrr::msg::TeleopCommand>& r);
+  void on_operator(const dds::Received<satyrr::msg::OperatorControl>& r);
+  void on_link_stats(const dds::Received<satyrr::msg::LinkStats>& r);
+
+  const std::uint64_t session_id_;
+  link::LinkMonitor link_;
+  std::unique_ptr<dds::Participant> dds_;
+  eprosima::fastdds::dds::DataWriter* state_writer_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* link_writer_ = nullptr;
+  std::unique_ptr<dds::ReaderEndpoint<satyrr::msg::TeleopCommandPubSubType>> commands_;
+  std::unique_ptr<dds::ReaderEndpoint<satyrr::msg::OperatorControlPubSubType>> operator_;
+  std::unique_ptr<dds::ReaderEndpoint<satyrr::msg::LinkStatsPubSubType>> peer_link_;
+
+  // Listener threads -> loop.
+  LatestSlot<CommandSample> command_slot_;
+  LatestSlot<OperatorSample> operator_slot_;
+  std::atomic<std::uint64_t> rx_session_{0};
+  std::atomic<std::uint32_t> rx_unique_{0};
+  std::atomic<std::uint32_t> rx_first_seq_{0};
+  std::atomic<std::uint32_t> rx_highest_seq_{0};
+
+  // Loop thread.
+  bool command_present_ = false;
+  CommandSample last_command_{};
+  std::atomic<std::uint64_t> commands_used_{0};
+  satyrr::msg::RobotState state_msg_;
+  std::uint32_t state_seq_ = 0;
+
+  // Status thread.
+  satyrr::msg::LinkStats link_msg_;
+  std::uint32_t link_seq_ = 0;
+};
+
+}  // namespace satyrr::robot

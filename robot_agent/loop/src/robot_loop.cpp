@@ -1,0 +1,40 @@
+#include "satyrr/robot/loop/robot_loop.hpp"
+
+#include <cmath>
+
+namespace satyrr::robot {
+
+LoopPeriod loop_period_from_rate(double rate_hz) noexcept {
+  const auto ns = static_cast<std::int64_t>(std::llround(1e9 / rate_hz));
+  return {ns, static_cast<double>(ns) * 1e-9};
+}
+
+LoopPeriod loop_period_from_seconds(double period_s) noexcept {
+  return {static_cast<std::int64_t>(std::llround(period_s * 1e9)), period_s};
+}
+
+safety::LinkInput link_input(const link::LinkSnapshot& s) noexcept {
+  safety::LinkInput l;
+  l.loss_valid = s.rx.received + s.rx.lost >= kLinkLossMinSamples;
+  l.loss_percent_window = s.rx.loss_percent_window;
+  l.latency_valid = s.rx.one_way.valid;
+  l.latency_p99_ms = s.rx.one_way.p99_ms;
+  return l;
+}
+
+const safety::EstopInput& EstopMapping::update(const RobotLoopInputs& in) noexcept {
+  if (in.operator_present) {
+    const OperatorSample& op = in.operator_sample;
+    estop_.hmi_estop = op.estop;
+    estop_.hmi_reset = op.estop_reset_count != last_reset_count_;
+    last_reset_count_ = op.estop_reset_count;
+    estop_.ended_session_id = op.session_ended ? op.session_id : 0;
+  } else {
+    estop_.hmi_reset = false;
+  }
+  estop_.local_estop = in.local_estop;
+  estop_.local_reset = in.local_reset;
+  return estop_;
+}
+
+}  // namespace satyrr::robot
