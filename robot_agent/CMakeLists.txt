@@ -18,5 +18,7 @@ add_library(satyrr_robot_app STATIC app/robot_core.cpp app/robot_config.cpp app/
 target_include_directories(satyrr_robot_app PUBLIC app)
 target_link_libraries(satyrr_robot_app PUBLIC satyrr::agent satyrr::robot_loop satyrr::robot_control satyrr::robot_safety
                       satyrr::robot_sim satyrr::robot_io satyrr::robot_sim_io satyrr::robot_devices PRIVATE satyrr::warnings)
-add_executable(robot_agent app/main.cpp app/robot_agent.cpp app/robot_dds_edge.cpp app/robot_report.cpp)
-target_link_libraries(robot_agent PRIVATE satyrr_robot_app satyrr::dds satyrr::idl satyrr::warnings)
+add_library(satyrr_robot_dds_edge STATIC app/robot_dds_edge.cpp)
+target_link_libraries(satyrr_robot_dds_edge PUBLIC satyrr_robot_app satyrr::dds satyrr::idl PRIVATE satyrr::warnings)
+add_executable(robot_agent app/main.cpp app/robot_agent.cpp app/robot_report.cpp)
+target_link_libraries(robot_agent PRIVATE satyrr_robot_dds_edge satyrr::warnings)

@@ -1,3 +1,5 @@
 # The robot agent's own step over the simulated plant (closed loop, no DDS).
 satyrr_add_gtest(robot_core_sim_tests SOURCES robot_core_sim_test.cpp LIBS satyrr_robot_app LABELS sim TIMEOUT 120)
 target_compile_definitions(robot_core_sim_tests PRIVATE SATYRR_ROBOT_YAML="${PROJECT_SOURCE_DIR}/deploy/config/robot.yaml")
+# The robot's DDS edge: the IDL converted to the loop's plain samples (no participant).
+satyrr_add_gtest(robot_dds_edge_unit_tests SOURCES robot_dds_edge_test.cpp LIBS satyrr_robot_dds_edge LABELS unit TIMEOUT 30)

@@ -40,13 +40,13 @@ LoopPeriod loop_period_from_seconds(double period_s) noexcept;
 
 // What the DDS side hands to a step, as plain structs. They persist between steps.
 struct RobotLoopInputs {
-  bool command_present = false;   // a command has arrived (any session, any time)
-  CommandSample command;          // the newest one (valid when present)
-  bool operator_present = false;  // an OperatorControl sample has arrived
-  OperatorSample operator_sample; // the newest one (valid when present)
-  link::LinkSnapshot link;        // the robot's link monitor (rx = TeleopCommand)
-  bool local_estop = false;       // the local e-stop input is asserted
-  bool local_reset = false;       // a local reset request (one step)
+  bool command_present = false;    // a command has arrived (any session, any time)
+  CommandSample command;           // the newest one (valid when present)
+  bool operator_present = false;   // an OperatorControl sample has arrived
+  OperatorSample operator_sample;  // the newest one (valid when present)
+  link::LinkSnapshot link;         // the robot's link monitor (rx = TeleopCommand)
+  bool local_estop = false;        // the local e-stop input is asserted
+  bool local_reset = false;        // a local reset request (one step)
 };
 
 // The window loss of the link snapshot counts as evidence once this many commands were
