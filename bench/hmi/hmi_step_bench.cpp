@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
     p.step(in, 0.001, out);
     const std::int64_t t1 = satyrr::mono_now_ns();
     if (k > 1000) h.record(t1 - t0);
-    sink += out.tilt_des_rad + out.actuator_force_n[0];
+    sink += out.setpoint.tilt_des_rad + out.actuator_force_n[0];
   }
   std::printf("hmi_step (pilot %s, %s mapping): n=%llu p50=%lld ns p99=%lld ns p99.9=%lld ns max=%lld ns mean=%.0f ns (sink %.3g)\n",
               cfg.pilot.name.c_str(), cfg.pilot.mapping == MappingMode::kVelocity ? "velocity" : "acceleration",

@@ -3,22 +3,13 @@
 #include <string>
 #include <vector>
 
+#include "hmi_loop.hpp"
 #include "operator_model.hpp"
 #include "satyrr/agent/agent_config.hpp"
 #include "satyrr/hmi_io/hmi_setup.hpp"
 #include "scripted_profile.hpp"
 
 namespace satyrr::hmi {
-
-enum class InputKind { kScripted, kDevices };
-
-struct OperatorConfig {
-  bool auto_arm = false;       // simulated operator: arm whenever the robot waits for it
-  std::string fifo;            // named pipe for "arm" / "estop" / "reset" (empty: none)
-  double arm_pulse_s = 0.2;    // arm_request stays set this long after "arm"
-  double link_timeout_s = 0.5; // no RobotState this long: link down (stop, drop force feedback)
-  double hmi_state_rate_hz = 100.0;
-};
 
 struct HmiAgentConfig {
   agent::AgentBaseConfig base;

@@ -5,6 +5,7 @@
 // body's target; the body's lag, the raw sensors, the CoP/kinematics and the mapping then
 // run exactly as with a human. Pure: robot state in, lean target out; no allocation.
 #include "satyrr/common/config_reader.hpp"
+#include "satyrr/hmi/operator_view.hpp"
 #include "satyrr/hmi/pilot_profile.hpp"
 
 namespace satyrr::hmi {
@@ -19,13 +20,6 @@ struct OperatorGoalConfig {
 };
 
 OperatorGoalConfig parse_operator_goal_config(config::ConfigSection s);
-
-struct OperatorView {
-  bool robot_valid = false;
-  bool robot_driving = false;  // robot teleoperated or degraded (else: stand upright to arm)
-  double position_m = 0.0;
-  double velocity_mps = 0.0;
-};
 
 // Lean target (torso p_x in m) for the pilot body.
 double operator_lean_target_m(const OperatorGoalConfig& goal, const PilotProfile& pilot, const OperatorView& view);

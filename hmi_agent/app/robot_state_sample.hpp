@@ -1,6 +1,6 @@
 #pragma once
 // The HMI's plain copy of the newest RobotState, handed from the DDS listener to the loop
-// through a LatestSlot.
+// through a LatestSlot; the DDS edge classifies the safety state for the operator loop.
 #include <cstdint>
 
 namespace satyrr::hmi {
@@ -9,8 +9,10 @@ struct RobotStateSample {
   std::uint64_t session_id = 0;
   std::uint32_t seq = 0;
   std::int64_t receive_mono_ns = 0;
-  std::uint32_t safety_state = 0;  // satyrr::msg::SafetyState
-  std::uint32_t safety_reason = 0;
+  std::uint32_t safety_state = 0;   // satyrr::msg::SafetyState
+  std::uint32_t safety_reason = 0;  // satyrr::msg::SafetyReason
+  bool driven = false;              // TELEOPERATED or DEGRADED: the operator's commands drive it
+  bool waits_for_arm = false;       // BALANCING or SAFE_STOP: an arm press would arm it
   bool balance_valid = false;
   double pitch_rad = 0.0;
   double velocity_mps = 0.0;

@@ -9,3 +9,7 @@ add_library(satyrr_robot_safety STATIC
 target_include_directories(satyrr_robot_safety PUBLIC include)
 target_link_libraries(satyrr_robot_safety PUBLIC satyrr::common PRIVATE satyrr::warnings)
 add_library(satyrr::robot_safety ALIAS satyrr_robot_safety)
+# The supervisor's wire values tied to idl/ (static_asserts only; built with everything, and
+# by the unit test that checks the names both sides print).
+add_library(satyrr_robot_safety_wire OBJECT src/safety_wire.cpp)
+target_link_libraries(satyrr_robot_safety_wire PRIVATE satyrr::robot_safety satyrr::idl satyrr::warnings)

@@ -36,3 +36,9 @@ satyrr_add_gtest(hmi_iocontroller_udp_tests
 add_dependencies(hmi_iocontroller_udp_tests satyrr_iocontroller_sim)
 target_compile_definitions(hmi_iocontroller_udp_tests PRIVATE SATYRR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SATYRR_IOSIM_EXE="$<TARGET_FILE:satyrr_iocontroller_sim>")
+satyrr_add_gtest(hmi_loop_tests
+  SOURCES hmi_loop_test.cpp
+  LIBS satyrr::hmi_loop
+  LABELS unit
+  TIMEOUT 30)
+target_compile_definitions(hmi_loop_tests PRIVATE SATYRR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

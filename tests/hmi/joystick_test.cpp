@@ -79,7 +79,7 @@ TEST(HmiSetup, shipped_config_builds_the_sim_device_and_it_feeds_the_pipeline) {
     pipeline.step(in, 0.001, out);
     dev->write(out.actuator_force_n, true, in.now_mono_ns);
   }
-  EXPECT_EQ(out.mode, satyrr::hmi::CommandMode::kVelocity);
+  EXPECT_EQ(out.setpoint.mode, satyrr::TeleopMode::kVelocity);
   EXPECT_FALSE(out.nobody_on_plate);
   EXPECT_NEAR(out.wrench.force_n.z(), 75.0 * 9.81, 1.0);
 }

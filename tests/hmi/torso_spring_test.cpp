@@ -122,7 +122,7 @@ TEST(TorsoSpring, forces_ramp_in_on_enable_and_out_on_disable_or_device_fault_wi
     p.step(in, kDt, out);
     max_step = std::max(max_step, std::fabs(out.actuator_force_n[0] - prev));
     prev = out.actuator_force_n[0];
-    EXPECT_EQ(out.mode, CommandMode::kStop);
+    EXPECT_EQ(out.setpoint.mode, satyrr::TeleopMode::kStop);
     EXPECT_EQ(out.stop_reason, StopReason::kDeviceFault);
   }
   EXPECT_EQ(prev, 0.0);

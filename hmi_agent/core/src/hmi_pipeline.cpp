@@ -82,20 +82,21 @@ void HmiPipeline::step(const HmiStepInput& in, double dt_s, HmiStepOutput& out) 
     out.theta_h_rad = in.joystick.forward * pilot.tilt.input_max;
 
   // Mapping.
+  TeleopSetpoint& sp = out.setpoint;
   if (!input_ok) {
-    out.mode = CommandMode::kStop;
+    sp.mode = TeleopMode::kStop;
     tilt_filter_.reset(0.0);
   } else if (pilot.mapping == MappingMode::kVelocity) {
-    out.mode = CommandMode::kVelocity;
-    out.forward_velocity_mps = pilot.velocity(out.p_x_input_m);
-    out.yaw_rate_radps = pilot.yaw(out.gamma_input_rad);
+    sp.mode = TeleopMode::kVelocity;
+    sp.forward_velocity_mps = pilot.velocity(out.p_x_input_m);
+    sp.yaw_rate_radps = pilot.yaw(out.gamma_input_rad);
   } else {
-    out.mode = CommandMode::kAcceleration;
+    sp.mode = TeleopMode::kAcceleration;
     const TiltDerivatives d = tilt_filter_.step(pilot.tilt(out.theta_h_rad), dt_s);
-    out.tilt_des_rad = d.tilt_rad;
-    out.tilt_des_rate_radps = d.rate_radps;
-    out.tilt_des_accel_radps2 = d.accel_radps2;
-    out.yaw_rate_radps = pilot.yaw(out.gamma_input_rad);
+    sp.tilt_des_rad = d.tilt_rad;
+    sp.tilt_des_rate_radps = d.rate_radps;
+    sp.tilt_des_accel_radps2 = d.accel_radps2;
+    sp.yaw_rate_radps = pilot.yaw(out.gamma_input_rad);
   }
 
   // Actuator forces: the spring stays on while the HMI's own devices are healthy, whatever

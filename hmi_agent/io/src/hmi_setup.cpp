@@ -1,6 +1,5 @@
 #include "satyrr/hmi_io/hmi_setup.hpp"
 
-#include "satyrr/hmi_io/sim_hmi_device.hpp"
 #include "satyrr/hmi_sim/pilot_script.hpp"
 
 namespace satyrr::hmi_io {
@@ -37,6 +36,10 @@ HmiSetup load_hmi_setup(const std::string& devices_path, const std::string& pilo
 
 std::unique_ptr<HmiDevice> make_hmi_device(const HmiSetup& s, double period_s) {
   if (s.backend == HmiSetup::Backend::kIoController) return std::make_unique<IoControllerClient>(s.iocontroller);
+  return make_sim_hmi_device(s, period_s);
+}
+
+std::unique_ptr<SimHmiDevice> make_sim_hmi_device(const HmiSetup& s, double period_s) {
   auto script = s.sim_script.empty() ? satyrr::hmi_sim::PilotScript{}.then(0.0, 0.0)
                                      : satyrr::hmi_sim::load_pilot_script(s.sim_script, s.core.pilot.pivot_height_m);
   return std::make_unique<SimHmiDevice>(s.core, satyrr::hmi_sim::PilotBodyParams{}, std::move(script), period_s);

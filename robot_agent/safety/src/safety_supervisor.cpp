@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "satyrr/robot/safety/command_check.hpp"
+#include "satyrr/robot/safety/device_fault_flags.hpp"
 
 namespace satyrr::robot::safety {
 namespace {
@@ -120,7 +121,7 @@ void SafetySupervisor::update_control(const SafetyInput& in, CommandView& v) noe
 SafetyReason SafetySupervisor::device_fault(const SafetyInput& in, std::uint32_t& flags) noexcept {
   const DeviceInput& d = in.devices;
   const std::int64_t now = in.now_mono_ns;
-  flags = d.motor_silent_mask & 0xFFu;
+  flags = d.motor_silent_mask & kFaultMotorSilentMask;
   const bool imu_stale = !(d.imu_age_s <= cfg_.imu_stale_s);  // NaN counts as stale
   // Held strictly longer than the configured time.
   if (d.torque_saturated && torque_sat_since_ns_ < 0) torque_sat_since_ns_ = now;

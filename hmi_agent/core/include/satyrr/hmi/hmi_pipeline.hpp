@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <memory>
 
+#include "satyrr/common/teleop_setpoint.hpp"
 #include "satyrr/hmi/hmi_config.hpp"
 #include "satyrr/hmi/tilt_derivative_filter.hpp"
 
@@ -44,18 +45,21 @@ struct HmiStepInput {
   std::int64_t now_mono_ns = 0;
 };
 
-enum class CommandMode { kStop, kVelocity, kAcceleration };
-enum class StopReason { kNone, kNobodyOnPlate, kDeviceFault, kKinematicsFault, kJoystickDisconnected };
+// Why no motion is commanded. Values equal idl/HmiState.idl's HmiStopReason (static_asserts
+// at the HMI's DDS edge); kLinkDown comes from HmiLoop, never from the pipeline.
+enum class StopReason : std::uint8_t {
+  kNone = 0,
+  kNobodyOnPlate = 1,
+  kDeviceFault = 2,
+  kKinematicsFault = 3,
+  kJoystickDisconnected = 4,
+  kLinkDown = 5,
+};
 
 struct HmiStepOutput {
-  // Command (maps 1:1 onto TeleopCommand).
-  CommandMode mode = CommandMode::kStop;
+  // The operator's set-point (arm_request is HmiLoop's: always false here).
+  TeleopSetpoint setpoint;
   InputSource source = InputSource::kTorso;
-  double forward_velocity_mps = 0.0;
-  double yaw_rate_radps = 0.0;
-  double tilt_des_rad = 0.0;
-  double tilt_des_rate_radps = 0.0;
-  double tilt_des_accel_radps2 = 0.0;
   std::int64_t sample_stamp_realtime_ns = 0;
   StopReason stop_reason = StopReason::kNone;
   bool nobody_on_plate = true;

@@ -6,6 +6,7 @@
 // positive forward; gamma_h (rad) the twist about +z (up), positive to the left (CCW seen
 // from above); theta_H = atan2(p_x, pivot_height_m) the human tilt, forward positive.
 // Sensitivity S = xdot_max / theta_H_max (paper Sec. VI-C), in (m/s)/rad.
+#include <cstdint>
 #include <string>
 
 #include "satyrr/common/config_reader.hpp"
@@ -14,7 +15,9 @@
 namespace satyrr::hmi {
 
 enum class MappingMode { kVelocity, kAcceleration };
-enum class InputSource { kTorso, kForcePlate, kJoystick };
+// Values equal idl/TeleopCommand.idl's InputSource (0 there is the scripted input, no pilot);
+// static_asserts at the HMI's DDS edge.
+enum class InputSource : std::uint8_t { kTorso = 1, kForcePlate = 2, kJoystick = 3 };
 
 struct SpringParams {
   double stiffness_px_npm = 400.0;         // along p_x

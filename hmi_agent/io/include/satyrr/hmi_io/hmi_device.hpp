@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "satyrr/hmi/hmi_pipeline.hpp"
+#include "satyrr/hmi/operator_view.hpp"
 
 namespace satyrr::hmi_io {
 
@@ -28,6 +29,9 @@ class HmiDevice {
   virtual DeviceStatus write(const std::array<double, 2>& force_n, bool enable_drives,
                              std::int64_t now_mono_ns) noexcept = 0;
   virtual DeviceCounters counters() const noexcept = 0;
+  // What the operator sees of the robot, before each read(). The hardware ignores it; a
+  // simulated operator acts on it (hmi_agent's SimulatedOperatorDevice).
+  virtual void observe(const satyrr::hmi::OperatorView& /*view*/) noexcept {}
 };
 
 }  // namespace satyrr::hmi_io

@@ -12,6 +12,7 @@
 #include "satyrr/hmi_io/hmi_device.hpp"
 #include "satyrr/hmi_io/iocontroller_client.hpp"
 #include "satyrr/hmi_io/joystick.hpp"
+#include "satyrr/hmi_io/sim_hmi_device.hpp"
 
 namespace satyrr::hmi_io {
 
@@ -26,5 +27,7 @@ struct HmiSetup {
 
 HmiSetup load_hmi_setup(const std::string& devices_path, const std::string& pilot_path);
 std::unique_ptr<HmiDevice> make_hmi_device(const HmiSetup& s, double period_s);
+// The sim backend's device (the simulated pilot following s.sim_script), whatever s.backend.
+std::unique_ptr<SimHmiDevice> make_sim_hmi_device(const HmiSetup& s, double period_s);
 
 }  // namespace satyrr::hmi_io

@@ -1,0 +1,55 @@
+#include "satyrr/msg_names/msg_names.hpp"
+
+namespace satyrr::msg_names {
+namespace msg = satyrr::msg;
+
+const char* to_string(msg::SafetyState s) noexcept {
+  switch (s) {
+    case msg::SAFETY_STATE_IDLE: return "IDLE";
+    case msg::SAFETY_STATE_BALANCING: return "BALANCING";
+    case msg::SAFETY_STATE_TELEOPERATED: return "TELEOPERATED";
+    case msg::SAFETY_STATE_DEGRADED: return "DEGRADED";
+    case msg::SAFETY_STATE_SAFE_STOP: return "SAFE_STOP";
+    case msg::SAFETY_STATE_FALLEN: return "FALLEN";
+    case msg::SAFETY_STATE_FAULTED: return "FAULTED";
+    case msg::SAFETY_STATE_ESTOPPED: return "ESTOPPED";
+  }
+  return "UNKNOWN";
+}
+
+const char* to_string(msg::SafetyReason r) noexcept {
+  switch (r) {
+    case msg::SAFETY_REASON_NONE: return "none";
+    case msg::SAFETY_REASON_STARTUP: return "startup";
+    case msg::SAFETY_REASON_CONTROLLER_READY: return "controller ready";
+    case msg::SAFETY_REASON_CONTROLLER_LOST: return "controller lost";
+    case msg::SAFETY_REASON_ARMED: return "armed";
+    case msg::SAFETY_REASON_COMMAND_STALE: return "command stale";
+    case msg::SAFETY_REASON_COMMAND_NON_FINITE: return "command non-finite";
+    case msg::SAFETY_REASON_COMMAND_OUT_OF_RANGE: return "command out of range";
+    case msg::SAFETY_REASON_SESSION_ENDED: return "session ended";
+    case msg::SAFETY_REASON_SESSION_TIMED_OUT: return "session timed out";
+    case msg::SAFETY_REASON_FOREIGN_SESSION: return "foreign session";
+    case msg::SAFETY_REASON_LINK_LOSS_HIGH: return "link loss high";
+    case msg::SAFETY_REASON_LATENCY_HIGH: return "latency high";
+    case msg::SAFETY_REASON_LINK_RECOVERED: return "link recovered";
+    case msg::SAFETY_REASON_ESTOP_HMI: return "e-stop (HMI)";
+    case msg::SAFETY_REASON_ESTOP_LOCAL: return "e-stop (local)";
+    case msg::SAFETY_REASON_ESTOP_RESTORED: return "e-stop restored from latch store";
+    case msg::SAFETY_REASON_LATCH_STORE_CORRUPT: return "e-stop latch store corrupt";
+    case msg::SAFETY_REASON_ESTOP_RESET: return "e-stop reset";
+    case msg::SAFETY_REASON_FALL_DETECTED: return "fall detected";
+    case msg::SAFETY_REASON_FALL_CLEARED: return "fall cleared";
+    case msg::SAFETY_REASON_MOTOR_SILENT: return "motor silent";
+    case msg::SAFETY_REASON_IMU_STALE: return "IMU stale";
+    case msg::SAFETY_REASON_CAN_BUS_OFF: return "CAN bus-off";
+    case msg::SAFETY_REASON_TORQUE_LIMIT_HELD: return "torque limit held";
+    case msg::SAFETY_REASON_SPEED_LIMIT_HELD: return "speed limit held";
+    case msg::SAFETY_REASON_FAULT_CLEARED: return "fault cleared";
+    case msg::SAFETY_REASON_NO_COMMAND: return "no command";
+    case msg::SAFETY_REASON_NOT_ARMED: return "not armed";
+  }
+  return "unknown";
+}
+
+}  // namespace satyrr::msg_names

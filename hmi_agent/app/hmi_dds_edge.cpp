@@ -1,0 +1,209 @@
+#include "hmi_dds_edge.hpp"
+
+#include "satyrr/agent/link_publishing.hpp"
+
+namespace satyrr::hmi {
+namespace msg = satyrr::msg;
+
+namespace {
+
+// The HMI's enums carry the IDL's numeric values: converted by a cast, never by a switch.
+template <typename A, typename B>
+constexpr bool same_value(A a, B b) {
+  return static_cast<std::uint32_t>(a) == static_cast<std::uint32_t>(b);
+}
+static_assert(same_value(TeleopMode::kStop, msg::COMMAND_MODE_STOP));
+static_assert(same_value(TeleopMode::kVelocity, msg::COMMAND_MODE_VELOCITY));
+static_assert(same_value(TeleopMode::kAcceleration, msg::COMMAND_MODE_ACCELERATION));
+static_assert(same_value(InputSource::kTorso, msg::INPUT_SOURCE_TORSO));
+static_assert(same_value(InputSource::kForcePlate, msg::INPUT_SOURCE_FORCE_PLATE));
+static_assert(same_value(InputSource::kJoystick, msg::INPUT_SOURCE_JOYSTICK));
+static_assert(same_value(StopReason::kNone, msg::HMI_STOP_NONE));
+static_assert(same_value(StopReason::kNobodyOnPlate, msg::HMI_STOP_NOBODY_ON_PLATE));
+static_assert(same_value(StopReason::kDeviceFault, msg::HMI_STOP_DEVICE_FAULT));
+static_assert(same_value(StopReason::kKinematicsFault, msg::HMI_STOP_KINEMATICS_FAULT));
+static_assert(same_value(StopReason::kJoystickDisconnected, msg::HMI_STOP_JOYSTICK_DISCONNECTED));
+static_assert(same_value(StopReason::kLinkDown, msg::HMI_STOP_LINK_DOWN));
+
+RobotStateSample to_sample(const msg::RobotState& m, std::int64_t rx_mono_ns) {
+  const msg::SafetyState state = m.safety_state();
+  RobotStateSample s;
+  s.session_id = m.header().session_id();
+  s.seq = m.header().seq();
+  s.receive_mono_ns = rx_mono_ns;
+  s.safety_state = static_cast<std::uint32_t>(state);
+  s.safety_reason = m.safety_reason();
+  s.driven = state == msg::SAFETY_STATE_TELEOPERATED || state == msg::SAFETY_STATE_DEGRADED;
+  s.waits_for_arm = state == msg::SAFETY_STATE_BALANCING || state == msg::SAFETY_STATE_SAFE_STOP;
+  s.balance_valid = m.balance_valid();
+  s.pitch_rad = m.pitch_rad();
+  s.velocity_mps = m.velocity_mps();
+  s.position_m = m.position_m();
+  s.controller_session_id = m.controller_session_id();
+  s.motors_damped = m.motors_damped();
+  return s;
+}
+
+ForceFeedbackInput to_input(const msg::ForceFeedback& m, std::int64_t rx_mono_ns) {
+  ForceFeedbackInput f;
+  f.present = true;
+  f.valid = m.valid();
+  f.receive_stamp_mono_ns = rx_mono_ns;
+  for (std::size_t i = 0; i < 3; ++i) {
+    f.force_n[i] = m.force_n()[i];
+    f.torque_nm[i] = m.torque_nm()[i];
+  }
+  return f;
+}
+
+void to_msg(const HmiLoopOutput& o, msg::TeleopCommand& m) {
+  const TeleopSetpoint& s = o.setpoint;
+  m.mode(static_cast<msg::CommandMode>(s.mode));
+  m.source(o.scripted ? msg::INPUT_SOURCE_SCRIPTED : static_cast<msg::InputSource>(o.pipeline.source));
+  m.forward_velocity_mps(s.forward_velocity_mps);
+  m.yaw_rate_radps(s.yaw_rate_radps);
+  m.tilt_des_rad(s.tilt_des_rad);
+  m.tilt_des_rate_radps(s.tilt_des_rate_radps);
+  m.tilt_des_accel_radps2(s.tilt_des_accel_radps2);
+  m.arm_request(s.arm_request);
+}
+
+void to_msg(const HmiStepOutput& o, msg::HmiState& m) {
+  m.force_n({o.wrench.force_n.x(), o.wrench.force_n.y(), o.wrench.force_n.z()});
+  m.moment_nm({o.wrench.moment_nm.x(), o.wrench.moment_nm.y(), o.wrench.moment_nm.z()});
+  m.cop_valid(o.cop_valid);
+  m.cop_x_m(o.cop_x_m);
+  m.cop_y_m(o.cop_y_m);
+  m.nobody_on_plate(o.nobody_on_plate);
+  m.torso_px_m(o.torso_px_m);
+  m.torso_gamma_rad(o.torso_gamma_rad);
+  m.p_x_input_m(o.p_x_input_m);
+  m.theta_h_rad(o.theta_h_rad);
+  m.sensitivity_mps_per_rad(o.sensitivity_mps_per_rad);
+  m.actuator_force_n({o.actuator_force_n[0], o.actuator_force_n[1]});
+  m.spring_ramp(o.spring_ramp);
+  m.feedback_ramp(o.feedback_ramp);
+}
+
+}  // namespace
+
+HmiDdsEdge::HmiDdsEdge(const dds::DdsConfig& dds, const link::LinkMonitorConfig& link,
+                       const agent::AgentIdentity& id)
+    : session_id_(id.session_id), link_(link, link::LinkSide::kHmi, id.session_id) {
+  dds_ = std::make_unique<dds::Participant>(dds, "satyrr_hmi_agent", 1);
+  auto& p = *dds_;
+  command_writer_ = p.writer(p.topic<msg::TeleopCommandPubSubType>("satyrr/teleop_command"), "command_writer");
+  link_writer_ = p.writer(p.topic<msg::LinkStatsPubSubType>("satyrr/link_stats"), "link_stats_writer");
+  operator_writer_ =
+      p.writer(p.topic<msg::OperatorControlPubSubType>("satyrr/operator_control"), "operator_control_writer");
+  hmi_state_writer_ = p.writer(p.topic<msg::HmiStatePubSubType>("satyrr/hmi_state"), "hmi_state_writer");
+  state_reader_ = std::make_unique<dds::ReaderEndpoint<msg::RobotStatePubSubType>>(
+      p, "satyrr/robot_state", "state_reader", [this](const auto& r) { on_robot_state(r); });
+  // The robot's LinkStats are for operators and logs (the HMI's own monitor is local).
+  link_reader_ = std::make_unique<dds::ReaderEndpoint<msg::LinkStatsPubSubType>>(
+      p, "satyrr/link_stats", "link_stats_reader", [](const auto&) {});
+  ff_reader_ = std::make_unique<dds::ReaderEndpoint<msg::ForceFeedbackPubSubType>>(
+      p, "satyrr/force_feedback", "force_feedback_reader", [this](const auto& r) { on_force_feedback(r); });
+}
+
+HmiDdsEdge::~HmiDdsEdge() { dds_.reset(); }  // the readers' listeners outlive the readers
+
+// DDS listener thread: count at arrival, hand the newest sample to the loop.
+void HmiDdsEdge::on_robot_state(const dds::Received<msg::RobotState>& r) {
+  const auto& m = r.sample;
+  const auto& h = m.header();
+  const link::ArrivalVerdict v = link_.rx().on_arrival({h.session_id(), h.seq(), h.sample_stamp_realtime_ns(),
+                                                        h.send_stamp_realtime_ns(), r.rx_realtime_ns, r.rx_mono_ns});
+  if (v == link::ArrivalVerdict::kUseNewSession) robot_sessions_seen_.fetch_add(1, std::memory_order_relaxed);
+  if (!link::should_use(v)) return;
+  robot_states_.fetch_add(1, std::memory_order_relaxed);
+  robot_session_.store(h.session_id(), std::memory_order_relaxed);
+  state_slot_.write(to_sample(m, r.rx_mono_ns));
+
+  const auto& e = m.echo();
+  if (!e.valid() || e.session_id() != session_id_) return;
+  robot_rx_count_.store(m.cmd_received_count(), std::memory_order_relaxed);
+  robot_rx_first_.store(m.cmd_first_seq(), std::memory_order_relaxed);
+  robot_rx_highest_.store(m.cmd_highest_seq(), std::memory_order_relaxed);
+  echoed_seq_.store(e.seq(), std::memory_order_relaxed);
+  // t1 our send, t2 robot receive, t3 robot send, t4 our receive.
+  link_.on_echo(e.session_id(), e.seq(),
+                {e.send_stamp_realtime_ns(), e.receive_stamp_realtime_ns(), h.send_stamp_realtime_ns(), r.rx_realtime_ns},
+                r.rx_mono_ns);
+}
+
+void HmiDdsEdge::on_force_feedback(const dds::Received<msg::ForceFeedback>& r) {
+  ff_slot_.write(to_input(r.sample, r.rx_mono_ns));
+}
+
+// Loop thread.
+void HmiDdsEdge::read_inputs(std::int64_t now_mono_ns, HmiLoopInput& in) noexcept {
+  in.robot_samples = state_slot_.read(in.robot);
+  if (in.robot_samples > 0) link_.rx().on_use(in.robot_samples, in.robot.receive_mono_ns, now_mono_ns);
+  ff_slot_.read(in.force_feedback);
+}
+
+void HmiDdsEdge::publish_command(const HmiLoopOutput& out, std::int64_t now_realtime_ns) noexcept {
+  to_msg(out, command_msg_);
+  auto& h = command_msg_.header();
+  h.session_id(session_id_);
+  h.seq(command_seq_.load(std::memory_order_relaxed) + 1);
+  h.sample_stamp_realtime_ns(out.sample_stamp_realtime_ns);
+  h.send_stamp_realtime_ns(now_realtime_ns);
+  command_writer_->write(&command_msg_);
+  command_seq_.store(h.seq(), std::memory_order_relaxed);
+}
+
+void HmiDdsEdge::publish_hmi_state(const HmiLoopOutput& out, bool estop, std::int64_t now_realtime_ns) noexcept {
+  auto& m = hmi_state_msg_;
+  to_msg(out.pipeline, m);
+  m.stop_reason(static_cast<msg::HmiStopReason>(out.stop_reason));
+  m.link_up(out.link_up);
+  m.estop(estop);
+  auto& h = m.header();
+  h.session_id(session_id_);
+  h.seq(++hmi_state_seq_);
+  const std::int64_t sampled = out.pipeline.sample_stamp_realtime_ns;
+  h.sample_stamp_realtime_ns(sampled != 0 ? sampled : now_realtime_ns);
+  h.send_stamp_realtime_ns(now_realtime_ns);
+  hmi_state_writer_->write(&m);
+}
+
+// Status thread.
+void HmiDdsEdge::publish_operator_control(bool estop, std::uint32_t estop_reset_count, bool session_ended) {
+  operator_msg_.estop(estop);
+  operator_msg_.estop_reset_count(estop_reset_count);
+  operator_msg_.session_ended(session_ended);
+  agent::stamp_header(operator_msg_.header(), session_id_, operator_seq_);
+  operator_writer_->write(&operator_msg_);
+}
+
+void HmiDdsEdge::wait_operator_control_acknowledged(std::int64_t timeout_ns) {
+  operator_writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(
+      static_cast<std::int32_t>(timeout_ns / 1'000'000'000), static_cast<std::uint32_t>(timeout_ns % 1'000'000'000)));
+}
+
+void HmiDdsEdge::publish_link_stats() {
+  const auto& l = state_reader_->listener();
+  agent::publish_link_stats(link_, l.deadline_missed(), l.liveliness_lost(), session_id_, link_seq_, link_msg_,
+                            *link_writer_);
+}
+
+HmiRxCounters HmiDdsEdge::counters() const noexcept {
+  HmiRxCounters c;
+  c.robot_states = robot_states_.load(std::memory_order_relaxed);
+  c.robot_session_id = robot_session_.load(std::memory_order_relaxed);
+  c.robot_sessions_seen = robot_sessions_seen_.load(std::memory_order_relaxed);
+  c.robot_received_unique = robot_rx_count_.load(std::memory_order_relaxed);
+  c.robot_first_seq = robot_rx_first_.load(std::memory_order_relaxed);
+  c.robot_highest_seq = robot_rx_highest_.load(std::memory_order_relaxed);
+  c.last_echoed_seq = echoed_seq_.load(std::memory_order_relaxed);
+  return c;
+}
+
+void HmiDdsEdge::close() {
+  dds_.reset();
+  link_.refresh_summaries();
+}
+
+}  // namespace satyrr::hmi

@@ -1,0 +1,103 @@
+#pragma once
+// hmi_agent's DDS edge: the topics the HMI writes and reads, each message converted to and
+// from the loop's plain structs exactly once here. RobotState and ForceFeedback are taken at
+// arrival on the DDS listener threads (link monitor arrival side, the robot's echo of our
+// commands, the counters below) and handed to the loop through LatestSlots.
+//   loop thread:   read_inputs -> HmiLoop::step -> publish_command (+ publish_hmi_state)
+//   status thread: publish_operator_control, publish_link_stats, counters, link
+#include <satyrr_msgs/ForceFeedbackPubSubTypes.h>
+#include <satyrr_msgs/HmiStatePubSubTypes.h>
+#include <satyrr_msgs/LinkStatsPubSubTypes.h>
+#include <satyrr_msgs/OperatorControlPubSubTypes.h>
+#include <satyrr_msgs/RobotStatePubSubTypes.h>
+#include <satyrr_msgs/TeleopCommandPubSubTypes.h>
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+
+#include "hmi_loop.hpp"
+#include "satyrr/agent/agent_identity.hpp"
+#include "satyrr/common/latest_slot.hpp"
+#include "satyrr/dds/participant.hpp"
+#include "satyrr/dds/reader_endpoint.hpp"
+#include "satyrr/link/link_monitor.hpp"
+
+namespace satyrr::hmi {
+
+// What arrived from the robot, counted at arrival (status thread reads a snapshot).
+struct HmiRxCounters {
+  std::uint64_t robot_states = 0;         // RobotStates used (new, in order)
+  std::uint64_t robot_session_id = 0;     // the robot session of the newest one
+  std::uint64_t robot_sessions_seen = 0;  // robot restarts seen (new sessions)
+  // From the robot's echo of this session's commands (RobotState.cmd_*, echo.seq).
+  std::uint32_t robot_received_unique = 0;
+  std::uint32_t robot_first_seq = 0;
+  std::uint32_t robot_highest_seq = 0;
+  std::uint32_t last_echoed_seq = 0;
+};
+
+class HmiDdsEdge {
+ public:
+  HmiDdsEdge(const dds::DdsConfig& dds, const link::LinkMonitorConfig& link, const agent::AgentIdentity& id);
+  ~HmiDdsEdge();
+  HmiDdsEdge(const HmiDdsEdge&) = delete;
+  HmiDdsEdge& operator=(const HmiDdsEdge&) = delete;
+
+  // Loop thread. The newest RobotState (left unchanged while none arrived) and ForceFeedback
+  // into `in`; the link monitor's use side counts the RobotStates taken.
+  void read_inputs(std::int64_t now_mono_ns, HmiLoopInput& in) noexcept;
+  void publish_command(const HmiLoopOutput& out, std::int64_t now_realtime_ns) noexcept;
+  void publish_hmi_state(const HmiLoopOutput& out, bool estop, std::int64_t now_realtime_ns) noexcept;
+  std::uint32_t commands_sent() const noexcept { return command_seq_.load(std::memory_order_relaxed); }
+
+  // Status thread.
+  void publish_operator_control(bool estop, std::uint32_t estop_reset_count, bool session_ended);
+  // Waits (at most `timeout_ns`) until the reliable OperatorControl readers have acknowledged.
+  void wait_operator_control_acknowledged(std::int64_t timeout_ns);
+  void publish_link_stats();
+  HmiRxCounters counters() const noexcept;
+  const link::LinkMonitor& link() const noexcept { return link_; }
+  // Ends DDS (no listener callbacks after this) and makes the link monitor's summaries exact.
+  void close();
+
+ private:
+  void on_robot_state(const dds::Received<satyrr::msg::RobotState>& r);
+  void on_force_feedback(const dds::Received<satyrr::msg::ForceFeedback>& r);
+
+  std::uint64_t session_id_;
+  link::LinkMonitor link_;
+  std::unique_ptr<dds::Participant> dds_;
+  eprosima::fastdds::dds::DataWriter* command_writer_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* link_writer_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* operator_writer_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* hmi_state_writer_ = nullptr;
+  std::unique_ptr<dds::ReaderEndpoint<satyrr::msg::RobotStatePubSubType>> state_reader_;
+  std::unique_ptr<dds::ReaderEndpoint<satyrr::msg::LinkStatsPubSubType>> link_reader_;
+  std::unique_ptr<dds::ReaderEndpoint<satyrr::msg::ForceFeedbackPubSubType>> ff_reader_;
+
+  // Listener threads -> loop.
+  LatestSlot<RobotStateSample> state_slot_;
+  LatestSlot<ForceFeedbackInput> ff_slot_;
+  // Listener thread -> status thread.
+  std::atomic<std::uint64_t> robot_states_{0};
+  std::atomic<std::uint64_t> robot_session_{0};
+  std::atomic<std::uint64_t> robot_sessions_seen_{0};
+  std::atomic<std::uint32_t> robot_rx_count_{0};
+  std::atomic<std::uint32_t> robot_rx_first_{0};
+  std::atomic<std::uint32_t> robot_rx_highest_{0};
+  std::atomic<std::uint32_t> echoed_seq_{0};
+
+  // Loop thread.
+  satyrr::msg::TeleopCommand command_msg_;
+  satyrr::msg::HmiState hmi_state_msg_;
+  std::atomic<std::uint32_t> command_seq_{0};
+  std::uint32_t hmi_state_seq_ = 0;
+  // Status thread.
+  satyrr::msg::LinkStats link_msg_;
+  std::uint32_t link_seq_ = 0;
+  satyrr::msg::OperatorControl operator_msg_;
+  std::uint32_t operator_seq_ = 0;
+};
+
+}  // namespace satyrr::hmi
