@@ -1,5 +1,6 @@
 #include "hmi_agent.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 

@@ -114,18 +114,22 @@ void HmiDdsEdge::on_robot_state(const dds::Received<msg::RobotState>& r) {
   const auto& h = m.header();
   const link::ArrivalVerdict v = link_.rx().on_arrival({h.session_id(), h.seq(), h.sample_stamp_realtime_ns(),
                                                         h.send_stamp_realtime_ns(), r.rx_realtime_ns, r.rx_mono_ns});
-  if (v == link::ArrivalVerdict::kUseNewSession) robot_sessions_seen_.fetch_add(1, std::memory_order_relaxed);
   if (!link::should_use(v)) return;
-  robot_states_.fetch_add(1, std::memory_order_relaxed);
-  robot_session_.store(h.session_id(), std::memory_order_relaxed);
+  if (v == link::ArrivalVerdict::kUseNewSession) ++rx_.robot_sessions_seen;
+  ++rx_.robot_states;
+  rx_.robot_session_id = h.session_id();
   state_slot_.write(to_sample(m, r.rx_mono_ns));
 
   const auto& e = m.echo();
-  if (!e.valid() || e.session_id() != session_id_) return;
-  robot_rx_count_.store(m.cmd_received_count(), std::memory_order_relaxed);
-  robot_rx_first_.store(m.cmd_first_seq(), std::memory_order_relaxed);
-  robot_rx_highest_.store(m.cmd_highest_seq(), std::memory_order_relaxed);
-  echoed_seq_.store(e.seq(), std::memory_order_relaxed);
+  const bool our_echo = e.valid() && e.session_id() == session_id_;
+  if (our_echo) {
+    rx_.robot_received_unique = m.cmd_received_count();
+    rx_.robot_first_seq = m.cmd_first_seq();
+    rx_.robot_highest_seq = m.cmd_highest_seq();
+    rx_.last_echoed_seq = e.seq();
+  }
+  rx_slot_.write(rx_);
+  if (!our_echo) return;
   // t1 our send, t2 robot receive, t3 robot send, t4 our receive.
   link_.on_echo(e.session_id(), e.seq(),
                 {e.send_stamp_realtime_ns(), e.receive_stamp_realtime_ns(), h.send_stamp_realtime_ns(), r.rx_realtime_ns},
@@ -191,13 +195,7 @@ void HmiDdsEdge::publish_link_stats() {
 
 HmiRxCounters HmiDdsEdge::counters() const noexcept {
   HmiRxCounters c;
-  c.robot_states = robot_states_.load(std::memory_order_relaxed);
-  c.robot_session_id = robot_session_.load(std::memory_order_relaxed);
-  c.robot_sessions_seen = robot_sessions_seen_.load(std::memory_order_relaxed);
-  c.robot_received_unique = robot_rx_count_.load(std::memory_order_relaxed);
-  c.robot_first_seq = robot_rx_first_.load(std::memory_order_relaxed);
-  c.robot_highest_seq = robot_rx_highest_.load(std::memory_order_relaxed);
-  c.last_echoed_seq = echoed_seq_.load(std::memory_order_relaxed);
+  rx_slot_.read(c);
   return c;
 }
 

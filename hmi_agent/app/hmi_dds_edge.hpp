@@ -25,7 +25,8 @@
 
 namespace satyrr::hmi {
 
-// What arrived from the robot, counted at arrival (status thread reads a snapshot).
+// What arrived from the robot, counted at arrival on the RobotState listener thread (the
+// status thread reads a snapshot).
 struct HmiRxCounters {
   std::uint64_t robot_states = 0;         // RobotStates used (new, in order)
   std::uint64_t robot_session_id = 0;     // the robot session of the newest one
@@ -79,14 +80,9 @@ class HmiDdsEdge {
   // Listener threads -> loop.
   LatestSlot<RobotStateSample> state_slot_;
   LatestSlot<ForceFeedbackInput> ff_slot_;
-  // Listener thread -> status thread.
-  std::atomic<std::uint64_t> robot_states_{0};
-  std::atomic<std::uint64_t> robot_session_{0};
-  std::atomic<std::uint64_t> robot_sessions_seen_{0};
-  std::atomic<std::uint32_t> robot_rx_count_{0};
-  std::atomic<std::uint32_t> robot_rx_first_{0};
-  std::atomic<std::uint32_t> robot_rx_highest_{0};
-  std::atomic<std::uint32_t> echoed_seq_{0};
+  // RobotState listener thread (the only writer) -> status thread.
+  HmiRxCounters rx_{};
+  LatestSlot<HmiRxCounters> rx_slot_;
 
   // Loop thread.
   satyrr::msg::TeleopCommand command_msg_;
