@@ -7,7 +7,7 @@
 #include "satyrr/agent/process.hpp"
 #include "satyrr/agent/status_loop.hpp"
 #include "satyrr/common/clock.hpp"
-#include "simulated_operator_device.hpp"
+#include "satyrr/hmi/loop/simulated_operator_device.hpp"
 
 namespace satyrr::hmi {
 namespace {

@@ -9,11 +9,11 @@
 
 #include "hmi_config.hpp"
 #include "hmi_dds_edge.hpp"
-#include "hmi_loop.hpp"
 #include "operator_fifo.hpp"
 #include "satyrr/agent/agent_identity.hpp"
 #include "satyrr/agent/loop_thread.hpp"
 #include "satyrr/agent/options.hpp"
+#include "satyrr/hmi/loop/hmi_loop.hpp"
 #include "satyrr/hmi_io/hmi_device.hpp"
 #include "satyrr/hmi_io/joystick.hpp"
 

@@ -3,11 +3,11 @@
 #include <string>
 #include <vector>
 
-#include "hmi_loop.hpp"
-#include "operator_model.hpp"
 #include "satyrr/agent/agent_config.hpp"
+#include "satyrr/hmi/loop/hmi_loop.hpp"
+#include "satyrr/hmi/loop/operator_model.hpp"
+#include "satyrr/hmi/loop/scripted_profile.hpp"
 #include "satyrr/hmi_io/hmi_setup.hpp"
-#include "scripted_profile.hpp"
 
 namespace satyrr::hmi {
 

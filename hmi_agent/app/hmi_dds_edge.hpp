@@ -16,11 +16,11 @@
 #include <cstdint>
 #include <memory>
 
-#include "hmi_loop.hpp"
 #include "satyrr/agent/agent_identity.hpp"
 #include "satyrr/common/latest_slot.hpp"
 #include "satyrr/dds/participant.hpp"
 #include "satyrr/dds/reader_endpoint.hpp"
+#include "satyrr/hmi/loop/hmi_loop.hpp"
 #include "satyrr/link/link_monitor.hpp"
 
 namespace satyrr::hmi {

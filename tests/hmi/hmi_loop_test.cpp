@@ -6,9 +6,9 @@
 #include <memory>
 #include <vector>
 
-#include "hmi_loop.hpp"
 #include "hmi_test_config.hpp"
-#include "simulated_operator_device.hpp"
+#include "satyrr/hmi/loop/hmi_loop.hpp"
+#include "satyrr/hmi/loop/simulated_operator_device.hpp"
 #include "satyrr/hmi_io/sim_hmi_device.hpp"
 
 namespace satyrr::hmi {

@@ -1,4 +1,4 @@
-#include "operator_model.hpp"
+#include "satyrr/hmi/loop/operator_model.hpp"
 
 #include <algorithm>
 #include <cmath>

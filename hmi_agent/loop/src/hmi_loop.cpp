@@ -1,4 +1,4 @@
-#include "hmi_loop.hpp"
+#include "satyrr/hmi/loop/hmi_loop.hpp"
 
 #include <stdexcept>
 

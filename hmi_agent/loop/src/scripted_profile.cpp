@@ -1,4 +1,4 @@
-#include "scripted_profile.hpp"
+#include "satyrr/hmi/loop/scripted_profile.hpp"
 
 #include <cmath>
 

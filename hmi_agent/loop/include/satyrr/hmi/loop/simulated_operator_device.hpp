@@ -6,7 +6,7 @@
 // run exactly as with a human.
 #include <memory>
 
-#include "operator_model.hpp"
+#include "satyrr/hmi/loop/operator_model.hpp"
 #include "satyrr/hmi_io/sim_hmi_device.hpp"
 
 namespace satyrr::hmi {

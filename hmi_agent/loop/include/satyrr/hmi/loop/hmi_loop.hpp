@@ -20,12 +20,12 @@
 #include <memory>
 #include <string>
 
-#include "robot_state_sample.hpp"
 #include "satyrr/common/teleop_setpoint.hpp"
 #include "satyrr/hmi/hmi_pipeline.hpp"
+#include "satyrr/hmi/loop/robot_state_sample.hpp"
+#include "satyrr/hmi/loop/scripted_profile.hpp"
 #include "satyrr/hmi_io/hmi_device.hpp"
 #include "satyrr/hmi_io/joystick.hpp"
-#include "scripted_profile.hpp"
 
 namespace satyrr::hmi {
 

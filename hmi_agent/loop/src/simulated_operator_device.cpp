@@ -1,4 +1,4 @@
-#include "simulated_operator_device.hpp"
+#include "satyrr/hmi/loop/simulated_operator_device.hpp"
 
 namespace satyrr::hmi {
 
