@@ -1,5 +1,7 @@
 #include "robot_agent.hpp"
 
+#include "satyrr/robot/safety/device_fault_flags.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -80,9 +82,7 @@ void RobotAgent::update_telemetry() {
     telemetry_.max_abs_true_pitch_rad = std::max(telemetry_.max_abs_true_pitch_rad, std::abs(sim->truth().pitch_rad));
   }
   telemetry_.fell = telemetry_.fell || out.control.fallen;
-  telemetry_.device_faults = so.fault_flags;
-  for (std::size_t i = 0; i < kMotorCount; ++i) telemetry_.device_faults |= motors.motor_faults[i] << (4 * i);
-  telemetry_.device_faults |= motors.bus_faults << 16;
+  telemetry_.device_faults = safety::device_fault_flags(so.fault_flags, motors.motor_faults, motors.bus_faults);
   telemetry_.controller_session_id = so.controller_session_id;
   telemetry_.rejected_foreign_commands =
       so.counters.rejected_foreign_commands + robot_loop_->inputs().link.rx.foreign_session;
