@@ -16,6 +16,8 @@ add_subdirectory(safety)
 add_library(satyrr_robot_app STATIC app/robot_core.cpp app/robot_config.cpp app/robot_devices.cpp)
 target_include_directories(satyrr_robot_app PUBLIC app)
 target_link_libraries(satyrr_robot_app PUBLIC satyrr::agent satyrr::robot_control satyrr::robot_safety
-                      satyrr::robot_sim satyrr::robot_io satyrr::robot_sim_io satyrr::robot_devices PRIVATE satyrr::warnings)
+                      satyrr::robot_sim satyrr::robot_io satyrr::robot_sim_io satyrr::robot_devices
+                      PRIVATE satyrr::robot_control_config satyrr::robot_safety_config satyrr::robot_sim_config
+                              satyrr::robot_sim_io_config satyrr::warnings)
 add_executable(robot_agent app/main.cpp app/robot_agent.cpp app/robot_report.cpp)
 target_link_libraries(robot_agent PRIVATE satyrr_robot_app satyrr::dds satyrr::idl satyrr::warnings)

@@ -1,5 +1,6 @@
 # Tests by area; every test carries a CTest label (unit, sim, loopback, socketcan, fault).
 add_subdirectory(support)
+add_subdirectory(architecture)
 add_subdirectory(common)
 add_subdirectory(loopback)
 add_subdirectory(link)

@@ -8,6 +8,7 @@
 
 #include "satyrr/common/clock.hpp"
 #include "satyrr/common/histogram.hpp"
+#include "satyrr/hmi/hmi_config_yaml.hpp"
 #include "satyrr/hmi/hmi_pipeline.hpp"
 #include "satyrr/hmi_sim/simulated_pilot.hpp"
 

@@ -12,3 +12,4 @@ add_library(satyrr_link STATIC
 target_include_directories(satyrr_link PUBLIC include)
 target_link_libraries(satyrr_link PUBLIC satyrr::common PRIVATE satyrr::warnings)
 add_library(satyrr::link ALIAS satyrr_link)
+add_subdirectory(config)

@@ -19,19 +19,15 @@ OperatorFifo::OperatorFifo(const std::string& path) : path_(path) {
     throw std::runtime_error("operator FIFO " + path + " exists and is not a FIFO");
   }
   // O_RDWR keeps a writer end open ourselves, so a writer that closes never gives EOF.
-  fd_ = open(path.c_str(), O_RDWR | O_NONBLOCK | O_CLOEXEC);
-  if (fd_ < 0) throw std::runtime_error("cannot open the operator FIFO " + path + ": " + std::strerror(errno));
-}
-
-OperatorFifo::~OperatorFifo() {
-  if (fd_ >= 0) close(fd_);
+  fd_.reset(open(path.c_str(), O_RDWR | O_NONBLOCK | O_CLOEXEC));
+  if (!fd_.valid()) throw std::runtime_error("cannot open the operator FIFO " + path + ": " + std::strerror(errno));
 }
 
 std::vector<std::string> OperatorFifo::poll() {
   std::vector<std::string> lines;
   char buf[256];
   for (;;) {
-    const ssize_t n = read(fd_, buf, sizeof(buf));
+    const ssize_t n = read(fd_.get(), buf, sizeof(buf));
     if (n <= 0) break;
     pending_.append(buf, static_cast<std::size_t>(n));
   }

@@ -4,21 +4,20 @@
 #include <string>
 #include <vector>
 
+#include "satyrr/common/unique_fd.hpp"
+
 namespace satyrr::hmi {
 
 class OperatorFifo {
  public:
   // Creates the FIFO when missing; throws std::runtime_error naming the path on failure.
   explicit OperatorFifo(const std::string& path);
-  ~OperatorFifo();
-  OperatorFifo(const OperatorFifo&) = delete;
-  OperatorFifo& operator=(const OperatorFifo&) = delete;
   // Complete lines received since the last call (trimmed, empty lines dropped).
   std::vector<std::string> poll();
 
  private:
   std::string path_;
-  int fd_ = -1;
+  UniqueFd fd_;
   std::string pending_;
 };
 

@@ -1,4 +1,5 @@
-# satyrr::hmi_core — pure HMI math: force plate, torso kinematics, spring, mappings, pipeline.
+# satyrr::hmi_core — pure HMI math: force plate, torso kinematics, spring, mappings, pipeline,
+# the configs and their validate(). The YAML parsers are satyrr::hmi_core_config (config/).
 add_library(satyrr_hmi_core STATIC
   src/piecewise_mapping.cpp
   src/tilt_derivative_filter.cpp
@@ -13,3 +14,4 @@ add_library(satyrr_hmi_core STATIC
 target_include_directories(satyrr_hmi_core PUBLIC include)
 target_link_libraries(satyrr_hmi_core PUBLIC satyrr::common Eigen3::Eigen PRIVATE satyrr::warnings)
 add_library(satyrr::hmi_core ALIAS satyrr_hmi_core)
+add_subdirectory(config)

@@ -3,6 +3,12 @@
 #include <cmath>
 #include <filesystem>
 
+#include "satyrr/robot/control/control_config_yaml.hpp"
+#include "satyrr/robot/control/robot_model_yaml.hpp"
+#include "satyrr/robot/safety/safety_config_yaml.hpp"
+#include "satyrr/robot/sim/sim_config_yaml.hpp"
+#include "satyrr/robot_sim_io/sim_bus_config_yaml.hpp"
+
 namespace satyrr::robot {
 
 RobotAgentConfig load_robot_agent_config(const std::string& path, const std::vector<std::string>& overrides) {

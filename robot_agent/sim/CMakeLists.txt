@@ -1,5 +1,6 @@
 # satyrr::robot_sim — plant simulation (nonlinear WIP + yaw + legs) and its direct
-# simulated MotorSet / Imu backends. No clocks, no threads: time advances in tick().
+# simulated MotorSet / Imu backends. No clocks, no threads: time advances in tick(). The
+# `sim:` YAML parser is satyrr::robot_sim_config (config/).
 add_library(satyrr_robot_sim STATIC
   src/sim_config.cpp
   src/plant.cpp
@@ -10,3 +11,4 @@ target_link_libraries(satyrr_robot_sim
   PUBLIC satyrr::robot_control satyrr::common satyrr::robot_devices Eigen3::Eigen
   PRIVATE satyrr::warnings)
 add_library(satyrr::robot_sim ALIAS satyrr_robot_sim)
+add_subdirectory(config)

@@ -4,6 +4,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
+#include <string>
+
+#include "satyrr/common/realtime_config_yaml.hpp"
 
 using satyrr::config::ConfigError;
 using satyrr::config::ConfigSection;
@@ -96,4 +100,43 @@ TEST(ConfigReader, command_line_overrides_replace_and_create_nested_keys) {
   EXPECT_EQ(s.numbers("new_list", {}).size(), 2U);
   EXPECT_THROW(ConfigSection::load_file(path, {"no_equals_sign"}), ConfigError);
   EXPECT_THROW(ConfigSection::load_file(path, {"loop.rate_hz.deeper=1"}), ConfigError);
+}
+
+TEST(ConfigReader, validated_turns_a_cores_invalid_argument_into_an_error_at_the_section_line) {
+  struct Checked {
+    double v = 0.0;
+    void validate() const {
+      if (v < 0.0) throw std::invalid_argument("thing.v: must be >= 0 (got " + std::to_string(v) + ")");
+    }
+  };
+  auto root = ConfigSection::load_string("a: 1\nthing:\n  v: -2\n", "t.yaml");
+  auto s = root.section("thing");
+  EXPECT_DOUBLE_EQ(satyrr::config::validated(s, Checked{1.0}).v, 1.0);
+  try {
+    satyrr::config::validated(s, Checked{-2.0});
+    FAIL() << "an invalid config must be refused";
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "t.yaml:3: thing.v: must be >= 0 (got -2.000000)");
+    EXPECT_EQ(e.line(), 3);
+  }
+}
+
+TEST(ConfigReader, realtime_section_parses_and_a_code_built_config_is_validated) {
+  auto s = ConfigSection::load_string("sched_fifo_priority: 80\ncpu_affinity: [1]\n", "r.yaml");
+  const satyrr::RealtimeConfig c = satyrr::parse_realtime_config(s);
+  EXPECT_EQ(c.sched_fifo_priority, 80);
+  ASSERT_EQ(c.cpu_affinity.size(), 1U);
+  EXPECT_THROW(satyrr::parse_realtime_config(ConfigSection::load_string("sched_fifo_priority: 150\n", "r.yaml")),
+               ConfigError);
+  satyrr::RealtimeConfig bad;
+  bad.sched_fifo_priority = 150;
+  try {
+    bad.validate();
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "realtime.sched_fifo_priority: must be in [0, 99] (got 150)");
+  }
+  bad = satyrr::RealtimeConfig{};
+  bad.cpu_affinity = {2048};
+  EXPECT_THROW(bad.validate(), std::invalid_argument);
 }

@@ -1,7 +1,7 @@
 satyrr_add_gtest(control_unit_tests
   SOURCES wip_model_test.cpp dare_test.cpp balance_gain_test.cpp config_test.cpp
           reference_generator_test.cpp balance_controller_test.cpp
-  LIBS satyrr::robot_control
+  LIBS satyrr::robot_control satyrr::robot_control_config
   LABELS unit
   TIMEOUT 60)
 target_compile_definitions(control_unit_tests PRIVATE
@@ -9,7 +9,7 @@ target_compile_definitions(control_unit_tests PRIVATE
 
 satyrr_add_gtest(control_sim_tests
   SOURCES balance_sim_test.cpp plant_test.cpp
-  LIBS satyrr::robot_sim satyrr::robot_control
+  LIBS satyrr::robot_sim satyrr::robot_control satyrr::robot_sim_config satyrr::robot_control_config
   LABELS sim
   TIMEOUT 300)
 target_compile_definitions(control_sim_tests PRIVATE

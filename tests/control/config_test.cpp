@@ -1,6 +1,11 @@
 #include <gtest/gtest.h>
 
-#include "satyrr/robot/control/control_config.hpp"
+#include <stdexcept>
+#include <string>
+
+#include "satyrr/robot/control/balance_controller.hpp"
+#include "satyrr/robot/control/control_config_yaml.hpp"
+#include "satyrr/robot/control/robot_model_yaml.hpp"
 
 namespace sc = satyrr::robot::control;
 using satyrr::config::ConfigError;
@@ -42,4 +47,42 @@ TEST(ControlConfig, unknown_key_and_bad_height_are_rejected) {
   EXPECT_THROW(sc::parse_control_config(s, sc::RobotModel{}), ConfigError);
   auto m = ConfigSection::load_string("leg_link_length_m: 0.1\nnominal_height_m: 0.25\n", "m.yaml");
   EXPECT_THROW(sc::parse_robot_model(m), ConfigError);
+}
+
+// validate(): configs built in code are refused for the parser's reasons, naming the field.
+namespace {
+std::string invalid_argument_of(const sc::ControlConfig& c) {
+  try {
+    c.validate();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "(valid)";
+}
+}  // namespace
+
+TEST(ControlConfig, default_config_validates_and_a_code_built_bad_one_names_field_and_value) {
+  const sc::ControlConfig d = sc::default_control_config(sc::RobotModel{});
+  EXPECT_EQ(invalid_argument_of(d), "(valid)");
+  sc::ControlConfig c = d;
+  c.reference.top_speed_mps = -1.0;
+  EXPECT_EQ(invalid_argument_of(c), "control.reference.top_speed_mps: must be > 0 (got -1)");
+  c = d;
+  c.reference.top_speed_mps = 1.75;
+  EXPECT_NE(invalid_argument_of(c).find("control.reference.top_speed_mps: must keep a 10 % margin"), std::string::npos);
+  c = d;
+  c.lqr.q_diag[1] = 0.0;
+  EXPECT_EQ(invalid_argument_of(c), "control.lqr.q_diag: the pitch weight (second entry) must be > 0");
+  c = d;
+  c.model.gear_ratio = 0.5;
+  EXPECT_EQ(invalid_argument_of(c), "model.gear_ratio: must be in [1, 100] (got 0.5)");
+  c = d;
+  c.limits.hip_torque_nm = 30.0;
+  EXPECT_EQ(invalid_argument_of(c), "control.limits.hip_torque_nm: exceeds model.motor_peak_torque_nm");
+}
+
+TEST(ControlConfig, balance_controller_refuses_an_invalid_config_built_in_code) {
+  sc::ControlConfig c = sc::default_control_config(sc::RobotModel{});
+  c.lqr.r = 0.0;
+  EXPECT_THROW(sc::BalanceController{c}, std::invalid_argument);
 }

@@ -2,10 +2,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "satyrr/robot/sim/simulated_robot.hpp"
 
 #include "satyrr/common/config_reader.hpp"
+#include "satyrr/robot/control/robot_model_yaml.hpp"
+#include "satyrr/robot/sim/sim_config_yaml.hpp"
 
 namespace sc = satyrr::robot::control;
 namespace ss = satyrr::robot::sim;
@@ -112,4 +115,21 @@ TEST(SimConfig, deployed_yaml_sim_section_parses_and_rejects_slow_integration) {
   EXPECT_DOUBLE_EQ(c.imu_rate_hz, 200.0);
   auto slow = satyrr::config::ConfigSection::load_string("integration_rate_hz: 2000\n", "s.yaml");
   EXPECT_THROW(ss::parse_sim_config(slow, m), satyrr::config::ConfigError);
+}
+
+TEST(SimConfig, when_built_in_code_expect_defaults_valid_and_the_plant_refusing_bad_values) {
+  const ss::SimConfig d = ss::default_sim_config(sc::RobotModel{});
+  EXPECT_NO_THROW(d.validate());
+  ss::SimConfig c = d;
+  c.integration_rate_hz = 2000.0;
+  try {
+    c.validate();
+    FAIL() << "2 kHz integration must be refused";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "sim.integration_rate_hz: must be in [10000, 1e+06] (got 2000)");
+  }
+  EXPECT_THROW(ss::Plant{c}, std::invalid_argument);
+  c = d;
+  c.plant.wheel_radius_m = 0.0;
+  EXPECT_THROW(ss::SimulatedRobot{c}, std::invalid_argument);
 }

@@ -10,14 +10,14 @@ target_include_directories(satyrr_fault_delay_schedule PUBLIC delayer)
 target_link_libraries(satyrr_fault_delay_schedule PRIVATE satyrr::warnings)
 
 add_executable(fault_delayer delayer/fault_delayer_main.cpp)
-target_link_libraries(fault_delayer PRIVATE satyrr_fault_delay_schedule PkgConfig::NFQ satyrr::warnings)
+target_link_libraries(fault_delayer PRIVATE satyrr_fault_delay_schedule satyrr::os PkgConfig::NFQ satyrr::warnings)
 
 add_library(satyrr_fault_harness STATIC
   harness/command.cpp harness/netns_pair.cpp harness/nft_rules.cpp harness/scenario_table.cpp
   harness/scenario_run.cpp harness/scenario_checks.cpp harness/report.cpp)
 target_include_directories(satyrr_fault_harness PUBLIC harness)
 target_link_libraries(satyrr_fault_harness PUBLIC satyrr_fault_delay_schedule yaml-cpp
-                      PRIVATE satyrr::test_support satyrr::warnings)
+                      PRIVATE satyrr::os satyrr::test_support satyrr::warnings)
 
 # Pure parts (schedule, rulesets, names, checks): no root, no network.
 satyrr_add_gtest(fault_harness_unit_test SOURCES fault_harness_unit_test.cpp

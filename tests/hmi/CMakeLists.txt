@@ -1,24 +1,24 @@
 satyrr_add_gtest(hmi_mapping_tests
   SOURCES mapping_test.cpp pilot_profile_test.cpp lean_calibration_test.cpp
-  LIBS satyrr::hmi_core
+  LIBS satyrr::hmi_core satyrr::hmi_core_config
   LABELS unit
   TIMEOUT 30)
 target_compile_definitions(hmi_mapping_tests PRIVATE SATYRR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 satyrr_add_gtest(hmi_force_plate_tests
   SOURCES force_plate_test.cpp
-  LIBS satyrr::hmi_core
+  LIBS satyrr::hmi_core satyrr::hmi_core_config
   LABELS unit
   TIMEOUT 30)
 target_compile_definitions(hmi_force_plate_tests PRIVATE SATYRR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 satyrr_add_gtest(hmi_spring_tests
   SOURCES torso_spring_test.cpp
-  LIBS satyrr::hmi_sim
+  LIBS satyrr::hmi_sim satyrr::hmi_core_config
   LABELS unit
   TIMEOUT 60)
 target_compile_definitions(hmi_spring_tests PRIVATE SATYRR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 satyrr_add_gtest(hmi_pipeline_sim_tests
   SOURCES pipeline_closed_loop_test.cpp
-  LIBS satyrr::hmi_sim
+  LIBS satyrr::hmi_sim satyrr::hmi_core_config
   LABELS sim
   TIMEOUT 60)
 target_compile_definitions(hmi_pipeline_sim_tests PRIVATE SATYRR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -3,6 +3,7 @@
 #include <random>
 
 #include "satyrr/hmi/force_plate.hpp"
+#include "satyrr/hmi/hmi_config_yaml.hpp"
 
 using namespace satyrr::hmi;
 using satyrr::config::ConfigError;

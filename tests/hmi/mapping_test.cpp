@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "satyrr/hmi/hmi_config_yaml.hpp"
 #include "satyrr/hmi/piecewise_mapping.hpp"
 #include "satyrr/hmi/tilt_derivative_filter.hpp"
 

@@ -1,5 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+#include <string>
+
+#include "satyrr/hmi/hmi_config_yaml.hpp"
 #include "satyrr/hmi/pilot_profile.hpp"
 
 using satyrr::config::ConfigError;
@@ -91,4 +95,30 @@ TEST(PilotProfile, top_speed_above_the_robots_is_refused_and_unknown_keys_too) {
   EXPECT_EQ(refusal(replace(kGood, "xdot_max_mps: 1.0", "xdot_max_mps: 2.0")).key(),
             "velocity_mapping.xdot_max_mps");
   EXPECT_EQ(refusal(kGood + "spring:\n  stifness_px_npm: 3\n").key(), "spring.stifness_px_npm");
+}
+
+// validate(): profiles built in code are refused for the parser's reasons, naming the field.
+TEST(PilotProfile, when_built_in_code_expect_shipped_profile_valid_and_bad_maps_named_with_field_and_value) {
+  const auto b = satyrr::hmi::load_pilot_profile(SATYRR_SOURCE_DIR "/deploy/config/pilots/pilot_b.yaml");
+  EXPECT_NO_THROW(b.validate());
+  const auto message = [](const satyrr::hmi::PilotProfile& p) -> std::string {
+    try {
+      p.validate();
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "(valid)";
+  };
+  auto p = b;
+  p.velocity.slope_1 = -1.0;
+  EXPECT_EQ(message(p), "pilot.velocity.slope_1: must be > 0 (got -1)");
+  p = b;
+  p.velocity.input_max += 0.05;  // no longer continuous at the saturation point
+  EXPECT_NE(message(p).find("pilot.velocity.input_max: contradicts slope_2"), std::string::npos) << message(p);
+  p = b;
+  p.tilt.output_max = 0.6;
+  EXPECT_EQ(message(p), "pilot.tilt.output_max: must be in (0, 0.5] (got 0.6)");
+  p = b;
+  p.spring.rest_px_m = 0.3;
+  EXPECT_EQ(message(p), "pilot.spring.rest_px_m: must be in [-0.2, 0.2] (got 0.3)");
 }

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <stdexcept>
 
 #include "hmi_test_config.hpp"
 #include "satyrr/hmi/hmi_pipeline.hpp"
@@ -177,4 +178,23 @@ TEST(ForceFeedbackHook, a_feedback_sample_changes_the_force_within_limits_and_st
   in.force_feedback.receive_stamp_mono_ns = in.now_mono_ns;
   p.step(in, kDt, out);
   EXPECT_EQ(out.feedback_ramp, 0.0);
+}
+
+TEST(HmiConfig, shipped_config_validates_and_the_pipeline_refuses_a_bad_one_built_in_code) {
+  const HmiConfig shipped = shipped_hmi_config();
+  EXPECT_NO_THROW(shipped.validate());
+  HmiConfig c = shipped;
+  c.actuators.max_force_n = 200.0;
+  try {
+    HmiPipeline p(c);
+    FAIL() << "200 N exceeds the actuators' 100 N";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "actuators.max_force_n: must be in (0, 100] (got 200)");
+  }
+  c = shipped;
+  c.plate.cells[2].axis = Eigen::Vector3d(0.0, 0.0, 1.2);
+  EXPECT_THROW(HmiPipeline{c}, std::invalid_argument);
+  c = shipped;
+  c.torso.max_length_m[1] = 0.2;  // below its min_length_m
+  EXPECT_THROW(HmiPipeline{c}, std::invalid_argument);
 }

@@ -4,10 +4,12 @@
 
 #include <atomic>
 #include <cstdint>
+#include <stdexcept>
 #include <thread>
 
 #include "satyrr/common/latest_slot.hpp"
 #include "satyrr/link/link_format.hpp"
+#include "satyrr/link/link_monitor_config_yaml.hpp"
 
 using namespace satyrr::link;
 
@@ -163,4 +165,20 @@ TEST(LinkMonitorConfig, parses_and_rejects_bad_values) {
   EXPECT_THROW(parse("link:\n  window_s: 0\n"), ConfigError);
   EXPECT_THROW(parse("link:\n  window_s: 1\n  publish_period_s: 2\n"), ConfigError);
   EXPECT_THROW(parse("link:\n  windw_s: 1\n"), ConfigError);
+}
+
+TEST(LinkMonitorConfig, built_in_code_defaults_validate_and_bad_values_are_refused_by_the_monitors) {
+  EXPECT_NO_THROW(LinkMonitorConfig{}.validate());
+  LinkMonitorConfig c;
+  c.replay_window = 100;
+  try {
+    c.validate();
+    FAIL() << "100 is not a power of two";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "link.replay_window: must be a power of two (got 100)");
+  }
+  c = LinkMonitorConfig{};
+  c.sub_windows = 0;
+  EXPECT_THROW(StreamMonitor{c}, std::invalid_argument);
+  EXPECT_THROW((LinkMonitor{c, LinkSide::kRobot, 1}), std::invalid_argument);
 }

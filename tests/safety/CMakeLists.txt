@@ -8,7 +8,7 @@ satyrr_add_gtest(robot_safety_unit_tests
     safety_command_test.cpp
     safety_config_test.cpp
     estop_latch_store_test.cpp
-  LIBS satyrr::robot_safety
+  LIBS satyrr::robot_safety satyrr::robot_safety_config
   LABELS unit
   TIMEOUT 30)
 target_compile_definitions(robot_safety_unit_tests PRIVATE

@@ -1,8 +1,11 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <stdexcept>
+#include <string>
 
-#include "satyrr/robot/safety/safety_config.hpp"
+#include "satyrr/robot/safety/safety_config_yaml.hpp"
+#include "satyrr/robot/safety/safety_supervisor.hpp"
 
 namespace satyrr::robot::safety {
 namespace {
@@ -97,6 +100,35 @@ TEST(SafetyConfig, when_latch_file_relative_expect_resolved_against_config_folde
   EXPECT_NE(c.latch_file, "run/estop");
   const SafetyConfig abs = parse("safety:\n  latch_file: /var/lib/satyrr/estop\n");
   EXPECT_EQ(abs.latch_file, "/var/lib/satyrr/estop");
+}
+
+// validate(): configs built in code are refused for the parser's reasons, naming the field.
+std::string invalid_argument_of(const SafetyConfig& c) {
+  try {
+    c.validate();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "(valid)";
+}
+
+TEST(SafetyConfig, when_built_in_code_expect_defaults_valid_and_bad_values_named_with_field_and_value) {
+  EXPECT_EQ(invalid_argument_of(SafetyConfig{}), "(valid)");
+  SafetyConfig c;
+  c.arm.hold_s = 0.01;
+  EXPECT_EQ(invalid_argument_of(c), "safety.arm.hold_s: must be in [0.05, 10] (got 0.01)");
+  c = SafetyConfig{};
+  c.recover_loss_percent = 30.0;
+  EXPECT_EQ(invalid_argument_of(c), "safety.recover_loss_percent: must be below degrade_loss_percent (hysteresis)");
+  c = SafetyConfig{};
+  c.latch_file.clear();
+  EXPECT_EQ(invalid_argument_of(c), "safety.latch_file: must not be empty (the e-stop latch must persist)");
+}
+
+TEST(SafetyConfig, when_supervisor_given_an_invalid_config_built_in_code_expect_refusal) {
+  SafetyConfig c;
+  c.session_timeout_s = 0.05;  // not above command_stale_s
+  EXPECT_THROW(SafetySupervisor{c}, std::invalid_argument);
 }
 
 }  // namespace

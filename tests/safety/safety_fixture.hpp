@@ -2,6 +2,7 @@
 // Drives a SafetySupervisor at the 833 Hz loop period with synthetic inputs.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 
 #include "satyrr/robot/safety/safety_supervisor.hpp"

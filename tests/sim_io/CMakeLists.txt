@@ -6,14 +6,16 @@ set(SATYRR_SIM_IO_CONFIGS
 
 satyrr_add_gtest(sim_io_unit_tests
   SOURCES virtual_can_bus_test.cpp sim_vn100_imu_test.cpp sim_bus_config_test.cpp
-  LIBS satyrr::robot_sim_io satyrr::robot_control
+  LIBS satyrr::robot_sim_io satyrr::robot_control satyrr::robot_control_config satyrr::robot_sim_config
+       satyrr::robot_sim_io_config
   LABELS unit
   TIMEOUT 60)
 target_compile_definitions(sim_io_unit_tests PRIVATE ${SATYRR_SIM_IO_CONFIGS})
 
 satyrr_add_gtest(sim_io_closed_loop_tests
   SOURCES frame_level_balance_test.cpp
-  LIBS satyrr::robot_sim_io satyrr::robot_control
+  LIBS satyrr::robot_sim_io satyrr::robot_control satyrr::robot_control_config satyrr::robot_sim_config
+       satyrr::robot_sim_io_config
   LABELS sim
   TIMEOUT 300)
 target_compile_definitions(sim_io_closed_loop_tests PRIVATE ${SATYRR_SIM_IO_CONFIGS})

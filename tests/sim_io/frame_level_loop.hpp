@@ -7,9 +7,9 @@
 
 #include "satyrr/common/config_reader.hpp"
 #include "satyrr/robot/control/balance_controller.hpp"
-#include "satyrr/robot/control/control_config.hpp"
-#include "satyrr/robot/control/robot_model.hpp"
-#include "satyrr/robot/sim/sim_config.hpp"
+#include "satyrr/robot/control/control_config_yaml.hpp"
+#include "satyrr/robot/control/robot_model_yaml.hpp"
+#include "satyrr/robot/sim/sim_config_yaml.hpp"
 #include "satyrr/robot_io/robot_io_config.hpp"
 #include "satyrr/robot_sim_io/frame_level_sim_devices.hpp"
 

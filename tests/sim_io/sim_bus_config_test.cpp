@@ -1,6 +1,8 @@
-#include "satyrr/robot_sim_io/sim_bus_config.hpp"
+#include "satyrr/robot_sim_io/sim_bus_config_yaml.hpp"
 
 #include <gtest/gtest.h>
+
+#include <stdexcept>
 
 using satyrr::config::ConfigError;
 using satyrr::config::ConfigSection;
@@ -29,4 +31,22 @@ TEST(SimBusConfig, when_probability_out_of_range_or_key_unknown_expect_error_nam
   EXPECT_THROW(parse_sim_bus_config(ConfigSection::load_string("imu: {chunks: 3}\n", "t.yaml")), ConfigError);
   EXPECT_THROW(parse_sim_bus_config(ConfigSection::load_string("latency_s: 0.01\nfirmware_timeout_s: 0.015\n", "t.yaml")),
                ConfigError);
+}
+
+TEST(SimBusConfig, when_built_in_code_expect_defaults_valid_and_bad_values_named_with_field_and_value) {
+  EXPECT_NO_THROW(SimBusConfig{}.validate());
+  SimBusConfig c;
+  c.imu.max_chunks = 0;
+  try {
+    c.validate();
+    FAIL() << "max_chunks 0 must be refused";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "sim_bus.imu.max_chunks: must be in [1, 64] (got 0)");
+  }
+  c = SimBusConfig{};
+  c.latency_s = 0.01;
+  c.firmware_timeout_s = 0.015;
+  EXPECT_THROW(c.validate(), std::invalid_argument);
+  c.firmware_timeout_s = 0.0;  // no firmware timeout
+  EXPECT_NO_THROW(c.validate());
 }

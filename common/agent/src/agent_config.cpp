@@ -2,6 +2,9 @@
 
 #include <filesystem>
 
+#include "satyrr/common/realtime_config_yaml.hpp"
+#include "satyrr/link/link_monitor_config_yaml.hpp"
+
 namespace satyrr::agent {
 
 LoopConfig parse_loop_config(config::ConfigSection s, double default_rate_hz) {

@@ -3,7 +3,9 @@
 namespace satyrr::agent {
 
 LoopThread::LoopThread(std::int64_t period_ns, RealtimeConfig rt, Step step)
-    : timer_(period_ns), rt_(std::move(rt)), step_(std::move(step)) {}
+    : timer_(period_ns), rt_(std::move(rt)), step_(std::move(step)) {
+  rt_.validate();
+}
 
 LoopThread::~LoopThread() { stop(); }
 

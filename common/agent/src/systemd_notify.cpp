@@ -39,18 +39,14 @@ SystemdNotifier SystemdNotifier::from_environment() {
 SystemdNotifier::SystemdNotifier(std::string socket_path, std::int64_t watchdog_interval_us)
     : socket_path_(std::move(socket_path)), watchdog_interval_us_(watchdog_interval_us) {
   if (socket_path_.size() >= sizeof(sockaddr_un::sun_path)) socket_path_.clear();
-  if (enabled()) fd_ = socket(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+  if (enabled()) fd_.reset(socket(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC, 0));
 }
 
 SystemdNotifier::SystemdNotifier(SystemdNotifier&& other) noexcept
     : socket_path_(std::move(other.socket_path_)),
       watchdog_interval_us_(other.watchdog_interval_us_),
-      fd_(std::exchange(other.fd_, -1)) {
+      fd_(std::move(other.fd_)) {
   other.socket_path_.clear();
-}
-
-SystemdNotifier::~SystemdNotifier() {
-  if (fd_ >= 0) close(fd_);
 }
 
 bool SystemdNotifier::status(std::string_view text) {
@@ -61,14 +57,14 @@ bool SystemdNotifier::status(std::string_view text) {
 
 bool SystemdNotifier::notify(std::string_view message) {
   if (!enabled()) return true;
-  if (fd_ < 0) return false;
+  if (!fd_.valid()) return false;
   sockaddr_un addr{};
   addr.sun_family = AF_UNIX;
   std::memcpy(addr.sun_path, socket_path_.data(), socket_path_.size());
   if (socket_path_[0] == '@') addr.sun_path[0] = '\0';  // abstract namespace
   const auto len = static_cast<socklen_t>(offsetof(sockaddr_un, sun_path) + socket_path_.size());
   const ssize_t sent =
-      sendto(fd_, message.data(), message.size(), MSG_NOSIGNAL, reinterpret_cast<const sockaddr*>(&addr), len);
+      sendto(fd_.get(), message.data(), message.size(), MSG_NOSIGNAL, reinterpret_cast<const sockaddr*>(&addr), len);
   return sent == static_cast<ssize_t>(message.size());
 }
 

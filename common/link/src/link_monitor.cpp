@@ -3,9 +3,16 @@
 #include <cmath>
 
 namespace satyrr::link {
+namespace {
+// Setup: a config built in code is checked like a parsed one before any member uses it.
+const LinkMonitorConfig& validated(const LinkMonitorConfig& c) {
+  c.validate();
+  return c;
+}
+}  // namespace
 
 LinkMonitor::LinkMonitor(const LinkMonitorConfig& config, LinkSide side, std::uint64_t own_session_id)
-    : config_(config),
+    : config_(validated(config)),
       side_(side),
       own_session_id_(own_session_id),
       rx_(config),

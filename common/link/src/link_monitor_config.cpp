@@ -3,29 +3,22 @@
 #include <bit>
 #include <string>
 
+#include "satyrr/common/field_check.hpp"
+
 namespace satyrr::link {
 
-LinkMonitorConfig parse_link_monitor_config(config::ConfigSection s) {
-  using config::Range;
-  LinkMonitorConfig c;
-  c.window_s = s.number("window_s", c.window_s, Range{0.0, 3600.0, false, true});
-  c.sub_windows = static_cast<int>(
-      s.integer("sub_windows", c.sub_windows, 1, LinkMonitorConfig::kMaxSubWindows));
-  c.clocks_synchronised = s.boolean("clocks_synchronised", c.clocks_synchronised);
-  const auto replay = s.integer("replay_window", c.replay_window, 64, LinkMonitorConfig::kMaxReplayWindow);
-  if (!std::has_single_bit(static_cast<std::uint64_t>(replay))) {
-    s.fail("replay_window", "must be a power of two (got " + std::to_string(replay) + ")");
-  }
-  c.replay_window = static_cast<std::uint32_t>(replay);
-  c.session_silence_s = s.number("session_silence_s", c.session_silence_s, Range::closed(0.0, 3600.0));
-  c.publish_period_s = s.number("publish_period_s", c.publish_period_s, Range{0.0, 3600.0, false, true});
-  if (c.publish_period_s > c.window_s) {
-    s.fail("publish_period_s", "must not exceed window_s (" + std::to_string(c.window_s) + " s)");
-  }
-  c.offset_filter_samples = static_cast<int>(s.integer(
-      "offset_filter_samples", c.offset_filter_samples, 1, LinkMonitorConfig::kMaxOffsetFilterSamples));
-  s.finish();
-  return c;
+void LinkMonitorConfig::validate() const {
+  const FieldCheck f("link");
+  f.range("window_s", window_s, Range{0.0, 3600.0, false, true});
+  f.range("sub_windows", std::int64_t{sub_windows}, 1, kMaxSubWindows);
+  f.range("replay_window", std::int64_t{replay_window}, 64, kMaxReplayWindow);
+  f.require(std::has_single_bit(replay_window), "replay_window",
+            "must be a power of two (got " + std::to_string(replay_window) + ")");
+  f.range("session_silence_s", session_silence_s, Range::closed(0.0, 3600.0));
+  f.range("publish_period_s", publish_period_s, Range{0.0, 3600.0, false, true});
+  f.require(publish_period_s <= window_s, "publish_period_s",
+            "must not exceed window_s (" + std::to_string(window_s) + " s)");
+  f.range("offset_filter_samples", std::int64_t{offset_filter_samples}, 1, kMaxOffsetFilterSamples);
 }
 
 }  // namespace satyrr::link

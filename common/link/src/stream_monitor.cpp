@@ -12,10 +12,16 @@ double loss_percent(std::int64_t received, std::int64_t lost) {
   const std::int64_t expected = std::max<std::int64_t>(received, 0) + l;
   return expected > 0 ? 100.0 * static_cast<double>(l) / static_cast<double>(expected) : 0.0;
 }
+
+// Setup: a config built in code is checked like a parsed one before any member uses it.
+const LinkMonitorConfig& validated(const LinkMonitorConfig& c) {
+  c.validate();
+  return c;
+}
 }  // namespace
 
 StreamMonitor::StreamMonitor(const LinkMonitorConfig& config)
-    : config_(config),
+    : config_(validated(config)),
       tracker_(config.replay_window),
       one_way_(config.window_ns(), config.sub_windows),
       loss_window_(config.window_ns(), config.sub_windows),

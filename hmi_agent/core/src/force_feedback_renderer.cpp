@@ -1,18 +1,15 @@
 #include "satyrr/hmi/force_feedback_renderer.hpp"
 
+#include "satyrr/common/field_check.hpp"
+
 namespace satyrr::hmi {
 
-ForceFeedbackConfig parse_force_feedback(config::ConfigSection s) {
-  using config::Range;
-  ForceFeedbackConfig c;
-  c.renderer = s.choice("renderer", "none", {"none", "direct"}) == "none" ? ForceFeedbackConfig::Renderer::kNone
-                                                                          : ForceFeedbackConfig::Renderer::kDirect;
-  c.gain = s.number("gain", 1.0, Range::closed(0.0, 10.0));
-  c.max_age_s = s.number("max_age_ms", 50.0, Range{0.0, 1000.0, false, true}) * 1e-3;
-  c.ramp_in_s = s.number("ramp_in_s", 0.3, Range::non_negative());
-  c.ramp_out_s = s.number("ramp_out_s", 0.3, Range::non_negative());
-  s.finish();
-  return c;
+void ForceFeedbackConfig::validate() const {
+  const FieldCheck f("force_feedback");
+  f.range("gain", gain, Range::closed(0.0, 10.0));
+  f.range("max_age_s", max_age_s, Range{0.0, 1.0, false, true});
+  f.range("ramp_in_s", ramp_in_s, Range::non_negative());
+  f.range("ramp_out_s", ramp_out_s, Range::non_negative());
 }
 
 std::unique_ptr<ForceFeedbackRenderer> make_force_feedback_renderer(const ForceFeedbackConfig& c) {

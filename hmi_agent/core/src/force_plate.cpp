@@ -4,6 +4,9 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+
+#include "satyrr/common/field_check.hpp"
 
 namespace satyrr::hmi {
 
@@ -98,41 +101,34 @@ Wrench ForcePlate::wrench_for_load(const Eigen::Vector3d& force_n, double cop_x_
   return {force_n, p.cross(force_n) + Eigen::Vector3d(0.0, 0.0, free_moment_z_nm)};
 }
 
-ForcePlateConfig parse_force_plate(config::ConfigSection s) {
-  using config::Range;
-  ForcePlateConfig c;
-  c.surface_height_m = s.number("surface_height_m", 0.0, Range::closed(-0.2, 0.2));
-  c.max_condition_number = s.number("max_condition_number", 1000.0, Range{1.0, 1e9, false, true});
-  c.occupied_on_n = s.number("occupied_on_n", 250.0, Range::positive());
-  c.occupied_off_n = s.number("occupied_off_n", 150.0, Range::positive());
-  if (c.occupied_off_n >= c.occupied_on_n) s.fail("occupied_off_n", "must be below occupied_on_n");
-  c.home_cop_x_m = s.number("home_cop_x_m", 0.0, Range::closed(-0.5, 0.5));
-  c.home_cop_y_m = s.number("home_cop_y_m", 0.0, Range::closed(-0.5, 0.5));
-  auto cells = s.sections("cells");
-  if (cells.size() != 6) s.fail("cells", "needs exactly 6 load cells, got " + std::to_string(cells.size()));
-  for (std::size_t i = 0; i < 6; ++i) {
-    auto& cs = cells[i];
-    auto& cell = c.cells[i];
-    const auto p = cs.numbers("position_m", {}, 3, Range::closed(-2.0, 2.0));
-    const auto u = cs.numbers("axis", {}, 3, Range::closed(-1.0, 1.0));
-    cell.position_m = Eigen::Vector3d(p[0], p[1], p[2]);
-    const Eigen::Vector3d axis(u[0], u[1], u[2]);
-    if (std::fabs(axis.norm() - 1.0) > 0.01) cs.fail("axis", "must be a unit vector (norm within 1 %)");
-    cell.axis = axis.normalized();
-    cell.gain_n_per_v = cs.required_number("gain_n_per_v", Range{0.0, 1e6, false, true});
-    cell.offset_v = cs.number("offset_v", 0.0, Range::closed(-100.0, 100.0));
-    cell.tare_n = cs.number("tare_n", 0.0, Range::closed(-1000.0, 1000.0));
-    cs.finish();
+void ForcePlateConfig::validate() const {
+  const FieldCheck f("force_plate");
+  f.range("surface_height_m", surface_height_m, Range::closed(-0.2, 0.2));
+  f.range("max_condition_number", max_condition_number, Range{1.0, 1e9, false, true});
+  f.range("occupied_on_n", occupied_on_n, Range::positive());
+  f.range("occupied_off_n", occupied_off_n, Range::positive());
+  f.require(occupied_off_n < occupied_on_n, "occupied_off_n", "must be below occupied_on_n");
+  f.range("home_cop_x_m", home_cop_x_m, Range::closed(-0.5, 0.5));
+  f.range("home_cop_y_m", home_cop_y_m, Range::closed(-0.5, 0.5));
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const FieldCheck c = f.at("cells[" + std::to_string(i) + "]");
+    const LoadCell& cell = cells[i];
+    for (int k = 0; k < 3; ++k) {
+      c.range("position_m[" + std::to_string(k) + "]", cell.position_m(k), Range::closed(-2.0, 2.0));
+      c.range("axis[" + std::to_string(k) + "]", cell.axis(k), Range::closed(-1.0, 1.0));
+    }
+    c.require(std::fabs(cell.axis.norm() - 1.0) <= 0.01, "axis", "must be a unit vector (norm within 1 %)");
+    c.range("gain_n_per_v", cell.gain_n_per_v, Range{0.0, 1e6, false, true});
+    c.range("offset_v", cell.offset_v, Range::closed(-100.0, 100.0));
+    c.range("tare_n", cell.tare_n, Range::closed(-1000.0, 1000.0));
   }
-  const double cond = force_plate_condition_number(c);
-  if (!(cond <= c.max_condition_number)) {
+  const double cond = force_plate_condition_number(*this);
+  if (!(cond <= max_condition_number)) {
     std::ostringstream o;
     o << "load-cell geometry is singular or ill-conditioned (condition number " << cond << " > "
-      << c.max_condition_number << "): the six cells cannot resolve the wrench";
-    s.fail("cells", o.str());
+      << max_condition_number << "): the six cells cannot resolve the wrench";
+    f.fail("cells", o.str());
   }
-  s.finish();
-  return c;
 }
 
 }  // namespace satyrr::hmi

@@ -4,9 +4,16 @@
 #include <numbers>
 
 namespace satyrr::hmi {
+namespace {
+// Setup: a config built in code is checked like a parsed one before any part is built.
+const HmiConfig& validated(const HmiConfig& c) {
+  c.validate();
+  return c;
+}
+}  // namespace
 
 HmiPipeline::HmiPipeline(const HmiConfig& config)
-    : config_(config),
+    : config_(validated(config)),
       plate_(config.plate),
       kinematics_(config.torso),
       forces_(config.pilot.spring, config.actuators),

@@ -1,16 +1,15 @@
 #include "satyrr/hmi/piecewise_mapping.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
+
+#include "satyrr/common/field_check.hpp"
 
 namespace satyrr::hmi {
 namespace {
 
 double sgn(double u) noexcept { return u < 0.0 ? -1.0 : 1.0; }
-
-constexpr double kRelTol = 1e-6;
-
-bool close(double a, double b) { return std::fabs(a - b) <= kRelTol * std::max(1.0, std::fabs(b)); }
 
 std::string num(double v) {
   std::ostringstream o;
@@ -20,6 +19,11 @@ std::string num(double v) {
 }
 
 }  // namespace
+
+bool map_values_agree(double a, double b) noexcept {
+  constexpr double kRelTol = 1e-6;
+  return std::fabs(a - b) <= kRelTol * std::max(1.0, std::fabs(b));
+}
 
 double TwoSlopeMap::operator()(double u) const noexcept {
   if (!std::isfinite(u)) return 0.0;
@@ -38,74 +42,37 @@ double TiltMap::operator()(double u) const noexcept {
   return sgn(u) * output_max;
 }
 
-TwoSlopeMap parse_two_slope_map(config::ConfigSection s, const TwoSlopeKeys& keys) {
-  using config::Range;
-  TwoSlopeMap m;
-  m.dead_band = s.required_number(keys.dead_band, Range::non_negative());
-  m.slope_1 = s.required_number("alpha_1", Range::positive());
-  m.switch_point = s.required_number(keys.switch_point, Range::positive());
-  m.output_max = s.required_number(keys.output_max, Range::positive());
-  if (m.switch_point <= m.dead_band)
-    s.fail(keys.switch_point, "must be greater than " + std::string(keys.dead_band) + " (" +
-                                  num(m.dead_band) + ")");
-  m.c_swp = m.slope_1 * (m.switch_point - m.dead_band);
-  if (m.c_swp >= m.output_max)
-    s.fail(keys.output_max, "alpha_1 * (" + std::string(keys.switch_point) + " - " + keys.dead_band +
-                                ") = " + num(m.c_swp) + " already reaches " + keys.output_max +
-                                ": the second section would never be used");
-  const bool has_a2 = s.has("alpha_2");
-  const bool has_max = s.has(keys.input_max);
-  if (!has_a2 && !has_max)
-    s.fail("alpha_2", std::string("give alpha_2 or ") + keys.input_max + " (the other is derived)");
-  const double remaining = m.output_max - m.c_swp;
-  if (has_a2) {
-    m.slope_2 = s.required_number("alpha_2", Range::positive());
-    const double derived_max = m.switch_point + remaining / m.slope_2;
-    if (has_max) {
-      m.input_max = s.required_number(keys.input_max, Range::positive());
-      if (!close(m.input_max, derived_max))
-        s.fail(keys.input_max, "contradicts alpha_2: continuity at the saturation point needs " +
-                                   std::string(keys.input_max) + " = " + num(derived_max) +
-                                   " (alpha_2 * (max - swp) + c_swp = " + keys.output_max + ")");
-    }
-    m.input_max = derived_max;
-  } else {
-    m.input_max = s.required_number(keys.input_max, Range::positive());
-    if (m.input_max <= m.switch_point)
-      s.fail(keys.input_max, "must be greater than " + std::string(keys.switch_point));
-    m.slope_2 = remaining / (m.input_max - m.switch_point);
-  }
-  s.finish();
-  return m;
+void TwoSlopeMap::validate(const std::string& path) const {
+  const FieldCheck f(path);
+  f.range("dead_band", dead_band, Range::non_negative());
+  f.range("slope_1", slope_1, Range::positive());
+  f.range("switch_point", switch_point, Range::positive());
+  f.range("output_max", output_max, Range::positive());
+  f.require(switch_point > dead_band, "switch_point", "must be greater than dead_band (" + num(dead_band) + ")");
+  const double c = slope_1 * (switch_point - dead_band);
+  f.require(map_values_agree(c_swp, c), "c_swp", "must be slope_1 * (switch_point - dead_band) = " + num(c));
+  f.require(c_swp < output_max, "output_max",
+            "slope_1 * (switch_point - dead_band) = " + num(c_swp) +
+                " already reaches output_max: the second section would never be used");
+  f.range("slope_2", slope_2, Range::positive());
+  f.range("input_max", input_max, Range::positive());
+  f.require(input_max > switch_point, "input_max", "must be greater than switch_point");
+  f.require(map_values_agree(slope_2 * (input_max - switch_point) + c_swp, output_max), "input_max",
+            "contradicts slope_2: continuity at the saturation point needs "
+            "slope_2 * (input_max - switch_point) + c_swp = output_max");
 }
 
-TiltMap parse_tilt_map(config::ConfigSection& s, double theta_h_max_default_rad) {
-  using config::Range;
-  TiltMap m;
-  m.dead_band = s.required_number("theta_db_rad", Range::non_negative());
-  m.input_max = s.number("theta_h_max_rad", theta_h_max_default_rad, Range::positive());
-  if (m.input_max <= m.dead_band) s.fail("theta_h_max_rad", "must be greater than theta_db_rad");
-  const bool has_a = s.has("alpha");
-  const bool has_ymax = s.has("theta_r_max_rad");
-  if (!has_a && !has_ymax) s.fail("alpha", "give alpha or theta_r_max_rad (the other is derived)");
-  const double span = m.input_max - m.dead_band;
-  if (has_a) {
-    m.slope = s.required_number("alpha", Range::positive());
-    const double derived = m.slope * span;
-    if (has_ymax) {
-      m.output_max = s.required_number("theta_r_max_rad", Range::closed(0.0, 0.5));
-      if (!close(m.output_max, derived))
-        s.fail("theta_r_max_rad", "contradicts alpha: continuity at theta_h_max_rad needs "
-                                  "theta_r_max_rad = alpha * (theta_h_max_rad - theta_db_rad) = " +
-                                      num(derived));
-    }
-    m.output_max = derived;
-    if (m.output_max > 0.5) s.fail("alpha", "gives a robot tilt above 0.5 rad at theta_h_max_rad");
-  } else {
-    m.output_max = s.required_number("theta_r_max_rad", Range{0.0, 0.5, false, true});
-    m.slope = m.output_max / span;
-  }
-  return m;
+void TiltMap::validate(const std::string& path) const {
+  const FieldCheck f(path);
+  f.range("dead_band", dead_band, Range::non_negative());
+  f.range("input_max", input_max, Range::positive());
+  f.require(input_max > dead_band, "input_max", "must be greater than dead_band");
+  f.range("slope", slope, Range::positive());
+  f.range("output_max", output_max, Range{0.0, 0.5, false, true});
+  const double derived = slope * (input_max - dead_band);
+  f.require(map_values_agree(output_max, derived), "output_max",
+            "contradicts slope: continuity at input_max needs output_max = slope * (input_max - dead_band) = " +
+                num(derived));
 }
 
 }  // namespace satyrr::hmi

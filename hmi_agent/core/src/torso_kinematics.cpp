@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
+
+#include "satyrr/common/field_check.hpp"
 
 namespace satyrr::hmi {
 namespace {
@@ -74,29 +77,26 @@ bool TorsoKinematics::solve(const Eigen::Vector2d& lengths_m, Eigen::Vector2d& q
   return false;
 }
 
-TorsoGeometry parse_torso_geometry(config::ConfigSection s) {
-  using config::Range;
-  TorsoGeometry g;
-  const auto t0 = s.numbers("rest_point_m", {0.0, 0.0, 1.0}, 3, Range::closed(-3.0, 3.0));
-  g.rest_point_m = Eigen::Vector3d(t0[0], t0[1], t0[2]);
-  g.harness_half_width_m = s.number("harness_half_width_m", 0.15, Range{0.0, 0.5, false, true});
-  auto acts = s.sections("actuators");
-  if (acts.size() != 2) s.fail("actuators", "needs exactly 2 actuators (left, right)");
+void TorsoGeometry::validate() const {
+  const FieldCheck f("torso");
+  for (int k = 0; k < 3; ++k) {
+    f.range("rest_point_m[" + std::to_string(k) + "]", rest_point_m(k), Range::closed(-3.0, 3.0));
+  }
+  f.range("harness_half_width_m", harness_half_width_m, Range{0.0, 0.5, false, true});
   for (std::size_t i = 0; i < 2; ++i) {
-    const auto b = acts[i].numbers("base_m", {}, 3, Range::closed(-3.0, 3.0));
-    g.base_m[i] = Eigen::Vector3d(b[0], b[1], b[2]);
-    g.min_length_m[i] = acts[i].number("min_length_m", 0.35, Range::positive());
-    g.max_length_m[i] = acts[i].number("max_length_m", 0.90, Range::positive());
-    if (g.max_length_m[i] <= g.min_length_m[i]) acts[i].fail("max_length_m", "must exceed min_length_m");
-    acts[i].finish();
+    const FieldCheck a = f.at("actuators[" + std::to_string(i) + "]");
+    for (int k = 0; k < 3; ++k) {
+      a.range("base_m[" + std::to_string(k) + "]", base_m[i](k), Range::closed(-3.0, 3.0));
+    }
+    a.range("min_length_m", min_length_m[i], Range::positive());
+    a.range("max_length_m", max_length_m[i], Range::positive());
+    a.require(max_length_m[i] > min_length_m[i], "max_length_m", "must exceed min_length_m");
   }
   try {
-    TorsoKinematics check(g);
+    const TorsoKinematics check(*this);
   } catch (const std::invalid_argument& e) {
-    s.fail("actuators", e.what());
+    f.fail("actuators", e.what());
   }
-  s.finish();
-  return g;
 }
 
 }  // namespace satyrr::hmi

@@ -1,7 +1,8 @@
 #include "satyrr/hmi_io/hmi_setup.hpp"
 
+#include "satyrr/hmi/hmi_config_yaml.hpp"
 #include "satyrr/hmi_io/sim_hmi_device.hpp"
-#include "satyrr/hmi_sim/pilot_script.hpp"
+#include "satyrr/hmi_sim/pilot_script_yaml.hpp"
 
 namespace satyrr::hmi_io {
 

@@ -3,7 +3,6 @@
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
-#include <unistd.h>
 
 #include <cerrno>
 #include <system_error>
@@ -13,41 +12,35 @@
 namespace satyrr::hmi_io {
 
 IoControllerClient::IoControllerClient(const IoControllerConfig& c) : config_(c) {
-  fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
-  if (fd_ < 0) throw std::system_error(errno, std::generic_category(), "iocontroller: socket");
+  fd_.reset(::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0));
+  if (!fd_.valid()) throw std::system_error(errno, std::generic_category(), "iocontroller: socket");
   sockaddr_in local{};
   local.sin_family = AF_INET;
   local.sin_addr.s_addr = htonl(INADDR_ANY);
   local.sin_port = htons(c.local_port);
-  if (::bind(fd_, reinterpret_cast<sockaddr*>(&local), sizeof local) != 0) {
+  if (::bind(fd_.get(), reinterpret_cast<sockaddr*>(&local), sizeof local) != 0) {
     const int e = errno;
-    ::close(fd_);
     throw std::system_error(e, std::generic_category(), "iocontroller: bind UDP port " + std::to_string(c.local_port));
   }
   socklen_t len = sizeof local;
-  ::getsockname(fd_, reinterpret_cast<sockaddr*>(&local), &len);
+  ::getsockname(fd_.get(), reinterpret_cast<sockaddr*>(&local), &len);
   local_port_ = ntohs(local.sin_port);
   sockaddr_in remote{};
   remote.sin_family = AF_INET;
   remote.sin_port = htons(c.remote_port);
   if (::inet_pton(AF_INET, c.remote_host.c_str(), &remote.sin_addr) != 1 ||
-      ::connect(fd_, reinterpret_cast<sockaddr*>(&remote), sizeof remote) != 0) {
+      ::connect(fd_.get(), reinterpret_cast<sockaddr*>(&remote), sizeof remote) != 0) {
     const int e = errno;
-    ::close(fd_);
     throw std::system_error(e, std::generic_category(),
                             "iocontroller: connect to " + c.remote_host + ":" + std::to_string(c.remote_port));
   }
-}
-
-IoControllerClient::~IoControllerClient() {
-  if (fd_ >= 0) ::close(fd_);
 }
 
 DeviceStatus IoControllerClient::read(satyrr::hmi::HmiRawSample& sample, std::int64_t now_mono_ns) noexcept {
   std::array<std::uint8_t, 128> buf;
   bool fresh = false;
   for (;;) {
-    const ssize_t n = ::recv(fd_, buf.data(), buf.size(), MSG_DONTWAIT);
+    const ssize_t n = ::recv(fd_.get(), buf.data(), buf.size(), MSG_DONTWAIT);
     if (n < 0) {
       // ECONNREFUSED: the controller is not there (ICMP); keep going, staleness reports it.
       if (errno == EAGAIN || errno == EINTR || errno == ECONNREFUSED) break;
@@ -105,7 +98,7 @@ DeviceStatus IoControllerClient::write(const std::array<double, 2>& force_n, boo
   c.force_n = {static_cast<float>(force_n[0]), static_cast<float>(force_n[1])};
   std::array<std::uint8_t, kCommandFrameSize> buf;
   encode_command(c, buf);
-  if (::send(fd_, buf.data(), buf.size(), MSG_DONTWAIT) != static_cast<ssize_t>(buf.size())) {
+  if (::send(fd_.get(), buf.data(), buf.size(), MSG_DONTWAIT) != static_cast<ssize_t>(buf.size())) {
     ++counters_.send_errors;
     return DeviceStatus::kIoError;
   }

@@ -52,28 +52,23 @@ satyrr::hmi::JoystickState joystick_state(const JoystickParser& p, const Joystic
 
 JoystickDevice::JoystickDevice(const std::string& path, const JoystickAxes& axes)
     : fd_(::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)), axes_(axes) {
-  if (fd_ < 0) throw std::system_error(errno, std::generic_category(), "joystick: cannot open " + path);
+  if (!fd_.valid()) throw std::system_error(errno, std::generic_category(), "joystick: cannot open " + path);
 }
 
 JoystickDevice::JoystickDevice(int fd, const JoystickAxes& axes) : fd_(fd), axes_(axes) {}
 
-JoystickDevice::~JoystickDevice() {
-  if (fd_ >= 0) ::close(fd_);
-}
-
 satyrr::hmi::JoystickState JoystickDevice::poll() noexcept {
   std::array<std::uint8_t, 256> buf;
-  while (fd_ >= 0) {
-    const ssize_t n = ::read(fd_, buf.data(), buf.size());
+  while (fd_.valid()) {
+    const ssize_t n = ::read(fd_.get(), buf.data(), buf.size());
     if (n > 0) {
       parser_.feed(std::span<const std::uint8_t>(buf.data(), static_cast<std::size_t>(n)));
       continue;
     }
     if (n < 0 && (errno == EAGAIN || errno == EINTR)) break;
-    ::close(fd_);  // EOF or ENODEV (unplugged): disconnected for good
-    fd_ = -1;
+    fd_.reset();  // EOF or ENODEV (unplugged): disconnected for good
   }
-  return joystick_state(parser_, axes_, fd_ >= 0);
+  return joystick_state(parser_, axes_, fd_.valid());
 }
 
 }  // namespace satyrr::hmi_io

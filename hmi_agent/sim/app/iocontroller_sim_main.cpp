@@ -17,8 +17,10 @@
 #include <vector>
 
 #include "satyrr/common/clock.hpp"
-#include "satyrr/hmi/hmi_config.hpp"
+#include "satyrr/common/unique_fd.hpp"
+#include "satyrr/hmi/hmi_config_yaml.hpp"
 #include "satyrr/hmi_io/iocontroller_protocol.hpp"
+#include "satyrr/hmi_sim/pilot_script_yaml.hpp"
 #include "satyrr/hmi_sim/simulated_pilot.hpp"
 
 using namespace satyrr;
@@ -50,7 +52,8 @@ int main(int argc, char** argv) {
                                             : hmi_sim::load_pilot_script(script_path, cfg.pilot.pivot_height_m);
     hmi_sim::SimulatedPilot pilot(cfg, {}, script);
 
-    const int fd = ::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK, 0);
+    const UniqueFd socket_fd(::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK, 0));
+    const int fd = socket_fd.get();
     sockaddr_in local{};
     local.sin_family = AF_INET;
     local.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
@@ -134,7 +137,6 @@ int main(int argc, char** argv) {
     }
     std::printf("sent %u commands %u bad_commands %u last_force %.3f %.3f\n", seq, commands, bad_commands,
                 static_cast<double>(force[0]), static_cast<double>(force[1]));
-    ::close(fd);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "iocontroller_sim: %s\n", e.what());
     return 1;

@@ -6,9 +6,16 @@
 #include "satyrr/robot/control/height_yaw_pd.hpp"
 
 namespace satyrr::robot::control {
+namespace {
+// Setup: a config built in code is checked like a parsed one before the gain is designed.
+const ControlConfig& validated(const ControlConfig& c) {
+  c.validate();
+  return c;
+}
+}  // namespace
 
 BalanceController::BalanceController(const ControlConfig& config)
-    : cfg_(config),
+    : cfg_(validated(config)),
       gain_(design_balance_gain(config)),
       wip_(wip_params(config.model, config.height.height_des_m)),
       hip_angle_des_rad_(hip_angle_for_height_rad(config.model, config.height.height_des_m)),

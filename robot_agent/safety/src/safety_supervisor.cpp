@@ -43,6 +43,7 @@ struct SafetySupervisor::CommandView {
 
 SafetySupervisor::SafetySupervisor(const SafetyConfig& cfg, EstopLatch restored, bool store_corrupt)
     : cfg_(cfg), latch_(restored) {
+  cfg_.validate();
   if (store_corrupt) {
     latch_ = EstopLatch{true, true};
     latch_version_ = 1;  // differs from anything saved: the caller rewrites the store

@@ -14,9 +14,15 @@ constexpr double kHipMinRad = 0.05;       // leg almost straight
 constexpr double kHipMaxRad = 1.40;       // leg folded (h = 0.05 m with l = 0.14 m)
 constexpr double kStopStiffness = 500.0;  // N m / rad
 constexpr double kStopDamping = 5.0;      // N m s / rad
+
+// Setup: a config built in code is checked like a parsed one before the plant uses it.
+const SimConfig& validated(const SimConfig& c) {
+  c.validate();
+  return c;
+}
 }  // namespace
 
-Plant::Plant(const SimConfig& config) : cfg_(config), model_(config.plant) {
+Plant::Plant(const SimConfig& config) : cfg_(validated(config)), model_(config.plant) {
   model_.body_mass_kg *= cfg_.mass_scale;
   model_.body_pitch_inertia_kgm2 *= cfg_.inertia_scale;
   model_.body_yaw_inertia_kgm2 *= cfg_.inertia_scale;

@@ -1,30 +1,30 @@
 #include "satyrr/robot_sim_io/sim_bus_config.hpp"
 
-namespace satyrr::robot_sim_io {
+#include <limits>
+#include <string>
 
-using config::Range;
+#include "satyrr/common/field_check.hpp"
+
+namespace satyrr::robot_sim_io {
 
 namespace {
 const Range kProbability{0.0, 1.0, true, false};
 }
 
-SimBusConfig parse_sim_bus_config(config::ConfigSection s) {
-  SimBusConfig c;
-  c.latency_s = s.number("latency_s", c.latency_s, Range::closed(0.0, 0.1));
-  c.drop_probability = s.number("drop_probability", c.drop_probability, kProbability);
-  c.firmware_timeout_s = s.number("firmware_timeout_s", c.firmware_timeout_s, Range::closed(0.0, 10.0));
-  if (c.firmware_timeout_s > 0.0 && c.firmware_timeout_s <= 2.0 * c.latency_s) {
-    s.fail("firmware_timeout_s", "must exceed a command-reply round trip (2 x latency_s) or be 0");
-  }
-  c.seed = static_cast<std::uint64_t>(s.integer("seed", 1, 0, INT64_MAX));
-  auto imu = s.section("imu");
-  c.imu.max_chunks = static_cast<int>(imu.integer("max_chunks", c.imu.max_chunks, 1, 64));
-  c.imu.garbage_probability = imu.number("garbage_probability", c.imu.garbage_probability, kProbability);
-  c.imu.garbage_max_bytes = static_cast<int>(imu.integer("garbage_max_bytes", c.imu.garbage_max_bytes, 1, 64));
-  c.imu.corrupt_probability = imu.number("corrupt_probability", c.imu.corrupt_probability, kProbability);
-  imu.finish();
-  s.finish();
-  return c;
+void SimBusConfig::validate() const {
+  const FieldCheck f("sim_bus");
+  f.range("latency_s", latency_s, Range::closed(0.0, 0.1));
+  f.range("drop_probability", drop_probability, kProbability);
+  f.range("firmware_timeout_s", firmware_timeout_s, Range::closed(0.0, 10.0));
+  f.require(firmware_timeout_s == 0.0 || firmware_timeout_s > 2.0 * latency_s, "firmware_timeout_s",
+            "must exceed a command-reply round trip (2 x latency_s) or be 0");
+  constexpr auto kMaxSeed = static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max());
+  f.require(seed <= kMaxSeed, "seed", "must be in [0, " + std::to_string(kMaxSeed) + "]");
+  const FieldCheck i = f.at("imu");
+  i.range("max_chunks", std::int64_t{imu.max_chunks}, 1, 64);
+  i.range("garbage_probability", imu.garbage_probability, kProbability);
+  i.range("garbage_max_bytes", std::int64_t{imu.garbage_max_bytes}, 1, 64);
+  i.range("corrupt_probability", imu.corrupt_probability, kProbability);
 }
 
 }  // namespace satyrr::robot_sim_io

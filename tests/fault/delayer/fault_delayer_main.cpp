@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "delay_schedule.hpp"
+#include "satyrr/common/unique_fd.hpp"
 
 namespace {
 
@@ -60,7 +61,7 @@ struct State {
   bool any_released = false;
   Stats stats;
   nfq_q_handle* qh = nullptr;
-  int raw_fd = -1;
+  satyrr::UniqueFd raw_fd;
 };
 
 int on_packet(nfq_q_handle*, nfgenmsg*, nfq_data* nfa, void* data) {
@@ -91,7 +92,7 @@ void send_copy(State& st, const std::vector<unsigned char>& pkt) {
   sockaddr_in dst{};
   dst.sin_family = AF_INET;
   dst.sin_addr.s_addr = ip.daddr;
-  const ssize_t n = sendto(st.raw_fd, pkt.data(), pkt.size(), 0, reinterpret_cast<sockaddr*>(&dst), sizeof dst);
+  const ssize_t n = sendto(st.raw_fd.get(), pkt.data(), pkt.size(), 0, reinterpret_cast<sockaddr*>(&dst), sizeof dst);
   if (n == static_cast<ssize_t>(pkt.size())) {
     ++st.stats.duplicated;
   } else {
@@ -201,8 +202,8 @@ int main(int argc, char** argv) {
   nfq_set_queue_maxlen(st.qh, 16384);
   nfnl_rcvbufsiz(nfq_nfnlh(h), 8u << 20);
   if (p.duplicate_percent > 0.0) {
-    st.raw_fd = socket(AF_INET, SOCK_RAW, IPPROTO_RAW);
-    if (st.raw_fd < 0 || setsockopt(st.raw_fd, SOL_SOCKET, SO_MARK, &mark, sizeof mark) != 0) {
+    st.raw_fd.reset(socket(AF_INET, SOCK_RAW, IPPROTO_RAW));
+    if (!st.raw_fd.valid() || setsockopt(st.raw_fd.get(), SOL_SOCKET, SO_MARK, &mark, sizeof mark) != 0) {
       std::perror("fault_delayer: raw socket with SO_MARK");
       return 1;
     }
@@ -237,6 +238,5 @@ int main(int argc, char** argv) {
   write_stats(stats_file, st.stats, p);
   nfq_destroy_queue(st.qh);
   nfq_close(h);
-  if (st.raw_fd >= 0) close(st.raw_fd);
   return 0;
 }

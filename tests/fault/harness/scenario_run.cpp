@@ -14,6 +14,7 @@
 
 #include "command.hpp"
 #include "nft_rules.hpp"
+#include "satyrr/common/unique_fd.hpp"
 #include "satyrr/testing/process.hpp"
 
 namespace satyrr::fault {
@@ -227,11 +228,11 @@ ScenarioResult run_scenario(const Scenario& s, int domain_id, const RunEnv& env,
   // The harness is the operator: it arms (and re-arms) through the HMI's operator FIFO.
   const std::string fifo = dir + "/operator.fifo";
   if (mkfifo(fifo.c_str(), 0600) != 0) throw std::runtime_error("mkfifo " + fifo + " failed");
-  const int fifo_fd = open(fifo.c_str(), O_RDWR | O_NONBLOCK);  // never blocks, keeps the pipe open
-  if (fifo_fd < 0) throw std::runtime_error("cannot open " + fifo);
+  const UniqueFd fifo_fd(open(fifo.c_str(), O_RDWR | O_NONBLOCK));  // never blocks, keeps the pipe open
+  if (!fifo_fd.valid()) throw std::runtime_error("cannot open " + fifo);
   const std::vector<std::string> hmi_fifo_args = {"--set", "operator.fifo=" + fifo, "--set", "operator.auto_arm=false"};
   auto operator_says = [&](const char* line) {
-    if (write(fifo_fd, line, std::strlen(line)) < 0) r.notes.push_back("operator FIFO write failed");
+    if (write(fifo_fd.get(), line, std::strlen(line)) < 0) r.notes.push_back("operator FIFO write failed");
   };
   satyrr::testing::write_file(dir + "/robot.yaml", config_text(env.config_dir + "/robot.yaml", env.profiles_file));
   satyrr::testing::write_file(dir + "/hmi.yaml", config_text(env.config_dir + "/hmi.yaml", env.profiles_file));
@@ -294,7 +295,6 @@ ScenarioResult run_scenario(const Scenario& s, int domain_id, const RunEnv& env,
   r.robot_status = rs.value_or(-1);
   r.hmi_stderr = hmi_p->stderr_text();
   r.robot_stderr = robot_p->stderr_text();
-  close(fifo_fd);
   for (auto& d : delayers) {
     (*d)->signal(SIGTERM);
     if (!(*d)->wait(5.0)) r.notes.push_back("fault_delayer did not stop on SIGTERM");

@@ -3,7 +3,7 @@
 #include <string>
 
 #include "satyrr/common/config_reader.hpp"
-#include "satyrr/common/realtime.hpp"
+#include "satyrr/common/realtime_config.hpp"
 #include "satyrr/dds/dds_config.hpp"
 #include "satyrr/link/link_monitor_config.hpp"
 

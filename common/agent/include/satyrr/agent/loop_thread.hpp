@@ -19,6 +19,7 @@ class LoopThread {
   // step(cycle_index, deadline_mono_ns); must not allocate, lock, log or throw.
   using Step = std::function<void(std::uint64_t, std::int64_t)>;
 
+  // Throws std::invalid_argument when rt.validate() does.
   LoopThread(std::int64_t period_ns, RealtimeConfig rt, Step step);
   ~LoopThread();
   void start();

@@ -12,6 +12,8 @@
 #include <string>
 #include <string_view>
 
+#include "satyrr/common/unique_fd.hpp"
+
 namespace satyrr::agent {
 
 class SystemdNotifier {
@@ -20,7 +22,6 @@ class SystemdNotifier {
   static SystemdNotifier from_environment();
   // Empty socket_path: disabled. watchdog_interval_us 0: no watchdog requested.
   explicit SystemdNotifier(std::string socket_path, std::int64_t watchdog_interval_us = 0);
-  ~SystemdNotifier();
   SystemdNotifier(SystemdNotifier&& other) noexcept;
   SystemdNotifier& operator=(SystemdNotifier&&) = delete;
   SystemdNotifier(const SystemdNotifier&) = delete;
@@ -40,7 +41,7 @@ class SystemdNotifier {
  private:
   std::string socket_path_;
   std::int64_t watchdog_interval_us_;
-  int fd_ = -1;
+  UniqueFd fd_;
 };
 
 // $WATCHDOG_USEC applies to this process when $WATCHDOG_PID is unset or equals `self`

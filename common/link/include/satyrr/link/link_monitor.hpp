@@ -34,7 +34,7 @@ struct EchoStats {
 class LinkMonitor {
  public:
   // own_session_id: the session of the stream we send (echoes of other sessions are ignored;
-  // 0 accepts any).
+  // 0 accepts any). Throws std::invalid_argument when config.validate() does.
   LinkMonitor(const LinkMonitorConfig& config, LinkSide side, std::uint64_t own_session_id);
   LinkMonitor(const LinkMonitor&) = delete;
   LinkMonitor& operator=(const LinkMonitor&) = delete;

@@ -1,5 +1,6 @@
 #pragma once
-// Configuration of the link monitor (one per agent), parsed from the `link:` section.
+// Configuration of the link monitor (one per agent), the `link:` section (parsed by
+// satyrr::link_config, satyrr/link/link_monitor_config_yaml.hpp).
 //
 //   link:
 //     window_s: 2.0              # sliding window of the histograms and the window loss
@@ -13,8 +14,6 @@
 //     publish_period_s: 0.1      # how often the owning threads recompute histogram summaries
 //     offset_filter_samples: 64  # clock offset = offset of the min-RTT echo among the last N
 #include <cstdint>
-
-#include "satyrr/common/config_reader.hpp"
 
 namespace satyrr::link {
 
@@ -34,10 +33,10 @@ struct LinkMonitorConfig {
   std::int64_t window_ns() const { return static_cast<std::int64_t>(window_s * 1e9); }
   std::int64_t publish_period_ns() const { return static_cast<std::int64_t>(publish_period_s * 1e9); }
   std::int64_t session_silence_ns() const { return static_cast<std::int64_t>(session_silence_s * 1e9); }
-};
 
-// Validates ranges (window_s > 0, 1 <= sub_windows <= 64, replay_window a power of two in
-// [64, 65536], publish_period_s in (0, window_s], ...) and calls finish(). Throws ConfigError.
-LinkMonitorConfig parse_link_monitor_config(config::ConfigSection s);
+  // window_s > 0, 1 <= sub_windows <= 64, replay_window a power of two in [64, 65536],
+  // publish_period_s in (0, window_s], ...: throws std::invalid_argument naming the field.
+  void validate() const;
+};
 
 }  // namespace satyrr::link

@@ -94,6 +94,7 @@ StreamStats stream_stats_from(const ArrivalStats& a, const UseStats& u) noexcept
 
 class StreamMonitor {
  public:
+  // Throws std::invalid_argument when config.validate() does.
   explicit StreamMonitor(const LinkMonitorConfig& config);
   StreamMonitor(const StreamMonitor&) = delete;
   StreamMonitor& operator=(const StreamMonitor&) = delete;

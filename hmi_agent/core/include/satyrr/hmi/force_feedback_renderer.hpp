@@ -8,7 +8,6 @@
 #include <cstdint>
 #include <memory>
 
-#include "satyrr/common/config_reader.hpp"
 #include "satyrr/hmi/torso_force_renderer.hpp"
 
 namespace satyrr::hmi {
@@ -53,9 +52,11 @@ struct ForceFeedbackConfig {
   double max_age_s = 0.05;
   double ramp_in_s = 0.3;
   double ramp_out_s = 0.3;
-};
 
-ForceFeedbackConfig parse_force_feedback(config::ConfigSection s);
+  // Throws std::invalid_argument naming the field ("force_feedback.gain") and the value.
+  // Parsed from YAML by satyrr::hmi_core_config (satyrr/hmi/hmi_config_yaml.hpp).
+  void validate() const;
+};
 std::unique_ptr<ForceFeedbackRenderer> make_force_feedback_renderer(const ForceFeedbackConfig& c);
 
 // Freshness gate: ramps the feedback in while samples are present, valid and younger than

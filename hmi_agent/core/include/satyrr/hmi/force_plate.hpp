@@ -14,10 +14,9 @@
 // below occupied_off_n (hysteresis); the CoP is valid only while occupied.
 // Conditioning: A's moment rows are divided by the largest lever arm |r_i| before its
 // condition number is computed, so the check does not depend on the unit of length.
+// Parsed from YAML by satyrr::hmi_core_config (satyrr/hmi/hmi_config_yaml.hpp).
 #include <Eigen/Dense>
 #include <array>
-
-#include "satyrr/common/config_reader.hpp"
 
 namespace satyrr::hmi {
 
@@ -37,6 +36,10 @@ struct ForcePlateConfig {
   double occupied_off_n = 150.0;
   double home_cop_x_m = 0.0;  // CoP of the operator standing upright (p_x source origin)
   double home_cop_y_m = 0.0;
+
+  // Ranges, occupancy hysteresis, unit cell axes and a well-conditioned geometry; throws
+  // std::invalid_argument naming the field ("force_plate.cells[3].axis") and the value.
+  void validate() const;
 };
 
 struct Wrench {
@@ -86,10 +89,5 @@ class ForcePlate {
   double condition_;
   bool occupied_ = false;
 };
-
-// force_plate: {surface_height_m, max_condition_number, occupied_on_n, occupied_off_n,
-//   home_cop_x_m, home_cop_y_m, cells: [6 x {position_m, axis, gain_n_per_v, offset_v, tare_n}]}
-// Refuses a singular / ill-conditioned geometry with the file, line and key.
-ForcePlateConfig parse_force_plate(config::ConfigSection s);
 
 }  // namespace satyrr::hmi

@@ -1,8 +1,6 @@
 #pragma once
-// Everything the HMI pipeline needs, from deploy/config/hmi_devices.yaml and a pilot profile.
-#include <string>
-
-#include "satyrr/common/config_reader.hpp"
+// Everything the HMI pipeline needs, from deploy/config/hmi_devices.yaml and a pilot profile
+// (parsed by satyrr::hmi_core_config: satyrr/hmi/hmi_config_yaml.hpp).
 #include "satyrr/hmi/force_feedback_renderer.hpp"
 #include "satyrr/hmi/force_plate.hpp"
 #include "satyrr/hmi/pilot_profile.hpp"
@@ -18,11 +16,11 @@ struct HmiConfig {
   double max_sample_age_s = 0.02;
   ForceFeedbackConfig force_feedback;
   PilotProfile pilot;
-};
 
-// Reads the sections force_plate, torso, actuators and force_feedback of the devices file
-// (each finished); the caller finishes `devices_top` after reading its own sections
-// (backends, joystick: see satyrr/hmi_io/hmi_setup.hpp).
-HmiConfig parse_hmi_config(config::ConfigSection& devices_top, const PilotProfile& pilot);
+  // Every part: force_plate.*, torso.*, actuators.* (max_force_n, ramps), max_sample_age_s,
+  // force_feedback.*, pilot.*; throws std::invalid_argument naming the field and the value.
+  // HmiPipeline validates the config it is given.
+  void validate() const;
+};
 
 }  // namespace satyrr::hmi

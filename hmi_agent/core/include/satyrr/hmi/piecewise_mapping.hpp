@@ -15,7 +15,9 @@
 //   y = sgn(u) * a * (|u| - u_db)           u_db <= |u| < u_max
 //   y = sgn(u) * y_max                      otherwise
 // continuous at u_max iff a * (u_max - u_db) = y_max: one of a and y_max is derived.
-#include "satyrr/common/config_reader.hpp"
+// The YAML side (parse_two_slope_map, parse_tilt_map) is satyrr::hmi_core_config
+// (satyrr/hmi/hmi_config_yaml.hpp).
+#include <string>
 
 namespace satyrr::hmi {
 
@@ -29,6 +31,9 @@ struct TwoSlopeMap {
   double c_swp = 0.0;       // derived: a1 * (u_swp - u_db)
 
   double operator()(double u) const noexcept;
+  // Signs, order of the points and continuity; throws std::invalid_argument naming the field
+  // as "<path>.<field>" ("pilot.velocity.slope_1") and the value.
+  void validate(const std::string& path) const;
 };
 
 struct TiltMap {
@@ -38,23 +43,11 @@ struct TiltMap {
   double output_max = 0.0;
 
   double operator()(double u) const noexcept;
+  // As TwoSlopeMap::validate; output_max in (0, 0.5] rad.
+  void validate(const std::string& path) const;
 };
 
-// Key names of one two-slope section, so velocity and yaw sections read naturally in YAML.
-struct TwoSlopeKeys {
-  const char* dead_band;
-  const char* switch_point;
-  const char* input_max;
-  const char* output_max;
-};
-
-// Parses a two-slope section (keys from `keys`, plus alpha_1 and alpha_2), derives c_swp and
-// whichever of alpha_2 / input_max is absent, and refuses contradictions with file:line: key.
-TwoSlopeMap parse_two_slope_map(config::ConfigSection s, const TwoSlopeKeys& keys);
-
-// Parses an acceleration-mapping section: theta_db_rad, alpha, theta_h_max_rad,
-// theta_r_max_rad (one of alpha / theta_r_max_rad may be omitted and is derived).
-// `theta_h_max_default_rad` (> 0) is used when theta_h_max_rad is absent (the calibration).
-TiltMap parse_tilt_map(config::ConfigSection& s, double theta_h_max_default_rad);
+// Whether two values of a map agree within the continuity tolerance (relative 1e-6).
+bool map_values_agree(double a, double b) noexcept;
 
 }  // namespace satyrr::hmi

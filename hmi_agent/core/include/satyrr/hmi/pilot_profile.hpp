@@ -6,9 +6,9 @@
 // positive forward; gamma_h (rad) the twist about +z (up), positive to the left (CCW seen
 // from above); theta_H = atan2(p_x, pivot_height_m) the human tilt, forward positive.
 // Sensitivity S = xdot_max / theta_H_max (paper Sec. VI-C), in (m/s)/rad.
+// Parsed from YAML by satyrr::hmi_core_config (satyrr/hmi/hmi_config_yaml.hpp).
 #include <string>
 
-#include "satyrr/common/config_reader.hpp"
 #include "satyrr/hmi/piecewise_mapping.hpp"
 
 namespace satyrr::hmi {
@@ -39,9 +39,10 @@ struct PilotProfile {
   SpringParams spring;
 
   double sensitivity_mps_per_rad() const { return velocity.output_max / theta_h_max_rad; }
-};
 
-PilotProfile parse_pilot_profile(config::ConfigSection s);
-PilotProfile load_pilot_profile(const std::string& path);
+  // Calibration, the three maps (velocity capped at the robot's 1.4 m/s) and the spring;
+  // throws std::invalid_argument naming the field ("pilot.spring.rest_px_m") and the value.
+  void validate() const;
+};
 
 }  // namespace satyrr::hmi

@@ -12,10 +12,9 @@
 // base) give the generalised force tau = J^T f = (F_x in N, M_z in N m).
 // The model assumes the torso point keeps its height and lateral position (two lengths
 // resolve two coordinates); the forward solution is Newton's method, warm-started.
+// Parsed from YAML by satyrr::hmi_core_config (satyrr/hmi/hmi_config_yaml.hpp).
 #include <Eigen/Dense>
 #include <array>
-
-#include "satyrr/common/config_reader.hpp"
 
 namespace satyrr::hmi {
 
@@ -25,6 +24,10 @@ struct TorsoGeometry {
   std::array<Eigen::Vector3d, 2> base_m{Eigen::Vector3d(-0.6, 0.25, 1.0), Eigen::Vector3d(-0.6, -0.25, 1.0)};
   std::array<double, 2> min_length_m{0.35, 0.35};
   std::array<double, 2> max_length_m{0.90, 0.90};
+
+  // Ranges, strokes, and the rest pose inside the strokes and non-singular (TorsoKinematics);
+  // throws std::invalid_argument naming the field ("torso.actuators[1].base_m[0]") and the value.
+  void validate() const;
 };
 
 class TorsoKinematics {
@@ -44,8 +47,5 @@ class TorsoKinematics {
  private:
   TorsoGeometry g_;
 };
-
-// torso: {rest_point_m, harness_half_width_m, actuators: [2 x {base_m, min_length_m, max_length_m}]}
-TorsoGeometry parse_torso_geometry(config::ConfigSection s);
 
 }  // namespace satyrr::hmi

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <string>
 
+#include "satyrr/common/unique_fd.hpp"
 #include "satyrr/hmi_io/hmi_device.hpp"
 #include "satyrr/hmi_io/iocontroller_protocol.hpp"
 
@@ -23,9 +24,6 @@ struct IoControllerConfig {
 class IoControllerClient final : public HmiDevice {
  public:
   explicit IoControllerClient(const IoControllerConfig& c);  // throws std::system_error
-  ~IoControllerClient() override;
-  IoControllerClient(const IoControllerClient&) = delete;
-  IoControllerClient& operator=(const IoControllerClient&) = delete;
 
   DeviceStatus read(satyrr::hmi::HmiRawSample& sample, std::int64_t now_mono_ns) noexcept override;
   DeviceStatus write(const std::array<double, 2>& force_n, bool enable_drives, std::int64_t now_mono_ns) noexcept override;
@@ -34,7 +32,7 @@ class IoControllerClient final : public HmiDevice {
   std::uint16_t local_port() const noexcept { return local_port_; }
 
  private:
-  int fd_ = -1;
+  UniqueFd fd_;
   IoControllerConfig config_;
   std::uint16_t local_port_ = 0;
   DeviceCounters counters_;

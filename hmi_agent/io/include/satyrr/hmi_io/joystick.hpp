@@ -11,6 +11,7 @@
 #include <span>
 #include <string>
 
+#include "satyrr/common/unique_fd.hpp"
 #include "satyrr/hmi/hmi_pipeline.hpp"
 
 namespace satyrr::hmi_io {
@@ -51,16 +52,13 @@ class JoystickDevice {
   JoystickDevice(const std::string& path, const JoystickAxes& axes);
   // Takes ownership of an already open, non-blocking descriptor (tests: a pipe).
   JoystickDevice(int fd, const JoystickAxes& axes);
-  ~JoystickDevice();
-  JoystickDevice(const JoystickDevice&) = delete;
-  JoystickDevice& operator=(const JoystickDevice&) = delete;
 
   // Drains pending events; never blocks.
   satyrr::hmi::JoystickState poll() noexcept;
-  bool connected() const noexcept { return fd_ >= 0; }
+  bool connected() const noexcept { return fd_.valid(); }
 
  private:
-  int fd_;
+  UniqueFd fd_;
   JoystickAxes axes_;
   JoystickParser parser_;
 };

@@ -4,11 +4,9 @@
 // pilot's human-like lag smooths them). Reusable by any test or the experiment harness:
 //   PilotScript::lean_hold_stop(0.10, 1.0, 3.0)   // lean 10 cm at 1 s, hold 3 s, back upright
 // YAML:  keyframes: [{t_s: 0.0, p_x_m: 0.0}, {t_s: 1.0, theta_h_rad: 0.1, gamma_rad: 0.05}]
-// (theta_h_rad is converted with the pilot's pivot height: p_x = h tan(theta_H)).
-#include <string>
+// (theta_h_rad is converted with the pilot's pivot height: p_x = h tan(theta_H)), read by
+// satyrr::hmi_sim_config (satyrr/hmi_sim/pilot_script_yaml.hpp).
 #include <vector>
-
-#include "satyrr/common/config_reader.hpp"
 
 namespace satyrr::hmi_sim {
 
@@ -38,8 +36,5 @@ class PilotScript {
  private:
   std::vector<PilotKeyframe> frames_;
 };
-
-PilotScript parse_pilot_script(config::ConfigSection s, double pivot_height_m);
-PilotScript load_pilot_script(const std::string& path, double pivot_height_m);
 
 }  // namespace satyrr::hmi_sim

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-#include "satyrr/robot_io/unique_fd.hpp"
+#include "satyrr/common/unique_fd.hpp"
 
 namespace satyrr::robot_io {
 

@@ -12,7 +12,7 @@
 #include <string>
 
 #include "satyrr/robot_io/can_bus.hpp"
-#include "satyrr/robot_io/unique_fd.hpp"
+#include "satyrr/common/unique_fd.hpp"
 
 namespace satyrr::robot_io {
 

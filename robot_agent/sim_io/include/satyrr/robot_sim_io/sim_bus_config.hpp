@@ -1,12 +1,10 @@
 #pragma once
-// Settings of the frame-level simulated devices (parse_sim_bus_config, e.g. a `sim_bus:`
-// section): the virtual CAN bus (one-way frame latency in simulated time, seeded frame
+// Settings of the frame-level simulated devices (a `sim_bus:` section, parsed by
+// satyrr::robot_sim_io_config: satyrr/robot_sim_io/sim_bus_config_yaml.hpp): the virtual CAN bus (one-way frame latency in simulated time, seeded frame
 // drops, the simulated firmware's own CAN timeout) and the simulated VN-100 byte stream
 // (random chunking, garbage between packets, corrupted packets: fault injection for tests).
 // Unknown keys are errors; probabilities in [0, 1).
 #include <cstdint>
-
-#include "satyrr/common/config_reader.hpp"
 
 namespace satyrr::robot_sim_io {
 
@@ -23,8 +21,11 @@ struct SimBusConfig {
   double firmware_timeout_s = 0.05;   // assumed; no frame for this long: the firmware zeroes its command (0: none)
   std::uint64_t seed = 1;             // drops, garbage and corruption are reproducible
   SimImuStreamConfig imu;
-};
 
-SimBusConfig parse_sim_bus_config(config::ConfigSection s);
+  // Ranges and the firmware timeout against the round trip; throws std::invalid_argument
+  // naming the field ("sim_bus.imu.max_chunks") and the value. FrameLevelSimDevices
+  // validates the config it is given.
+  void validate() const;
+};
 
 }  // namespace satyrr::robot_sim_io

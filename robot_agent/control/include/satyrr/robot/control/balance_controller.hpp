@@ -60,6 +60,7 @@ struct ControlOutput {
 
 class BalanceController {
  public:
+  // Throws std::invalid_argument when config.validate() does.
   explicit BalanceController(const ControlConfig& config);
   void step(const ControlInput& in, ControlOutput& out) noexcept;
   // Setup / recovery (not per step): clears `fallen`, re-latches the origin, references at rest.

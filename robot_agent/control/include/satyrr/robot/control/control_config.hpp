@@ -1,10 +1,10 @@
 #pragma once
-// Settings of the balance controller (the `control:` section of robot_model.yaml), parsed
-// and validated at setup. Every number's default and the reasoning behind it are next to
-// it in deploy/config/robot_model.yaml.
+// Settings of the balance controller (the `control:` section of robot_model.yaml, parsed by
+// satyrr::robot_control_config: satyrr/robot/control/control_config_yaml.hpp), validated at
+// setup. Every number's default and the reasoning behind it are next to it in
+// deploy/config/robot_model.yaml.
 #include <array>
 
-#include "satyrr/common/config_reader.hpp"
 #include "satyrr/robot/control/robot_model.hpp"
 
 namespace satyrr::robot::control {
@@ -72,10 +72,12 @@ struct ControlConfig {
   LimitConfig limits;
   EstimatorConfig estimator;
   FallConfig fall;
-};
 
-// Reads the `control:` section for the given model. Throws ConfigError (file:line: key).
-ControlConfig parse_control_config(config::ConfigSection section, const RobotModel& model);
+  // The model, then every range and cross-field rule of the `control:` section (against this
+  // config's model); throws std::invalid_argument naming the field ("control.lqr.r") and the
+  // value. BalanceController validates the config it is given.
+  void validate() const;
+};
 
 // A config with every default for `model` (tests, tools).
 ControlConfig default_control_config(const RobotModel& model);

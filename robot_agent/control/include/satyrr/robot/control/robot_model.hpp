@@ -10,7 +10,8 @@
 //   J_c(th1)    = dh/dth1 = -2 l sin th1
 // theta_1 = 0 is the fully extended leg; theta_1 > 0 folds it (h decreases).
 // The pendulum length of the WIP is L = h + com_above_hip (wheel centre to body CoM).
-#include "satyrr/common/config_reader.hpp"
+// Parsed from YAML by satyrr::robot_control_config (satyrr/robot/control/robot_model_yaml.hpp).
+#include <string>
 
 namespace satyrr::robot::control {
 
@@ -34,10 +35,11 @@ struct RobotModel {
   // true: the wheel torque reacts on the body (-r u on the pitch equation), as physics says;
   // false: eq. (1) exactly as printed (u is an external force on the axle).
   bool wheel_torque_reacts_on_body = true;
-};
 
-// Reads and validates the `model:` section. Throws ConfigError.
-RobotModel parse_robot_model(config::ConfigSection section);
+  // Ranges and leg geometry; throws std::invalid_argument naming the field as
+  // "<path>.<field>" (path "model" for the `model:` section, "sim.plant" for the plant).
+  void validate(const std::string& path = "model") const;
+};
 
 // Leg geometry (see header comment). Angles in rad, lengths in m.
 double leg_height_m(const RobotModel& m, double hip_angle_rad);

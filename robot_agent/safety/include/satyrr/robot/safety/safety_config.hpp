@@ -1,10 +1,9 @@
 #pragma once
-// Thresholds of the safety supervisor (section `safety:` of robot.yaml). Defaults are for
+// Thresholds of the safety supervisor (section `safety:` of robot.yaml, parsed by
+// satyrr::robot_safety_config: satyrr/robot/safety/safety_config_yaml.hpp). Defaults are for
 // the 833 Hz robot loop (1.2 ms step) talking to a 1 kHz HMI stream; each is justified
-// where it is set, in safety_config.cpp.
+// where the parser reads it, in safety_config_yaml.cpp.
 #include <string>
-
-#include "satyrr/common/config_reader.hpp"
 
 namespace satyrr::robot::safety {
 
@@ -52,10 +51,11 @@ struct SafetyConfig {
   CommandLimits command_limits;
   // E-stop latch file; a relative path is taken relative to the config file's folder.
   std::string latch_file = "estop_latch";
-};
 
-// Validates ranges and cross-field consistency; throws config::ConfigError naming
-// file:line: key. Calls finish() on every section it reads.
-SafetyConfig parse_safety_config(config::ConfigSection s);
+  // Ranges and cross-field consistency (hysteresis, speed caps, arming near standstill);
+  // throws std::invalid_argument naming the field ("safety.arm.hold_s") and the value.
+  // SafetySupervisor validates the config it is given.
+  void validate() const;
+};
 
 }  // namespace satyrr::robot::safety

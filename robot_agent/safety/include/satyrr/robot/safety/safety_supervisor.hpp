@@ -28,6 +28,7 @@ class SafetySupervisor {
   // supervisor starts in ESTOPPED (kEstopRestored), motors damped. `store_corrupt`: the
   // store could not be read; the supervisor starts latched by both authorities
   // (kLatchStoreCorrupt) and reports a latch change so the store is rewritten.
+  // Throws std::invalid_argument when cfg.validate() does.
   explicit SafetySupervisor(const SafetyConfig& cfg, EstopLatch restored = {},
                             bool store_corrupt = false);
 

@@ -55,6 +55,7 @@ using JointStates = std::array<JointState, kMotorCount>;
 
 class Plant {
  public:
+  // Throws std::invalid_argument when config.validate() does.
   explicit Plant(const SimConfig& config);
 
   // Setup: state (legs default to the nominal height). Time resets to 0.

@@ -1,8 +1,8 @@
 #pragma once
-// Settings of the plant simulation (the `sim:` section of robot_model.yaml).
+// Settings of the plant simulation (the `sim:` section of robot_model.yaml, parsed by
+// satyrr::robot_sim_config: satyrr/robot/sim/sim_config_yaml.hpp).
 #include <cstdint>
 
-#include "satyrr/common/config_reader.hpp"
 #include "satyrr/robot/control/robot_model.hpp"
 
 namespace satyrr::robot::sim {
@@ -25,10 +25,11 @@ struct SimConfig {
   double initial_pitch_rad = 0.0;
   double mass_scale = 1.0;                    // plant body mass / model body mass
   double inertia_scale = 1.0;                 // plant body inertias / model inertias
-};
 
-// Reads the `sim:` section; the plant starts from `model` and applies the scales.
-SimConfig parse_sim_config(config::ConfigSection section, const control::RobotModel& model);
+  // The plant model ("sim.plant.<field>") and every range of the `sim:` section; throws
+  // std::invalid_argument naming the field and the value. Plant validates the config it is given.
+  void validate() const;
+};
 // Every default, the plant equal to `model`.
 SimConfig default_sim_config(const control::RobotModel& model);
 

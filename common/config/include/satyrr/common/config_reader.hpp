@@ -7,6 +7,10 @@
 // ConfigError, whose message names the file, the line and the key:
 //     robot.yaml:12: loop.rate_hz: must be > 0 (got -5)
 // Parsing happens at start-up only; nothing here is used inside a loop step.
+//
+// The parsers of the cores' configs live in config libraries beside their core
+// (satyrr::robot_control_config, satyrr::hmi_core_config, ...): each reads and checks its keys
+// here, then returns validated(section, config), so the core's own validate() runs too.
 #include <yaml-cpp/yaml.h>
 
 #include <cstdint>
@@ -17,6 +21,8 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "satyrr/common/range.hpp"
 
 namespace satyrr::config {
 
@@ -33,20 +39,9 @@ class ConfigError : public std::runtime_error {
   std::string key_;
 };
 
-// Closed or open numeric interval used to validate a value.
-struct Range {
-  double min = -std::numeric_limits<double>::infinity();
-  double max = std::numeric_limits<double>::infinity();
-  bool min_inclusive = true;
-  bool max_inclusive = true;
-
-  static Range positive() { return {0.0, std::numeric_limits<double>::infinity(), false, true}; }
-  static Range non_negative() { return {0.0, std::numeric_limits<double>::infinity(), true, true}; }
-  static Range closed(double lo, double hi) { return {lo, hi, true, true}; }
-  static Range any() { return {}; }
-  bool contains(double v) const;
-  std::string describe() const;
-};
+// Value intervals are satyrr::Range (satyrr/common/range.hpp), shared with the cores'
+// validate() functions.
+using Range = satyrr::Range;
 
 class ConfigSection {
  public:
@@ -107,5 +102,19 @@ class ConfigSection {
   bool present_;
   std::shared_ptr<std::set<std::string>> used_;
 };
+
+// The last step of a parser: runs `config.validate()` (the core's checks, which also guard
+// configs built in code) and turns its std::invalid_argument into a ConfigError at the line
+// of `section`. The parser has checked every key with its own line before, so this only
+// fires for what the parser does not check itself.
+template <class Config>
+Config validated(const ConfigSection& section, Config config) {
+  try {
+    config.validate();
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(section.file(), section.line(), "", e.what());
+  }
+  return config;
+}
 
 }  // namespace satyrr::config

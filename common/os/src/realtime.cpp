@@ -12,15 +12,7 @@
 
 namespace satyrr {
 
-RealtimeConfig parse_realtime_config(config::ConfigSection s) {
-  RealtimeConfig c;
-  c.sched_fifo_priority = static_cast<int>(s.integer("sched_fifo_priority", c.sched_fifo_priority, 0, 99));
-  for (auto cpu : s.integers("cpu_affinity", {}, 0, CPU_SETSIZE - 1)) c.cpu_affinity.push_back(static_cast<int>(cpu));
-  c.lock_memory = s.boolean("lock_memory", c.lock_memory);
-  c.rttime_limit_s = s.number("rttime_limit_s", c.rttime_limit_s, config::Range::closed(0.01, 60.0));
-  s.finish();
-  return c;
-}
+static_assert(RealtimeConfig::kMaxCpu == CPU_SETSIZE - 1, "RealtimeConfig::kMaxCpu must match CPU_SETSIZE");
 
 std::vector<std::string> apply_realtime(const RealtimeConfig& cfg) {
   std::vector<std::string> warnings;

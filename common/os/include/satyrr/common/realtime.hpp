@@ -6,18 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "satyrr/common/config_reader.hpp"
+#include "satyrr/common/realtime_config.hpp"
 
 namespace satyrr {
-
-struct RealtimeConfig {
-  int sched_fifo_priority = 0;   // 0: stay SCHED_OTHER; 1..99: SCHED_FIFO
-  std::vector<int> cpu_affinity;  // empty: any CPU
-  bool lock_memory = true;        // mlockall(MCL_CURRENT | MCL_FUTURE)
-  double rttime_limit_s = 0.5;    // RLIMIT_RTTIME: CPU time without blocking before SIGXCPU/SIGKILL
-};
-
-RealtimeConfig parse_realtime_config(config::ConfigSection s);
 
 // Applies `cfg` to the calling thread and process; returns the warnings (empty: all applied).
 // Always sets the thread's timer slack to 1 ns.

@@ -1,0 +1,117 @@
+#include "satyrr/robot/safety/safety_config_yaml.hpp"
+
+#include <filesystem>
+
+namespace satyrr::robot::safety {
+namespace {
+
+using config::ConfigSection;
+using config::Range;
+
+ArmConfig parse_arm(ConfigSection s) {
+  ArmConfig a;
+  // A rising edge of arm_request (false seen, then true) is the default: a button stuck
+  // or held through a link loss can never re-arm the robot by itself.
+  const std::string trig = s.choice("trigger", "rising_edge", {"rising_edge", "hold"});
+  a.trigger = trig == "hold" ? ArmTrigger::kHold : ArmTrigger::kRisingEdge;
+  // 0.5 s of continuous hold: long enough to be deliberate, short enough not to annoy.
+  a.hold_s = s.number("hold_s", a.hold_s, Range::closed(0.05, 10.0));
+  // Near zero: 0.05 m/s is below what the operator can feel; arming never starts motion.
+  a.max_forward_velocity_mps = s.number("max_forward_velocity_mps", a.max_forward_velocity_mps, Range::positive());
+  // 0.1 rad/s ~ 6 deg/s: a barely perceptible turn.
+  a.max_yaw_rate_radps = s.number("max_yaw_rate_radps", a.max_yaw_rate_radps, Range::positive());
+  // Acceleration mode: desired tilt within ~1 deg, i.e. the operator stands upright.
+  a.max_tilt_rad = s.number("max_tilt_rad", a.max_tilt_rad, Range::positive());
+  a.max_tilt_rate_radps = s.number("max_tilt_rate_radps", a.max_tilt_rate_radps, Range::positive());
+  s.finish();
+  return a;
+}
+
+CommandLimits parse_limits(ConfigSection s) {
+  CommandLimits l;
+  // Absurd, not merely fast: the robot's top speed is 1.4 m/s (paper), the reference
+  // generator clamps to the speed cap; a value beyond 2 m/s means a broken sender.
+  l.forward_velocity_mps = s.number("forward_velocity_mps", l.forward_velocity_mps, Range::positive());
+  // 4 rad/s: twice a brisk in-place turn.
+  l.yaw_rate_radps = s.number("yaw_rate_radps", l.yaw_rate_radps, Range::positive());
+  // 20 deg desired tilt: the acceleration mapping saturates well below.
+  l.tilt_rad = s.number("tilt_rad", l.tilt_rad, Range::closed(0.0, 1.5));
+  // Derivatives differentiated on the HMI are noisy: generous bounds.
+  l.tilt_rate_radps = s.number("tilt_rate_radps", l.tilt_rate_radps, Range::positive());
+  l.tilt_accel_radps2 = s.number("tilt_accel_radps2", l.tilt_accel_radps2, Range::positive());
+  s.finish();
+  return l;
+}
+
+}  // namespace
+
+SafetyConfig parse_safety_config(ConfigSection s) {
+  SafetyConfig c;
+  // 0.1 s = 83 robot steps = 100 HMI commands missing: far beyond a normal loss run, and
+  // at 1.4 m/s the robot travels only 0.14 m blind before the ramp starts.
+  c.command_stale_s = s.number("command_stale_s", c.command_stale_s, Range::closed(0.005, 5.0));
+  // Control passes to another HMI session only after 1 s of silence: 10x the stale
+  // deadline, so a brief outage never hands the robot to somebody else.
+  c.session_timeout_s = s.number("session_timeout_s", c.session_timeout_s, Range::closed(0.01, 60.0));
+  // Degrade when 1 in 5 commands is lost in the monitor's window, or the p99 latency
+  // exceeds 40 ms (the operator's lean-to-motion loop becomes noticeably laggy).
+  c.degrade_loss_percent = s.number("degrade_loss_percent", c.degrade_loss_percent, Range::closed(0.0, 100.0));
+  c.degrade_latency_p99_ms = s.number("degrade_latency_p99_ms", c.degrade_latency_p99_ms, Range::positive());
+  // Hysteresis: recover only well below (10 %, 25 ms) and for 1 s, so a link that hovers
+  // at the threshold does not toggle the speed cap at loop rate.
+  c.recover_loss_percent = s.number("recover_loss_percent", c.recover_loss_percent, Range::closed(0.0, 100.0));
+  c.recover_latency_p99_ms = s.number("recover_latency_p99_ms", c.recover_latency_p99_ms, Range::positive());
+  c.recover_hold_s = s.number("recover_hold_s", c.recover_hold_s, Range::closed(0.0, 60.0));
+  // Paper: maximum robot speed 1.4 m/s.
+  c.max_speed_mps = s.number("max_speed_mps", c.max_speed_mps, Range::positive());
+  // 0.5 m/s: walking pace, stoppable in 0.5 s at the safe-stop deceleration.
+  c.degraded_speed_cap_mps = s.number("degraded_speed_cap_mps", c.degraded_speed_cap_mps, Range::non_negative());
+  // 1 m/s^2 needs ~0.1 rad of lean (a/g): gentle for the balance controller, 1.4 s from
+  // top speed.
+  c.safe_stop_decel_mps2 = s.number("safe_stop_decel_mps2", c.safe_stop_decel_mps2, Range::positive());
+  // E-stop is firmer (~0.2 rad lean), still well inside what the LQR recovers from.
+  c.estop_decel_mps2 = s.number("estop_decel_mps2", c.estop_decel_mps2, Range::positive());
+  // Damp after this long even when not yet at standstill: 1.4 m/s / 2 m/s^2 = 0.7 s, so
+  // 2 s means the stop is not converging.
+  c.estop_max_stop_s = s.number("estop_max_stop_s", c.estop_max_stop_s, Range::closed(0.0, 30.0));
+  // Standing still: below 0.05 m/s (the stop criterion).
+  c.standstill_speed_mps = s.number("standstill_speed_mps", c.standstill_speed_mps, Range::positive());
+  // VN-100 at 200 Hz: 5 ms period, 10 periods missing = stale (the pitch estimate then
+  // drifts faster than the LQR tolerates).
+  c.imu_stale_s = s.number("imu_stale_s", c.imu_stale_s, Range::closed(0.001, 1.0));
+  // Saturation for 0.5 s (417 steps) is not a transient: the controller has lost authority.
+  c.torque_limit_hold_s = s.number("torque_limit_hold_s", c.torque_limit_hold_s, Range::closed(0.0, 10.0));
+  c.speed_limit_hold_s = s.number("speed_limit_hold_s", c.speed_limit_hold_s, Range::closed(0.0, 10.0));
+  // A fault (or a fall) must be gone for 1 s before the supervisor returns to IDLE, so a
+  // flickering device does not cycle the state; re-balancing and arming still follow.
+  c.fault_clear_hold_s = s.number("fault_clear_hold_s", c.fault_clear_hold_s, Range::closed(0.0, 60.0));
+  c.upright_hold_s = s.number("upright_hold_s", c.upright_hold_s, Range::closed(0.0, 60.0));
+  c.arm = parse_arm(s.section("arm"));
+  c.command_limits = parse_limits(s.section("command_limits"));
+  std::string latch = s.string("latch_file", c.latch_file);
+  if (latch.empty()) s.fail("latch_file", "must not be empty (the e-stop latch must persist)");
+  std::filesystem::path p(latch);
+  if (p.is_relative()) {
+    const auto dir = std::filesystem::path(s.file()).parent_path();
+    if (!dir.empty()) p = dir / p;
+  }
+  c.latch_file = p.string();
+
+  if (c.recover_loss_percent >= c.degrade_loss_percent)
+    s.fail("recover_loss_percent", "must be below degrade_loss_percent (hysteresis)");
+  if (c.recover_latency_p99_ms >= c.degrade_latency_p99_ms)
+    s.fail("recover_latency_p99_ms", "must be below degrade_latency_p99_ms (hysteresis)");
+  if (c.degraded_speed_cap_mps > c.max_speed_mps)
+    s.fail("degraded_speed_cap_mps", "must not exceed max_speed_mps");
+  if (c.command_stale_s >= c.session_timeout_s)
+    s.fail("session_timeout_s", "must exceed command_stale_s (safe-stop before control passes)");
+  if (c.arm.max_forward_velocity_mps > c.standstill_speed_mps * 10.0 ||
+      c.arm.max_forward_velocity_mps >= c.command_limits.forward_velocity_mps)
+    s.fail("arm", "max_forward_velocity_mps must be near zero (<= 10x standstill_speed_mps)");
+  if (c.max_speed_mps > c.command_limits.forward_velocity_mps)
+    s.fail("max_speed_mps", "must not exceed command_limits.forward_velocity_mps");
+  s.finish();
+  return config::validated(s, c);
+}
+
+}  // namespace satyrr::robot::safety
