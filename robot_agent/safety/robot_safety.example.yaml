@@ -1,5 +1,5 @@
 # The robot agent's `safety:` section (paste into deploy/config/robot.yaml). Every key is
-# optional; the values shown are the defaults, justified in robot_agent/safety/src/safety_config.cpp
+# optional; the values shown are the defaults, justified in robot_agent/safety/config/src/safety_config_yaml.cpp
 # and listed per transition in robot_agent/safety/SAFETY.md.
 safety:
   command_stale_s: 0.1          # controlling session's newest command older -> SAFE_STOP
