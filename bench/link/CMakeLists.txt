@@ -4,7 +4,8 @@ target_link_libraries(link_monitor_cost_bench PRIVATE satyrr::link satyrr::os sa
 
 # The monitor's latency inside the running agents next to a bare Fast DDS ping-pong.
 add_executable(dds_pingpong_bench dds_pingpong_bench.cpp)
-target_link_libraries(dds_pingpong_bench PRIVATE satyrr::dds satyrr::idl satyrr::os satyrr::test_support yaml-cpp satyrr::warnings)
+target_link_libraries(dds_pingpong_bench PRIVATE satyrr::dds satyrr::idl satyrr::os satyrr::test_support yaml-cpp
+                      satyrr::warnings)
 target_compile_definitions(dds_pingpong_bench PRIVATE
   SATYRR_ROBOT_AGENT="$<TARGET_FILE:robot_agent>" SATYRR_HMI_AGENT="$<TARGET_FILE:hmi_agent>"
   SATYRR_CONFIG_DIR="${PROJECT_SOURCE_DIR}/deploy/config"

@@ -32,7 +32,8 @@ void FieldCheck::range(std::string_view field, double value, const Range& range)
   }
 }
 
-void FieldCheck::range(std::string_view field, std::int64_t value, std::int64_t min, std::int64_t max) const {
+void FieldCheck::range(std::string_view field, std::int64_t value, std::int64_t min,
+                       std::int64_t max) const {
   if (value < min || value > max) {
     fail(field, "must be in [" + std::to_string(min) + ", " + std::to_string(max) + "] (got " +
                     std::to_string(value) + ")");

@@ -38,7 +38,8 @@ bool below(const std::string& path, const std::string& dir) {
 }
 
 bool is_source_file(const fs::path& p) {
-  static const std::set<std::string> kExt{".hpp", ".h", ".hh", ".hxx", ".ipp", ".cpp", ".cc", ".cxx"};
+  static const std::set<std::string> kExt{".hpp", ".h",   ".hh", ".hxx",
+                                          ".ipp", ".cpp", ".cc", ".cxx"};
   return kExt.count(p.extension().string()) != 0;
 }
 
@@ -47,9 +48,10 @@ std::vector<std::string> files_below(const std::string& dir) {
   std::vector<std::string> out;
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return out;
-  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator();
-       it.increment(ec)) {
-    if (it->is_regular_file(ec) && is_source_file(it->path())) out.push_back(it->path().generic_string());
+  for (auto it = fs::recursive_directory_iterator(dir, ec);
+       !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    if (it->is_regular_file(ec) && is_source_file(it->path()))
+      out.push_back(it->path().generic_string());
   }
   return out;
 }
@@ -60,7 +62,8 @@ std::map<std::string, std::string> headers_of(const Graph& g, const std::string&
   for (const auto& [name, t] : g.targets) {
     if (t.source_dir.empty() || !below(t.source_dir, dir)) continue;
     for (const auto& inc : t.include_dirs) {
-      for (const auto& f : files_below(inc)) out.emplace(fs::path(f).lexically_relative(inc).generic_string(), name);
+      for (const auto& f : files_below(inc))
+        out.emplace(fs::path(f).lexically_relative(inc).generic_string(), name);
     }
   }
   return out;
@@ -87,11 +90,14 @@ Graph parse_graph(std::istream& in) {
     if (line.empty()) continue;
     const auto tab1 = line.find('\t');
     const auto tab2 = tab1 == std::string::npos ? std::string::npos : line.find('\t', tab1 + 1);
-    if (tab1 == std::string::npos) throw std::runtime_error("graph line " + std::to_string(number) + ": no fields");
+    if (tab1 == std::string::npos)
+      throw std::runtime_error("graph line " + std::to_string(number) + ": no fields");
     const std::string kind = line.substr(0, tab1);
-    const std::string name = line.substr(tab1 + 1, tab2 == std::string::npos ? std::string::npos : tab2 - tab1 - 1);
+    const std::string name =
+        line.substr(tab1 + 1, tab2 == std::string::npos ? std::string::npos : tab2 - tab1 - 1);
     const std::string value = tab2 == std::string::npos ? "" : line.substr(tab2 + 1);
-    if (name.empty()) throw std::runtime_error("graph line " + std::to_string(number) + ": no target name");
+    if (name.empty())
+      throw std::runtime_error("graph line " + std::to_string(number) + ": no target name");
     if (kind == "alias") {
       g.aliases[name] = value;
       continue;
@@ -110,7 +116,8 @@ Graph parse_graph(std::istream& in) {
     } else if (kind == "includes") {
       t.include_dirs = split_list(value);
     } else {
-      throw std::runtime_error("graph line " + std::to_string(number) + ": unknown record '" + kind + "'");
+      throw std::runtime_error("graph line " + std::to_string(number) + ": unknown record '" +
+                               kind + "'");
     }
   }
   return g;
@@ -130,7 +137,8 @@ std::map<std::string, std::string> reach(const Graph& g, const std::string& root
   const std::string start = g.resolve(root);
   const auto it = g.targets.find(start);
   if (it == g.targets.end()) return chains;
-  visit(it->second.type == "INTERFACE_LIBRARY" ? it->second.interface_link : it->second.link, start);
+  visit(it->second.type == "INTERFACE_LIBRARY" ? it->second.interface_link : it->second.link,
+        start);
   while (!todo.empty()) {
     const std::string n = todo.front();
     todo.pop_front();
@@ -158,7 +166,8 @@ bool matches(const std::string& header, const std::string& pattern) {
   if (pattern.empty()) return false;
   if (pattern.front() == '*') {
     const std::string suffix = pattern.substr(1);
-    return header.size() >= suffix.size() && header.compare(header.size() - suffix.size(), suffix.size(), suffix) == 0;
+    return header.size() >= suffix.size() &&
+           header.compare(header.size() - suffix.size(), suffix.size(), suffix) == 0;
   }
   if (pattern.back() == '/') return header.rfind(pattern, 0) == 0;
   return header == pattern;
@@ -171,19 +180,22 @@ std::vector<std::string> check_cores(const Graph& g, const CoreRules& rules) {
     const std::string core = g.resolve(core_name);
     const auto ct = g.targets.find(core);
     if (ct == g.targets.end() || ct->second.type.empty()) {
-      out.push_back("core " + core_name + " is not a target of the build (renamed? update the rules)");
+      out.push_back("core " + core_name +
+                    " is not a target of the build (renamed? update the rules)");
       continue;
     }
     const auto reached = reach(g, core);
     for (const auto& f : rules.forbidden_links) {
       const auto hit = reached.find(g.resolve(f));
-      if (hit != reached.end()) out.push_back("core " + core + " reaches " + f + ": " + hit->second);
+      if (hit != reached.end())
+        out.push_back("core " + core + " reaches " + f + ": " + hit->second);
     }
     // Files of the core and of every in-tree target it reaches.
     std::vector<std::pair<std::string, const TargetInfo*>> scanned{{core, &ct->second}};
     for (const auto& [name, chain] : reached) {
       const auto t = g.targets.find(name);
-      if (t != g.targets.end() && !t->second.source_dir.empty()) scanned.emplace_back(name, &t->second);
+      if (t != g.targets.end() && !t->second.source_dir.empty())
+        scanned.emplace_back(name, &t->second);
     }
     for (const auto& [name, t] : scanned) {
       std::vector<std::string> files = t->sources;
@@ -195,9 +207,12 @@ std::vector<std::string> check_cores(const Graph& g, const CoreRules& rules) {
         for (const auto& inc : includes_of(file)) {
           for (const auto& p : rules.forbidden_includes) {
             if (!matches(inc.header, p)) continue;
-            const std::string where = file + ":" + std::to_string(inc.line) + ": includes " + inc.header;
+            const std::string where =
+                file + ":" + std::to_string(inc.line) + ": includes " + inc.header;
             if (reported_lines.insert(where).second) {
-              out.push_back(where + " (" + (name == core ? "core " + core : name + ", reached by core " + core) + ")");
+              out.push_back(where + " (" +
+                            (name == core ? "core " + core : name + ", reached by core " + core) +
+                            ")");
             }
           }
         }
@@ -207,13 +222,15 @@ std::vector<std::string> check_cores(const Graph& g, const CoreRules& rules) {
   return out;
 }
 
-std::vector<std::string> check_separation(const Graph& g, const std::string& from_dir, const std::string& to_dir) {
+std::vector<std::string> check_separation(const Graph& g, const std::string& from_dir,
+                                          const std::string& to_dir) {
   std::vector<std::string> out;
   for (const auto& [name, t] : g.targets) {
     if (t.source_dir.empty() || !below(t.source_dir, from_dir)) continue;
     for (const auto& [reached, chain] : reach(g, name)) {
       const auto r = g.targets.find(reached);
-      if (r != g.targets.end() && !r->second.source_dir.empty() && below(r->second.source_dir, to_dir)) {
+      if (r != g.targets.end() && !r->second.source_dir.empty() &&
+          below(r->second.source_dir, to_dir)) {
         out.push_back(name + " reaches " + reached + " (" + r->second.source_dir + "): " + chain);
       }
     }
@@ -223,11 +240,12 @@ std::vector<std::string> check_separation(const Graph& g, const std::string& fro
   for (const auto& file : files_below(from_dir)) {
     for (const auto& inc : includes_of(file)) {
       std::error_code ec;
-      if (fs::exists(fs::path(file).parent_path() / inc.header, ec) || ours.count(inc.header) != 0) continue;
+      if (fs::exists(fs::path(file).parent_path() / inc.header, ec) || ours.count(inc.header) != 0)
+        continue;
       const auto hit = theirs.find(inc.header);
       if (hit != theirs.end()) {
-        out.push_back(file + ":" + std::to_string(inc.line) + ": includes " + inc.header + ", a header of " +
-                      hit->second);
+        out.push_back(file + ":" + std::to_string(inc.line) + ": includes " + inc.header +
+                      ", a header of " + hit->second);
       }
     }
   }

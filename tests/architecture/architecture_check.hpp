@@ -63,6 +63,7 @@ std::vector<std::string> check_cores(const Graph& g, const CoreRules& rules);
 // No target whose SOURCE_DIR is below `from_dir` reaches a target below `to_dir`, and no file
 // below `from_dir` includes a header of a target below `to_dir` (one that neither sits next
 // to the including file nor is provided by a target below `from_dir`).
-std::vector<std::string> check_separation(const Graph& g, const std::string& from_dir, const std::string& to_dir);
+std::vector<std::string> check_separation(const Graph& g, const std::string& from_dir,
+                                          const std::string& to_dir);
 
 }  // namespace satyrr::architecture

@@ -36,7 +36,8 @@ int main(int argc, char** argv) {
   }
   std::ifstream in(graph_file);
   if (graph_file.empty() || !in) {
-    std::fprintf(stderr, "satyrr_architecture_check: cannot read the graph '%s'\n", graph_file.c_str());
+    std::fprintf(stderr, "satyrr_architecture_check: cannot read the graph '%s'\n",
+                 graph_file.c_str());
     return 2;
   }
   std::vector<std::string> violations;
@@ -52,7 +53,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   for (const auto& v : violations) std::printf("violation: %s\n", v.c_str());
-  std::printf("%zu violation(s); %zu core(s), %zu separation(s) checked\n", violations.size(), rules.cores.size(),
-              separations.size());
+  std::printf("%zu violation(s); %zu core(s), %zu separation(s) checked\n", violations.size(),
+              rules.cores.size(), separations.size());
   return violations.empty() ? 0 : 1;
 }

@@ -36,10 +36,12 @@ TEST(FieldCheck, a_value_outside_its_range_names_the_field_path_and_the_value) {
   EXPECT_NO_THROW(f.range("loop_period_s", 0.0012, Range::positive()));
   EXPECT_EQ(message_of([&] { f.at("reference").range("top_speed_mps", -1.0, Range::positive()); }),
             "control.reference.top_speed_mps: must be > 0 (got -1)");
-  EXPECT_EQ(message_of([&] { f.range("k[2]", std::numeric_limits<double>::quiet_NaN(), Range::any()); }),
-            "control.k[2]: must be a finite number (got nan)");
-  EXPECT_EQ(message_of([&] { f.range("k[0]", std::numeric_limits<double>::infinity(), Range::any()); }),
-            "control.k[0]: must be a finite number (got inf)");
+  EXPECT_EQ(
+      message_of([&] { f.range("k[2]", std::numeric_limits<double>::quiet_NaN(), Range::any()); }),
+      "control.k[2]: must be a finite number (got nan)");
+  EXPECT_EQ(
+      message_of([&] { f.range("k[0]", std::numeric_limits<double>::infinity(), Range::any()); }),
+      "control.k[0]: must be a finite number (got inf)");
 }
 
 TEST(FieldCheck, integers_and_rules_fail_with_the_readers_wording) {
@@ -50,7 +52,8 @@ TEST(FieldCheck, integers_and_rules_fail_with_the_readers_wording) {
   EXPECT_NO_THROW(f.require(true, "publish_period_s", "must not exceed window_s"));
   EXPECT_EQ(message_of([&] { f.require(false, "publish_period_s", "must not exceed window_s"); }),
             "link.publish_period_s: must not exceed window_s");
-  EXPECT_EQ(message_of([&] { FieldCheck("").fail("max_sample_age_s", "must be > 0"); }), "max_sample_age_s: must be > 0");
+  EXPECT_EQ(message_of([&] { FieldCheck("").fail("max_sample_age_s", "must be > 0"); }),
+            "max_sample_age_s: must be > 0");
   EXPECT_EQ(message_of([&] { f.fail("", "is inconsistent"); }), "link: is inconsistent");
 }
 

@@ -11,14 +11,14 @@ namespace {
 
 double sgn(double u) noexcept { return u < 0.0 ? -1.0 : 1.0; }
 
-std::string num(double v) {
+}  // namespace
+
+std::string map_value_text(double v) {
   std::ostringstream o;
   o.precision(9);
   o << v;
   return o.str();
 }
-
-}  // namespace
 
 bool map_values_agree(double a, double b) noexcept {
   constexpr double kRelTol = 1e-6;
@@ -48,11 +48,13 @@ void TwoSlopeMap::validate(const std::string& path) const {
   f.range("slope_1", slope_1, Range::positive());
   f.range("switch_point", switch_point, Range::positive());
   f.range("output_max", output_max, Range::positive());
-  f.require(switch_point > dead_band, "switch_point", "must be greater than dead_band (" + num(dead_band) + ")");
+  f.require(switch_point > dead_band, "switch_point",
+            "must be greater than dead_band (" + map_value_text(dead_band) + ")");
   const double c = slope_1 * (switch_point - dead_band);
-  f.require(map_values_agree(c_swp, c), "c_swp", "must be slope_1 * (switch_point - dead_band) = " + num(c));
+  f.require(map_values_agree(c_swp, c), "c_swp",
+            "must be slope_1 * (switch_point - dead_band) = " + map_value_text(c));
   f.require(c_swp < output_max, "output_max",
-            "slope_1 * (switch_point - dead_band) = " + num(c_swp) +
+            "slope_1 * (switch_point - dead_band) = " + map_value_text(c_swp) +
                 " already reaches output_max: the second section would never be used");
   f.range("slope_2", slope_2, Range::positive());
   f.range("input_max", input_max, Range::positive());
@@ -72,7 +74,7 @@ void TiltMap::validate(const std::string& path) const {
   const double derived = slope * (input_max - dead_band);
   f.require(map_values_agree(output_max, derived), "output_max",
             "contradicts slope: continuity at input_max needs output_max = slope * (input_max - dead_band) = " +
-                num(derived));
+                map_value_text(derived));
 }
 
 }  // namespace satyrr::hmi

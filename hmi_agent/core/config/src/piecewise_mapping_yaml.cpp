@@ -1,18 +1,6 @@
-#include <sstream>
-
 #include "satyrr/hmi/hmi_config_yaml.hpp"
 
 namespace satyrr::hmi {
-namespace {
-
-std::string num(double v) {
-  std::ostringstream o;
-  o.precision(9);
-  o << v;
-  return o.str();
-}
-
-}  // namespace
 
 TwoSlopeMap parse_two_slope_map(config::ConfigSection s, const TwoSlopeKeys& keys) {
   using config::Range;
@@ -23,11 +11,11 @@ TwoSlopeMap parse_two_slope_map(config::ConfigSection s, const TwoSlopeKeys& key
   m.output_max = s.required_number(keys.output_max, Range::positive());
   if (m.switch_point <= m.dead_band)
     s.fail(keys.switch_point, "must be greater than " + std::string(keys.dead_band) + " (" +
-                                  num(m.dead_band) + ")");
+                                  map_value_text(m.dead_band) + ")");
   m.c_swp = m.slope_1 * (m.switch_point - m.dead_band);
   if (m.c_swp >= m.output_max)
     s.fail(keys.output_max, "alpha_1 * (" + std::string(keys.switch_point) + " - " + keys.dead_band +
-                                ") = " + num(m.c_swp) + " already reaches " + keys.output_max +
+                                ") = " + map_value_text(m.c_swp) + " already reaches " + keys.output_max +
                                 ": the second section would never be used");
   const bool has_a2 = s.has("alpha_2");
   const bool has_max = s.has(keys.input_max);
@@ -41,7 +29,7 @@ TwoSlopeMap parse_two_slope_map(config::ConfigSection s, const TwoSlopeKeys& key
       m.input_max = s.required_number(keys.input_max, Range::positive());
       if (!map_values_agree(m.input_max, derived_max))
         s.fail(keys.input_max, "contradicts alpha_2: continuity at the saturation point needs " +
-                                   std::string(keys.input_max) + " = " + num(derived_max) +
+                                   std::string(keys.input_max) + " = " + map_value_text(derived_max) +
                                    " (alpha_2 * (max - swp) + c_swp = " + keys.output_max + ")");
     }
     m.input_max = derived_max;
@@ -73,7 +61,7 @@ TiltMap parse_tilt_map(config::ConfigSection& s, double theta_h_max_default_rad)
       if (!map_values_agree(m.output_max, derived))
         s.fail("theta_r_max_rad", "contradicts alpha: continuity at theta_h_max_rad needs "
                                   "theta_r_max_rad = alpha * (theta_h_max_rad - theta_db_rad) = " +
-                                      num(derived));
+                                      map_value_text(derived));
     }
     m.output_max = derived;
     if (m.output_max > 0.5) s.fail("alpha", "gives a robot tilt above 0.5 rad at theta_h_max_rad");

@@ -49,5 +49,7 @@ struct TiltMap {
 
 // Whether two values of a map agree within the continuity tolerance (relative 1e-6).
 bool map_values_agree(double a, double b) noexcept;
+// A map's number as its messages print it (9 significant digits).
+std::string map_value_text(double v);
 
 }  // namespace satyrr::hmi

@@ -1,9 +1,9 @@
 #pragma once
 // Settings of the frame-level simulated devices (a `sim_bus:` section, parsed by
-// satyrr::robot_sim_io_config: satyrr/robot_sim_io/sim_bus_config_yaml.hpp): the virtual CAN bus (one-way frame latency in simulated time, seeded frame
-// drops, the simulated firmware's own CAN timeout) and the simulated VN-100 byte stream
-// (random chunking, garbage between packets, corrupted packets: fault injection for tests).
-// Unknown keys are errors; probabilities in [0, 1).
+// satyrr::robot_sim_io_config: satyrr/robot_sim_io/sim_bus_config_yaml.hpp): the virtual CAN
+// bus (one-way frame latency in simulated time, seeded frame drops, the simulated firmware's
+// own CAN timeout) and the simulated VN-100 byte stream (random chunking, garbage between
+// packets, corrupted packets: fault injection for tests). Probabilities in [0, 1).
 #include <cstdint>
 
 namespace satyrr::robot_sim_io {
