@@ -1,4 +1,5 @@
-# satyrr::robot_safety — the safety supervisor state machine (pure), its config, and the
+# satyrr::robot_safety — the safety supervisor state machine (pure), its config and its
+# validate() (the YAML parser is satyrr::robot_safety_config, config/), and the
 # e-stop latch store (file I/O, used at setup and from the status thread only).
 add_library(satyrr_robot_safety STATIC
   src/command_check.cpp
@@ -13,3 +14,4 @@ add_library(satyrr::robot_safety ALIAS satyrr_robot_safety)
 # by the unit test that checks the names both sides print).
 add_library(satyrr_robot_safety_wire OBJECT src/safety_wire.cpp)
 target_link_libraries(satyrr_robot_safety_wire PRIVATE satyrr::robot_safety satyrr::idl satyrr::warnings)
+add_subdirectory(config)
