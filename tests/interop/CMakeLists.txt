@@ -36,6 +36,8 @@ satyrr_agent_test(cyclone_client_drives_robot_test 130 SOURCES cyclone_client_dr
 target_compile_definitions(cyclone_client_drives_robot_test PRIVATE
   SATYRR_CYCLONE_CLIENT="$<TARGET_FILE:satyrr_cyclone_client>")
 add_dependencies(cyclone_client_drives_robot_test satyrr_cyclone_client)
+# Rates of a real-time stream are measured here: run alone, not beside another process test.
+set_tests_properties(cyclone_client_drives_robot_test PROPERTIES RUN_SERIAL TRUE)
 
 # Every IDL type is explicitly @final and idlc has nothing to warn about.
 find_program(SATYRR_IDLC idlc REQUIRED)
