@@ -35,3 +35,6 @@ target_compile_definitions(fault_scenarios_test PRIVATE
 add_dependencies(fault_scenarios_test robot_agent hmi_agent fault_delayer)
 # A skipped run (not root) shows as skipped in ctest, never as passed.
 set_tests_properties(fault_scenarios_test PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+# The scenarios judge latency and loss of 1 kHz streams: run alone, never beside another
+# process test (ctest -j2 otherwise pairs it with a loopback test on this 2-core machine).
+set_tests_properties(fault_scenarios_test PROPERTIES RUN_SERIAL TRUE)
