@@ -16,8 +16,13 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
+# OFF: only what ships (libraries, agents, tools) — deploy/build.sh's Release tree.
+option(SATYRR_BUILD_TESTS "Build the tests (tests/) and the benchmarks (bench/)" ON)
+
 include(cmake/SatyrrWarnings.cmake)
-include(cmake/SatyrrTesting.cmake)
+if(SATYRR_BUILD_TESTS)
+  include(cmake/SatyrrTesting.cmake)
+endif()
 
 enable_testing()
 
@@ -25,7 +30,9 @@ add_subdirectory(idl)
 add_subdirectory(common)
 add_subdirectory(robot_agent)
 add_subdirectory(hmi_agent)
-add_subdirectory(tests)
-add_subdirectory(bench)
+if(SATYRR_BUILD_TESTS)
+  add_subdirectory(tests)
+  add_subdirectory(bench)
+endif()
 add_subdirectory(deploy)
 include(deploy/packaging/SatyrrPackaging.cmake)

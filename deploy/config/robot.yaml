@@ -14,7 +14,8 @@ dds:
   participant_profile: satyrr_loopback
   domain_id: 42
 link:
-  window_s: 2.0              # sliding window of the loss and latency figures
+  window_s: 1.0              # sliding window of the loss and latency figures
+  latency_min_samples: 500   # the window's latency p99 counts only over >= 500 samples
   clocks_synchronised: true  # one machine: one clock (two computers: only with chrony/PTP)
 # Robot model, controller gains and the plant simulation (sections model, control, sim).
 model_file: robot_model.yaml
@@ -69,7 +70,8 @@ safety:
   command_stale_s: 0.1          # controlling session's newest command older -> SAFE_STOP
   session_timeout_s: 1.0        # controlling session silent this long -> control released
   degrade_loss_percent: 20      # window loss above -> DEGRADED
-  degrade_latency_p99_ms: 40    # p99 latency above -> DEGRADED
+  degrade_latency_p99_ms: 40    # window p99 latency above ...
+  degrade_latency_hold_s: 1.5   # ... for this long -> DEGRADED (> link.window_s + 0.1 s + a stall)
   recover_loss_percent: 10      # both below (latency when measured) ...
   recover_latency_p99_ms: 25
   recover_hold_s: 1.0           # ... for this long -> TELEOPERATED

@@ -5,7 +5,9 @@ safety:
   command_stale_s: 0.1          # controlling session's newest command older -> SAFE_STOP
   session_timeout_s: 1.0        # controlling session silent this long -> control released
   degrade_loss_percent: 20      # window loss above -> DEGRADED
-  degrade_latency_p99_ms: 40    # p99 latency above -> DEGRADED
+  degrade_latency_p99_ms: 40    # window p99 latency (link section: window_s, latency_min_samples) above ...
+  degrade_latency_hold_s: 2.5   # ... for this long -> DEGRADED; must exceed link.window_s +
+                                # link.publish_period_s + the longest stall to ride out (0.1 s)
   recover_loss_percent: 10      # both below (latency when measured) ...
   recover_latency_p99_ms: 25
   recover_hold_s: 1.0           # ... for this long -> TELEOPERATED

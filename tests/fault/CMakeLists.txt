@@ -13,7 +13,7 @@ add_executable(fault_delayer delayer/fault_delayer_main.cpp)
 target_link_libraries(fault_delayer PRIVATE satyrr_fault_delay_schedule satyrr::os PkgConfig::NFQ satyrr::warnings)
 
 add_library(satyrr_fault_harness STATIC
-  harness/command.cpp harness/netns_pair.cpp harness/nft_rules.cpp harness/scenario_table.cpp
+  harness/command.cpp harness/netem.cpp harness/netns_pair.cpp harness/nft_rules.cpp harness/scenario_table.cpp
   harness/scenario_run.cpp harness/scenario_checks.cpp harness/report.cpp)
 target_include_directories(satyrr_fault_harness PUBLIC harness)
 target_link_libraries(satyrr_fault_harness PUBLIC satyrr_fault_delay_schedule yaml-cpp
@@ -38,3 +38,12 @@ set_tests_properties(fault_scenarios_test PROPERTIES SKIP_REGULAR_EXPRESSION "\\
 # The scenarios judge latency and loss of 1 kHz streams: run alone, never beside another
 # process test (ctest -j2 otherwise pairs it with a loopback test on this 2-core machine).
 set_tests_properties(fault_scenarios_test PROPERTIES RUN_SERIAL TRUE)
+
+# The netem path on real packets: directly where the kernel has sch_netem, else inside the
+# user-mode-linux guest of tests/uml (assets: the uml_guest fixture of tests/robot_io).
+add_executable(fault_netem_path_test fault_netem_path_test.cpp)
+target_link_libraries(fault_netem_path_test PRIVATE satyrr_fault_harness GTest::gtest GTest::gtest_main satyrr::warnings)
+add_test(NAME fault_netem_path_test
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/uml/run_netem_test.sh ${CMAKE_BINARY_DIR}/uml-guest 170
+                 -- $<TARGET_FILE:fault_netem_path_test>)
+set_tests_properties(fault_netem_path_test PROPERTIES LABELS fault TIMEOUT 180 FIXTURES_REQUIRED uml_guest)

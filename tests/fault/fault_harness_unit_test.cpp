@@ -117,4 +117,46 @@ TEST(ScenarioChecks, when_monitor_loss_is_off_by_more_than_tolerance_expect_fail
   EXPECT_TRUE(safety_na) << "a missing summary key must fail, not pass";
 }
 
+
+// The blackout of a baseline run: the harness asked for it at 3.80 s, the rules were in
+// place at 3.90 s, the robot safe-stopped at 3.85 s (commands stopped by ~3.75 + stale 0.1).
+ScenarioResult blackout_result(double stop_t_s) {
+  ScenarioResult r;
+  r.robot_status = r.hmi_status = 0;
+  r.fault_on_t_s = 3.80;
+  r.fault_on_done_t_s = 3.90;
+  r.fault_off_t_s = 5.80;
+  r.fault_off_done_t_s = 5.88;
+  r.rearm_t_s = 7.80;
+  r.hmi_stop_t_s = 11.0;
+  r.robot_start_unix_s = 100.0;
+  r.robot_summary = YAML::Load("start_realtime_ns: 100000000000\nsafety:\n  state: TELEOPERATED\n  transitions:\n"
+                               "    - {t_s: 0.5, state: BALANCING}\n    - {t_s: 0.8, state: TELEOPERATED}\n"
+                               "    - {t_s: " + std::to_string(stop_t_s) + ", state: SAFE_STOP}\n"
+                               "    - {t_s: 7.9, state: TELEOPERATED}\n");
+  return r;
+}
+
+bool check_passed(const std::vector<Check>& checks, const std::string& name) {
+  for (const auto& c : checks) {
+    if (c.name == name) return c.passed;
+  }
+  ADD_FAILURE() << "no check named " << name;
+  return false;
+}
+
+TEST(ScenarioChecks, when_safe_stop_falls_between_asking_for_the_blackout_and_its_rules_in_place_expect_pass) {
+  const Scenario* blackout = nullptr;
+  for (const auto& s : scenario_table()) {
+    if (s.kind == FaultKind::kBlackout) blackout = &s;
+  }
+  ASSERT_NE(blackout, nullptr);
+  const std::string name = "safe_stop within 0.5 s of the blackout";
+  EXPECT_TRUE(check_passed(check_scenario(*blackout, blackout_result(3.85), nullptr), name));
+  EXPECT_TRUE(check_passed(check_scenario(*blackout, blackout_result(4.39), nullptr), name));
+  EXPECT_FALSE(check_passed(check_scenario(*blackout, blackout_result(4.41), nullptr), name)) << "too late";
+  EXPECT_FALSE(check_passed(check_scenario(*blackout, blackout_result(3.79), nullptr), name))
+      << "a safe stop before the harness asked for the blackout is not its effect";
+}
+
 }  // namespace

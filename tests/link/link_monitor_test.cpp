@@ -182,3 +182,32 @@ TEST(LinkMonitorConfig, built_in_code_defaults_validate_and_bad_values_are_refus
   EXPECT_THROW(StreamMonitor{c}, std::invalid_argument);
   EXPECT_THROW((LinkMonitor{c, LinkSide::kRobot, 1}), std::invalid_argument);
 }
+
+TEST(LinkMonitorConfig, latency_min_samples_parsed_with_default_and_range) {
+  using satyrr::config::ConfigError;
+  using satyrr::config::ConfigSection;
+  auto parse = [](const std::string& y) {
+    return parse_link_monitor_config(ConfigSection::load_string(y, "t.yaml").section("link"));
+  };
+  EXPECT_EQ(parse("other: 1\n").latency_min_samples, 100);
+  EXPECT_EQ(parse("link:\n  latency_min_samples: 500\n").latency_min_samples, 500);
+  EXPECT_THROW(parse("link:\n  latency_min_samples: 0\n"), ConfigError);
+  EXPECT_THROW(parse("link:\n  latency_min_samples: 1.5\n"), ConfigError);
+}
+
+TEST(LinkMonitor, rtt_window_is_valid_only_with_latency_min_samples_echoes) {
+  LinkMonitorConfig c = config();
+  c.latency_min_samples = 50;
+  LinkMonitor hmi(c, LinkSide::kHmi, 11);
+  auto echo = [&](std::uint32_t i) {
+    const std::int64_t t1 = 1'000 * kMs + i * kMs;
+    hmi.on_echo(11, i, EchoStamps{t1, t1 + 300 * kUs, t1 + 800 * kUs, t1 + 1100 * kUs}, t1);
+  };
+  for (std::uint32_t i = 1; i <= 49; ++i) echo(i);
+  hmi.refresh_echo_summaries();
+  EXPECT_FALSE(hmi.snapshot().rtt.valid);
+  EXPECT_EQ(hmi.snapshot().rtt.count, 49U);
+  echo(50);
+  hmi.refresh_echo_summaries();
+  EXPECT_TRUE(hmi.snapshot().rtt.valid);
+}

@@ -182,3 +182,23 @@ TEST(StreamMonitor, window_loss_forgets_old_gaps_total_keeps_them) {
   EXPECT_DOUBLE_EQ(s.loss_percent_window, 0.0);
   EXPECT_NEAR(s.loss_percent_total, 100.0 * 10 / 3000, 1e-9);
 }
+
+// A window p99 over a handful of samples is their maximum: it counts (valid) only once
+// the window holds latency_min_samples.
+TEST(StreamMonitor, one_way_window_is_valid_only_with_latency_min_samples) {
+  LinkMonitorConfig c = sync_config();
+  c.latency_min_samples = 500;
+  StreamMonitor m(c);
+  for (std::uint32_t s = 1; s <= 499; ++s) m.on_arrival(sample(7, s, (s == 1 ? 90 : 1) * kMs));
+  m.refresh_arrival_summaries();
+  ArrivalStats a = m.arrival_stats();
+  EXPECT_FALSE(a.one_way.valid) << "499 samples";
+  EXPECT_EQ(a.one_way.count, 499U);
+  EXPECT_TRUE(a.one_way_total.valid) << "the lifetime total is not gated";
+  m.on_arrival(sample(7, 500));
+  m.refresh_arrival_summaries();
+  a = m.arrival_stats();
+  EXPECT_TRUE(a.one_way.valid) << "500 samples";
+  EXPECT_NEAR(a.one_way.p99_ms, 1.0, 0.04) << "one late sample is not the p99 of 500";
+  EXPECT_NEAR(a.one_way.max_ms, 90.0, 1e-9);
+}

@@ -41,6 +41,14 @@ std::string base_config_of(const std::string& agent) {
   return satyrr::testing::read_file(std::string(SATYRR_CONFIG_DIR) + (agent == SATYRR_ROBOT_AGENT ? "/robot.yaml" : "/hmi.yaml"));
 }
 int lines_of(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+// ":<line><rest>" built by appending: GCC 12 at -O3 reports a false -Wrestrict on
+// `":" + std::to_string(line)` (operator+(const char*, std::string&&), GCC bug 105651).
+std::string at_line(int line, const char* rest) {
+  std::string s = ":";
+  s += std::to_string(line);
+  s += rest;
+  return s;
+}
 
 struct BadConfig {
   const char* name;
@@ -51,7 +59,7 @@ struct BadConfig {
 
 std::vector<BadConfig> bad_configs(const std::string& base) {
   return {
-      {"unknown_top_level_key", base + "bogus: 1\n", ":" + std::to_string(lines_of(base) + 1) + ": bogus: unknown key"},
+      {"unknown_top_level_key", base + "bogus: 1\n", at_line(lines_of(base) + 1, ": bogus: unknown key")},
       {"unknown_nested_key", "loop:\n  rate_hz: 833\n  rate_hzz: 5\n", ":3: loop.rate_hzz: unknown key"},
       {"wrong_type", "loop:\n  rate_hz: fast\n", ":2: loop.rate_hz: must be a number"},
       {"negative_rate", "loop:\n  rate_hz: -5\n", ":2: loop.rate_hz: must be in"},

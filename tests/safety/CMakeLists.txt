@@ -18,3 +18,16 @@ satyrr_add_gtest(robot_safety_wire_tests
   LIBS satyrr::robot_safety satyrr::msg_names satyrr_robot_safety_wire
   LABELS unit
   TIMEOUT 30)
+
+# The latency judgement with the link monitor and the robot configs (SAFETY.md).
+satyrr_add_gtest(safety_latency_judgement_tests
+  SOURCES safety_latency_judgement_test.cpp
+  LIBS satyrr::robot_loop satyrr::robot_safety satyrr::robot_safety_config satyrr::link satyrr::link_config satyrr::config
+  LABELS unit
+  TIMEOUT 60)
+target_compile_definitions(safety_latency_judgement_tests PRIVATE
+  SATYRR_ROBOT_CONFIG="${PROJECT_SOURCE_DIR}/deploy/config/robot.yaml"
+  SATYRR_ROBOT_SIM_CONFIG="${PROJECT_SOURCE_DIR}/deploy/config/sim/robot.yaml"
+  SATYRR_ROBOT_PACKAGED_CONFIG="${PROJECT_SOURCE_DIR}/deploy/packaging/etc/robot.yaml"
+  SATYRR_ROBOT_FAULT_CONFIG="${PROJECT_SOURCE_DIR}/tests/fault/config/robot.yaml"
+  SATYRR_SAFETY_EXAMPLE_YAML="${PROJECT_SOURCE_DIR}/robot_agent/safety/robot_safety.example.yaml")

@@ -1,7 +1,7 @@
 #!/bin/busybox sh
-# /init of the UML guest: load the CAN modules, mount the host's / read-only under a tmpfs
-# overlay, bring up lo and vcan0, run the job in a chroot, leave its exit status in the
-# job directory (mounted read-write) and power off.
+# /init of the UML guest: load the modules (CAN, veth, netem), mount the host's / read-only
+# under a tmpfs overlay, bring up lo and vcan0, run the job in a chroot, leave its exit
+# status in the job directory (mounted read-write) and power off.
 /bin/busybox --install -s /bin
 export PATH=/bin
 mount -t proc proc /proc

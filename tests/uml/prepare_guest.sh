@@ -1,5 +1,6 @@
 #!/bin/sh
-# Builds the user-mode-linux guest used to run SocketCAN tests on a kernel without AF_CAN.
+# Builds the user-mode-linux guest used to run SocketCAN tests on a kernel without AF_CAN
+# (and the fault suite's netem path on a kernel without sch_netem).
 #   prepare_guest.sh OUT_DIR
 # Needs only Debian 12's archive (apt-get download, no install into the host) and runs as
 # root or any user apt-get download works for. Idempotent: a finished OUT_DIR/.ready is
@@ -7,7 +8,11 @@
 set -eu
 OUT=$(realpath -m "$1")
 SRC=$(cd "$(dirname "$0")" && pwd)
-[ -f "$OUT/.ready" ] && exit 0
+# CAN for the socketcan tests; veth and netem for the fault suite's netem path.
+MODULES="can-dev vcan can can-raw can-bcm overlay veth sch_netem"
+# A guest prepared with another module list (or another init) is rebuilt.
+STAMP="modules: $MODULES; init: $(cksum <"$SRC/guest_init.sh")"
+[ -f "$OUT/.ready" ] && [ "$(cat "$OUT/.ready")" = "$STAMP" ] && exit 0
 rm -rf "$OUT"
 mkdir -p "$OUT/debs" "$OUT/root" "$OUT/tools"
 cd "$OUT/debs"
@@ -30,7 +35,7 @@ IRD="$OUT/initramfs"
 mkdir -p "$IRD/bin" "$IRD/modules" "$IRD/proc" "$IRD/sys" "$IRD/dev" "$IRD/host" "$IRD/newroot" "$IRD/ovl"
 cp "$OUT/root/bin/busybox" "$IRD/bin/busybox"
 : >"$IRD/modules/order"
-for m in can-dev vcan can can-raw can-bcm overlay; do
+for m in $MODULES; do
   "$OUT/tools/modprobe" -d "$OUT/modroot" -S "$KVER" --show-depends "$m" | while read -r kind path _; do
     [ "$kind" = insmod ] || continue
     name=$(basename "$path")
@@ -45,5 +50,5 @@ chmod +x "$IRD/init"
 ln -sfn "$OUT/root/usr/bin/linux.uml" "$OUT/linux"
 ln -sfn "$OUT/root/bin/ip" "$OUT/ip"
 echo "KVER=$KVER" >"$OUT/env"
-touch "$OUT/.ready"
+echo "$STAMP" >"$OUT/.ready"
 echo "prepare_guest: UML $KVER guest ready in $OUT (modules: $(tr '\n' ' ' <"$IRD/modules/order"))"

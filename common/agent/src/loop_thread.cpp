@@ -1,5 +1,12 @@
 #include "satyrr/agent/loop_thread.hpp"
 
+// Instrumentation hooks around each cycle (tests/support's allocation counter defines them,
+// e.g. loaded with LD_PRELOAD): weak references, null unless such a library is loaded.
+extern "C" {
+void satyrr_loop_step_begin() __attribute__((weak));
+void satyrr_loop_step_end() __attribute__((weak));
+}
+
 namespace satyrr::agent {
 
 LoopThread::LoopThread(std::int64_t period_ns, RealtimeConfig rt, Step step)
@@ -30,10 +37,12 @@ void LoopThread::run() {
   std::uint64_t cycle = 0;
   while (!stop_.load(std::memory_order_acquire)) {
     timer_.wait();
+    if (satyrr_loop_step_begin != nullptr) satyrr_loop_step_begin();
     step_(cycle++, timer_.deadline_ns());
     timer_.finish_step();
     cycles_.store(timer_.stats().cycles, std::memory_order_relaxed);
     overruns_.store(timer_.stats().overruns, std::memory_order_relaxed);
+    if (satyrr_loop_step_end != nullptr) satyrr_loop_step_end();
   }
 }
 

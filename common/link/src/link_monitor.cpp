@@ -40,7 +40,7 @@ void LinkMonitor::publish_echo(std::int64_t mono_ns, bool summaries) noexcept {
   if (summaries) {
     echo_summary_mono_ns_ = mono_ns;
     rtt_.rtt().advance(mono_ns);
-    echo_.rtt = rtt_.rtt().window_summary();
+    echo_.rtt = rtt_.rtt().window_summary(config_.latency_min_samples);
     echo_.rtt_total = rtt_.rtt().total_summary();
   }
   echo_.accepted = rtt_.accepted();

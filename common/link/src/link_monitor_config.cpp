@@ -19,6 +19,7 @@ void LinkMonitorConfig::validate() const {
   f.require(publish_period_s <= window_s, "publish_period_s",
             "must not exceed window_s (" + std::to_string(window_s) + " s)");
   f.range("offset_filter_samples", std::int64_t{offset_filter_samples}, 1, kMaxOffsetFilterSamples);
+  f.range("latency_min_samples", std::int64_t{latency_min_samples}, 1, kMaxLatencyMinSamples);
 }
 
 }  // namespace satyrr::link

@@ -107,7 +107,7 @@ void StreamMonitor::publish_arrival(std::int64_t mono_ns) noexcept {
     arrival_summary_due_ = false;
     arrival_summary_mono_ns_ = mono_ns;
     one_way_.advance(mono_ns);
-    s.one_way = one_way_.window_summary();
+    s.one_way = one_way_.window_summary(config_.latency_min_samples);
     s.one_way_total = one_way_.total_summary();
     s.max_loss_run = tracker_.max_loss_run();
   }

@@ -5,11 +5,11 @@
 
 namespace satyrr::link {
 
-LatencySummary summarise_ns(const Histogram& h) noexcept {
+LatencySummary summarise_ns(const Histogram& h, std::uint64_t min_count) noexcept {
   LatencySummary s{};
   s.count = h.count();
-  s.valid = s.count > 0;
-  if (!s.valid) return s;
+  s.valid = s.count > 0 && s.count >= min_count;
+  if (s.count == 0) return s;
   constexpr double kMsPerNs = 1e-6;
   s.p50_ms = static_cast<double>(h.quantile(0.5)) * kMsPerNs;
   s.p99_ms = static_cast<double>(h.quantile(0.99)) * kMsPerNs;
@@ -71,12 +71,12 @@ void WindowedHistogram::record(std::int64_t stamp_ns, std::int64_t value) noexce
   total_.record(value);
 }
 
-LatencySummary WindowedHistogram::window_summary() noexcept {
+LatencySummary WindowedHistogram::window_summary(std::uint64_t min_count) noexcept {
   scratch_.reset();
   for (std::size_t k = 0; k < subs_.size(); ++k) {
     if (ring_.in_window(epochs_[k])) scratch_.merge(subs_[k]);
   }
-  return summarise_ns(scratch_);
+  return summarise_ns(scratch_, min_count);
 }
 
 WindowedCounts::WindowedCounts(std::int64_t window_ns, int sub_windows)

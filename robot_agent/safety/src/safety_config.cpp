@@ -10,6 +10,7 @@ void SafetyConfig::validate() const {
   f.range("session_timeout_s", session_timeout_s, Range::closed(0.01, 60.0));
   f.range("degrade_loss_percent", degrade_loss_percent, Range::closed(0.0, 100.0));
   f.range("degrade_latency_p99_ms", degrade_latency_p99_ms, Range::positive());
+  f.range("degrade_latency_hold_s", degrade_latency_hold_s, Range::closed(0.0, 60.0));
   f.range("recover_loss_percent", recover_loss_percent, Range::closed(0.0, 100.0));
   f.range("recover_latency_p99_ms", recover_latency_p99_ms, Range::positive());
   f.range("recover_hold_s", recover_hold_s, Range::closed(0.0, 60.0));

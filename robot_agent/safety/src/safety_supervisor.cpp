@@ -147,12 +147,23 @@ SafetyReason SafetySupervisor::device_fault(const SafetyInput& in, std::uint32_t
   return SafetyReason::kNone;
 }
 
+// The window p99 must stay above its threshold for degrade_latency_hold_s: one stall (a
+// burst of late samples) lifts the window's p99 for at most the window's length, a link
+// whose latency has really grown keeps it up. Timed in every state, so arming on a link
+// that has been slow for the hold goes to DEGRADED directly.
+void SafetySupervisor::update_latency(const SafetyInput& in) noexcept {
+  const LinkInput& l = in.link;
+  const bool high =
+      l.latency_valid && std::isfinite(l.latency_p99_ms) && l.latency_p99_ms > cfg_.degrade_latency_p99_ms;
+  latency_high_held_ = held_for(high, in.now_mono_ns, latency_high_since_ns_, cfg_.degrade_latency_hold_s);
+}
+
 bool SafetySupervisor::link_bad(const LinkInput& l, SafetyReason& why) const noexcept {
   if (l.loss_valid && std::isfinite(l.loss_percent_window) && l.loss_percent_window > cfg_.degrade_loss_percent) {
     why = SafetyReason::kLinkLossHigh;
     return true;
   }
-  if (l.latency_valid && std::isfinite(l.latency_p99_ms) && l.latency_p99_ms > cfg_.degrade_latency_p99_ms) {
+  if (latency_high_held_) {
     why = SafetyReason::kLatencyHigh;
     return true;
   }
@@ -206,6 +217,7 @@ void SafetySupervisor::enter(SafetyState s, SafetyReason why, std::int64_t now_n
 void SafetySupervisor::step(const SafetyInput& in, SafetyOutput& out) noexcept {
   const std::int64_t now = in.now_mono_ns;
   update_latch(in);
+  update_latency(in);
   CommandView v;
   update_control(in, v);
   std::uint32_t flags = 0;

@@ -13,7 +13,7 @@ namespace satyrr::fault {
 enum class FaultKind { kNone, kLoss, kBlackout, kDelay, kReorder, kDuplicate, kBandwidth };
 enum class Direction { kCommand, kState, kBoth };  // command: HMI -> robot; state: robot -> HMI
 // What the robot's supervisor must do (thresholds of robot_agent/safety: degrade at 20 %
-// loss in the window or p99 latency > 40 ms, command stale after 0.1 s).
+// loss in the window or window p99 latency > 40 ms held 1.5 s, command stale after 0.1 s).
 enum class Expect { kTeleoperated, kDegraded, kSafeStopThenRearm };
 
 struct Scenario {
@@ -67,8 +67,12 @@ struct ScenarioResult {
   DirectionResult command, state;
   double rtt_p50_ms = 0.0;
   bool rtt_valid = false;
-  // Times in the robot agent's clock (seconds since it started).
-  double fault_on_t_s = -1.0, fault_off_t_s = -1.0, arm_t_s = -1.0, rearm_t_s = -1.0;
+  // Times in the robot agent's clock (seconds since it started). Switching a fault takes
+  // one tc/nft/iptables run per namespace (tens of ms, more on a busy machine): *_t_s is
+  // taken before the first one (the fault cannot act earlier), *_done_t_s after the last
+  // (it acts by then).
+  double fault_on_t_s = -1.0, fault_on_done_t_s = -1.0, fault_off_t_s = -1.0, fault_off_done_t_s = -1.0;
+  double arm_t_s = -1.0, rearm_t_s = -1.0;
   double hmi_stop_t_s = -1.0;       // when the harness stopped the HMI (its session ends then)
   double robot_start_unix_s = 0.0;  // wall clock at robot_t() == 0, to align the robot's own times
   YAML::Node robot_summary, hmi_summary;

@@ -81,21 +81,27 @@ void check_safety(const Scenario& s, const ScenarioResult& r, std::vector<Check>
         add(out, "stays teleoperated", !bad && final_state == "teleoperated", "transitions " + seen.str());
         break;
       }
+      // A fault acts somewhere between the start and the end of switching it on (off): a
+      // reaction counts from the start and must come within the bound of the end.
       case Expect::kDegraded: {
         const double on = std::max(r.fault_on_t_s, 0.0);
+        const double on_done = std::max(r.fault_on_done_t_s, on);
         const double deg = first_into(tr, "degraded", on);
-        add(out, "degraded within 3 s of the fault", deg >= 0.0 && deg <= on + 3.0, "transitions " + seen.str());
+        add(out, "degraded within 3 s of the fault", deg >= 0.0 && deg <= on_done + 3.0,
+            "fault on at " + fmt(on) + "-" + fmt(on_done) + " s, transitions " + seen.str());
         if (r.fault_off_t_s > 0.0 && s.duration_s > 0.0) {
           const double back = first_into(tr, "teleoperated", r.fault_off_t_s);
           add(out, "recovers to teleoperated within 5 s of the fault lifting",
-              back >= 0.0 && back <= r.fault_off_t_s + 5.0, "lifted at " + fmt(r.fault_off_t_s) + " s");
+              back >= 0.0 && back <= std::max(r.fault_off_done_t_s, r.fault_off_t_s) + 5.0,
+              "lifted at " + fmt(r.fault_off_t_s) + "-" + fmt(r.fault_off_done_t_s) + " s");
         }
         break;
       }
       case Expect::kSafeStopThenRearm: {
         const double stop = first_into(tr, "safe_stop", r.fault_on_t_s);
-        add(out, "safe_stop within 0.5 s of the blackout", stop >= 0.0 && stop <= r.fault_on_t_s + 0.5,
-            "blackout at " + fmt(r.fault_on_t_s) + " s, transitions " + seen.str());
+        add(out, "safe_stop within 0.5 s of the blackout",
+            stop >= 0.0 && stop <= std::max(r.fault_on_done_t_s, r.fault_on_t_s) + 0.5,
+            "blackout at " + fmt(r.fault_on_t_s) + "-" + fmt(r.fault_on_done_t_s) + " s, transitions " + seen.str());
         const double early = first_into(tr, "teleoperated", r.fault_on_t_s);
         add(out, "no teleoperation before the operator re-arms", early < 0.0 || early >= r.rearm_t_s,
             "re-armed at " + fmt(r.rearm_t_s) + " s");

@@ -9,10 +9,10 @@
 #include <cstdlib>
 #include <cstring>
 #include <memory>
-#include <regex>
 #include <thread>
 
 #include "command.hpp"
+#include "netem.hpp"
 #include "nft_rules.hpp"
 #include "satyrr/common/unique_fd.hpp"
 #include "satyrr/testing/process.hpp"
@@ -51,14 +51,6 @@ std::string nft(const std::string& ns, const std::string& script) {
 
 std::map<std::string, CounterValue> counters(const std::string& ns) {
   return parse_counters(run_checked(in_netns(ns, {"nft", "list", "counters", "table", "inet", kNftTable})));
-}
-
-std::pair<std::uint64_t, std::uint64_t> qdisc_sent_dropped(const std::string& ns, const std::string& dev) {
-  const std::string out = run_command(in_netns(ns, {"tc", "-s", "qdisc", "show", "dev", dev})).output;
-  static const std::regex re(R"(Sent \d+ bytes (\d+) pkt \(dropped (\d+))");
-  std::smatch m;
-  if (std::regex_search(out, m, re)) return {std::stoull(m[1].str()), std::stoull(m[2].str())};
-  return {0, 0};
 }
 
 std::string config_text(const std::string& base_file, const std::string& profiles) {
@@ -184,13 +176,7 @@ ScenarioResult run_scenario(const Scenario& s, int domain_id, const RunEnv& env,
       const Host& tx = sender(d);
       const Host& rx = receiver(d);
       if (netem) {
-        std::vector<std::string> a = {"tc", "qdisc", "add", "dev", tx.veth, "root", "netem"};
-        auto num = [](double v) { return std::to_string(v); };
-        if (s.kind == FaultKind::kLoss) a.insert(a.end(), {"loss", num(s.loss_percent) + "%"});
-        if (s.delay.delay_ms > 0.0) a.insert(a.end(), {"delay", num(s.delay.delay_ms) + "ms", num(s.delay.jitter_ms) + "ms"});
-        if (s.delay.reorder_percent > 0.0) a.insert(a.end(), {"reorder", num(100.0 - s.delay.reorder_percent) + "%"});
-        if (s.delay.duplicate_percent > 0.0) a.insert(a.end(), {"duplicate", num(s.delay.duplicate_percent) + "%"});
-        run_checked(in_netns(tx.ns, a));
+        run_checked(in_netns(tx.ns, netem_argv(s, tx.veth)));
         continue;
       }
       switch (s.kind) {
@@ -212,7 +198,7 @@ ScenarioResult run_scenario(const Scenario& s, int domain_id, const RunEnv& env,
       const Host& tx = sender(d);
       const Host& rx = receiver(d);
       if (netem || s.kind == FaultKind::kBandwidth) {
-        const auto [sent, dropped] = qdisc_sent_dropped(tx.ns, tx.veth);
+        const auto [sent, dropped] = qdisc_counts(tx.ns, tx.veth);
         DirectionResult& dr = d == Direction::kCommand ? r.command : r.state;
         (netem ? dr.netem_sent : dr.tbf_sent) += sent;
         (netem ? dr.netem_dropped : dr.tbf_dropped) += dropped;
@@ -249,7 +235,7 @@ ScenarioResult run_scenario(const Scenario& s, int domain_id, const RunEnv& env,
                                        "--summary-file", dir + "/hmi_summary.yaml"};
   hmi_args.insert(hmi_args.end(), hmi_fifo_args.begin(), hmi_fifo_args.end());
   Child hmi_p(hmi.ns, hmi_args, dir + "/hmi");
-  if (s.kind != FaultKind::kNone && s.whole_run()) r.fault_on_t_s = 0.0;
+  if (s.kind != FaultKind::kNone && s.whole_run()) r.fault_on_t_s = r.fault_on_done_t_s = 0.0;
 
   // Both streams flow once the receivers' counters move.
   const auto flow_deadline = Clock::now() + std::chrono::seconds(20);
@@ -268,12 +254,14 @@ ScenarioResult run_scenario(const Scenario& s, int domain_id, const RunEnv& env,
   r.arm_t_s = robot_t();
   if (!s.whole_run() && s.kind != FaultKind::kNone) {
     at(s.start_s);
-    fault_on();
     r.fault_on_t_s = robot_t();
+    fault_on();
+    r.fault_on_done_t_s = robot_t();
     if (s.duration_s > 0.0) {
       at(s.start_s + s.duration_s);
-      fault_off();
       r.fault_off_t_s = robot_t();
+      fault_off();
+      r.fault_off_done_t_s = robot_t();
       if (s.expect == Expect::kSafeStopThenRearm) {
         at(s.start_s + s.duration_s + 2.0);  // the operator looks, then re-arms
         operator_says("arm\n");
@@ -283,8 +271,9 @@ ScenarioResult run_scenario(const Scenario& s, int domain_id, const RunEnv& env,
   }
   at(s.run_s);
   if (s.kind != FaultKind::kNone && s.duration_s < 0.0) {
-    fault_off();
     r.fault_off_t_s = robot_t();
+    fault_off();
+    r.fault_off_done_t_s = robot_t();
   }
   r.hmi_stop_t_s = robot_t();
   hmi_p->signal(SIGTERM);

@@ -24,6 +24,8 @@ LinkMonitorConfig parse_link_monitor_config(config::ConfigSection s) {
   }
   c.offset_filter_samples = static_cast<int>(s.integer(
       "offset_filter_samples", c.offset_filter_samples, 1, LinkMonitorConfig::kMaxOffsetFilterSamples));
+  c.latency_min_samples = static_cast<int>(
+      s.integer("latency_min_samples", c.latency_min_samples, 1, LinkMonitorConfig::kMaxLatencyMinSamples));
   s.finish();
   return config::validated(s, c);
 }

@@ -57,6 +57,13 @@ SafetyConfig parse_safety_config(ConfigSection s) {
   // exceeds 40 ms (the operator's lean-to-motion loop becomes noticeably laggy).
   c.degrade_loss_percent = s.number("degrade_loss_percent", c.degrade_loss_percent, Range::closed(0.0, 100.0));
   c.degrade_latency_p99_ms = s.number("degrade_latency_p99_ms", c.degrade_latency_p99_ms, Range::positive());
+  // The p99 is the link monitor's over its window (link.window_s, and only once the window
+  // holds link.latency_min_samples): it must stay above the threshold this long. One stall
+  // of d seconds lifts the window p99 for at most d + window_s + publish_period_s (0.1 s),
+  // so a hold above window_s + publish_period_s + the longest stall to tolerate (command_stale_s:
+  // longer ones safe-stop anyway) never degrades on a single stall. 2.5 s suits the
+  // default 2 s window; the robot configs use a 1 s window and 1.5 s.
+  c.degrade_latency_hold_s = s.number("degrade_latency_hold_s", c.degrade_latency_hold_s, Range::closed(0.0, 60.0));
   // Hysteresis: recover only well below (10 %, 25 ms) and for 1 s, so a link that hovers
   // at the threshold does not toggle the speed cap at loop rate.
   c.recover_loss_percent = s.number("recover_loss_percent", c.recover_loss_percent, Range::closed(0.0, 100.0));

@@ -2,6 +2,9 @@
 // Runs a periodic step on its own thread: applies the real-time settings to that thread only
 // (after all DDS entities exist), waits on an absolute deadline, calls step(), repeats until
 // stop() — the read -> update -> write cycle of the agents lives inside `step`.
+// Each cycle (step and timer bookkeeping, not the sleep) runs between the weak hooks
+// satyrr_loop_step_begin() / satyrr_loop_step_end(), which instrumentation such as the
+// allocation counter (tests/support, satyrr/testing/alloc_counter.h) defines.
 #include <atomic>
 #include <cstdint>
 #include <functional>

@@ -12,6 +12,9 @@
 //                                # the current one has been silent this long (0: never;
 //                                # then only StreamMonitor::request_session switches)
 //     publish_period_s: 0.1      # how often the owning threads recompute histogram summaries
+//     latency_min_samples: 100   # the window's one-way and RTT summaries are valid only with
+//                                # at least this many samples (a p99 of fewer than 100 is
+//                                # just the maximum); the robot's supervisor judges that p99
 //     offset_filter_samples: 64  # clock offset = offset of the min-RTT echo among the last N
 #include <cstdint>
 
@@ -25,9 +28,11 @@ struct LinkMonitorConfig {
   double session_silence_s = 0.5;
   double publish_period_s = 0.1;
   int offset_filter_samples = 64;
+  int latency_min_samples = 100;
 
   static constexpr int kMaxSubWindows = 64;
   static constexpr int kMaxOffsetFilterSamples = 1024;
+  static constexpr int kMaxLatencyMinSamples = 1'000'000;
   static constexpr std::uint32_t kMaxReplayWindow = 1U << 16;
 
   std::int64_t window_ns() const { return static_cast<std::int64_t>(window_s * 1e9); }

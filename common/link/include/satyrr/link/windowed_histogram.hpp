@@ -13,8 +13,9 @@
 
 namespace satyrr::link {
 
-// Histogram (ns values) -> summary in ms.
-LatencySummary summarise_ns(const Histogram& h) noexcept;
+// Histogram (ns values) -> summary in ms; valid only with at least min_count (>= 1)
+// values (below that the quantiles are still filled in, for display).
+LatencySummary summarise_ns(const Histogram& h, std::uint64_t min_count = 1) noexcept;
 
 // Ring bookkeeping shared by the windowed containers: which sub-window a stamp falls into.
 class WindowRing {
@@ -41,8 +42,9 @@ class WindowedHistogram {
   void record(std::int64_t stamp_ns, std::int64_t value) noexcept;
   // Moves the window to `stamp_ns` without recording (drops expired sub-windows).
   void advance(std::int64_t stamp_ns) noexcept;
-  // Summary of the window as of the last stamp seen. O(sub_windows * Histogram::kBuckets).
-  LatencySummary window_summary() noexcept;
+  // Summary of the window as of the last stamp seen, valid once the window holds at least
+  // min_count values. O(sub_windows * Histogram::kBuckets).
+  LatencySummary window_summary(std::uint64_t min_count = 1) noexcept;
   LatencySummary total_summary() const noexcept { return summarise_ns(total_); }
   const Histogram& total() const noexcept { return total_; }
 

@@ -33,6 +33,7 @@ struct SafetyConfig {
   double session_timeout_s = 1.0;
   double degrade_loss_percent = 20.0;
   double degrade_latency_p99_ms = 40.0;
+  double degrade_latency_hold_s = 2.5;  // > link.window_s + link.publish_period_s (SAFETY.md)
   double recover_loss_percent = 10.0;
   double recover_latency_p99_ms = 25.0;
   double recover_hold_s = 1.0;

@@ -2,7 +2,7 @@
 // The robot's safety supervisor: one state machine stepped once per 833 Hz loop step.
 //
 //   IDLE --ready & standstill--> BALANCING --fresh own command, near zero, arm--> TELEOPERATED
-//   TELEOPERATED <--loss/latency above / below for hold--> DEGRADED (speed capped)
+//   TELEOPERATED <--loss above, or latency above for its hold / both below for hold--> DEGRADED (speed capped)
 //   TELEOPERATED|DEGRADED --stale, session ended, bad value--> SAFE_STOP (ramp to 0, balancing)
 //   SAFE_STOP --standstill & fresh own command, near zero, arm--> TELEOPERATED
 //   any --fault--> FAULTED (damped) --clear for hold--> IDLE
@@ -41,6 +41,7 @@ class SafetySupervisor {
  private:
   struct CommandView;
   void update_latch(const SafetyInput& in) noexcept;
+  void update_latency(const SafetyInput& in) noexcept;
   void update_control(const SafetyInput& in, CommandView& v) noexcept;
   SafetyReason device_fault(const SafetyInput& in, std::uint32_t& flags) noexcept;
   bool link_bad(const LinkInput& l, SafetyReason& why) const noexcept;
@@ -75,6 +76,8 @@ class SafetySupervisor {
   std::int64_t torque_sat_since_ns_ = -1;
   std::int64_t speed_sat_since_ns_ = -1;
   std::int64_t recover_since_ns_ = -1;
+  std::int64_t latency_high_since_ns_ = -1;  // p99 above degrade_latency_p99_ms since (-1: not)
+  bool latency_high_held_ = false;           // ... for degrade_latency_hold_s
   std::int64_t clear_since_ns_ = -1;
 
   std::uint64_t last_foreign_session_ = 0;
