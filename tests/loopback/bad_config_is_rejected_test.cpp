@@ -5,6 +5,7 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <atomic>
@@ -47,7 +48,24 @@ struct BadConfig {
   std::string text;       // empty with missing=true: the file does not exist
   std::string expect;     // substring of stderr after the file name, e.g. ":3: loop.rate_hz"
   bool missing = false;
+  std::string path = "";  // given: use this path (not a file written from `text`)
+  // given: `text` goes to <name>.yaml, which the config refers to with `secondary_key`
+  // (the error is expected in the secondary file: path + expect uses its path).
+  std::string secondary_key = "";
+  std::string secondary_text = "";
 };
+
+// 1-based line of `key:` at the start of a line of `text` (0: none).
+int line_of_top_level_key(const std::string& text, const std::string& key) {
+  const std::string probe = "\n" + text;
+  const auto at = probe.find("\n" + key + ":");
+  return at == std::string::npos ? 0 : lines_of(probe.substr(0, at + 1));
+}
+
+// A file of just over 1 MiB that is otherwise the agent's own valid config.
+std::string over_1_mib(const std::string& base) {
+  return base + "# " + std::string((1U << 20) - base.size(), 'x') + "\n";
+}
 
 std::vector<BadConfig> bad_configs(const std::string& base) {
   return {
@@ -68,7 +86,30 @@ std::vector<BadConfig> bad_configs(const std::string& base) {
       {"bad_peer_address", "dds:\n  initial_peers: [robot.local]\n",
        ":2: dds.initial_peers: 'robot.local' is not an IPv4 address"},
       {"missing_file", "", ": cannot open", true},
+      // Hostile input (issue 15).
+      {"duplicate_key", "loop:\n  rate_hz: 833\n  rate_hz: 500\n",
+       ":3: loop.rate_hz: duplicate key (first given at line 2)"},
+      {"duplicate_section", base + "loop:\n  rate_hz: 833\n",
+       ":" + std::to_string(lines_of(base) + 1) + ": loop: duplicate key (first given at line " +
+           std::to_string(line_of_top_level_key(base, "loop")) + ")"},
+      {"empty_value", "loop:\n  rate_hz:\n", ":2: loop.rate_hz: empty value"},
+      {"octal_integer", "dds:\n  domain_id: 010\n", ":2: dds.domain_id: leading zeros are not allowed"},
+      {"over_1_mib", over_1_mib(base), ": file is " + std::to_string(over_1_mib(base).size()) +
+                                           " bytes, over the limit of 1048576 bytes (1 MiB)"},
+      {"dev_zero", "", ": is a character device, not a regular file; refused", false, "/dev/zero"},
   };
+}
+
+// Secondary files read through the same reader: the robot's model file, the HMI's pilot file.
+BadConfig secondary_duplicate(const std::string& agent) {
+  const bool robot = agent == SATYRR_ROBOT_AGENT;
+  const std::string file = robot ? "robot_model.yaml" : "pilots/pilot_b.yaml";
+  const std::string text = satyrr::testing::read_file(std::string(SATYRR_CONFIG_DIR) + "/" + file);
+  const std::string repeated = robot ? "sim" : "spring";
+  const int first = line_of_top_level_key(text, repeated);
+  return {"secondary_duplicate", "", ":" + std::to_string(lines_of(text) + 1) + ": " + repeated +
+                                         ": duplicate key (first given at line " + std::to_string(first) + ")",
+          false, "", robot ? "model_file" : "pilot_file", text + repeated + ":\n  x: 1\n"};
 }
 
 TEST(BadConfig, when_config_is_malformed_expect_exit_2_naming_file_line_and_key_and_no_dds_traffic) {
@@ -79,17 +120,40 @@ TEST(BadConfig, when_config_is_malformed_expect_exit_2_naming_file_line_and_key_
   const std::string dir = copy_deploy_tree(satyrr::testing::make_temp_dir("badcfg"));
   const std::string domain = std::to_string(SATYRR_TEST_DOMAIN_ID);
 
+  // Paths that are not regular files: refused before reading (a FIFO without a writer
+  // would block a reader, /dev/zero never ends).
+  const std::string fifo = dir + "/a_fifo.yaml";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::filesystem::create_directory(dir + "/a_directory.yaml");
+
   for (const char* agent : {SATYRR_ROBOT_AGENT, SATYRR_HMI_AGENT}) {
-    for (const auto& bad : bad_configs(base_config_of(agent))) {
+    auto cases = bad_configs(base_config_of(agent));
+    cases.push_back({"fifo", "", ": is a FIFO, not a regular file; refused", false, fifo});
+    cases.push_back({"directory", "", ": is a directory, not a regular file; refused", false, dir + "/a_directory.yaml"});
+    cases.push_back(secondary_duplicate(agent));
+    for (const auto& bad : cases) {
       SCOPED_TRACE(std::string(bad.name) + " / " + agent);
-      const std::string path = dir + "/" + bad.name + ".yaml";
-      if (!bad.missing) satyrr::testing::write_file(path, bad.text);
+      std::string path = bad.path.empty() ? dir + "/" + bad.name + ".yaml" : bad.path;
+      std::string error_path = path;
+      if (!bad.secondary_key.empty()) {
+        error_path = dir + "/" + bad.name + "_secondary.yaml";
+        satyrr::testing::write_file(error_path, bad.secondary_text);
+        // The agent's own config with the secondary file's key pointing at the bad copy.
+        std::string text = base_config_of(agent);
+        const auto at = text.find("\n" + bad.secondary_key + ":");
+        ASSERT_NE(at, std::string::npos) << bad.secondary_key;
+        const auto end = text.find('\n', at + 1);
+        text.replace(at + 1, end - at - 1, bad.secondary_key + ": " + bad.name + "_secondary.yaml");
+        satyrr::testing::write_file(path, text);
+      } else if (!bad.missing && bad.path.empty()) {
+        satyrr::testing::write_file(path, bad.text);
+      }
       ChildProcess p(agent, {"-c", path, "--domain-id", domain, "--duration", "1", "-q", "--state-dir", dir}, dir + "/" + bad.name);
       const auto rc = p.wait(20);
       ASSERT_TRUE(rc.has_value());
       EXPECT_EQ(*rc, 2) << p.stderr_text();
-      EXPECT_NE(p.stderr_text().find(path + bad.expect), std::string::npos)
-          << "stderr: " << p.stderr_text() << "expected: " << path + bad.expect;
+      EXPECT_NE(p.stderr_text().find(error_path + bad.expect), std::string::npos)
+          << "stderr: " << p.stderr_text() << "expected: " << error_path + bad.expect;
     }
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(500));

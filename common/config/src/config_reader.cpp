@@ -1,9 +1,14 @@
 #include "satyrr/common/config_reader.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
-#include <fstream>
+#include <map>
 #include <sstream>
 
 namespace satyrr::config {
@@ -18,6 +23,123 @@ std::string format_error(const std::string& file, int line, const std::string& k
   if (!key.empty()) os << key << ": ";
   os << what;
   return os.str();
+}
+
+const char* file_kind(mode_t mode) {
+  if (S_ISDIR(mode)) return "a directory";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a regular file";
+}
+
+// Closes the descriptor on every path out of read_config_file.
+struct FdCloser {
+  int fd;
+  ~FdCloser() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+
+// The whole file, refused unless it is a regular file of at most kMaxConfigFileBytes: a
+// device (/dev/zero), a FIFO or a directory is refused before anything is read, and a file
+// that grows while it is read is cut off at the limit and refused.
+std::string read_config_file(const std::string& path) {
+  struct stat st{};
+  if (::stat(path.c_str(), &st) != 0) {
+    throw ConfigError(path, 0, "", std::string("cannot open: ") + std::strerror(errno));
+  }
+  if (!S_ISREG(st.st_mode)) {
+    throw ConfigError(path, 0, "", std::string("is ") + file_kind(st.st_mode) + ", not a regular file; refused");
+  }
+  // O_NONBLOCK: should the path have been replaced by a FIFO since the stat, open must not
+  // wait for a writer (fstat below refuses it).
+  FdCloser f{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)};
+  if (f.fd < 0) throw ConfigError(path, 0, "", std::string("cannot open: ") + std::strerror(errno));
+  if (::fstat(f.fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    throw ConfigError(path, 0, "", std::string("is ") + file_kind(st.st_mode) + ", not a regular file; refused");
+  }
+  const auto too_big = [&](std::uint64_t bytes) {
+    return ConfigError(path, 0, "",
+                       "file is " + std::to_string(bytes) + " bytes, over the limit of " +
+                           std::to_string(kMaxConfigFileBytes) + " bytes (1 MiB) for a config file");
+  };
+  if (static_cast<std::uint64_t>(st.st_size) > kMaxConfigFileBytes) throw too_big(static_cast<std::uint64_t>(st.st_size));
+  std::string text(static_cast<std::size_t>(st.st_size), '\0');
+  std::size_t have = 0;
+  char extra = 0;
+  for (;;) {
+    char* dst = have < text.size() ? text.data() + have : &extra;
+    const std::size_t want = have < text.size() ? text.size() - have : 1;
+    const ssize_t n = ::read(f.fd, dst, want);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw ConfigError(path, 0, "", std::string("cannot read: ") + std::strerror(errno));
+    if (n == 0) break;
+    if (have >= text.size()) throw too_big(have + 1);  // grew while being read
+    have += static_cast<std::size_t>(n);
+  }
+  text.resize(have);
+  return text;
+}
+
+// yaml-cpp keeps every pair of a mapping with a repeated key but finds only the first, so a
+// repeated key would silently lose its second value: refuse it, at the second one's line.
+// The walk is bounded in depth and in nodes visited (aliases can make a small file a huge
+// tree).
+constexpr int kMaxDepth = 64;
+constexpr std::size_t kMaxNodesVisited = 1'000'000;
+
+void check_tree(const YAML::Node& n, const std::string& file, const std::string& path, int depth,
+                std::size_t& visited) {
+  if (++visited > kMaxNodesVisited) {
+    throw ConfigError(file, n.Mark().is_null() ? 0 : n.Mark().line + 1, path,
+                      "more than " + std::to_string(kMaxNodesVisited) + " values (aliases?); refused");
+  }
+  if (depth > kMaxDepth) {
+    throw ConfigError(file, n.Mark().is_null() ? 0 : n.Mark().line + 1, path,
+                      "nested deeper than " + std::to_string(kMaxDepth) + " levels; refused");
+  }
+  if (n.IsMap()) {
+    std::map<std::string, int> first_line;
+    for (const auto& kv : n) {
+      const int line = kv.first.Mark().is_null() ? 0 : kv.first.Mark().line + 1;
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("?");
+      const std::string full = path.empty() ? key : path + "." + key;
+      if (!kv.first.IsScalar()) throw ConfigError(file, line, full, "a key must be a plain word, not a list or mapping");
+      const auto [it, inserted] = first_line.emplace(key, line);
+      if (!inserted) {
+        throw ConfigError(file, line, full,
+                          "duplicate key (first given at line " + std::to_string(it->second) +
+                              "); each key may appear once");
+      }
+      check_tree(kv.second, file, full, depth + 1, visited);
+    }
+  } else if (n.IsSequence()) {
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      check_tree(n[i], file, path + "[" + std::to_string(i) + "]", depth + 1, visited);
+    }
+  }
+}
+
+void check_tree(const YAML::Node& root, const std::string& file, const std::string& path) {
+  std::size_t visited = 0;
+  check_tree(root, file, path, 0, visited);
+}
+
+constexpr const char* kEmptyValue = "empty value: give a value, or remove the key to use its default";
+
+// Optional sign, then '0' followed by a digit: 010 is 10 to one reader and octal 8 to
+// another (YAML 1.1, strtol base 0), so neither is guessed at.
+bool has_leading_zero(const std::string& s) {
+  const std::size_t at = (!s.empty() && (s[0] == '+' || s[0] == '-')) ? 1 : 0;
+  return s.size() > at + 1 && s[at] == '0' && std::isdigit(static_cast<unsigned char>(s[at + 1])) != 0;
+}
+
+std::string leading_zero_message(const std::string& s) {
+  return "leading zeros are not allowed (got '" + s +
+         "'): a number with a leading 0 reads as octal in YAML 1.1 (010 = 8) and as decimal "
+         "elsewhere (010 = 10); write it without the leading zeros";
 }
 
 std::string render(const YAML::Node& n) {
@@ -43,6 +165,11 @@ ConfigSection::ConfigSection(YAML::Node node, std::string file, std::string path
       used_(std::make_shared<std::set<std::string>>()) {}
 
 ConfigSection ConfigSection::load_string(const std::string& text, const std::string& name) {
+  if (text.size() > kMaxConfigFileBytes) {
+    throw ConfigError(name, 0, "",
+                      "file is " + std::to_string(text.size()) + " bytes, over the limit of " +
+                          std::to_string(kMaxConfigFileBytes) + " bytes (1 MiB) for a config file");
+  }
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -55,15 +182,12 @@ ConfigSection ConfigSection::load_string(const std::string& text, const std::str
     throw ConfigError(name, root.Mark().line + 1, "",
                       "top level must be a mapping of keys, got " + render(root));
   }
+  check_tree(root, name, "");
   return ConfigSection(root, name, "", true);
 }
 
 ConfigSection ConfigSection::load_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path, 0, "", std::string("cannot open: ") + std::strerror(errno));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return load_string(ss.str(), path);
+  return load_string(read_config_file(path), path);
 }
 
 ConfigSection ConfigSection::load_file(const std::string& path, const std::vector<std::string>& overrides) {
@@ -80,6 +204,8 @@ ConfigSection ConfigSection::load_file(const std::string& path, const std::vecto
     } catch (const YAML::Exception& e) {
       throw ConfigError("--set " + o, 0, key, "YAML syntax error: " + e.msg);
     }
+    if (value.IsNull()) throw ConfigError("--set " + o, 0, key, kEmptyValue);
+    check_tree(value, "--set " + o, key);
     // Walk (and create) the mappings along the dotted path.
     std::vector<YAML::Node> chain{root.node_};
     std::size_t start = 0;
@@ -135,20 +261,31 @@ void ConfigSection::fail(const std::string& key, const std::string& what) const 
 }
 
 bool ConfigSection::has(const std::string& key) const {
-  return present_ && node_.IsMap() && node_[key].IsDefined() && !node_[key].IsNull();
+  if (!present_ || !node_.IsMap()) return false;
+  const YAML::Node& cnode = node_;
+  const YAML::Node n = cnode[key];
+  if (!n.IsDefined()) return false;
+  if (n.IsNull()) fail(key, kEmptyValue);
+  return true;
 }
 
-std::optional<YAML::Node> ConfigSection::lookup(const std::string& key) {
+std::optional<YAML::Node> ConfigSection::lookup(const std::string& key, bool value_needed) {
   used_->insert(key);
   if (!present_ || !node_.IsMap()) return std::nullopt;
   const YAML::Node& cnode = node_;
   YAML::Node n = cnode[key];
-  if (!n.IsDefined() || n.IsNull()) return std::nullopt;
+  if (!n.IsDefined()) return std::nullopt;
+  if (n.IsNull()) {
+    // `key:` with nothing after it (or ~, null): for a value that is a mistake, not the
+    // default; a section may be empty (all its keys take their defaults).
+    if (value_needed) fail(key, kEmptyValue);
+    return std::nullopt;
+  }
   return n;
 }
 
 ConfigSection ConfigSection::section(const std::string& key) {
-  const auto found = lookup(key);
+  const auto found = lookup(key, false);
   if (!found) return ConfigSection(YAML::Node(YAML::NodeType::Map), file_, full_key(key), false);
   const YAML::Node& n = *found;
   if (!n.IsMap()) fail(key, "must be a mapping of keys, got " + render(n));
@@ -167,6 +304,7 @@ double ConfigSection::to_double(const YAML::Node& n, const std::string& key) con
       s == "-inf") {
     fail(key, "must be a finite number, got " + s);
   }
+  if (has_leading_zero(s)) fail(key, leading_zero_message(s));
   std::size_t pos = 0;
   try {
     v = std::stod(s, &pos);
@@ -175,6 +313,21 @@ double ConfigSection::to_double(const YAML::Node& n, const std::string& key) con
   }
   if (pos != s.size()) fail(key, "must be a number, got '" + s + "'");
   if (!std::isfinite(v)) fail(key, "must be a finite number, got '" + s + "'");
+  return v;
+}
+
+std::int64_t ConfigSection::to_integer(const YAML::Node& n, const std::string& key) const {
+  if (!n.IsScalar()) fail(key, "must be an integer, got " + render(n));
+  const std::string& s = n.Scalar();
+  if (has_leading_zero(s)) fail(key, leading_zero_message(s));
+  std::size_t pos = 0;
+  long long v = 0;
+  try {
+    v = std::stoll(s, &pos, 0);  // decimal, or 0x.. hexadecimal
+  } catch (const std::exception&) {
+    fail(key, "must be an integer, got '" + s + "'");
+  }
+  if (pos != s.size()) fail(key, "must be an integer, got '" + s + "'");
   return v;
 }
 
@@ -209,16 +362,7 @@ std::int64_t ConfigSection::integer(const std::string& key, std::int64_t default
   const auto found = lookup(key);
   if (!found) return default_value;
   const YAML::Node& n = *found;
-  if (!n.IsScalar()) fail(key, "must be an integer, got " + render(n));
-  const std::string& s = n.Scalar();
-  std::size_t pos = 0;
-  long long v = 0;
-  try {
-    v = std::stoll(s, &pos, 0);
-  } catch (const std::exception&) {
-    fail(key, "must be an integer, got '" + s + "'");
-  }
-  if (pos != s.size()) fail(key, "must be an integer, got '" + s + "'");
+  const std::int64_t v = to_integer(n, key);
   if (v < min || v > max) {
     fail(key, "must be in [" + std::to_string(min) + ", " + std::to_string(max) + "] (got " +
                   std::to_string(v) + ")");
@@ -288,15 +432,7 @@ std::vector<std::int64_t> ConfigSection::integers(const std::string& key,
   std::vector<std::int64_t> out;
   for (std::size_t i = 0; i < n.size(); ++i) {
     const std::string k = key + "[" + std::to_string(i) + "]";
-    if (!n[i].IsScalar()) fail(k, "must be an integer");
-    std::size_t pos = 0;
-    long long v = 0;
-    try {
-      v = std::stoll(n[i].Scalar(), &pos, 0);
-    } catch (const std::exception&) {
-      fail(k, "must be an integer, got '" + n[i].Scalar() + "'");
-    }
-    if (pos != n[i].Scalar().size()) fail(k, "must be an integer, got '" + n[i].Scalar() + "'");
+    const std::int64_t v = to_integer(n[i], k);
     if (v < min || v > max) {
       fail(k, "must be in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
     }
@@ -320,7 +456,7 @@ std::vector<std::string> ConfigSection::strings(const std::string& key,
 }
 
 std::vector<ConfigSection> ConfigSection::sections(const std::string& key) {
-  const auto found = lookup(key);
+  const auto found = lookup(key, false);
   std::vector<ConfigSection> out;
   if (!found) return out;
   const YAML::Node& n = *found;

@@ -6,6 +6,16 @@
 // not read, so a typo is an error rather than a silently ignored setting. All errors are
 // ConfigError, whose message names the file, the line and the key:
 //     robot.yaml:12: loop.rate_hz: must be > 0 (got -5)
+// Refused as well, for every file read here (agent configs, model, devices, pilot files and
+// scripts) and every --set override:
+//   - a key given twice in one mapping (at the second one's line);
+//   - a key with an empty value (`key:`, `key: ~`) where a value is read: leaving a key
+//     empty does not select its default (remove the key for that). An empty section is
+//     allowed: all its keys take their defaults;
+//   - a number with a leading zero (010: octal 8 in YAML 1.1, ten elsewhere); 0x.. hex
+//     integers are read as hex;
+//   - a file over kMaxConfigFileBytes (1 MiB), and a path that is not a regular file
+//     (/dev/zero, a FIFO, a directory: refused before anything is read).
 // Parsing happens at start-up only; nothing here is used inside a loop step.
 //
 // The parsers of the cores' configs live in config libraries beside their core
@@ -13,6 +23,7 @@
 // here, then returns validated(section, config), so the core's own validate() runs too.
 #include <yaml-cpp/yaml.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -25,6 +36,9 @@
 #include "satyrr/common/range.hpp"
 
 namespace satyrr::config {
+
+// Largest config file (and --set value) accepted, in bytes.
+inline constexpr std::size_t kMaxConfigFileBytes = std::size_t{1} << 20;
 
 class ConfigError : public std::runtime_error {
  public:
@@ -45,8 +59,8 @@ using Range = satyrr::Range;
 
 class ConfigSection {
  public:
-  // Loads a file; missing file, YAML syntax error, empty file or a non-mapping top level
-  // are ConfigErrors.
+  // Loads a file; missing file, not a regular file, over 1 MiB, YAML syntax error, empty
+  // file, a non-mapping top level or a duplicate key are ConfigErrors.
   static ConfigSection load_file(const std::string& path);
   static ConfigSection load_string(const std::string& text, const std::string& name);
   // As load_file, then applies command-line overrides "a.b.c=value" (value in YAML syntax,
@@ -54,8 +68,9 @@ class ConfigSection {
   // ConfigError naming it. Overridden keys are validated like any other.
   static ConfigSection load_file(const std::string& path, const std::vector<std::string>& overrides);
 
-  // Child mapping. An absent key gives an empty section (all defaults).
+  // Child mapping. An absent or empty key gives an empty section (all defaults).
   ConfigSection section(const std::string& key);
+  // The key is present (an empty value is a ConfigError, as when it is read).
   bool has(const std::string& key) const;
 
   double number(const std::string& key, double default_value, Range range = Range::any());
@@ -90,10 +105,13 @@ class ConfigSection {
 
  private:
   ConfigSection(YAML::Node node, std::string file, std::string path, bool present);
-  std::optional<YAML::Node> lookup(const std::string& key);
+  // Marks `key` as read. Absent: nullopt. Present but empty (`key:`, ~, null): a
+  // ConfigError when a value is needed, else nullopt.
+  std::optional<YAML::Node> lookup(const std::string& key, bool value_needed = true);
   std::string full_key(const std::string& key) const;
   int line_of(const std::string& key) const;
   double to_double(const YAML::Node& n, const std::string& key) const;
+  std::int64_t to_integer(const YAML::Node& n, const std::string& key) const;
   void check_range(const std::string& key, double v, const Range& range) const;
 
   YAML::Node node_;
