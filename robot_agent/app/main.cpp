@@ -1,32 +1,29 @@
 // robot_agent: SATYRR's robot-side process. Thin main: parse, build, run.
 #include <cstdio>
-#include <exception>
 
 #include "robot_agent.hpp"
+#include "satyrr/agent/guarded_main.hpp"
 #include "satyrr/agent/process.hpp"
 
 int main(int argc, char** argv) {
   using namespace satyrr;
   agent::block_shutdown_signals();
-  std::optional<int> early_exit;
-  const auto options = agent::parse_agent_options(
-      argc, argv, "robot_agent", "SATYRR robot agent: balance control and robot I/O over DDS",
-      "/etc/satyrr/robot.yaml", early_exit);
-  if (early_exit) return *early_exit;
+  return agent::guarded_main("robot_agent", [&]() -> int {
+    std::optional<int> early_exit;
+    const auto options = agent::parse_agent_options(
+        argc, argv, "robot_agent", "SATYRR robot agent: balance control and robot I/O over DDS",
+        "/etc/satyrr/robot.yaml", early_exit);
+    if (early_exit) return *early_exit;
 
-  robot::RobotAgentConfig cfg;
-  try {
-    cfg = robot::load_robot_agent_config(options.config_path, options.overrides);
-    if (options.domain_id) cfg.base.dds.domain_id = *options.domain_id;
-  } catch (const config::ConfigError& e) {
-    std::fprintf(stderr, "robot_agent: config error: %s\n", e.what());
-    return agent::kExitConfigError;
-  }
-  try {
+    robot::RobotAgentConfig cfg;
+    try {
+      cfg = robot::load_robot_agent_config(options.config_path, options.overrides);
+      if (options.domain_id) cfg.base.dds.domain_id = *options.domain_id;
+    } catch (const config::ConfigError& e) {
+      std::fprintf(stderr, "robot_agent: config error: %s\n", e.what());
+      return agent::kExitConfigError;
+    }
     robot::RobotAgent app(std::move(cfg), options);
     return app.run();
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "robot_agent: %s\n", e.what());
-    return agent::kExitRuntimeError;
-  }
+  });
 }

@@ -18,6 +18,8 @@ satyrr_agent_test(agents_exchange_commands_test 101 SOURCES agents_exchange_comm
                   LABELS loopback TIMEOUT 90)
 satyrr_agent_test(bad_config_is_rejected_test 102 SOURCES bad_config_is_rejected_test.cpp
                   LABELS loopback TIMEOUT 120)
+satyrr_agent_test(setup_failure_exits_1_test 104 SOURCES setup_failure_exits_1_test.cpp
+                  LABELS loopback TIMEOUT 240)
 satyrr_agent_test(link_monitor_measures_injected_loss_test 103 SOURCES link_monitor_measures_injected_loss_test.cpp
                   LABELS loopback TIMEOUT 90)
 satyrr_agent_test(safety_system_test 110 SOURCES safety_system_test.cpp LIBS satyrr::test_dds
