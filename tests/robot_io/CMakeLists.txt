@@ -6,7 +6,7 @@ satyrr_add_gtest(robot_io_codec_tests
   LABELS unit
   TIMEOUT 30)
 satyrr_add_gtest(robot_io_vn100_tests
-  SOURCES vn100_parser_test.cpp
+  SOURCES vn100_parser_test.cpp vn100_sample_check_test.cpp
   LIBS satyrr::robot_io
   LABELS unit
   TIMEOUT 60)

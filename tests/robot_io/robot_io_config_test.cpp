@@ -76,3 +76,28 @@ TEST(RobotIoConfig, when_backends_named_expect_each_device_gets_its_own) {
   EXPECT_THROW(parse("sim_packets", "real"), ConfigError) << "sim_packets is an IMU backend, not a motor one";
   EXPECT_THROW(parse("real", "sim_can"), ConfigError) << "sim_can is a motor backend, not an IMU one";
 }
+
+TEST(RobotIoConfig, when_imu_plausibility_bounds_given_expect_read_and_validated) {
+  const std::string channels = "motors: {channels: [{}, {}, {}, {}]}\n";
+  const auto c = parse_robot_io_config(ConfigSection::load_string(
+      channels + "imu: {max_angle_rad: 1.5, max_rate_radps: 20, max_accel_mps2: 80, frozen_time_after_samples: 2}\n",
+      "t.yaml"));
+  EXPECT_DOUBLE_EQ(c.imu.max_angle_rad, 1.5);
+  EXPECT_DOUBLE_EQ(c.imu.max_rate_radps, 20.0);
+  EXPECT_DOUBLE_EQ(c.imu.max_accel_mps2, 80.0);
+  EXPECT_EQ(c.imu.frozen_time_after_samples, 2);
+  const auto deployed = parse_robot_io_config(ConfigSection::load_file(SATYRR_ROBOT_IO_YAML));
+  EXPECT_DOUBLE_EQ(deployed.imu.max_angle_rad, 3.141592653589793);
+  EXPECT_EQ(deployed.imu.frozen_time_after_samples, 4);
+  for (const char* bad : {"max_angle_rad: 0", "max_angle_rad: 3.2", "max_rate_radps: -1", "max_accel_mps2: .nan",
+                          "frozen_time_after_samples: 0", "frozen_time_after_samples: 1.5"}) {
+    SCOPED_TRACE(bad);
+    try {
+      parse_robot_io_config(ConfigSection::load_string(channels + "imu: {" + bad + "}\n", "t.yaml"));
+      ADD_FAILURE() << "accepted";
+    } catch (const ConfigError& e) {
+      const std::string key = std::string(bad).substr(0, std::string(bad).find(':'));
+      EXPECT_EQ(e.key(), "imu." + key) << e.what();
+    }
+  }
+}

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -31,9 +32,10 @@ struct Pty {
   void write_bytes(const std::uint8_t* p, std::size_t n) const { ASSERT_EQ(::write(master, p, n), static_cast<ssize_t>(n)); }
 };
 
-std::vector<std::uint8_t> packet(float pitch_deg, float rate_y) {
+std::vector<std::uint8_t> packet(float pitch_deg, float rate_y, std::uint64_t time_startup_ns = 0) {
   Vn100Packet p;
   p.fields = kVn100TimeStartup | kVn100YawPitchRoll | kVn100AngularRate;
+  p.time_startup_ns = time_startup_ns;
   p.yaw_pitch_roll_deg = {0.0f, pitch_deg, 1.0f};
   p.angular_rate_radps = {0.0f, rate_y, 0.5f};
   std::vector<std::uint8_t> b(kVn100MaxPacketBytes);
@@ -129,4 +131,35 @@ TEST(Vn100SerialImu, when_writer_stalls_expect_degraded_then_fault_then_recovery
   EXPECT_NEAR(s.pitch_rad, -3.0 * std::numbers::pi / 180.0, 1e-6);
   EXPECT_EQ(imu.poll(210'000'000, s), DeviceStatus::kOk);
   EXPECT_EQ(imu.parser_stats().crc_failures, 0U);
+}
+
+TEST(Vn100SerialImu, when_sensor_sends_crc_valid_nan_packets_expect_no_sample_then_degraded_then_fault) {
+  Pty pty;
+  Vn100SerialImu imu(config(pty.slave));
+  ImuSample s;
+  const auto good = packet(2.0f, 0.1f, 5'000'000);
+  pty.write_bytes(good.data(), good.size());
+  ASSERT_TRUE(poll_until(imu, s, 1, 0));
+  // The sensor keeps talking, but every packet holds a NaN pitch: it is parsed (the CRC is
+  // good) and refused, so the sample ages exactly as if the sensor had gone quiet.
+  std::uint64_t t_ns = 5'000'000;
+  for (std::int64_t now : {10'000'000LL, 50'000'000LL, 200'000'000LL}) {
+    const auto nan = packet(std::numeric_limits<float>::quiet_NaN(), 0.1f, t_ns += 5'000'000);
+    pty.write_bytes(nan.data(), nan.size());
+    ::usleep(3000);
+    const DeviceStatus st = imu.poll(now, s);
+    EXPECT_EQ(st, now < 20'000'000 ? DeviceStatus::kOk : now < 100'000'000 ? DeviceStatus::kDegraded
+                                                                            : DeviceStatus::kFault)
+        << now;
+  }
+  EXPECT_EQ(s.sample_count, 1U);
+  EXPECT_TRUE(std::isfinite(s.pitch_rad));
+  EXPECT_EQ(imu.parser_stats().crc_failures, 0U);
+  EXPECT_EQ(imu.parser_stats().packets, 4U);
+  EXPECT_EQ(imu.sample_check_stats().non_finite, 3U);
+  // Good packets again: recovered.
+  const auto again = packet(2.0f, 0.1f, t_ns + 5'000'000);
+  pty.write_bytes(again.data(), again.size());
+  ASSERT_TRUE(poll_until(imu, s, 2, 210'000'000));
+  EXPECT_EQ(imu.poll(210'000'000, s), DeviceStatus::kOk);
 }

@@ -63,6 +63,10 @@ io:
     pitch_sign: 1            # robot pitch (forward lean positive) = sign * VN-100 pitch
     pitch_rate_axis: y
     pitch_rate_sign: 1
+    max_angle_rad: 3.141592653589793  # pi; a packet with |yaw|, |pitch| or |roll| beyond is refused (no sample)
+    max_rate_radps: 35.0      # per axis; the VN-100 gyro range is 2000 deg/s
+    max_accel_mps2: 160.0     # per axis; the VN-100 accelerometer range is 16 g
+    frozen_time_after_samples: 4  # this many packets in a row without TimeStartup advancing: refused
 # The virtual CAN bus and VN-100 byte stream of sim_can / sim_packets.
 sim_bus:
   latency_s: 0.0001          # one way, per frame

@@ -1,5 +1,6 @@
 #include "satyrr/robot_io/robot_io_config.hpp"
 
+#include <numbers>
 #include <stdexcept>
 
 #include "satyrr/robot_io/can_budget.hpp"
@@ -102,6 +103,11 @@ RobotIoConfig parse_robot_io_config(ConfigSection s) {
   const std::string axis = imu.choice("pitch_rate_axis", "y", {"x", "y", "z"});
   c.imu.pitch_rate_axis = axis == "x" ? 0 : axis == "y" ? 1 : 2;
   c.imu.pitch_rate_sign = sign(imu, "pitch_rate_sign");
+  c.imu.max_angle_rad = imu.number("max_angle_rad", c.imu.max_angle_rad, Range{0.0, std::numbers::pi, false, true});
+  c.imu.max_rate_radps = imu.number("max_rate_radps", c.imu.max_rate_radps, Range{0.0, 100.0, false, true});
+  c.imu.max_accel_mps2 = imu.number("max_accel_mps2", c.imu.max_accel_mps2, Range{0.0, 1000.0, false, true});
+  c.imu.frozen_time_after_samples =
+      static_cast<int>(imu.integer("frozen_time_after_samples", c.imu.frozen_time_after_samples, 1, 1000));
   imu.finish();
   s.finish();
   return c;

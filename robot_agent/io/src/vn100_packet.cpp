@@ -45,6 +45,7 @@ std::size_t encode_vn100_packet(const Vn100Packet& packet, std::uint8_t* out, st
     if (bit == 0) put_le(p, &packet.time_startup_ns, 8);
     if (bit == 3) put_le(p, packet.yaw_pitch_roll_deg.data(), 12);
     if (bit == 5) put_le(p, packet.angular_rate_radps.data(), 12);
+    if (bit == 8) put_le(p, packet.accel_mps2.data(), 12);
     p += size;
   }
   const std::uint16_t crc = crc16_xmodem(out + 1, 3 + payload);

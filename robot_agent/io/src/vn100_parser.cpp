@@ -14,6 +14,7 @@ bool decode_vn100_payload(std::uint16_t mask, const std::uint8_t* payload, std::
     if (bit == 0) std::memcpy(&out.time_startup_ns, p, 8);
     if (bit == 3) std::memcpy(out.yaw_pitch_roll_deg.data(), p, 12);
     if (bit == 5) std::memcpy(out.angular_rate_radps.data(), p, 12);
+    if (bit == 8) std::memcpy(out.accel_mps2.data(), p, 12);
     p += vn100_common_field_size(bit);
   }
   return true;

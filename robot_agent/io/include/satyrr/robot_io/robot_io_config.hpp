@@ -29,6 +29,12 @@ struct ImuConfig {
   double pitch_sign = 1.0;        // mounting: robot pitch = sign * VN pitch
   int pitch_rate_axis = 1;        // 0 x, 1 y, 2 z of the sensor angular rate
   double pitch_rate_sign = 1.0;
+  // Plausibility of each packet (vn100_sample_check.hpp): physical bounds, and how many
+  // packets in a row may carry a TimeStartup that did not advance before they are refused.
+  double max_angle_rad = 3.14159265358979323846;  // |yaw|, |pitch|, |roll|
+  double max_rate_radps = 35.0;                    // per axis; the VN-100 gyro range is 2000 deg/s
+  double max_accel_mps2 = 160.0;                   // per axis; the VN-100 accelerometer range is 16 g
+  int frozen_time_after_samples = 4;               // 20 ms at 200 Hz, as stale_after_s
 };
 
 struct RobotIoConfig {

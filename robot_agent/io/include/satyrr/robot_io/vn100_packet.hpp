@@ -6,7 +6,8 @@
 //   bit3 YawPitchRoll 3xf32 deg (12)  bit4 Quaternion (16)  bit5 AngularRate 3xf32 rad/s (12)
 //   bit6 Position (24) bit7 Velocity (12) bit8 Accel (12) bit9 Imu (24) bit10 MagPres (20)
 //   bit11 DeltaTheta (28) bit12 InsStatus (2) bit13 SyncInCnt (4) bit14 TimeGpsPps (8)
-// Angular rate is in the sensor frame (x forward, y right, z down); YPR is 3-2-1 Euler.
+// Angular rate and Accel are in the sensor frame (x forward, y right, z down); YPR is 3-2-1
+// Euler.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -18,6 +19,7 @@ inline constexpr std::uint8_t kVn100GroupCommon = 0x01;
 inline constexpr std::uint16_t kVn100TimeStartup = 1U << 0;
 inline constexpr std::uint16_t kVn100YawPitchRoll = 1U << 3;
 inline constexpr std::uint16_t kVn100AngularRate = 1U << 5;
+inline constexpr std::uint16_t kVn100Accel = 1U << 8;
 inline constexpr std::size_t kVn100MaxPacketBytes = 256;
 
 struct Vn100Packet {
@@ -25,6 +27,7 @@ struct Vn100Packet {
   std::uint64_t time_startup_ns = 0;      // sensor clock since power-up
   std::array<float, 3> yaw_pitch_roll_deg{};
   std::array<float, 3> angular_rate_radps{};  // sensor x, y, z
+  std::array<float, 3> accel_mps2{};          // sensor x, y, z (compensated acceleration)
 };
 
 // Payload bytes of one Common-group field (bit 0..14); 0 for an unknown bit.
@@ -33,7 +36,7 @@ std::size_t vn100_common_field_size(int bit);
 std::size_t vn100_common_payload_size(std::uint16_t mask);
 
 // Writes a complete packet (sync .. CRC) carrying `packet.fields`; fields other than
-// TimeStartup, YawPitchRoll and AngularRate are written as zeros. Returns the byte count,
+// TimeStartup, YawPitchRoll, AngularRate and Accel are written as zeros. Returns the byte count,
 // 0 if `capacity` is too small or the mask is invalid.
 std::size_t encode_vn100_packet(const Vn100Packet& packet, std::uint8_t* out, std::size_t capacity);
 

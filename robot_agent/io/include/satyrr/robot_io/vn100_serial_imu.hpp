@@ -4,7 +4,8 @@
 // (vn100_imu_sample.hpp: the mapping the simulated packet IMU shares).
 // The sample is stamped with the poll time of the read that completed it; poll() returns
 // kDegraded when the newest sample is older than stale_after_s, kFault after fault_after_s
-// (or before any sample).
+// (or before any sample). Packets the sample check refuses (NaN, out of range, frozen
+// TimeStartup) are no sample: a sensor sending only those degrades and faults the same way.
 #include <array>
 
 #include "satyrr/robot/imu.hpp"
@@ -20,11 +21,13 @@ class Vn100SerialImu final : public robot::Imu {
   explicit Vn100SerialImu(const ImuConfig& config);  // opens config.port at config.baud
   robot::DeviceStatus poll(std::int64_t now_mono_ns, robot::ImuSample& latest) noexcept override;
   const Vn100ParserStats& parser_stats() const { return parser_.stats(); }
+  const Vn100SampleCheckStats& sample_check_stats() const { return check_.stats(); }
 
  private:
   ImuConfig config_;
   SerialPort port_;
   Vn100Parser parser_;
+  Vn100SampleCheck check_;
   std::array<std::uint8_t, 512> buffer_{};
 };
 

@@ -6,8 +6,9 @@
 // pitch_rate_sign * pitch rate, z = yaw rate), encoded by encode_vn100_packet, optionally
 // preceded by garbage, corrupted (one bit flipped after the header) and split into random
 // chunks, and fed through Vn100Parser. The parsed packets reach `latest` through
-// accept_vn100_packet, the code Vn100SerialImu uses, stamped with the poll time as the
-// serial backend stamps them; status by imu_status. poll() does not allocate or throw.
+// accept_vn100_packet, the code Vn100SerialImu uses (with its sample check: a source sample
+// holding NaN or a frozen stamp becomes a packet the check refuses), stamped with the poll
+// time as the serial backend stamps them; status by imu_status. poll() does not allocate or throw.
 #include <array>
 #include <cstdint>
 #include <random>
@@ -15,6 +16,7 @@
 #include "satyrr/robot/imu.hpp"
 #include "satyrr/robot_io/robot_io_config.hpp"
 #include "satyrr/robot_io/vn100_parser.hpp"
+#include "satyrr/robot_io/vn100_sample_check.hpp"
 #include "satyrr/robot_sim_io/sim_bus_config.hpp"
 
 namespace satyrr::robot_sim_io {
@@ -39,6 +41,7 @@ class SimVn100Imu final : public robot::Imu {
   robot::DeviceStatus poll(std::int64_t now_mono_ns, robot::ImuSample& latest) noexcept override;
 
   const robot_io::Vn100ParserStats& parser_stats() const { return parser_.stats(); }
+  const robot_io::Vn100SampleCheckStats& sample_check_stats() const { return check_.stats(); }
   const SimImuStreamStats& stream_stats() const { return stats_; }
 
  private:
@@ -51,6 +54,7 @@ class SimVn100Imu final : public robot::Imu {
   std::mt19937_64 rng_;
   std::uniform_real_distribution<double> uniform_{0.0, 1.0};
   robot_io::Vn100Parser parser_;
+  robot_io::Vn100SampleCheck check_;
   robot::ImuSample source_sample_{};
   std::uint64_t last_source_count_ = 0;
   std::array<std::uint8_t, robot_io::kVn100MaxPacketBytes + 64> bytes_{};
