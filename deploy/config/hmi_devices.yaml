@@ -44,6 +44,7 @@ backends:
     remote_host: 127.0.0.1
     remote_port: 47100
     local_port: 47101
+    stream_epoch_silence_s: 0.5  # a restarted sequence (controller reboot) is believed after this silence
   sim:
     script: ""                   # pilot script YAML; empty = stand still
   joystick_device: /dev/input/js0

@@ -62,6 +62,7 @@ void HmiAgent::print_summary() const {
     out << YAML::Key << "hmi_device" << YAML::Value << YAML::Flow << YAML::BeginMap;
     out << YAML::Key << "received" << YAML::Value << c.received << YAML::Key << "lost" << YAML::Value << c.lost;
     out << YAML::Key << "late" << YAML::Value << c.late << YAML::Key << "corrupted" << YAML::Value << c.corrupted;
+    out << YAML::Key << "rejected" << YAML::Value << c.rejected << YAML::Key << "epochs" << YAML::Value << c.epochs;
     out << YAML::Key << "sent" << YAML::Value << c.sent << YAML::EndMap;
   }
   out << YAML::Key << "link" << YAML::Value;

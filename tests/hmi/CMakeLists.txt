@@ -23,7 +23,7 @@ satyrr_add_gtest(hmi_pipeline_sim_tests
   TIMEOUT 60)
 target_compile_definitions(hmi_pipeline_sim_tests PRIVATE SATYRR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 satyrr_add_gtest(hmi_io_unit_tests
-  SOURCES iocontroller_protocol_test.cpp joystick_test.cpp
+  SOURCES iocontroller_protocol_test.cpp joystick_test.cpp io_sequence_check_test.cpp
   LIBS satyrr::hmi_io
   LABELS unit
   TIMEOUT 30)

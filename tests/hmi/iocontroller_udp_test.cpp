@@ -2,7 +2,10 @@
 // 127.0.0.1, with one lost, one late and one corrupted sensor datagram injected.
 #include <gtest/gtest.h>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
 #include <signal.h>
+#include <sys/socket.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <time.h>
@@ -97,4 +100,82 @@ TEST(IoControllerUdp, client_and_simulator_exchange_frames_and_count_lost_late_c
   EXPECT_GT(stale_after_end, 50) << "once the controller stops, the client reports stale";
   const std::string summary = sim.rest();
   EXPECT_NE(summary.find("last_force 12.000 -7.500"), std::string::npos) << summary;
+}
+
+namespace {
+// A stand-in controller: a UDP socket on 127.0.0.1 that sends handcrafted sensor datagrams
+// to the client.
+struct FakeController {
+  int fd = -1;
+  std::uint16_t port = 0;
+  FakeController() {
+    fd = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
+    socklen_t len = sizeof a;
+    ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
+    port = ntohs(a.sin_port);
+  }
+  ~FakeController() { ::close(fd); }
+  void send(std::uint16_t to_port, std::uint32_t seq, float length_m) const {
+    SensorFrame f;
+    f.status = kStatusCellsOk | kStatusActuatorsOk;
+    f.seq = seq;
+    f.actuator_length_m = {length_m, length_m};
+    std::array<std::uint8_t, kSensorFrameSize> b;
+    encode_sensor(f, b);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    a.sin_port = htons(to_port);
+    ::sendto(fd, b.data(), b.size(), 0, reinterpret_cast<sockaddr*>(&a), sizeof a);
+  }
+};
+}  // namespace
+
+TEST(IoControllerUdp, client_follows_a_wrapping_stream_rejects_garbage_and_accepts_a_reboot_after_the_silence) {
+  FakeController ctl;
+  IoControllerConfig cfg;
+  cfg.remote_port = ctl.port;
+  cfg.local_port = 0;
+  cfg.max_age_s = 0.02;
+  cfg.stream_epoch_silence_s = 0.2;
+  IoControllerClient client(cfg);
+  satyrr::hmi::HmiRawSample s;
+  std::int64_t t = 1'000'000'000;
+  auto read_after = [&](std::uint32_t seq, float len, std::int64_t dt_ns) {
+    ctl.send(client.local_port(), seq, len);
+    ::usleep(2000);
+    t += dt_ns;
+    return client.read(s, t);
+  };
+  // Up to and across the wrap.
+  for (std::uint32_t seq = 0xFFFFFFFDu; seq != 2u; ++seq) {
+    ASSERT_EQ(read_after(seq, 0.5f, 1'000'000), DeviceStatus::kOk) << seq;
+  }
+  EXPECT_FLOAT_EQ(static_cast<float>(s.actuator_length_m[0]), 0.5f);
+  // One garbage 0xFFFFFFFF (far behind 1): not used, counted late (in the window).
+  EXPECT_EQ(read_after(0xFFFFFFFFu, 9.0f, 1'000'000), DeviceStatus::kNoData);
+  EXPECT_EQ(read_after(2u, 0.6f, 1'000'000), DeviceStatus::kOk);
+  EXPECT_FLOAT_EQ(static_cast<float>(s.actuator_length_m[0]), 0.6f);
+  // Reboot without silence: counted as rejected, the sample goes stale.
+  EXPECT_EQ(read_after(100'000u, 0.0f, 1'000'000), DeviceStatus::kNoData);
+  EXPECT_EQ(read_after(3u, 0.6f, 1'000'000), DeviceStatus::kOk);
+  EXPECT_EQ(read_after(0x80000000u, 0.0f, 30'000'000), DeviceStatus::kStale);
+  EXPECT_FALSE(s.valid);
+  auto c = client.counters();
+  EXPECT_EQ(c.rejected, 2u);
+  EXPECT_EQ(c.late, 1u);
+  EXPECT_EQ(c.epochs, 0u);
+  EXPECT_EQ(c.lost, 0u);
+  // Reboot after the silence (0.2 s since the last datagram used): a new epoch from seq 1.
+  EXPECT_EQ(read_after(1u, 0.7f, 300'000'000), DeviceStatus::kOk);
+  EXPECT_FLOAT_EQ(static_cast<float>(s.actuator_length_m[0]), 0.7f);
+  EXPECT_EQ(read_after(2u, 0.8f, 1'000'000), DeviceStatus::kOk);
+  c = client.counters();
+  EXPECT_EQ(c.epochs, 1u);
+  EXPECT_EQ(c.rejected, 2u);
+  EXPECT_EQ(c.received, 12u);
 }

@@ -26,6 +26,12 @@ HmiSetup load_hmi_setup(const std::string& devices_path, const std::string& pilo
   s.iocontroller.remote_port = static_cast<std::uint16_t>(io.integer("remote_port", 47100, 1, 65535));
   s.iocontroller.local_port = static_cast<std::uint16_t>(io.integer("local_port", 47101, 0, 65535));
   s.iocontroller.max_age_s = s.core.max_sample_age_s;
+  s.iocontroller.stream_epoch_silence_s =
+      io.number("stream_epoch_silence_s", s.iocontroller.stream_epoch_silence_s, Range::closed(0.01, 60.0));
+  if (!(s.iocontroller.stream_epoch_silence_s > s.iocontroller.max_age_s)) {
+    io.fail("stream_epoch_silence_s", "must exceed max_sample_age_s (" + std::to_string(s.iocontroller.max_age_s) +
+                                          " s): a restarted sequence is believed only after the stream went stale");
+  }
   io.finish();
   auto sim = b.section("sim");
   s.sim_script = sim.string("script", "");

@@ -5,13 +5,27 @@
 #include <sys/socket.h>
 
 #include <cerrno>
+#include <cmath>
+#include <stdexcept>
+#include <string>
 #include <system_error>
 
 #include "satyrr/common/clock.hpp"
 
 namespace satyrr::hmi_io {
 
-IoControllerClient::IoControllerClient(const IoControllerConfig& c) : config_(c) {
+void IoControllerConfig::validate() const {
+  if (!(max_age_s > 0.0) || !std::isfinite(max_age_s)) {
+    throw std::invalid_argument("iocontroller: max_age_s must be > 0");
+  }
+  if (!(stream_epoch_silence_s > max_age_s) || !std::isfinite(stream_epoch_silence_s)) {
+    throw std::invalid_argument("iocontroller: stream_epoch_silence_s must exceed max_age_s (" +
+                                std::to_string(max_age_s) + " s)");
+  }
+}
+
+IoControllerClient::IoControllerClient(const IoControllerConfig& c)
+    : config_((c.validate(), c)), seq_(c.stream_epoch_silence_s) {
   fd_.reset(::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0));
   if (!fd_.valid()) throw std::system_error(errno, std::generic_category(), "iocontroller: socket");
   sockaddr_in local{};
@@ -52,27 +66,17 @@ DeviceStatus IoControllerClient::read(satyrr::hmi::HmiRawSample& sample, std::in
       continue;
     }
     ++counters_.received;
-    if (have_last_ && f.seq <= last_.seq) {
-      const std::uint32_t back = last_.seq - f.seq;
-      ++counters_.late;
-      if (back < 64 && !(window_ & (1ull << back))) {
-        window_ |= 1ull << back;
-        if (counters_.lost > 0) --counters_.lost;  // the gap it left is filled
-      }
-      continue;
-    }
-    if (have_last_) {
-      const std::uint32_t gap = f.seq - last_.seq;
-      counters_.lost += gap - 1;
-      window_ = gap < 64 ? (window_ << gap) | 1ull : 1ull;
-    } else {
-      window_ = 1;
-    }
+    const IoSeqVerdict v = seq_.on_seq(f.seq, now_mono_ns);
+    if (v == IoSeqVerdict::kLate || v == IoSeqVerdict::kRejected) continue;
     last_ = f;
     have_last_ = true;
     fresh = true;
     last_rx_mono_ns_ = now_mono_ns;
   }
+  counters_.lost = seq_.lost();
+  counters_.late = seq_.late();
+  counters_.rejected = seq_.rejected();
+  counters_.epochs = seq_.epochs();
   if (!fresh) {
     if (!have_last_ || static_cast<double>(now_mono_ns - last_rx_mono_ns_) * 1e-9 > config_.max_age_s) {
       sample.valid = false;

@@ -20,6 +20,9 @@ enum class DeviceStatus {
 
 struct DeviceCounters {
   std::uint64_t received = 0, lost = 0, late = 0, corrupted = 0, sent = 0, send_errors = 0;
+  // Sequence numbers neither new nor late (a rebooted sender before its silence, garbage),
+  // and new stream epochs accepted after a silence (IOCONTROLLER_PROTOCOL.md).
+  std::uint64_t rejected = 0, epochs = 0;
 };
 
 class HmiDevice {
