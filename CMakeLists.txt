@@ -18,6 +18,7 @@ find_package(Threads REQUIRED)
 
 include(cmake/SatyrrWarnings.cmake)
 include(cmake/SatyrrTesting.cmake)
+include(cmake/SatyrrWireFlavour.cmake)
 
 enable_testing()
 

@@ -1,28 +1,20 @@
 # IDL types are generated at build time with fastddsgen into the build tree; nothing
-# generated is committed. One fastddsgen run handles all files, so an included file
-# (Common.idl) is never written by two commands at once.
-find_program(FASTDDSGEN fastddsgen REQUIRED)
-
+# generated is committed (cmake/SatyrrWireFlavour.cmake).
+#
+# The versioned types (module satyrr::msg::v<SATYRR_WIRE_MAJOR>): one library per wire
+# flavour, satyrr_idl (satyrr::idl) for this build's major and satyrr_idl_wire_v<N> for the
+# test flavour, each with its satyrr_msgs/wire.hpp.
 set(idl_names Common TeleopCommand RobotState LinkStats ForceFeedback OperatorControl HmiState)
-set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/gen/satyrr_msgs)
-set(idl_files)
-set(gen_sources)
-foreach(stem IN LISTS idl_names)
-  list(APPEND idl_files ${CMAKE_CURRENT_SOURCE_DIR}/${stem}.idl)
-  list(APPEND gen_sources ${gen_dir}/${stem}.h ${gen_dir}/${stem}.cxx
-                          ${gen_dir}/${stem}PubSubTypes.h ${gen_dir}/${stem}PubSubTypes.cxx)
+foreach(major IN LISTS SATYRR_WIRE_MAJORS)
+  satyrr_wire_suffix(${major} sfx)
+  satyrr_add_wire_idl(MAJOR ${major} TARGET satyrr_idl${sfx} SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}
+                      STEMS ${idl_names})
 endforeach()
-
-add_custom_command(
-  OUTPUT ${gen_sources}
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${gen_dir}
-  COMMAND ${FASTDDSGEN} -replace -I ${CMAKE_CURRENT_SOURCE_DIR} -d ${gen_dir} ${idl_files}
-  DEPENDS ${idl_files}
-  COMMENT "fastddsgen: generating DDS types"
-  VERBATIM)
-
-add_library(satyrr_idl STATIC ${gen_sources})
-target_include_directories(satyrr_idl SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/gen)
-target_link_libraries(satyrr_idl PUBLIC fastrtps fastcdr)
-set_target_properties(satyrr_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(satyrr::idl ALIAS satyrr_idl)
+
+# The hello topic's type (module satyrr::hello): never versioned and never changed, so
+# agents of every major read each other's hello (satyrr/hello/...).
+satyrr_fastddsgen(TARGET satyrr_hello_idl GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/hello/gen/satyrr_hello
+                  INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR} FILES ${CMAKE_CURRENT_SOURCE_DIR}/Hello.idl STEMS Hello)
+target_include_directories(satyrr_hello_idl SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/hello/gen)
+add_library(satyrr::hello_idl ALIAS satyrr_hello_idl)

@@ -20,7 +20,13 @@ target_link_libraries(satyrr_robot_app PUBLIC satyrr::agent satyrr::robot_loop s
                       satyrr::robot_sim satyrr::robot_io satyrr::robot_sim_io satyrr::robot_devices
                       PRIVATE satyrr::robot_control_config satyrr::robot_safety_config satyrr::robot_sim_config
                               satyrr::robot_sim_io_config satyrr::warnings)
-add_library(satyrr_robot_dds_edge STATIC app/robot_dds_edge.cpp)
-target_link_libraries(satyrr_robot_dds_edge PUBLIC satyrr_robot_app satyrr::dds satyrr::idl PRIVATE satyrr::warnings)
-add_executable(robot_agent app/main.cpp app/robot_agent.cpp app/robot_report.cpp)
-target_link_libraries(robot_agent PRIVATE satyrr_robot_dds_edge satyrr::warnings)
+# The edge and the executable see the IDL: once per wire flavour (cmake/SatyrrWireFlavour.cmake;
+# robot_agent speaks SATYRR_WIRE_MAJOR, robot_agent_wire_v<N> the test flavour's major).
+foreach(major IN LISTS SATYRR_WIRE_MAJORS)
+  satyrr_wire_suffix(${major} sfx)
+  add_library(satyrr_robot_dds_edge${sfx} STATIC app/robot_dds_edge.cpp)
+  target_link_libraries(satyrr_robot_dds_edge${sfx} PUBLIC satyrr_robot_app satyrr::dds satyrr_agent_wire${sfx}
+                        satyrr_idl${sfx} PRIVATE satyrr::warnings)
+  add_executable(robot_agent${sfx} app/main.cpp app/robot_agent.cpp app/robot_report.cpp)
+  target_link_libraries(robot_agent${sfx} PRIVATE satyrr_robot_dds_edge${sfx} satyrr::warnings)
+endforeach()

@@ -5,6 +5,7 @@
 //   dds_pingpong_bench [duration_s=10]          (runs both agents and a pong process itself)
 //   dds_pingpong_bench --pong DOMAIN            (the echo side, started by the bench)
 #include <satyrr_msgs/TeleopCommandPubSubTypes.h>
+#include <satyrr_msgs/wire.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include <atomic>
@@ -25,7 +26,7 @@
 namespace {
 
 namespace fdds = eprosima::fastdds::dds;
-namespace msg = satyrr::msg;
+namespace msg = satyrr::wire;
 
 struct Endpoints {
   std::unique_ptr<satyrr::dds::Participant> p;

@@ -7,6 +7,7 @@
 //   wire_codec_bench [calls]
 #include <satyrr_msgs/RobotStatePubSubTypes.h>
 #include <satyrr_msgs/TeleopCommandPubSubTypes.h>
+#include <satyrr_msgs/wire.hpp>
 
 #include <algorithm>
 #include <cstdint>
@@ -23,10 +24,12 @@
 
 #include "RobotState.h"
 #include "TeleopCommand.h"
+#include "satyrr_cyclone_wire.hpp"
 
 namespace {
 
-namespace msg = satyrr::msg;
+namespace msg = satyrr::wire;
+namespace cy = satyrr::cyclone;
 using eprosima::fastrtps::rtps::SerializedPayload_t;
 
 constexpr std::uint32_t kXcdr1 = 1;            // CycloneDDS's CDR_ENC_VERSION_1
@@ -117,9 +120,9 @@ int main(int argc, char** argv) {
   const Figures clock = time_calls(n, [] {});
   std::printf("wire_codec_bench: %zu calls each; times include one clock read, itself p50 %lld ns p99 %lld ns\n", n,
               static_cast<long long>(clock.p50_ns), static_cast<long long>(clock.p99_ns));
-  bench<msg::TeleopCommandPubSubType, msg::TeleopCommand, satyrr_msg_TeleopCommand>(
-      "TeleopCommand", satyrr::interop::sample_command(), satyrr_msg_TeleopCommand_desc, n);
-  bench<msg::RobotStatePubSubType, msg::RobotState, satyrr_msg_RobotState>("RobotState", satyrr::interop::sample_state(),
-                                                                          satyrr_msg_RobotState_desc, n);
+  bench<msg::TeleopCommandPubSubType, msg::TeleopCommand, cy::TeleopCommand>(
+      "TeleopCommand", satyrr::interop::sample_command(), cy::TeleopCommand_desc, n);
+  bench<msg::RobotStatePubSubType, msg::RobotState, cy::RobotState>("RobotState", satyrr::interop::sample_state(),
+                                                                          cy::RobotState_desc, n);
   return 0;
 }

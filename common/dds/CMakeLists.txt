@@ -1,5 +1,6 @@
-# satyrr::dds — Fast DDS participant from XML profiles, YAML overrides, arrival listeners.
+# satyrr::dds — Fast DDS participant from XML profiles, YAML overrides, arrival listeners,
+# per-topic counts of undecodable samples. Generic over the generated types: no IDL here.
 add_library(satyrr_dds STATIC src/dds_config.cpp src/participant.cpp)
 target_include_directories(satyrr_dds PUBLIC include)
-target_link_libraries(satyrr_dds PUBLIC satyrr::common satyrr::config satyrr::idl fastrtps PRIVATE satyrr::warnings)
+target_link_libraries(satyrr_dds PUBLIC satyrr::common satyrr::config fastrtps fastcdr PRIVATE satyrr::warnings)
 add_library(satyrr::dds ALIAS satyrr_dds)

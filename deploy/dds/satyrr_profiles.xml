@@ -267,5 +267,28 @@
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_reader>
+    <!-- satyrr/hello (idl/Hello.idl, never versioned): each agent's protocol and software
+         version. Reliable and transient-local, keep-last 1 per instance (one instance per
+         agent session), so a peer that starts later still reads every agent's hello. -->
+    <data_writer profile_name="hello_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>100000000</nanosec></max_blocking_time></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+    </data_writer>
+    <data_reader profile_name="hello_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+    </data_reader>
   </profiles>
 </dds>

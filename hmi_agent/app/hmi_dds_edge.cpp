@@ -3,7 +3,7 @@
 #include "satyrr/agent/link_publishing.hpp"
 
 namespace satyrr::hmi {
-namespace msg = satyrr::msg;
+namespace msg = satyrr::wire;
 
 namespace {
 
@@ -92,6 +92,8 @@ HmiDdsEdge::HmiDdsEdge(const dds::DdsConfig& dds, const link::LinkMonitorConfig&
     : session_id_(id.session_id), link_(link, link::LinkSide::kHmi, id.session_id) {
   dds_ = std::make_unique<dds::Participant>(dds, "satyrr_hmi_agent", 1);
   auto& p = *dds_;
+  hello_ = std::make_unique<agent::HelloExchange>(p, peers::kRoleHmi, peers::kRoleRobot, id.session_id,
+                                                  id.start_realtime_ns);
   command_writer_ = p.writer(p.topic<msg::TeleopCommandPubSubType>("satyrr/teleop_command"), "command_writer");
   link_writer_ = p.writer(p.topic<msg::LinkStatsPubSubType>("satyrr/link_stats"), "link_stats_writer");
   operator_writer_ =
@@ -199,7 +201,12 @@ HmiRxCounters HmiDdsEdge::counters() const noexcept {
   return c;
 }
 
+agent::TopicCounts HmiDdsEdge::deserialise_failures() const {
+  return dds_ ? dds_->deserialise_failures() : final_failures_;
+}
+
 void HmiDdsEdge::close() {
+  if (dds_) final_failures_ = dds_->deserialise_failures();
   dds_.reset();
   link_.refresh_summaries();
 }

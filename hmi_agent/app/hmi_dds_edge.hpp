@@ -4,19 +4,24 @@
 // arrival on the DDS listener threads (link monitor arrival side, the robot's echo of our
 // commands, the counters below) and handed to the loop through LatestSlots.
 //   loop thread:   read_inputs -> HmiLoop::step -> publish_command (+ publish_hmi_state)
-//   status thread: publish_operator_control, publish_link_stats, counters, link
+//   status thread: publish_operator_control, publish_link_stats, counters, link, peers,
+//                  deserialise_failures
+//   hello topic (agent::HelloExchange): the HMI announces itself and reads the peers'.
 #include <satyrr_msgs/ForceFeedbackPubSubTypes.h>
 #include <satyrr_msgs/HmiStatePubSubTypes.h>
 #include <satyrr_msgs/LinkStatsPubSubTypes.h>
 #include <satyrr_msgs/OperatorControlPubSubTypes.h>
 #include <satyrr_msgs/RobotStatePubSubTypes.h>
 #include <satyrr_msgs/TeleopCommandPubSubTypes.h>
+#include <satyrr_msgs/wire.hpp>
 
 #include <atomic>
 #include <cstdint>
 #include <memory>
 
 #include "satyrr/agent/agent_identity.hpp"
+#include "satyrr/agent/hello_exchange.hpp"
+#include "satyrr/agent/wire_report.hpp"
 #include "satyrr/common/latest_slot.hpp"
 #include "satyrr/dds/participant.hpp"
 #include "satyrr/dds/reader_endpoint.hpp"
@@ -59,23 +64,28 @@ class HmiDdsEdge {
   void publish_link_stats();
   HmiRxCounters counters() const noexcept;
   const link::LinkMonitor& link() const noexcept { return link_; }
+  peers::PeerTable peers() const { return hello_->peers(); }
+  // Undecodable samples per read topic (the counts at close() once closed).
+  agent::TopicCounts deserialise_failures() const;
   // Ends DDS (no listener callbacks after this) and makes the link monitor's summaries exact.
   void close();
 
  private:
-  void on_robot_state(const dds::Received<satyrr::msg::RobotState>& r);
-  void on_force_feedback(const dds::Received<satyrr::msg::ForceFeedback>& r);
+  void on_robot_state(const dds::Received<satyrr::wire::RobotState>& r);
+  void on_force_feedback(const dds::Received<satyrr::wire::ForceFeedback>& r);
 
   std::uint64_t session_id_;
   link::LinkMonitor link_;
   std::unique_ptr<dds::Participant> dds_;
+  std::unique_ptr<agent::HelloExchange> hello_;  // its listener outlives the participant
+  agent::TopicCounts final_failures_;
   eprosima::fastdds::dds::DataWriter* command_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* link_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* operator_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* hmi_state_writer_ = nullptr;
-  std::unique_ptr<dds::ReaderEndpoint<satyrr::msg::RobotStatePubSubType>> state_reader_;
-  std::unique_ptr<dds::ReaderEndpoint<satyrr::msg::LinkStatsPubSubType>> link_reader_;
-  std::unique_ptr<dds::ReaderEndpoint<satyrr::msg::ForceFeedbackPubSubType>> ff_reader_;
+  std::unique_ptr<dds::ReaderEndpoint<satyrr::wire::RobotStatePubSubType>> state_reader_;
+  std::unique_ptr<dds::ReaderEndpoint<satyrr::wire::LinkStatsPubSubType>> link_reader_;
+  std::unique_ptr<dds::ReaderEndpoint<satyrr::wire::ForceFeedbackPubSubType>> ff_reader_;
 
   // Listener threads -> loop.
   LatestSlot<RobotStateSample> state_slot_;
@@ -85,14 +95,14 @@ class HmiDdsEdge {
   LatestSlot<HmiRxCounters> rx_slot_;
 
   // Loop thread.
-  satyrr::msg::TeleopCommand command_msg_;
-  satyrr::msg::HmiState hmi_state_msg_;
+  satyrr::wire::TeleopCommand command_msg_;
+  satyrr::wire::HmiState hmi_state_msg_;
   std::atomic<std::uint32_t> command_seq_{0};
   std::uint32_t hmi_state_seq_ = 0;
   // Status thread.
-  satyrr::msg::LinkStats link_msg_;
+  satyrr::wire::LinkStats link_msg_;
   std::uint32_t link_seq_ = 0;
-  satyrr::msg::OperatorControl operator_msg_;
+  satyrr::wire::OperatorControl operator_msg_;
   std::uint32_t operator_seq_ = 0;
 };
 

@@ -7,6 +7,7 @@
 
 #include "hmi_agent.hpp"
 #include "satyrr/agent/link_publishing.hpp"
+#include "satyrr/agent/wire_report.hpp"
 #include "satyrr/link/link_format.hpp"
 #include "satyrr/msg_names/msg_names.hpp"
 
@@ -27,6 +28,8 @@ std::string HmiAgent::status_line() const {
   os << "  cmd v " << last_velocity_cmd_.load() << " m/s  sent " << edge_->commands_sent() << "  robot rx "
      << edge_->counters().robot_received_unique << "  overruns " << loop_->overruns() << "  | "
      << link::format_status(edge_->link().snapshot());
+  const std::string wire = agent::format_wire_status(edge_->peers(), edge_->deserialise_failures(), false);
+  if (!wire.empty()) os << "  | " << wire;
   return os.str();
 }
 
@@ -66,6 +69,7 @@ void HmiAgent::print_summary() const {
   }
   out << YAML::Key << "link" << YAML::Value;
   agent::emit_link_report(out, edge_->link().report());
+  agent::emit_wire_report(out, edge_->peers(), edge_->deserialise_failures());
   out << YAML::EndMap << YAML::EndMap;
   agent::write_summary(out, options_.summary_file);
 }

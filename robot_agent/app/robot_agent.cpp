@@ -33,7 +33,7 @@ RobotAgent::RobotAgent(RobotAgentConfig cfg, agent::AgentOptions options)
                                                        cfg_.control, cfg_.safety, latch.latch,
                                                        latch.status == safety::LatchLoadStatus::kCorrupt);
   devices_->motors().enable();
-  edge_ = std::make_unique<RobotDdsEdge>(cfg_.base.dds, cfg_.base.link, id_.session_id);
+  edge_ = std::make_unique<RobotDdsEdge>(cfg_.base.dds, cfg_.base.link, id_.session_id, id_.start_realtime_ns);
 }
 
 RobotAgent::~RobotAgent() {

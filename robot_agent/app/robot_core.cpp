@@ -31,6 +31,7 @@ void RobotCore::step(const RobotStepInput& in, RobotStepOutput& out) noexcept {
   }
   s.link = in.link;
   s.estop = in.estop;
+  s.peers = in.peers;
   for (std::size_t i = 0; i < kMotorCount; ++i) {
     if (in.motors.motor_faults[i] & kMotorSilentBits) s.devices.motor_silent_mask |= 1U << i;
   }

@@ -3,7 +3,7 @@
 #include "satyrr/agent/link_publishing.hpp"
 
 namespace satyrr::robot {
-namespace msg = satyrr::msg;
+namespace msg = satyrr::wire;
 
 static_assert(static_cast<int>(TeleopMode::kStop) == msg::COMMAND_MODE_STOP);
 static_assert(static_cast<int>(TeleopMode::kVelocity) == msg::COMMAND_MODE_VELOCITY);
@@ -46,9 +46,12 @@ OperatorSample to_operator_sample(const msg::OperatorControl& m) noexcept {
   return s;
 }
 
-RobotDdsEdge::RobotDdsEdge(const dds::DdsConfig& dds, const link::LinkMonitorConfig& link, std::uint64_t session_id)
+RobotDdsEdge::RobotDdsEdge(const dds::DdsConfig& dds, const link::LinkMonitorConfig& link, std::uint64_t session_id,
+                           std::int64_t start_realtime_ns)
     : session_id_(session_id), link_(link, link::LinkSide::kRobot, session_id) {
   dds_ = std::make_unique<dds::Participant>(dds, "satyrr_robot_agent", 0);
+  hello_ = std::make_unique<agent::HelloExchange>(*dds_, peers::kRoleRobot, peers::kRoleHmi, session_id,
+                                                  start_realtime_ns);
   state_writer_ = dds_->writer(dds_->topic<msg::RobotStatePubSubType>("satyrr/robot_state"), "state_writer");
   link_writer_ = dds_->writer(dds_->topic<msg::LinkStatsPubSubType>("satyrr/link_stats"), "link_stats_writer");
   commands_ = std::make_unique<dds::ReaderEndpoint<msg::TeleopCommandPubSubType>>(
@@ -63,6 +66,7 @@ RobotDdsEdge::~RobotDdsEdge() { close(); }
 
 void RobotDdsEdge::close() {
   if (!dds_) return;
+  final_failures_ = dds_->deserialise_failures();
   dds_.reset();  // the readers go before their listeners (owned by the endpoints)
   link_.refresh_summaries();
 }
@@ -112,6 +116,11 @@ void RobotDdsEdge::read_inputs(std::int64_t now_mono_ns, RobotLoopInputs& in) no
   }
   in.link = link_.snapshot();
   in.operator_present = operator_slot_.read(in.operator_sample) > 0;
+  in.no_compatible_hmi = hello_->only_incompatible_watched();
+}
+
+agent::TopicCounts RobotDdsEdge::deserialise_failures() const {
+  return dds_ ? dds_->deserialise_failures() : final_failures_;
 }
 
 void RobotDdsEdge::publish_state(const RobotStepOutput& out, const RobotTelemetry& t, std::uint64_t loop_overruns) {

@@ -8,17 +8,23 @@
 //     clock offset.
 //   loop thread: read_inputs() hands RobotLoop the newest samples and the link snapshot
 //     (counting the use); publish_state() writes RobotState after each step.
-//   status thread: publish_link_stats(); command_counts() and link() for the status line.
+//   status thread: publish_link_stats(); command_counts(), link(), peers() and
+//     deserialise_failures() for the status line and the summary.
+//   hello topic (agent::HelloExchange): the robot announces itself and reads the peers'; the
+//     loop gets "only incompatible HMIs seen" (RobotLoopInputs::no_compatible_hmi).
 #include <satyrr_msgs/LinkStatsPubSubTypes.h>
 #include <satyrr_msgs/OperatorControlPubSubTypes.h>
 #include <satyrr_msgs/RobotStatePubSubTypes.h>
 #include <satyrr_msgs/TeleopCommandPubSubTypes.h>
+#include <satyrr_msgs/wire.hpp>
 
 #include <atomic>
 #include <cstdint>
 #include <memory>
 
 #include "robot_telemetry.hpp"
+#include "satyrr/agent/hello_exchange.hpp"
+#include "satyrr/agent/wire_report.hpp"
 #include "satyrr/common/latest_slot.hpp"
 #include "satyrr/dds/participant.hpp"
 #include "satyrr/dds/reader_endpoint.hpp"
@@ -29,9 +35,9 @@
 namespace satyrr::robot {
 
 // The IDL's values as plain structs, once per sample (an unknown mode is stop).
-TeleopSetpoint to_setpoint(const satyrr::msg::TeleopCommand& m) noexcept;
-CommandSample to_command_sample(const dds::Received<satyrr::msg::TeleopCommand>& r) noexcept;
-OperatorSample to_operator_sample(const satyrr::msg::OperatorControl& m) noexcept;
+TeleopSetpoint to_setpoint(const satyrr::wire::TeleopCommand& m) noexcept;
+CommandSample to_command_sample(const dds::Received<satyrr::wire::TeleopCommand>& r) noexcept;
+OperatorSample to_operator_sample(const satyrr::wire::OperatorControl& m) noexcept;
 
 // TeleopCommand counters of the session in use (RobotState and the exit summary).
 struct CommandCounts {
@@ -45,7 +51,8 @@ struct CommandCounts {
 class RobotDdsEdge {
  public:
   // Setup only (throws like dds::Participant).
-  RobotDdsEdge(const dds::DdsConfig& dds, const link::LinkMonitorConfig& link, std::uint64_t session_id);
+  RobotDdsEdge(const dds::DdsConfig& dds, const link::LinkMonitorConfig& link, std::uint64_t session_id,
+               std::int64_t start_realtime_ns);
   ~RobotDdsEdge();
   RobotDdsEdge(const RobotDdsEdge&) = delete;
   RobotDdsEdge& operator=(const RobotDdsEdge&) = delete;
@@ -60,23 +67,28 @@ class RobotDdsEdge {
   void publish_link_stats();
   CommandCounts command_counts() const;
   const link::LinkMonitor& link() const { return link_; }
+  peers::PeerTable peers() const { return hello_->peers(); }
+  // Undecodable samples per read topic (the counts at close() once closed).
+  agent::TopicCounts deserialise_failures() const;
   // Shutdown: the participant goes, so no listener callback comes after this, and the
   // monitor's summaries are made exact.
   void close();
 
  private:
-  void on_command(const dds::Received<satyrr::msg::TeleopCommand>& r);
-  void on_operator(const dds::Received<satyrr::msg::OperatorControl>& r);
-  void on_link_stats(const dds::Received<satyrr::msg::LinkStats>& r);
+  void on_command(const dds::Received<satyrr::wire::TeleopCommand>& r);
+  void on_operator(const dds::Received<satyrr::wire::OperatorControl>& r);
+  void on_link_stats(const dds::Received<satyrr::wire::LinkStats>& r);
 
   const std::uint64_t session_id_;
   link::LinkMonitor link_;
   std::unique_ptr<dds::Participant> dds_;
+  std::unique_ptr<agent::HelloExchange> hello_;  // its listener outlives the participant
+  agent::TopicCounts final_failures_;
   eprosima::fastdds::dds::DataWriter* state_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* link_writer_ = nullptr;
-  std::unique_ptr<dds::ReaderEndpoint<satyrr::msg::TeleopCommandPubSubType>> commands_;
-  std::unique_ptr<dds::ReaderEndpoint<satyrr::msg::OperatorControlPubSubType>> operator_;
-  std::unique_ptr<dds::ReaderEndpoint<satyrr::msg::LinkStatsPubSubType>> peer_link_;
+  std::unique_ptr<dds::ReaderEndpoint<satyrr::wire::TeleopCommandPubSubType>> commands_;
+  std::unique_ptr<dds::ReaderEndpoint<satyrr::wire::OperatorControlPubSubType>> operator_;
+  std::unique_ptr<dds::ReaderEndpoint<satyrr::wire::LinkStatsPubSubType>> peer_link_;
 
   // Listener threads -> loop.
   LatestSlot<CommandSample> command_slot_;
@@ -90,11 +102,11 @@ class RobotDdsEdge {
   bool command_present_ = false;
   CommandSample last_command_{};
   std::atomic<std::uint64_t> commands_used_{0};
-  satyrr::msg::RobotState state_msg_;
+  satyrr::wire::RobotState state_msg_;
   std::uint32_t state_seq_ = 0;
 
   // Status thread.
-  satyrr::msg::LinkStats link_msg_;
+  satyrr::wire::LinkStats link_msg_;
   std::uint32_t link_seq_ = 0;
 };
 

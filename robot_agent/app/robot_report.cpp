@@ -8,6 +8,7 @@
 
 #include "robot_agent.hpp"
 #include "satyrr/agent/link_publishing.hpp"
+#include "satyrr/agent/wire_report.hpp"
 #include "satyrr/link/link_format.hpp"
 
 namespace satyrr::robot {
@@ -26,7 +27,13 @@ std::string RobotAgent::status_line(const RobotTelemetry& t) const {
   os << "robot " << state_name(t.safety_state) << " (" << reason_name(t.safety_reason) << ")  v "
      << t.velocity_mps << "/" << t.velocity_des_mps << " m/s  x " << t.position_m << " m  pitch "
      << t.pitch_rad * kRadToDeg << " deg  cmd rx " << edge_->command_counts().received_unique << "  overruns "
-     << loop_->overruns() << "  | " << link::format_status(edge_->link().snapshot());
+     << loop_->overruns();
+  if (static_cast<safety::SafetyReason>(t.command_status) == safety::SafetyReason::kNoCompatibleHmi) {
+    os << "  ARMING REFUSED (" << reason_name(t.command_status) << ")";
+  }
+  os << "  | " << link::format_status(edge_->link().snapshot());
+  const std::string wire = agent::format_wire_status(edge_->peers(), edge_->deserialise_failures(), true);
+  if (!wire.empty()) os << "  | " << wire;
   return os.str();
 }
 
@@ -52,6 +59,7 @@ void RobotAgent::print_summary(const RobotTelemetry& t) const {
   out << YAML::Key << "safety" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "state" << YAML::Value << state_name(t.safety_state);
   out << YAML::Key << "reason" << YAML::Value << reason_name(t.safety_reason);
+  out << YAML::Key << "command_status" << YAML::Value << reason_name(t.command_status);
   out << YAML::Key << "motors_damped" << YAML::Value << t.motors_damped;
   out << YAML::Key << "controller_session_id" << YAML::Value << t.controller_session_id;
   out << YAML::Key << "rejected_foreign_commands" << YAML::Value << t.rejected_foreign_commands;
@@ -81,6 +89,7 @@ void RobotAgent::print_summary(const RobotTelemetry& t) const {
   out << YAML::EndMap;
   out << YAML::Key << "link" << YAML::Value;
   agent::emit_link_report(out, edge_->link().report());
+  agent::emit_wire_report(out, edge_->peers(), edge_->deserialise_failures());
   out << YAML::EndMap << YAML::EndMap;
   agent::write_summary(out, options_.summary_file);
 }

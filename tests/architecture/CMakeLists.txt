@@ -84,11 +84,12 @@ endfunction()
 cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL satyrr_write_architecture_graph)
 
 # The rules. Cores: the pure libraries (plain structs in and out, no I/O).
-set(_cores satyrr_common satyrr_link satyrr_robot_control satyrr_robot_safety satyrr_robot_sim satyrr_robot_loop
+set(_cores satyrr_common satyrr_link satyrr_peers satyrr_robot_control satyrr_robot_safety satyrr_robot_sim satyrr_robot_loop
            satyrr_hmi_core satyrr_hmi_sim)
-set(_forbidden_links yaml-cpp satyrr_config fastrtps fastcdr satyrr_idl satyrr_dds satyrr_agent satyrr_os
+set(_forbidden_links yaml-cpp satyrr_config fastrtps fastcdr satyrr_idl satyrr_hello_idl satyrr_dds satyrr_agent
+                     satyrr_agent_wire satyrr_os
                      Threads::Threads)
-set(_forbidden_includes yaml-cpp/ fastdds/ fastrtps/ fastcdr/ satyrr_msgs/ satyrr/dds/ satyrr/agent/ *_yaml.hpp
+set(_forbidden_includes yaml-cpp/ fastdds/ fastrtps/ fastcdr/ satyrr_msgs/ satyrr_hello/ satyrr/dds/ satyrr/agent/ *_yaml.hpp
                         satyrr/common/config_reader.hpp satyrr/common/clock.hpp satyrr/common/loop_timer.hpp
                         satyrr/common/realtime.hpp satyrr/common/unique_fd.hpp
                         thread mutex condition_variable chrono ctime time.h pthread.h sched.h sys/mman.h)

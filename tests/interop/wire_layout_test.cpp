@@ -10,6 +10,7 @@
 #include <satyrr_msgs/OperatorControlPubSubTypes.h>
 #include <satyrr_msgs/RobotStatePubSubTypes.h>
 #include <satyrr_msgs/TeleopCommandPubSubTypes.h>
+#include <satyrr_msgs/wire.hpp>
 
 #include <cstdint>
 #include <cstring>
@@ -25,11 +26,13 @@
 #include "OperatorControl.h"
 #include "RobotState.h"
 #include "TeleopCommand.h"
+#include "satyrr_cyclone_wire.hpp"
 #include "satyrr/interop/wire_samples.hpp"
 
 namespace {
 
-namespace msg = satyrr::msg;
+namespace msg = satyrr::wire;
+namespace cy = satyrr::cyclone;
 using eprosima::fastrtps::rtps::SerializedPayload_t;
 
 constexpr std::uint32_t kXcdr1 = 1;  // CycloneDDS's CDR_ENC_VERSION_1
@@ -87,20 +90,23 @@ std::string fastdds_name() {
 }
 
 TEST(WireLayout, when_both_generators_compile_idl_expect_the_same_type_names) {
-  EXPECT_EQ(fastdds_name<msg::TeleopCommandPubSubType>(), satyrr_msg_TeleopCommand_desc.m_typename);
-  EXPECT_EQ(fastdds_name<msg::RobotStatePubSubType>(), satyrr_msg_RobotState_desc.m_typename);
-  EXPECT_EQ(fastdds_name<msg::OperatorControlPubSubType>(), satyrr_msg_OperatorControl_desc.m_typename);
-  EXPECT_EQ(fastdds_name<msg::LinkStatsPubSubType>(), satyrr_msg_LinkStats_desc.m_typename);
-  EXPECT_EQ(fastdds_name<msg::ForceFeedbackPubSubType>(), satyrr_msg_ForceFeedback_desc.m_typename);
-  EXPECT_EQ(fastdds_name<msg::HmiStatePubSubType>(), satyrr_msg_HmiState_desc.m_typename);
-  EXPECT_EQ(fastdds_name<msg::TeleopCommandPubSubType>(), "satyrr::msg::TeleopCommand");
+  EXPECT_EQ(fastdds_name<msg::TeleopCommandPubSubType>(), cy::TeleopCommand_desc.m_typename);
+  EXPECT_EQ(fastdds_name<msg::RobotStatePubSubType>(), cy::RobotState_desc.m_typename);
+  EXPECT_EQ(fastdds_name<msg::OperatorControlPubSubType>(), cy::OperatorControl_desc.m_typename);
+  EXPECT_EQ(fastdds_name<msg::LinkStatsPubSubType>(), cy::LinkStats_desc.m_typename);
+  EXPECT_EQ(fastdds_name<msg::ForceFeedbackPubSubType>(), cy::ForceFeedback_desc.m_typename);
+  EXPECT_EQ(fastdds_name<msg::HmiStatePubSubType>(), cy::HmiState_desc.m_typename);
+  // The protocol major is part of every type name on the wire (idl/README.md).
+  const std::string v = "satyrr::msg::v" + std::to_string(satyrr::kWireMajor) + "::";
+  EXPECT_EQ(fastdds_name<msg::TeleopCommandPubSubType>(), v + "TeleopCommand");
+  EXPECT_EQ(fastdds_name<msg::RobotStatePubSubType>(), v + "RobotState");
 }
 
 TEST(WireLayout, when_idlc_compiles_idl_expect_every_topic_type_plain_cdr) {
   // @final: XCDR1 suffices (an @appendable type would need XCDR2, which Fast DDS 2.9 lacks).
-  for (const dds_topic_descriptor_t* d : {&satyrr_msg_TeleopCommand_desc, &satyrr_msg_RobotState_desc,
-                                          &satyrr_msg_OperatorControl_desc, &satyrr_msg_LinkStats_desc,
-                                          &satyrr_msg_ForceFeedback_desc, &satyrr_msg_HmiState_desc}) {
+  for (const dds_topic_descriptor_t* d : {&cy::TeleopCommand_desc, &cy::RobotState_desc,
+                                          &cy::OperatorControl_desc, &cy::LinkStats_desc,
+                                          &cy::ForceFeedback_desc, &cy::HmiState_desc}) {
     EXPECT_EQ(dds_stream_minimum_xcdr_version(d->m_ops), 1U) << d->m_typename;
   }
 }
@@ -118,7 +124,7 @@ TEST(WireLayout, when_fast_dds_serialises_expect_the_pinned_plain_cdr_sizes) {
 TEST(WireLayout, when_cyclone_reads_a_fast_dds_teleop_command_expect_every_field_and_the_same_bytes_back) {
   const msg::TeleopCommand m = satyrr::interop::sample_command();
   const auto cdr = fastdds_bytes<msg::TeleopCommandPubSubType>(m);
-  const auto c = cyclone_read<satyrr_msg_TeleopCommand>(cdr, satyrr_msg_TeleopCommand_desc);
+  const auto c = cyclone_read<cy::TeleopCommand>(cdr, cy::TeleopCommand_desc);
   EXPECT_EQ(c.header.session_id, m.header().session_id());
   EXPECT_EQ(c.header.seq, m.header().seq());
   EXPECT_EQ(c.header.sample_stamp_realtime_ns, m.header().sample_stamp_realtime_ns());
@@ -131,13 +137,13 @@ TEST(WireLayout, when_cyclone_reads_a_fast_dds_teleop_command_expect_every_field
   EXPECT_EQ(c.tilt_des_rate_radps, m.tilt_des_rate_radps());
   EXPECT_EQ(c.tilt_des_accel_radps2, m.tilt_des_accel_radps2());
   EXPECT_EQ(c.arm_request, m.arm_request());
-  EXPECT_EQ(cyclone_bytes(c, satyrr_msg_TeleopCommand_desc), cdr);
+  EXPECT_EQ(cyclone_bytes(c, cy::TeleopCommand_desc), cdr);
 }
 
 TEST(WireLayout, when_cyclone_reads_a_fast_dds_robot_state_expect_every_field_and_the_same_bytes_back) {
   const msg::RobotState m = satyrr::interop::sample_state();
   const auto cdr = fastdds_bytes<msg::RobotStatePubSubType>(m);
-  const auto c = cyclone_read<satyrr_msg_RobotState>(cdr, satyrr_msg_RobotState_desc);
+  const auto c = cyclone_read<cy::RobotState>(cdr, cy::RobotState_desc);
   EXPECT_EQ(c.header.session_id, m.header().session_id());
   EXPECT_EQ(c.header.seq, m.header().seq());
   EXPECT_EQ(c.echo.valid, m.echo().valid());
@@ -168,11 +174,11 @@ TEST(WireLayout, when_cyclone_reads_a_fast_dds_robot_state_expect_every_field_an
   EXPECT_EQ(c.hip_torque_nm[1], m.hip_torque_nm()[1]);
   EXPECT_EQ(c.device_fault_flags, m.device_fault_flags());
   EXPECT_EQ(c.loop_overruns, m.loop_overruns());
-  EXPECT_EQ(cyclone_bytes(c, satyrr_msg_RobotState_desc), cdr);
+  EXPECT_EQ(cyclone_bytes(c, cy::RobotState_desc), cdr);
 }
 
 TEST(WireLayout, when_cyclone_writes_an_operator_control_expect_fast_dds_to_read_every_field) {
-  satyrr_msg_OperatorControl c{};
+  cy::OperatorControl c{};
   c.header.session_id = 0x0102030405060708ULL;
   c.header.seq = 42;
   c.header.sample_stamp_realtime_ns = 1'797'000'000'000'000'001LL;
@@ -181,7 +187,7 @@ TEST(WireLayout, when_cyclone_writes_an_operator_control_expect_fast_dds_to_read
   c.estop_reset_count = 3;
   c.session_ended = true;
   const auto m = fastdds_read<msg::OperatorControlPubSubType, msg::OperatorControl>(
-      cyclone_bytes(c, satyrr_msg_OperatorControl_desc));
+      cyclone_bytes(c, cy::OperatorControl_desc));
   EXPECT_EQ(m.header().session_id(), c.header.session_id);
   EXPECT_EQ(m.header().seq(), c.header.seq);
   EXPECT_EQ(m.header().sample_stamp_realtime_ns(), c.header.sample_stamp_realtime_ns);

@@ -12,7 +12,7 @@
 namespace satyrr::testing {
 namespace {
 
-namespace msg = satyrr::msg;
+namespace msg = satyrr::wire;
 using std::chrono::milliseconds;
 
 struct MarkCase {

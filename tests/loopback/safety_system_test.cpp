@@ -13,7 +13,7 @@
 namespace satyrr::testing {
 namespace {
 
-namespace msg = satyrr::msg;
+namespace msg = satyrr::wire;
 using std::chrono::milliseconds;
 
 constexpr std::uint32_t kTeleop = msg::SAFETY_STATE_TELEOPERATED;

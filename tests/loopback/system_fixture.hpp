@@ -3,6 +3,7 @@
 // the simulated robot in lock-step, plus the test's own DDS observer of RobotState/HmiState.
 #include <gtest/gtest.h>
 #include <satyrr_msgs/Common.h>
+#include <satyrr_msgs/wire.hpp>
 
 #include <csignal>
 #include <fstream>
@@ -48,7 +49,7 @@ class SystemFixture {
   DdsObserver& observer() { return observer_; }
   const std::string& dir() const { return dir_; }
 
-  // Waits for a robot state (satyrr::msg::SafetyState) from now on.
+  // Waits for a robot state (satyrr::wire::SafetyState) from now on.
   RobotStateRecord wait_state(std::uint32_t state, double timeout_s) {
     const double from = observer_.now_s();
     return observer_.wait_robot([&](const RobotStateRecord& r) { return r.t_s >= from && r.state == state; }, timeout_s);

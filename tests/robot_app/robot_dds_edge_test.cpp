@@ -5,7 +5,7 @@
 
 namespace satyrr::robot {
 namespace {
-namespace msg = satyrr::msg;
+namespace msg = satyrr::wire;
 
 msg::TeleopCommand acceleration_command() {
   msg::TeleopCommand m;

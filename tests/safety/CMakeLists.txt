@@ -6,6 +6,7 @@ satyrr_add_gtest(robot_safety_unit_tests
     safety_session_test.cpp
     safety_fault_test.cpp
     safety_command_test.cpp
+    safety_peers_test.cpp
     safety_config_test.cpp
     estop_latch_store_test.cpp
   LIBS satyrr::robot_safety satyrr::robot_safety_config

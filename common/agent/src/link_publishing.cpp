@@ -8,7 +8,7 @@
 namespace satyrr::agent {
 namespace {
 
-void fill(const link::LatencySummary& s, satyrr::msg::LatencySummary& out) {
+void fill(const link::LatencySummary& s, satyrr::wire::LatencySummary& out) {
   out.valid(s.valid);
   out.count(s.count);
   out.p50_ms(s.p50_ms);
@@ -17,11 +17,11 @@ void fill(const link::LatencySummary& s, satyrr::msg::LatencySummary& out) {
   out.max_ms(s.max_ms);
 }
 
-satyrr::msg::OneWayMethod to_msg(link::OneWayMethod m) {
+satyrr::wire::OneWayMethod to_msg(link::OneWayMethod m) {
   switch (m) {
-    case link::OneWayMethod::kSynchronisedClocks: return satyrr::msg::ONE_WAY_METHOD_SYNCHRONISED_CLOCKS;
-    case link::OneWayMethod::kOffsetEstimate: return satyrr::msg::ONE_WAY_METHOD_OFFSET_ESTIMATE;
-    default: return satyrr::msg::ONE_WAY_METHOD_NONE;
+    case link::OneWayMethod::kSynchronisedClocks: return satyrr::wire::ONE_WAY_METHOD_SYNCHRONISED_CLOCKS;
+    case link::OneWayMethod::kOffsetEstimate: return satyrr::wire::ONE_WAY_METHOD_OFFSET_ESTIMATE;
+    default: return satyrr::wire::ONE_WAY_METHOD_NONE;
   }
 }
 
@@ -38,8 +38,8 @@ void emit(YAML::Emitter& out, const char* key, const link::LatencySummary& s) {
 
 }  // namespace
 
-void fill_link_stats(const link::LinkSnapshot& s, satyrr::msg::LinkStats& out) {
-  out.side(s.side == link::LinkSide::kHmi ? satyrr::msg::LINK_SIDE_HMI : satyrr::msg::LINK_SIDE_ROBOT);
+void fill_link_stats(const link::LinkSnapshot& s, satyrr::wire::LinkStats& out) {
+  out.side(s.side == link::LinkSide::kHmi ? satyrr::wire::LINK_SIDE_HMI : satyrr::wire::LINK_SIDE_ROBOT);
   auto& rx = out.rx();
   rx.session_id(s.rx.session_id);
   rx.received(s.rx.received);
@@ -115,7 +115,7 @@ void write_summary(const YAML::Emitter& summary, const std::string& path) {
   }
 }
 
-void stamp_header(satyrr::msg::StreamHeader& h, std::uint64_t session_id, std::uint32_t& seq) {
+void stamp_header(satyrr::wire::StreamHeader& h, std::uint64_t session_id, std::uint32_t& seq) {
   h.session_id(session_id);
   h.seq(++seq);
   const std::int64_t now = realtime_now_ns();
@@ -124,7 +124,7 @@ void stamp_header(satyrr::msg::StreamHeader& h, std::uint64_t session_id, std::u
 }
 
 void publish_link_stats(link::LinkMonitor& monitor, std::uint32_t deadline_missed, std::uint32_t liveliness_lost,
-                        std::uint64_t session_id, std::uint32_t& seq, satyrr::msg::LinkStats& msg,
+                        std::uint64_t session_id, std::uint32_t& seq, satyrr::wire::LinkStats& msg,
                         eprosima::fastdds::dds::DataWriter& writer) {
   monitor.note_deadline_missed(deadline_missed);
   monitor.note_liveliness_lost(liveliness_lost);

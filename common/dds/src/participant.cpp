@@ -126,9 +126,28 @@ Participant::~Participant() {
   }
 }
 
+fdds::Topic* Participant::find_topic(const std::string& name) const {
+  return dynamic_cast<fdds::Topic*>(participant_->lookup_topicdescription(name));
+}
+
+std::atomic<std::uint64_t>& Participant::failures_of(const std::string& topic_name) {
+  auto& c = failures_[topic_name];
+  if (!c) c = std::make_unique<std::atomic<std::uint64_t>>(0);
+  return *c;
+}
+
+std::vector<std::pair<std::string, std::uint64_t>> Participant::deserialise_failures() const {
+  std::vector<std::pair<std::string, std::uint64_t>> out;
+  for (const auto& [name, counter] : failures_) {
+    if (std::find(read_topics_.begin(), read_topics_.end(), name) == read_topics_.end()) continue;
+    out.emplace_back(name, counter->load(std::memory_order_relaxed));
+  }
+  return out;
+}
+
 fdds::Topic* Participant::topic(const std::string& name, fdds::TypeSupport type) {
   // One topic per name: a topic both read and written is created once.
-  if (auto* existing = dynamic_cast<fdds::Topic*>(participant_->lookup_topicdescription(name))) {
+  if (auto* existing = find_topic(name)) {
     if (existing->get_type_name() != type.get_type_name()) {
       throw std::runtime_error("DDS topic " + name + " exists with type " + existing->get_type_name());
     }
@@ -156,6 +175,8 @@ fdds::DataReader* Participant::reader(fdds::Topic* t, const std::string& profile
   if (r == nullptr) {
     throw std::runtime_error("could not create a DataReader with profile '" + profile + "' from " + profiles_file_);
   }
+  const std::string name = t->get_name();
+  if (std::find(read_topics_.begin(), read_topics_.end(), name) == read_topics_.end()) read_topics_.push_back(name);
   return r;
 }
 

@@ -1,7 +1,7 @@
 #include "satyrr/msg_names/msg_names.hpp"
 
 namespace satyrr::msg_names {
-namespace msg = satyrr::msg;
+namespace msg = satyrr::wire;
 
 const char* to_string(msg::SafetyState s) noexcept {
   switch (s) {
@@ -48,6 +48,7 @@ const char* to_string(msg::SafetyReason r) noexcept {
     case msg::SAFETY_REASON_FAULT_CLEARED: return "fault cleared";
     case msg::SAFETY_REASON_NO_COMMAND: return "no command";
     case msg::SAFETY_REASON_NOT_ARMED: return "not armed";
+    case msg::SAFETY_REASON_NO_COMPATIBLE_HMI: return "no compatible HMI";
   }
   return "unknown";
 }

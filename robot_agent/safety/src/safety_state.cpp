@@ -47,6 +47,7 @@ const char* to_string(SafetyReason r) noexcept {
     case SafetyReason::kFaultCleared: return "fault cleared";
     case SafetyReason::kNoCommand: return "no command";
     case SafetyReason::kNotArmed: return "not armed";
+    case SafetyReason::kNoCompatibleHmi: return "no compatible HMI";
   }
   return "unknown";
 }

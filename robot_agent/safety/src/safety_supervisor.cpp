@@ -169,7 +169,7 @@ bool SafetySupervisor::link_good(const LinkInput& l) const noexcept {
 
 bool SafetySupervisor::arm_possible(const SafetyInput& in, const CommandView& v) const noexcept {
   const bool from_stop = state_ == SafetyState::kBalancing || state_ == SafetyState::kSafeStop;
-  return from_stop && v.own && v.fresh && v.value_status == SafetyReason::kNone &&
+  return from_stop && !in.peers.no_compatible_hmi && v.own && v.fresh && v.value_status == SafetyReason::kNone &&
          command_near_zero(in.command, cfg_.arm) &&
          std::fabs(in.controller.measured_forward_speed_mps) < cfg_.standstill_speed_mps;
 }
@@ -295,6 +295,7 @@ void SafetySupervisor::fill_output(const SafetyInput& in, const CommandView& v, 
   out.commands_drive = driving && v.own && v.fresh && v.value_status == SafetyReason::kNone &&
                        in.command.session_id == controller_session_;
   if (out.commands_drive) out.command_status = SafetyReason::kNone;
+  else if (in.peers.no_compatible_hmi && !driving) out.command_status = SafetyReason::kNoCompatibleHmi;
   else if (!v.present) out.command_status = SafetyReason::kNoCommand;
   else if (v.foreign) out.command_status = SafetyReason::kForeignSession;
   else if (v.value_status != SafetyReason::kNone) out.command_status = v.value_status;

@@ -2,6 +2,7 @@
 // SafetyReason as RobotState carries them, and the device_fault_flags layout.
 #include <satyrr_msgs/Common.h>
 #include <satyrr_msgs/RobotState.h>
+#include <satyrr_msgs/wire.hpp>
 
 #include <cstdint>
 
@@ -11,7 +12,7 @@
 
 namespace satyrr::robot::safety {
 namespace {
-namespace msg = satyrr::msg;
+namespace msg = satyrr::wire;
 
 template <typename A, typename B>
 constexpr bool same_value(A a, B b) {
@@ -55,6 +56,7 @@ static_assert(same_value(SafetyReason::kSpeedLimitHeld, msg::SAFETY_REASON_SPEED
 static_assert(same_value(SafetyReason::kFaultCleared, msg::SAFETY_REASON_FAULT_CLEARED));
 static_assert(same_value(SafetyReason::kNoCommand, msg::SAFETY_REASON_NO_COMMAND));
 static_assert(same_value(SafetyReason::kNotArmed, msg::SAFETY_REASON_NOT_ARMED));
+static_assert(same_value(SafetyReason::kNoCompatibleHmi, msg::SAFETY_REASON_NO_COMPATIBLE_HMI));
 
 static_assert(kFaultMotorSilentMask == msg::DEVICE_FAULT_MOTOR_SILENT_MASK);
 static_assert(kFaultImuStale == msg::DEVICE_FAULT_IMU_STALE);

@@ -34,8 +34,8 @@
 #include "drive_plan.h"
 #include "qos.h"
 
-_Static_assert(satyrr_msg_SAFETY_STATE_BALANCING == 1 && satyrr_msg_SAFETY_STATE_TELEOPERATED == 2 &&
-                   satyrr_msg_SAFETY_STATE_DEGRADED == 3 && satyrr_msg_SAFETY_STATE_SAFE_STOP == 4,
+_Static_assert(satyrr_msg_v1_SAFETY_STATE_BALANCING == 1 && satyrr_msg_v1_SAFETY_STATE_TELEOPERATED == 2 &&
+                   satyrr_msg_v1_SAFETY_STATE_DEGRADED == 3 && satyrr_msg_v1_SAFETY_STATE_SAFE_STOP == 4,
                "drive_plan.c's safety state numbers are idl/Common.idl's");
 
 /* The agents' topic names (robot_agent/app/robot_agent.cpp, hmi_agent/app/hmi_agent.cpp). */
@@ -99,7 +99,7 @@ typedef struct shared_state {
   uint64_t session_id;
   stream_stats robot_state;
   stream_stats link_stats;
-  satyrr_msg_RobotState last;
+  satyrr_msg_v1_RobotState last;
   bool seen;
   double max_abs_pitch_rad;
   transition transitions[kMaxTransitions];
@@ -118,7 +118,7 @@ static double since_start_s(int64_t now_mono_ns) { return (double)(now_mono_ns -
 
 static void on_robot_state(dds_entity_t reader, void* arg) {
   (void)arg;
-  satyrr_msg_RobotState buf[8];
+  satyrr_msg_v1_RobotState buf[8];
   void* ptrs[8];
   dds_sample_info_t info[8];
   for (int i = 0; i < 8; ++i) ptrs[i] = &buf[i];
@@ -128,7 +128,7 @@ static void on_robot_state(dds_entity_t reader, void* arg) {
     pthread_mutex_lock(&g.lock);
     for (int i = 0; i < n; ++i) {
       if (!info[i].valid_data) continue;
-      const satyrr_msg_RobotState* m = &buf[i];
+      const satyrr_msg_v1_RobotState* m = &buf[i];
       stream_arrival(&g.robot_state, m->header.seq, t_s);
       const uint32_t state = (uint32_t)m->safety_state;
       if ((!g.seen || state != (uint32_t)g.last.safety_state) && g.n_transitions < kMaxTransitions) {
@@ -149,7 +149,7 @@ static void on_robot_state(dds_entity_t reader, void* arg) {
 
 static void on_link_stats(dds_entity_t reader, void* arg) {
   (void)arg;
-  satyrr_msg_LinkStats buf[8];
+  satyrr_msg_v1_LinkStats buf[8];
   void* ptrs[8];
   dds_sample_info_t info[8];
   for (int i = 0; i < 8; ++i) ptrs[i] = &buf[i];
@@ -158,7 +158,7 @@ static void on_link_stats(dds_entity_t reader, void* arg) {
     const double t_s = since_start_s(mono_ns());
     pthread_mutex_lock(&g.lock);
     for (int i = 0; i < n; ++i) {
-      if (info[i].valid_data && buf[i].side == satyrr_msg_LINK_SIDE_ROBOT) stream_arrival(&g.link_stats, buf[i].header.seq, t_s);
+      if (info[i].valid_data && buf[i].side == satyrr_msg_v1_LINK_SIDE_ROBOT) stream_arrival(&g.link_stats, buf[i].header.seq, t_s);
     }
     pthread_mutex_unlock(&g.lock);
   }
@@ -299,7 +299,7 @@ static dds_entity_t writer_for(dds_entity_t participant, const dds_topic_descrip
   return w;
 }
 
-static void stamp(satyrr_msg_StreamHeader* h, uint32_t* seq) {
+static void stamp(satyrr_msg_v1_StreamHeader* h, uint32_t* seq) {
   h->session_id = g.session_id;
   h->seq = ++*seq;
   h->sample_stamp_realtime_ns = realtime_ns();
@@ -336,24 +336,24 @@ int main(int argc, char** argv) {
     return 2;
   }
   const dds_entity_t state_reader =
-      reader_with_listener(participant, &satyrr_msg_RobotState_desc, kStateTopic, satyrr_stream_qos(), on_robot_state);
+      reader_with_listener(participant, &satyrr_msg_v1_RobotState_desc, kStateTopic, satyrr_stream_qos(), on_robot_state);
   const dds_entity_t link_reader =
-      reader_with_listener(participant, &satyrr_msg_LinkStats_desc, kLinkTopic, satyrr_link_stats_qos(), on_link_stats);
+      reader_with_listener(participant, &satyrr_msg_v1_LinkStats_desc, kLinkTopic, satyrr_link_stats_qos(), on_link_stats);
   const dds_entity_t command_writer =
-      writer_for(participant, &satyrr_msg_TeleopCommand_desc, kTeleopTopic, satyrr_stream_qos());
+      writer_for(participant, &satyrr_msg_v1_TeleopCommand_desc, kTeleopTopic, satyrr_stream_qos());
   const dds_entity_t operator_writer =
-      writer_for(participant, &satyrr_msg_OperatorControl_desc, kOperatorTopic, satyrr_operator_control_qos());
+      writer_for(participant, &satyrr_msg_v1_OperatorControl_desc, kOperatorTopic, satyrr_operator_control_qos());
   if (state_reader < 0 || link_reader < 0 || command_writer < 0 || operator_writer < 0) {
     fprintf(stderr, "satyrr_cyclone_client: cannot create the DDS endpoints\n");
     dds_delete(participant);
     return 2;
   }
 
-  satyrr_msg_TeleopCommand cmd;
+  satyrr_msg_v1_TeleopCommand cmd;
   memset(&cmd, 0, sizeof cmd);
-  cmd.mode = satyrr_msg_COMMAND_MODE_VELOCITY;
-  cmd.source = satyrr_msg_INPUT_SOURCE_SCRIPTED;
-  satyrr_msg_OperatorControl op;
+  cmd.mode = satyrr_msg_v1_COMMAND_MODE_VELOCITY;
+  cmd.source = satyrr_msg_v1_INPUT_SOURCE_SCRIPTED;
+  satyrr_msg_v1_OperatorControl op;
   memset(&op, 0, sizeof op);
   uint32_t cmd_seq = 0, op_seq = 0;
   uint64_t commands_sent = 0, operator_sent = 0;

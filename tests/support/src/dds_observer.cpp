@@ -4,6 +4,7 @@
 #include <satyrr_msgs/HmiStatePubSubTypes.h>
 #include <satyrr_msgs/RobotStatePubSubTypes.h>
 #include <satyrr_msgs/TeleopCommandPubSubTypes.h>
+#include <satyrr_msgs/wire.hpp>
 
 #include <ctime>
 #include <stdexcept>
@@ -14,7 +15,7 @@
 
 namespace satyrr::testing {
 namespace fdds = eprosima::fastdds::dds;
-namespace msg = satyrr::msg;
+namespace msg = satyrr::wire;
 
 struct DdsObserver::Impl {
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();

@@ -6,6 +6,7 @@
 
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <satyrr_msgs/Common.h>
+#include <satyrr_msgs/wire.hpp>
 
 #include "satyrr/common/loop_timer.hpp"
 #include "satyrr/link/link_monitor.hpp"
@@ -13,7 +14,7 @@
 
 namespace satyrr::agent {
 
-void fill_link_stats(const link::LinkSnapshot& s, satyrr::msg::LinkStats& out);
+void fill_link_stats(const link::LinkSnapshot& s, satyrr::wire::LinkStats& out);
 // Emits the report as a YAML map value (the caller has written the key).
 void emit_link_report(YAML::Emitter& out, const link::LinkReport& r);
 // Emits a loop's timing as a YAML map value (rate, cycles, overruns, lateness, step time).
@@ -23,11 +24,11 @@ void emit_loop_stats(YAML::Emitter& out, const LoopStats& st, double rate_hz);
 void write_summary(const YAML::Emitter& summary, const std::string& path);
 
 // Stamps a stream header: session, next sequence number, sample and send time = now.
-void stamp_header(satyrr::msg::StreamHeader& h, std::uint64_t session_id, std::uint32_t& seq);
+void stamp_header(satyrr::wire::StreamHeader& h, std::uint64_t session_id, std::uint32_t& seq);
 
 // Status thread: Fast DDS's own signals into the monitor, then its snapshot on LinkStats.
 void publish_link_stats(link::LinkMonitor& monitor, std::uint32_t deadline_missed, std::uint32_t liveliness_lost,
-                        std::uint64_t session_id, std::uint32_t& seq, satyrr::msg::LinkStats& msg,
+                        std::uint64_t session_id, std::uint32_t& seq, satyrr::wire::LinkStats& msg,
                         eprosima::fastdds::dds::DataWriter& writer);
 
 }  // namespace satyrr::agent

@@ -11,9 +11,15 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <atomic>
+#include <cstdint>
+#include <map>
+#include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "satyrr/dds/counting_pub_sub_type.hpp"
 #include "satyrr/dds/dds_config.hpp"
 
 namespace satyrr::dds {
@@ -29,10 +35,13 @@ class Participant {
 
   // The topic `name` (created on first use; the same Topic for every later call).
   eprosima::fastdds::dds::Topic* topic(const std::string& name, eprosima::fastdds::dds::TypeSupport type);
-  // The topic of a generated type, e.g. topic<satyrr::msg::RobotStatePubSubType>("satyrr/robot_state").
+  // The topic of a generated type, e.g. topic<satyrr::wire::RobotStatePubSubType>("satyrr/robot_state"),
+  // its samples decoded by a CountingPubSubType that counts the undecodable ones for this
+  // topic (deserialise_failures). One type per topic: the type registered first decodes
+  // (a later call for the same topic returns the existing Topic, its type name checked).
   template <typename PubSubType>
   eprosima::fastdds::dds::Topic* topic(const std::string& name) {
-    return topic(name, eprosima::fastdds::dds::TypeSupport(new PubSubType()));
+    return topic(name, eprosima::fastdds::dds::TypeSupport(new CountingPubSubType<PubSubType>(&failures_of(name))));
   }
   // Endpoint QoS from the XML profile named `profile` (e.g. "command_writer").
   eprosima::fastdds::dds::DataWriter* writer(eprosima::fastdds::dds::Topic* t, const std::string& profile);
@@ -40,7 +49,17 @@ class Participant {
                                              eprosima::fastdds::dds::DataReaderListener* listener);
   eprosima::fastdds::dds::DomainParticipant* raw() const { return participant_; }
 
+  // Samples of each topic this participant reads that could not be decoded (topic name,
+  // count), in topic-name order. Any thread.
+  std::vector<std::pair<std::string, std::uint64_t>> deserialise_failures() const;
+
  private:
+  eprosima::fastdds::dds::Topic* find_topic(const std::string& name) const;
+  std::atomic<std::uint64_t>& failures_of(const std::string& topic_name);
+
+  // Setup adds entries (topic()); afterwards only the counters change.
+  std::map<std::string, std::unique_ptr<std::atomic<std::uint64_t>>> failures_;
+  std::vector<std::string> read_topics_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

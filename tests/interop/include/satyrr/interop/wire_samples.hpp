@@ -3,17 +3,18 @@
 // samples of the wire layout test and the codec benchmark.
 #include <satyrr_msgs/RobotState.h>
 #include <satyrr_msgs/TeleopCommand.h>
+#include <satyrr_msgs/wire.hpp>
 
 namespace satyrr::interop {
 
-inline satyrr::msg::TeleopCommand sample_command() {
-  satyrr::msg::TeleopCommand m;
+inline satyrr::wire::TeleopCommand sample_command() {
+  satyrr::wire::TeleopCommand m;
   m.header().session_id(0x1234'5678'9abc'def0ULL);
   m.header().seq(123456);
   m.header().sample_stamp_realtime_ns(1'797'000'000'123'456'789LL);
   m.header().send_stamp_realtime_ns(1'797'000'000'123'556'789LL);
-  m.mode(satyrr::msg::COMMAND_MODE_VELOCITY);
-  m.source(satyrr::msg::INPUT_SOURCE_TORSO);
+  m.mode(satyrr::wire::COMMAND_MODE_VELOCITY);
+  m.source(satyrr::wire::INPUT_SOURCE_TORSO);
   m.forward_velocity_mps(0.8);
   m.yaw_rate_radps(-0.3);
   m.tilt_des_rad(0.01);
@@ -23,8 +24,8 @@ inline satyrr::msg::TeleopCommand sample_command() {
   return m;
 }
 
-inline satyrr::msg::RobotState sample_state() {
-  satyrr::msg::RobotState m;
+inline satyrr::wire::RobotState sample_state() {
+  satyrr::wire::RobotState m;
   m.header().session_id(0x0fed'cba9'8765'4321ULL);
   m.header().seq(99999);
   m.header().sample_stamp_realtime_ns(1'797'000'000'223'456'789LL);
@@ -37,7 +38,7 @@ inline satyrr::msg::RobotState sample_state() {
   m.cmd_received_count(120000);
   m.cmd_first_seq(3);
   m.cmd_highest_seq(123456);
-  m.safety_state(satyrr::msg::SAFETY_STATE_TELEOPERATED);
+  m.safety_state(satyrr::wire::SAFETY_STATE_TELEOPERATED);
   m.safety_reason(7);
   m.motors_damped(true);
   m.controller_session_id(0x1234'5678'9abc'def0ULL);

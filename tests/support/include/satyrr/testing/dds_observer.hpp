@@ -5,6 +5,7 @@
 #include <satyrr_msgs/HmiState.h>
 #include <satyrr_msgs/RobotState.h>
 #include <satyrr_msgs/TeleopCommand.h>
+#include <satyrr_msgs/wire.hpp>
 
 #include <chrono>
 #include <cstdint>
@@ -18,7 +19,7 @@ namespace satyrr::testing {
 struct RobotStateRecord {
   double t_s = 0.0;  // since the observer started
   std::uint64_t session_id = 0;
-  std::uint32_t state = 0;  // satyrr::msg::SafetyState
+  std::uint32_t state = 0;  // satyrr::wire::SafetyState
   std::uint32_t reason = 0;
   bool balance_valid = false;
   double pitch_rad = 0.0;
@@ -47,7 +48,7 @@ struct CommandRecord {
   double t_s = 0.0;
   std::uint64_t session_id = 0;
   std::uint32_t seq = 0;
-  std::uint32_t mode = 0;  // satyrr::msg::CommandMode
+  std::uint32_t mode = 0;  // satyrr::wire::CommandMode
   double forward_velocity_mps = 0.0;
   double tilt_des_rad = 0.0;
   bool arm_request = false;
@@ -73,7 +74,7 @@ class DdsObserver {
   HmiStateRecord wait_hmi(const std::function<bool(const HmiStateRecord&)>& pred, double timeout_s) const;
 
   // Third-party publishing (an HMI of this test's own).
-  void publish_command(satyrr::msg::TeleopCommand& cmd);
+  void publish_command(satyrr::wire::TeleopCommand& cmd);
   void publish_force_feedback(bool valid, double force_x_n, double torque_z_nm);
 
  private:

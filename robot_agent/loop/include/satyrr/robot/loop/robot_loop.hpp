@@ -47,6 +47,7 @@ struct RobotLoopInputs {
   link::LinkSnapshot link;         // the robot's link monitor (rx = TeleopCommand)
   bool local_estop = false;        // the local e-stop input is asserted
   bool local_reset = false;        // a local reset request (one step)
+  bool no_compatible_hmi = false;  // hello topic: only HMIs of another protocol major seen
 };
 
 // The window loss of the link snapshot counts as evidence once this many commands were
@@ -94,6 +95,7 @@ class RobotLoop {
     if (inputs_.command_present) in_.command = inputs_.command;
     in_.link = link_input(inputs_.link);
     in_.estop = estop_.update(inputs_);
+    in_.peers.no_compatible_hmi = inputs_.no_compatible_hmi;
     in_.now_mono_ns = now_mono_ns;
     in_.device_now_mono_ns = device_now;
     in_.dt_s = period_.dt_s;

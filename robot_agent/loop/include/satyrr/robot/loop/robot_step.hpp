@@ -21,6 +21,7 @@ struct RobotStepInput {
   CommandSample command;                // newest command of any session (valid if present)
   safety::LinkInput link;
   safety::EstopInput estop;
+  safety::PeerInput peers;
 };
 
 struct RobotStepOutput {

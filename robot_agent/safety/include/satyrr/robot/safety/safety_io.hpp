@@ -51,6 +51,13 @@ struct ControllerInput {
   double measured_forward_speed_mps = 0.0;
 };
 
+// From the hello topic (idl/Hello.idl): the HMIs that announced themselves.
+struct PeerInput {
+  // HMIs were seen and none of those alive speaks this robot's protocol major: arming is
+  // refused (command_status kNoCompatibleHmi). False when no HMI announced itself at all.
+  bool no_compatible_hmi = false;
+};
+
 struct SafetyInput {
   std::int64_t now_mono_ns = 0;
   CommandInput command;
@@ -58,6 +65,7 @@ struct SafetyInput {
   EstopInput estop;
   DeviceInput devices;
   ControllerInput controller;
+  PeerInput peers;
 };
 
 // Bits of SafetyOutput::fault_flags (RobotState.device_fault_flags): bits 0..7 are

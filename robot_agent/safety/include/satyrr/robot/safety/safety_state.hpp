@@ -1,7 +1,7 @@
 #pragma once
 // The supervisor's states, the reason for every transition, and the motor modes.
 //
-// SafetyState maps 1:1 onto idl/Common.idl's satyrr::msg::SafetyState (same order, same
+// SafetyState maps 1:1 onto idl/Common.idl's satyrr::wire::SafetyState (same order, same
 // numeric values): the agent publishes static_cast<msg::SafetyState>(state). SafetyReason
 // goes out as RobotState.safety_reason (uint32): its numeric values are part of the wire
 // contract with the HMI, so new reasons are appended, never renumbered.
@@ -50,6 +50,8 @@ enum class SafetyReason : std::uint32_t {
   kFaultCleared = 26,       // FAULTED -> IDLE after fault_clear_hold_s
   kNoCommand = 27,          // command status only: nothing received from the session
   kNotArmed = 28,           // command status only: fresh command, but the robot is not armed
+  kNoCompatibleHmi = 29,    // command status only: the only HMIs seen (hello) speak another
+                            // protocol major; arming is refused
 };
 
 // What the motors are told to do. Never "limp": the firmware's own timeout zeroes the

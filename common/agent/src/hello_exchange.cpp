@@ -1,0 +1,88 @@
+#include "satyrr/agent/hello_exchange.hpp"
+
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <satyrr_hello/HelloPubSubTypes.h>
+#include <satyrr_msgs/wire.hpp>
+
+#include <stdexcept>
+
+namespace satyrr::agent {
+namespace fdds = eprosima::fastdds::dds;
+
+const char* software_version() noexcept { return SATYRR_SOFTWARE_VERSION; }
+
+class HelloExchange::Listener : public fdds::DataReaderListener {
+ public:
+  explicit Listener(HelloExchange& owner) : owner_(owner) {}
+  void on_data_available(fdds::DataReader* reader) override {
+    while (reader->take_next_sample(&msg_, &info_) == ReturnCode_t::RETCODE_OK) {
+      if (info_.valid_data) {
+        owner_.on_hello(msg_, info_.instance_handle);
+      } else if (info_.instance_state != fdds::ALIVE_INSTANCE_STATE) {
+        owner_.on_gone(info_.instance_handle);
+      }
+    }
+  }
+
+ private:
+  HelloExchange& owner_;
+  satyrr::hello::ProtocolHello msg_;
+  fdds::SampleInfo info_;
+};
+
+HelloExchange::HelloExchange(dds::Participant& p, std::string_view role, std::string_view watch_role,
+                             std::uint64_t session_id, std::int64_t start_realtime_ns)
+    : watch_role_(watch_role), table_(kWireMajor, session_id), listener_(std::make_unique<Listener>(*this)) {
+  auto* topic = p.topic<satyrr::hello::ProtocolHelloPubSubType>(kHelloTopic);
+  reader_ = p.reader(topic, "hello_reader", listener_.get());
+  writer_ = p.writer(topic, "hello_writer");
+  satyrr::hello::ProtocolHello own;
+  own.session_id(session_id);
+  own.role(std::string(role));
+  own.protocol_major(kWireMajor);
+  own.protocol_minor(kWireMinor);
+  own.software_version(software_version());
+  own.start_stamp_realtime_ns(start_realtime_ns);
+  if (!writer_->write(&own)) throw std::runtime_error("could not publish this agent's hello on " + std::string(kHelloTopic));
+}
+
+// The participant (owned by the caller) goes first and takes the reader with it; the
+// listener is only destroyed here, after that.
+HelloExchange::~HelloExchange() = default;
+
+void HelloExchange::on_hello(const satyrr::hello::ProtocolHello& m,
+                             const eprosima::fastrtps::rtps::InstanceHandle_t& h) {
+  peers::PeerHello hello;
+  hello.session_id = m.session_id();
+  hello.role = m.role().to_string();
+  hello.protocol_major = m.protocol_major();
+  hello.protocol_minor = m.protocol_minor();
+  hello.software_version = m.software_version().to_string();
+  std::lock_guard<std::mutex> lock(mutex_);
+  hellos_.fetch_add(1, std::memory_order_relaxed);
+  table_.on_hello(hello);
+  bool known = false;
+  for (auto& [handle, session] : instances_) {
+    if (handle == h) {
+      session = hello.session_id;
+      known = true;
+    }
+  }
+  if (!known && instances_.size() < peers::PeerTable::kMaxPeers) instances_.emplace_back(h, hello.session_id);
+  only_incompatible_.store(table_.only_incompatible(watch_role_), std::memory_order_relaxed);
+}
+
+void HelloExchange::on_gone(const eprosima::fastrtps::rtps::InstanceHandle_t& h) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (const auto& [handle, session] : instances_) {
+    if (handle == h) table_.on_gone(session);
+  }
+  only_incompatible_.store(table_.only_incompatible(watch_role_), std::memory_order_relaxed);
+}
+
+peers::PeerTable HelloExchange::peers() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return table_;
+}
+
+}  // namespace satyrr::agent
