@@ -21,26 +21,27 @@ using satyrr::testing::ChildProcess;
 constexpr unsigned kOld = SATYRR_WIRE_MAJOR;
 constexpr unsigned kNew = SATYRR_WIRE_TEST_MAJOR;
 
-struct Run {
+struct PairRun {
   YAML::Node robot;  // the robot_agent map of its summary
   YAML::Node hmi;
   std::string robot_stdout;
   std::string hmi_stdout;
 };
 
-// The robot runs 10 s, the HMI 8 s of it (its default config: simulated pilot, auto arm).
-Run run_pair(const std::string& robot_program, const std::string& hmi_program, const std::string& tag) {
+// The robot runs 8 s, the HMI (started just after it) 10 s: at the robot's exit the HMI is
+// still there, at the HMI's exit the robot has gone. Default configs (simulated pilot, auto arm).
+PairRun run_pair(const std::string& robot_program, const std::string& hmi_program, const std::string& tag) {
   const std::string dir = satyrr::testing::make_temp_dir("wire_version_" + tag);
   const std::string domain = std::to_string(SATYRR_TEST_DOMAIN_ID);
-  ChildProcess robot(robot_program, {"-c", SATYRR_CONFIG_DIR "/robot.yaml", "--domain-id", domain, "--duration", "10",
+  ChildProcess robot(robot_program, {"-c", SATYRR_CONFIG_DIR "/robot.yaml", "--domain-id", domain, "--duration", "8",
                                      "--summary-file", dir + "/robot.yaml", "--state-dir", dir},
                      dir + "/robot");
-  ChildProcess hmi(hmi_program, {"-c", SATYRR_CONFIG_DIR "/hmi.yaml", "--domain-id", domain, "--duration", "8",
+  ChildProcess hmi(hmi_program, {"-c", SATYRR_CONFIG_DIR "/hmi.yaml", "--domain-id", domain, "--duration", "10",
                                  "--summary-file", dir + "/hmi.yaml"},
                    dir + "/hmi");
   const auto hmi_rc = hmi.wait(30);
   const auto robot_rc = robot.wait(30);
-  Run r;
+  PairRun r;
   EXPECT_TRUE(hmi_rc.has_value() && *hmi_rc == 0) << hmi.stderr_text();
   EXPECT_TRUE(robot_rc.has_value() && *robot_rc == 0) << robot.stderr_text();
   if (!hmi_rc || !robot_rc || *hmi_rc != 0 || *robot_rc != 0) return r;
@@ -57,7 +58,7 @@ YAML::Node peer(const YAML::Node& summary, const std::string& role) {
   int n = 0;
   for (const auto& p : summary["peers"]) {
     if (p["role"].as<std::string>() == role) {
-      found = p;
+      found = static_cast<const YAML::Node&>(p);
       ++n;
     }
   }
@@ -80,7 +81,7 @@ std::uint64_t total_deserialise_failures(const YAML::Node& summary) {
 }
 
 // What both mismatch directions must show.
-void expect_mismatch_refused(const Run& r, unsigned robot_major, unsigned hmi_major) {
+void expect_mismatch_refused(const PairRun& r, unsigned robot_major, unsigned hmi_major) {
   ASSERT_TRUE(r.robot && r.hmi) << "an agent failed";
   EXPECT_EQ(r.robot["protocol"]["major"].as<unsigned>(), robot_major);
   EXPECT_EQ(r.hmi["protocol"]["major"].as<unsigned>(), hmi_major);
@@ -100,12 +101,14 @@ void expect_mismatch_refused(const Run& r, unsigned robot_major, unsigned hmi_ma
   EXPECT_EQ(hmi_seen["protocol"].as<std::string>(), "v" + std::to_string(hmi_major) + ".0");
   EXPECT_EQ(hmi_seen["session_id"].as<std::uint64_t>(), r.hmi["session_id"].as<std::uint64_t>());
   EXPECT_FALSE(hmi_seen["compatible"].as<bool>());
+  EXPECT_TRUE(hmi_seen["alive"].as<bool>()) << "the HMI outlives the robot";
   EXPECT_FALSE(hmi_seen["software_version"].as<std::string>().empty());
   const YAML::Node robot_seen = peer(r.hmi, "robot");
   ASSERT_TRUE(robot_seen);
   EXPECT_EQ(robot_seen["protocol_major"].as<unsigned>(), robot_major);
   EXPECT_EQ(robot_seen["session_id"].as<std::uint64_t>(), r.robot["session_id"].as<std::uint64_t>());
   EXPECT_FALSE(robot_seen["compatible"].as<bool>());
+  EXPECT_FALSE(robot_seen["alive"].as<bool>()) << "the robot left first";
   // ... and on their status lines.
   const std::string robot_says = "peer hmi v" + std::to_string(hmi_major) + " INCOMPATIBLE";
   const std::string hmi_says = "peer robot v" + std::to_string(robot_major) + " INCOMPATIBLE";
@@ -119,19 +122,19 @@ void expect_mismatch_refused(const Run& r, unsigned robot_major, unsigned hmi_ma
 }
 
 TEST(WireVersion, when_an_older_hmi_meets_a_newer_robot_expect_no_commands_both_named_and_no_arming) {
-  const Run r = run_pair(SATYRR_ROBOT_AGENT_NEW, SATYRR_HMI_AGENT, "old_hmi_new_robot");
+  const PairRun r = run_pair(SATYRR_ROBOT_AGENT_NEW, SATYRR_HMI_AGENT, "old_hmi_new_robot");
   expect_mismatch_refused(r, kNew, kOld);
 }
 
 TEST(WireVersion, when_a_newer_hmi_meets_an_older_robot_expect_no_commands_both_named_and_no_arming) {
-  const Run r = run_pair(SATYRR_ROBOT_AGENT, SATYRR_HMI_AGENT_NEW, "new_hmi_old_robot");
+  const PairRun r = run_pair(SATYRR_ROBOT_AGENT, SATYRR_HMI_AGENT_NEW, "new_hmi_old_robot");
   expect_mismatch_refused(r, kOld, kNew);
 }
 
 // Positive control: the bumped flavours together exchange commands, see each other as
 // compatible and arm, so the refusals above come from the version, not from the flavour.
 TEST(WireVersion, when_both_agents_speak_the_newer_major_expect_commands_compatible_peers_and_arming) {
-  const Run r = run_pair(SATYRR_ROBOT_AGENT_NEW, SATYRR_HMI_AGENT_NEW, "new_pair");
+  const PairRun r = run_pair(SATYRR_ROBOT_AGENT_NEW, SATYRR_HMI_AGENT_NEW, "new_pair");
   ASSERT_TRUE(r.robot && r.hmi) << "an agent failed";
   EXPECT_EQ(r.robot["protocol"]["major"].as<unsigned>(), kNew);
   EXPECT_EQ(r.hmi["protocol"]["major"].as<unsigned>(), kNew);

@@ -16,12 +16,12 @@ class HelloExchange::Listener : public fdds::DataReaderListener {
   explicit Listener(HelloExchange& owner) : owner_(owner) {}
   void on_data_available(fdds::DataReader* reader) override {
     while (reader->take_next_sample(&msg_, &info_) == ReturnCode_t::RETCODE_OK) {
-      if (info_.valid_data) {
-        owner_.on_hello(msg_, info_.instance_handle);
-      } else if (info_.instance_state != fdds::ALIVE_INSTANCE_STATE) {
-        owner_.on_gone(info_.instance_handle);
-      }
+      if (info_.valid_data) owner_.on_hello(msg_, info_.publication_handle);
     }
+  }
+  // A hello writer unmatched: its agent stopped (or was lost to the liveliness timeout).
+  void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& status) override {
+    if (status.current_count_change < 0) owner_.on_writer_gone(status.last_publication_handle);
   }
 
  private:
@@ -51,7 +51,7 @@ HelloExchange::HelloExchange(dds::Participant& p, std::string_view role, std::st
 HelloExchange::~HelloExchange() = default;
 
 void HelloExchange::on_hello(const satyrr::hello::ProtocolHello& m,
-                             const eprosima::fastrtps::rtps::InstanceHandle_t& h) {
+                             const eprosima::fastrtps::rtps::InstanceHandle_t& writer) {
   peers::PeerHello hello;
   hello.session_id = m.session_id();
   hello.role = m.role().to_string();
@@ -62,20 +62,20 @@ void HelloExchange::on_hello(const satyrr::hello::ProtocolHello& m,
   hellos_.fetch_add(1, std::memory_order_relaxed);
   table_.on_hello(hello);
   bool known = false;
-  for (auto& [handle, session] : instances_) {
-    if (handle == h) {
+  for (auto& [handle, session] : writers_) {
+    if (handle == writer) {
       session = hello.session_id;
       known = true;
     }
   }
-  if (!known && instances_.size() < peers::PeerTable::kMaxPeers) instances_.emplace_back(h, hello.session_id);
+  if (!known && writers_.size() < peers::PeerTable::kMaxPeers) writers_.emplace_back(writer, hello.session_id);
   only_incompatible_.store(table_.only_incompatible(watch_role_), std::memory_order_relaxed);
 }
 
-void HelloExchange::on_gone(const eprosima::fastrtps::rtps::InstanceHandle_t& h) {
+void HelloExchange::on_writer_gone(const eprosima::fastrtps::rtps::InstanceHandle_t& writer) {
   std::lock_guard<std::mutex> lock(mutex_);
-  for (const auto& [handle, session] : instances_) {
-    if (handle == h) table_.on_gone(session);
+  for (const auto& [handle, session] : writers_) {
+    if (handle == writer) table_.on_gone(session);
   }
   only_incompatible_.store(table_.only_incompatible(watch_role_), std::memory_order_relaxed);
 }

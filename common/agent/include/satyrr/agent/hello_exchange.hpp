@@ -53,14 +53,15 @@ class HelloExchange {
 
  private:
   class Listener;
-  void on_hello(const satyrr::hello::ProtocolHello& m, const eprosima::fastrtps::rtps::InstanceHandle_t& h);
-  void on_gone(const eprosima::fastrtps::rtps::InstanceHandle_t& h);
+  void on_hello(const satyrr::hello::ProtocolHello& m, const eprosima::fastrtps::rtps::InstanceHandle_t& writer);
+  void on_writer_gone(const eprosima::fastrtps::rtps::InstanceHandle_t& writer);
 
   std::string watch_role_;
   mutable std::mutex mutex_;
   peers::PeerTable table_;
-  // The instance handle of each peer's hello (its writer going away is reported per instance).
-  std::vector<std::pair<eprosima::fastrtps::rtps::InstanceHandle_t, std::uint64_t>> instances_;
+  // The hello writer of each peer (publication handle -> session): its unmatching (the peer
+  // left, or its participant was lost) marks the peer gone.
+  std::vector<std::pair<eprosima::fastrtps::rtps::InstanceHandle_t, std::uint64_t>> writers_;
   std::atomic<bool> only_incompatible_{false};
   std::atomic<std::uint64_t> hellos_{0};
   std::unique_ptr<Listener> listener_;
