@@ -2,7 +2,7 @@
 
 #include <math.h>
 
-/* satyrr::msg::SafetyState values (idl/Common.idl); main.c checks them against idlc's enum. */
+/* satyrr::msg::v1::SafetyState values (idl/Common.idl); main.c checks them against idlc's enum. */
 enum {
   kStateBalancing = 1,
   kStateTeleoperated = 2,
