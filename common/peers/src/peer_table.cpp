@@ -47,7 +47,13 @@ bool PeerTable::only_incompatible(std::string_view role) const noexcept {
 }
 
 std::string protocol_name(std::uint32_t major, std::uint32_t minor) {
-  return "v" + std::to_string(major) + "." + std::to_string(minor);
+  // Appended, not "v" + std::string&&: GCC 12 at -O3 warns a false -Wrestrict on the
+  // latter (GCC PR 105651), which the Release tree's -Werror would turn into an error.
+  std::string s("v");
+  s += std::to_string(major);
+  s += '.';
+  s += std::to_string(minor);
+  return s;
 }
 
 std::string format_incompatible(const PeerTable& t) {
