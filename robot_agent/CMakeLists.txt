@@ -23,4 +23,4 @@ target_link_libraries(satyrr_robot_app PUBLIC satyrr::agent satyrr::robot_loop s
 add_library(satyrr_robot_dds_edge STATIC app/robot_dds_edge.cpp)
 target_link_libraries(satyrr_robot_dds_edge PUBLIC satyrr_robot_app satyrr::dds satyrr::idl PRIVATE satyrr::warnings)
 add_executable(robot_agent app/main.cpp app/robot_agent.cpp app/robot_report.cpp)
-target_link_libraries(robot_agent PRIVATE satyrr_robot_dds_edge satyrr::warnings)
+target_link_libraries(robot_agent PRIVATE satyrr_robot_dds_edge satyrr::msg_names satyrr::warnings)

@@ -54,6 +54,11 @@ control:
     height_des_m: 0.22          # = model.nominal_height_m
     kp_nm_per_rad: 100.0        # paper
     kd_nm_s_per_rad: 1.0        # paper
+    # E-stop settle height: the robot lowers to this before its motors are damped, so it
+    # topples from low (onto its knees, see sim.ground). The balance gain is scheduled over
+    # [min_height_m, height_des_m] (DARE per height, each checked stable).
+    min_height_m: 0.10          # assumed: hip at 1.20 rad, 0.1 rad off the folded stop
+    max_rate_mps: 0.15          # assumed: the height reference slews no faster (0.8 s down)
   yaw:
     kp_nm_per_rad: 1.0          # paper
     kd_nm_s_per_rad: 0.1        # paper
@@ -65,6 +70,10 @@ control:
     # a 1.0 m/s step peaked at 1.54 m/s (wheel), with 2 m/s^3 at 1.02 m/s (settled 1.7 s).
     accel_limit_mps2: 1.2       # assumed: keeps the lean below ~9 deg (1.5 reached 10.9 deg)
     jerk_limit_mps3: 2.0        # tuned in simulation, see above
+    # First-order lag on xdd_des: the lean rate (1 + kappa) jerk / g then never steps (a step
+    # asks the wheels for an impulse: a 2 m/s^3 stop's wheel speed jumped 0.2 m/s, an
+    # 8 m/s^3 e-stop's 0.5 m/s); delays a stop by about this.
+    lean_smoothing_s: 0.03
     max_position_error_m: 0.25  # assumed: x_des is dragged along beyond this (no wind-up)
     stop_max_position_error_m: 0.05  # stop mode: at most 5 cm of roll-back after a stop
     max_yaw_rate_radps: 2.0     # assumed
@@ -98,3 +107,9 @@ sim:
   initial_pitch_rad: 0.0
   mass_scale: 1.0                   # plant body mass / model (mismatch studies)
   inertia_scale: 1.0                # plant body inertias / model
+  ground:                           # contact of torso and knees with the floor (a fall ends lying down)
+    body_top_above_hip_m: 0.25      # assumed: torso (battery, computer) 0.25 m above the hip axis
+    body_half_depth_m: 0.08         # assumed: torso 0.16 m deep fore-aft
+    stiffness_n_per_m: 500000       # assumed: hard floor; a fall from full height sinks in ~1 cm
+    damping_n_s_per_m: 2000         # ~0.8 of critical for the ~3 kg the torso top weighs at its contact
+    friction: 0.6                   # assumed: plastic on floor

@@ -60,6 +60,7 @@ void HmiAgent::step() {
   robot_position_.store(in_.robot.position_m, std::memory_order_relaxed);
   robot_state_seen_.store(in_.robot.safety_state, std::memory_order_relaxed);
   robot_reason_seen_.store(in_.robot.safety_reason, std::memory_order_relaxed);
+  robot_faults_seen_.store(in_.robot.device_fault_flags, std::memory_order_relaxed);
 }
 
 // Status thread.

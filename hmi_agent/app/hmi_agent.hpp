@@ -57,6 +57,7 @@ class HmiAgent {
   std::atomic<bool> link_up_{false};
   std::atomic<std::uint32_t> robot_state_seen_{0};
   std::atomic<std::uint32_t> robot_reason_seen_{0};
+  std::atomic<std::uint32_t> robot_faults_seen_{0};  // RobotState.device_fault_flags
   std::atomic<double> last_velocity_cmd_{0.0};
   std::atomic<double> robot_position_{0.0};
 

@@ -41,6 +41,7 @@ RobotStateSample to_sample(const msg::RobotState& m, std::int64_t rx_mono_ns) {
   s.position_m = m.position_m();
   s.controller_session_id = m.controller_session_id();
   s.motors_damped = m.motors_damped();
+  s.device_fault_flags = m.device_fault_flags();
   return s;
 }
 

@@ -20,6 +20,7 @@ std::string HmiAgent::status_line() const {
   if (link_up_.load()) {
     os << "robot " << msg_names::safety_state_name(robot_state_seen_.load()) << " (" << msg_names::safety_reason_name(robot_reason_seen_.load())
        << ") x " << robot_position_.load() << " m";
+    if (const std::uint32_t f = robot_faults_seen_.load(); f != 0) os << "  faults: " << msg_names::device_fault_names(f);
   } else {
     os << "LINK DOWN (spring kept, no motion commanded)";
   }
@@ -55,6 +56,8 @@ void HmiAgent::print_summary() const {
   out << YAML::Key << "safety_state" << YAML::Value << msg_names::safety_state_name(robot_state_seen_.load());
   out << YAML::Key << "safety_reason" << YAML::Value << msg_names::safety_reason_name(robot_reason_seen_.load());
   out << YAML::Key << "position_m" << YAML::Value << robot_position_.load();
+  out << YAML::Key << "device_fault_flags" << YAML::Value << robot_faults_seen_.load();
+  out << YAML::Key << "device_faults" << YAML::Value << msg_names::device_fault_names(robot_faults_seen_.load());
   out << YAML::Key << "link_up_at_exit" << YAML::Value << link_up_.load();
   out << YAML::EndMap;
   if (device_) {

@@ -2,9 +2,11 @@
 
 #include "satyrr/robot/safety/device_fault_flags.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <thread>
 
 #include "satyrr/agent/process.hpp"
 #include "satyrr/agent/status_loop.hpp"
@@ -51,6 +53,7 @@ void RobotAgent::step(std::int64_t deadline_mono_ns) {
     edge_->read_inputs(now, in);
     in.local_estop = local_estop_.load(std::memory_order_relaxed);
     in.local_reset = local_reset_.exchange(false, std::memory_order_relaxed);
+    in.shutdown = shutdown_.load(std::memory_order_relaxed);
   });
   update_telemetry();
   edge_->publish_state(robot_loop_->output(), telemetry_, loop_->overruns());
@@ -82,7 +85,14 @@ void RobotAgent::update_telemetry() {
     telemetry_.max_abs_true_pitch_rad = std::max(telemetry_.max_abs_true_pitch_rad, std::abs(sim->truth().pitch_rad));
   }
   telemetry_.fell = telemetry_.fell || out.control.fallen;
-  telemetry_.device_faults = safety::device_fault_flags(so.fault_flags, motors.motor_faults, motors.bus_faults);
+  telemetry_.fell_balancing =
+      telemetry_.fell_balancing || (out.control.fallen && so.motor_mode == safety::MotorMode::kBalancing);
+  telemetry_.height_m = est.height_m;
+  const DeviceStatus imu = robot_loop_->imu_status();
+  const std::uint32_t imu_bits = imu == DeviceStatus::kFault      ? safety::kFaultImuDeviceFault
+                                 : imu == DeviceStatus::kDegraded ? safety::kFaultImuDeviceDegraded
+                                                                  : 0u;
+  telemetry_.device_faults = safety::device_fault_flags(so.fault_flags, motors.motor_faults, motors.bus_faults, imu_bits);
   telemetry_.controller_session_id = so.controller_session_id;
   telemetry_.rejected_foreign_commands =
       so.counters.rejected_foreign_commands + robot_loop_->inputs().link.rx.foreign_session;
@@ -126,12 +136,30 @@ int RobotAgent::run() {
     if (!drain_and_save()) std::fprintf(stderr, "robot_agent: cannot save the e-stop latch: %s\n", latch_error.c_str());
     return status_line(t);
   });
+  // Shutdown (SIGTERM, SIGINT, --duration): the e-stop's settle then cut, unlatched —
+  // controlled stop, lower, damp — and only then are the motors disabled. Bounded by
+  // safety.estop_max_stop_s (the supervisor damps then at the latest) plus a margin, well
+  // inside systemd's TimeoutStopSec.
+  drain_and_save();
+  const RobotTelemetry at_stop = t;  // the run's outcome, reported as such
+  const std::size_t transitions_at_stop = transition_log_.size();
+  const auto state = static_cast<safety::SafetyState>(t.safety_state);
+  const std::int64_t stop_ns = mono_now_ns();
+  shutdown_.store(true, std::memory_order_relaxed);
+  const std::int64_t give_up_ns = mono_now_ns() + static_cast<std::int64_t>((cfg_.safety.estop_max_stop_s + 1.0) * 1e9);
+  bool settled = false;
+  while (!settled && mono_now_ns() < give_up_ns) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    drain_and_save();
+    settled = t.safety_state == static_cast<std::uint32_t>(safety::SafetyState::kEstopped) && t.motors_damped;
+  }
+  if (!settled) std::fprintf(stderr, "robot_agent: shutdown: motors not damped by the supervisor in time\n");
+  const ShutdownReport report{settled, static_cast<double>(mono_now_ns() - stop_ns) * 1e-9, transitions_at_stop};
   loop_->stop();
   drain_and_save();
   devices_->motors().disable();
   edge_->close();  // no listener callbacks after this: the monitor's final summaries are exact
-  print_summary(t);
-  const auto state = static_cast<safety::SafetyState>(t.safety_state);
+  print_summary(at_stop, t, report);
   return state == safety::SafetyState::kFaulted || state == safety::SafetyState::kFallen ? agent::kExitSafetyStop
                                                                                          : agent::kExitOk;
 }

@@ -5,6 +5,7 @@
 // publishes RobotState after each step; a status thread publishes LinkStats, saves the
 // e-stop latch, reads the local e-stop, prints status.
 #include <atomic>
+#include <cstddef>
 #include <memory>
 #include <vector>
 
@@ -34,7 +35,13 @@ class RobotAgent {
   void update_telemetry();
   void poll_local_estop();
   std::string status_line(const RobotTelemetry& t) const;
-  void print_summary(const RobotTelemetry& t) const;
+  struct ShutdownReport {
+    bool settled = false;        // ESTOPPED and damped before the motors were disabled
+    double duration_s = 0.0;     // shutdown request -> damped (or given up)
+    std::size_t first_transition = 0;  // transition_log_ index of the shutdown's own
+  };
+  // `t`: the telemetry when the shutdown began (the run's outcome); `end`: after settle then cut.
+  void print_summary(const RobotTelemetry& t, const RobotTelemetry& end, const ShutdownReport& shutdown) const;
 
   RobotAgentConfig cfg_;
   agent::AgentOptions options_;
@@ -49,6 +56,8 @@ class RobotAgent {
   // Status thread -> loop: local e-stop input (a file on the robot computer).
   std::atomic<bool> local_estop_{false};
   std::atomic<bool> local_reset_{false};
+  // Status thread -> loop: shutting down (settle then cut before the motors are disabled).
+  std::atomic<bool> shutdown_{false};
 
   // Loop thread.
   RobotTelemetry telemetry_{};

@@ -52,6 +52,17 @@ RobotAgentConfig load_robot_agent_config(const std::string& path, const std::vec
     root.section("devices").section("inject").fail("silent_motor", "a silent motor needs io.motors.backend: sim_can");
   }
   c.safety = safety::parse_safety_config(root.section("safety"));
+  // One speed cap per concern: the top speed is the model file's, the supervisor only lowers
+  // it (DEGRADED) and rejects absurd commands above it.
+  const double top_mps = c.control.reference.top_speed_mps;
+  if (c.safety.degraded_speed_cap_mps > top_mps) {
+    root.section("safety").fail("degraded_speed_cap_mps", "must not exceed control.reference.top_speed_mps of " +
+                                                              c.model_file);
+  }
+  if (c.safety.command_limits.forward_velocity_mps < top_mps) {
+    root.section("safety").section("command_limits").fail(
+        "forward_velocity_mps", "must not be below control.reference.top_speed_mps of " + c.model_file);
+  }
   root.finish();
   return c;
 }

@@ -43,15 +43,24 @@ void RobotCore::step(const RobotStepInput& in, RobotStepOutput& out) noexcept {
   s.controller.ready = last_status_.estimate.valid && !last_status_.fallen;
   s.controller.fallen = last_status_.fallen;
   s.controller.measured_forward_speed_mps = last_status_.estimate.xd_mps;
+  s.controller.reference_forward_speed_mps = last_status_.reference.xd_mps;
+  s.controller.reference_forward_accel_mps2 = last_status_.reference.xdd_mps2;
+  s.controller.height_settled = last_status_.height_settled && last_lowered_;
   supervisor_.step(s, out.safety);
   const safety::SafetyOutput& so = out.safety;
 
   // 2. The reference the controller may follow: the operator's set-point when the supervisor
-  //    lets it drive, else stop (ramps the speed reference to zero).
+  //    lets it drive, else a controlled stop with the state's stop profile (deceleration and
+  //    jerk); the same profile brings the speed down to a lowered cap.
   control::ReferenceCommand ref;
   ref.valid = true;
   if (so.commands_drive && in.command_present) ref.setpoint = in.command.setpoint;
   ref.speed_cap_mps = so.speed_cap_mps;
+  ref.stop = so.ramp_to_zero;
+  ref.profile = {so.ramp_decel_mps2, so.ramp_jerk_mps3};
+  // Settle then cut: down to the controller's minimum height before the motors are damped.
+  if (so.lower_body) ref.height_m = controller_.config().height.min_height_m;
+  last_lowered_ = so.lower_body;
 
   // 3. Balance.
   control::ControlInput ci;

@@ -4,7 +4,8 @@
 // and the supervisor's motor mode has the last word (balancing, or damped — never limp).
 //
 //   step:  safety(prev. controller status, command, link, e-stop, devices)
-//          -> reference command (operator's, capped; or stop ramp)
+//          -> reference command (operator's, capped; or the state's stop profile; the
+//             e-stop's settle phase also lowers the height to control.height.min_height_m)
 //          -> BalanceController (estimate, LQR, height/yaw PD, limits, fall detection)
 //          -> damping override when the supervisor says so
 #include "satyrr/robot/control/balance_controller.hpp"
@@ -24,6 +25,7 @@ class RobotCore {
   control::BalanceController controller_;
   safety::SafetySupervisor supervisor_;
   control::ControlStatus last_status_{};
+  bool last_lowered_ = false;  // last step asked the controller for its minimum height
   double upright_reset_pitch_rad_;
 };
 

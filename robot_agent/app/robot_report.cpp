@@ -9,6 +9,7 @@
 #include "robot_agent.hpp"
 #include "satyrr/agent/link_publishing.hpp"
 #include "satyrr/link/link_format.hpp"
+#include "satyrr/msg_names/msg_names.hpp"
 
 namespace satyrr::robot {
 namespace {
@@ -26,11 +27,14 @@ std::string RobotAgent::status_line(const RobotTelemetry& t) const {
   os << "robot " << state_name(t.safety_state) << " (" << reason_name(t.safety_reason) << ")  v "
      << t.velocity_mps << "/" << t.velocity_des_mps << " m/s  x " << t.position_m << " m  pitch "
      << t.pitch_rad * kRadToDeg << " deg  cmd rx " << edge_->command_counts().received_unique << "  overruns "
-     << loop_->overruns() << "  | " << link::format_status(edge_->link().snapshot());
+     << loop_->overruns();
+  if (t.device_faults != 0) os << "  faults: " << msg_names::device_fault_names(t.device_faults);
+  os << "  | " << link::format_status(edge_->link().snapshot());
   return os.str();
 }
 
-void RobotAgent::print_summary(const RobotTelemetry& t) const {
+void RobotAgent::print_summary(const RobotTelemetry& t, const RobotTelemetry& end,
+                               const ShutdownReport& shutdown) const {
   const LoopStats st = loop_->stats();
   YAML::Emitter out;
   out.SetDoublePrecision(6);
@@ -56,18 +60,37 @@ void RobotAgent::print_summary(const RobotTelemetry& t) const {
   out << YAML::Key << "controller_session_id" << YAML::Value << t.controller_session_id;
   out << YAML::Key << "rejected_foreign_commands" << YAML::Value << t.rejected_foreign_commands;
   out << YAML::Key << "device_fault_flags" << YAML::Value << t.device_faults;
+  out << YAML::Key << "device_faults" << YAML::Value << msg_names::device_fault_names(t.device_faults);
   out << YAML::Key << "estop_latched_hmi" << YAML::Value << t.latch.hmi;
   out << YAML::Key << "estop_latched_local" << YAML::Value << t.latch.local;
   out << YAML::Key << "transitions" << YAML::Value << YAML::BeginSeq;
-  for (const auto& tr : transition_log_) {
-    out << YAML::Flow << YAML::BeginMap;
-    out << YAML::Key << "t_s" << YAML::Value << static_cast<double>(tr.loop_time_ns) * 1e-9;
-    out << YAML::Key << "state" << YAML::Value << state_name(tr.state);
-    out << YAML::Key << "reason" << YAML::Value << reason_name(tr.reason);
-    out << YAML::Key << "velocity_mps" << YAML::Value << tr.velocity_mps;
-    out << YAML::EndMap;
-  }
-  out << YAML::EndSeq;
+  const auto emit_transitions = [&](std::size_t from, std::size_t to) {
+    out << YAML::BeginSeq;
+    for (std::size_t i = from; i < to && i < transition_log_.size(); ++i) {
+      const auto& tr = transition_log_[i];
+      out << YAML::Flow << YAML::BeginMap;
+      out << YAML::Key << "t_s" << YAML::Value << static_cast<double>(tr.loop_time_ns) * 1e-9;
+      out << YAML::Key << "state" << YAML::Value << state_name(tr.state);
+      out << YAML::Key << "reason" << YAML::Value << reason_name(tr.reason);
+      out << YAML::Key << "velocity_mps" << YAML::Value << tr.velocity_mps;
+      out << YAML::EndMap;
+    }
+    out << YAML::EndSeq;
+  };
+  emit_transitions(0, shutdown.first_transition);
+  out << YAML::EndMap;
+  // Settle then cut at shutdown (after the outcome above): stop, lower, damp.
+  out << YAML::Key << "shutdown" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "settled" << YAML::Value << shutdown.settled;
+  out << YAML::Key << "duration_s" << YAML::Value << shutdown.duration_s;
+  out << YAML::Key << "state" << YAML::Value << state_name(end.safety_state);
+  out << YAML::Key << "reason" << YAML::Value << reason_name(end.safety_reason);
+  out << YAML::Key << "motors_damped" << YAML::Value << end.motors_damped;
+  out << YAML::Key << "fell_before_damped" << YAML::Value << (end.fell_balancing && !t.fell_balancing);
+  out << YAML::Key << "height_m" << YAML::Value << end.height_m;
+  out << YAML::Key << "final_velocity_mps" << YAML::Value << end.velocity_mps;
+  out << YAML::Key << "transitions" << YAML::Value;
+  emit_transitions(shutdown.first_transition, transition_log_.size());
   out << YAML::EndMap;
   out << YAML::Key << "balance" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "max_abs_pitch_deg" << YAML::Value << t.max_abs_pitch_rad * kRadToDeg;

@@ -22,6 +22,8 @@ struct RobotTelemetry {
   double max_abs_pitch_rad = 0.0;       // since start (estimate)
   double max_abs_true_pitch_rad = 0.0;  // since start (simulated plant's ground truth)
   bool fell = false;                    // the fall detector fired at least once
+  bool fell_balancing = false;          // ... while the supervisor had the motors balancing
+  double height_m = 0.0;                // estimated hip-to-wheel height
   std::uint32_t device_faults = 0;
   std::uint64_t controller_session_id = 0;
   std::uint64_t rejected_foreign_commands = 0;

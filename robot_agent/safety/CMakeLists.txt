@@ -13,5 +13,5 @@ add_library(satyrr::robot_safety ALIAS satyrr_robot_safety)
 # The supervisor's wire values tied to idl/ (static_asserts only; built with everything, and
 # by the unit test that checks the names both sides print).
 add_library(satyrr_robot_safety_wire OBJECT src/safety_wire.cpp)
-target_link_libraries(satyrr_robot_safety_wire PRIVATE satyrr::robot_safety satyrr::idl satyrr::warnings)
+target_link_libraries(satyrr_robot_safety_wire PRIVATE satyrr::robot_safety satyrr::robot_devices satyrr::idl satyrr::warnings)
 add_subdirectory(config)

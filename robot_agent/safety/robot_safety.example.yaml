@@ -9,11 +9,17 @@ safety:
   recover_loss_percent: 10      # both below (latency when measured) ...
   recover_latency_p99_ms: 25
   recover_hold_s: 1.0           # ... for this long -> TELEOPERATED
-  max_speed_mps: 1.4            # speed cap when TELEOPERATED (paper's top speed)
+  # Speed limits, one per concern (which binds where):
+  #   pilot's velocity_mapping.xdot_max_mps (HMI)  the operator's request
+  #   command_limits.forward_velocity_mps  absurd value: the command is rejected -> SAFE_STOP
+  #   control.reference.top_speed_mps    the robot's top speed (model file): caps xd_des always
+  #   degraded_speed_cap_mps             lowers the top speed while DEGRADED (> 0; 0 refused)
   degraded_speed_cap_mps: 0.5   # speed cap when DEGRADED
-  safe_stop_decel_mps2: 1.0     # reference ramp to zero in SAFE_STOP / BALANCING
-  estop_decel_mps2: 2.0         # reference ramp to zero in ESTOPPED (controlled stop)
-  estop_max_stop_s: 2.0         # damp after this even if not yet standing still
+  safe_stop_decel_mps2: 1.0     # stop profile of SAFE_STOP / BALANCING / DEGRADED's cap approach
+  safe_stop_jerk_mps3: 2.0      #   (from 1 m/s: 1.5 s, 0.75 m)
+  estop_decel_mps2: 2.0         # stop profile of ESTOPPED's controlled stop
+  estop_jerk_mps3: 8.0          #   (from 1 m/s: 0.75 s, 0.375 m)
+  estop_max_stop_s: 4.0         # settle then cut: damped after this even if not stopped and lowered
   standstill_speed_mps: 0.05    # |measured speed| below = standing still
   imu_stale_s: 0.05             # IMU sample older -> FAULTED (imu stale)
   torque_limit_hold_s: 0.5      # torque saturation held longer -> FAULTED

@@ -1,7 +1,9 @@
 // The plant and its direct backends on their own (label sim).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "satyrr/robot/sim/simulated_robot.hpp"
@@ -132,4 +134,91 @@ TEST(SimConfig, when_built_in_code_expect_defaults_valid_and_the_plant_refusing_
   c = d;
   c.plant.wheel_radius_m = 0.0;
   EXPECT_THROW(ss::SimulatedRobot{c}, std::invalid_argument);
+}
+
+namespace {
+// Pitch at which the first of the body's contact points (plant.hpp) reaches the ground, from
+// the geometry alone: a point (a up, c forward of the axle) touches when
+// r + a cos th - c sin th = 0, i.e. th = acos(-r / |p|) - atan2(c, a) (forward, c > 0).
+double contact_angle_rad(double r, double a, double c) {
+  return std::acos(-r / std::hypot(a, c)) - std::atan2(c, a);
+}
+double forward_fall_angle_rad(const ss::SimConfig& c, double h, double th1) {
+  const double r = c.plant.wheel_radius_m, l = c.plant.leg_link_length_m, d = c.body_half_depth_m;
+  return std::min({contact_angle_rad(r, l * std::cos(th1), l * std::sin(th1)), contact_angle_rad(r, h, d),
+                   contact_angle_rad(r, h + c.body_top_above_hip_m, d)});
+}
+double backward_fall_angle_rad(const ss::SimConfig& c, double h) {
+  const double r = c.plant.wheel_radius_m, d = c.body_half_depth_m;
+  return -std::min(contact_angle_rad(r, h, d), contact_angle_rad(r, h + c.body_top_above_hip_m, d));
+}
+
+// Unactuated but for a leg PD holding the nominal height; the fall's end state.
+struct Fall {
+  double max_abs_pitch_rad = 0.0;
+  double final_pitch_rad = 0.0;
+  double final_pitch_rate_radps = 0.0;
+  ss::PlantState end;
+};
+Fall fall_from(double pitch_rad, ss::SimulatedRobot& sim) {
+  const sc::RobotModel& m = sim.plant().model();
+  const double th1_des = sc::hip_angle_for_height_rad(m, m.nominal_height_m);
+  ss::PlantState p;
+  p.pitch_rad = pitch_rad;
+  p.hip_angle_rad = {th1_des, th1_des};
+  sim.plant().reset(p);
+  Fall f;
+  for (int i = 0; i < 4 * 833; ++i) {
+    satyrr::robot::MotorSetCommand cmd;
+    for (const Motor hip : {Motor::kHipLeft, Motor::kHipRight}) {
+      cmd.motors[index(hip)].position_rad = th1_des;
+      cmd.motors[index(hip)].kp_nm_per_rad = 200.0;
+      cmd.motors[index(hip)].kd_nm_s_per_rad = 2.0;
+    }
+    sim.plant().set_motor_commands(cmd);
+    sim.plant().advance(1'200'000);
+    f.max_abs_pitch_rad = std::max(f.max_abs_pitch_rad, std::abs(sim.plant().state().pitch_rad));
+  }
+  f.end = sim.plant().state();
+  f.final_pitch_rad = f.end.pitch_rad;
+  f.final_pitch_rate_radps = f.end.pitch_rate_radps;
+  return f;
+}
+}  // namespace
+
+TEST(Plant, when_falling_forward_expect_lying_on_the_knees_at_the_geometric_angle_with_impact_speed) {
+  const ss::SimConfig c = config();
+  ss::SimulatedRobot sim(c);
+  const Fall f = fall_from(0.05, sim);
+  const double want = forward_fall_angle_rad(c, f.end.height_m, f.end.hip_angle_rad[0]);
+  std::printf("forward fall: rests at %.1f deg (geometry %.1f deg), impact %.2f m/s, %d contacts\n",
+              f.final_pitch_rad * 180 / M_PI, want * 180 / M_PI, sim.plant().peak_impact_speed_mps(),
+              sim.plant().ground_impacts());
+  EXPECT_NEAR(f.final_pitch_rad, want, 2.0 * M_PI / 180.0);
+  EXPECT_LT(f.max_abs_pitch_rad, want + 5.0 * M_PI / 180.0) << "pitch bounded by the ground";
+  EXPECT_LT(std::abs(f.final_pitch_rate_radps), 0.05) << "lying still";
+  EXPECT_TRUE(sim.plant().ground_contact());
+  EXPECT_GE(sim.plant().ground_impacts(), 1);
+  EXPECT_GT(sim.plant().peak_impact_speed_mps(), 1.0) << "a fall from full height hits hard";
+  EXPECT_LT(sim.plant().peak_impact_speed_mps(), 5.0);
+}
+
+TEST(Plant, when_falling_backward_expect_lying_on_the_torso_at_the_geometric_angle) {
+  const ss::SimConfig c = config();
+  ss::SimulatedRobot sim(c);
+  const Fall f = fall_from(-0.05, sim);
+  const double want = backward_fall_angle_rad(c, f.end.height_m);
+  std::printf("backward fall: rests at %.1f deg (geometry %.1f deg), impact %.2f m/s\n",
+              f.final_pitch_rad * 180 / M_PI, want * 180 / M_PI, sim.plant().peak_impact_speed_mps());
+  EXPECT_NEAR(f.final_pitch_rad, want, 2.0 * M_PI / 180.0);
+  EXPECT_LT(f.max_abs_pitch_rad, -want + 5.0 * M_PI / 180.0);
+  EXPECT_GT(sim.plant().peak_impact_speed_mps(), 1.0);
+}
+
+TEST(Plant, when_upright_and_balanced_expect_no_ground_contact) {
+  ss::SimulatedRobot sim(config());
+  sim.tick(kPeriod);
+  EXPECT_FALSE(sim.plant().ground_contact());
+  EXPECT_EQ(sim.plant().ground_impacts(), 0);
+  EXPECT_EQ(sim.plant().peak_impact_speed_mps(), 0.0);
 }

@@ -36,11 +36,13 @@ TEST(ReferenceGenerator, velocity_mode_respects_accel_and_jerk_limits_and_does_n
   for (int i = 0; i < 3 * 833; ++i) {
     const sc::Reference& r = g.update(velocity(1.0), g.reference().x_m, 0.0, kDt);
     integral_m += r.xd_mps * kDt;
-    EXPECT_LE(std::abs(r.xd_mps - prev_v), cfg.reference.accel_limit_mps2 * kDt + 1e-12);
+    // The limits bind the profile (the body's speed); the wheel's runs L thd_ref behind it.
+    EXPECT_LE(std::abs(r.body_xd_mps - prev_v), cfg.reference.accel_limit_mps2 * kDt + 1e-12);
     EXPECT_LE(std::abs(r.xdd_mps2 - prev_a), 2.0 * cfg.reference.jerk_limit_mps3 * kDt) << "step " << i;
-    prev_v = r.xd_mps;
+    EXPECT_EQ(r.xd_mps, r.body_xd_mps) << "driving: the wheel follows the profile";
+    prev_v = r.body_xd_mps;
     prev_a = r.xdd_mps2;
-    max_v = std::max(max_v, r.xd_mps);
+    max_v = std::max(max_v, r.body_xd_mps);
   }
   EXPECT_DOUBLE_EQ(g.reference().xd_mps, 1.0);
   EXPECT_LE(max_v, 1.0);
@@ -110,4 +112,94 @@ TEST(ReferenceGenerator, position_and_yaw_references_are_dragged_along_not_wound
   for (int i = 0; i < 3 * 833; ++i) g.update(velocity(1.0, 1.0), 0.0, 0.0, kDt);  // robot stuck
   EXPECT_LE(g.reference().x_m, cfg.reference.max_position_error_m + 1e-12);
   EXPECT_LE(g.reference().yaw_rad, cfg.yaw.max_error_rad + 1e-12);
+}
+
+// Time and distance of a jerk-limited ramp from v0 to 0 (symmetric: d = v0 T / 2).
+struct StopFigures {
+  double time_s;
+  double distance_m;
+};
+StopFigures expected_stop(double v0, double decel, double jerk) {
+  const double t = v0 >= decel * decel / jerk ? v0 / decel + decel / jerk : 2.0 * std::sqrt(v0 / jerk);
+  return {t, 0.5 * v0 * t};
+}
+
+// The body's profile (Reference::body_xd_mps) from 1 m/s to rest; its time (to 1 mm/s, the
+// approach ends asymptotically), distance (integrated), peak deceleration and jerk.
+StopFigures run_stop(const sc::ReferenceCommand& stop, double& peak_decel, double& peak_jerk) {
+  sc::ReferenceGenerator g(config());
+  run(g, velocity(1.0), 4 * 833);
+  EXPECT_DOUBLE_EQ(g.reference().body_xd_mps, 1.0);
+  double prev_a = g.reference().xdd_mps2, distance_m = 0.0;
+  peak_decel = peak_jerk = 0.0;
+  int n = 0;
+  while (g.reference().body_xd_mps > 1e-3 && n < 10 * 833) {
+    g.update(stop, g.reference().x_m, 0.0, kDt);
+    distance_m += g.reference().body_xd_mps * kDt;
+    peak_decel = std::max(peak_decel, -g.reference().xdd_mps2);
+    peak_jerk = std::max(peak_jerk, std::abs(g.reference().xdd_mps2 - prev_a) / kDt);
+    prev_a = g.reference().xdd_mps2;
+    ++n;
+  }
+  return {n * kDt, distance_m};
+}
+
+TEST(ReferenceGenerator, stop_follows_its_profile_not_the_velocity_mode_limits) {
+  for (const sc::StopProfile p : {sc::StopProfile{1.0, 2.0}, sc::StopProfile{2.0, 8.0}, sc::StopProfile{3.0, 4.0}}) {
+    sc::ReferenceCommand stop = velocity(1.0);  // the set-point is ignored while stopping
+    stop.stop = true;
+    stop.profile = p;
+    double decel = 0.0, jerk = 0.0;
+    const StopFigures got = run_stop(stop, decel, jerk);
+    const StopFigures want = expected_stop(1.0, p.decel_mps2, p.jerk_mps3);
+    {
+      sc::ReferenceGenerator g(config());
+      run(g, velocity(1.0), 4 * 833);
+      for (int i = 0; i < 300; ++i) g.update(stop, g.reference().x_m, 0.0, kDt);
+      const sc::Reference& r = g.reference();
+      EXPECT_NEAR(r.xd_mps, r.body_xd_mps - sc::wip_params(config().model).pendulum_length_m * r.tilt_rate_radps, 1e-12)
+          << "stopping: the wheel runs L thd behind the body";
+    }
+    // The lean-smoothing lag (0.03 s) delays the end by about its time constant.
+    const double lag_s = config().reference.lean_smoothing_s;
+    // (1 m/s for the lag's extra 0.03 m; its exponential tail to 1 mm/s takes up to ~2 tau.)
+    EXPECT_NEAR(got.time_s, want.time_s + lag_s, 0.02 * want.time_s + lag_s) << p.decel_mps2 << " m/s^2, " << p.jerk_mps3 << " m/s^3";
+    EXPECT_NEAR(got.distance_m, want.distance_m + 1.0 * lag_s, 0.02 * want.distance_m) << p.decel_mps2;
+    EXPECT_LE(decel, p.decel_mps2 + 1e-9);
+    EXPECT_LE(jerk, p.jerk_mps3 * 1.001);
+  }
+}
+
+TEST(ReferenceGenerator, stop_without_profile_uses_velocity_mode_limits) {
+  const sc::ControlConfig cfg = config();
+  sc::ReferenceCommand stop;
+  stop.stop = true;
+  double decel = 0.0, jerk = 0.0;
+  const StopFigures got = run_stop(stop, decel, jerk);
+  const StopFigures want = expected_stop(1.0, cfg.reference.accel_limit_mps2, cfg.reference.jerk_limit_mps3);
+  EXPECT_NEAR(got.time_s, want.time_s + cfg.reference.lean_smoothing_s,
+              0.02 * want.time_s + cfg.reference.lean_smoothing_s);
+  EXPECT_LE(decel, cfg.reference.accel_limit_mps2 + 1e-9);
+}
+
+TEST(ReferenceGenerator, speed_cap_of_zero_or_nan_holds_still_and_a_lowered_cap_follows_the_profile) {
+  for (const double cap : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN()}) {
+    sc::ReferenceGenerator g(config());
+    sc::ReferenceCommand c = velocity(1.0);
+    c.speed_cap_mps = cap;
+    run(g, c, 833);
+    EXPECT_DOUBLE_EQ(g.reference().xd_mps, 0.0) << "cap " << cap;
+  }
+  sc::ReferenceGenerator g(config());
+  run(g, velocity(1.4), 4 * 833);
+  sc::ReferenceCommand c = velocity(1.4);
+  c.speed_cap_mps = 0.5;
+  c.profile = {1.0, 2.0};
+  double decel = 0.0;
+  for (int i = 0; i < 3 * 833; ++i) {
+    g.update(c, g.reference().x_m, 0.0, kDt);
+    decel = std::max(decel, -g.reference().xdd_mps2);
+  }
+  EXPECT_DOUBLE_EQ(g.reference().xd_mps, 0.5);
+  EXPECT_NEAR(decel, 1.0, 1e-6) << "the cap is approached at the profile's deceleration";
 }

@@ -4,6 +4,8 @@
 // clocks.
 #include <cmath>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "robot_config.hpp"
 #include "robot_core.hpp"
@@ -14,8 +16,9 @@ namespace satyrr::robot::testing {
 
 class RobotCoreSim {
  public:
-  explicit RobotCoreSim(const std::string& config_path = SATYRR_ROBOT_YAML)
-      : cfg_(load_robot_agent_config(config_path)),
+  explicit RobotCoreSim(const std::string& config_path = SATYRR_ROBOT_YAML,
+                        const std::vector<std::string>& overrides = {})
+      : cfg_(load_robot_agent_config(config_path, overrides)),
         devices_(cfg_, kOrigin),
         loop_(devices_, loop_period_from_rate(cfg_.base.loop.rate_hz), cfg_.control, cfg_.safety,
               safety::EstopLatch{}, false) {
@@ -33,6 +36,8 @@ class RobotCoreSim {
       }
     });
     max_abs_pitch_rad_ = std::max(max_abs_pitch_rad_, std::abs(truth().pitch_rad));
+    if (loop_.output().safety.motor_mode == safety::MotorMode::kBalancing && loop_.output().control.fallen)
+      fell_balancing_ = true;
     loop_.inputs().local_reset = false;  // a reset request lasts one step
   }
   void run(double seconds, const CommandSample* command) {
@@ -45,8 +50,12 @@ class RobotCoreSim {
   safety::SafetyState state() const { return loop_.output().safety.state; }
   const RobotStepOutput& out() const { return loop_.output(); }
   double max_abs_pitch_rad() const { return max_abs_pitch_rad_; }
+  // The fall detector fired while the supervisor still had the motors balancing.
+  bool fell_balancing() const { return fell_balancing_; }
+  const sim::Plant& plant() const { return devices_.simulation()->plant(); }
   // The operator sample, link snapshot and local e-stop the next steps see.
   RobotLoopInputs& inputs() { return loop_.inputs(); }
+  const RobotAgentConfig& config() const { return cfg_; }
   RobotDevices& devices() { return devices_; }
 
   static constexpr std::int64_t kOrigin = 1'000'000'000;
@@ -56,6 +65,7 @@ class RobotCoreSim {
   RobotDevices devices_;
   RobotLoop<RobotCore> loop_;
   double max_abs_pitch_rad_ = 0.0;
+  bool fell_balancing_ = false;
 };
 
 inline CommandSample velocity_command(std::uint64_t session, std::uint32_t seq, double v_mps, bool arm = false) {

@@ -15,6 +15,6 @@ target_compile_definitions(robot_safety_unit_tests PRIVATE
   SATYRR_SAFETY_EXAMPLE_YAML="${PROJECT_SOURCE_DIR}/robot_agent/safety/robot_safety.example.yaml")
 satyrr_add_gtest(robot_safety_wire_tests
   SOURCES safety_wire_test.cpp
-  LIBS satyrr::robot_safety satyrr::msg_names satyrr_robot_safety_wire
+  LIBS satyrr::robot_safety satyrr::robot_devices satyrr::msg_names satyrr_robot_safety_wire
   LABELS unit
   TIMEOUT 30)

@@ -76,11 +76,31 @@ TEST(SafetyConfig, when_recover_threshold_not_below_degrade_expect_error_naming_
 
 TEST(SafetyConfig, when_inconsistent_or_out_of_range_expect_error) {
   EXPECT_THROW(parse("safety:\n  degraded_speed_cap_mps: 2.0\n"), ConfigError);
+  EXPECT_THROW(parse("safety:\n  estop_jerk_mps3: 0\n"), ConfigError);
   EXPECT_THROW(parse("safety:\n  session_timeout_s: 0.05\n"), ConfigError);
   EXPECT_THROW(parse("safety:\n  command_stale_s: -1\n"), ConfigError);
   EXPECT_THROW(parse("safety:\n  arm:\n    max_forward_velocity_mps: 1.0\n"), ConfigError);
   EXPECT_THROW(parse("safety:\n  arm:\n    trigger: sometimes\n"), ConfigError);
   EXPECT_THROW(parse("safety:\n  latch_file: ''\n"), ConfigError);
+}
+
+// A DEGRADED cap of 0 would mean "stop" to the supervisor and "no cap" to a reference
+// generator that reads 0 as unset: refused, a stop is SAFE_STOP's job (SAFETY.md).
+TEST(SafetyConfig, when_degraded_speed_cap_is_zero_expect_error_naming_key) {
+  try {
+    parse("safety:\n  degraded_speed_cap_mps: 0\n");
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("degraded_speed_cap_mps"), std::string::npos) << e.what();
+  }
+  SafetyConfig c;
+  c.degraded_speed_cap_mps = 0.0;
+  EXPECT_THROW(c.validate(), std::invalid_argument) << "the core refuses it too";
+}
+
+// max_speed_mps merged into control.reference.top_speed_mps (one cap per concern).
+TEST(SafetyConfig, when_removed_max_speed_key_given_expect_unknown_key_error) {
+  EXPECT_THROW(parse("safety:\n  max_speed_mps: 1.4\n"), ConfigError);
 }
 
 TEST(SafetyConfig, when_unknown_key_expect_error) {

@@ -21,16 +21,60 @@ TEST_F(SupervisorTest, when_hmi_estop_while_driving_expect_controlled_stop_then_
   run_for(0.3);
   EXPECT_EQ(out.motor_mode, MotorMode::kBalancing);
   EXPECT_FALSE(out.latch_changed);
+  EXPECT_FALSE(out.lower_body) << "lowering waits for the stop";
   in.controller.measured_forward_speed_mps = 0.04;
   tick();
   EXPECT_EQ(out.state, SafetyState::kEstopped);
-  EXPECT_EQ(out.motor_mode, MotorMode::kDamped) << "damped at standstill";
+  EXPECT_EQ(out.motor_mode, MotorMode::kBalancing) << "stopped: settle (lower) before the cut";
+  EXPECT_TRUE(out.lower_body);
+  run_for(0.5);
+  EXPECT_EQ(out.motor_mode, MotorMode::kBalancing);
+  EXPECT_TRUE(out.lower_body);
+  in.controller.height_settled = true;
+  tick();
+  EXPECT_EQ(out.motor_mode, MotorMode::kDamped) << "damped once lowered";
+  EXPECT_FALSE(out.lower_body);
   in.controller.measured_forward_speed_mps = 0.3;
+  in.controller.height_settled = false;
   tick();
   EXPECT_EQ(out.motor_mode, MotorMode::kDamped) << "never back to balancing once damped";
 }
 
-TEST_F(SupervisorTest, when_estop_stop_does_not_converge_expect_damped_after_max_stop_time) {
+TEST_F(SupervisorTest, when_device_fault_during_settle_expect_damped_at_once) {
+  to_teleoperated();
+  in.estop.local_estop = true;
+  in.controller.measured_forward_speed_mps = 0.0;
+  tick();
+  tick();
+  ASSERT_TRUE(out.lower_body);
+  ASSERT_EQ(out.motor_mode, MotorMode::kBalancing);
+  in.devices.can_bus_off = true;
+  tick();
+  EXPECT_EQ(out.motor_mode, MotorMode::kDamped);
+  EXPECT_EQ(out.state, SafetyState::kEstopped);
+}
+
+TEST_F(SupervisorTest, when_shutdown_requested_expect_settle_then_cut_without_a_latch) {
+  to_teleoperated();
+  in.controller.measured_forward_speed_mps = 1.0;
+  const std::uint64_t version = out.latch_version;
+  in.estop.shutdown = true;
+  tick();
+  EXPECT_EQ(out.state, SafetyState::kEstopped);
+  EXPECT_EQ(out.reason, SafetyReason::kEstopLocal);
+  EXPECT_EQ(out.motor_mode, MotorMode::kBalancing) << "controlled stop first";
+  EXPECT_EQ(out.ramp_decel_mps2, cfg.estop_decel_mps2);
+  EXPECT_FALSE(out.latch.latched()) << "nothing to persist: the next start is not e-stopped";
+  EXPECT_EQ(out.latch_version, version);
+  in.controller.measured_forward_speed_mps = 0.0;
+  tick();
+  EXPECT_TRUE(out.lower_body);
+  in.controller.height_settled = true;
+  tick();
+  EXPECT_EQ(out.motor_mode, MotorMode::kDamped);
+}
+
+TEST_F(SupervisorTest, when_settle_then_cut_does_not_converge_expect_damped_after_max_stop_time) {
   to_teleoperated();
   in.controller.measured_forward_speed_mps = 1.0;
   in.estop.local_estop = true;
@@ -111,8 +155,12 @@ TEST_F(SupervisorTest, when_local_reset_while_local_estop_held_expect_refused) {
 TEST_F(SupervisorTest, when_reset_after_damped_stop_expect_idle_then_arm_needed) {
   to_teleoperated();
   in.estop.hmi_estop = true;
-  tick();  // standing still: damped at once
+  tick();  // standing still: lowering at once, damped once settled low
+  ASSERT_TRUE(out.lower_body);
+  in.controller.height_settled = true;
+  tick();
   ASSERT_EQ(out.motor_mode, MotorMode::kDamped);
+  in.controller.height_settled = false;
   in.estop.hmi_estop = false;
   in.estop.hmi_reset = true;
   tick();

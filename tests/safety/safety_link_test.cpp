@@ -70,7 +70,7 @@ TEST_F(SupervisorTest, when_link_good_for_recovery_hold_expect_teleoperated_not_
   EXPECT_EQ(out.state, SafetyState::kTeleoperated);
   EXPECT_EQ(out.reason, SafetyReason::kLinkRecovered);
   EXPECT_LT(t, 0.06);
-  EXPECT_EQ(out.speed_cap_mps, cfg.max_speed_mps);
+  EXPECT_TRUE(std::isinf(out.speed_cap_mps)) << "the top speed again";
 }
 
 TEST_F(SupervisorTest, when_link_relapses_during_recovery_hold_expect_hold_restarts) {

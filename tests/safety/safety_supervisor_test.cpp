@@ -46,7 +46,7 @@ TEST_F(SupervisorTest, when_fresh_near_zero_command_and_arm_edge_expect_teleoper
   EXPECT_EQ(out.reason, SafetyReason::kArmed);
   EXPECT_TRUE(out.commands_drive);
   EXPECT_EQ(out.command_status, SafetyReason::kNone);
-  EXPECT_EQ(out.speed_cap_mps, cfg.max_speed_mps);
+  EXPECT_TRUE(std::isinf(out.speed_cap_mps)) << "no cap beyond the top speed";
   EXPECT_FALSE(out.ramp_to_zero);
   EXPECT_EQ(out.controller_session_id, kSessionA);
 }
@@ -174,6 +174,7 @@ TEST_F(SupervisorTest, when_command_stale_expect_safe_stop_within_deadline) {
   EXPECT_EQ(out.motor_mode, MotorMode::kBalancing) << "safe-stop keeps balancing";
   EXPECT_TRUE(out.ramp_to_zero);
   EXPECT_EQ(out.ramp_decel_mps2, cfg.safe_stop_decel_mps2);
+  EXPECT_EQ(out.ramp_jerk_mps3, cfg.safe_stop_jerk_mps3);
   EXPECT_EQ(out.speed_cap_mps, 0.0);
   EXPECT_FALSE(out.commands_drive);
 }

@@ -4,9 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <bit>
 #include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "satyrr/msg_names/msg_names.hpp"
+#include "satyrr/robot/motor_set.hpp"
 #include "satyrr/robot/safety/device_fault_flags.hpp"
 #include "satyrr/robot/safety/safety_io.hpp"
 #include "satyrr/robot/safety/safety_state.hpp"
@@ -25,12 +30,55 @@ TEST(SafetyWire, every_state_and_reason_prints_as_the_hmi_names_it_from_the_wire
   EXPECT_STREQ(msg_names::safety_reason_name(999), "unknown");
 }
 
-TEST(SafetyWire, device_fault_flags_or_the_supervisor_flags_the_motor_codes_by_4_bits_and_the_bus_faults_by_16) {
-  const std::array<std::uint32_t, 4> motors{0x1u, 0x0u, 0x4u, 0x2u};
-  const std::uint32_t supervisor = kFaultImuStale | 0x02u;  // IMU stale, motor 1 silent
-  const std::uint32_t expected = supervisor | 0x1u | (0x4u << 8) | (0x2u << 12) | (0x5u << 16);
-  EXPECT_EQ(device_fault_flags(supervisor, motors, 0x5u), expected);
+// One layout, no overlaps: every input bit of every part lands on exactly one bit of
+// RobotState.device_fault_flags, no two inputs share one, and the HMI's decode names it as
+// itself only (the motor by name, the code by name).
+TEST(SafetyWire, each_fault_bit_raised_alone_appears_as_itself_only_in_the_flags_and_the_hmi_decode) {
+  struct Input {
+    std::uint32_t supervisor = 0;
+    std::array<std::uint32_t, 4> motors{};
+    std::uint32_t bus = 0;
+    std::uint32_t imu = 0;
+    std::string name;
+  };
+  std::vector<Input> inputs;
+  const std::pair<std::uint32_t, const char*> supervisor[] = {{kFaultImuStale, "IMU stale"},
+                                                             {kFaultCanBusOff, "CAN bus-off (supervisor)"},
+                                                             {kFaultTorqueLimitHeld, "torque limit held"},
+                                                             {kFaultSpeedLimitHeld, "speed limit held"},
+                                                             {kFaultFallen, "fallen"}};
+  for (const auto& [bit, name] : supervisor) inputs.push_back({bit, {}, 0, 0, name});
+  const char* motor_names[] = {"hip_left", "hip_right", "wheel_left", "wheel_right"};
+  const std::pair<std::uint32_t, const char*> codes[] = {
+      {kMotorFaultNoReply, "no reply"}, {kMotorFaultNotEnabled, "not enabled"}, {kMotorFaultBadReply, "bad reply"}};
+  for (std::size_t m = 0; m < 4; ++m) {
+    for (const auto& [code, name] : codes) {
+      Input in;
+      in.motors[m] = code;
+      in.name = std::string(motor_names[m]) + " " + name;
+      inputs.push_back(in);
+    }
+  }
+  const std::pair<std::uint32_t, const char*> bus[] = {
+      {kBusFaultErrorPassive, "CAN error passive"}, {kBusFaultBusOff, "CAN bus-off"}, {kBusFaultTxFailed, "CAN tx failed"}};
+  for (const auto& [bit, name] : bus) inputs.push_back({0, {}, bit, 0, name});
+  inputs.push_back({0, {}, 0, kFaultImuDeviceDegraded, "IMU device degraded"});
+  inputs.push_back({0, {}, 0, kFaultImuDeviceFault, "IMU device fault"});
+
+  std::uint32_t seen = 0;
+  for (const Input& in : inputs) {
+    const std::uint32_t flags = device_fault_flags(in.supervisor, in.motors, in.bus, in.imu);
+    EXPECT_EQ(std::popcount(flags), 1) << in.name << ": 0x" << std::hex << flags;
+    EXPECT_EQ(flags & seen, 0u) << in.name << " overlaps another part";
+    seen |= flags;
+    EXPECT_EQ(msg_names::device_fault_names(flags), in.name);
+  }
   EXPECT_EQ(device_fault_flags(kFaultFallen, std::array<std::uint32_t, 4>{}, 0u), kFaultFallen);
+  EXPECT_EQ(msg_names::device_fault_names(0), "none");
+  // A part wider than its field is cut to it, never spilling into the neighbour's bits.
+  EXPECT_EQ(device_fault_flags(0x100u, std::array<std::uint32_t, 4>{0x10u, 0, 0, 0}, 0x10u, 0x10u), 0u);
+  EXPECT_EQ(msg_names::device_fault_names(kFaultImuStale | motor_fault_bit(3, kMotorFaultNoReply)),
+            "IMU stale, wheel_right no reply");
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "satyrr/msg_names/msg_names.hpp"
 
+#include <satyrr_msgs/RobotState.h>
+
 namespace satyrr::msg_names {
 namespace msg = satyrr::msg;
 
@@ -50,6 +52,58 @@ const char* to_string(msg::SafetyReason r) noexcept {
     case msg::SAFETY_REASON_NOT_ARMED: return "not armed";
   }
   return "unknown";
+}
+
+namespace {
+constexpr const char* kMotorNames[4] = {"hip_left", "hip_right", "wheel_left", "wheel_right"};
+constexpr unsigned kMotorCodeBits = msg::DEVICE_FAULT_MOTOR_CODE_BITS;
+}  // namespace
+
+std::string device_fault_bit_name(unsigned bit) {
+  const std::uint32_t flag = bit < 32 ? 1u << bit : 0u;
+  switch (flag) {
+    case msg::DEVICE_FAULT_IMU_STALE: return "IMU stale";
+    case msg::DEVICE_FAULT_CAN_BUS_OFF: return "CAN bus-off (supervisor)";
+    case msg::DEVICE_FAULT_TORQUE_LIMIT_HELD: return "torque limit held";
+    case msg::DEVICE_FAULT_SPEED_LIMIT_HELD: return "speed limit held";
+    case msg::DEVICE_FAULT_FALLEN: return "fallen";
+    default: break;
+  }
+  const unsigned motor_lo = msg::DEVICE_FAULT_MOTOR_SHIFT;
+  if (bit >= motor_lo && bit < motor_lo + 4 * kMotorCodeBits) {
+    const unsigned motor = (bit - motor_lo) / kMotorCodeBits;
+    const std::uint32_t code = 1u << ((bit - motor_lo) % kMotorCodeBits);
+    const std::string name = kMotorNames[motor];
+    if (code == msg::DEVICE_FAULT_MOTOR_NO_REPLY) return name + " no reply";
+    if (code == msg::DEVICE_FAULT_MOTOR_NOT_ENABLED) return name + " not enabled";
+    if (code == msg::DEVICE_FAULT_MOTOR_BAD_REPLY) return name + " bad reply";
+    return name + " reserved bit " + std::to_string(bit);
+  }
+  const unsigned bus_lo = msg::DEVICE_FAULT_BUS_SHIFT;
+  if (bit >= bus_lo && bit < bus_lo + 4) {
+    const std::uint32_t code = 1u << (bit - bus_lo);
+    if (code == msg::DEVICE_FAULT_BUS_ERROR_PASSIVE) return "CAN error passive";
+    if (code == msg::DEVICE_FAULT_BUS_OFF) return "CAN bus-off";
+    if (code == msg::DEVICE_FAULT_BUS_TX_FAILED) return "CAN tx failed";
+  }
+  const unsigned imu_lo = msg::DEVICE_FAULT_IMU_SHIFT;
+  if (bit >= imu_lo && bit < imu_lo + 4) {
+    const std::uint32_t code = 1u << (bit - imu_lo);
+    if (code == msg::DEVICE_FAULT_IMU_DEVICE_DEGRADED) return "IMU device degraded";
+    if (code == msg::DEVICE_FAULT_IMU_DEVICE_FAULT) return "IMU device fault";
+  }
+  return "reserved bit " + std::to_string(bit);
+}
+
+std::string device_fault_names(std::uint32_t flags) {
+  if (flags == 0) return "none";
+  std::string out;
+  for (unsigned bit = 0; bit < 32; ++bit) {
+    if ((flags & (1u << bit)) == 0) continue;
+    if (!out.empty()) out += ", ";
+    out += device_fault_bit_name(bit);
+  }
+  return out;
 }
 
 }  // namespace satyrr::msg_names

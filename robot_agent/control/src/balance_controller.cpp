@@ -17,14 +17,15 @@ const ControlConfig& validated(const ControlConfig& c) {
 BalanceController::BalanceController(const ControlConfig& config)
     : cfg_(validated(config)),
       gain_(design_balance_gain(config)),
-      wip_(wip_params(config.model, config.height.height_des_m)),
-      hip_angle_des_rad_(hip_angle_for_height_rad(config.model, config.height.height_des_m)),
+      schedule_(design_balance_gain_schedule(config)),
+      height_ref_m_(config.height.height_des_m),
       estimator_(config),
       reference_(config) {}
 
 void BalanceController::reset() noexcept {
   estimator_.reset();
   reference_.reset(0.0, 0.0);
+  height_ref_m_ = cfg_.height.height_des_m;
   fallen_ = false;
 }
 
@@ -61,7 +62,16 @@ void BalanceController::step(const ControlInput& in, ControlOutput& out) noexcep
   st = ControlStatus{};
   const StateEstimate& est = estimator_.update(in.motors, in.imu, in.now_mono_ns);
   st.estimate = est;
-  st.height_des_m = cfg_.height.height_des_m;
+  const double dt = in.dt_s > 0.0 && std::isfinite(in.dt_s) ? in.dt_s : cfg_.loop_period_s;
+  // Height reference: slewed toward the commanded height within the schedule's range.
+  const double h_cmd = std::isnan(in.command.height_m) ? cfg_.height.height_des_m
+                                                        : std::clamp(in.command.height_m, cfg_.height.min_height_m,
+                                                                     cfg_.height.height_des_m);
+  const double h_step = cfg_.height.max_rate_mps * dt;
+  height_ref_m_ += std::clamp(h_cmd - height_ref_m_, -h_step, h_step);
+  st.height_des_m = height_ref_m_;
+  st.height_settled = height_ref_m_ == h_cmd && std::abs(est.height_m - h_cmd) < 0.01 &&
+                      std::abs(est.height_rate_mps) < 0.02;
   if (!est.valid) {
     reference_.reset(est.x_m, est.yaw_rad);
     st.reference = reference_.reference();
@@ -70,7 +80,6 @@ void BalanceController::step(const ControlInput& in, ControlOutput& out) noexcep
   }
   if (std::abs(est.pitch_rad) > cfg_.fall.pitch_limit_rad) fallen_ = true;
   st.fallen = fallen_;
-  const double dt = in.dt_s > 0.0 && std::isfinite(in.dt_s) ? in.dt_s : cfg_.loop_period_s;
   const Reference& ref = reference_.update(in.command, est.x_m, est.yaw_rad, dt);
   st.reference = ref;
   if (fallen_) {
@@ -81,8 +90,11 @@ void BalanceController::step(const ControlInput& in, ControlOutput& out) noexcep
   // Balance: u = u_ff - K (q - q_ref).
   const Eigen::Vector4d err(est.x_m - ref.x_m, est.pitch_rad - ref.tilt_rad, est.xd_mps - ref.xd_mps,
                             est.pitch_rate_radps - ref.tilt_rate_radps);
-  const double u_ff = wip_.m_x() * ref.xdd_mps2 + wip_.m_l() * ref.tilt_accel_radps2;
-  const double u = u_ff - gain_.k.dot(err);
+  // Gain and feedforward model at the measured height (the gain schedule's range).
+  const double h = std::clamp(est.height_m, cfg_.height.min_height_m, cfg_.height.height_des_m);
+  const WipParams wip = wip_params(cfg_.model, h);
+  const double u_ff = wip.m_x() * ref.xdd_mps2 + wip.m_l() * ref.tilt_accel_radps2;
+  const double u = u_ff - schedule_.at(h).dot(err);
   const double r = cfg_.model.wheel_radius_m;
   const double limit = cfg_.limits.wheel_torque_nm;
   double half = 0.5 * u * r;
@@ -101,10 +113,11 @@ void BalanceController::step(const ControlInput& in, ControlOutput& out) noexcep
   const double tau_l = limit_torque(half - tau_yaw, limit, speed_l, st.wheel_torque_saturated, st.speed_limited);
   const double tau_r = limit_torque(half + tau_yaw, limit, speed_r, st.wheel_torque_saturated, st.speed_limited);
 
+  const double hip_angle_des_rad = hip_angle_for_height_rad(cfg_.model, height_ref_m_);
   std::array<double, 2> hip{};
   for (std::size_t leg = 0; leg < 2; ++leg) {
     const double tau = height_pd_torque_nm(cfg_.model, cfg_.height, est.hip_angle_rad[leg],
-                                           est.hip_rate_radps[leg], hip_angle_des_rad_);
+                                           est.hip_rate_radps[leg], hip_angle_des_rad);
     const double speed = in.motors.motors[leg == 0 ? index(Motor::kHipLeft) : index(Motor::kHipRight)].velocity_radps;
     hip[leg] = limit_torque(tau, cfg_.limits.hip_torque_nm, speed, st.hip_torque_saturated, st.speed_limited);
   }

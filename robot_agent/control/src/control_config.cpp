@@ -1,5 +1,7 @@
 #include "satyrr/robot/control/control_config.hpp"
 
+#include <cmath>
+
 #include <string>
 
 #include "satyrr/common/field_check.hpp"
@@ -35,6 +37,11 @@ void ControlConfig::validate() const {
             "must be below the fully extended leg (2 * model.leg_link_length_m)");
   h.range("kp_nm_per_rad", height.kp_nm_per_rad, Range::non_negative());
   h.range("kd_nm_s_per_rad", height.kd_nm_s_per_rad, Range::non_negative());
+  h.range("min_height_m", height.min_height_m, Range::positive());
+  h.require(height.min_height_m <= height.height_des_m, "min_height_m", "must not exceed height_des_m");
+  h.require(height.min_height_m > 2.0 * model.leg_link_length_m * std::cos(1.35), "min_height_m",
+            "must keep the leg off its folded stop (> 2 l cos 1.35 rad)");
+  h.range("max_rate_mps", height.max_rate_mps, Range::closed(0.01, 1.0));
 
   const FieldCheck y = f.at("yaw");
   y.range("kp_nm_per_rad", yaw.kp_nm_per_rad, Range::non_negative());
@@ -52,6 +59,7 @@ void ControlConfig::validate() const {
                 std::to_string(wheel_speed_limit_mps) + " m/s)");
   r.range("accel_limit_mps2", rc.accel_limit_mps2, Range::positive());
   r.range("jerk_limit_mps3", rc.jerk_limit_mps3, Range::positive());
+  r.range("lean_smoothing_s", rc.lean_smoothing_s, Range::closed(0.0, 0.2));
   r.range("max_position_error_m", rc.max_position_error_m, Range::positive());
   r.range("stop_max_position_error_m", rc.stop_max_position_error_m, Range::positive());
   r.require(rc.stop_max_position_error_m <= rc.max_position_error_m, "stop_max_position_error_m",

@@ -21,6 +21,11 @@ WipParams wip_params(const RobotModel& m) { return wip_params(m, m.nominal_heigh
 
 Eigen::Vector2d wip_accelerations(const WipParams& p, const WipState& q, double u_n,
                                   double body_force_n) {
+  return wip_accelerations(p, q, u_n, body_force_n, Eigen::Vector2d::Zero());
+}
+
+Eigen::Vector2d wip_accelerations(const WipParams& p, const WipState& q, double u_n, double body_force_n,
+                                  const Eigen::Vector2d& generalised_force) {
   const double th = q(1);
   const double thd = q(3);
   const double s = std::sin(th);
@@ -30,9 +35,9 @@ Eigen::Vector2d wip_accelerations(const WipParams& p, const WipState& q, double 
   const double m11 = p.m_x();
   const double m12 = ml * c;
   const double m22 = p.j_theta();
-  const double rhs1 = u_n + ml * s * thd * thd + body_force_n;
+  const double rhs1 = u_n + ml * s * thd * thd + body_force_n + generalised_force(0);
   const double rhs2 = ml * p.gravity_mps2 * s - p.reaction * p.wheel_radius_m * u_n +
-                      body_force_n * p.pendulum_length_m * c;
+                      body_force_n * p.pendulum_length_m * c + generalised_force(1);
   const double det = m11 * m22 - m12 * m12;
   return {(m22 * rhs1 - m12 * rhs2) / det, (m11 * rhs2 - m12 * rhs1) / det};
 }

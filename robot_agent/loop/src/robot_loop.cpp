@@ -34,6 +34,7 @@ const safety::EstopInput& EstopMapping::update(const RobotLoopInputs& in) noexce
   }
   estop_.local_estop = in.local_estop;
   estop_.local_reset = in.local_reset;
+  estop_.shutdown = estop_.shutdown || in.shutdown;
   return estop_;
 }
 

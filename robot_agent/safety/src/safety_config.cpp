@@ -13,11 +13,12 @@ void SafetyConfig::validate() const {
   f.range("recover_loss_percent", recover_loss_percent, Range::closed(0.0, 100.0));
   f.range("recover_latency_p99_ms", recover_latency_p99_ms, Range::positive());
   f.range("recover_hold_s", recover_hold_s, Range::closed(0.0, 60.0));
-  f.range("max_speed_mps", max_speed_mps, Range::positive());
-  f.range("degraded_speed_cap_mps", degraded_speed_cap_mps, Range::non_negative());
-  f.range("safe_stop_decel_mps2", safe_stop_decel_mps2, Range::positive());
-  f.range("estop_decel_mps2", estop_decel_mps2, Range::positive());
-  f.range("estop_max_stop_s", estop_max_stop_s, Range::closed(0.0, 30.0));
+  f.range("degraded_speed_cap_mps", degraded_speed_cap_mps, Range::positive());
+  f.range("safe_stop_decel_mps2", safe_stop_decel_mps2, Range::closed(0.1, 5.0));
+  f.range("safe_stop_jerk_mps3", safe_stop_jerk_mps3, Range::closed(0.1, 50.0));
+  f.range("estop_decel_mps2", estop_decel_mps2, Range::closed(0.1, 5.0));
+  f.range("estop_jerk_mps3", estop_jerk_mps3, Range::closed(0.1, 50.0));
+  f.range("estop_max_stop_s", estop_max_stop_s, Range::closed(0.0, 8.0));
   f.range("standstill_speed_mps", standstill_speed_mps, Range::positive());
   f.range("imu_stale_s", imu_stale_s, Range::closed(0.001, 1.0));
   f.range("torque_limit_hold_s", torque_limit_hold_s, Range::closed(0.0, 10.0));
@@ -44,14 +45,13 @@ void SafetyConfig::validate() const {
             "must be below degrade_loss_percent (hysteresis)");
   f.require(recover_latency_p99_ms < degrade_latency_p99_ms, "recover_latency_p99_ms",
             "must be below degrade_latency_p99_ms (hysteresis)");
-  f.require(degraded_speed_cap_mps <= max_speed_mps, "degraded_speed_cap_mps", "must not exceed max_speed_mps");
+  f.require(degraded_speed_cap_mps < command_limits.forward_velocity_mps, "degraded_speed_cap_mps",
+            "must be below command_limits.forward_velocity_mps");
   f.require(command_stale_s < session_timeout_s, "session_timeout_s",
             "must exceed command_stale_s (safe-stop before control passes)");
   f.require(arm.max_forward_velocity_mps <= standstill_speed_mps * 10.0 &&
                 arm.max_forward_velocity_mps < command_limits.forward_velocity_mps,
             "arm", "max_forward_velocity_mps must be near zero (<= 10x standstill_speed_mps)");
-  f.require(max_speed_mps <= command_limits.forward_velocity_mps, "max_speed_mps",
-            "must not exceed command_limits.forward_velocity_mps");
 }
 
 }  // namespace satyrr::robot::safety

@@ -1,6 +1,7 @@
 #include "satyrr/robot/safety/safety_supervisor.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "satyrr/robot/safety/command_check.hpp"
 #include "satyrr/robot/safety/device_fault_flags.hpp"
@@ -21,6 +22,10 @@ bool held_for(bool cond, std::int64_t now_ns, std::int64_t& since_ns, double hol
   if (since_ns < 0) since_ns = now_ns;
   return elapsed_s(now_ns, since_ns) >= hold_s;
 }
+
+// The stop ramp counts as done once its deceleration is below this (and its speed below
+// standstill): a wheel speed that dips through zero mid-ramp is not a stop.
+constexpr double kRampDoneAccelMps2 = 0.1;
 
 bool is_active_state(SafetyState s) noexcept {
   return s == SafetyState::kBalancing || s == SafetyState::kTeleoperated ||
@@ -122,7 +127,7 @@ void SafetySupervisor::update_control(const SafetyInput& in, CommandView& v) noe
 SafetyReason SafetySupervisor::device_fault(const SafetyInput& in, std::uint32_t& flags) noexcept {
   const DeviceInput& d = in.devices;
   const std::int64_t now = in.now_mono_ns;
-  flags = d.motor_silent_mask & kFaultMotorSilentMask;
+  flags = 0;  // the silent motors' own bits are their no-reply codes (device_fault_flags.hpp)
   const bool imu_stale = !(d.imu_age_s <= cfg_.imu_stale_s);  // NaN counts as stale
   // Held strictly longer than the configured time.
   if (d.torque_saturated && torque_sat_since_ns_ < 0) torque_sat_since_ns_ = now;
@@ -217,15 +222,23 @@ void SafetySupervisor::step(const SafetyInput& in, SafetyOutput& out) noexcept {
   const bool fallen = in.controller.fallen;
   const bool was_active = active_;
 
-  if (latch_.latched()) {
+  if (latch_.latched() || in.estop.shutdown) {
     if (state_ != SafetyState::kEstopped) {
-      enter(SafetyState::kEstopped, in.estop.local_estop ? SafetyReason::kEstopLocal : SafetyReason::kEstopHmi, now);
+      const bool hmi = latch_.hmi && !in.estop.local_estop && !in.estop.shutdown;
+      enter(SafetyState::kEstopped, hmi ? SafetyReason::kEstopHmi : SafetyReason::kEstopLocal, now);
       active_ = was_active;  // a controlled stop only if the motors were balancing
+      lowering_ = false;
     }
-    // Controlled stop, then damp: at standstill, after estop_max_stop_s, or at once on a
-    // fault or fall (balancing is then impossible).
-    if (active_ && (standstill || fault != SafetyReason::kNone || fallen || !ready ||
-                    elapsed_s(now, estop_entered_ns_) >= cfg_.estop_max_stop_s))
+    // Settle then cut: controlled stop at the e-stop profile, then (at standstill) lower the
+    // body, then damp once it settled low; damp after estop_max_stop_s regardless, and at
+    // once on a fault or fall (balancing is then impossible).
+    // Stopped = the ramp is done and the robot stands still (the wheel speed alone dips
+    // through zero while the body still leans back).
+    const bool ramp_done = std::fabs(in.controller.reference_forward_speed_mps) < cfg_.standstill_speed_mps &&
+                           std::fabs(in.controller.reference_forward_accel_mps2) < kRampDoneAccelMps2;
+    if (active_ && standstill && ramp_done) lowering_ = true;
+    if (active_ && ((lowering_ && standstill && in.controller.height_settled) || fault != SafetyReason::kNone ||
+                    fallen || !ready || elapsed_s(now, estop_entered_ns_) >= cfg_.estop_max_stop_s))
       active_ = false;
   } else if (state_ == SafetyState::kEstopped) {
     const bool keep = active_ && ready && fault == SafetyReason::kNone && !fallen;
@@ -300,12 +313,15 @@ void SafetySupervisor::fill_output(const SafetyInput& in, const CommandView& v, 
   else if (v.value_status != SafetyReason::kNone) out.command_status = v.value_status;
   else if (!v.fresh) out.command_status = SafetyReason::kCommandStale;
   else out.command_status = SafetyReason::kNotArmed;
-  out.speed_cap_mps = state_ == SafetyState::kTeleoperated ? cfg_.max_speed_mps
+  out.speed_cap_mps = state_ == SafetyState::kTeleoperated ? std::numeric_limits<double>::infinity()
                       : state_ == SafetyState::kDegraded   ? cfg_.degraded_speed_cap_mps
                                                            : 0.0;
   out.ramp_to_zero = !driving;
-  out.ramp_decel_mps2 = state_ == SafetyState::kEstopped ? cfg_.estop_decel_mps2 : cfg_.safe_stop_decel_mps2;
+  const bool estop = state_ == SafetyState::kEstopped;
+  out.ramp_decel_mps2 = estop ? cfg_.estop_decel_mps2 : cfg_.safe_stop_decel_mps2;
+  out.ramp_jerk_mps3 = estop ? cfg_.estop_jerk_mps3 : cfg_.safe_stop_jerk_mps3;
   out.standstill = std::fabs(in.controller.measured_forward_speed_mps) < cfg_.standstill_speed_mps;
+  out.lower_body = state_ == SafetyState::kEstopped && active_ && lowering_;
   out.controller_session_id = controller_session_;
   out.latch = latch_;
   out.latch_changed = latch_version_ != saved_step_version_;

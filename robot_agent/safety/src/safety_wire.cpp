@@ -5,6 +5,7 @@
 
 #include <cstdint>
 
+#include "satyrr/robot/motor_set.hpp"
 #include "satyrr/robot/safety/device_fault_flags.hpp"
 #include "satyrr/robot/safety/safety_io.hpp"
 #include "satyrr/robot/safety/safety_state.hpp"
@@ -56,14 +57,25 @@ static_assert(same_value(SafetyReason::kFaultCleared, msg::SAFETY_REASON_FAULT_C
 static_assert(same_value(SafetyReason::kNoCommand, msg::SAFETY_REASON_NO_COMMAND));
 static_assert(same_value(SafetyReason::kNotArmed, msg::SAFETY_REASON_NOT_ARMED));
 
-static_assert(kFaultMotorSilentMask == msg::DEVICE_FAULT_MOTOR_SILENT_MASK);
 static_assert(kFaultImuStale == msg::DEVICE_FAULT_IMU_STALE);
 static_assert(kFaultCanBusOff == msg::DEVICE_FAULT_CAN_BUS_OFF);
 static_assert(kFaultTorqueLimitHeld == msg::DEVICE_FAULT_TORQUE_LIMIT_HELD);
 static_assert(kFaultSpeedLimitHeld == msg::DEVICE_FAULT_SPEED_LIMIT_HELD);
 static_assert(kFaultFallen == msg::DEVICE_FAULT_FALLEN);
+static_assert(kFaultSupervisorMask == msg::DEVICE_FAULT_SUPERVISOR_MASK);
+static_assert(kFaultMotorShift == msg::DEVICE_FAULT_MOTOR_SHIFT);
 static_assert(kFaultMotorCodeBits == msg::DEVICE_FAULT_MOTOR_CODE_BITS);
 static_assert(kFaultBusShift == msg::DEVICE_FAULT_BUS_SHIFT);
+static_assert(kFaultImuShift == msg::DEVICE_FAULT_IMU_SHIFT);
+static_assert(kFaultImuDeviceDegraded == msg::DEVICE_FAULT_IMU_DEVICE_DEGRADED);
+static_assert(kFaultImuDeviceFault == msg::DEVICE_FAULT_IMU_DEVICE_FAULT);
+// The devices' codes travel unchanged in their fields.
+static_assert(same_value(kMotorFaultNoReply, msg::DEVICE_FAULT_MOTOR_NO_REPLY));
+static_assert(same_value(kMotorFaultNotEnabled, msg::DEVICE_FAULT_MOTOR_NOT_ENABLED));
+static_assert(same_value(kMotorFaultBadReply, msg::DEVICE_FAULT_MOTOR_BAD_REPLY));
+static_assert(same_value(kBusFaultErrorPassive, msg::DEVICE_FAULT_BUS_ERROR_PASSIVE));
+static_assert(same_value(kBusFaultBusOff, msg::DEVICE_FAULT_BUS_OFF));
+static_assert(same_value(kBusFaultTxFailed, msg::DEVICE_FAULT_BUS_TX_FAILED));
 
 }  // namespace
 }  // namespace satyrr::robot::safety

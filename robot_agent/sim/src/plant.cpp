@@ -46,6 +46,10 @@ void Plant::reset(const PlantState& p) {
   applied_torque_nm_ = {};
   peak_requested_nm_ = 0.0;
   push_n_ = 0.0;
+  in_contact_ = false;
+  impacts_ = 0;
+  last_impact_speed_mps_ = 0.0;
+  peak_impact_speed_mps_ = 0.0;
 }
 
 void Plant::set_motor_commands(const MotorSetCommand& command) noexcept {
@@ -91,6 +95,35 @@ JointStates Plant::joints_of(const Vec& s) const noexcept {
   return j;
 }
 
+Eigen::Vector2d Plant::ground_force(const Vec& s, double h_mean_m, bool& touching) const noexcept {
+  const double th = s(1), thd = s(3), xd = s(2);
+  const double sn = std::sin(th), cs = std::cos(th);
+  const double l = model_.leg_link_length_m;
+  const double top = h_mean_m + cfg_.body_top_above_hip_m;
+  const double d = cfg_.body_half_depth_m;
+  // (a, c): up along the hip-wheel line, forward; from the wheel axle.
+  const std::array<std::array<double, 2>, 6> points{{{h_mean_m, d},
+                                                     {h_mean_m, -d},
+                                                     {top, d},
+                                                     {top, -d},
+                                                     {l * std::cos(s(6)), l * std::sin(s(6))},
+                                                     {l * std::cos(s(8)), l * std::sin(s(8))}}};
+  Eigen::Vector2d q = Eigen::Vector2d::Zero();
+  touching = false;
+  for (const auto& [a, c] : points) {
+    const double z = model_.wheel_radius_m + a * cs - c * sn;
+    if (z >= 0.0) continue;
+    touching = true;
+    const double dz_dth = -a * sn - c * cs;  // vertical lever of the pitch
+    const double dx_dth = a * cs - c * sn;   // horizontal lever of the pitch
+    const double normal = std::max(0.0, -cfg_.ground_stiffness_n_per_m * z - cfg_.ground_damping_n_s_per_m * dz_dth * thd);
+    const double friction = -cfg_.ground_friction * normal * std::tanh((xd + dx_dth * thd) / 0.01);
+    q(0) += friction;
+    q(1) += normal * dz_dth + friction * dx_dth;
+  }
+  return q;
+}
+
 Plant::Vec Plant::derivative(const Vec& s, const MotorSetCommand& cmd, bool record) noexcept {
   const JointStates joints = joints_of(s);
   std::array<double, kMotorCount> tau{};
@@ -119,7 +152,19 @@ Plant::Vec Plant::derivative(const Vec& s, const MotorSetCommand& cmd, bool reco
   const double h = 0.5 * (control::leg_height_m(model_, s(6)) + control::leg_height_m(model_, s(8)));
   const control::WipParams wip = control::wip_params(model_, h);
   const control::WipState q(s(0), s(1), s(2), s(3));
-  const Eigen::Vector2d acc = control::wip_accelerations(wip, q, (tl + tr) / r, push_n_);
+  bool touching = false;
+  const Eigen::Vector2d ground = ground_force(s, h, touching);
+  if (record) {
+    if (touching && !in_contact_) {
+      // Body CoM at L along the hip-wheel line: velocity (xd + L cos th thd, -L sin th thd).
+      const double len = wip.pendulum_length_m;
+      last_impact_speed_mps_ = std::hypot(s(2) + len * std::cos(s(1)) * s(3), len * std::sin(s(1)) * s(3));
+      peak_impact_speed_mps_ = std::max(peak_impact_speed_mps_, last_impact_speed_mps_);
+      ++impacts_;
+    }
+    in_contact_ = touching;
+  }
+  const Eigen::Vector2d acc = control::wip_accelerations(wip, q, (tl + tr) / r, push_n_, ground);
 
   Vec d;
   d(0) = s(2);

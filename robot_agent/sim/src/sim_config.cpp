@@ -29,6 +29,11 @@ void SimConfig::validate() const {
   f.range("initial_pitch_rad", initial_pitch_rad, Range::closed(-0.5, 0.5));
   f.range("mass_scale", mass_scale, Range::closed(0.5, 2.0));
   f.range("inertia_scale", inertia_scale, Range::closed(0.5, 2.0));
+  f.range("body_top_above_hip_m", body_top_above_hip_m, Range::closed(0.0, 2.0));
+  f.range("body_half_depth_m", body_half_depth_m, Range::closed(0.0, 1.0));
+  f.range("ground_stiffness_n_per_m", ground_stiffness_n_per_m, Range::closed(1000.0, 1e6));
+  f.range("ground_damping_n_s_per_m", ground_damping_n_s_per_m, Range::closed(0.0, 1e4));
+  f.range("ground_friction", ground_friction, Range::closed(0.0, 2.0));
 }
 
 }  // namespace satyrr::robot::sim

@@ -40,6 +40,8 @@ ControlConfig parse_control_config(ConfigSection s, const RobotModel& model) {
   }
   c.height.kp_nm_per_rad = h.number("kp_nm_per_rad", c.height.kp_nm_per_rad, Range::non_negative());
   c.height.kd_nm_s_per_rad = h.number("kd_nm_s_per_rad", c.height.kd_nm_s_per_rad, Range::non_negative());
+  c.height.min_height_m = h.number("min_height_m", c.height.min_height_m, Range::positive());
+  c.height.max_rate_mps = h.number("max_rate_mps", c.height.max_rate_mps, Range::closed(0.01, 1.0));
   h.finish();
 
   auto y = s.section("yaw");
@@ -60,6 +62,7 @@ ControlConfig parse_control_config(ConfigSection s, const RobotModel& model) {
   }
   rc.accel_limit_mps2 = r.number("accel_limit_mps2", rc.accel_limit_mps2, Range::positive());
   rc.jerk_limit_mps3 = r.number("jerk_limit_mps3", rc.jerk_limit_mps3, Range::positive());
+  rc.lean_smoothing_s = r.number("lean_smoothing_s", rc.lean_smoothing_s, Range::closed(0.0, 0.2));
   rc.max_position_error_m = r.number("max_position_error_m", rc.max_position_error_m, Range::positive());
   rc.stop_max_position_error_m = r.number("stop_max_position_error_m", rc.stop_max_position_error_m, Range::positive());
   if (rc.stop_max_position_error_m > rc.max_position_error_m) {

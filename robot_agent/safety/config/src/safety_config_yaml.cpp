@@ -62,18 +62,23 @@ SafetyConfig parse_safety_config(ConfigSection s) {
   c.recover_loss_percent = s.number("recover_loss_percent", c.recover_loss_percent, Range::closed(0.0, 100.0));
   c.recover_latency_p99_ms = s.number("recover_latency_p99_ms", c.recover_latency_p99_ms, Range::positive());
   c.recover_hold_s = s.number("recover_hold_s", c.recover_hold_s, Range::closed(0.0, 60.0));
-  // Paper: maximum robot speed 1.4 m/s.
-  c.max_speed_mps = s.number("max_speed_mps", c.max_speed_mps, Range::positive());
-  // 0.5 m/s: walking pace, stoppable in 0.5 s at the safe-stop deceleration.
-  c.degraded_speed_cap_mps = s.number("degraded_speed_cap_mps", c.degraded_speed_cap_mps, Range::non_negative());
-  // 1 m/s^2 needs ~0.1 rad of lean (a/g): gentle for the balance controller, 1.4 s from
-  // top speed.
-  c.safe_stop_decel_mps2 = s.number("safe_stop_decel_mps2", c.safe_stop_decel_mps2, Range::positive());
-  // E-stop is firmer (~0.2 rad lean), still well inside what the LQR recovers from.
-  c.estop_decel_mps2 = s.number("estop_decel_mps2", c.estop_decel_mps2, Range::positive());
-  // Damp after this long even when not yet at standstill: 1.4 m/s / 2 m/s^2 = 0.7 s, so
-  // 2 s means the stop is not converging.
-  c.estop_max_stop_s = s.number("estop_max_stop_s", c.estop_max_stop_s, Range::closed(0.0, 30.0));
+  // The top speed (1.4 m/s, the paper's) is control.reference.top_speed_mps of the model
+  // file: one cap per concern. 0.5 m/s: walking pace, stoppable in 1 s at the safe-stop
+  // profile. 0 is refused (a DEGRADED robot that may not move is SAFE_STOP's job).
+  c.degraded_speed_cap_mps = s.number("degraded_speed_cap_mps", c.degraded_speed_cap_mps, Range::positive());
+  // 1 m/s^2 needs ~0.1 rad of lean (a/g): gentle for the balance controller. Jerk 2 m/s^3
+  // (the velocity mode's): the lean builds over 0.5 s. From 1 m/s: 1.5 s, 0.75 m.
+  c.safe_stop_decel_mps2 = s.number("safe_stop_decel_mps2", c.safe_stop_decel_mps2, Range::closed(0.1, 5.0));
+  c.safe_stop_jerk_mps3 = s.number("safe_stop_jerk_mps3", c.safe_stop_jerk_mps3, Range::closed(0.1, 50.0));
+  // E-stop is firmer (~0.25 rad lean), still well inside what the LQR recovers from; jerk
+  // 8 m/s^3 reaches it in 0.25 s. From 1 m/s: 0.75 s, 0.375 m.
+  c.estop_decel_mps2 = s.number("estop_decel_mps2", c.estop_decel_mps2, Range::closed(0.1, 5.0));
+  c.estop_jerk_mps3 = s.number("estop_jerk_mps3", c.estop_jerk_mps3, Range::closed(0.1, 50.0));
+  // Settle then cut takes ~0.9 s to stop from 1.4 m/s, ~0.8 s to lower (0.12 m at
+  // control.height.max_rate_mps) and a few tenths to settle: damp after 4 s regardless
+  // (the stop is not converging). At most 8 s: a SIGTERM's stop must end well within
+  // systemd's TimeoutStopSec (10 s).
+  c.estop_max_stop_s = s.number("estop_max_stop_s", c.estop_max_stop_s, Range::closed(0.0, 8.0));
   // Standing still: below 0.05 m/s (the stop criterion).
   c.standstill_speed_mps = s.number("standstill_speed_mps", c.standstill_speed_mps, Range::positive());
   // VN-100 at 200 Hz: 5 ms period, 10 periods missing = stale (the pitch estimate then
@@ -101,15 +106,13 @@ SafetyConfig parse_safety_config(ConfigSection s) {
     s.fail("recover_loss_percent", "must be below degrade_loss_percent (hysteresis)");
   if (c.recover_latency_p99_ms >= c.degrade_latency_p99_ms)
     s.fail("recover_latency_p99_ms", "must be below degrade_latency_p99_ms (hysteresis)");
-  if (c.degraded_speed_cap_mps > c.max_speed_mps)
-    s.fail("degraded_speed_cap_mps", "must not exceed max_speed_mps");
+  if (c.degraded_speed_cap_mps >= c.command_limits.forward_velocity_mps)
+    s.fail("degraded_speed_cap_mps", "must be below command_limits.forward_velocity_mps");
   if (c.command_stale_s >= c.session_timeout_s)
     s.fail("session_timeout_s", "must exceed command_stale_s (safe-stop before control passes)");
   if (c.arm.max_forward_velocity_mps > c.standstill_speed_mps * 10.0 ||
       c.arm.max_forward_velocity_mps >= c.command_limits.forward_velocity_mps)
     s.fail("arm", "max_forward_velocity_mps must be near zero (<= 10x standstill_speed_mps)");
-  if (c.max_speed_mps > c.command_limits.forward_velocity_mps)
-    s.fail("max_speed_mps", "must not exceed command_limits.forward_velocity_mps");
   s.finish();
   return config::validated(s, c);
 }

@@ -22,6 +22,13 @@ SimConfig parse_sim_config(config::ConfigSection s, const control::RobotModel& m
   c.initial_pitch_rad = s.number("initial_pitch_rad", c.initial_pitch_rad, Range::closed(-0.5, 0.5));
   c.mass_scale = s.number("mass_scale", c.mass_scale, Range::closed(0.5, 2.0));
   c.inertia_scale = s.number("inertia_scale", c.inertia_scale, Range::closed(0.5, 2.0));
+  auto g = s.section("ground");
+  c.body_top_above_hip_m = g.number("body_top_above_hip_m", c.body_top_above_hip_m, Range::closed(0.0, 2.0));
+  c.body_half_depth_m = g.number("body_half_depth_m", c.body_half_depth_m, Range::closed(0.0, 1.0));
+  c.ground_stiffness_n_per_m = g.number("stiffness_n_per_m", c.ground_stiffness_n_per_m, Range::closed(1000.0, 1e6));
+  c.ground_damping_n_s_per_m = g.number("damping_n_s_per_m", c.ground_damping_n_s_per_m, Range::closed(0.0, 1e4));
+  c.ground_friction = g.number("friction", c.ground_friction, Range::closed(0.0, 2.0));
+  g.finish();
   s.finish();
   return config::validated(s, c);
 }

@@ -5,6 +5,7 @@
 #include <satyrr_msgs/Common.h>
 
 #include <cstdint>
+#include <string>
 
 namespace satyrr::msg_names {
 
@@ -18,5 +19,13 @@ inline const char* safety_state_name(std::uint32_t s) noexcept {
 inline const char* safety_reason_name(std::uint32_t r) noexcept {
   return to_string(static_cast<satyrr::msg::SafetyReason>(r));
 }
+
+// RobotState.device_fault_flags (idl/RobotState.idl's layout), decoded. The name of one bit
+// (0..31), e.g. "IMU stale", "wheel_left no reply", "CAN bus-off", "IMU device fault";
+// a reserved bit is "reserved bit N".
+std::string device_fault_bit_name(unsigned bit);
+// Every set bit's name, lowest bit first, joined by ", "; "none" for 0. Allocates: for
+// status lines and summaries, never in a loop step.
+std::string device_fault_names(std::uint32_t flags);
 
 }  // namespace satyrr::msg_names

@@ -19,6 +19,7 @@ struct RobotStateSample {
   double position_m = 0.0;
   std::uint64_t controller_session_id = 0;
   bool motors_damped = true;
+  std::uint32_t device_fault_flags = 0;  // idl/RobotState.idl layout (msg_names decodes it)
 };
 
 }  // namespace satyrr::hmi

@@ -15,6 +15,9 @@
 //   torque the balance part leaves: balance first), hips from the height PD;
 //   limits: |tau| <= limit per motor, and no torque that drives a motor faster than
 //   speed_limit (linearly derated over the last 10 %).
+// Height: the reference slews at height.max_rate toward command.height_m (NaN: height_des),
+//   clamped to [height.min_height, height_des]; K is the gain schedule's at the measured
+//   height (balance_gain.hpp), u_ff's model at the measured height too.
 // Fall: |th| > fall.pitch_limit latches `fallen`; from then on every motor gets pure
 // damping (kd = fall.damping_kd, no torque) until reset(). Until the first IMU sample the
 // output is the same damping command (estimate not valid), not latched.
@@ -42,7 +45,10 @@ struct ControlInput {
 struct ControlStatus {
   StateEstimate estimate;        // pitch, pitch rate, x, xd, yaw, yaw rate, height, IMU age
   Reference reference;           // x_des, xd_des, tilt ref, yaw_des, yaw rate des, cap
-  double height_des_m = 0.0;
+  double height_des_m = 0.0;                  // the height reference this step
+  // The height reference reached the commanded height (command.height_m) and the measured
+  // height settled there (within 1 cm, |rate| < 2 cm/s): the e-stop may damp now.
+  bool height_settled = false;
   double wheel_force_n = 0.0;                 // u after limits, (tau_L + tau_R) / r
   std::array<double, 2> wheel_torque_nm{};    // [left, right], as commanded
   std::array<double, 2> hip_torque_nm{};      // [left, right], as commanded
@@ -66,7 +72,8 @@ class BalanceController {
   // Setup / recovery (not per step): clears `fallen`, re-latches the origin, references at rest.
   void reset() noexcept;
 
-  const BalanceGain& gain() const { return gain_; }
+  const BalanceGain& gain() const { return gain_; }  // at height_des_m
+  const BalanceGainSchedule& gain_schedule() const { return schedule_; }
   const ControlConfig& config() const { return cfg_; }
 
  private:
@@ -76,8 +83,8 @@ class BalanceController {
 
   ControlConfig cfg_;
   BalanceGain gain_;
-  WipParams wip_;
-  double hip_angle_des_rad_ = 0.0;
+  BalanceGainSchedule schedule_;
+  double height_ref_m_ = 0.0;
   StateEstimator estimator_;
   ReferenceGenerator reference_;
   bool fallen_ = false;

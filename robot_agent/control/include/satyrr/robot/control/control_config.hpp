@@ -24,6 +24,10 @@ struct HeightConfig {
   double height_des_m = 0.22;        // hip-to-wheel distance h to hold
   double kp_nm_per_rad = 100.0;      // paper
   double kd_nm_s_per_rad = 1.0;      // paper
+  // Lowest height the controller balances at (the e-stop's settle height): the balance gain
+  // is scheduled over [min_height_m, height_des_m] (balance_gain.hpp).
+  double min_height_m = 0.10;
+  double max_rate_mps = 0.15;        // slew of the height reference
 };
 
 struct YawConfig {
@@ -36,6 +40,7 @@ struct ReferenceConfig {
   double top_speed_mps = 1.4;            // cap on xd_des (paper's top speed)
   double accel_limit_mps2 = 1.5;         // velocity mode slew rate of xd_des
   double jerk_limit_mps3 = 2.0;          // velocity mode slew rate of xdd_des (smooth lean)
+  double lean_smoothing_s = 0.03;        // first-order lag on xdd_des: continuous lean rate
   double max_position_error_m = 0.25;    // x_des is dragged along beyond this (no wind-up)
   // While stopping (stop mode) the wheel overshoots the decelerating reference; a tighter
   // window keeps x_des with the robot, so it does not roll back to where x_des stopped.

@@ -44,6 +44,10 @@ WipParams wip_params(const RobotModel& m);
 // horizontal force on the body CoM (generalised forces F and F L cos th).
 Eigen::Vector2d wip_accelerations(const WipParams& p, const WipState& q, double u_n,
                                   double body_force_n = 0.0);
+// The same with generalised forces added to the x and theta equations (N, N m), e.g. a
+// ground contact of the body.
+Eigen::Vector2d wip_accelerations(const WipParams& p, const WipState& q, double u_n, double body_force_n,
+                                  const Eigen::Vector2d& generalised_force);
 // qdot = f(q, u).
 WipState wip_derivative(const WipParams& p, const WipState& q, double u_n);
 

@@ -47,6 +47,7 @@ struct RobotLoopInputs {
   link::LinkSnapshot link;         // the robot's link monitor (rx = TeleopCommand)
   bool local_estop = false;        // the local e-stop input is asserted
   bool local_reset = false;        // a local reset request (one step)
+  bool shutdown = false;           // the agent is stopping: settle then cut (kept once set)
 };
 
 // The window loss of the link snapshot counts as evidence once this many commands were

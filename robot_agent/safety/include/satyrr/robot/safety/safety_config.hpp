@@ -36,11 +36,17 @@ struct SafetyConfig {
   double recover_loss_percent = 10.0;
   double recover_latency_p99_ms = 25.0;
   double recover_hold_s = 1.0;
-  double max_speed_mps = 1.4;
+  // Speed: the robot's top speed is control.reference.top_speed_mps (it binds in every
+  // state); DEGRADED lowers it to this (> 0: a cap of 0 is refused, a stop is SAFE_STOP).
   double degraded_speed_cap_mps = 0.5;
+  // Stop profiles (deceleration and jerk limit of the reference ramp to 0), applied by the
+  // reference generator in place of its velocity-mode limits. SAFE_STOP, BALANCING and
+  // DEGRADED's approach of its cap use safe_stop_*; ESTOPPED's controlled stop estop_*.
   double safe_stop_decel_mps2 = 1.0;
+  double safe_stop_jerk_mps3 = 2.0;
   double estop_decel_mps2 = 2.0;
-  double estop_max_stop_s = 2.0;
+  double estop_jerk_mps3 = 8.0;
+  double estop_max_stop_s = 4.0;  // settle then cut: damped after this at the latest
   double standstill_speed_mps = 0.05;
   double imu_stale_s = 0.05;
   double torque_limit_hold_s = 0.5;

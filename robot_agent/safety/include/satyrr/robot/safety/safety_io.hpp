@@ -35,6 +35,9 @@ struct EstopInput {
   bool local_estop = false;      // local e-stop input asserted (the cause, while held)
   bool local_reset = false;      // local reset input (acts on its rising edge)
   std::uint64_t ended_session_id = 0;  // a session that announced its end (0: none)
+  // The agent is shutting down (SIGTERM): the e-stop's settle-then-cut without a latch
+  // (nothing persisted; reported as ESTOPPED, kEstopLocal). Never cleared once set.
+  bool shutdown = false;
 };
 
 struct DeviceInput {
@@ -49,6 +52,11 @@ struct ControllerInput {
   bool ready = false;   // balance controller up: estimate valid, robot within engage window
   bool fallen = false;  // controller's fall detector
   double measured_forward_speed_mps = 0.0;
+  double reference_forward_speed_mps = 0.0;   // the controller's xd_des and xdd_des (its
+  double reference_forward_accel_mps2 = 0.0;  // stop ramp: done when both are near zero)
+  // The body reached the height the supervisor asked for (SafetyOutput::lower_body) and
+  // settled there.
+  bool height_settled = false;
 };
 
 struct SafetyInput {
@@ -60,13 +68,15 @@ struct SafetyInput {
   ControllerInput controller;
 };
 
-// Bits of SafetyOutput::fault_flags (RobotState.device_fault_flags): bits 0..7 are
-// motor_silent_mask, these above.
-inline constexpr std::uint32_t kFaultImuStale = 1u << 8;
-inline constexpr std::uint32_t kFaultCanBusOff = 1u << 9;
-inline constexpr std::uint32_t kFaultTorqueLimitHeld = 1u << 10;
-inline constexpr std::uint32_t kFaultSpeedLimitHeld = 1u << 11;
-inline constexpr std::uint32_t kFaultFallen = 1u << 12;
+// Bits of SafetyOutput::fault_flags: the supervisor's judgements, bits 0..7 of
+// RobotState.device_fault_flags (idl/RobotState.idl; the devices' own bits are above them,
+// device_fault_flags.hpp). A silent motor is its own motor's no-reply bit there.
+inline constexpr std::uint32_t kFaultImuStale = 1u << 0;
+inline constexpr std::uint32_t kFaultCanBusOff = 1u << 1;
+inline constexpr std::uint32_t kFaultTorqueLimitHeld = 1u << 2;
+inline constexpr std::uint32_t kFaultSpeedLimitHeld = 1u << 3;
+inline constexpr std::uint32_t kFaultFallen = 1u << 4;
+inline constexpr std::uint32_t kFaultSupervisorMask = 0xFFu;
 
 struct SafetyCounters {
   std::uint64_t transitions = 0;
@@ -82,13 +92,18 @@ struct SafetyOutput {
   // The command of this step may drive the reference generator.
   bool commands_drive = false;
   SafetyReason command_status = SafetyReason::kNoCommand;  // kNone when it drives
-  // Reference generator: speed cap (full, degraded or 0) and, when ramp_to_zero, ramp
-  // the reference velocity to 0 at ramp_decel_mps2. A lowered cap is also approached at
-  // ramp_decel_mps2, never by a step.
+  // Reference generator: speed cap (+inf: none beyond the top speed; degraded; 0 when not
+  // driving) and, when ramp_to_zero, ramp the reference velocity to 0 at ramp_decel_mps2
+  // with jerk limit ramp_jerk_mps3 (the stop profile of the state). A lowered cap is
+  // approached with the same profile, never by a step.
   double speed_cap_mps = 0.0;
   bool ramp_to_zero = true;
   double ramp_decel_mps2 = 0.0;
+  double ramp_jerk_mps3 = 0.0;
   bool standstill = false;  // |measured speed| < standstill_speed_mps
+  // ESTOPPED's settle phase: lower the body to the controller's minimum height (balancing,
+  // at standstill) before the motors are damped.
+  bool lower_body = false;
   std::uint64_t controller_session_id = 0;  // 0: nobody holds control
   EstopLatch latch;
   bool latch_changed = false;     // latch differs from the previous step

@@ -7,7 +7,7 @@
 //   SAFE_STOP --standstill & fresh own command, near zero, arm--> TELEOPERATED
 //   any --fault--> FAULTED (damped) --clear for hold--> IDLE
 //   any --fall--> FALLEN (damped) --upright for hold--> IDLE
-//   any --e-stop latch--> ESTOPPED (controlled stop, then damped) --every latch reset--> BALANCING|IDLE
+//   any --e-stop latch--> ESTOPPED (controlled stop, lower, then damped) --every latch reset--> BALANCING|IDLE
 // Full table with thresholds: robot_agent/safety/SAFETY.md.
 //
 // Pure: time comes in as SafetyInput::now_mono_ns; step() does no allocation, lock, I/O,
@@ -55,6 +55,7 @@ class SafetySupervisor {
   SafetyState state_ = SafetyState::kIdle;
   SafetyReason reason_ = SafetyReason::kStartup;
   bool active_ = false;  // motors balancing (ESTOPPED: still in its controlled stop)
+  bool lowering_ = false;  // ESTOPPED: stopped, lowering the body before damping
 
   EstopLatch latch_;
   std::uint64_t latch_version_ = 0;

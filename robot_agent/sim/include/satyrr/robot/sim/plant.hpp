@@ -17,6 +17,16 @@
 // derated linearly from the knee speed to 0 at the top speed. Not modelled: wheel slip and
 // lift-off, roll, the legs' effect on the pitch inertia, centripetal coupling of yaw.
 // The legs have hard stops at theta_1 = 0.05 and 1.40 rad (stiff spring-damper).
+// Ground contact: six points of the body, in the body frame from the wheel axle (a up along
+// the hip-wheel line, c forward): the torso's four corners (a = h and h + body_top_above_hip,
+// c = +-body_half_depth) and the two knees (a = l cos th1, c = l sin th1: they stick forward).
+// A point at height z = r + a cos th - c sin th < 0 gets a vertical spring-damper force N
+// (stiffness, damping of `sim.ground`) and Coulomb friction mu N against its horizontal
+// motion, entered as generalised forces on x and th. So a fall ends lying on the knees
+// (forward, ~77 deg at the nominal height) or the torso's back (~-85 deg): the pitch stays
+// bounded. Contact forces act on the pitch only (not on the legs' joints), and the wheels
+// keep their ground contact. The impact speed is the speed of the body's CoM at the substep a
+// contact began (after a substep without any).
 //
 // Hook for other backends (e.g. the frame-level simulated Mini Cheetah): decode a cycle's
 // frames into a MotorSetCommand, call set_motor_commands(), answer from joint_states().
@@ -73,6 +83,12 @@ class Plant {
   JointStates joint_states() const noexcept;
   std::int64_t time_ns() const noexcept { return time_ns_; }
   double time_s() const noexcept { return static_cast<double>(time_ns_) * 1e-9; }
+  // Ground contact (see above): touching now, contacts begun since reset, the body CoM's
+  // speed when the last one began and the largest such speed since reset (0: none yet).
+  bool ground_contact() const noexcept { return in_contact_; }
+  int ground_impacts() const noexcept { return impacts_; }
+  double last_impact_speed_mps() const noexcept { return last_impact_speed_mps_; }
+  double peak_impact_speed_mps() const noexcept { return peak_impact_speed_mps_; }
   // Largest |torque| any motor was asked for (before the plant's own limit) since reset.
   double peak_requested_torque_nm() const noexcept { return peak_requested_nm_; }
   const control::RobotModel& model() const noexcept { return model_; }
@@ -81,6 +97,8 @@ class Plant {
  private:
   using Vec = Eigen::Matrix<double, 12, 1>;  // x th xd thd g gd th1L th1dL th1R th1dR X Y
   Vec derivative(const Vec& s, const MotorSetCommand& cmd, bool record) noexcept;
+  // Generalised forces [x, th] of the ground on the body; `touching`: any point below ground.
+  Eigen::Vector2d ground_force(const Vec& s, double h_mean_m, bool& touching) const noexcept;
   void apply_due_commands() noexcept;
   JointStates joints_of(const Vec& s) const noexcept;
 
@@ -98,6 +116,10 @@ class Plant {
   MotorSetCommand applied_{};
   std::array<double, kMotorCount> applied_torque_nm_{};
   double peak_requested_nm_ = 0.0;
+  bool in_contact_ = false;
+  int impacts_ = 0;
+  double last_impact_speed_mps_ = 0.0;
+  double peak_impact_speed_mps_ = 0.0;
 };
 
 }  // namespace satyrr::robot::sim

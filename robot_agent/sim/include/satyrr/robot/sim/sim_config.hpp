@@ -25,6 +25,14 @@ struct SimConfig {
   double initial_pitch_rad = 0.0;
   double mass_scale = 1.0;                    // plant body mass / model body mass
   double inertia_scale = 1.0;                 // plant body inertias / model inertias
+  // Ground contact (plant.hpp): the torso is a box from the hip axis up, the knees stick
+  // forward of the hip-wheel line; points below the ground get a stiff spring-damper with
+  // Coulomb friction.
+  double body_top_above_hip_m = 0.25;         // torso top above the hip axis
+  double body_half_depth_m = 0.08;            // torso half depth (fore-aft)
+  double ground_stiffness_n_per_m = 500000.0;
+  double ground_damping_n_s_per_m = 2000.0;
+  double ground_friction = 0.6;               // Coulomb coefficient, body on floor
 
   // The plant model ("sim.plant.<field>") and every range of the `sim:` section; throws
   // std::invalid_argument naming the field and the value. Plant validates the config it is given.
