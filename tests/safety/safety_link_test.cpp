@@ -159,7 +159,7 @@ TEST_F(SupervisorTest, when_armed_on_a_link_slow_for_the_hold_expect_degraded_di
   run_for(cfg.degrade_latency_hold_s - 0.1);
   arm_edge();
   EXPECT_EQ(out.state, SafetyState::kTeleoperated) << "slow for less than the hold";
-  EXPECT_EQ(out.speed_cap_mps, cfg.max_speed_mps);
+  EXPECT_TRUE(std::isinf(out.speed_cap_mps)) << "the top speed again";
   run_for(0.15);
   EXPECT_EQ(out.state, SafetyState::kDegraded);
   EXPECT_EQ(out.reason, SafetyReason::kLatencyHigh);
