@@ -63,7 +63,7 @@ void RobotAgent::print_summary(const RobotTelemetry& t, const RobotTelemetry& en
   out << YAML::Key << "device_faults" << YAML::Value << msg_names::device_fault_names(t.device_faults);
   out << YAML::Key << "estop_latched_hmi" << YAML::Value << t.latch.hmi;
   out << YAML::Key << "estop_latched_local" << YAML::Value << t.latch.local;
-  out << YAML::Key << "transitions" << YAML::Value << YAML::BeginSeq;
+  out << YAML::Key << "transitions" << YAML::Value;
   const auto emit_transitions = [&](std::size_t from, std::size_t to) {
     out << YAML::BeginSeq;
     for (std::size_t i = from; i < to && i < transition_log_.size(); ++i) {

@@ -22,7 +22,11 @@ satyrr_agent_test(setup_failure_exits_1_test 104 SOURCES setup_failure_exits_1_t
                   LABELS loopback TIMEOUT 240)
 satyrr_agent_test(link_monitor_measures_injected_loss_test 103 SOURCES link_monitor_measures_injected_loss_test.cpp
                   LABELS loopback TIMEOUT 90)
-satyrr_agent_test(safety_system_test 110 SOURCES safety_system_test.cpp LIBS satyrr::test_dds
+satyrr_agent_test(safety_system_test 110 SOURCES safety_system_test.cpp LIBS satyrr::test_dds satyrr::msg_names
                   LABELS loopback TIMEOUT 300)
+# SIGTERM of a driving robot: settle then cut, exit 0 (RUN_SERIAL: its stop is timed in wall time).
+satyrr_agent_test(shutdown_settle_then_cut_test 135 SOURCES shutdown_settle_then_cut_test.cpp LIBS satyrr::test_dds
+                  LABELS loopback TIMEOUT 120)
+set_tests_properties(shutdown_settle_then_cut_test PROPERTIES RUN_SERIAL TRUE)
 satyrr_agent_test(hmi_system_test 120 SOURCES hmi_system_test.cpp LIBS satyrr::test_dds satyrr::hmi_io
                   LABELS loopback TIMEOUT 300)

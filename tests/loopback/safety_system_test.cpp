@@ -6,8 +6,10 @@
 #include <limits>
 #include <thread>
 
+#include <satyrr_msgs/RobotState.h>
 #include <yaml-cpp/yaml.h>
 
+#include "satyrr/msg_names/msg_names.hpp"
 #include "system_fixture.hpp"
 
 namespace satyrr::testing {
@@ -194,13 +196,22 @@ struct DeviceFaultCase {
   const char* name;
   std::vector<std::string> robot_args;
   std::uint32_t expected_state;
+  std::uint32_t expected_flag;  // RobotState.device_fault_flags bit of this fault
+  const char* expected_name;    // its decoded name (msg_names, as the HMI prints it)
+  std::uint32_t must_not_flag;  // what it used to be confused with
 };
+
+// The no-reply bit of every motor (bits 8 + 4 i).
+constexpr std::uint32_t kAnyMotorNoReply = 0x1111u << msg::DEVICE_FAULT_MOTOR_SHIFT;
 
 TEST(SafetySystem, when_a_motor_goes_silent_or_the_imu_stalls_expect_faulted_damped_and_no_crash) {
   const std::vector<DeviceFaultCase> cases = {
+      // A silent left wheel once read as "IMU stale" (the layout overlapped): not any more.
       {"silent wheel motor", {"--set", "devices.inject.silent_motor=wheel_left", "--set", "devices.inject.silent_after_s=4"},
-       msg::SAFETY_STATE_FAULTED},
-      {"stale IMU", {"--set", "devices.inject.imu_stop_after_s=4"}, msg::SAFETY_STATE_FAULTED},
+       msg::SAFETY_STATE_FAULTED, msg::DEVICE_FAULT_MOTOR_NO_REPLY << (msg::DEVICE_FAULT_MOTOR_SHIFT + 2 * msg::DEVICE_FAULT_MOTOR_CODE_BITS),
+       "wheel_left no reply", msg::DEVICE_FAULT_IMU_STALE | msg::DEVICE_FAULT_FALLEN},
+      {"stale IMU", {"--set", "devices.inject.imu_stop_after_s=4"}, msg::SAFETY_STATE_FAULTED, msg::DEVICE_FAULT_IMU_STALE,
+       "IMU stale", kAnyMotorNoReply},
   };
   int k = 0;
   for (const auto& c : cases) {
@@ -212,6 +223,15 @@ TEST(SafetySystem, when_a_motor_goes_silent_or_the_imu_stalls_expect_faulted_dam
     ASSERT_GE(fault.t_s, 0.0) << "no fault state";
     const auto damped = sys.observer().wait_robot([&](const RobotStateRecord& r) { return r.t_s >= fault.t_s && r.motors_damped; }, 2.0);
     EXPECT_GE(damped.t_s, 0.0) << "motors not damped in the fault state";
+    // RobotState names the fault as itself only (idl/RobotState.idl's layout, no overlaps).
+    const auto flagged = sys.observer().wait_robot(
+        [&](const RobotStateRecord& r) { return r.t_s >= fault.t_s && (r.device_fault_flags & c.expected_flag) != 0; }, 2.0);
+    EXPECT_GE(flagged.t_s, 0.0) << "fault bit 0x" << std::hex << c.expected_flag << " never set";
+    if (flagged.t_s >= 0.0) {
+      const std::string names = msg_names::device_fault_names(flagged.device_fault_flags);
+      EXPECT_NE(names.find(c.expected_name), std::string::npos) << names;
+      EXPECT_EQ(flagged.device_fault_flags & c.must_not_flag, 0u) << names;
+    }
     std::this_thread::sleep_for(milliseconds(1000));
     EXPECT_FALSE(robot->wait(0).has_value()) << "robot_agent died";
     EXPECT_FALSE(hmi->wait(0).has_value()) << "hmi_agent died";
