@@ -23,6 +23,7 @@ include(cmake/SatyrrWarnings.cmake)
 if(SATYRR_BUILD_TESTS)
   include(cmake/SatyrrTesting.cmake)
 endif()
+include(cmake/SatyrrWireFlavour.cmake)
 
 enable_testing()
 

@@ -8,6 +8,7 @@
 
 #include "robot_agent.hpp"
 #include "satyrr/agent/link_publishing.hpp"
+#include "satyrr/agent/wire_report.hpp"
 #include "satyrr/link/link_format.hpp"
 #include "satyrr/msg_names/msg_names.hpp"
 
@@ -29,7 +30,12 @@ std::string RobotAgent::status_line(const RobotTelemetry& t) const {
      << t.pitch_rad * kRadToDeg << " deg  cmd rx " << edge_->command_counts().received_unique << "  overruns "
      << loop_->overruns();
   if (t.device_faults != 0) os << "  faults: " << msg_names::device_fault_names(t.device_faults);
+  if (static_cast<safety::SafetyReason>(t.command_status) == safety::SafetyReason::kNoCompatibleHmi) {
+    os << "  ARMING REFUSED (" << reason_name(t.command_status) << ")";
+  }
   os << "  | " << link::format_status(edge_->link().snapshot());
+  const std::string wire = agent::format_wire_status(edge_->peers(), edge_->deserialise_failures(), true);
+  if (!wire.empty()) os << "  | " << wire;
   return os.str();
 }
 
@@ -56,6 +62,7 @@ void RobotAgent::print_summary(const RobotTelemetry& t, const RobotTelemetry& en
   out << YAML::Key << "safety" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "state" << YAML::Value << state_name(t.safety_state);
   out << YAML::Key << "reason" << YAML::Value << reason_name(t.safety_reason);
+  out << YAML::Key << "command_status" << YAML::Value << reason_name(t.command_status);
   out << YAML::Key << "motors_damped" << YAML::Value << t.motors_damped;
   out << YAML::Key << "controller_session_id" << YAML::Value << t.controller_session_id;
   out << YAML::Key << "rejected_foreign_commands" << YAML::Value << t.rejected_foreign_commands;
@@ -104,6 +111,7 @@ void RobotAgent::print_summary(const RobotTelemetry& t, const RobotTelemetry& en
   out << YAML::EndMap;
   out << YAML::Key << "link" << YAML::Value;
   agent::emit_link_report(out, edge_->link().report());
+  agent::emit_wire_report(out, edge_->peers(), edge_->deserialise_failures());
   out << YAML::EndMap << YAML::EndMap;
   agent::write_summary(out, options_.summary_file);
 }

@@ -1,6 +1,8 @@
 // SIGTERM (systemctl stop) of a driving robot_agent: a controlled stop, then lowered, then
 // damped (settle then cut, unlatched), then exit 0 within systemd's TimeoutStopSec, and no
 // fall before the motors were damped.
+#include <satyrr_msgs/wire.hpp>
+
 #include <chrono>
 #include <fstream>
 #include <sstream>
@@ -11,7 +13,7 @@
 namespace satyrr::testing {
 namespace {
 
-namespace msg = satyrr::msg;
+namespace msg = satyrr::wire;
 constexpr auto kTeleop = static_cast<std::uint32_t>(msg::SAFETY_STATE_TELEOPERATED);
 constexpr auto kEstopped = static_cast<std::uint32_t>(msg::SAFETY_STATE_ESTOPPED);
 constexpr double kTimeoutStopSec = 10.0;  // deploy/systemd/satyrr-robot-agent.service.in
