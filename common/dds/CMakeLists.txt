@@ -1,5 +1,5 @@
 # satyrr::dds — Fast DDS participant from XML profiles, YAML overrides, arrival listeners.
-add_library(satyrr_dds STATIC src/dds_config.cpp src/participant.cpp)
+add_library(satyrr_dds STATIC src/dds_config.cpp src/log_thread.cpp src/participant.cpp)
 target_include_directories(satyrr_dds PUBLIC include)
 target_link_libraries(satyrr_dds PUBLIC satyrr::common satyrr::config satyrr::idl fastrtps PRIVATE satyrr::warnings)
 add_library(satyrr::dds ALIAS satyrr_dds)

@@ -4,6 +4,7 @@ loop:
   status_rate_hz: 5
 realtime:
   sched_fifo_priority: 80
+  dds_sched_fifo_priority: 70
   cpu_affinity: []
   lock_memory: true
   rttime_limit_s: 0.5

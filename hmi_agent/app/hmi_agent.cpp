@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "satyrr/agent/dds_setup_thread.hpp"
 #include "satyrr/agent/process.hpp"
 #include "satyrr/agent/status_loop.hpp"
 #include "satyrr/common/clock.hpp"
@@ -36,7 +37,9 @@ HmiAgent::HmiAgent(HmiAgentConfig cfg, agent::AgentOptions options)
   hmi_loop_ = std::make_unique<HmiLoop>(HmiLoopConfig{cfg_.input, cfg_.script, cfg_.setup.core, cfg_.op, id_.period_s()},
                                         device_.get(), joystick_.get());
   if (!cfg_.op.fifo.empty()) fifo_ = std::make_unique<OperatorFifo>(cfg_.op.fifo);
-  edge_ = std::make_unique<HmiDdsEdge>(cfg_.base.dds, cfg_.base.link, id_);
+  dds_warnings_ = agent::create_dds_entities(cfg_.base.realtime, [&] {
+    edge_ = std::make_unique<HmiDdsEdge>(cfg_.base.dds, cfg_.base.link, id_);
+  });
   publish_operator_control(false);
 }
 
@@ -90,6 +93,7 @@ int HmiAgent::run() {
   loop_ = std::make_unique<agent::LoopThread>(id_.period_ns, cfg_.base.realtime,
                                               [this](std::uint64_t, std::int64_t) { step(); });
   loop_->start();
+  for (const auto& w : dds_warnings_) std::fprintf(stderr, "hmi_agent: warning: %s\n", w.c_str());
   for (const auto& w : loop_->realtime_warnings()) std::fprintf(stderr, "hmi_agent: warning: %s\n", w.c_str());
 
   int ticks = 0;

@@ -6,6 +6,8 @@
 // status line.
 #include <atomic>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "hmi_config.hpp"
 #include "hmi_dds_edge.hpp"
@@ -42,7 +44,8 @@ class HmiAgent {
   std::unique_ptr<hmi_io::JoystickDevice> joystick_;
   std::unique_ptr<HmiLoop> hmi_loop_;
   std::unique_ptr<OperatorFifo> fifo_;
-  std::unique_ptr<HmiDdsEdge> edge_;
+  std::unique_ptr<HmiDdsEdge> edge_;  // made on the DDS set-up thread (its threads' priority)
+  std::vector<std::string> dds_warnings_;
 
   // Status thread -> loop (operator actions).
   std::atomic<std::int64_t> arm_press_mono_ns_{0};

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "satyrr/agent/dds_setup_thread.hpp"
 #include "satyrr/agent/process.hpp"
 #include "satyrr/agent/status_loop.hpp"
 #include "satyrr/common/clock.hpp"
@@ -33,7 +34,9 @@ RobotAgent::RobotAgent(RobotAgentConfig cfg, agent::AgentOptions options)
                                                        cfg_.control, cfg_.safety, latch.latch,
                                                        latch.status == safety::LatchLoadStatus::kCorrupt);
   devices_->motors().enable();
-  edge_ = std::make_unique<RobotDdsEdge>(cfg_.base.dds, cfg_.base.link, id_.session_id);
+  dds_warnings_ = agent::create_dds_entities(cfg_.base.realtime, [&] {
+    edge_ = std::make_unique<RobotDdsEdge>(cfg_.base.dds, cfg_.base.link, id_.session_id);
+  });
 }
 
 RobotAgent::~RobotAgent() {
@@ -108,6 +111,7 @@ int RobotAgent::run() {
   loop_ = std::make_unique<agent::LoopThread>(id_.period_ns, cfg_.base.realtime,
                                               [this](std::uint64_t, std::int64_t deadline) { step(deadline); });
   loop_->start();
+  for (const auto& w : dds_warnings_) std::fprintf(stderr, "robot_agent: warning: %s\n", w.c_str());
   for (const auto& w : loop_->realtime_warnings()) std::fprintf(stderr, "robot_agent: warning: %s\n", w.c_str());
   std::fprintf(stderr, "robot_agent: %s, %.0f Hz, session %016llx\n", devices_->description(),
                cfg_.base.loop.rate_hz, static_cast<unsigned long long>(id_.session_id));

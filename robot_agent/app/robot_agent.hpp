@@ -44,7 +44,8 @@ class RobotAgent {
   std::unique_ptr<safety::EstopLatchSaver> latch_saver_;
   std::unique_ptr<RobotDevices> devices_;
   std::unique_ptr<RobotLoop<RobotCore>> robot_loop_;
-  std::unique_ptr<RobotDdsEdge> edge_;
+  std::unique_ptr<RobotDdsEdge> edge_;  // made on the DDS set-up thread (its threads' priority)
+  std::vector<std::string> dds_warnings_;
 
   // Status thread -> loop: local e-stop input (a file on the robot computer).
   std::atomic<bool> local_estop_{false};

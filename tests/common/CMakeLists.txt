@@ -4,3 +4,6 @@ satyrr_add_gtest(common_unit_tests
   LIBS satyrr::common satyrr::config satyrr::os
   LABELS unit
   TIMEOUT 30)
+
+# Its own process: Fast DDS's log thread is a process-wide singleton.
+satyrr_add_gtest(dds_setup_thread_test SOURCES dds_setup_thread_test.cpp LIBS satyrr::agent LABELS unit TIMEOUT 30)

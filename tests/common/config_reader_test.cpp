@@ -140,3 +140,32 @@ TEST(ConfigReader, realtime_section_parses_and_a_code_built_config_is_validated)
   bad.cpu_affinity = {2048};
   EXPECT_THROW(bad.validate(), std::invalid_argument);
 }
+
+TEST(ConfigReader, dds_priority_must_be_zero_or_below_the_loop_priority) {
+  auto s = ConfigSection::load_string("sched_fifo_priority: 80\ndds_sched_fifo_priority: 70\n", "r.yaml");
+  EXPECT_EQ(satyrr::parse_realtime_config(s).dds_sched_fifo_priority, 70);
+  satyrr::RealtimeConfig c;
+  c.sched_fifo_priority = 80;
+  for (int dds : {0, 1, 79}) {
+    c.dds_sched_fifo_priority = dds;
+    EXPECT_NO_THROW(c.validate()) << dds;
+  }
+  for (int dds : {80, 81, 100}) {
+    c.dds_sched_fifo_priority = dds;
+    EXPECT_THROW(c.validate(), std::invalid_argument) << dds;
+  }
+  // A SCHED_OTHER loop would be preempted by any SCHED_FIFO DDS thread.
+  c.sched_fifo_priority = 0;
+  c.dds_sched_fifo_priority = 1;
+  try {
+    c.validate();
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(),
+                 "realtime.dds_sched_fifo_priority: must be 0 or below sched_fifo_priority (0), so a DDS thread "
+                 "never preempts the loop (got 1)");
+  }
+  EXPECT_THROW(satyrr::parse_realtime_config(
+                   ConfigSection::load_string("sched_fifo_priority: 80\ndds_sched_fifo_priority: 80\n", "r.yaml")),
+               ConfigError);
+}

@@ -18,7 +18,7 @@ sed "s#<address>10.10.0.1</address><port>11811</port>#<address>127.0.0.1</addres
   "$profiles" > "$work/profiles.xml"
 # The shipped configs, with the discovery-server client profiles set on the command line.
 config_dir="$(cd "$(dirname "$profiles")/../config" && pwd)"
-common=(--set realtime.sched_fifo_priority=0 --set realtime.lock_memory=false --set dds.domain_id=0
+common=(--set realtime.sched_fifo_priority=0 --set realtime.dds_sched_fifo_priority=0 --set realtime.lock_memory=false --set dds.domain_id=0
         --set "dds.profiles_file=$work/profiles.xml")
 
 server_pid=

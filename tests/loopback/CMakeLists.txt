@@ -24,3 +24,7 @@ satyrr_agent_test(safety_system_test 110 SOURCES safety_system_test.cpp LIBS sat
                   LABELS loopback TIMEOUT 300)
 satyrr_agent_test(hmi_system_test 120 SOURCES hmi_system_test.cpp LIBS satyrr::test_dds satyrr::hmi_io
                   LABELS loopback TIMEOUT 300)
+# Reads the scheduling of every thread of both agents: RUN_SERIAL, it pins the loops.
+satyrr_agent_test(agent_threads_scheduling_test 140 SOURCES agent_threads_scheduling_test.cpp
+                  LABELS loopback TIMEOUT 90)
+set_tests_properties(agent_threads_scheduling_test PROPERTIES RUN_SERIAL TRUE)

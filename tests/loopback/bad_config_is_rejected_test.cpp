@@ -69,6 +69,8 @@ std::vector<BadConfig> bad_configs(const std::string& base) {
       {"empty_file", "", ": file is empty"},
       {"top_level_list", "- 1\n- 2\n", ":1: top level must be a mapping"},
       {"priority_out_of_range", "realtime:\n  sched_fifo_priority: 150\n", ":2: realtime.sched_fifo_priority: must be in [0, 99]"},
+      {"dds_priority_not_below_loop", "realtime:\n  sched_fifo_priority: 70\n  dds_sched_fifo_priority: 70\n",
+       ":2: realtime.dds_sched_fifo_priority: must be 0 or below sched_fifo_priority (70)"},
       {"section_not_a_mapping", "realtime: 5\n", ":1: realtime: must be a mapping"},
       {"bad_boolean", "realtime:\n  lock_memory: maybe\n", ":2: realtime.lock_memory: must be true or false"},
       {"domain_out_of_range", "dds:\n  domain_id: -1\n", ":2: dds.domain_id: must be in [0, 232]"},

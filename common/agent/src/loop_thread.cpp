@@ -1,5 +1,7 @@
 #include "satyrr/agent/loop_thread.hpp"
 
+#include <pthread.h>
+
 // Instrumentation hooks around each cycle (tests/support's allocation counter defines them,
 // e.g. loaded with LD_PRELOAD): weak references, null unless such a library is loaded.
 extern "C" {
@@ -31,6 +33,7 @@ void LoopThread::stop() {
 std::vector<std::string> LoopThread::realtime_warnings() const { return warnings_; }
 
 void LoopThread::run() {
+  pthread_setname_np(pthread_self(), kLoopThreadName);
   warnings_ = apply_realtime(rt_);
   started_.store(true, std::memory_order_release);
   timer_.start();

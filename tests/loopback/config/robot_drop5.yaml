@@ -8,6 +8,7 @@ loop:
   status_rate_hz: 5       # status line and LinkStats
 realtime:
   sched_fifo_priority: 80 # 0 keeps SCHED_OTHER; refused without rights -> warning only
+  dds_sched_fifo_priority: 70 # Fast DDS's threads: SCHED_FIFO below the loop (0: SCHED_OTHER)
   cpu_affinity: []        # e.g. [1] for an isolated CPU
   lock_memory: true
   rttime_limit_s: 0.5     # a runaway SCHED_FIFO loop gets SIGXCPU after this CPU time

@@ -1,7 +1,9 @@
 #pragma once
-// Runs a periodic step on its own thread: applies the real-time settings to that thread only
-// (after all DDS entities exist), waits on an absolute deadline, calls step(), repeats until
-// stop() — the read -> update -> write cycle of the agents lives inside `step`.
+// Runs a periodic step on its own thread, named kLoopThreadName: applies the real-time
+// settings to that thread only (after all DDS entities exist: their threads were made by
+// create_dds_entities, satyrr/agent/dds_setup_thread.hpp), waits on an absolute deadline,
+// calls step(), repeats until stop() — the read -> update -> write cycle of the agents lives
+// inside `step`.
 // Each cycle (step and timer bookkeeping, not the sleep) runs between the weak hooks
 // satyrr_loop_step_begin() / satyrr_loop_step_end(), which instrumentation such as the
 // allocation counter (tests/support, satyrr/testing/alloc_counter.h) defines.
@@ -16,6 +18,8 @@
 #include "satyrr/common/realtime.hpp"
 
 namespace satyrr::agent {
+
+inline constexpr const char* kLoopThreadName = "satyrr.loop";
 
 class LoopThread {
  public:

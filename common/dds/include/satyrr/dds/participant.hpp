@@ -1,8 +1,8 @@
 #pragma once
 // One Fast DDS participant with its publisher and subscriber, built from an XML profile.
 // Setup only: everything here may throw std::runtime_error with a message naming the
-// profile and what failed. Create it before raising the loop thread to real-time priority
-// (Fast DDS 2.9.1 threads inherit the creating thread's scheduling).
+// profile and what failed. Fast DDS 2.9.1 threads inherit the creating thread's scheduling:
+// the agents create it on their DDS set-up thread (satyrr/agent/dds_setup_thread.hpp).
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>

@@ -1,8 +1,11 @@
 #pragma once
-// Real-time settings for the calling thread (the loop thread only: Fast DDS 2.9.1 threads
-// inherit the policy of the thread that creates them, so DDS entities are created first on
-// a normal thread). Refusals are warnings, never aborts: a laptop without RT rights still
-// runs, just with worse timing.
+// Real-time settings for the calling thread. Fast DDS 2.9.1 has no thread settings: its
+// threads inherit the policy, priority and CPU mask of the thread that creates them. So the
+// agents create every DDS entity on a set-up thread that first calls apply_dds_realtime()
+// (SCHED_FIFO at realtime.dds_sched_fifo_priority, the process's CPU mask), and the loop
+// thread calls apply_realtime() (SCHED_FIFO at realtime.sched_fifo_priority, above it, and
+// realtime.cpu_affinity). Refusals are warnings, never aborts: a laptop without RT rights
+// still runs, just with worse timing.
 #include <string>
 #include <vector>
 
@@ -13,5 +16,11 @@ namespace satyrr {
 // Applies `cfg` to the calling thread and process; returns the warnings (empty: all applied).
 // Always sets the thread's timer slack to 1 ns.
 std::vector<std::string> apply_realtime(const RealtimeConfig& cfg);
+
+// The DDS set-up thread's settings (inherited by every thread Fast DDS creates from it):
+// timer slack 1 ns, RLIMIT_RTTIME, SCHED_FIFO at cfg.dds_sched_fifo_priority when > 0; no
+// CPU affinity (the process's mask) and no mlockall (the loop thread's apply_realtime does
+// that for the whole process). Returns the warnings.
+std::vector<std::string> apply_dds_realtime(const RealtimeConfig& cfg);
 
 }  // namespace satyrr
