@@ -14,14 +14,21 @@
       </transport_descriptor>
     </transport_descriptors>
 
-    <!-- Both agents on one machine: Fast DDS's builtin transports (shared memory + UDPv4). -->
+    <!-- Both agents on one machine, over UDPv4 loopback only. Not Fast DDS's builtin shared
+         memory transport: in 2.9.1 every send through it allocates on the writing thread
+         (SharedMemTransport::copy_to_shared_buffer -> operator new, ~3 per write, measured
+         with tests/support's allocation counter), and the agents write from their loop
+         threads, where nothing may allocate (agents_do_not_allocate_in_loop_steps_test). -->
     <participant profile_name="satyrr_loopback">
       <rtps>
         <name>satyrr_loopback</name>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports><transport_id>satyrr_udpv4</transport_id></userTransports>
       </rtps>
     </participant>
 
-    <!-- Both agents on one machine over UDPv4 loopback only (what the loss-injection tests use). -->
+    <!-- Both agents on one machine over UDPv4 loopback only (what the loss-injection tests
+         use; now the same transports as satyrr_loopback, kept for their configs). -->
     <participant profile_name="satyrr_loopback_udp">
       <rtps>
         <name>satyrr_loopback_udp</name>

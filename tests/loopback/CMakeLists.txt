@@ -28,3 +28,11 @@ satyrr_agent_test(hmi_system_test 120 SOURCES hmi_system_test.cpp LIBS satyrr::t
 satyrr_agent_test(agent_threads_scheduling_test 140 SOURCES agent_threads_scheduling_test.cpp
                   LABELS loopback TIMEOUT 90)
 set_tests_properties(agent_threads_scheduling_test PROPERTIES RUN_SERIAL TRUE)
+# Both agents with the allocation counter (tests/support) preloaded: no allocation in a loop
+# step; the positive control is tests/alloc_counter's probe.
+satyrr_agent_test(agents_do_not_allocate_in_loop_steps_test 141 SOURCES agents_do_not_allocate_in_loop_steps_test.cpp
+                  LABELS loopback TIMEOUT 120)
+target_compile_definitions(agents_do_not_allocate_in_loop_steps_test PRIVATE
+  SATYRR_ALLOC_COUNTER_LIB="$<TARGET_FILE:satyrr_alloc_counter>"
+  SATYRR_ALLOC_COUNTER_PROBE="$<TARGET_FILE:alloc_counter_probe>")
+add_dependencies(agents_do_not_allocate_in_loop_steps_test satyrr_alloc_counter alloc_counter_probe)

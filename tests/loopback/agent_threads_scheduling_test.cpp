@@ -56,8 +56,8 @@ void check_threads(const ChildProcess& p, const Expected& e, const std::set<int>
     }
   }
   EXPECT_EQ(loops, 1);
-  // Fast DDS 2.9.1 with shared memory + UDPv4: event, receive (per locator), shared-memory
-  // watchdog and port listeners, and the log thread.
+  // Fast DDS 2.9.1, UDPv4 (satyrr_loopback): the event thread, a receive thread per locator
+  // (metatraffic multicast and unicast, user unicast), the log thread, ... (6 seen).
   EXPECT_GE(dds, 5);
 }
 
