@@ -49,6 +49,14 @@ HmiAgent::~HmiAgent() {
 }
 
 // Loop thread: inputs -> HmiLoop (devices, pipeline, link and arming policy) -> publish.
+// Publishing is off the step's critical path by order, not by a publisher thread: the force
+// feedback is written to the device inside HmiLoop::step, before the first DDS call; then
+// TeleopCommand, the HMI's control output, is written at once (a publisher thread would add
+// a wake-up to every command's latency), then HmiState. The DataWriter's mutex is shared
+// with Fast DDS's event thread, which runs SCHED_FIFO below the loop, so it is held only for
+// that thread's short sends. The writes are best-effort, keep-last 1 over UDPv4, do not
+// block, and are held to the loop's no-allocation rule
+// (agents_do_not_allocate_in_loop_steps_test).
 void HmiAgent::step() {
   const std::int64_t now = mono_now_ns();
   in_.arm_press_mono_ns = arm_press_mono_ns_.load(std::memory_order_relaxed);

@@ -46,8 +46,15 @@ RobotAgent::~RobotAgent() {
 }
 
 // Loop thread: RobotLoop with the DDS edge's newest inputs (read after the devices, as the
-// loop's contract says), then RobotState. Publishing is a best-effort, keep-last-1 write
-// that does not block.
+// loop's contract says), then RobotState.
+// Publishing is off the step's critical path by order, not by a publisher thread: the step
+// begins, at its deadline, with the motors' cycle (the command computed in the previous step
+// goes out, the reading comes in), then computes the next command; RobotState is written
+// last, so the DataWriter's mutex, which Fast DDS's event thread (SCHED_FIFO below the loop)
+// also takes, can delay only the RobotState write, never the motors' cycle (unless the write
+// overran the whole period, which the loop counts as an overrun). The write is
+// best-effort, keep-last 1 over UDPv4, does not block, and is held to the loop's
+// no-allocation rule (agents_do_not_allocate_in_loop_steps_test).
 void RobotAgent::step(std::int64_t deadline_mono_ns) {
   const std::int64_t now = mono_now_ns();
   robot_loop_->step(now, deadline_mono_ns, [&](RobotLoopInputs& in) noexcept {

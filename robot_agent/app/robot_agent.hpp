@@ -2,7 +2,8 @@
 // robot_agent: its DDS edge receives TeleopCommand and OperatorControl at arrival (link
 // monitor -> LatestSlots); the 833 Hz loop thread runs RobotLoop (read devices -> RobotCore:
 // safety, estimate, balance -> write motors -> tick) with the edge's newest inputs and
-// publishes RobotState after each step; a status thread publishes LinkStats, saves the
+// publishes RobotState at the end of each step, after the motors' cycle and the control
+// computation (on the loop thread: no publisher thread); a status thread publishes LinkStats, saves the
 // e-stop latch, reads the local e-stop, prints status.
 #include <atomic>
 #include <memory>
