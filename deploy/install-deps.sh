@@ -20,6 +20,9 @@ packages=(
   # interoperability test: a CycloneDDS C client built with idlc from idl/ (tests/interop),
   # and ddsperf for hand checks
   cyclonedds-dev cyclonedds-tools
+  # real-time robustness: loads both cores at normal priority (the stress loopback test and
+  # dds_pingpong_bench's loaded runs)
+  stress-ng
 )
 
 missing=()

@@ -36,3 +36,7 @@ target_compile_definitions(agents_do_not_allocate_in_loop_steps_test PRIVATE
   SATYRR_ALLOC_COUNTER_LIB="$<TARGET_FILE:satyrr_alloc_counter>"
   SATYRR_ALLOC_COUNTER_PROBE="$<TARGET_FILE:alloc_counter_probe>")
 add_dependencies(agents_do_not_allocate_in_loop_steps_test satyrr_alloc_counter alloc_counter_probe)
+# stress-ng on both cores for 30 s: RUN_SERIAL (it loads the whole machine and judges latency).
+satyrr_agent_test(teleop_holds_under_cpu_stress_test 142 SOURCES teleop_holds_under_cpu_stress_test.cpp
+                  LABELS loopback TIMEOUT 120)
+set_tests_properties(teleop_holds_under_cpu_stress_test PROPERTIES RUN_SERIAL TRUE)
