@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "satyrr/agent/dds_setup_thread.hpp"
 #include "satyrr/agent/process.hpp"
 #include "satyrr/agent/status_loop.hpp"
 #include "satyrr/common/clock.hpp"
@@ -36,7 +37,9 @@ HmiAgent::HmiAgent(HmiAgentConfig cfg, agent::AgentOptions options)
   hmi_loop_ = std::make_unique<HmiLoop>(HmiLoopConfig{cfg_.input, cfg_.script, cfg_.setup.core, cfg_.op, id_.period_s()},
                                         device_.get(), joystick_.get());
   if (!cfg_.op.fifo.empty()) fifo_ = std::make_unique<OperatorFifo>(cfg_.op.fifo);
-  edge_ = std::make_unique<HmiDdsEdge>(cfg_.base.dds, cfg_.base.link, id_);
+  dds_warnings_ = agent::create_dds_entities(cfg_.base.realtime, [&] {
+    edge_ = std::make_unique<HmiDdsEdge>(cfg_.base.dds, cfg_.base.link, id_);
+  });
   publish_operator_control(false);
 }
 
@@ -46,6 +49,14 @@ HmiAgent::~HmiAgent() {
 }
 
 // Loop thread: inputs -> HmiLoop (devices, pipeline, link and arming policy) -> publish.
+// Publishing is off the step's critical path by order, not by a publisher thread: the force
+// feedback is written to the device inside HmiLoop::step, before the first DDS call; then
+// TeleopCommand, the HMI's control output, is written at once (a publisher thread would add
+// a wake-up to every command's latency), then HmiState. The DataWriter's mutex is shared
+// with Fast DDS's event thread, which runs SCHED_FIFO below the loop, so it is held only for
+// that thread's short sends. The writes are best-effort, keep-last 1 over UDPv4, do not
+// block, and are held to the loop's no-allocation rule
+// (agents_do_not_allocate_in_loop_steps_test).
 void HmiAgent::step() {
   const std::int64_t now = mono_now_ns();
   in_.arm_press_mono_ns = arm_press_mono_ns_.load(std::memory_order_relaxed);
@@ -91,6 +102,7 @@ int HmiAgent::run() {
   loop_ = std::make_unique<agent::LoopThread>(id_.period_ns, cfg_.base.realtime,
                                               [this](std::uint64_t, std::int64_t) { step(); });
   loop_->start();
+  for (const auto& w : dds_warnings_) std::fprintf(stderr, "hmi_agent: warning: %s\n", w.c_str());
   for (const auto& w : loop_->realtime_warnings()) std::fprintf(stderr, "hmi_agent: warning: %s\n", w.c_str());
 
   int ticks = 0;

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "satyrr/agent/dds_setup_thread.hpp"
 #include "satyrr/agent/process.hpp"
 #include "satyrr/agent/status_loop.hpp"
 #include "satyrr/common/clock.hpp"
@@ -35,7 +36,9 @@ RobotAgent::RobotAgent(RobotAgentConfig cfg, agent::AgentOptions options)
                                                        cfg_.control, cfg_.safety, latch.latch,
                                                        latch.status == safety::LatchLoadStatus::kCorrupt);
   devices_->motors().enable();
-  edge_ = std::make_unique<RobotDdsEdge>(cfg_.base.dds, cfg_.base.link, id_.session_id, id_.start_realtime_ns);
+  dds_warnings_ = agent::create_dds_entities(cfg_.base.realtime, [&] {
+    edge_ = std::make_unique<RobotDdsEdge>(cfg_.base.dds, cfg_.base.link, id_.session_id, id_.start_realtime_ns);
+  });
 }
 
 RobotAgent::~RobotAgent() {
@@ -45,8 +48,15 @@ RobotAgent::~RobotAgent() {
 }
 
 // Loop thread: RobotLoop with the DDS edge's newest inputs (read after the devices, as the
-// loop's contract says), then RobotState. Publishing is a best-effort, keep-last-1 write
-// that does not block.
+// loop's contract says), then RobotState.
+// Publishing is off the step's critical path by order, not by a publisher thread: the step
+// begins, at its deadline, with the motors' cycle (the command computed in the previous step
+// goes out, the reading comes in), then computes the next command; RobotState is written
+// last, so the DataWriter's mutex, which Fast DDS's event thread (SCHED_FIFO below the loop)
+// also takes, can delay only the RobotState write, never the motors' cycle (unless the write
+// overran the whole period, which the loop counts as an overrun). The write is
+// best-effort, keep-last 1 over UDPv4, does not block, and is held to the loop's
+// no-allocation rule (agents_do_not_allocate_in_loop_steps_test).
 void RobotAgent::step(std::int64_t deadline_mono_ns) {
   const std::int64_t now = mono_now_ns();
   robot_loop_->step(now, deadline_mono_ns, [&](RobotLoopInputs& in) noexcept {
@@ -118,6 +128,7 @@ int RobotAgent::run() {
   loop_ = std::make_unique<agent::LoopThread>(id_.period_ns, cfg_.base.realtime,
                                               [this](std::uint64_t, std::int64_t deadline) { step(deadline); });
   loop_->start();
+  for (const auto& w : dds_warnings_) std::fprintf(stderr, "robot_agent: warning: %s\n", w.c_str());
   for (const auto& w : loop_->realtime_warnings()) std::fprintf(stderr, "robot_agent: warning: %s\n", w.c_str());
   std::fprintf(stderr, "robot_agent: %s, %.0f Hz, session %016llx\n", devices_->description(),
                cfg_.base.loop.rate_hz, static_cast<unsigned long long>(id_.session_id));

@@ -2,7 +2,8 @@
 // robot_agent: its DDS edge receives TeleopCommand and OperatorControl at arrival (link
 // monitor -> LatestSlots); the 833 Hz loop thread runs RobotLoop (read devices -> RobotCore:
 // safety, estimate, balance -> write motors -> tick) with the edge's newest inputs and
-// publishes RobotState after each step; a status thread publishes LinkStats, saves the
+// publishes RobotState at the end of each step, after the motors' cycle and the control
+// computation (on the loop thread: no publisher thread); a status thread publishes LinkStats, saves the
 // e-stop latch, reads the local e-stop, prints status.
 #include <atomic>
 #include <cstddef>
@@ -51,7 +52,8 @@ class RobotAgent {
   std::unique_ptr<safety::EstopLatchSaver> latch_saver_;
   std::unique_ptr<RobotDevices> devices_;
   std::unique_ptr<RobotLoop<RobotCore>> robot_loop_;
-  std::unique_ptr<RobotDdsEdge> edge_;
+  std::unique_ptr<RobotDdsEdge> edge_;  // made on the DDS set-up thread (its threads' priority)
+  std::vector<std::string> dds_warnings_;
 
   // Status thread -> loop: local e-stop input (a file on the robot computer).
   std::atomic<bool> local_estop_{false};

@@ -30,3 +30,19 @@ satyrr_agent_test(shutdown_settle_then_cut_test 135 SOURCES shutdown_settle_then
 set_tests_properties(shutdown_settle_then_cut_test PROPERTIES RUN_SERIAL TRUE)
 satyrr_agent_test(hmi_system_test 120 SOURCES hmi_system_test.cpp LIBS satyrr::test_dds satyrr::hmi_io
                   LABELS loopback TIMEOUT 300)
+# Reads the scheduling of every thread of both agents: RUN_SERIAL, it pins the loops.
+satyrr_agent_test(agent_threads_scheduling_test 140 SOURCES agent_threads_scheduling_test.cpp
+                  LABELS loopback TIMEOUT 90)
+set_tests_properties(agent_threads_scheduling_test PROPERTIES RUN_SERIAL TRUE)
+# Both agents with the allocation counter (tests/support) preloaded: no allocation in a loop
+# step; the positive control is tests/alloc_counter's probe.
+satyrr_agent_test(agents_do_not_allocate_in_loop_steps_test 141 SOURCES agents_do_not_allocate_in_loop_steps_test.cpp
+                  LABELS loopback TIMEOUT 120)
+target_compile_definitions(agents_do_not_allocate_in_loop_steps_test PRIVATE
+  SATYRR_ALLOC_COUNTER_LIB="$<TARGET_FILE:satyrr_alloc_counter>"
+  SATYRR_ALLOC_COUNTER_PROBE="$<TARGET_FILE:alloc_counter_probe>")
+add_dependencies(agents_do_not_allocate_in_loop_steps_test satyrr_alloc_counter alloc_counter_probe)
+# stress-ng on both cores for 30 s: RUN_SERIAL (it loads the whole machine and judges latency).
+satyrr_agent_test(teleop_holds_under_cpu_stress_test 142 SOURCES teleop_holds_under_cpu_stress_test.cpp
+                  LABELS loopback TIMEOUT 120)
+set_tests_properties(teleop_holds_under_cpu_stress_test PROPERTIES RUN_SERIAL TRUE)
