@@ -8,6 +8,8 @@ packages=(
   # build
   g++ cmake ninja-build pkg-config git
   libfastrtps-dev fastddsgen libeigen3-dev libyaml-cpp-dev libcli11-dev libsystemd-dev
+  # DDS Security: certificate dates via libcrypto (libssl-dev), the PKI tool and its tests (openssl)
+  libssl-dev openssl
   # tests
   libgtest-dev libgmock-dev
   # whole-system and network-fault tests (namespaces, veth, nftables, NFQUEUE)

@@ -2,7 +2,7 @@
 # No IDL: the wire-protocol part is satyrr::agent_wire below.
 add_library(satyrr_agent STATIC src/agent_config.cpp src/loop_thread.cpp src/options.cpp
                                 src/process.cpp src/status_printer.cpp
-                                src/systemd_notify.cpp src/status_loop.cpp)
+                                src/systemd_notify.cpp src/status_loop.cpp src/security_gate.cpp)
 target_include_directories(satyrr_agent PUBLIC include)
 target_link_libraries(satyrr_agent PUBLIC satyrr::common satyrr::os satyrr::config satyrr::dds satyrr::link
                       satyrr::link_config yaml-cpp CLI11::CLI11 PRIVATE satyrr::warnings)

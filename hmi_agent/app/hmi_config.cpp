@@ -2,6 +2,8 @@
 
 #include <filesystem>
 
+#include "satyrr/agent/security_gate.hpp"
+
 namespace satyrr::hmi {
 namespace {
 
@@ -40,6 +42,14 @@ HmiAgentConfig load_hmi_agent_config(const std::string& path, const std::vector<
   if (c.goal.enabled && c.setup.backend != hmi_io::HmiSetup::Backend::kSim) {
     root.section("goal").fail("enabled", "the simulated operator needs backends.hmi_device: sim in " + c.devices_file);
   }
+  std::string real_devices;
+  if (c.input == InputKind::kDevices) {
+    if (c.setup.backend == hmi_io::HmiSetup::Backend::kIoController) real_devices = "I/O controller";
+    if (c.setup.core.pilot.source == InputSource::kJoystick) {
+      real_devices += real_devices.empty() ? "joystick" : " and joystick";
+    }
+  }
+  agent::enforce_security(root, c.base, real_devices);
   root.finish();
   return c;
 }

@@ -206,7 +206,10 @@ agent::TopicCounts HmiDdsEdge::deserialise_failures() const {
 }
 
 void HmiDdsEdge::close() {
-  if (dds_) final_failures_ = dds_->deserialise_failures();
+  if (dds_) {
+    final_failures_ = dds_->deserialise_failures();
+    final_unauthenticated_ = dds_->unauthenticated_participants();
+  }
   dds_.reset();
   link_.refresh_summaries();
 }

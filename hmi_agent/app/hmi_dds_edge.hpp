@@ -67,6 +67,10 @@ class HmiDdsEdge {
   peers::PeerTable peers() const { return hello_->peers(); }
   // Undecodable samples per read topic (the counts at close() once closed).
   agent::TopicCounts deserialise_failures() const;
+  // Remote participants refused by DDS Security's authentication (the count at close() once closed).
+  std::uint64_t unauthenticated_participants() const {
+    return dds_ ? dds_->unauthenticated_participants() : final_unauthenticated_;
+  }
   // Ends DDS (no listener callbacks after this) and makes the link monitor's summaries exact.
   void close();
 
@@ -79,6 +83,7 @@ class HmiDdsEdge {
   std::unique_ptr<dds::Participant> dds_;
   std::unique_ptr<agent::HelloExchange> hello_;  // its listener outlives the participant
   agent::TopicCounts final_failures_;
+  std::uint64_t final_unauthenticated_ = 0;
   eprosima::fastdds::dds::DataWriter* command_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* link_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* operator_writer_ = nullptr;

@@ -7,6 +7,7 @@
 
 #include "hmi_agent.hpp"
 #include "satyrr/agent/link_publishing.hpp"
+#include "satyrr/agent/security_gate.hpp"
 #include "satyrr/agent/wire_report.hpp"
 #include "satyrr/link/link_format.hpp"
 #include "satyrr/msg_names/msg_names.hpp"
@@ -30,6 +31,8 @@ std::string HmiAgent::status_line() const {
      << link::format_status(edge_->link().snapshot());
   const std::string wire = agent::format_wire_status(edge_->peers(), edge_->deserialise_failures(), false);
   if (!wire.empty()) os << "  | " << wire;
+  const std::string sec = agent::format_security_status(cfg_.base, edge_->unauthenticated_participants());
+  if (!sec.empty()) os << "  | " << sec;
   return os.str();
 }
 
@@ -71,6 +74,7 @@ void HmiAgent::print_summary() const {
   out << YAML::Key << "link" << YAML::Value;
   agent::emit_link_report(out, edge_->link().report());
   agent::emit_wire_report(out, edge_->peers(), edge_->deserialise_failures());
+  agent::emit_security_report(out, cfg_.base, edge_->unauthenticated_participants());
   out << YAML::EndMap << YAML::EndMap;
   agent::write_summary(out, options_.summary_file);
 }

@@ -4,6 +4,7 @@
 #include "hmi_agent.hpp"
 #include "satyrr/agent/guarded_main.hpp"
 #include "satyrr/agent/process.hpp"
+#include "satyrr/agent/security_gate.hpp"
 
 int main(int argc, char** argv) {
   using namespace satyrr;
@@ -23,6 +24,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "hmi_agent: config error: %s\n", e.what());
       return agent::kExitConfigError;
     }
+    agent::announce_security("hmi_agent", cfg.base);
     hmi::HmiAgent app(std::move(cfg), options);
     return app.run();
   });

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "satyrr/agent/security_gate.hpp"
 #include "satyrr/robot/control/control_config_yaml.hpp"
 #include "satyrr/robot/control/robot_model_yaml.hpp"
 #include "satyrr/robot/safety/safety_config_yaml.hpp"
@@ -52,6 +53,10 @@ RobotAgentConfig load_robot_agent_config(const std::string& path, const std::vec
     root.section("devices").section("inject").fail("silent_motor", "a silent motor needs io.motors.backend: sim_can");
   }
   c.safety = safety::parse_safety_config(root.section("safety"));
+  std::string real_devices;
+  if (c.io.motors_backend == robot_io::DeviceBackend::kReal) real_devices = "motors";
+  if (c.io.imu.backend == robot_io::DeviceBackend::kReal) real_devices += real_devices.empty() ? "IMU" : " and IMU";
+  agent::enforce_security(root, c.base, real_devices);
   root.finish();
   return c;
 }

@@ -67,6 +67,7 @@ RobotDdsEdge::~RobotDdsEdge() { close(); }
 void RobotDdsEdge::close() {
   if (!dds_) return;
   final_failures_ = dds_->deserialise_failures();
+  final_unauthenticated_ = dds_->unauthenticated_participants();
   dds_.reset();  // the readers go before their listeners (owned by the endpoints)
   link_.refresh_summaries();
 }

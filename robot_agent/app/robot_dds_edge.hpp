@@ -70,6 +70,10 @@ class RobotDdsEdge {
   peers::PeerTable peers() const { return hello_->peers(); }
   // Undecodable samples per read topic (the counts at close() once closed).
   agent::TopicCounts deserialise_failures() const;
+  // Remote participants refused by DDS Security's authentication (the count at close() once closed).
+  std::uint64_t unauthenticated_participants() const {
+    return dds_ ? dds_->unauthenticated_participants() : final_unauthenticated_;
+  }
   // Shutdown: the participant goes, so no listener callback comes after this, and the
   // monitor's summaries are made exact.
   void close();
@@ -84,6 +88,7 @@ class RobotDdsEdge {
   std::unique_ptr<dds::Participant> dds_;
   std::unique_ptr<agent::HelloExchange> hello_;  // its listener outlives the participant
   agent::TopicCounts final_failures_;
+  std::uint64_t final_unauthenticated_ = 0;
   eprosima::fastdds::dds::DataWriter* state_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* link_writer_ = nullptr;
   std::unique_ptr<dds::ReaderEndpoint<satyrr::wire::TeleopCommandPubSubType>> commands_;

@@ -18,8 +18,10 @@ sed "s#<address>10.10.0.1</address><port>11811</port>#<address>127.0.0.1</addres
   "$profiles" > "$work/profiles.xml"
 # The shipped configs, with the discovery-server client profiles set on the command line.
 config_dir="$(cd "$(dirname "$profiles")/../config" && pwd)"
+# The ds_client profiles reach other computers: without certificates DDS Security must be
+# waived explicitly (else exit 2).
 common=(--set realtime.sched_fifo_priority=0 --set realtime.lock_memory=false --set dds.domain_id=0
-        --set "dds.profiles_file=$work/profiles.xml")
+        --set "dds.profiles_file=$work/profiles.xml" --set security.allow_insecure=true)
 
 server_pid=
 cleanup() { [ -z "$server_pid" ] || kill "$server_pid" 2>/dev/null || true; }

@@ -21,6 +21,7 @@ AgentBaseConfig parse_agent_base_config(config::ConfigSection& root, double defa
   c.realtime = parse_realtime_config(root.section("realtime"));
   c.dds = dds::parse_dds_config(root.section("dds"), config_dir_of(root.file()));
   c.link = link::parse_link_monitor_config(root.section("link"));
+  c.dds.security = dds::parse_security_config(root.section("security"), config_dir_of(root.file()));
   return c;
 }
 

@@ -6,6 +6,8 @@
 #include <fastdds/rtps/transport/test_UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 
+#include "satyrr/dds/certificate_validity.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -107,15 +109,41 @@ Participant::Participant(const DdsConfig& cfg, const std::string& name, int part
   }
   qos.name(name);
   apply_overrides(cfg, participant_id, qos);
-  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(cfg.domain_id), qos);
+  secure_ = cfg.security.enabled;
+  if (secure_) {
+    // A clock not yet set at boot makes every certificate "not yet valid": say so and wait
+    // rather than let Fast DDS fail without naming the cause.
+    wait_for_valid_certificates(cfg.security, name.c_str());
+    for (const auto& [key, value] : security_properties(cfg.security)) {
+      qos.properties().properties().emplace_back(key, value);
+    }
+  }
+  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(cfg.domain_id), qos, &auth_,
+                                             fdds::StatusMask::none());
   if (participant_ == nullptr) {
-    throw std::runtime_error("could not create the DDS participant '" + name + "' on domain " +
-                             std::to_string(cfg.domain_id) + " from profile '" + cfg.participant_profile + "'");
+    std::string why = "could not create the DDS participant '" + name + "' on domain " +
+                      std::to_string(cfg.domain_id) + " from profile '" + cfg.participant_profile + "'";
+    if (secure_) {
+      why += " with DDS Security: Fast DDS refused the security files (its error above names the step: "
+             "certificate, private key, CRL, governance or permissions signature, subject name); files: " +
+             cfg.security.identity_certificate + ", " + cfg.security.permissions;
+    }
+    throw std::runtime_error(why);
   }
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (publisher_ == nullptr || subscriber_ == nullptr) {
     throw std::runtime_error("could not create the DDS publisher/subscriber");
+  }
+}
+
+void Participant::AuthListener::onParticipantAuthentication(
+    fdds::DomainParticipant*, eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) {
+  using Status = eprosima::fastrtps::rtps::ParticipantAuthenticationInfo;
+  if (info.status == Status::AUTHORIZED_PARTICIPANT) {
+    accepted.fetch_add(1, std::memory_order_relaxed);
+  } else {
+    rejected.fetch_add(1, std::memory_order_relaxed);
   }
 }
 

@@ -16,6 +16,11 @@ dds:
 link:
   window_s: 2.0
   clocks_synchronised: true  # one machine: one clock (two computers: only with chrony/PTP)
+# DDS Security (deploy/security/satyrr-pki, DEPLOYMENT.md). Off here: both agents on one
+# machine with simulated devices. A two-host profile or a real device backend refuses to
+# start without it (exit 2) unless allow_insecure: true (then warned at every start).
+security:
+  enabled: false
 # Operator input: "devices" (force plate + torso actuators through the pipeline; the
 # backend — simulated pilot or the I/O controller — is chosen in the devices file) or
 # "scripted" (the velocity profile below, for link tests).

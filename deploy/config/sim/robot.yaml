@@ -19,6 +19,11 @@ link:
   window_s: 1.0              # sliding window of the loss and latency figures
   latency_min_samples: 500   # the window's latency p99 counts only over >= 500 samples
   clocks_synchronised: true  # one machine: one clock (two computers: only with chrony/PTP)
+# DDS Security (deploy/security/satyrr-pki, DEPLOYMENT.md). Off here: both agents on one
+# machine with simulated devices. A two-host profile or a real device backend refuses to
+# start without it (exit 2) unless allow_insecure: true (then warned at every start).
+security:
+  enabled: false
 # Robot model, controller gains and the plant simulation (sections model, control, sim).
 model_file: ../robot_model.yaml
 devices:

@@ -18,6 +18,17 @@ dds:
 link:
   window_s: 2.0
   clocks_synchronised: false # true only when chrony/PTP keeps the two computers in sync
+# DDS Security (Fast DDS builtin plugins): the bundle that satyrr-pki export wrote to
+# /etc/satyrr/security (DEPLOYMENT.md, "Provisioning DDS Security"); the file names are the
+# bundle's (identity_ca.pem, identity.pem, identity.key, crl.pem, permissions_ca.pem,
+# governance.p7s, permissions.p7s). Without it this agent refuses to start (exit 2), as it
+# drives real devices over the network; allow_insecure: true (with enabled: false) runs it
+# anyway, warned at every start and on the status line.
+security:
+  enabled: true
+  dir: security              # relative to this file: /etc/satyrr/security
+  clock_wait_s: 20           # certificates "not yet valid" (clock not set at boot): wait this long, then
+                             # exit 1; below the unit's TimeoutStartSec=30s, and systemd restarts it
 # Operator input: "devices" (force plate + torso actuators through the pipeline; the
 # backend — simulated pilot or the I/O controller — is chosen in the devices file) or
 # "scripted" (the velocity profile below, for link tests).

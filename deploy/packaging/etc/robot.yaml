@@ -21,6 +21,17 @@ link:
   window_s: 1.0              # sliding window of the loss and latency figures
   latency_min_samples: 500   # the window's latency p99 counts only over >= 500 samples
   clocks_synchronised: false # true only when chrony/PTP keeps the two computers in sync (satyrr_host_check)
+# DDS Security (Fast DDS builtin plugins): the bundle that satyrr-pki export wrote to
+# /etc/satyrr/security (DEPLOYMENT.md, "Provisioning DDS Security"); the file names are the
+# bundle's (identity_ca.pem, identity.pem, identity.key, crl.pem, permissions_ca.pem,
+# governance.p7s, permissions.p7s). Without it this agent refuses to start (exit 2), as it
+# drives real devices over the network; allow_insecure: true (with enabled: false) runs it
+# anyway, warned at every start and on the status line.
+security:
+  enabled: true
+  dir: security              # relative to this file: /etc/satyrr/security
+  clock_wait_s: 20           # certificates "not yet valid" (clock not set at boot): wait this long, then
+                             # exit 1; below the unit's TimeoutStartSec=30s, and systemd restarts it
 # Robot model, controller gains and the plant simulation (sections model, control, sim).
 model_file: robot_model.yaml
 devices:

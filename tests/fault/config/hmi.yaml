@@ -15,6 +15,9 @@ dds:
   interface_address: 10.77.0.1
   initial_peers: [10.77.0.2]
   domain_id: 42
+# Two network namespaces without certificates: DDS Security off, said explicitly.
+security:
+  allow_insecure: true
 # A steady command: the robot must track it through every fault that is meant to be ridden out.
 # The scripted operator: its profile runs while the robot is driven (from the arm on).
 input: scripted

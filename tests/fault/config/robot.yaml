@@ -21,6 +21,9 @@ link:
   window_s: 1.0              # sliding window of the loss and latency figures
   latency_min_samples: 500   # the window's latency p99 counts only over >= 500 samples
   clocks_synchronised: true  # two namespaces, one kernel clock
+# Two network namespaces without certificates: DDS Security off, said explicitly.
+security:
+  allow_insecure: true
 # Robot model, controller gains and the plant simulation (sections model, control, sim).
 model_file: ../../../deploy/config/robot_model.yaml
 devices:

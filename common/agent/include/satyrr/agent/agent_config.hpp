@@ -1,5 +1,5 @@
 #pragma once
-// Sections every agent config has: loop, realtime, dds, link.
+// Sections every agent config has: loop, realtime, dds, link, security.
 #include <string>
 
 #include "satyrr/common/config_reader.hpp"
@@ -19,10 +19,13 @@ struct AgentBaseConfig {
   RealtimeConfig realtime;
   dds::DdsConfig dds;
   link::LinkMonitorConfig link;
+  // Set by enforce_security (security_gate.hpp): the warning of a start without DDS Security
+  // where it is required (security.allow_insecure: true); empty otherwise.
+  std::string insecure_warning;
 };
 
 LoopConfig parse_loop_config(config::ConfigSection s, double default_rate_hz);
-// Reads `loop`, `realtime`, `dds` and `link` from the top-level section `root`.
+// Reads `loop`, `realtime`, `dds`, `link` and `security` (into dds.security) from the top-level section `root`.
 AgentBaseConfig parse_agent_base_config(config::ConfigSection& root, double default_rate_hz);
 // Folder of a config file, for relative paths inside it.
 std::string config_dir_of(const std::string& path);

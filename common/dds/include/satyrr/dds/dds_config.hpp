@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "satyrr/common/config_reader.hpp"
+#include "satyrr/dds/security_config.hpp"
 
 namespace satyrr::dds {
 
@@ -18,6 +19,8 @@ struct DdsConfig {
   // Test only: Fast DDS's test_UDPv4Transport drops this percentage of DATA messages that
   // this participant sends (replaces the profile's transports with UDPv4).
   double test_drop_data_percent = 0.0;
+  // DDS Security (the config's top-level `security:` section, not part of `dds:`).
+  SecurityConfig security;
 };
 
 // `config_dir` is the folder of the YAML file, for relative profile paths.

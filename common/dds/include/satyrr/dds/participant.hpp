@@ -4,6 +4,7 @@
 // profile and what failed. Create it before raising the loop thread to real-time priority
 // (Fast DDS 2.9.1 threads inherit the creating thread's scheduling).
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -49,6 +50,12 @@ class Participant {
                                              eprosima::fastdds::dds::DataReaderListener* listener);
   eprosima::fastdds::dds::DomainParticipant* raw() const { return participant_; }
 
+  // With DDS Security: remote participants that failed authentication (another CA, a
+  // revoked or expired certificate, a bad handshake) and that passed it. Any thread.
+  std::uint64_t unauthenticated_participants() const { return auth_.rejected.load(std::memory_order_relaxed); }
+  std::uint64_t authenticated_participants() const { return auth_.accepted.load(std::memory_order_relaxed); }
+  bool secure() const { return secure_; }
+
   // Samples of each topic this participant reads that could not be decoded (topic name,
   // count), in topic-name order. Any thread.
   std::vector<std::pair<std::string, std::uint64_t>> deserialise_failures() const;
@@ -57,6 +64,13 @@ class Participant {
   eprosima::fastdds::dds::Topic* find_topic(const std::string& name) const;
   std::atomic<std::uint64_t>& failures_of(const std::string& topic_name);
 
+  struct AuthListener : eprosima::fastdds::dds::DomainParticipantListener {
+    void onParticipantAuthentication(eprosima::fastdds::dds::DomainParticipant*,
+                                     eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override;
+    std::atomic<std::uint64_t> rejected{0};
+    std::atomic<std::uint64_t> accepted{0};
+  };
+
   // Setup adds entries (topic()); afterwards only the counters change.
   std::map<std::string, std::unique_ptr<std::atomic<std::uint64_t>>> failures_;
   std::vector<std::string> read_topics_;
@@ -64,6 +78,8 @@ class Participant {
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::string profiles_file_;
+  AuthListener auth_;
+  bool secure_ = false;
 };
 
 }  // namespace satyrr::dds
