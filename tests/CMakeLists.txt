@@ -1,4 +1,4 @@
-# Tests by area; every test carries a CTest label (unit, sim, loopback, socketcan, fault).
+# Tests by area; every test carries a CTest label (unit, sim, loopback, socketcan, fault, security).
 add_subdirectory(support)
 add_subdirectory(architecture)
 add_subdirectory(alloc_counter)
@@ -16,3 +16,4 @@ add_subdirectory(robot_loop)
 add_subdirectory(fault)
 add_subdirectory(interop)
 add_subdirectory(wire_version)
+add_subdirectory(security)

@@ -28,6 +28,8 @@ struct DdsObserver::Impl {
   std::unique_ptr<dds::SampleListener<msg::RobotState>> robot_listener;
   std::unique_ptr<dds::SampleListener<msg::HmiState>> hmi_listener;
   fdds::DataWriter* command_writer = nullptr;
+  fdds::DataReader* state_reader = nullptr;
+  fdds::DataReader* command_reader = nullptr;
   fdds::DataWriter* ff_writer = nullptr;
   msg::ForceFeedback ff;
   std::uint32_t ff_seq = 0;
@@ -35,12 +37,18 @@ struct DdsObserver::Impl {
   double now_s() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); }
 };
 
-DdsObserver::DdsObserver(int domain_id, const std::string& profiles_file) : impl_(std::make_unique<Impl>()) {
+DdsObserver::DdsObserver(int domain_id, const std::string& profiles_file)
+    : DdsObserver(domain_id, profiles_file, dds::SecurityConfig{}) {}
+
+DdsObserver::DdsObserver(int domain_id, const std::string& profiles_file, const dds::SecurityConfig& security,
+                         int participant_id)
+    : impl_(std::make_unique<Impl>()) {
   dds::DdsConfig cfg;
   cfg.profiles_file = profiles_file;
   cfg.participant_profile = "satyrr_loopback";
   cfg.domain_id = domain_id;
-  impl_->participant = std::make_unique<dds::Participant>(cfg, "satyrr_test_observer", 5);
+  cfg.security = security;
+  impl_->participant = std::make_unique<dds::Participant>(cfg, "satyrr_test_observer", participant_id);
   auto& p = *impl_->participant;
   auto* state_topic = p.topic("satyrr/robot_state", fdds::TypeSupport(new msg::RobotStatePubSubType()));
   auto* hmi_topic = p.topic("satyrr/hmi_state", fdds::TypeSupport(new msg::HmiStatePubSubType()));
@@ -95,11 +103,51 @@ DdsObserver::DdsObserver(int domain_id, const std::string& profiles_file) : impl
     std::lock_guard<std::mutex> lock(impl->mutex);
     impl->commands.push_back(r);
   });
-  p.reader(cmd_topic, "command_reader", impl_->command_listener.get());
-  p.reader(state_topic, "state_reader", impl_->robot_listener.get());
-  p.reader(hmi_topic, "hmi_state_reader", impl_->hmi_listener.get());
-  impl_->command_writer = p.writer(cmd_topic, "command_writer");
-  impl_->ff_writer = p.writer(ff_topic, "force_feedback_writer");
+  // Under DDS Security, Access-Permissions refuses an endpoint the identity may not have:
+  // it is not created (Participant::writer / reader throw).
+  const auto writer_or_refused = [&](fdds::Topic* t, const char* profile) -> fdds::DataWriter* {
+    if (!security.enabled) return p.writer(t, profile);
+    try {
+      return p.writer(t, profile);
+    } catch (const std::runtime_error&) {
+      return nullptr;
+    }
+  };
+  const auto reader_or_refused = [&](fdds::Topic* t, const char* profile,
+                                     fdds::DataReaderListener* l) -> fdds::DataReader* {
+    if (!security.enabled) return p.reader(t, profile, l);
+    try {
+      return p.reader(t, profile, l);
+    } catch (const std::runtime_error&) {
+      return nullptr;
+    }
+  };
+  impl_->command_reader = reader_or_refused(cmd_topic, "command_reader", impl_->command_listener.get());
+  impl_->state_reader = reader_or_refused(state_topic, "state_reader", impl_->robot_listener.get());
+  reader_or_refused(hmi_topic, "hmi_state_reader", impl_->hmi_listener.get());
+  impl_->command_writer = writer_or_refused(cmd_topic, "command_writer");
+  impl_->ff_writer = writer_or_refused(ff_topic, "force_feedback_writer");
+}
+
+bool DdsObserver::command_writer_refused() const { return impl_->command_writer == nullptr; }
+
+int DdsObserver::command_writer_matches() const {
+  if (impl_->command_writer == nullptr) return 0;
+  fdds::PublicationMatchedStatus st;
+  impl_->command_writer->get_publication_matched_status(st);
+  // This participant's own command reader always matches its writer.
+  return st.current_count - (impl_->command_reader != nullptr ? 1 : 0);
+}
+
+std::uint64_t DdsObserver::unauthenticated_participants() const {
+  return impl_->participant->unauthenticated_participants();
+}
+
+int DdsObserver::robot_state_reader_matches() const {
+  if (impl_->state_reader == nullptr) return 0;
+  fdds::SubscriptionMatchedStatus st;
+  impl_->state_reader->get_subscription_matched_status(st);
+  return st.current_count;
 }
 
 DdsObserver::~DdsObserver() { impl_->participant.reset(); }
@@ -161,7 +209,7 @@ void DdsObserver::publish_command(msg::TeleopCommand& cmd) {
   const std::int64_t now = static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000LL + ts.tv_nsec;
   cmd.header().sample_stamp_realtime_ns(now);
   cmd.header().send_stamp_realtime_ns(now);
-  impl_->command_writer->write(&cmd);
+  if (impl_->command_writer != nullptr) impl_->command_writer->write(&cmd);
 }
 
 void DdsObserver::publish_force_feedback(bool valid, double force_x_n, double torque_z_nm) {
@@ -171,7 +219,7 @@ void DdsObserver::publish_force_feedback(bool valid, double force_x_n, double to
   f.torque_nm({0.0, 0.0, torque_z_nm});
   f.header().session_id(77);
   f.header().seq(++impl_->ff_seq);
-  impl_->ff_writer->write(&f);
+  if (impl_->ff_writer != nullptr) impl_->ff_writer->write(&f);
 }
 
 }  // namespace satyrr::testing

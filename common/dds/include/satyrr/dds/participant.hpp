@@ -51,7 +51,9 @@ class Participant {
   eprosima::fastdds::dds::DomainParticipant* raw() const { return participant_; }
 
   // With DDS Security: remote participants that failed authentication (another CA, a
-  // revoked or expired certificate, a bad handshake) and that passed it. Any thread.
+  // revoked or expired certificate, a bad handshake) and that passed it, as this side saw
+  // it: Fast DDS reports a failed handshake on the side that verified the peer first, the
+  // other side's handshake just times out (not counted). Any thread.
   std::uint64_t unauthenticated_participants() const { return auth_.rejected.load(std::memory_order_relaxed); }
   std::uint64_t authenticated_participants() const { return auth_.accepted.load(std::memory_order_relaxed); }
   bool secure() const { return secure_; }

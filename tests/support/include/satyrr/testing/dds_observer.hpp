@@ -14,6 +14,8 @@
 #include <mutex>
 #include <vector>
 
+#include "satyrr/dds/security_config.hpp"
+
 namespace satyrr::testing {
 
 struct RobotStateRecord {
@@ -63,6 +65,11 @@ struct HmiPxRecord {
 class DdsObserver {
  public:
   DdsObserver(int domain_id, const std::string& profiles_file);
+  // With DDS Security (`security.enabled`): an endpoint its permissions refuse is not created
+  // (command_writer_refused(); publishing then does nothing, a refused reader records nothing). `participant_id` fixes its
+  // ports: one per observer of a process.
+  DdsObserver(int domain_id, const std::string& profiles_file, const dds::SecurityConfig& security,
+              int participant_id = 5);
   ~DdsObserver();
 
   double now_s() const;
@@ -76,6 +83,14 @@ class DdsObserver {
   // Third-party publishing (an HMI of this test's own).
   void publish_command(satyrr::wire::TeleopCommand& cmd);
   void publish_force_feedback(bool valid, double force_x_n, double torque_z_nm);
+  // DDS Security refused this participant's TeleopCommand DataWriter (its permissions).
+  bool command_writer_refused() const;
+  // Readers of other participants matched by the TeleopCommand writer (0 when refused).
+  int command_writer_matches() const;
+  // Writers of other participants matched by the RobotState reader.
+  int robot_state_reader_matches() const;
+  // DDS Security: remote participants whose authentication failed, as this side saw it.
+  std::uint64_t unauthenticated_participants() const;
 
  private:
   struct Impl;
