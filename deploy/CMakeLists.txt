@@ -13,6 +13,8 @@ set(SATYRR_INSTALL_DOCDIR "${CMAKE_INSTALL_DATAROOTDIR}/doc/satyrr")
 
 install(TARGETS robot_agent hmi_agent satyrr_host_check RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(PROGRAMS can/satyrr-can-up DESTINATION ${SATYRR_INSTALL_LIBEXECDIR})
+# The DDS Security PKI tool (run on the provisioning machine; DEPLOYMENT.md).
+install(PROGRAMS security/satyrr-pki DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # Configs (conffiles in the package): hardware defaults, simulation profile, DDS profiles.
 install(FILES packaging/etc/robot.yaml packaging/etc/hmi.yaml packaging/etc/hmi_devices.yaml can/can.conf

@@ -8,7 +8,8 @@ set(CPACK_PACKAGE_VENDOR "SATYRR lab")
 set(CPACK_PACKAGE_CONTACT "SATYRR lab <satyrr@localhost>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "SATYRR teleoperation middleware: robot and HMI agents over Fast DDS")
 set(CPACK_PACKAGE_DESCRIPTION "robot_agent and hmi_agent as systemd services on two real-time
-computers, the satyrr_host_check readiness check, CAN bring-up, Fast DDS profiles and the
+computers, the satyrr_host_check readiness check, the satyrr-pki DDS Security tool, CAN bring-up,
+Fast DDS profiles and the
 hardware and simulation configs under /etc/satyrr.")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
@@ -17,7 +18,7 @@ set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 # The runtime libraries (libfastrtps2.9, libfastcdr1, libyaml-cpp0.7, libstdc++6, ...) come
 # from dpkg-shlibdeps; the tools the scripts and units call are listed here.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "iproute2, systemd")
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "iproute2, systemd, openssl")  # openssl: satyrr-pki
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "chrony | linuxptp, linux-image-rt-amd64, fastddstools")
 set(CPACK_STRIP_FILES TRUE)
 set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION TRUE)
