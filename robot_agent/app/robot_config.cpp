@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "satyrr/agent/security_gate.hpp"
 #include "satyrr/robot/control/control_config_yaml.hpp"
 #include "satyrr/robot/control/robot_model_yaml.hpp"
 #include "satyrr/robot/safety/safety_config_yaml.hpp"
@@ -63,6 +64,10 @@ RobotAgentConfig load_robot_agent_config(const std::string& path, const std::vec
     root.section("safety").section("command_limits").fail(
         "forward_velocity_mps", "must not be below control.reference.top_speed_mps of " + c.model_file);
   }
+  std::string real_devices;
+  if (c.io.motors_backend == robot_io::DeviceBackend::kReal) real_devices = "motors";
+  if (c.io.imu.backend == robot_io::DeviceBackend::kReal) real_devices += real_devices.empty() ? "IMU" : " and IMU";
+  agent::enforce_security(root, c.base, real_devices);
   root.finish();
   return c;
 }
