@@ -6,7 +6,7 @@ satyrr_add_gtest(counting_pub_sub_type_unit_tests SOURCES counting_pub_sub_type_
 
 if(SATYRR_BUILD_WIRE_TEST_FLAVOUR)
   satyrr_wire_suffix(${SATYRR_WIRE_TEST_MAJOR} new)
-  satyrr_agent_test(wire_version_test 140 SOURCES wire_version_test.cpp LABELS loopback TIMEOUT 200)
+  satyrr_agent_test(wire_version_test 145 SOURCES wire_version_test.cpp LABELS loopback TIMEOUT 200)
   target_compile_definitions(wire_version_test PRIVATE
     SATYRR_WIRE_MAJOR=${SATYRR_WIRE_MAJOR} SATYRR_WIRE_TEST_MAJOR=${SATYRR_WIRE_TEST_MAJOR}
     SATYRR_ROBOT_AGENT_NEW="$<TARGET_FILE:robot_agent${new}>" SATYRR_HMI_AGENT_NEW="$<TARGET_FILE:hmi_agent${new}>")
