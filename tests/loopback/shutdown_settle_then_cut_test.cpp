@@ -4,10 +4,9 @@
 #include <satyrr_msgs/wire.hpp>
 
 #include <chrono>
-#include <fstream>
-#include <sstream>
 #include <thread>
 
+#include "satyrr/testing/process.hpp"
 #include "system_fixture.hpp"
 
 namespace satyrr::testing {
@@ -18,13 +17,6 @@ constexpr auto kTeleop = static_cast<std::uint32_t>(msg::SAFETY_STATE_TELEOPERAT
 constexpr auto kEstopped = static_cast<std::uint32_t>(msg::SAFETY_STATE_ESTOPPED);
 constexpr double kTimeoutStopSec = 10.0;  // deploy/systemd/satyrr-robot-agent.service.in
 constexpr double kFallPitchRad = 0.6;     // control.fall.pitch_limit_rad (robot_model.yaml)
-
-std::string read_file(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
 
 TEST(Shutdown, when_sigterm_while_driving_at_1_mps_expect_controlled_stop_lowered_damped_then_exit_0) {
   SystemFixture sys(SATYRR_TEST_DOMAIN_ID);

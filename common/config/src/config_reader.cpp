@@ -1,18 +1,16 @@
 #include "satyrr/common/config_reader.hpp"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <cctype>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
-#include <map>
 #include <sstream>
+
+#include "config_input_checks.hpp"
 
 namespace satyrr::config {
 namespace {
+
+using detail::check_tree;
+using detail::read_config_file;
 
 std::string format_error(const std::string& file, int line, const std::string& key,
                          const std::string& what) {
@@ -23,108 +21,6 @@ std::string format_error(const std::string& file, int line, const std::string& k
   if (!key.empty()) os << key << ": ";
   os << what;
   return os.str();
-}
-
-const char* file_kind(mode_t mode) {
-  if (S_ISDIR(mode)) return "a directory";
-  if (S_ISCHR(mode)) return "a character device";
-  if (S_ISBLK(mode)) return "a block device";
-  if (S_ISFIFO(mode)) return "a FIFO";
-  if (S_ISSOCK(mode)) return "a socket";
-  return "not a regular file";
-}
-
-// Closes the descriptor on every path out of read_config_file.
-struct FdCloser {
-  int fd;
-  ~FdCloser() {
-    if (fd >= 0) ::close(fd);
-  }
-};
-
-// The whole file, refused unless it is a regular file of at most kMaxConfigFileBytes: a
-// device (/dev/zero), a FIFO or a directory is refused before anything is read, and a file
-// that grows while it is read is cut off at the limit and refused.
-std::string read_config_file(const std::string& path) {
-  struct stat st{};
-  if (::stat(path.c_str(), &st) != 0) {
-    throw ConfigError(path, 0, "", std::string("cannot open: ") + std::strerror(errno));
-  }
-  if (!S_ISREG(st.st_mode)) {
-    throw ConfigError(path, 0, "", std::string("is ") + file_kind(st.st_mode) + ", not a regular file; refused");
-  }
-  // O_NONBLOCK: should the path have been replaced by a FIFO since the stat, open must not
-  // wait for a writer (fstat below refuses it).
-  FdCloser f{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)};
-  if (f.fd < 0) throw ConfigError(path, 0, "", std::string("cannot open: ") + std::strerror(errno));
-  if (::fstat(f.fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-    throw ConfigError(path, 0, "", std::string("is ") + file_kind(st.st_mode) + ", not a regular file; refused");
-  }
-  const auto too_big = [&](std::uint64_t bytes) {
-    return ConfigError(path, 0, "",
-                       "file is " + std::to_string(bytes) + " bytes, over the limit of " +
-                           std::to_string(kMaxConfigFileBytes) + " bytes (1 MiB) for a config file");
-  };
-  if (static_cast<std::uint64_t>(st.st_size) > kMaxConfigFileBytes) throw too_big(static_cast<std::uint64_t>(st.st_size));
-  std::string text(static_cast<std::size_t>(st.st_size), '\0');
-  std::size_t have = 0;
-  char extra = 0;
-  for (;;) {
-    char* dst = have < text.size() ? text.data() + have : &extra;
-    const std::size_t want = have < text.size() ? text.size() - have : 1;
-    const ssize_t n = ::read(f.fd, dst, want);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) throw ConfigError(path, 0, "", std::string("cannot read: ") + std::strerror(errno));
-    if (n == 0) break;
-    if (have >= text.size()) throw too_big(have + 1);  // grew while being read
-    have += static_cast<std::size_t>(n);
-  }
-  text.resize(have);
-  return text;
-}
-
-// yaml-cpp keeps every pair of a mapping with a repeated key but finds only the first, so a
-// repeated key would silently lose its second value: refuse it, at the second one's line.
-// The walk is bounded in depth and in nodes visited (aliases can make a small file a huge
-// tree).
-constexpr int kMaxDepth = 64;
-constexpr std::size_t kMaxNodesVisited = 1'000'000;
-
-void check_tree(const YAML::Node& n, const std::string& file, const std::string& path, int depth,
-                std::size_t& visited) {
-  if (++visited > kMaxNodesVisited) {
-    throw ConfigError(file, n.Mark().is_null() ? 0 : n.Mark().line + 1, path,
-                      "more than " + std::to_string(kMaxNodesVisited) + " values (aliases?); refused");
-  }
-  if (depth > kMaxDepth) {
-    throw ConfigError(file, n.Mark().is_null() ? 0 : n.Mark().line + 1, path,
-                      "nested deeper than " + std::to_string(kMaxDepth) + " levels; refused");
-  }
-  if (n.IsMap()) {
-    std::map<std::string, int> first_line;
-    for (const auto& kv : n) {
-      const int line = kv.first.Mark().is_null() ? 0 : kv.first.Mark().line + 1;
-      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("?");
-      const std::string full = path.empty() ? key : path + "." + key;
-      if (!kv.first.IsScalar()) throw ConfigError(file, line, full, "a key must be a plain word, not a list or mapping");
-      const auto [it, inserted] = first_line.emplace(key, line);
-      if (!inserted) {
-        throw ConfigError(file, line, full,
-                          "duplicate key (first given at line " + std::to_string(it->second) +
-                              "); each key may appear once");
-      }
-      check_tree(kv.second, file, full, depth + 1, visited);
-    }
-  } else if (n.IsSequence()) {
-    for (std::size_t i = 0; i < n.size(); ++i) {
-      check_tree(n[i], file, path + "[" + std::to_string(i) + "]", depth + 1, visited);
-    }
-  }
-}
-
-void check_tree(const YAML::Node& root, const std::string& file, const std::string& path) {
-  std::size_t visited = 0;
-  check_tree(root, file, path, 0, visited);
 }
 
 constexpr const char* kEmptyValue = "empty value: give a value, or remove the key to use its default";
