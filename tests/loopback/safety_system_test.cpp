@@ -258,15 +258,7 @@ TEST(SafetySystem, when_commands_carry_nan_inf_or_absurd_values_expect_safe_stop
     cmd.header().session_id(++session);
     cmd.mode(msg::COMMAND_MODE_VELOCITY);
     std::uint32_t seq = 0;
-    auto send = [&](double v, bool arm, int n) {
-      for (int i = 0; i < n; ++i) {
-        cmd.header().seq(++seq);
-        cmd.forward_velocity_mps(v);
-        cmd.arm_request(arm);
-        sys.observer().publish_command(cmd);
-        std::this_thread::sleep_for(milliseconds(1));
-      }
-    };
+    auto send = [&](double v, bool arm, int n) { sys.observer().publish_commands(cmd, seq, v, arm, n); };
     // Until the robot echoes this session (discovery, then adoption), then a rising arm edge.
     const double t0 = sys.observer().now_s();
     while (sys.observer().now_s() - t0 < 8.0) {

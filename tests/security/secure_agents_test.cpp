@@ -112,15 +112,7 @@ void attack(DdsObserver& attacker, double duration_s) {
   cmd.header().session_id(0xA77AC4);
   cmd.mode(msg::COMMAND_MODE_VELOCITY);
   std::uint32_t seq = 0;
-  auto send = [&](double v, bool arm, int n) {
-    for (int i = 0; i < n; ++i) {
-      cmd.header().seq(++seq);
-      cmd.forward_velocity_mps(v);
-      cmd.arm_request(arm);
-      attacker.publish_command(cmd);
-      std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    }
-  };
+  auto send = [&](double v, bool arm, int n) { attacker.publish_commands(cmd, seq, v, arm, n); };
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(duration_s);
   while (std::chrono::steady_clock::now() < end) {
     send(0.0, false, 1200);

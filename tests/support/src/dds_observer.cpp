@@ -8,6 +8,7 @@
 
 #include <ctime>
 #include <stdexcept>
+#include <chrono>
 #include <thread>
 
 #include "satyrr/dds/participant.hpp"
@@ -210,6 +211,16 @@ void DdsObserver::publish_command(msg::TeleopCommand& cmd) {
   cmd.header().sample_stamp_realtime_ns(now);
   cmd.header().send_stamp_realtime_ns(now);
   if (impl_->command_writer != nullptr) impl_->command_writer->write(&cmd);
+}
+
+void DdsObserver::publish_commands(msg::TeleopCommand& cmd, std::uint32_t& seq, double v_mps, bool arm, int n) {
+  for (int i = 0; i < n; ++i) {
+    cmd.header().seq(++seq);
+    cmd.forward_velocity_mps(v_mps);
+    cmd.arm_request(arm);
+    publish_command(cmd);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
 }
 
 void DdsObserver::publish_force_feedback(bool valid, double force_x_n, double torque_z_nm) {

@@ -82,6 +82,9 @@ class DdsObserver {
 
   // Third-party publishing (an HMI of this test's own).
   void publish_command(satyrr::wire::TeleopCommand& cmd);
+  // Publishes `n` commands 1 ms apart (a 1 kHz HMI stream): each is `cmd` with the next
+  // sequence number (`seq` is advanced), forward velocity `v_mps` and arm request `arm`.
+  void publish_commands(satyrr::wire::TeleopCommand& cmd, std::uint32_t& seq, double v_mps, bool arm, int n);
   void publish_force_feedback(bool valid, double force_x_n, double torque_z_nm);
   // DDS Security refused this participant's TeleopCommand DataWriter (its permissions).
   bool command_writer_refused() const;
