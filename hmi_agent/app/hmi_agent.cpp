@@ -1,8 +1,12 @@
 #include "hmi_agent.hpp"
 
+#include <satyrr_msgs/wire.hpp>
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <thread>
 
 #include "satyrr/agent/dds_setup_thread.hpp"
 #include "satyrr/agent/process.hpp"
@@ -98,6 +102,20 @@ void HmiAgent::handle_operator_words() {
   }
 }
 
+// The robot leaves TELEOPERATED on the session end. Its RobotState saying so can arrive after
+// the acknowledgement (the state link may be slower than the ACKNACK that came first), so the
+// loop keeps reading for at most `timeout_ns` until the robot is no longer driven: the summary
+// then reports what the robot did with the end, not its state before.
+void HmiAgent::wait_robot_released(std::int64_t timeout_ns) {
+  const std::int64_t until = mono_now_ns() + timeout_ns;
+  const auto driven = [this] {
+    const auto s = robot_state_seen_.load(std::memory_order_relaxed);
+    return s == static_cast<std::uint32_t>(satyrr::wire::SAFETY_STATE_TELEOPERATED) ||
+           s == static_cast<std::uint32_t>(satyrr::wire::SAFETY_STATE_DEGRADED);
+  };
+  while (driven() && mono_now_ns() < until) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+}
+
 int HmiAgent::run() {
   loop_ = std::make_unique<agent::LoopThread>(id_.period_ns, cfg_.base.realtime,
                                               [this](std::uint64_t, std::int64_t) { step(); });
@@ -117,6 +135,7 @@ int HmiAgent::run() {
   // Announce the end of this session so control can pass to another HMI at once.
   publish_operator_control(true);
   edge_->wait_operator_control_acknowledged(200'000'000);
+  wait_robot_released(500'000'000);
   loop_->stop();
   edge_->close();  // no listener callbacks after this: the monitor's final summaries are exact
   print_summary();

@@ -30,6 +30,7 @@ class HmiAgent {
  private:
   void step();
   void publish_operator_control(bool session_ended);
+  void wait_robot_released(std::int64_t timeout_ns);
   void handle_operator_words();
   std::string status_line() const;
   void print_summary() const;

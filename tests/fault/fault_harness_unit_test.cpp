@@ -160,3 +160,15 @@ TEST(ScenarioChecks, when_safe_stop_falls_between_asking_for_the_blackout_and_it
 }
 
 }  // namespace
+
+TEST(ScenarioChecks, when_an_agent_loop_woke_50_ms_late_or_more_expect_a_host_stall_named_else_none) {
+  ScenarioResult r;
+  EXPECT_EQ(host_stall(r), "") << "no summaries: no verdict";
+  r.robot_summary = YAML::Load("loop: {lateness_us_max: 9437.4}");
+  r.hmi_summary = YAML::Load("loop: {lateness_us_max: 49999.0}");
+  EXPECT_EQ(host_stall(r), "");
+  r.hmi_summary = YAML::Load("loop: {lateness_us_max: 102039.0}");
+  EXPECT_EQ(host_stall(r), "hmi loop woke 102.0 ms late");
+  r.robot_summary = YAML::Load("loop: {lateness_us_max: 50000.0}");
+  EXPECT_EQ(host_stall(r), "robot loop woke 50.0 ms late, hmi loop woke 102.0 ms late");
+}

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
 
@@ -54,14 +55,32 @@ TEST_P(FaultScenario, expected_outcome_and_measurements_agree_with_the_wire) {
   const Scenario& s = scenario_table().at(GetParam());
   RunEnv env{SATYRR_ROBOT_AGENT, SATYRR_HMI_AGENT, SATYRR_FAULT_DELAYER, SATYRR_FAULT_CONFIG_DIR,
              SATYRR_PROFILES_FILE, g_netem};
-  // One domain per scenario (ports 7400 + 250 d stay below 65536 for d <= 232).
-  const int domain = 200 + static_cast<int>(GetParam());
-  ScenarioResult r = run_scenario(s, domain, env, *g_pair);
   const ScenarioResult* baseline = nullptr;
   for (const auto& row : g_rows) {
     if (row.scenario.kind == FaultKind::kNone) baseline = &row.result;
   }
-  std::vector<Check> checks = check_scenario(s, r, baseline);
+  // One domain per attempt (ports 7400 + 250 d stay below 65536 for d <= 232). A failed run
+  // during which an agent's real-time loop was held off by the host (host_stall) is run
+  // once more, said in the report; a run that fails without such a stall is never repeated.
+  ScenarioResult r;
+  std::vector<Check> checks;
+  std::vector<std::string> stalled_attempts;
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    const int domain = 200 + static_cast<int>(GetParam()) + 16 * attempt;
+    r = run_scenario(s, domain, env, *g_pair);
+    checks = check_scenario(s, r, baseline);
+    const bool failed = std::any_of(checks.begin(), checks.end(), [](const Check& c) { return !c.passed; });
+    const std::string stall = host_stall(r);
+    if (!failed || stall.empty() || attempt == 1) break;
+    stalled_attempts.push_back(stall);
+    std::cout << s.name << ": attempt " << attempt + 1 << " failed during a host stall (" << stall
+              << "): running it once more\n"
+              << std::flush;
+  }
+  if (!stalled_attempts.empty()) {
+    checks.insert(checks.begin(), Check{"earlier attempt ended in a host stall (not counted)", true, false,
+                                        stalled_attempts.front()});
+  }
   for (const auto& c : checks) {
     EXPECT_TRUE(c.passed) << s.name << ": " << c.name << ": " << c.detail;
   }

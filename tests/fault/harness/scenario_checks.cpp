@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 namespace satyrr::fault {
@@ -124,6 +125,22 @@ void check_safety(const Scenario& s, const ScenarioResult& r, std::vector<Check>
 
 double loss_tolerance_pp(double wire_percent) { return std::max(0.5, 0.15 * wire_percent); }
 double delay_tolerance_ms(double injected_ms) { return std::max(1.0, 0.2 * injected_ms); }
+
+std::string host_stall(const ScenarioResult& r) {
+  std::string out;
+  const auto check = [&out](const YAML::Node& summary, const char* who) {
+    if (!summary || !summary["loop"] || !summary["loop"]["lateness_us_max"]) return;
+    const double late_ms = summary["loop"]["lateness_us_max"].as<double>(0.0) / 1000.0;
+    if (late_ms < kHostStallMs) return;
+    char text[96];
+    std::snprintf(text, sizeof text, "%s loop woke %.1f ms late", who, late_ms);
+    if (!out.empty()) out += ", ";
+    out += text;
+  };
+  check(r.robot_summary, "robot");
+  check(r.hmi_summary, "hmi");
+  return out;
+}
 
 std::vector<Check> check_scenario(const Scenario& s, const ScenarioResult& r, const ScenarioResult* baseline) {
   std::vector<Check> out;

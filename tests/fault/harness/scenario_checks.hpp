@@ -26,4 +26,12 @@ double delay_tolerance_ms(double injected_ms);
 // nullptr when it did not run.
 std::vector<Check> check_scenario(const Scenario& s, const ScenarioResult& r, const ScenarioResult* baseline);
 
+// A loop of either agent that woke this late (SCHED_FIFO 80, so only the host can hold it
+// off: another real-time process, the hypervisor) starves the robot of commands longer than
+// safety.command_stale_s on its own; such a run says nothing about the injected fault.
+constexpr double kHostStallMs = 50.0;
+// "hmi loop woke 102.0 ms late" when either agent's loop.lateness_us_max reached
+// kHostStallMs, else empty (also when a summary is missing: that run fails on its own).
+std::string host_stall(const ScenarioResult& r);
+
 }  // namespace satyrr::fault
