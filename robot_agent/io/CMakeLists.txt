@@ -10,11 +10,13 @@ add_library(satyrr_robot_io STATIC
   src/can_budget.cpp
   src/socketcan_bus.cpp
   src/mini_cheetah_motor_set.cpp
+  src/position_tracker.cpp
   src/sim_mini_cheetah_firmware.cpp
   src/robot_io_config.cpp
   src/serial_port.cpp
   src/vn100_imu_sample.cpp
   src/vn100_sample_check.cpp
+  src/sensor_clock_map.cpp
   src/vn100_serial_imu.cpp)
 target_include_directories(satyrr_robot_io PUBLIC include)
 target_link_libraries(satyrr_robot_io PUBLIC satyrr::common satyrr::os satyrr::config satyrr::robot_devices

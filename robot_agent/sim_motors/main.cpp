@@ -3,7 +3,10 @@
 // real SocketCAN. The joints are IndependentJoints (inertia + viscous damping) stepped
 // every --period-s; each firmware applies its own CAN timeout (zero torque after it).
 // Fault injection: --silent-id N --silent-after K makes motor N stop answering after K
-// command frames. Prints "ready" once bound, and per-motor counters on SIGTERM/SIGINT.
+// command frames. Firmware build: --position-max-rad (P_MAX, 12.5 stock) and
+// --position-beyond-max wrap|saturate (the stock float_to_uint wraps the reply position
+// beyond P_MAX, a clamping build saturates it: mini_cheetah_codec.hpp).
+// Prints "ready" once bound, and per-motor counters on SIGTERM/SIGINT.
 #include <CLI/CLI.hpp>
 
 #include <atomic>
@@ -33,6 +36,8 @@ int main(int argc, char** argv) {
   std::uint64_t silent_after = 0;
   double inertia = 0.01;
   double damping = 0.05;
+  MotorRanges ranges;
+  std::string beyond = "wrap";
   app.add_option("--interface", interface, "CAN interface");
   app.add_option("--ids", ids, "motor CAN ids (4, in robot::Motor order)")->expected(4);
   app.add_option("--master-id", master_id, "id the replies are sent to");
@@ -42,7 +47,11 @@ int main(int argc, char** argv) {
   app.add_option("--silent-after", silent_after, "commands after which --silent-id stops answering");
   app.add_option("--inertia", inertia, "joint inertia kg m^2")->check(CLI::PositiveNumber);
   app.add_option("--damping", damping, "joint viscous damping N m s");
+  app.add_option("--position-max-rad", ranges.position_max_rad, "firmware P_MAX")->check(CLI::PositiveNumber);
+  app.add_option("--position-beyond-max", beyond, "reply position beyond P_MAX: wrap (stock) or saturate")
+      ->check(CLI::IsMember({"wrap", "saturate"}));
   CLI11_PARSE(app, argc, argv);
+  ranges.position_beyond_max = beyond == "saturate" ? PositionBeyondRange::kSaturate : PositionBeyondRange::kWrap;
 
   std::signal(SIGTERM, on_signal);
   std::signal(SIGINT, on_signal);
@@ -50,7 +59,7 @@ int main(int argc, char** argv) {
   std::vector<SimMiniCheetahFirmware> motors;
   for (unsigned id : ids) {
     filters.push_back(CanFilter{id, 0x7FF});
-    motors.emplace_back(static_cast<std::uint8_t>(id), master_id, MotorRanges{}, firmware_timeout_s);
+    motors.emplace_back(static_cast<std::uint8_t>(id), master_id, ranges, firmware_timeout_s);
   }
   try {
     SocketCanBus bus(interface, filters);

@@ -218,7 +218,8 @@ TEST(RobotCoreSim, when_link_degrades_at_1_mps_expect_speed_brought_down_to_the_
   sim.inputs().link.rx.lost = 400;
   sim.inputs().link.rx.loss_percent_window = 30.0;
   double max_after_s = 0.0;
-  // 2.5 s: the deployed wheel range (95.5 rad) ends at 5.7 m of travel.
+  // 2.5 s at the cap (the wheel position is tracked beyond the firmware's range, so the
+  // distance is not what limits it).
   for (int i = 0; i < 833 * 5 / 2; ++i) {
     auto c = velocity_command(7, ++seq, 1.0);
     sim.step(&c);

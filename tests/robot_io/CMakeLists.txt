@@ -1,12 +1,12 @@
 # Robot hardware I/O tests. unit: pure codecs/parsers and fakes; socketcan: real SocketCAN
 # (inside a user-mode-linux guest on kernels without AF_CAN, see tests/uml/README.md).
 satyrr_add_gtest(robot_io_codec_tests
-  SOURCES mini_cheetah_codec_test.cpp
+  SOURCES mini_cheetah_codec_test.cpp position_tracker_test.cpp
   LIBS satyrr::robot_io
   LABELS unit
   TIMEOUT 30)
 satyrr_add_gtest(robot_io_vn100_tests
-  SOURCES vn100_parser_test.cpp vn100_sample_check_test.cpp
+  SOURCES vn100_parser_test.cpp vn100_sample_check_test.cpp sensor_clock_map_test.cpp
   LIBS satyrr::robot_io
   LABELS unit
   TIMEOUT 60)

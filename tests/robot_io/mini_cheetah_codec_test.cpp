@@ -190,9 +190,17 @@ TEST(MiniCheetahReply, when_encoded_expect_hand_computed_bytes) {
   EXPECT_EQ(hex(f), "06 3F FF BF F3 FF");
 }
 
-TEST(MiniCheetahReply, when_encoded_beyond_range_expect_clamped) {
+TEST(MiniCheetahReply, when_encoded_beyond_range_by_a_saturating_build_expect_clamped) {
   // p=20 -> 0xFFFF, v=-70 -> 0x000, t=30 -> 0xFFF.  [07][FF FF][00][0|F][FF]
-  EXPECT_EQ(hex(encode_reply(0, MotorReply{7, 20.0, -70.0, 30.0}, kClassic)), "07 FF FF 00 0F FF");
+  MotorRanges saturating;
+  saturating.position_beyond_max = PositionBeyondRange::kSaturate;
+  EXPECT_EQ(hex(encode_reply(0, MotorReply{7, 20.0, -70.0, 30.0}, saturating)), "07 FF FF 00 0F FF");
+}
+
+TEST(MiniCheetahReply, when_encoded_beyond_range_by_the_stock_wrapping_build_expect_position_wrapped) {
+  // p=20: 32.5*65535/25 = 85195.5 -> 85195, low 16 bits 19659 = 0x4CCB; v and t clamped as
+  // by the saturating build (position_beyond_max is about the position).  [07][4C CB][00][0|F][FF]
+  EXPECT_EQ(hex(encode_reply(0, MotorReply{7, 20.0, -70.0, 30.0}, kClassic)), "07 4C CB 00 0F FF");
 }
 
 TEST(MiniCheetahReply, when_decoded_with_other_ranges_expect_other_scaling) {

@@ -101,3 +101,55 @@ TEST(RobotIoConfig, when_imu_plausibility_bounds_given_expect_read_and_validated
     }
   }
 }
+
+TEST(RobotIoConfig, when_position_beyond_max_given_per_motor_expect_each_motor_its_own_and_bad_names_refused) {
+  const std::string yaml = R"(motors:
+  channels:
+    - {name: hip_left}
+    - {name: hip_right, ranges: {position_beyond_max: wrap}}
+    - {name: wheel_left, ranges: {position_max_rad: 12.5, position_beyond_max: saturate}}
+    - {name: wheel_right, ranges: {position_beyond_max: wrap}}
+)";
+  const auto c = parse_robot_io_config(ConfigSection::load_string(yaml, "t.yaml"));
+  EXPECT_EQ(c.motors.motors[0].ranges.position_beyond_max, PositionBeyondRange::kWrap) << "the stock firmware's";
+  EXPECT_EQ(c.motors.motors[1].ranges.position_beyond_max, PositionBeyondRange::kWrap);
+  EXPECT_EQ(c.motors.motors[2].ranges.position_beyond_max, PositionBeyondRange::kSaturate);
+  EXPECT_EQ(c.motors.motors[3].ranges.position_beyond_max, PositionBeyondRange::kWrap);
+  const std::string bad = R"(motors:
+  channels:
+    - {name: hip_left}
+    - {name: hip_right}
+    - {name: wheel_left,
+       ranges: {position_beyond_max: clamp}}
+    - {name: wheel_right}
+)";
+  try {
+    parse_robot_io_config(ConfigSection::load_string(bad, "t.yaml"));
+    FAIL() << "accepted";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("t.yaml:6"), std::string::npos) << what;
+    EXPECT_NE(what.find("position_beyond_max"), std::string::npos) << what;
+  }
+  // Every shipped config names the behaviour of every motor explicitly.
+  const auto deployed = parse_robot_io_config(ConfigSection::load_file(SATYRR_ROBOT_IO_YAML));
+  for (const auto& m : deployed.motors.motors) {
+    EXPECT_EQ(m.ranges.position_beyond_max, PositionBeyondRange::kWrap) << m.name;
+  }
+}
+
+TEST(RobotIoConfig, when_imu_time_offset_window_given_expect_read_and_validated_against_fault_after_s) {
+  const std::string channels = "motors: {channels: [{}, {}, {}, {}]}\n";
+  const auto c =
+      parse_robot_io_config(ConfigSection::load_string(channels + "imu: {time_offset_window_s: 5}\n", "t.yaml"));
+  EXPECT_DOUBLE_EQ(c.imu.time_offset_window_s, 5.0);
+  for (const char* bad : {"time_offset_window_s: 0", "time_offset_window_s: 61", "time_offset_window_s: 0.2, fault_after_s: 0.5"}) {
+    SCOPED_TRACE(bad);
+    try {
+      parse_robot_io_config(ConfigSection::load_string(channels + "imu: {" + bad + "}\n", "t.yaml"));
+      ADD_FAILURE() << "accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.key(), "imu.time_offset_window_s") << e.what();
+    }
+  }
+}

@@ -37,10 +37,11 @@ struct Rig {
   ImuConfig config;
   Vn100Parser parser;
   Vn100SampleCheck check{config};
+  SensorClockMap clock{config.time_offset_window_s};
   ImuSample latest;
   std::uint64_t parsed = 0;
 
-  explicit Rig(ImuConfig c = ImuConfig{}) : config(c), check(c) {}
+  explicit Rig(ImuConfig c = ImuConfig{}) : config(c), check(c), clock(c.time_offset_window_s) {}
   bool feed(const Vn100Packet& p, std::int64_t stamp_ns = 1) {
     std::vector<std::uint8_t> b(kVn100MaxPacketBytes);
     b.resize(encode_vn100_packet(p, b.data(), b.size()));
@@ -49,7 +50,7 @@ struct Rig {
     bool accepted = false;
     parser.feed(b.data(), b.size(), [&](const Vn100Packet& q) {
       ++parsed;
-      accepted = accept_vn100_packet(q, config, stamp_ns, check, latest);
+      accepted = accept_vn100_packet(q, config, stamp_ns, check, clock, latest);
     });
     return accepted;
   }

@@ -118,8 +118,9 @@ TEST(Vn100SerialImu, when_writer_stalls_expect_degraded_then_fault_then_recovery
   const auto b = packet(2.0f, 0.1f);
   pty.write_bytes(b.data(), b.size());
   ASSERT_TRUE(poll_until(imu, s, 1, 0));
-  // the writer stalls mid-packet: nothing new, the sample ages
-  const auto next = packet(3.0f, 0.2f);
+  // the writer stalls mid-packet: nothing new, the sample ages. The stalled packet holds a
+  // sample the sensor took 1 ms before the writer resumes (sensor clock = host clock here).
+  const auto next = packet(3.0f, 0.2f, 209'000'000);
   pty.write_bytes(next.data(), 20);
   EXPECT_EQ(imu.poll(10'000'000, s), DeviceStatus::kOk);
   EXPECT_EQ(imu.poll(50'000'000, s), DeviceStatus::kDegraded);
@@ -157,9 +158,36 @@ TEST(Vn100SerialImu, when_sensor_sends_crc_valid_nan_packets_expect_no_sample_th
   EXPECT_EQ(imu.parser_stats().crc_failures, 0U);
   EXPECT_EQ(imu.parser_stats().packets, 4U);
   EXPECT_EQ(imu.sample_check_stats().non_finite, 3U);
-  // Good packets again: recovered.
-  const auto again = packet(2.0f, 0.1f, t_ns + 5'000'000);
+  // Good packets again: recovered. Sensor clock = host clock + 5 ms (the first packet was
+  // read at 0), so a sample taken at 210 ms host time carries 215 ms.
+  const auto again = packet(2.0f, 0.1f, 215'000'000);
   pty.write_bytes(again.data(), again.size());
   ASSERT_TRUE(poll_until(imu, s, 2, 210'000'000));
   EXPECT_EQ(imu.poll(210'000'000, s), DeviceStatus::kOk);
+}
+
+TEST(Vn100SerialImu, when_reads_stall_and_a_burst_of_old_packets_arrives_expect_the_sample_age_from_time_startup) {
+  Pty pty;
+  Vn100SerialImu imu(config(pty.slave));
+  ImuSample s;
+  // Sensor clock = host clock - 1 s; every packet read 0.5 ms after its sample, 200 Hz.
+  const std::int64_t to_host = 1'000'000'000;
+  std::uint64_t t = 3'000'000'000;
+  std::uint64_t count = 0;
+  for (int k = 0; k < 20; ++k, t += 5'000'000) {
+    const auto b = packet(1.0f, 0.1f, t);
+    pty.write_bytes(b.data(), b.size());
+    ASSERT_TRUE(poll_until(imu, s, ++count, static_cast<std::int64_t>(t) + to_host + 500'000));
+  }
+  // The host stops reading for a while; 8 packets pile up and are read 30 ms after the newest.
+  for (int k = 0; k < 8; ++k, t += 5'000'000) {
+    const auto b = packet(2.0f, 0.1f, t);
+    pty.write_bytes(b.data(), b.size());
+  }
+  const std::uint64_t newest = t - 5'000'000;
+  const std::int64_t read_ns = static_cast<std::int64_t>(newest) + to_host + 30'000'000;
+  ASSERT_TRUE(poll_until(imu, s, count + 8, read_ns));
+  EXPECT_EQ(s.sample_stamp_mono_ns, static_cast<std::int64_t>(newest) + to_host + 500'000)
+      << "stamped when it was measured (plus the usual delay), not when it was read";
+  EXPECT_EQ(imu.poll(read_ns, s), DeviceStatus::kDegraded) << "29.5 ms old: beyond stale_after_s";
 }

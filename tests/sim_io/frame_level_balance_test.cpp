@@ -94,20 +94,6 @@ TEST(FrameLevelBalance, when_1pct_of_frames_dropped_expect_balanced_and_missed_r
   EXPECT_LT(lost_total, 480U);
 }
 
-TEST(FrameLevelBalance, when_deployed_classic_wheel_range_expect_reported_wheel_angle_clamped_at_12p5_rad) {
-  // Documents a limit of robot_io.yaml as deployed: P in [-12.5, 12.5] rad (classic build)
-  // holds 0.75 m of wheel travel; beyond it the reply saturates while the wheel rolls on.
-  FrameLevelLoop loop(deployed_configs(false), realistic_bus());
-  loop.run(0.5, velocity(0.0));
-  loop.run(3.5, velocity(0.5));
-  const auto joints = loop.robot().plant().joint_states();
-  const double truth = joints[satyrr::robot::index(Motor::kWheelLeft)].position_rad;
-  const double reported = loop.reading().motors[satyrr::robot::index(Motor::kWheelLeft)].position_rad;
-  ASSERT_GT(truth, 13.0) << "the wheel must have rolled past the range for this test to mean anything";
-  EXPECT_NEAR(reported, 12.5, 1e-3) << "the codec clamps the reply at P_MAX";
-  std::printf("classic range: wheel truth %.2f rad, reported %.3f rad\n", truth, reported);
-}
-
 TEST(FrameLevelBalance, when_same_run_on_frame_level_and_direct_plant_backends_expect_same_trajectory) {
   // The frame level adds quantisation (16-bit position, 12-bit velocity and torque), bus
   // latency in the reply stamps and float32 IMU fields; the motion must not change beyond that.

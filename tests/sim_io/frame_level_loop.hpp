@@ -30,8 +30,9 @@ struct DeployedConfigs {
 };
 
 // The deployed files. The wheels get the position range of a wheel firmware build
-// (+-95.5 rad): with the classic +-12.5 rad of robot_io.yaml the reported wheel angle
-// clamps after 12.5 rad x 0.06 m = 0.75 m of travel (see wheel_range test).
+// (+-95.5 rad, as robot.yaml); wide_wheel_range false keeps robot_io.yaml's stock +-12.5 rad,
+// where the reply wraps (or saturates) every 12.5 rad x 0.06 m = 0.75 m of travel
+// (wheel_range_drive_test).
 inline DeployedConfigs deployed_configs(bool wide_wheel_range = true) {
   auto root = config::ConfigSection::load_file(SATYRR_ROBOT_MODEL_YAML);
   const sc::RobotModel model = sc::parse_robot_model(root.section("model"));
@@ -126,6 +127,7 @@ class FrameLevelLoop {
   sio::FrameLevelSimDevices& devices() { return dev_; }
   const robot::MotorSetReading& reading() const { return loop_.core_input().motors; }
   const robot::ImuSample& imu() const { return loop_.core_input().imu; }
+  const sc::StateEstimate& estimate() const { return loop_.output().control.estimate; }
   double max_abs_pitch_rad() const { return max_abs_pitch_rad_; }
   bool fallen() const { return fallen_; }
   std::uint64_t cycles() const { return cycles_; }

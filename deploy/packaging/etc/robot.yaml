@@ -56,17 +56,26 @@ io:
     enable_attempts: 3
     zero_on_enable: false    # set-zero only with the robot held in its zero pose, at standstill
     zero_max_speed_radps: 0.05
-    channels:                # robot::Motor order; ranges are the firmware build's. Wheels: a
-                           # build with P_MAX 95.5 rad (+-15 turns, 5.7 m of travel); with the
-                           # classic 12.5 rad the wheel angle saturates after 0.75 m.
+    channels:                # robot::Motor order; ranges are the firmware build's.
+      # position_max_rad is the build's P_MAX; position_beyond_max how its reply behaves beyond
+      # it: wrap (the stock float_to_uint does not clamp, the 16-bit reply wraps) or saturate (a
+      # build that clamps: the reply sits at +-P_MAX). The motor manager keeps the position
+      # continuous either way (multi-turn tracking, or velocity integration while at the rail),
+      # so x_w stays right over any distance; a reply stream the setting cannot produce (stuck
+      # at the rail while moving, or a jump across the range) faults the motor as a bad reply.
+      # Wheels: a build with P_MAX 95.5 rad (+-15 turns: 5.7 m between wraps); stock: 12.5 rad (0.75 m).
       - {name: hip_left,    can_id: 1, direction: 1,  offset_rad: 0.0,
-         ranges: {position_max_rad: 12.5, velocity_max_radps: 65, kp_max_nm_per_rad: 500, kd_max_nm_s_per_rad: 5, torque_max_nm: 18}}
+         ranges: {position_max_rad: 12.5, velocity_max_radps: 65, kp_max_nm_per_rad: 500, kd_max_nm_s_per_rad: 5, torque_max_nm: 18,
+                  position_beyond_max: wrap}}
       - {name: hip_right,   can_id: 2, direction: -1, offset_rad: 0.0,
-         ranges: {position_max_rad: 12.5, velocity_max_radps: 65, kp_max_nm_per_rad: 500, kd_max_nm_s_per_rad: 5, torque_max_nm: 18}}
+         ranges: {position_max_rad: 12.5, velocity_max_radps: 65, kp_max_nm_per_rad: 500, kd_max_nm_s_per_rad: 5, torque_max_nm: 18,
+                  position_beyond_max: wrap}}
       - {name: wheel_left,  can_id: 3, direction: 1,  offset_rad: 0.0,
-         ranges: {position_max_rad: 95.5, velocity_max_radps: 65, kp_max_nm_per_rad: 500, kd_max_nm_s_per_rad: 5, torque_max_nm: 18}}
+         ranges: {position_max_rad: 95.5, velocity_max_radps: 65, kp_max_nm_per_rad: 500, kd_max_nm_s_per_rad: 5, torque_max_nm: 18,
+                  position_beyond_max: wrap}}
       - {name: wheel_right, can_id: 4, direction: -1, offset_rad: 0.0,
-         ranges: {position_max_rad: 95.5, velocity_max_radps: 65, kp_max_nm_per_rad: 500, kd_max_nm_s_per_rad: 5, torque_max_nm: 18}}
+         ranges: {position_max_rad: 95.5, velocity_max_radps: 65, kp_max_nm_per_rad: 500, kd_max_nm_s_per_rad: 5, torque_max_nm: 18,
+                  position_beyond_max: wrap}}
   imu:
     backend: real
     port: /dev/ttyUSB0
@@ -80,6 +89,9 @@ io:
     max_rate_radps: 35.0      # per axis; the VN-100 gyro range is 2000 deg/s
     max_accel_mps2: 160.0     # per axis; the VN-100 accelerometer range is 16 g
     frozen_time_after_samples: 4  # this many packets in a row without TimeStartup advancing: refused
+    time_offset_window_s: 2.0 # sample age from TimeStartup: host time = TimeStartup + the minimum of
+                              # (read time - TimeStartup) over this window (> fault_after_s), so a
+                              # late read (stall, burst) keeps the samples' true age
 # The virtual CAN bus and VN-100 byte stream of sim_can / sim_packets.
 sim_bus:
   latency_s: 0.0001          # one way, per frame

@@ -21,8 +21,23 @@ double uint_to_float(std::uint32_t u, double x_min, double x_max, int bits) {
   return static_cast<double>(u) * span / full + x_min;
 }
 
+double position_lsb_rad(const MotorRanges& r) { return 2.0 * r.position_max_rad / 65535.0; }
+double position_wrap_period_rad(const MotorRanges& r) { return 65536.0 * position_lsb_rad(r); }
+
 namespace {
 std::uint8_t byte(std::uint32_t v) { return static_cast<std::uint8_t>(v & 0xFFU); }
+
+// The reply's 16-bit position code as the firmware build produces it.
+std::uint32_t reply_position_code(double x, const MotorRanges& r) {
+  if (r.position_beyond_max == PositionBeyondRange::kSaturate || x != x) {
+    return float_to_uint(x, -r.position_max_rad, r.position_max_rad, 16);
+  }
+  // Stock firmware: (int) of the unclamped value (truncation toward zero; a 32-bit int, so
+  // bounded here where the firmware's conversion would overflow), low 16 bits sent.
+  const double u = (x + r.position_max_rad) * 65535.0 / (2.0 * r.position_max_rad);
+  const double bounded = std::clamp(u, -2147483648.0, 2147483647.0);
+  return static_cast<std::uint32_t>(static_cast<std::int64_t>(bounded)) & 0xFFFFU;
+}
 }  // namespace
 
 CanFrame encode_command(std::uint32_t can_id, const robot::MotorCommand& c, const MotorRanges& r) {
@@ -74,7 +89,7 @@ bool is_special(const CanFrame& f, SpecialFrame& kind) {
 }
 
 CanFrame encode_reply(std::uint32_t master_id, const MotorReply& m, const MotorRanges& r) {
-  const std::uint32_t p = float_to_uint(m.position_rad, -r.position_max_rad, r.position_max_rad, 16);
+  const std::uint32_t p = reply_position_code(m.position_rad, r);
   const std::uint32_t v = float_to_uint(m.velocity_radps, -r.velocity_max_radps, r.velocity_max_radps, 12);
   const std::uint32_t t = float_to_uint(m.torque_nm, -r.torque_max_nm, r.torque_max_nm, 12);
   CanFrame f;

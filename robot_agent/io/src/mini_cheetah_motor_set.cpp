@@ -54,9 +54,12 @@ int MiniCheetahMotorSet::motor_of(const CanFrame& reply) const noexcept {
 }
 
 void MiniCheetahMotorSet::store(std::size_t i, const MotorReply& r, std::int64_t stamp,
-                                robot::MotorReading& out) const noexcept {
+                                robot::MotorReading& out) noexcept {
   const auto& m = config_.motors[i];
-  out.position_rad = m.direction * r.position_rad + m.offset_rad;
+  auto& tracker = trackers_[i];
+  const double position_rad = track_position(tracker, m.ranges, r.position_rad, r.velocity_radps, stamp);
+  if (tracker.mismatch) latched_faults_[i] |= robot::kMotorFaultBadReply;
+  out.position_rad = m.direction * position_rad + m.offset_rad;
   out.velocity_radps = m.direction * r.velocity_radps;
   out.torque_nm = m.direction * r.torque_nm;
   out.stamp_mono_ns = stamp;
@@ -113,6 +116,7 @@ void MiniCheetahMotorSet::enable() {
     }
     stats_[i].consecutive_missed = 0;
     latched_faults_[i] = robot::kMotorFaultNone;
+    trackers_[i] = PositionTrackerState{};
   }
   bus_.clear_bus_faults();
   enabled_ = true;

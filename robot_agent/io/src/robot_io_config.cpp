@@ -31,6 +31,9 @@ double sign(ConfigSection& s, const std::string& key) {
 MotorRanges parse_motor_ranges(ConfigSection s) {
   MotorRanges r;
   r.position_max_rad = s.number("position_max_rad", r.position_max_rad, Range::positive());
+  r.position_beyond_max = s.choice("position_beyond_max", "wrap", {"wrap", "saturate"}) == "saturate"
+                              ? PositionBeyondRange::kSaturate
+                              : PositionBeyondRange::kWrap;
   r.velocity_max_radps = s.number("velocity_max_radps", r.velocity_max_radps, Range::positive());
   r.kp_max_nm_per_rad = s.number("kp_max_nm_per_rad", r.kp_max_nm_per_rad, Range::positive());
   r.kd_max_nm_s_per_rad = s.number("kd_max_nm_s_per_rad", r.kd_max_nm_s_per_rad, Range::positive());
@@ -108,6 +111,10 @@ RobotIoConfig parse_robot_io_config(ConfigSection s) {
   c.imu.max_accel_mps2 = imu.number("max_accel_mps2", c.imu.max_accel_mps2, Range{0.0, 1000.0, false, true});
   c.imu.frozen_time_after_samples =
       static_cast<int>(imu.integer("frozen_time_after_samples", c.imu.frozen_time_after_samples, 1, 1000));
+  c.imu.time_offset_window_s = imu.number("time_offset_window_s", c.imu.time_offset_window_s, Range::closed(0.1, 60.0));
+  if (c.imu.time_offset_window_s <= c.imu.fault_after_s) {
+    imu.fail("time_offset_window_s", "must exceed fault_after_s (a stalled read must not outlast the window)");
+  }
   imu.finish();
   s.finish();
   return c;

@@ -15,13 +15,14 @@ void to_imu_sample(const Vn100Packet& p, const ImuConfig& m, robot::ImuSample& o
   out.valid = true;
 }
 
-bool accept_vn100_packet(const Vn100Packet& p, const ImuConfig& mounting, std::int64_t stamp_mono_ns,
-                         Vn100SampleCheck& check, robot::ImuSample& latest) noexcept {
+bool accept_vn100_packet(const Vn100Packet& p, const ImuConfig& mounting, std::int64_t read_mono_ns,
+                         Vn100SampleCheck& check, SensorClockMap& clock, robot::ImuSample& latest) noexcept {
   constexpr std::uint16_t kNeeded = kVn100YawPitchRoll | kVn100AngularRate;
   if ((p.fields & kNeeded) != kNeeded) return false;
   if (check.check(p) != Vn100Verdict::kAccepted) return false;
   to_imu_sample(p, mounting, latest);
-  latest.sample_stamp_mono_ns = stamp_mono_ns;
+  latest.sample_stamp_mono_ns =
+      (p.fields & kVn100TimeStartup) != 0 ? clock.to_host_ns(p.time_startup_ns, read_mono_ns) : read_mono_ns;
   return true;
 }
 

@@ -25,7 +25,8 @@ Vn100Packet vn100_packet_for(const robot::ImuSample& s, const robot_io::ImuConfi
 
 SimVn100Imu::SimVn100Imu(robot::Imu& source, const robot_io::ImuConfig& mounting, const SimImuStreamConfig& stream,
                          std::uint64_t seed)
-    : source_(source), mounting_(mounting), stream_(stream), rng_(seed ^ 0x5EED1A0ULL), check_(mounting) {
+    : source_(source), mounting_(mounting), stream_(stream), rng_(seed ^ 0x5EED1A0ULL), check_(mounting),
+      clock_(mounting.time_offset_window_s) {
   if (stream_.garbage_max_bytes < 1 || stream_.garbage_max_bytes > 64 || stream_.max_chunks < 1) {
     throw std::invalid_argument("simulated VN-100: garbage_max_bytes must be 1..64 and max_chunks >= 1");
   }
@@ -65,7 +66,7 @@ robot::DeviceStatus SimVn100Imu::poll(std::int64_t now_mono_ns, robot::ImuSample
     const std::size_t n = build_stream(source_sample_);
     const int chunks = std::min(uniform_int(1, stream_.max_chunks), static_cast<int>(n));
     auto on_packet = [&](const Vn100Packet& p) {
-      if (robot_io::accept_vn100_packet(p, mounting_, now_mono_ns, check_, latest)) ++stats_.samples_delivered;
+      if (robot_io::accept_vn100_packet(p, mounting_, now_mono_ns, check_, clock_, latest)) ++stats_.samples_delivered;
     };
     std::size_t at = 0;
     for (int c = 0; c < chunks && at < n; ++c) {

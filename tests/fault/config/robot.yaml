@@ -46,15 +46,26 @@ io:
     enable_attempts: 3
     zero_on_enable: false    # set-zero only with the robot held in its zero pose, at standstill
     zero_max_speed_radps: 0.05
-    channels:                # robot::Motor order; ranges are the firmware build's (classic shown)
+    channels:                # robot::Motor order; ranges are the firmware build's.
+      # position_max_rad is the build's P_MAX; position_beyond_max how its reply behaves beyond
+      # it: wrap (the stock float_to_uint does not clamp, the 16-bit reply wraps) or saturate (a
+      # build that clamps: the reply sits at +-P_MAX). The motor manager keeps the position
+      # continuous either way (multi-turn tracking, or velocity integration while at the rail),
+      # so x_w stays right over any distance; a reply stream the setting cannot produce (stuck
+      # at the rail while moving, or a jump across the range) faults the motor as a bad reply.
+      # Classic ranges shown (P_MAX 12.5 rad: 0.75 m of wheel travel between wraps).
       - {name: hip_left,    can_id: 1, direction: 1,  offset_rad: 0.0,
-         ranges: {position_max_rad: 12.5, velocity_max_radps: 65, kp_max_nm_per_rad: 500, kd_max_nm_s_per_rad: 5, torque_max_nm: 18}}
+         ranges: {position_max_rad: 12.5, velocity_max_radps: 65, kp_max_nm_per_rad: 500, kd_max_nm_s_per_rad: 5, torque_max_nm: 18,
+                  position_beyond_max: wrap}}
       - {name: hip_right,   can_id: 2, direction: -1, offset_rad: 0.0,
-         ranges: {position_max_rad: 12.5, velocity_max_radps: 65, kp_max_nm_per_rad: 500, kd_max_nm_s_per_rad: 5, torque_max_nm: 18}}
+         ranges: {position_max_rad: 12.5, velocity_max_radps: 65, kp_max_nm_per_rad: 500, kd_max_nm_s_per_rad: 5, torque_max_nm: 18,
+                  position_beyond_max: wrap}}
       - {name: wheel_left,  can_id: 3, direction: 1,  offset_rad: 0.0,
-         ranges: {position_max_rad: 12.5, velocity_max_radps: 65, kp_max_nm_per_rad: 500, kd_max_nm_s_per_rad: 5, torque_max_nm: 18}}
+         ranges: {position_max_rad: 12.5, velocity_max_radps: 65, kp_max_nm_per_rad: 500, kd_max_nm_s_per_rad: 5, torque_max_nm: 18,
+                  position_beyond_max: wrap}}
       - {name: wheel_right, can_id: 4, direction: -1, offset_rad: 0.0,
-         ranges: {position_max_rad: 12.5, velocity_max_radps: 65, kp_max_nm_per_rad: 500, kd_max_nm_s_per_rad: 5, torque_max_nm: 18}}
+         ranges: {position_max_rad: 12.5, velocity_max_radps: 65, kp_max_nm_per_rad: 500, kd_max_nm_s_per_rad: 5, torque_max_nm: 18,
+                  position_beyond_max: wrap}}
   imu:
     backend: sim             # real | sim
     port: /dev/ttyUSB0

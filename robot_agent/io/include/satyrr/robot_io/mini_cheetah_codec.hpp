@@ -13,6 +13,13 @@
 // ... FD exit motor mode, ... FE set the current position to zero. The firmware answers
 // every frame addressed to it with a reply.
 // Ranges differ between firmware builds, so every motor carries its own MotorRanges.
+// Beyond +-P_MAX the reply position depends on the build too (position_beyond_max):
+//   kWrap:     the stock float_to_uint, (int)((x - x_min) * 65535 / span) without a clamp,
+//              of which the reply keeps the low 16 bits: the reported value wraps with a
+//              period of 65536 codes = 65536 / 65535 x 2 P_MAX (25.0004 rad for 12.5);
+//   kSaturate: a build whose float_to_uint clamps: the reply sits at +-P_MAX (code 65535 or 0).
+// The master side decodes both the same way; position_tracker.hpp turns either reply
+// stream into a continuous position.
 #include <cstdint>
 
 #include "satyrr/robot/motor_set.hpp"
@@ -20,13 +27,20 @@
 
 namespace satyrr::robot_io {
 
+enum class PositionBeyondRange : std::uint8_t { kWrap, kSaturate };
+
 struct MotorRanges {
   double position_max_rad = 12.5;       // P in [-max, +max]
   double velocity_max_radps = 65.0;     // V in [-max, +max]
   double kp_max_nm_per_rad = 500.0;     // KP in [0, max]
   double kd_max_nm_s_per_rad = 5.0;     // KD in [0, max]
   double torque_max_nm = 18.0;          // T in [-max, +max]
+  PositionBeyondRange position_beyond_max = PositionBeyondRange::kWrap;  // the stock firmware's
 };
+
+// One position code step (2 P_MAX / 65535) and the wrap period (65536 steps) of a range.
+double position_lsb_rad(const MotorRanges& ranges);
+double position_wrap_period_rad(const MotorRanges& ranges);
 
 enum class SpecialFrame : std::uint8_t { kEnterMotorMode = 0xFC, kExitMotorMode = 0xFD, kSetZero = 0xFE };
 
@@ -51,6 +65,8 @@ CanFrame encode_special(std::uint32_t can_id, SpecialFrame kind);
 // True, with `kind` set, when the frame is one of the three special frames.
 bool is_special(const CanFrame& frame, SpecialFrame& kind);
 
+// Packs as the firmware does: velocity and torque clamped; position clamped (kSaturate) or
+// wrapped (kWrap, the stock firmware's unclamped conversion truncated to 16 bits).
 CanFrame encode_reply(std::uint32_t master_id, const MotorReply& reply, const MotorRanges& ranges);
 // False on dlc < 6.
 bool decode_reply(const CanFrame& frame, const MotorRanges& ranges, MotorReply& out);

@@ -10,6 +10,11 @@
 // disable(): a zero command (kp = kd = t = 0) to every motor, then exit motor mode.
 // Joint <-> motor mapping per motor: motor = direction * (joint - offset) for positions,
 // motor = direction * joint for velocities and torques.
+// Positions beyond the firmware's +-P_MAX: every reply goes through the motor's
+// PositionTracker (position_tracker.hpp: multi-turn tracking when the build wraps, velocity
+// integration at the rail when it saturates, MotorRanges::position_beyond_max), so the
+// reading's position is continuous over any distance; the trackers restart at enable().
+// A reply stream the configured behaviour cannot produce latches kMotorFaultBadReply.
 // The constructor runs the CAN budget check and throws when it fails.
 #include <array>
 #include <cstdint>
@@ -18,6 +23,7 @@
 #include "satyrr/robot/motor_set.hpp"
 #include "satyrr/robot_io/can_bus.hpp"
 #include "satyrr/robot_io/mini_cheetah_codec.hpp"
+#include "satyrr/robot_io/position_tracker.hpp"
 
 namespace satyrr::robot_io {
 
@@ -67,10 +73,11 @@ class MiniCheetahMotorSet final : public robot::MotorSet {
   bool enabled() const { return enabled_; }
   const MotorChannelStats& stats(robot::Motor m) const { return stats_[robot::index(m)]; }
   std::uint64_t unknown_frames() const { return unknown_frames_; }
+  const PositionTrackerState& position_tracker(robot::Motor m) const { return trackers_[robot::index(m)]; }
 
  private:
   int motor_of(const CanFrame& reply) const noexcept;  // -1 when not one of ours
-  void store(std::size_t i, const MotorReply& r, std::int64_t stamp, robot::MotorReading& out) const noexcept;
+  void store(std::size_t i, const MotorReply& r, std::int64_t stamp, robot::MotorReading& out) noexcept;
   // Sends `frame` to motor i and waits for its reply; true when it came.
   bool exchange(std::size_t i, const CanFrame& frame, std::int64_t timeout_ns, MotorReply& reply) noexcept;
   void drain(std::int64_t now_mono_ns) noexcept;
@@ -81,6 +88,7 @@ class MiniCheetahMotorSet final : public robot::MotorSet {
   bool enabled_ = false;
   std::array<MotorChannelStats, robot::kMotorCount> stats_{};
   std::array<std::uint32_t, robot::kMotorCount> latched_faults_{};
+  std::array<PositionTrackerState, robot::kMotorCount> trackers_{};
   std::uint64_t unknown_frames_ = 0;
 };
 

@@ -35,6 +35,9 @@ struct ImuConfig {
   double max_rate_radps = 35.0;                    // per axis; the VN-100 gyro range is 2000 deg/s
   double max_accel_mps2 = 160.0;                   // per axis; the VN-100 accelerometer range is 16 g
   int frozen_time_after_samples = 4;               // 20 ms at 200 Hz, as stale_after_s
+  // Sample age from the sensor's TimeStartup (sensor_clock_map.hpp): the sensor-to-host
+  // offset is the minimum of (read time - TimeStartup) over this much sensor time.
+  double time_offset_window_s = 2.0;
 };
 
 struct RobotIoConfig {

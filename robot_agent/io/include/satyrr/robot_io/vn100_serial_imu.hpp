@@ -2,7 +2,9 @@
 // robot::Imu over a VN-100 on a serial port: each poll() reads what the port has, feeds
 // the parser and maps the newest packet to an ImuSample with accept_vn100_packet
 // (vn100_imu_sample.hpp: the mapping the simulated packet IMU shares).
-// The sample is stamped with the poll time of the read that completed it; poll() returns
+// The sample is stamped with its own TimeStartup mapped to the host clock (SensorClockMap
+// over the poll times of the reads that completed the packets), so a sample read late keeps
+// its true age; poll() returns
 // kDegraded when the newest sample is older than stale_after_s, kFault after fault_after_s
 // (or before any sample). Packets the sample check refuses (NaN, out of range, frozen
 // TimeStartup) are no sample: a sensor sending only those degrades and faults the same way.
@@ -28,6 +30,7 @@ class Vn100SerialImu final : public robot::Imu {
   SerialPort port_;
   Vn100Parser parser_;
   Vn100SampleCheck check_;
+  SensorClockMap clock_;
   std::array<std::uint8_t, 512> buffer_{};
 };
 

@@ -7,14 +7,16 @@
 // preceded by garbage, corrupted (one bit flipped after the header) and split into random
 // chunks, and fed through Vn100Parser. The parsed packets reach `latest` through
 // accept_vn100_packet, the code Vn100SerialImu uses (with its sample check: a source sample
-// holding NaN or a frozen stamp becomes a packet the check refuses), stamped with the poll
-// time as the serial backend stamps them; status by imu_status. poll() does not allocate or throw.
+// holding NaN or a frozen stamp becomes a packet the check refuses), stamped as the serial
+// backend stamps them: TimeStartup (the source sample's stamp) mapped to the host clock by
+// a SensorClockMap over the poll times; status by imu_status. poll() does not allocate or throw.
 #include <array>
 #include <cstdint>
 #include <random>
 
 #include "satyrr/robot/imu.hpp"
 #include "satyrr/robot_io/robot_io_config.hpp"
+#include "satyrr/robot_io/sensor_clock_map.hpp"
 #include "satyrr/robot_io/vn100_parser.hpp"
 #include "satyrr/robot_io/vn100_sample_check.hpp"
 #include "satyrr/robot_sim_io/sim_bus_config.hpp"
@@ -55,6 +57,7 @@ class SimVn100Imu final : public robot::Imu {
   std::uniform_real_distribution<double> uniform_{0.0, 1.0};
   robot_io::Vn100Parser parser_;
   robot_io::Vn100SampleCheck check_;
+  robot_io::SensorClockMap clock_;
   robot::ImuSample source_sample_{};
   std::uint64_t last_source_count_ = 0;
   std::array<std::uint8_t, robot_io::kVn100MaxPacketBytes + 64> bytes_{};
