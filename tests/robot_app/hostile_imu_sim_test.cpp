@@ -145,18 +145,21 @@ TEST(HostileImuSim, when_crc_valid_packets_carry_an_absurd_rate_expect_imu_fault
   EXPECT_LT(o.fault_after_s, c.safety.imu_stale_s + 0.02);
 }
 
-TEST(HostileImuSim, when_time_startup_freezes_expect_imu_fault_after_n_samples_plus_the_stale_time) {
+TEST(HostileImuSim, when_time_startup_freezes_expect_imu_fault_the_stale_time_after_the_clock_froze) {
   const RobotAgentConfig c = load_robot_agent_config(SATYRR_ROBOT_YAML);
   const Outcome o = run(Hostility::kFrozenTime);
   EXPECT_EQ(o.state_after, SafetyState::kFaulted);
   EXPECT_EQ(o.reason_after, SafetyReason::kImuStale) << safety::to_string(o.reason_after);
   EXPECT_NE(o.flags_after & safety::kFaultImuStale, 0U);
   EXPECT_GT(o.check.frozen_time, 50U);
-  // The first N - 1 non-advancing packets are still used (N = frozen_time_after_samples, one
-  // per 1 / imu_rate_hz); then the sample ages by imu_stale_s.
-  const double used_s = (c.io.imu.frozen_time_after_samples - 1) / c.sim.imu_rate_hz;
-  EXPECT_GT(o.fault_after_s, used_s + c.safety.imu_stale_s - 0.01);
-  EXPECT_LT(o.fault_after_s, used_s + c.safety.imu_stale_s + 0.02);
+  // The first N - 1 non-advancing packets still pass the check (N = frozen_time_after_samples),
+  // but a sample's age counts from its own TimeStartup (SensorClockMap): they carry the
+  // frozen time, so none of them looks fresh and the sample ages by imu_stale_s from the
+  // moment the clock froze, not N - 1 packets later.
+  EXPECT_GT(o.fault_after_s, c.safety.imu_stale_s - 0.01);
+  EXPECT_LT(o.fault_after_s, c.safety.imu_stale_s + 0.02);
+  const double read_time_stamping_s = (c.io.imu.frozen_time_after_samples - 1) / c.sim.imu_rate_hz + c.safety.imu_stale_s;
+  EXPECT_LT(o.fault_after_s, read_time_stamping_s - 0.01) << "earlier than when each read refreshed the age";
 }
 
 }  // namespace satyrr::robot::testing
