@@ -28,10 +28,11 @@ devices_file: hmi_devices.yaml
 pilot_file: pilots/pilot_b.yaml
 operator:
   auto_arm: true             # the simulated operator arms whenever the robot waits for it
-  fifo: ""                   # e.g. /run/satyrr/hmi.fifo: "arm", "estop", "reset" lines
+  fifo: ""                   # e.g. /run/satyrr/hmi.fifo: "arm", "estop", "reset", "enable" lines
   arm_pulse_s: 0.2
   link_timeout_s: 0.5        # no RobotState this long: link down (stop, drop force feedback)
   hmi_state_rate_hz: 100
+  checkin_period_s: 0.05     # OperatorControl every 50 ms: the robot's e-stop check-in (>= 10 Hz)
 # The simulated operator drives to a mark and stops there (simulated pilot only).
 goal:
   enabled: true

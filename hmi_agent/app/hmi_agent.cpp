@@ -76,7 +76,9 @@ void HmiAgent::step() {
 
 // Status thread.
 void HmiAgent::publish_operator_control(bool session_ended) {
-  edge_->publish_operator_control(estop_.load(std::memory_order_relaxed), estop_reset_count_, session_ended);
+  edge_->publish_operator_control(estop_.load(std::memory_order_relaxed), estop_reset_count_, enable_count_,
+                                  session_ended);
+  ++operator_controls_sent_;
 }
 
 void HmiAgent::handle_operator_words() {
@@ -92,8 +94,11 @@ void HmiAgent::handle_operator_words() {
       estop_.store(false);
       ++estop_reset_count_;
       publish_operator_control(false);
+    } else if (w == "enable") {  // start balancing (a real-motor robot never does by itself)
+      ++enable_count_;
+      publish_operator_control(false);
     } else {
-      std::fprintf(stderr, "hmi_agent: operator FIFO: unknown command '%s' (arm, estop, reset)\n", w.c_str());
+      std::fprintf(stderr, "hmi_agent: operator FIFO: unknown command '%s' (arm, estop, reset, enable)\n", w.c_str());
     }
   }
 }
@@ -105,15 +110,19 @@ int HmiAgent::run() {
   for (const auto& w : dds_warnings_) std::fprintf(stderr, "hmi_agent: warning: %s\n", w.c_str());
   for (const auto& w : loop_->realtime_warnings()) std::fprintf(stderr, "hmi_agent: warning: %s\n", w.c_str());
 
-  int ticks = 0;
-  agent::run_status_loop(cfg_.base.loop, options_, *loop_, mono_now_ns(), [&] {
-    handle_operator_words();
-    if (++ticks % std::max(1, static_cast<int>(cfg_.base.loop.status_rate_hz / 2.0)) == 0) {
-      publish_operator_control(false);  // ~2 Hz heartbeat of the reliable, durable topic
-    }
-    edge_->publish_link_stats();
-    return status_line();
-  });
+  // The check-in beat: the operator's words first (an e-stop goes out at once), then the
+  // periodic OperatorControl the robot needs at least every safety.operator_checkin_timeout_s.
+  const agent::StatusBeat checkin{cfg_.op.checkin_period_s, [&] {
+                                    handle_operator_words();
+                                    publish_operator_control(false);
+                                  }};
+  agent::run_status_loop(
+      cfg_.base.loop, options_, *loop_, mono_now_ns(),
+      [&] {
+        edge_->publish_link_stats();
+        return status_line();
+      },
+      checkin);
   // Announce the end of this session so control can pass to another HMI at once.
   publish_operator_control(true);
   edge_->wait_operator_control_acknowledged(200'000'000);

@@ -1,9 +1,10 @@
 #pragma once
 // hmi_agent: the operator side. 1 kHz loop thread: the newest RobotState and ForceFeedback
 // from the DDS edge -> HmiLoop (devices or script -> set-point, link and arming policy) ->
-// TeleopCommand (and HmiState at its rate) through the DDS edge. A status thread handles the
-// operator's arm / e-stop / reset, publishes OperatorControl and LinkStats, and prints the
-// status line.
+// TeleopCommand (and HmiState at its rate) through the DDS edge. The status thread handles the
+// operator's arm / e-stop / reset / enable and publishes OperatorControl every
+// operator.checkin_period_s (the robot's e-stop check-in; a beat of the status loop), and
+// LinkStats and the status line at its tick.
 #include <atomic>
 #include <memory>
 #include <string>
@@ -50,7 +51,9 @@ class HmiAgent {
   // Status thread -> loop (operator actions).
   std::atomic<std::int64_t> arm_press_mono_ns_{0};
   std::atomic<bool> estop_{false};
-  std::uint32_t estop_reset_count_ = 0;
+  std::uint32_t estop_reset_count_ = 0;  // status thread only (FIFO and check-in beat)
+  std::uint32_t enable_count_ = 0;       // status thread only
+  std::uint64_t operator_controls_sent_ = 0;
   std::atomic<std::uint64_t> arms_sent_{0};
 
   // Loop thread.

@@ -37,6 +37,10 @@ HmiAgentConfig load_hmi_agent_config(const std::string& path, const std::vector<
   c.op.arm_pulse_s = op.number("arm_pulse_s", c.op.arm_pulse_s, config::Range::closed(0.01, 2.0));
   c.op.link_timeout_s = op.number("link_timeout_s", c.op.link_timeout_s, config::Range::closed(0.05, 10.0));
   c.op.hmi_state_rate_hz = op.number("hmi_state_rate_hz", c.op.hmi_state_rate_hz, config::Range::closed(1.0, 1000.0));
+  // The robot's e-stop check-in (safety.operator_checkin_timeout_s, 0.5 s): OperatorControl
+  // every 0.05 s (20 Hz); at least 10 Hz, at most 100 Hz (a reliable topic: every sample is
+  // acknowledged).
+  c.op.checkin_period_s = op.number("checkin_period_s", c.op.checkin_period_s, config::Range::closed(0.01, 0.1));
   op.finish();
   c.goal = parse_operator_goal_config(root.section("goal"));
   if (c.goal.enabled && c.setup.backend != hmi_io::HmiSetup::Backend::kSim) {
@@ -48,6 +52,10 @@ HmiAgentConfig load_hmi_agent_config(const std::string& path, const std::vector<
     if (c.setup.core.pilot.source == InputSource::kJoystick) {
       real_devices += real_devices.empty() ? "joystick" : " and joystick";
     }
+  }
+  // A person on a real HMI arms the robot; only the simulated operator may arm by itself.
+  if (c.op.auto_arm && !real_devices.empty()) {
+    op.fail("auto_arm", "refused with a real HMI backend (" + real_devices + "): the operator arms explicitly");
   }
   agent::enforce_security(root, c.base, real_devices);
   root.finish();

@@ -177,9 +177,11 @@ void HmiDdsEdge::publish_hmi_state(const HmiLoopOutput& out, bool estop, std::in
 }
 
 // Status thread.
-void HmiDdsEdge::publish_operator_control(bool estop, std::uint32_t estop_reset_count, bool session_ended) {
+void HmiDdsEdge::publish_operator_control(bool estop, std::uint32_t estop_reset_count, std::uint32_t enable_count,
+                                          bool session_ended) {
   operator_msg_.estop(estop);
   operator_msg_.estop_reset_count(estop_reset_count);
+  operator_msg_.enable_count(enable_count);
   operator_msg_.session_ended(session_ended);
   agent::stamp_header(operator_msg_.header(), session_id_, operator_seq_);
   operator_writer_->write(&operator_msg_);

@@ -58,7 +58,8 @@ class HmiDdsEdge {
   std::uint32_t commands_sent() const noexcept { return command_seq_.load(std::memory_order_relaxed); }
 
   // Status thread.
-  void publish_operator_control(bool estop, std::uint32_t estop_reset_count, bool session_ended);
+  void publish_operator_control(bool estop, std::uint32_t estop_reset_count, std::uint32_t enable_count,
+                                bool session_ended);
   // Waits (at most `timeout_ns`) until the reliable OperatorControl readers have acknowledged.
   void wait_operator_control_acknowledged(std::int64_t timeout_ns);
   void publish_link_stats();

@@ -55,6 +55,11 @@ void HmiAgent::print_summary() const {
   out << YAML::Key << "last_echoed_seq" << YAML::Value << rx.last_echoed_seq;
   out << YAML::Key << "arms_sent" << YAML::Value << arms_sent_.load();
   out << YAML::EndMap;
+  out << YAML::Key << "operator_control" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "checkin_period_s" << YAML::Value << cfg_.op.checkin_period_s;
+  out << YAML::Key << "sent" << YAML::Value << operator_controls_sent_;
+  out << YAML::Key << "enables_sent" << YAML::Value << enable_count_;
+  out << YAML::EndMap;
   out << YAML::Key << "robot_states_received" << YAML::Value << rx.robot_states;
   out << YAML::Key << "robot" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "sessions_seen" << YAML::Value << rx.robot_sessions_seen;

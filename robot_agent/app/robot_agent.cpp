@@ -24,17 +24,41 @@ RobotAgent::RobotAgent(RobotAgentConfig cfg, agent::AgentOptions options)
   }
   latch_store_ = std::make_unique<safety::FileEstopLatchStore>(latch_file);
   const safety::LatchLoadResult latch = latch_store_->load();
+  // Restart is not re-enable: a run marker left behind means the last run did not end cleanly.
+  run_marker_ = std::make_unique<safety::RunMarker>(safety::RunMarker::path_for_latch(latch_file));
+  const bool unclean = run_marker_->present();
+  const safety::SupervisorStart start = safety::supervisor_start(latch, cfg_.safety.latch_store_required, unclean);
   if (latch.status == safety::LatchLoadStatus::kCorrupt) {
     std::fprintf(stderr, "robot_agent: e-stop latch %s unreadable (%s): starting e-stopped\n", latch_file.c_str(),
                  latch.detail.c_str());
-  } else if (latch.latch.latched()) {
+  } else if (start.reason == safety::SafetyReason::kLatchStoreMissing) {
+    std::fprintf(stderr,
+                 "robot_agent: e-stop latch %s missing (safety.latch_store_required): starting e-stopped (local "
+                 "reset needed)\n",
+                 latch_file.c_str());
+  } else if (unclean) {
+    std::fprintf(stderr,
+                 "robot_agent: %s found: the last run did not exit cleanly; starting e-stopped (local reset "
+                 "needed)\n",
+                 run_marker_->path().c_str());
+  } else if (start.latch.latched()) {
     std::fprintf(stderr, "robot_agent: e-stop latch %s restored: starting e-stopped\n", latch_file.c_str());
   }
   latch_saver_ = std::make_unique<safety::EstopLatchSaver>(*latch_store_);
+  // The store must be writable before anything may arm (a failed save refuses arming; the
+  // status thread retries). The start latch is written as it is (a rewrite_store start is
+  // saved again by the first poll with its version).
+  if (cfg_.safety.latch_store_required) {
+    std::string error;
+    if (!latch_saver_->probe(start.latch, &error)) {
+      std::fprintf(stderr, "robot_agent: cannot save the e-stop latch: %s: arming refused until it can\n",
+                   error.c_str());
+    }
+    latch_save_failed_.store(latch_saver_->failed(), std::memory_order_relaxed);
+  }
   devices_ = std::make_unique<RobotDevices>(cfg_, id_.start_mono_ns);
   robot_loop_ = std::make_unique<RobotLoop<RobotCore>>(*devices_, LoopPeriod{id_.period_ns, id_.period_s()},
-                                                       cfg_.control, cfg_.safety, latch.latch,
-                                                       latch.status == safety::LatchLoadStatus::kCorrupt);
+                                                       cfg_.control, cfg_.safety, start);
   devices_->motors().enable();
   dds_warnings_ = agent::create_dds_entities(cfg_.base.realtime, [&] {
     edge_ = std::make_unique<RobotDdsEdge>(cfg_.base.dds, cfg_.base.link, id_.session_id, id_.start_realtime_ns);
@@ -64,6 +88,7 @@ void RobotAgent::step(std::int64_t deadline_mono_ns) {
     in.local_estop = local_estop_.load(std::memory_order_relaxed);
     in.local_reset = local_reset_.exchange(false, std::memory_order_relaxed);
     in.shutdown = shutdown_.load(std::memory_order_relaxed);
+    in.latch_save_failed = latch_save_failed_.load(std::memory_order_relaxed);
   });
   update_telemetry();
   edge_->publish_state(robot_loop_->output(), telemetry_, loop_->overruns());
@@ -127,6 +152,14 @@ void RobotAgent::poll_local_estop() {
 int RobotAgent::run() {
   loop_ = std::make_unique<agent::LoopThread>(id_.period_ns, cfg_.base.realtime,
                                               [this](std::uint64_t, std::int64_t deadline) { step(deadline); });
+  // From here on the motors may balance: only a clean exit below removes the marker.
+  std::string marker_error;
+  if (!run_marker_->write(&marker_error)) {
+    // A crash could then not be told from a clean exit: treated as a store that cannot save.
+    std::fprintf(stderr, "robot_agent: cannot write the run marker: %s\n", marker_error.c_str());
+    marker_failed_ = true;
+    latch_save_failed_.store(true, std::memory_order_relaxed);
+  }
   loop_->start();
   for (const auto& w : dds_warnings_) std::fprintf(stderr, "robot_agent: warning: %s\n", w.c_str());
   for (const auto& w : loop_->realtime_warnings()) std::fprintf(stderr, "robot_agent: warning: %s\n", w.c_str());
@@ -139,7 +172,9 @@ int RobotAgent::run() {
     telemetry_slot_.read(t);
     SafetyTransition tr;
     while (transitions_.pop(tr)) transition_log_.push_back(tr);
-    return latch_saver_->poll(t.latch, t.latch_version, &latch_error);
+    const bool saved = latch_saver_->poll(t.latch, t.latch_version, &latch_error);
+    latch_save_failed_.store(latch_saver_->failed() || marker_failed_, std::memory_order_relaxed);
+    return saved;
   };
   agent::run_status_loop(cfg_.base.loop, options_, *loop_, id_.start_mono_ns, [&] {
     poll_local_estop();
@@ -169,6 +204,9 @@ int RobotAgent::run() {
   loop_->stop();
   drain_and_save();
   devices_->motors().disable();
+  // A clean exit: settled (or given up) and the motors disabled. The next start is not an
+  // unclean one (the latch, if any, is still restored).
+  if (!run_marker_->remove(&marker_error)) std::fprintf(stderr, "robot_agent: %s\n", marker_error.c_str());
   edge_->close();  // no listener callbacks after this: the monitor's final summaries are exact
   print_summary(at_stop, t, report);
   return state == safety::SafetyState::kFaulted || state == safety::SafetyState::kFallen ? agent::kExitSafetyStop

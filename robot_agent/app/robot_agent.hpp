@@ -4,7 +4,8 @@
 // safety, estimate, balance -> write motors -> tick) with the edge's newest inputs and
 // publishes RobotState at the end of each step, after the motors' cycle and the control
 // computation (on the loop thread: no publisher thread); a status thread publishes LinkStats, saves the
-// e-stop latch, reads the local e-stop, prints status.
+// e-stop latch, reads the local e-stop, prints status. A run marker beside the latch file
+// exists while the loop runs (safety/run_marker.hpp): restart is not re-enable.
 #include <atomic>
 #include <cstddef>
 #include <memory>
@@ -22,6 +23,7 @@
 #include "satyrr/common/spsc_ring.hpp"
 #include "satyrr/robot/loop/robot_loop.hpp"
 #include "satyrr/robot/safety/estop_latch_store.hpp"
+#include "satyrr/robot/safety/run_marker.hpp"
 
 namespace satyrr::robot {
 
@@ -50,6 +52,8 @@ class RobotAgent {
 
   std::unique_ptr<safety::FileEstopLatchStore> latch_store_;
   std::unique_ptr<safety::EstopLatchSaver> latch_saver_;
+  std::unique_ptr<safety::RunMarker> run_marker_;
+  bool marker_failed_ = false;  // status thread
   std::unique_ptr<RobotDevices> devices_;
   std::unique_ptr<RobotLoop<RobotCore>> robot_loop_;
   std::unique_ptr<RobotDdsEdge> edge_;  // made on the DDS set-up thread (its threads' priority)
@@ -60,6 +64,8 @@ class RobotAgent {
   std::atomic<bool> local_reset_{false};
   // Status thread -> loop: shutting down (settle then cut before the motors are disabled).
   std::atomic<bool> shutdown_{false};
+  // Status thread -> loop: the latch store's last save failed (arming refused when required).
+  std::atomic<bool> latch_save_failed_{false};
 
   // Loop thread.
   RobotTelemetry telemetry_{};

@@ -11,8 +11,12 @@ constexpr std::uint32_t kMotorSilentBits = kMotorFaultNoReply;
 
 RobotCore::RobotCore(const control::ControlConfig& control, const safety::SafetyConfig& safety,
                      safety::EstopLatch restored_latch, bool latch_store_corrupt)
+    : RobotCore(control, safety, safety::supervisor_start(restored_latch, latch_store_corrupt)) {}
+
+RobotCore::RobotCore(const control::ControlConfig& control, const safety::SafetyConfig& safety,
+                     const safety::SupervisorStart& start)
     : controller_(control),
-      supervisor_(safety, restored_latch, latch_store_corrupt),
+      supervisor_(safety, start),
       // A fallen robot that has been stood up again (well inside the fall limit) gets a
       // fresh controller; the supervisor still requires IDLE -> BALANCING -> arm.
       upright_reset_pitch_rad_(0.25 * control.fall.pitch_limit_rad) {}
@@ -32,6 +36,8 @@ void RobotCore::step(const RobotStepInput& in, RobotStepOutput& out) noexcept {
   s.link = in.link;
   s.estop = in.estop;
   s.peers = in.peers;
+  s.op = in.op;
+  s.store = in.store;
   for (std::size_t i = 0; i < kMotorCount; ++i) {
     if (in.motors.motor_faults[i] & kMotorSilentBits) s.devices.motor_silent_mask |= 1U << i;
   }

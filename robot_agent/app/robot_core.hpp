@@ -18,6 +18,9 @@ class RobotCore {
  public:
   RobotCore(const control::ControlConfig& control, const safety::SafetyConfig& safety,
             safety::EstopLatch restored_latch, bool latch_store_corrupt);
+  // The agent's start: latch store and run marker (safety::supervisor_start()).
+  RobotCore(const control::ControlConfig& control, const safety::SafetyConfig& safety,
+            const safety::SupervisorStart& start);
   void step(const RobotStepInput& in, RobotStepOutput& out) noexcept;
   const control::BalanceController& controller() const { return controller_; }
 

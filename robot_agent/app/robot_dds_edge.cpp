@@ -43,6 +43,7 @@ OperatorSample to_operator_sample(const msg::OperatorControl& m) noexcept {
   s.estop = m.estop();
   s.estop_reset_count = m.estop_reset_count();
   s.session_ended = m.session_ended();
+  s.enable_count = m.enable_count();
   return s;
 }
 
@@ -94,8 +95,16 @@ void RobotDdsEdge::on_command(const dds::Received<msg::TeleopCommand>& r) {
   command_slot_.write(s);
 }
 
+// An OperatorControl of the session whose commands are in use is also its e-stop check-in:
+// only its arrival time goes to the loop (the supervisor judges it); another session's
+// samples never refresh it.
 void RobotDdsEdge::on_operator(const dds::Received<msg::OperatorControl>& r) {
-  operator_slot_.write(to_operator_sample(r.sample));
+  const OperatorSample s = to_operator_sample(r.sample);
+  operator_slot_.write(s);
+  operator_rx_.fetch_add(1, std::memory_order_relaxed);
+  if (s.session_id != 0 && s.session_id == rx_session_.load(std::memory_order_relaxed)) {
+    checkin_slot_.write(OperatorCheckin{s.session_id, r.rx_mono_ns});
+  }
 }
 
 // The HMI's offset estimate (robot - hmi) gives our one-way latency when the clocks are not
@@ -117,6 +126,7 @@ void RobotDdsEdge::read_inputs(std::int64_t now_mono_ns, RobotLoopInputs& in) no
   }
   in.link = link_.snapshot();
   in.operator_present = operator_slot_.read(in.operator_sample) > 0;
+  in.checkin_present = checkin_slot_.read(in.checkin) > 0;
   in.no_compatible_hmi = hello_->only_incompatible_watched();
 }
 

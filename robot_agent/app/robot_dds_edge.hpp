@@ -4,8 +4,9 @@
 //     dds::Received (sample, writer, reception stamps). A command is counted at arrival (link
 //     monitor, rx counters) and converted once to a CommandSample (TeleopSetpoint + arrival
 //     metadata) for the loop's LatestSlot; another session's commands never reach the loop.
-//     OperatorControl becomes an OperatorSample; the HMI's LinkStats give the monitor the
-//     clock offset.
+//     OperatorControl becomes an OperatorSample, and one of the command stream's session is
+//     also its e-stop check-in (its arrival time, OperatorCheckin); the HMI's LinkStats give
+//     the monitor the clock offset.
 //   loop thread: read_inputs() hands RobotLoop the newest samples and the link snapshot
 //     (counting the use); publish_state() writes RobotState after each step.
 //   status thread: publish_link_stats(); command_counts(), link(), peers() and
@@ -66,6 +67,7 @@ class RobotDdsEdge {
   // Status thread.
   void publish_link_stats();
   CommandCounts command_counts() const;
+  std::uint64_t operator_controls_received() const { return operator_rx_.load(std::memory_order_relaxed); }
   const link::LinkMonitor& link() const { return link_; }
   peers::PeerTable peers() const { return hello_->peers(); }
   // Undecodable samples per read topic (the counts at close() once closed).
@@ -98,6 +100,8 @@ class RobotDdsEdge {
   // Listener threads -> loop.
   LatestSlot<CommandSample> command_slot_;
   LatestSlot<OperatorSample> operator_slot_;
+  LatestSlot<OperatorCheckin> checkin_slot_;
+  std::atomic<std::uint64_t> operator_rx_{0};
   std::atomic<std::uint64_t> rx_session_{0};
   std::atomic<std::uint32_t> rx_unique_{0};
   std::atomic<std::uint32_t> rx_first_seq_{0};

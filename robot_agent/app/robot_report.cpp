@@ -31,8 +31,14 @@ std::string RobotAgent::status_line(const RobotTelemetry& t) const {
      << t.pitch_rad * kRadToDeg << " deg  cmd rx " << edge_->command_counts().received_unique << "  overruns "
      << loop_->overruns();
   if (t.device_faults != 0) os << "  faults: " << msg_names::device_fault_names(t.device_faults);
-  if (static_cast<safety::SafetyReason>(t.command_status) == safety::SafetyReason::kNoCompatibleHmi) {
-    os << "  ARMING REFUSED (" << reason_name(t.command_status) << ")";
+  switch (static_cast<safety::SafetyReason>(t.command_status)) {
+    case safety::SafetyReason::kNoCompatibleHmi:
+    case safety::SafetyReason::kLatchSaveFailed:
+    case safety::SafetyReason::kOperatorCheckinLost:
+      os << "  ARMING REFUSED (" << reason_name(t.command_status) << ")";
+      break;
+    case safety::SafetyReason::kNotEnabled: os << "  WAITING FOR OPERATOR ENABLE"; break;
+    default: break;
   }
   os << "  | " << link::format_status(edge_->link().snapshot());
   const std::string wire = agent::format_wire_status(edge_->peers(), edge_->deserialise_failures(), true);
@@ -61,6 +67,7 @@ void RobotAgent::print_summary(const RobotTelemetry& t, const RobotTelemetry& en
   out << YAML::Key << "first_seq" << YAML::Value << c.first_seq;
   out << YAML::Key << "highest_seq" << YAML::Value << c.highest_seq;
   out << YAML::Key << "used_by_loop" << YAML::Value << c.used_by_loop;
+  out << YAML::Key << "operator_controls_received" << YAML::Value << edge_->operator_controls_received();
   out << YAML::EndMap;
   out << YAML::Key << "safety" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "state" << YAML::Value << state_name(t.safety_state);

@@ -4,6 +4,7 @@
 add_library(satyrr_robot_safety STATIC
   src/command_check.cpp
   src/estop_latch_store.cpp
+  src/run_marker.cpp
   src/safety_config.cpp
   src/safety_state.cpp
   src/safety_supervisor.cpp)

@@ -28,7 +28,10 @@ safety:
   speed_limit_hold_s: 0.5       # motor speed limit held longer -> FAULTED
   fault_clear_hold_s: 1.0       # FAULTED -> IDLE once faults gone this long
   upright_hold_s: 1.0           # FALLEN -> IDLE once upright this long
+  operator_checkin_timeout_s: 0.5  # no OperatorControl of the controlling session this long -> SAFE_STOP
+  balance_start: operator_enable  # IDLE -> BALANCING only on the operator's "enable" (automatic is refused here)
   latch_file: estop_latch       # e-stop latch store; relative to this file's folder
+  latch_store_required: true    # missing/corrupt latch file = latched; a failed save refuses arming
   arm:
     trigger: rising_edge        # rising_edge | hold
     hold_s: 0.5                 # hold: arm_request held this long

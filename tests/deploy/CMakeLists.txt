@@ -18,9 +18,13 @@ set_tests_properties(satyrr_package_builds PROPERTIES FIXTURES_SETUP satyrr_pack
 satyrr_deploy_test(package_holds_expected_files_test 60
   ${_deploy_tests}/package_contents_test.sh ${_pkg_dir} ${_deploy_tests}/expected_package_files.txt)
 satyrr_deploy_test(systemd_units_pass_verify_test 60 ${_deploy_tests}/systemd_units_verify_test.sh ${_pkg_dir})
+# Hardened units: systemd-analyze security --offline exposure at most 2.0 (1.9 now, 9.2 before).
+satyrr_deploy_test(systemd_units_exposure_is_at_most_2_test 60
+  ${_deploy_tests}/systemd_units_exposure_test.sh ${_pkg_dir} 2.0)
 satyrr_deploy_test(installed_agents_run_sim_profile_in_loopback_test 60
   ${_deploy_tests}/installed_agents_loopback_test.sh ${_pkg_dir} 103)
 set_tests_properties(package_holds_expected_files_test systemd_units_pass_verify_test
+                     systemd_units_exposure_is_at_most_2_test
                      installed_agents_run_sim_profile_in_loopback_test
                      PROPERTIES FIXTURES_REQUIRED satyrr_package)
 

@@ -28,6 +28,14 @@ for script in postinst prerm postrm; do
   dpkg-deb -I "$pkg" "$script" > "$1/$script" || fail "no $script"
   sh -n "$1/$script" || fail "$script has a shell syntax error"
 done
+# An upgrade never restarts a running agent (a robot agent restarted by the package would stop a
+# balancing robot and start again without the operator): no restart in any maintainer script.
+for script in postinst prerm postrm; do
+  if grep -vE '^\s*(#|echo|")' "$1/$script" | grep -qE 'systemctl[^|;]*(restart|reload-or-restart|try-restart)|deb-systemd-invoke[^|;]*restart'; then
+    fail "$script restarts a unit"
+  fi
+done
+note "maintainer scripts restart no unit"
 
 for unit in "$root"/usr/lib/systemd/system/*.service; do
   grep -E '^Exec(Start|Stop)=' "$unit" | sed -E 's/^Exec[A-Za-z]+=//; s/ .*//' | while read -r exe; do

@@ -186,6 +186,7 @@ TEST(WireLayout, when_cyclone_writes_an_operator_control_expect_fast_dds_to_read
   c.estop = true;
   c.estop_reset_count = 3;
   c.session_ended = true;
+  c.enable_count = 7;
   const auto m = fastdds_read<msg::OperatorControlPubSubType, msg::OperatorControl>(
       cyclone_bytes(c, cy::OperatorControl_desc));
   EXPECT_EQ(m.header().session_id(), c.header.session_id);
@@ -195,6 +196,7 @@ TEST(WireLayout, when_cyclone_writes_an_operator_control_expect_fast_dds_to_read
   EXPECT_TRUE(m.estop());
   EXPECT_EQ(m.estop_reset_count(), 3U);
   EXPECT_TRUE(m.session_ended());
+  EXPECT_EQ(m.enable_count(), 7U);
 }
 
 }  // namespace

@@ -91,9 +91,14 @@ TEST(SafetySystem, when_hmi_is_killed_at_1_mps_expect_safe_stop_standstill_balan
   EXPECT_EQ(robot->wait(10), 0) << robot->stderr_text();
 }
 
-TEST(SafetySystem, when_robot_agent_restarts_expect_hmi_to_see_link_down_then_the_new_robot_session) {
+// Restart is not re-enable (issue 14): a robot agent killed while driving (SIGKILL leaves
+// its run marker) starts again ESTOPPED (unclean exit, local latch) and is not driven until
+// the local reset, even though the HMI keeps streaming and arming.
+TEST(SafetySystem, when_robot_agent_is_killed_and_restarts_expect_link_down_then_the_new_session_estopped_until_a_local_reset) {
   SystemFixture sys(SATYRR_TEST_DOMAIN_ID + 1);
-  auto robot = sys.start_robot({}, "robot1");
+  const std::string estop_file = sys.dir() + "/estop";
+  const std::vector<std::string> local = {"--set", "devices.local_estop_file=" + estop_file};
+  auto robot = sys.start_robot(local, "robot1");
   auto hmi = sys.start_hmi(SystemFixture::scripted_speed(0.3));
   ASSERT_GE(sys.observer().wait_hmi([](const HmiStateRecord& h) { return h.link_up; }, 20.0).t_s, 0.0);
   const auto first = sys.wait_state(kTeleop, 10.0);
@@ -101,15 +106,31 @@ TEST(SafetySystem, when_robot_agent_restarts_expect_hmi_to_see_link_down_then_th
   robot->signal(SIGKILL);
   robot->wait(5);
   const double kill_t = sys.observer().now_s();
+  ASSERT_TRUE(std::filesystem::exists(sys.dir() + "/estop_latch.running")) << "no run marker left by the killed agent";
   const auto down = sys.observer().wait_hmi([&](const HmiStateRecord& h) { return h.t_s > kill_t && !h.link_up; }, 5.0);
   ASSERT_GE(down.t_s, 0.0) << "the HMI never reported the link down";
-  auto robot2 = sys.start_robot({}, "robot2");
+  auto robot2 = sys.start_robot(local, "robot2");
   const auto up = sys.observer().wait_hmi([&](const HmiStateRecord& h) { return h.t_s > down.t_s && h.link_up; }, 20.0);
   ASSERT_GE(up.t_s, 0.0) << "the HMI never saw the new robot";
+  const auto estopped = sys.observer().wait_robot(
+      [&](const RobotStateRecord& r) { return r.t_s > kill_t && r.session_id != first.session_id; }, 10.0);
+  ASSERT_GE(estopped.t_s, 0.0) << "no RobotState of the new robot session";
+  EXPECT_EQ(estopped.state, msg::SAFETY_STATE_ESTOPPED);
+  EXPECT_EQ(estopped.reason, msg::SAFETY_REASON_UNCLEAN_EXIT) << msg_names::safety_reason_name(estopped.reason);
+  // The HMI (auto_arm) keeps pressing arm: nothing moves for 3 s.
+  std::this_thread::sleep_for(milliseconds(3000));
+  for (const auto& r : sys.observer().robot_states()) {
+    if (r.session_id == estopped.session_id) {
+      EXPECT_EQ(r.state, msg::SAFETY_STATE_ESTOPPED) << "restarted robot left ESTOPPED without a reset";
+      EXPECT_LT(std::abs(r.velocity_mps), 0.05);
+    }
+  }
+  const double reset_t = sys.observer().now_s();
+  { std::ofstream(estop_file + ".reset") << "\n"; }
   const auto second = sys.observer().wait_robot(
-      [&](const RobotStateRecord& r) { return r.t_s > up.t_s && r.session_id != first.session_id && r.state == kTeleop; },
-      10.0);
-  EXPECT_GE(second.t_s, 0.0) << "the new robot session was not driven by the same HMI";
+      [&](const RobotStateRecord& r) { return r.t_s > reset_t && r.session_id == estopped.session_id && r.state == kTeleop; },
+      15.0);
+  EXPECT_GE(second.t_s, 0.0) << "after the local reset the new robot session was not driven by the same HMI";
   ASSERT_FALSE(hmi->wait(0).has_value()) << "the HMI died";
   hmi->signal(SIGTERM);
   ASSERT_EQ(hmi->wait(10), 0);
@@ -117,6 +138,7 @@ TEST(SafetySystem, when_robot_agent_restarts_expect_hmi_to_see_link_down_then_th
   EXPECT_GE(summary["sessions_seen"].as<int>(), 2);
   robot2->signal(SIGTERM);
   robot2->wait(10);
+  EXPECT_FALSE(std::filesystem::exists(sys.dir() + "/estop_latch.running")) << "a clean exit left its run marker";
 }
 
 TEST(SafetySystem, when_estop_from_hmi_or_local_expect_latched_stop_and_reset_only_by_its_owner) {

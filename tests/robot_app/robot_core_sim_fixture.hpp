@@ -25,7 +25,8 @@ class RobotCoreSim {
     devices_.motors().enable();
   }
 
-  // One loop step at robot time now_ns(); `command` (if any) arrived `age_s` ago.
+  // One loop step at robot time now_ns(); `command` (if any) arrived `age_s` ago, and its
+  // session's OperatorControl (the e-stop check-in) with it while checking_in.
   void step(const CommandSample* command, double age_s = 0.0) {
     const std::int64_t now = now_ns();
     loop_.step(now, now, [&](RobotLoopInputs& in) noexcept {
@@ -33,6 +34,10 @@ class RobotCoreSim {
       if (command) {
         in.command = *command;
         in.command.receive_mono_ns = now - static_cast<std::int64_t>(age_s * 1e9);
+        if (checking_in) {
+          in.checkin_present = true;
+          in.checkin = {command->session_id, in.command.receive_mono_ns};
+        }
       }
     });
     max_abs_pitch_rad_ = std::max(max_abs_pitch_rad_, std::abs(truth().pitch_rad));
@@ -59,6 +64,7 @@ class RobotCoreSim {
   RobotDevices& devices() { return devices_; }
 
   static constexpr std::int64_t kOrigin = 1'000'000'000;
+  bool checking_in = true;
 
  private:
   RobotAgentConfig cfg_;

@@ -264,6 +264,40 @@ TEST(RobotLoopEstop, when_session_ended_expect_ended_session_id_until_a_sample_s
   EXPECT_EQ(m.update(in).ended_session_id, 0U);
 }
 
+TEST(RobotLoopOperator, when_enable_count_changes_within_a_session_expect_one_enable_and_a_first_sample_never_enables) {
+  OperatorMapping m;
+  RobotLoopInputs in;
+  EXPECT_FALSE(m.update(in).enable);
+  in.operator_present = true;
+  in.operator_sample.session_id = 0xA;
+  in.operator_sample.enable_count = 5;  // the durable sample a restarted robot reads first
+  EXPECT_FALSE(m.update(in).enable) << "the first sample of a session is the baseline";
+  EXPECT_FALSE(m.update(in).enable);
+  in.operator_sample.enable_count = 6;
+  EXPECT_TRUE(m.update(in).enable);
+  EXPECT_FALSE(m.update(in).enable) << "one enable per change";
+  in.operator_sample.session_id = 0xB;  // a new or restarted HMI
+  in.operator_sample.enable_count = 9;
+  EXPECT_FALSE(m.update(in).enable) << "a new session's first sample never enables";
+  in.operator_sample.enable_count = 10;
+  EXPECT_TRUE(m.update(in).enable);
+}
+
+TEST(RobotLoopOperator, when_a_checkin_arrives_expect_its_session_and_arrival_passed_to_the_core) {
+  LoopRig r;
+  r.loop.step(1, 1);
+  EXPECT_FALSE(r.seen(0).op.checkin_present);
+  r.loop.step(2, 2, [](RobotLoopInputs& in) noexcept {
+    in.checkin_present = true;
+    in.checkin = {0xC0FFEE, 12345};
+    in.latch_save_failed = true;
+  });
+  EXPECT_TRUE(r.seen(1).op.checkin_present);
+  EXPECT_EQ(r.seen(1).op.checkin_session_id, 0xC0FFEEU);
+  EXPECT_EQ(r.seen(1).op.checkin_rx_mono_ns, 12345);
+  EXPECT_TRUE(r.seen(1).store.latch_save_failed);
+}
+
 TEST(RobotLoopPeriod, when_from_rate_expect_rounded_ns_and_dt_from_the_ns) {
   const LoopPeriod p = loop_period_from_rate(833.0);
   EXPECT_EQ(p.period_ns, 1'200'480);

@@ -9,6 +9,7 @@ satyrr_add_gtest(robot_safety_unit_tests
     safety_peers_test.cpp
     safety_config_test.cpp
     estop_latch_store_test.cpp
+    safety_checkin_test.cpp
   LIBS satyrr::robot_safety satyrr::robot_safety_config
   LABELS unit
   TIMEOUT 30)

@@ -16,6 +16,8 @@ constexpr std::uint64_t kSessionB = 0xB0B;
 class SupervisorTest : public ::testing::Test {
  protected:
   void SetUp() override {
+    // The simulated robot's start (balance_start: automatic); the enable tests set their own.
+    cfg.balance_start = BalanceStart::kAutomatic;
     in = SafetyInput{};
     out = SafetyOutput{};
     streaming = false;
@@ -32,8 +34,9 @@ class SupervisorTest : public ::testing::Test {
   void make(EstopLatch restored = {}, bool corrupt = false) {
     sup = std::make_unique<SafetySupervisor>(cfg, restored, corrupt);
   }
-  // One loop step. While streaming, a new command arrives every step (age 0.5 ms);
-  // otherwise the last command ages.
+  // One loop step. While streaming, a new command arrives every step (age 0.5 ms) and,
+  // while checking_in, the session's OperatorControl every checkin_period_ns (the HMI's
+  // e-stop check-in); otherwise the last command ages.
   void tick() {
     in.now_mono_ns += kStepNs;
     if (streaming) {
@@ -41,6 +44,12 @@ class SupervisorTest : public ::testing::Test {
       in.command.age_s = 0.0005;
       in.command.session_id = session;
       ++in.command.seq;
+      if (checking_in && (in.op.checkin_session_id != session ||
+                          in.now_mono_ns - in.op.checkin_rx_mono_ns >= checkin_period_ns)) {
+        in.op.checkin_present = true;
+        in.op.checkin_session_id = session;
+        in.op.checkin_rx_mono_ns = in.now_mono_ns;
+      }
     } else if (in.command.present) {
       in.command.age_s += static_cast<double>(kStepNs) * 1e-9;
     }
@@ -91,6 +100,8 @@ class SupervisorTest : public ::testing::Test {
   SafetyInput in;
   SafetyOutput out;
   bool streaming = false;
+  bool checking_in = true;
+  std::int64_t checkin_period_ns = 50'000'000;  // the HMI's operator.checkin_period_s
   std::uint64_t session = 0;
   SafetyState prev_state = SafetyState::kIdle;
   int observed_transitions = 0;

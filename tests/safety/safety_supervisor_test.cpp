@@ -235,7 +235,7 @@ TEST_F(SupervisorTest, when_restarted_hmi_sends_arm_edge_expect_new_session_cont
 }
 
 TEST(SafetyReasonText, every_reason_and_state_has_a_name) {
-  for (std::uint32_t r = 0; r <= static_cast<std::uint32_t>(SafetyReason::kNoCompatibleHmi); ++r)
+  for (std::uint32_t r = 0; r <= static_cast<std::uint32_t>(SafetyReason::kNotEnabled); ++r)
     EXPECT_STRNE(to_string(static_cast<SafetyReason>(r)), "unknown") << r;
   for (int s = 0; s <= 7; ++s) EXPECT_STRNE(to_string(static_cast<SafetyState>(s)), "UNKNOWN") << s;
   EXPECT_STREQ(to_string(MotorMode::kDamped), "damped");

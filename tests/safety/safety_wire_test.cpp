@@ -23,7 +23,7 @@ TEST(SafetyWire, every_state_and_reason_prints_as_the_hmi_names_it_from_the_wire
   for (std::uint32_t s = 0; s <= static_cast<std::uint32_t>(SafetyState::kEstopped); ++s) {
     EXPECT_STREQ(to_string(static_cast<SafetyState>(s)), msg_names::safety_state_name(s)) << "state " << s;
   }
-  for (std::uint32_t r = 0; r <= static_cast<std::uint32_t>(SafetyReason::kNoCompatibleHmi); ++r) {
+  for (std::uint32_t r = 0; r <= static_cast<std::uint32_t>(SafetyReason::kNotEnabled); ++r) {
     EXPECT_STREQ(to_string(static_cast<SafetyReason>(r)), msg_names::safety_reason_name(r)) << "reason " << r;
   }
   EXPECT_STREQ(msg_names::safety_reason_name(29), "no compatible HMI");  // the newest, appended

@@ -51,6 +51,12 @@ const char* to_string(msg::SafetyReason r) noexcept {
     case msg::SAFETY_REASON_NO_COMMAND: return "no command";
     case msg::SAFETY_REASON_NOT_ARMED: return "not armed";
     case msg::SAFETY_REASON_NO_COMPATIBLE_HMI: return "no compatible HMI";
+    case msg::SAFETY_REASON_OPERATOR_CHECKIN_LOST: return "operator check-in lost";
+    case msg::SAFETY_REASON_LATCH_STORE_MISSING: return "e-stop latch file missing";
+    case msg::SAFETY_REASON_LATCH_SAVE_FAILED: return "e-stop latch cannot be saved";
+    case msg::SAFETY_REASON_UNCLEAN_EXIT: return "unclean exit";
+    case msg::SAFETY_REASON_OPERATOR_ENABLE: return "operator enable";
+    case msg::SAFETY_REASON_NOT_ENABLED: return "not enabled";
   }
   return "unknown";
 }

@@ -38,4 +38,19 @@ const safety::EstopInput& EstopMapping::update(const RobotLoopInputs& in) noexce
   return estop_;
 }
 
+const safety::OperatorInput& OperatorMapping::update(const RobotLoopInputs& in) noexcept {
+  op_.checkin_present = in.checkin_present;
+  op_.checkin_session_id = in.checkin.session_id;
+  op_.checkin_rx_mono_ns = in.checkin.receive_mono_ns;
+  op_.enable = false;
+  if (in.operator_present) {
+    const OperatorSample& s = in.operator_sample;
+    if (seen_ && s.session_id == enable_session_) op_.enable = s.enable_count != last_enable_count_;
+    seen_ = true;
+    enable_session_ = s.session_id;
+    last_enable_count_ = s.enable_count;
+  }
+  return op_;
+}
+
 }  // namespace satyrr::robot

@@ -115,10 +115,41 @@ bool FileEstopLatchStore::save(const EstopLatch& latch, std::string* error) {
 }
 
 bool EstopLatchSaver::poll(const EstopLatch& latch, std::uint64_t version, std::string* error) {
-  if (version == saved_version_) return true;
-  if (!store_.save(latch, error)) return false;
+  if (version == saved_version_ && !failed_) return true;
+  failed_ = !store_.save(latch, error);
+  if (failed_) return false;
   saved_version_ = version;
   return true;
+}
+
+bool EstopLatchSaver::probe(const EstopLatch& latch, std::string* error) {
+  failed_ = !store_.save(latch, error);
+  return !failed_;
+}
+
+SupervisorStart supervisor_start(const LatchLoadResult& loaded, bool latch_store_required, bool unclean_exit) {
+  SupervisorStart s;
+  if (loaded.status == LatchLoadStatus::kCorrupt) {
+    s.latch = EstopLatch{true, true};
+    s.reason = SafetyReason::kLatchStoreCorrupt;
+    s.rewrite_store = true;
+    return s;
+  }
+  if (loaded.status == LatchLoadStatus::kMissing && latch_store_required) {
+    s.latch = EstopLatch{false, true};
+    s.reason = SafetyReason::kLatchStoreMissing;
+    s.rewrite_store = true;
+    return s;
+  }
+  s.latch = loaded.status == LatchLoadStatus::kOk ? loaded.latch : EstopLatch{};
+  if (unclean_exit) {
+    s.rewrite_store = !s.latch.local;
+    s.latch.local = true;
+    s.reason = SafetyReason::kUncleanExit;
+    return s;
+  }
+  if (s.latch.latched()) s.reason = SafetyReason::kEstopRestored;
+  return s;
 }
 
 }  // namespace satyrr::robot::safety

@@ -26,6 +26,7 @@ void SafetyConfig::validate() const {
   f.range("speed_limit_hold_s", speed_limit_hold_s, Range::closed(0.0, 10.0));
   f.range("fault_clear_hold_s", fault_clear_hold_s, Range::closed(0.0, 60.0));
   f.range("upright_hold_s", upright_hold_s, Range::closed(0.0, 60.0));
+  f.range("operator_checkin_timeout_s", operator_checkin_timeout_s, Range::closed(0.2, 5.0));
 
   const FieldCheck a = f.at("arm");
   a.range("hold_s", arm.hold_s, Range::closed(0.05, 10.0));

@@ -48,6 +48,12 @@ const char* to_string(SafetyReason r) noexcept {
     case SafetyReason::kNoCommand: return "no command";
     case SafetyReason::kNotArmed: return "not armed";
     case SafetyReason::kNoCompatibleHmi: return "no compatible HMI";
+    case SafetyReason::kOperatorCheckinLost: return "operator check-in lost";
+    case SafetyReason::kLatchStoreMissing: return "e-stop latch file missing";
+    case SafetyReason::kLatchSaveFailed: return "e-stop latch cannot be saved";
+    case SafetyReason::kUncleanExit: return "unclean exit";
+    case SafetyReason::kOperatorEnable: return "operator enable";
+    case SafetyReason::kNotEnabled: return "not enabled";
   }
   return "unknown";
 }

@@ -47,17 +47,29 @@ struct SafetySupervisor::CommandView {
   std::int64_t rx_ns = 0;
 };
 
-SafetySupervisor::SafetySupervisor(const SafetyConfig& cfg, EstopLatch restored, bool store_corrupt)
-    : cfg_(cfg), latch_(restored) {
-  cfg_.validate();
+SupervisorStart supervisor_start(EstopLatch restored, bool store_corrupt) noexcept {
+  SupervisorStart s;
   if (store_corrupt) {
-    latch_ = EstopLatch{true, true};
-    latch_version_ = 1;  // differs from anything saved: the caller rewrites the store
+    s.latch = EstopLatch{true, true};
+    s.reason = SafetyReason::kLatchStoreCorrupt;
+    s.rewrite_store = true;
+  } else {
+    s.latch = restored;
+    if (restored.latched()) s.reason = SafetyReason::kEstopRestored;
+  }
+  return s;
+}
+
+SafetySupervisor::SafetySupervisor(const SafetyConfig& cfg, EstopLatch restored, bool store_corrupt)
+    : SafetySupervisor(cfg, supervisor_start(restored, store_corrupt)) {}
+
+SafetySupervisor::SafetySupervisor(const SafetyConfig& cfg, const SupervisorStart& start)
+    : cfg_(cfg), latch_(start.latch) {
+  cfg_.validate();
+  if (start.rewrite_store) latch_version_ = 1;  // differs from anything saved: the caller rewrites the store
+  if (latch_.latched()) {
     state_ = SafetyState::kEstopped;
-    reason_ = SafetyReason::kLatchStoreCorrupt;
-  } else if (latch_.latched()) {
-    state_ = SafetyState::kEstopped;
-    reason_ = SafetyReason::kEstopRestored;
+    reason_ = start.reason == SafetyReason::kStartup ? SafetyReason::kEstopRestored : start.reason;
   }
 }
 
@@ -185,7 +197,8 @@ bool SafetySupervisor::link_good(const LinkInput& l) const noexcept {
 
 bool SafetySupervisor::arm_possible(const SafetyInput& in, const CommandView& v) const noexcept {
   const bool from_stop = state_ == SafetyState::kBalancing || state_ == SafetyState::kSafeStop;
-  return from_stop && !in.peers.no_compatible_hmi && v.own && v.fresh && v.value_status == SafetyReason::kNone &&
+  return from_stop && !in.peers.no_compatible_hmi && !store_refuses_arming(in) && checked_in(in.now_mono_ns) &&
+         v.own && v.fresh && v.value_status == SafetyReason::kNone &&
          command_near_zero(in.command, cfg_.arm) &&
          std::fabs(in.controller.measured_forward_speed_mps) < cfg_.standstill_speed_mps;
 }
@@ -209,6 +222,39 @@ bool SafetySupervisor::arm_triggered(const SafetyInput& in, const CommandView& v
   return cfg_.arm.trigger == ArmTrigger::kRisingEdge ? edge : hold;
 }
 
+// The check-ins that count are those of the controlling session, or (nobody controls) of
+// the session whose command the loop sees, which is the one that may arm. The DDS edge
+// hands over only OperatorControl arrivals of the command stream's session.
+void SafetySupervisor::update_checkin(const SafetyInput& in) noexcept {
+  const std::uint64_t target =
+      controller_session_ != 0 ? controller_session_ : (in.command.present ? in.command.session_id : 0);
+  if (target != checkin_session_) {
+    checkin_session_ = target;
+    checkin_rx_ns_ = -1;
+  }
+  const OperatorInput& op = in.op;
+  if (target != 0 && op.checkin_present && op.checkin_session_id == target && op.checkin_rx_mono_ns > checkin_rx_ns_)
+    checkin_rx_ns_ = op.checkin_rx_mono_ns;
+}
+
+bool SafetySupervisor::checked_in(std::int64_t now_ns) const noexcept {
+  return checkin_session_ != 0 && checkin_rx_ns_ >= 0 &&
+         elapsed_s(now_ns, checkin_rx_ns_) <= cfg_.operator_checkin_timeout_s;
+}
+
+// automatic: whenever the controller can balance; operator_enable: only in the step of an
+// operator enable. An enable that does not start balancing (not IDLE, controller not ready,
+// moving, fallen, latched, faulted) is refused and counted; it is not remembered.
+bool SafetySupervisor::balance_start_allowed(const SafetyInput& in, bool can_balance) noexcept {
+  const bool allowed = cfg_.balance_start == BalanceStart::kAutomatic || in.op.enable;
+  enabled_this_step_ = allowed && can_balance && in.op.enable;
+  return allowed && can_balance;
+}
+
+bool SafetySupervisor::store_refuses_arming(const SafetyInput& in) const noexcept {
+  return cfg_.latch_store_required && in.store.latch_save_failed;
+}
+
 void SafetySupervisor::enter(SafetyState s, SafetyReason why, std::int64_t now_ns) noexcept {
   if (s == state_) return;
   if (s == SafetyState::kEstopped) estop_entered_ns_ = now_ns;
@@ -225,6 +271,7 @@ void SafetySupervisor::step(const SafetyInput& in, SafetyOutput& out) noexcept {
   update_latency(in);
   CommandView v;
   update_control(in, v);
+  update_checkin(in);
   std::uint32_t flags = 0;
   const SafetyReason fault = device_fault(in, flags);
   const bool possible = arm_possible(in, v);
@@ -233,6 +280,7 @@ void SafetySupervisor::step(const SafetyInput& in, SafetyOutput& out) noexcept {
   const bool ready = in.controller.ready;
   const bool fallen = in.controller.fallen;
   const bool was_active = active_;
+  enabled_this_step_ = false;
 
   if (latch_.latched() || in.estop.shutdown) {
     if (state_ != SafetyState::kEstopped) {
@@ -264,9 +312,14 @@ void SafetySupervisor::step(const SafetyInput& in, SafetyOutput& out) noexcept {
   } else {
     SafetyReason why = SafetyReason::kNone;
     switch (state_) {
-      case SafetyState::kIdle:
-        if (ready && standstill && !fallen) enter(SafetyState::kBalancing, SafetyReason::kControllerReady, now);
+      case SafetyState::kIdle: {
+        if (balance_start_allowed(in, ready && standstill && !fallen)) {
+          enter(SafetyState::kBalancing, cfg_.balance_start == BalanceStart::kAutomatic ? SafetyReason::kControllerReady
+                                                                                        : SafetyReason::kOperatorEnable,
+                now);
+        }
         break;
+      }
       case SafetyState::kBalancing:
       case SafetyState::kSafeStop:
         if (arm) {
@@ -283,6 +336,7 @@ void SafetySupervisor::step(const SafetyInput& in, SafetyOutput& out) noexcept {
         else if (session_timeout_event_) stop = SafetyReason::kSessionTimedOut;
         else if (elapsed_s(now, controller_last_rx_ns_) > cfg_.command_stale_s) stop = SafetyReason::kCommandStale;
         else if (v.own && v.value_status != SafetyReason::kNone) stop = v.value_status;
+        else if (!checked_in(now)) stop = SafetyReason::kOperatorCheckinLost;
         if (stop != SafetyReason::kNone) {
           enter(SafetyState::kSafeStop, stop, now);
         } else if (link_bad(in.link, why)) {
@@ -306,6 +360,8 @@ void SafetySupervisor::step(const SafetyInput& in, SafetyOutput& out) noexcept {
         break;
     }
   }
+  if (in.op.enable && !enabled_this_step_ && cfg_.balance_start == BalanceStart::kOperatorEnable)
+    ++counters_.refused_enables;
   if (state_ != SafetyState::kEstopped) active_ = is_active_state(state_);
   fill_output(in, v, flags, out);
   saved_step_version_ = latch_version_;
@@ -321,10 +377,14 @@ void SafetySupervisor::fill_output(const SafetyInput& in, const CommandView& v, 
                        in.command.session_id == controller_session_;
   if (out.commands_drive) out.command_status = SafetyReason::kNone;
   else if (in.peers.no_compatible_hmi && !driving) out.command_status = SafetyReason::kNoCompatibleHmi;
+  else if (store_refuses_arming(in) && !driving) out.command_status = SafetyReason::kLatchSaveFailed;
   else if (!v.present) out.command_status = SafetyReason::kNoCommand;
   else if (v.foreign) out.command_status = SafetyReason::kForeignSession;
   else if (v.value_status != SafetyReason::kNone) out.command_status = v.value_status;
   else if (!v.fresh) out.command_status = SafetyReason::kCommandStale;
+  else if (state_ == SafetyState::kIdle && cfg_.balance_start == BalanceStart::kOperatorEnable)
+    out.command_status = SafetyReason::kNotEnabled;
+  else if (!checked_in(in.now_mono_ns)) out.command_status = SafetyReason::kOperatorCheckinLost;
   else out.command_status = SafetyReason::kNotArmed;
   out.speed_cap_mps = state_ == SafetyState::kTeleoperated ? std::numeric_limits<double>::infinity()
                       : state_ == SafetyState::kDegraded   ? cfg_.degraded_speed_cap_mps

@@ -58,6 +58,12 @@ static_assert(same_value(SafetyReason::kFaultCleared, msg::SAFETY_REASON_FAULT_C
 static_assert(same_value(SafetyReason::kNoCommand, msg::SAFETY_REASON_NO_COMMAND));
 static_assert(same_value(SafetyReason::kNotArmed, msg::SAFETY_REASON_NOT_ARMED));
 static_assert(same_value(SafetyReason::kNoCompatibleHmi, msg::SAFETY_REASON_NO_COMPATIBLE_HMI));
+static_assert(same_value(SafetyReason::kOperatorCheckinLost, msg::SAFETY_REASON_OPERATOR_CHECKIN_LOST));
+static_assert(same_value(SafetyReason::kLatchStoreMissing, msg::SAFETY_REASON_LATCH_STORE_MISSING));
+static_assert(same_value(SafetyReason::kLatchSaveFailed, msg::SAFETY_REASON_LATCH_SAVE_FAILED));
+static_assert(same_value(SafetyReason::kUncleanExit, msg::SAFETY_REASON_UNCLEAN_EXIT));
+static_assert(same_value(SafetyReason::kOperatorEnable, msg::SAFETY_REASON_OPERATOR_ENABLE));
+static_assert(same_value(SafetyReason::kNotEnabled, msg::SAFETY_REASON_NOT_ENABLED));
 
 static_assert(kFaultImuStale == msg::DEVICE_FAULT_IMU_STALE);
 static_assert(kFaultCanBusOff == msg::DEVICE_FAULT_CAN_BUS_OFF);

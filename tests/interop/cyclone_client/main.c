@@ -5,7 +5,7 @@
  * It reads the robot's streams (RobotState, LinkStats) and reports their received rates,
  * and drives the robot like the HMI: TeleopCommand at 1 kHz (its own session id, sequence
  * numbers from 1, send stamps), OperatorControl reliable and transient-local (no e-stop,
- * re-published at 2 Hz, session_ended at the end), arming with an arm_request press once
+ * re-published at 20 Hz as the robot's e-stop check-in, session_ended at the end), arming with an arm_request press once
  * the robot balances, 1 m forward in velocity mode, stop, hold. Summary (YAML) on stdout
  * and in --summary-file.
  *
@@ -377,10 +377,10 @@ int main(int argc, char** argv) {
     cmd.arm_request = c.arm_request;
     stamp(&cmd.header, &cmd_seq);
     if (dds_write(command_writer, &cmd) == DDS_RETCODE_OK) ++commands_sent;
-    if (t_s >= next_operator_s) {  /* the HMI re-publishes its operator control at ~2 Hz */
+    if (t_s >= next_operator_s) {  /* the e-stop check-in, at the HMI's operator.checkin_period_s */
       stamp(&op.header, &op_seq);
       if (dds_write(operator_writer, &op) == DDS_RETCODE_OK) ++operator_sent;
-      next_operator_s = t_s + 0.5;
+      next_operator_s = t_s + 0.05;
     }
     if (!o.quiet && t_s >= next_status_s) {
       fprintf(stderr, "cyclone_client t %.1f s  %s  robot %s x %.3f m v %.3f m/s  cmd %.2f m/s%s\n", t_s,

@@ -86,7 +86,10 @@ safety:
   speed_limit_hold_s: 0.5       # motor speed limit held longer -> FAULTED
   fault_clear_hold_s: 1.0       # FAULTED -> IDLE once faults gone this long
   upright_hold_s: 1.0           # FALLEN -> IDLE once upright this long
+  operator_checkin_timeout_s: 0.5  # no OperatorControl of the controlling session this long -> SAFE_STOP
+  balance_start: automatic      # simulation: IDLE -> BALANCING by itself (real motors: operator_enable only)
   latch_file: estop_latch       # e-stop latch store; relative to this file's folder (or --state-dir)
+  latch_store_required: false   # simulation: a missing latch file is unlatched (a real robot: true)
   arm:
     trigger: rising_edge        # rising_edge | hold
     hold_s: 0.5                 # hold: arm_request held this long

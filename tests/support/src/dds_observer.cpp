@@ -2,6 +2,7 @@
 
 #include <satyrr_msgs/ForceFeedbackPubSubTypes.h>
 #include <satyrr_msgs/HmiStatePubSubTypes.h>
+#include <satyrr_msgs/OperatorControlPubSubTypes.h>
 #include <satyrr_msgs/RobotStatePubSubTypes.h>
 #include <satyrr_msgs/TeleopCommandPubSubTypes.h>
 #include <satyrr_msgs/wire.hpp>
@@ -32,8 +33,13 @@ struct DdsObserver::Impl {
   fdds::DataReader* state_reader = nullptr;
   fdds::DataReader* command_reader = nullptr;
   fdds::DataWriter* ff_writer = nullptr;
+  fdds::DataWriter* operator_writer = nullptr;
   msg::ForceFeedback ff;
   std::uint32_t ff_seq = 0;
+  msg::OperatorControl checkin;
+  std::uint32_t checkin_seq = 0;
+  bool checking_in = true;
+  double last_checkin_s = -1.0;
 
   double now_s() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); }
 };
@@ -55,6 +61,7 @@ DdsObserver::DdsObserver(int domain_id, const std::string& profiles_file, const 
   auto* hmi_topic = p.topic("satyrr/hmi_state", fdds::TypeSupport(new msg::HmiStatePubSubType()));
   auto* cmd_topic = p.topic("satyrr/teleop_command", fdds::TypeSupport(new msg::TeleopCommandPubSubType()));
   auto* ff_topic = p.topic("satyrr/force_feedback", fdds::TypeSupport(new msg::ForceFeedbackPubSubType()));
+  auto* op_topic = p.topic("satyrr/operator_control", fdds::TypeSupport(new msg::OperatorControlPubSubType()));
   Impl* impl = impl_.get();
   impl_->robot_listener = std::make_unique<dds::SampleListener<msg::RobotState>>([impl](const dds::Received<msg::RobotState>& rx) {
     const msg::RobotState& m = rx.sample;
@@ -128,6 +135,7 @@ DdsObserver::DdsObserver(int domain_id, const std::string& profiles_file, const 
   reader_or_refused(hmi_topic, "hmi_state_reader", impl_->hmi_listener.get());
   impl_->command_writer = writer_or_refused(cmd_topic, "command_writer");
   impl_->ff_writer = writer_or_refused(ff_topic, "force_feedback_writer");
+  impl_->operator_writer = writer_or_refused(op_topic, "operator_control_writer");
 }
 
 bool DdsObserver::command_writer_refused() const { return impl_->command_writer == nullptr; }
@@ -213,8 +221,22 @@ void DdsObserver::publish_command(msg::TeleopCommand& cmd) {
   if (impl_->command_writer != nullptr) impl_->command_writer->write(&cmd);
 }
 
+void DdsObserver::check_in(std::uint64_t session_id) {
+  auto& c = impl_->checkin;
+  c.header().session_id(session_id);
+  c.header().seq(++impl_->checkin_seq);
+  c.estop(false);
+  c.session_ended(false);
+  if (impl_->operator_writer != nullptr) impl_->operator_writer->write(&c);
+  impl_->last_checkin_s = impl_->now_s();
+}
+
+void DdsObserver::set_checking_in(bool on) { impl_->checking_in = on; }
+double DdsObserver::last_checkin_s() const { return impl_->last_checkin_s; }
+
 void DdsObserver::publish_commands(msg::TeleopCommand& cmd, std::uint32_t& seq, double v_mps, bool arm, int n) {
   for (int i = 0; i < n; ++i) {
+    if (seq % 50 == 0 && impl_->checking_in) check_in(cmd.header().session_id());
     cmd.header().seq(++seq);
     cmd.forward_velocity_mps(v_mps);
     cmd.arm_request(arm);

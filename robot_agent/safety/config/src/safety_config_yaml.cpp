@@ -98,6 +98,18 @@ SafetyConfig parse_safety_config(ConfigSection s) {
   // flickering device does not cycle the state; re-balancing and arming still follow.
   c.fault_clear_hold_s = s.number("fault_clear_hold_s", c.fault_clear_hold_s, Range::closed(0.0, 60.0));
   c.upright_hold_s = s.number("upright_hold_s", c.upright_hold_s, Range::closed(0.0, 60.0));
+  // E-stop check-in (as Spot's e-stop endpoint): the HMI re-publishes OperatorControl every
+  // operator.checkin_period_s (0.05 s, at least every 0.1 s), so 0.5 s is 10 missing
+  // check-ins (5 at the slowest HMI period): a reliable topic repairs single losses well
+  // within it, and a frozen or cut-off HMI stops the robot in half a second even when its
+  // command stream still flows. At least 0.2 s (2 periods of the slowest HMI).
+  c.operator_checkin_timeout_s =
+      s.number("operator_checkin_timeout_s", c.operator_checkin_timeout_s, Range::closed(0.2, 5.0));
+  // Restart is not re-enable: with operator_enable (the default, and the only choice with
+  // real motors) IDLE -> BALANCING needs the operator's explicit enable; automatic is for
+  // the simulated robot.
+  const std::string start = s.choice("balance_start", "operator_enable", {"operator_enable", "automatic"});
+  c.balance_start = start == "automatic" ? BalanceStart::kAutomatic : BalanceStart::kOperatorEnable;
   c.arm = parse_arm(s.section("arm"));
   c.command_limits = parse_limits(s.section("command_limits"));
   std::string latch = s.string("latch_file", c.latch_file);
@@ -108,6 +120,9 @@ SafetyConfig parse_safety_config(ConfigSection s) {
     if (!dir.empty()) p = dir / p;
   }
   c.latch_file = p.string();
+  // Fail safe by default: a missing, corrupt or unreadable latch file means latched, and a
+  // latch that cannot be saved refuses arming. Only a simulation profile may say false.
+  c.latch_store_required = s.boolean("latch_store_required", c.latch_store_required);
 
   if (c.recover_loss_percent >= c.degrade_loss_percent)
     s.fail("recover_loss_percent", "must be below degrade_loss_percent (hysteresis)");

@@ -83,8 +83,16 @@ class DdsObserver {
   // Third-party publishing (an HMI of this test's own).
   void publish_command(satyrr::wire::TeleopCommand& cmd);
   // Publishes `n` commands 1 ms apart (a 1 kHz HMI stream): each is `cmd` with the next
-  // sequence number (`seq` is advanced), forward velocity `v_mps` and arm request `arm`.
+  // sequence number (`seq` is advanced), forward velocity `v_mps` and arm request `arm`; as
+  // an HMI does, every 50th command comes with the session's e-stop check-in (check_in).
   void publish_commands(satyrr::wire::TeleopCommand& cmd, std::uint32_t& seq, double v_mps, bool arm, int n);
+  // One OperatorControl of `session_id` (no e-stop, no reset, no enable): the robot's e-stop
+  // check-in (nothing when DDS Security refused the writer).
+  void check_in(std::uint64_t session_id);
+  // publish_commands checks in (default) or not; when the last check-in was sent (now_s()
+  // clock; < 0: none yet).
+  void set_checking_in(bool on);
+  double last_checkin_s() const;
   void publish_force_feedback(bool valid, double force_x_n, double torque_z_nm);
   // DDS Security refused this participant's TeleopCommand DataWriter (its permissions).
   bool command_writer_refused() const;

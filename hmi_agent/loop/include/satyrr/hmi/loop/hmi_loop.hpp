@@ -33,7 +33,10 @@ enum class InputKind { kScripted, kDevices };
 
 struct OperatorConfig {
   bool auto_arm = false;       // simulated operator: arm whenever the robot waits for it
-  std::string fifo;            // named pipe for "arm" / "estop" / "reset" (empty: none)
+                               // (refused with a real HMI backend: I/O controller, joystick)
+  std::string fifo;            // named pipe for "arm" / "estop" / "reset" / "enable" (empty: none)
+  double checkin_period_s = 0.05;  // OperatorControl re-published this often: the robot's
+                                   // e-stop check-in (at least 10 Hz)
   double arm_pulse_s = 0.2;    // arm_request stays set this long after "arm"
   double link_timeout_s = 0.5; // no RobotState this long: link down (stop, drop force feedback)
   double hmi_state_rate_hz = 100.0;

@@ -1,7 +1,8 @@
 #pragma once
 // The robot's plain copies of what arrives over DDS, as the DDS edge hands them to the loop
 // through LatestSlots (trivially copyable, no DDS types in the loop): the newest
-// TeleopCommand as a TeleopSetpoint with its arrival metadata, and the newest OperatorControl.
+// TeleopCommand as a TeleopSetpoint with its arrival metadata, the newest OperatorControl,
+// and the command session's newest OperatorControl arrival (the e-stop check-in).
 #include <cstdint>
 
 #include "satyrr/common/teleop_setpoint.hpp"
@@ -25,6 +26,14 @@ struct OperatorSample {
   bool estop = false;
   std::uint32_t estop_reset_count = 0;
   bool session_ended = false;
+  std::uint32_t enable_count = 0;  // the operator's enables (a change within a session: one)
+};
+
+// The e-stop check-in: the newest arrival of an OperatorControl of the session whose
+// commands the loop uses (the DDS edge writes no other).
+struct OperatorCheckin {
+  std::uint64_t session_id = 0;
+  std::int64_t receive_mono_ns = 0;
 };
 
 }  // namespace satyrr::robot

@@ -10,9 +10,11 @@
 //     devices.motors().cycle(the previous step's command, device_now, reading)
 //     devices.imu().poll(device_now, imu)
 //     fill(inputs)            // the DDS side's newest plain inputs: command sample, operator
-//                             // sample, link snapshot, local e-stop (after the devices were
-//                             // read: a command that arrives while the motors answer is used)
-//     core.step({reading, imu, command, link_input(link), estop, now, device_now, dt_s}, out)
+//                             // sample and check-in, link snapshot, local e-stop, latch store
+//                             // (after the devices were read: a command that arrives while
+//                             // the motors answer is used)
+//     core.step({reading, imu, command, link_input(link), estop, operator, store, now,
+//                device_now, dt_s}, out)
 //     next command = out.motors          // sent by the next step's cycle()
 //     devices.tick(period_ns, tick_now)  // lock-step: the plant advances one period
 //
@@ -49,6 +51,9 @@ struct RobotLoopInputs {
   bool local_reset = false;        // a local reset request (one step)
   bool shutdown = false;           // the agent is stopping: settle then cut (kept once set)
   bool no_compatible_hmi = false;  // hello topic: only HMIs of another protocol major seen
+  bool checkin_present = false;    // an OperatorControl of the command session has arrived
+  OperatorCheckin checkin;         // its newest arrival (valid when present)
+  bool latch_save_failed = false;  // status thread: the e-stop latch store's last save failed
 };
 
 // The window loss of the link snapshot counts as evidence once this many commands were
@@ -69,6 +74,21 @@ class EstopMapping {
  private:
   safety::EstopInput estop_{};
   std::uint32_t last_reset_count_ = 0;
+};
+
+// The operator's check-in (as the edge delivered it) and enable as the supervisor's
+// OperatorInput. The enable is a change of enable_count within one session: the first
+// sample of a session (a new or restarted HMI, or the durable sample a restarted robot
+// reads) only sets the baseline, so nothing enables by itself at start-up.
+class OperatorMapping {
+ public:
+  const safety::OperatorInput& update(const RobotLoopInputs& in) noexcept;
+
+ private:
+  safety::OperatorInput op_{};
+  bool seen_ = false;
+  std::uint64_t enable_session_ = 0;
+  std::uint32_t last_enable_count_ = 0;
 };
 
 template <RobotStepCore Core>
@@ -97,6 +117,8 @@ class RobotLoop {
     in_.link = link_input(inputs_.link);
     in_.estop = estop_.update(inputs_);
     in_.peers.no_compatible_hmi = inputs_.no_compatible_hmi;
+    in_.op = operator_.update(inputs_);
+    in_.store.latch_save_failed = inputs_.latch_save_failed;
     in_.now_mono_ns = now_mono_ns;
     in_.device_now_mono_ns = device_now;
     in_.dt_s = period_.dt_s;
@@ -130,6 +152,7 @@ class RobotLoop {
   Core core_;
   RobotLoopInputs inputs_{};
   EstopMapping estop_;
+  OperatorMapping operator_;
   RobotStepInput in_{};
   RobotStepOutput out_{};
   MotorSetCommand motor_command_{};  // computed by the last step, sent by the next cycle

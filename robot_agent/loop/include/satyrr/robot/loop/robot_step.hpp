@@ -22,6 +22,8 @@ struct RobotStepInput {
   safety::LinkInput link;
   safety::EstopInput estop;
   safety::PeerInput peers;
+  safety::OperatorInput op;
+  safety::StoreInput store;
 };
 
 struct RobotStepOutput {

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "satyrr/robot/safety/estop_latch.hpp"
+#include "satyrr/robot/safety/supervisor_start.hpp"
 
 namespace satyrr::robot::safety {
 
@@ -49,21 +50,35 @@ class FileEstopLatchStore final : public EstopLatchStore {
   std::string path_;
 };
 
-// Supervisor construction from a load result:
-//   SafetySupervisor sup(cfg, r.latch, r.status == LatchLoadStatus::kCorrupt);
+// Supervisor construction from a load result (SafetySupervisor sup(cfg, start)), in order:
+//   corrupt or unreadable          both latched, kLatchStoreCorrupt, store rewritten
+//   missing, `latch_store_required` local latched, kLatchStoreMissing, store written latched
+//   `unclean_exit` (run marker)     local latched (added to what was stored), kUncleanExit,
+//                                   store rewritten
+//   stored latched                 as stored, kEstopRestored
+//   otherwise                      unlatched (kStartup); a missing file with
+//                                  latch_store_required false is unlatched too
+SupervisorStart supervisor_start(const LatchLoadResult& loaded, bool latch_store_required, bool unclean_exit);
+
 class EstopLatchSaver {
  public:
   // `saved_version`: the latch_version already persisted (0 after a clean load).
   explicit EstopLatchSaver(EstopLatchStore& store, std::uint64_t saved_version = 0)
       : store_(store), saved_version_(saved_version) {}
-  // Saves when `version` differs from the last saved one; a failed save is retried on
-  // the next call. Returns false on failure (error filled).
+  // Saves when `version` differs from the last saved one, or when the last save failed
+  // (retried on every call until one succeeds). Returns false on failure (error filled).
   bool poll(const EstopLatch& latch, std::uint64_t version, std::string* error);
+  // Saves `latch` now (set-up: proves the store writable before anything may arm); a
+  // failure is retried by the next poll().
+  bool probe(const EstopLatch& latch, std::string* error);
+  // The last save (poll or probe) failed.
+  bool failed() const { return failed_; }
   std::uint64_t saved_version() const { return saved_version_; }
 
  private:
   EstopLatchStore& store_;
   std::uint64_t saved_version_;
+  bool failed_ = false;
 };
 
 }  // namespace satyrr::robot::safety

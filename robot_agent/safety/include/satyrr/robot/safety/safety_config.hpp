@@ -9,6 +9,11 @@ namespace satyrr::robot::safety {
 
 enum class ArmTrigger { kRisingEdge, kHold };
 
+// IDLE -> BALANCING: by itself once the controller is ready (simulation only), or only on
+// the operator's explicit enable (OperatorControl.enable_count; refused otherwise with real
+// motors by the robot's config loader).
+enum class BalanceStart { kAutomatic, kOperatorEnable };
+
 struct ArmConfig {
   ArmTrigger trigger = ArmTrigger::kRisingEdge;
   double hold_s = 0.5;                    // kHold: arm_request held this long
@@ -56,8 +61,15 @@ struct SafetyConfig {
   double upright_hold_s = 1.0;
   ArmConfig arm;
   CommandLimits command_limits;
+  // E-stop check-in: TELEOPERATED/DEGRADED -> SAFE_STOP when no OperatorControl of the
+  // controlling session arrived for this long; arming needs one within it.
+  double operator_checkin_timeout_s = 0.5;
+  BalanceStart balance_start = BalanceStart::kOperatorEnable;
   // E-stop latch file; a relative path is taken relative to the config file's folder.
   std::string latch_file = "estop_latch";
+  // The latch store must work: a missing file starts latched (local), and while a save
+  // fails arming is refused. False (simulation profiles only): a missing file is unlatched.
+  bool latch_store_required = true;
 
   // Ranges and cross-field consistency (hysteresis, speed caps, arming near standstill);
   // throws std::invalid_argument naming the field ("safety.arm.hold_s") and the value.

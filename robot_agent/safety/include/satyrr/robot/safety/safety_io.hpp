@@ -66,6 +66,21 @@ struct PeerInput {
   bool no_compatible_hmi = false;
 };
 
+// The operator's OperatorControl as check-in and enable (the DDS edge delivers only the
+// arrival time of the command session's samples; the enable is a change of enable_count
+// within one session, mapped by the robot loop).
+struct OperatorInput {
+  bool checkin_present = false;          // an OperatorControl of checkin_session_id arrived
+  std::uint64_t checkin_session_id = 0;
+  std::int64_t checkin_rx_mono_ns = 0;   // its newest arrival (robot monotonic clock)
+  bool enable = false;                   // the operator's "enable" (this step only)
+};
+
+// The e-stop latch store, as the status thread last found it.
+struct StoreInput {
+  bool latch_save_failed = false;  // the last save (or the start-up probe) failed
+};
+
 struct SafetyInput {
   std::int64_t now_mono_ns = 0;
   CommandInput command;
@@ -74,6 +89,8 @@ struct SafetyInput {
   DeviceInput devices;
   ControllerInput controller;
   PeerInput peers;
+  OperatorInput op;
+  StoreInput store;
 };
 
 // Bits of SafetyOutput::fault_flags: the supervisor's judgements, bits 0..7 of
@@ -91,6 +108,7 @@ struct SafetyCounters {
   std::uint64_t rejected_foreign_commands = 0;  // distinct (session, seq) rejected
   std::uint64_t invalid_commands = 0;           // distinct commands non-finite/out of range
   std::uint64_t refused_estop_resets = 0;       // reset edges while a cause persisted
+  std::uint64_t refused_enables = 0;            // operator enables that could not start balancing
 };
 
 struct SafetyOutput {

@@ -1,9 +1,10 @@
 #pragma once
 // The robot's safety supervisor: one state machine stepped once per 833 Hz loop step.
 //
-//   IDLE --ready & standstill--> BALANCING --fresh own command, near zero, arm--> TELEOPERATED
+//   IDLE --ready & standstill (& operator enable, balance_start: operator_enable)--> BALANCING
+//   BALANCING --fresh own command, near zero, operator checked in, arm--> TELEOPERATED
 //   TELEOPERATED <--loss above, or latency above for its hold / both below for hold--> DEGRADED (speed capped)
-//   TELEOPERATED|DEGRADED --stale, session ended, bad value--> SAFE_STOP (ramp to 0, balancing)
+//   TELEOPERATED|DEGRADED --stale, session ended, bad value, check-in lost--> SAFE_STOP (ramp to 0, balancing)
 //   SAFE_STOP --standstill & fresh own command, near zero, arm--> TELEOPERATED
 //   any --fault--> FAULTED (damped) --clear for hold--> IDLE
 //   any --fall--> FALLEN (damped) --upright for hold--> IDLE
@@ -19,6 +20,7 @@
 #include "satyrr/robot/safety/safety_config.hpp"
 #include "satyrr/robot/safety/safety_io.hpp"
 #include "satyrr/robot/safety/safety_state.hpp"
+#include "satyrr/robot/safety/supervisor_start.hpp"
 
 namespace satyrr::robot::safety {
 
@@ -31,6 +33,9 @@ class SafetySupervisor {
   // Throws std::invalid_argument when cfg.validate() does.
   explicit SafetySupervisor(const SafetyConfig& cfg, EstopLatch restored = {},
                             bool store_corrupt = false);
+  // The robot agent's start (supervisor_start(): latch store, run marker). Latched: starts
+  // ESTOPPED with start.reason, motors damped.
+  SafetySupervisor(const SafetyConfig& cfg, const SupervisorStart& start);
 
   void step(const SafetyInput& in, SafetyOutput& out) noexcept;
 
@@ -48,6 +53,12 @@ class SafetySupervisor {
   bool link_good(const LinkInput& l) const noexcept;
   bool arm_possible(const SafetyInput& in, const CommandView& v) const noexcept;
   bool arm_triggered(const SafetyInput& in, const CommandView& v, bool possible) noexcept;
+  // E-stop check-in (OperatorControl of the command's / controlling session).
+  void update_checkin(const SafetyInput& in) noexcept;
+  bool checked_in(std::int64_t now_ns) const noexcept;
+  // IDLE -> BALANCING allowed this step (balance_start; refused enables counted).
+  bool balance_start_allowed(const SafetyInput& in, bool can_balance) noexcept;
+  bool store_refuses_arming(const SafetyInput& in) const noexcept;
   void enter(SafetyState s, SafetyReason why, std::int64_t now_ns) noexcept;
   void fill_output(const SafetyInput& in, const CommandView& v, std::uint32_t flags,
                    SafetyOutput& out) const noexcept;
@@ -80,6 +91,10 @@ class SafetySupervisor {
   std::int64_t latency_high_since_ns_ = -1;  // p99 above degrade_latency_p99_ms since (-1: not)
   bool latency_high_held_ = false;           // ... for degrade_latency_hold_s
   std::int64_t clear_since_ns_ = -1;
+
+  std::uint64_t checkin_session_ = 0;         // the session whose check-ins count (0: none)
+  std::int64_t checkin_rx_ns_ = -1;           // its newest check-in's arrival (-1: none yet)
+  bool enabled_this_step_ = false;            // an operator enable started balancing this step
 
   std::uint64_t last_foreign_session_ = 0;
   std::uint32_t last_foreign_seq_ = 0;
