@@ -254,6 +254,11 @@
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_reader>
+    <!-- OperatorControl is also the robot's e-stop check-in (every operator.checkin_period_s,
+         0.05 s; the robot safe-stops after safety.operator_checkin_timeout_s, 0.5 s, without
+         one). A lost sample holds the later ones back in the reliable reader until a writer
+         heartbeat tells it the lost one is gone (keep-last 1): a 50 ms heartbeat period
+         (Fast DDS's default is 3 s) repairs a loss within ~2 check-in periods. -->
     <data_writer profile_name="operator_control_writer">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
@@ -263,6 +268,9 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
     <data_reader profile_name="operator_control_reader">
       <topic>

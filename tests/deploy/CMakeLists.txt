@@ -21,6 +21,11 @@ satyrr_deploy_test(systemd_units_pass_verify_test 60 ${_deploy_tests}/systemd_un
 # Hardened units: systemd-analyze security --offline exposure at most 2.0 (1.9 now, 9.2 before).
 satyrr_deploy_test(systemd_units_exposure_is_at_most_2_test 60
   ${_deploy_tests}/systemd_units_exposure_test.sh ${_pkg_dir} 2.0)
+# The hardened units' real time without capabilities (NoNewPrivileges, empty bounding set,
+# the unit's Limit* lines). Domain 169: shared with checkin_system_test, which is RUN_SERIAL.
+satyrr_deploy_test(rt_rights_without_capabilities_test 60
+  ${_deploy_tests}/rt_rights_without_capabilities_test.sh $<TARGET_FILE:robot_agent>
+  ${PROJECT_SOURCE_DIR}/deploy/config/robot.yaml ${CMAKE_CURRENT_BINARY_DIR}/rt_rights 169)
 satyrr_deploy_test(installed_agents_run_sim_profile_in_loopback_test 60
   ${_deploy_tests}/installed_agents_loopback_test.sh ${_pkg_dir} 103)
 set_tests_properties(package_holds_expected_files_test systemd_units_pass_verify_test

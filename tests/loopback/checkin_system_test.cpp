@@ -8,6 +8,7 @@
 //   - balancing on an operator's enable only (balance_start: operator_enable).
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <thread>
 

@@ -103,6 +103,10 @@ Outcome run(const Configs& c, double duration_s, const LatencyOf& latency) {
     in.command.session_id = kSession;
     in.command.seq = last_seq;
     in.command.setpoint.arm_request = last_tx_s >= kArmAtS && last_tx_s < kArmAtS + 0.2;
+    // The HMI's e-stop check-in travels the same link: its newest arrival is the commands'.
+    in.op.checkin_present = last_rx_ns >= 0;
+    in.op.checkin_session_id = kSession;
+    in.op.checkin_rx_mono_ns = last_rx_ns;
     in.link = robot::link_input(monitor.snapshot());
     sup.step(in, out);
     const double t_s = static_cast<double>(now) * 1e-9;

@@ -43,6 +43,8 @@ TEST_F(SupervisorTest, when_first_session_silent_just_below_timeout_expect_contr
   EXPECT_EQ(out.controller_session_id, kSessionA);
   EXPECT_EQ(out.command_status, SafetyReason::kForeignSession);
   in.now_mono_ns = last_rx_ns + 1'001'000'000;
+  in.op.checkin_session_id = kSessionB;  // B is a live HMI: checked in
+  in.op.checkin_rx_mono_ns = in.now_mono_ns;
   sup->step(in, out);
   EXPECT_EQ(out.controller_session_id, 0u);
   EXPECT_EQ(out.state, SafetyState::kSafeStop);
