@@ -53,11 +53,6 @@ RobotAgentConfig load_robot_agent_config(const std::string& path, const std::vec
     root.section("devices").section("inject").fail("silent_motor", "a silent motor needs io.motors.backend: sim_can");
   }
   c.safety = safety::parse_safety_config(root.section("safety"));
-  // Restart is not re-enable: real motors balance only on the operator's explicit enable.
-  if (c.io.motors_backend == robot_io::DeviceBackend::kReal && c.safety.balance_start == safety::BalanceStart::kAutomatic) {
-    root.section("safety").fail("balance_start", "automatic is refused with real motors (io.motors.backend: real): "
-                                                 "balancing starts only on the operator's enable (operator_enable)");
-  }
   // One speed cap per concern: the top speed is the model file's, the supervisor only lowers
   // it (DEGRADED) and rejects absurd commands above it.
   const double top_mps = c.control.reference.top_speed_mps;
@@ -73,6 +68,11 @@ RobotAgentConfig load_robot_agent_config(const std::string& path, const std::vec
   if (c.io.motors_backend == robot_io::DeviceBackend::kReal) real_devices = "motors";
   if (c.io.imu.backend == robot_io::DeviceBackend::kReal) real_devices += real_devices.empty() ? "IMU" : " and IMU";
   agent::enforce_security(root, c.base, real_devices);
+  // Restart is not re-enable: real motors balance only on the operator's explicit enable.
+  if (c.io.motors_backend == robot_io::DeviceBackend::kReal && c.safety.balance_start == safety::BalanceStart::kAutomatic) {
+    root.section("safety").fail("balance_start", "automatic is refused with real motors (io.motors.backend: real): "
+                                                 "balancing starts only on the operator's enable (operator_enable)");
+  }
   root.finish();
   return c;
 }

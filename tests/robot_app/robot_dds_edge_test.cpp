@@ -63,17 +63,19 @@ TEST(RobotDdsEdge, when_received_command_converted_expect_header_reception_stamp
   EXPECT_EQ(s.setpoint.tilt_des_rad, 0.02);
 }
 
-TEST(RobotDdsEdge, when_operator_control_converted_expect_session_estop_reset_count_and_end) {
+TEST(RobotDdsEdge, when_operator_control_converted_expect_session_estop_reset_count_end_and_enable_count) {
   msg::OperatorControl m;
   m.header().session_id(77);
   m.estop(true);
   m.estop_reset_count(3);
   m.session_ended(true);
+  m.enable_count(9);
   const OperatorSample s = to_operator_sample(m);
   EXPECT_EQ(s.session_id, 77U);
   EXPECT_TRUE(s.estop);
   EXPECT_EQ(s.estop_reset_count, 3U);
   EXPECT_TRUE(s.session_ended);
+  EXPECT_EQ(s.enable_count, 9U);
 }
 
 }  // namespace

@@ -7,6 +7,13 @@ satyrr_add_gtest(security_gate_unit_tests SOURCES security_gate_test.cpp
                  LIBS satyrr_robot_app satyrr_hmi_app LABELS unit TIMEOUT 30)
 target_compile_definitions(security_gate_unit_tests PRIVATE SATYRR_CONFIG_DIR="${PROJECT_SOURCE_DIR}/deploy/config")
 
+# Restart is not re-enable, through both agents' loaders (balance_start, auto_arm, check-in).
+satyrr_add_gtest(operator_rules_config_unit_tests SOURCES operator_rules_config_test.cpp
+                 LIBS satyrr_robot_app satyrr_hmi_app LABELS unit TIMEOUT 30)
+target_compile_definitions(operator_rules_config_unit_tests PRIVATE
+  SATYRR_CONFIG_DIR="${PROJECT_SOURCE_DIR}/deploy/config"
+  SATYRR_PACKAGED_ETC="${PROJECT_SOURCE_DIR}/deploy/packaging/etc")
+
 satyrr_add_gtest(secure_agents_test SOURCES secure_agents_test.cpp
                  LIBS satyrr::test_support satyrr::test_dds yaml-cpp LABELS security TIMEOUT 400)
 target_compile_definitions(secure_agents_test PRIVATE

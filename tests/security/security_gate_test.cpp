@@ -57,7 +57,8 @@ TEST(SecurityGate, when_either_agent_uses_a_two_host_profile_without_security_ex
 
 TEST(SecurityGate, when_allow_insecure_is_set_expect_acceptance_with_the_warning) {
   const auto c = satyrr::robot::load_robot_agent_config(
-      SATYRR_CONFIG_DIR "/robot.yaml", {"io.motors.backend=real", "security.allow_insecure=true"});
+      SATYRR_CONFIG_DIR "/robot.yaml",
+      {"io.motors.backend=real", "security.allow_insecure=true", "safety.balance_start=operator_enable"});
   EXPECT_FALSE(c.base.dds.security.enabled);
   EXPECT_NE(c.base.insecure_warning.find("WITHOUT DDS Security"), std::string::npos) << c.base.insecure_warning;
   EXPECT_EQ(satyrr::agent::format_security_status(c.base, 0), "INSECURE (no DDS Security)");
