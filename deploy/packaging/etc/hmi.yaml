@@ -37,7 +37,8 @@ input: devices
 devices_file: hmi_devices.yaml
 pilot_file: pilots/pilot_b.yaml
 operator:
-  auto_arm: false            # the operator arms explicitly: echo arm > /run/satyrr/hmi.fifo
+  auto_arm: false            # the operator arms explicitly: echo arm > /run/satyrr/hmi.fifo (true is refused with
+                             # a real backend, iocontroller or joystick)
   fifo: /run/satyrr/hmi.fifo # "arm", "estop", "reset", "enable" lines (RuntimeDirectory of the unit)
   arm_pulse_s: 0.2
   link_timeout_s: 0.5        # no RobotState this long: link down (stop, drop force feedback)
