@@ -29,7 +29,8 @@ safety:
   fault_clear_hold_s: 1.0       # FAULTED -> IDLE once faults gone this long
   upright_hold_s: 1.0           # FALLEN -> IDLE once upright this long
   operator_checkin_timeout_s: 0.5  # no OperatorControl of the controlling session this long -> SAFE_STOP
-XX
+  balance_start: operator_enable  # IDLE -> BALANCING only on the operator's "enable"; automatic: by itself
+                                  # (simulation only: refused with io.motors.backend: real)
   latch_file: estop_latch       # e-stop latch store; relative to this file's folder
   latch_store_required: true    # missing/corrupt latch file = latched; a failed save refuses arming
   arm:
