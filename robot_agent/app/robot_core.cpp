@@ -45,8 +45,12 @@ void RobotCore::step(const RobotStepInput& in, RobotStepOutput& out) noexcept {
   // Before the first IMU sample the controller is simply not ready (IDLE, motors damped);
   // from then on a sample that stops coming is a stale-IMU fault.
   s.devices.imu_age_s = last_status_.estimate.valid ? last_status_.estimate.imu_age_s : 0.0;
-  s.devices.torque_saturated = last_status_.wheel_torque_saturated || last_status_.hip_torque_saturated;
-  s.devices.speed_saturated = last_status_.speed_limited;
+  // A limit clipped only what reached the motors: while they were damped (IDLE waiting for
+  // the operator's enable, ESTOPPED) the controller's command was discarded, and its
+  // saturation says nothing about lost authority.
+  s.devices.torque_saturated =
+      last_balancing_ && (last_status_.wheel_torque_saturated || last_status_.hip_torque_saturated);
+  s.devices.speed_saturated = last_balancing_ && last_status_.speed_limited;
   s.controller.ready = last_status_.estimate.valid && !last_status_.fallen;
   s.controller.fallen = last_status_.fallen;
   s.controller.measured_forward_speed_mps = last_status_.estimate.xd_mps;
@@ -97,6 +101,7 @@ void RobotCore::step(const RobotStepInput& in, RobotStepOutput& out) noexcept {
     }
   }
   last_status_ = out.control;
+  last_balancing_ = so.motor_mode == safety::MotorMode::kBalancing;
 }
 
 }  // namespace satyrr::robot

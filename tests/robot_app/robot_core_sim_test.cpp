@@ -33,6 +33,25 @@ TEST(RobotCoreSim, when_started_without_commands_expect_balancing_in_place) {
   EXPECT_LT(std::abs(sim.truth().xd_mps), 0.02);
 }
 
+// Restart is not re-enable: the robot waits damped in IDLE for the operator's enable, without
+// a fault from the controller's discarded (never applied) torques, then balances on it.
+TEST(RobotCoreSim, when_balance_start_waits_for_the_operators_enable_expect_idle_damped_no_fault_then_balancing) {
+  RobotCoreSim sim(SATYRR_ROBOT_YAML, {"safety.balance_start=operator_enable"});
+  sim.run(3.0, nullptr);
+  EXPECT_EQ(sim.state(), SafetyState::kIdle) << safety::to_string(sim.out().safety.reason);
+  EXPECT_EQ(sim.out().safety.motor_mode, safety::MotorMode::kDamped);
+  sim.inputs().operator_present = true;
+  sim.inputs().operator_sample.session_id = 0xE;
+  sim.step(nullptr);  // the HMI's first sample: the baseline
+  sim.inputs().operator_sample.enable_count = 1;
+  sim.step(nullptr);
+  EXPECT_EQ(sim.state(), SafetyState::kBalancing) << safety::to_string(sim.out().safety.reason);
+  EXPECT_EQ(sim.out().safety.reason, safety::SafetyReason::kOperatorEnable);
+  sim.run(2.0, nullptr);
+  EXPECT_EQ(sim.state(), SafetyState::kBalancing) << safety::to_string(sim.out().safety.reason);
+  EXPECT_LT(sim.max_abs_pitch_rad(), 2 * kDeg);
+}
+
 TEST(RobotCoreSim, when_armed_and_commanded_1_mps_expect_tracking_balanced) {
   RobotCoreSim sim;
   std::uint32_t seq = 0;
