@@ -10,6 +10,12 @@ source "$(dirname "$0")/lib.sh"
 agent="$1"; config="$2"; work="$3"; domain="$4"
 command -v setpriv >/dev/null && command -v prlimit >/dev/null || { echo "SKIP: setpriv/prlimit missing"; exit 77; }
 [ "$(id -u)" -eq 0 ] || { echo "SKIP: needs root to switch to an unprivileged user"; exit 77; }
+# Setting the unit's limits needs what systemd has (CAP_SYS_RESOURCE: a hard RLIMIT_RTPRIO
+# above the current one); a container without it cannot stand in for the unit.
+if ! prlimit --rtprio=99 --memlock=unlimited --rttime=1000000 -- true 2>/dev/null; then
+  echo "SKIP: cannot set the unit's RLIMIT_RTPRIO/MEMLOCK/RTTIME here (no CAP_SYS_RESOURCE; hard rtprio $(ulimit -Hr))"
+  exit 77
+fi
 rm -rf "$work"; mkdir -p "$work"; chmod 0777 "$work"
 set +e
 prlimit --rtprio=99 --memlock=unlimited --rttime=1000000 -- \
@@ -20,7 +26,7 @@ pid=$!
 sleep 2
 loop_tid=$(grep -l '^satyrr.loop$' /proc/$pid/task/*/comm 2>/dev/null | head -1 | cut -d/ -f5)
 policy=$(chrt -p "${loop_tid:-0}" 2>/dev/null | sed -n 's/.*scheduling policy: //p')
-caps=$(grep '^CapEff' /proc/$pid/status | awk '{print $2}')
+caps=$(grep '^CapEff' /proc/$pid/status 2>/dev/null | awk '{print $2}')
 wait $pid
 rc=$?
 set -e
