@@ -115,7 +115,7 @@ TEST(WireLayout, when_fast_dds_serialises_expect_the_pinned_plain_cdr_sizes) {
   // Fixed-size types: the size does not depend on the values.
   EXPECT_EQ(fastdds_bytes<msg::TeleopCommandPubSubType>(msg::TeleopCommand{}).size(), 81U);
   EXPECT_EQ(fastdds_bytes<msg::RobotStatePubSubType>(msg::RobotState{}).size(), 216U);
-  EXPECT_EQ(fastdds_bytes<msg::OperatorControlPubSubType>(msg::OperatorControl{}).size(), 41U);
+  EXPECT_EQ(fastdds_bytes<msg::OperatorControlPubSubType>(msg::OperatorControl{}).size(), 48U);  // + enable_count (issue 14)
   EXPECT_EQ(fastdds_bytes<msg::LinkStatsPubSubType>(msg::LinkStats{}).size(), 296U);
   EXPECT_EQ(fastdds_bytes<msg::ForceFeedbackPubSubType>(msg::ForceFeedback{}).size(), 88U);
   EXPECT_EQ(fastdds_bytes<msg::HmiStatePubSubType>(msg::HmiState{}).size(), 190U);
