@@ -2,6 +2,7 @@
 # The packaged agent units are hardened (issue 14): `systemd-analyze security --offline=yes`
 # rates each at or below the threshold (exit status non-zero above it), and the directives the
 # design names are there. Before the hardening both units scored 9.2 UNSAFE; with it 1.9 OK.
+# THRESHOLD is systemd's integer scale, tenths of the printed level (0..100): 20 = 2.0.
 #   systemd_units_exposure_test.sh PKG_DIR THRESHOLD
 source "$(dirname "$0")/lib.sh"
 root="$1/root"; threshold="$2"
@@ -18,7 +19,7 @@ for name in satyrr-robot-agent satyrr-hmi-agent; do
   rc=$?
   set -e
   level=$(echo "$out" | sed -n 's/.*Overall exposure level for [^:]*: \([0-9.]*\).*/\1/p')
-  note "$name: exposure $level (threshold $threshold)"
+  note "$name: exposure $level (threshold $threshold/10)"
   [ -n "$level" ] || { echo "$out"; fail "$name: no exposure level in the output of systemd-analyze security"; }
   [ $rc -eq 0 ] || { echo "$out" | grep '✗'; fail "$name: exposure $level above $threshold"; }
   for key in NoNewPrivileges=yes ProtectSystem=strict "ReadWritePaths=/var/lib/satyrr /run/satyrr" ProtectHome=yes \
