@@ -11,8 +11,12 @@ constexpr std::uint32_t kMotorSilentBits = kMotorFaultNoReply;
 
 RobotCore::RobotCore(const control::ControlConfig& control, const safety::SafetyConfig& safety,
                      safety::EstopLatch restored_latch, bool latch_store_corrupt)
+    : RobotCore(control, safety, safety::supervisor_start(restored_latch, latch_store_corrupt)) {}
+
+RobotCore::RobotCore(const control::ControlConfig& control, const safety::SafetyConfig& safety,
+                     const safety::SupervisorStart& start)
     : controller_(control),
-      supervisor_(safety, restored_latch, latch_store_corrupt),
+      supervisor_(safety, start),
       // A fallen robot that has been stood up again (well inside the fall limit) gets a
       // fresh controller; the supervisor still requires IDLE -> BALANCING -> arm.
       upright_reset_pitch_rad_(0.25 * control.fall.pitch_limit_rad) {}
@@ -32,6 +36,8 @@ void RobotCore::step(const RobotStepInput& in, RobotStepOutput& out) noexcept {
   s.link = in.link;
   s.estop = in.estop;
   s.peers = in.peers;
+  s.op = in.op;
+  s.store = in.store;
   for (std::size_t i = 0; i < kMotorCount; ++i) {
     if (in.motors.motor_faults[i] & kMotorSilentBits) s.devices.motor_silent_mask |= 1U << i;
   }
@@ -39,8 +45,12 @@ void RobotCore::step(const RobotStepInput& in, RobotStepOutput& out) noexcept {
   // Before the first IMU sample the controller is simply not ready (IDLE, motors damped);
   // from then on a sample that stops coming is a stale-IMU fault.
   s.devices.imu_age_s = last_status_.estimate.valid ? last_status_.estimate.imu_age_s : 0.0;
-  s.devices.torque_saturated = last_status_.wheel_torque_saturated || last_status_.hip_torque_saturated;
-  s.devices.speed_saturated = last_status_.speed_limited;
+  // A limit clipped only what reached the motors: while they were damped (IDLE waiting for
+  // the operator's enable, ESTOPPED) the controller's command was discarded, and its
+  // saturation says nothing about lost authority.
+  s.devices.torque_saturated =
+      last_balancing_ && (last_status_.wheel_torque_saturated || last_status_.hip_torque_saturated);
+  s.devices.speed_saturated = last_balancing_ && last_status_.speed_limited;
   s.controller.ready = last_status_.estimate.valid && !last_status_.fallen;
   s.controller.fallen = last_status_.fallen;
   s.controller.measured_forward_speed_mps = last_status_.estimate.xd_mps;
@@ -91,6 +101,7 @@ void RobotCore::step(const RobotStepInput& in, RobotStepOutput& out) noexcept {
     }
   }
   last_status_ = out.control;
+  last_balancing_ = so.motor_mode == safety::MotorMode::kBalancing;
 }
 
 }  // namespace satyrr::robot

@@ -18,6 +18,9 @@ class RobotCore {
  public:
   RobotCore(const control::ControlConfig& control, const safety::SafetyConfig& safety,
             safety::EstopLatch restored_latch, bool latch_store_corrupt);
+  // The agent's start: latch store and run marker (safety::supervisor_start()).
+  RobotCore(const control::ControlConfig& control, const safety::SafetyConfig& safety,
+            const safety::SupervisorStart& start);
   void step(const RobotStepInput& in, RobotStepOutput& out) noexcept;
   const control::BalanceController& controller() const { return controller_; }
 
@@ -26,6 +29,7 @@ class RobotCore {
   safety::SafetySupervisor supervisor_;
   control::ControlStatus last_status_{};
   bool last_lowered_ = false;  // last step asked the controller for its minimum height
+  bool last_balancing_ = false;  // last step's motors balanced (its controller output was applied)
   double upright_reset_pitch_rad_;
 };
 

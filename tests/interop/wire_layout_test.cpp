@@ -115,7 +115,7 @@ TEST(WireLayout, when_fast_dds_serialises_expect_the_pinned_plain_cdr_sizes) {
   // Fixed-size types: the size does not depend on the values.
   EXPECT_EQ(fastdds_bytes<msg::TeleopCommandPubSubType>(msg::TeleopCommand{}).size(), 81U);
   EXPECT_EQ(fastdds_bytes<msg::RobotStatePubSubType>(msg::RobotState{}).size(), 216U);
-  EXPECT_EQ(fastdds_bytes<msg::OperatorControlPubSubType>(msg::OperatorControl{}).size(), 41U);
+  EXPECT_EQ(fastdds_bytes<msg::OperatorControlPubSubType>(msg::OperatorControl{}).size(), 48U);  // + enable_count (issue 14)
   EXPECT_EQ(fastdds_bytes<msg::LinkStatsPubSubType>(msg::LinkStats{}).size(), 296U);
   EXPECT_EQ(fastdds_bytes<msg::ForceFeedbackPubSubType>(msg::ForceFeedback{}).size(), 88U);
   EXPECT_EQ(fastdds_bytes<msg::HmiStatePubSubType>(msg::HmiState{}).size(), 190U);
@@ -186,6 +186,7 @@ TEST(WireLayout, when_cyclone_writes_an_operator_control_expect_fast_dds_to_read
   c.estop = true;
   c.estop_reset_count = 3;
   c.session_ended = true;
+  c.enable_count = 7;
   const auto m = fastdds_read<msg::OperatorControlPubSubType, msg::OperatorControl>(
       cyclone_bytes(c, cy::OperatorControl_desc));
   EXPECT_EQ(m.header().session_id(), c.header.session_id);
@@ -195,6 +196,7 @@ TEST(WireLayout, when_cyclone_writes_an_operator_control_expect_fast_dds_to_read
   EXPECT_TRUE(m.estop());
   EXPECT_EQ(m.estop_reset_count(), 3U);
   EXPECT_TRUE(m.session_ended());
+  EXPECT_EQ(m.enable_count(), 7U);
 }
 
 }  // namespace
