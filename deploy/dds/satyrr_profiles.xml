@@ -158,9 +158,17 @@
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>250000000</nanosec></announcement_period></liveliness>
       </qos>
     </data_writer>
+    <!-- Keep-last is per instance, and TeleopCommand has no key: one history shared by every
+         writer. With depth 1 a flood from another writer would replace the real HMI's sample
+         before the listener takes it. The listener takes each sample at arrival (a few µs,
+         the robot's edge drops a foreign writer's sample first), so the history only fills
+         while the listener is held up: depth 64 is 5.8 ms of a 10 kHz flood plus the 1 kHz
+         stream (11 samples/ms) before any sample is dropped, above the listener's stalls at
+         SCHED_FIFO 70 (tests/authority: the flood neither stales nor safe-stops the real
+         stream). Samples are taken oldest first, so the slot still ends with the newest. -->
     <data_reader profile_name="command_reader">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
       </topic>
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
@@ -264,9 +272,12 @@
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_writer>
+    <!-- Depth 8, not 1: keep-last is shared by every writer of the (keyless) topic, so
+         another participant's samples must not replace the controlling HMI's (an e-stop)
+         before the listener has taken it (as command_reader). -->
     <data_reader profile_name="operator_control_reader">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>

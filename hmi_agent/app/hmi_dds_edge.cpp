@@ -116,7 +116,7 @@ void HmiDdsEdge::on_robot_state(const dds::Received<msg::RobotState>& r) {
   const auto& m = r.sample;
   const auto& h = m.header();
   const link::ArrivalVerdict v = link_.rx().on_arrival({h.session_id(), h.seq(), h.sample_stamp_realtime_ns(),
-                                                        h.send_stamp_realtime_ns(), r.rx_realtime_ns, r.rx_mono_ns});
+                                                        h.send_stamp_realtime_ns(), r.rx_realtime_ns, r.rx_mono_ns, r.writer});
   if (!link::should_use(v)) return;
   if (v == link::ArrivalVerdict::kUseNewSession) ++rx_.robot_sessions_seen;
   ++rx_.robot_states;

@@ -65,6 +65,7 @@ void RobotAgent::step(std::int64_t deadline_mono_ns) {
     in.local_reset = local_reset_.exchange(false, std::memory_order_relaxed);
     in.shutdown = shutdown_.load(std::memory_order_relaxed);
   });
+  edge_->set_control(robot_loop_->output().safety.control);
   update_telemetry();
   edge_->publish_state(robot_loop_->output(), telemetry_, loop_->overruns());
 }
@@ -106,6 +107,13 @@ void RobotAgent::update_telemetry() {
   telemetry_.controller_session_id = so.controller_session_id;
   telemetry_.rejected_foreign_commands =
       so.counters.rejected_foreign_commands + robot_loop_->inputs().link.rx.foreign_session;
+  const link::StreamStats& rx = robot_loop_->inputs().link.rx;
+  telemetry_.rejected_foreign_writer =
+      so.counters.rejected_foreign_writer + rx.foreign_writer + edge_->rejected_foreign_writer();
+  telemetry_.rejected_implausible_seq = rx.implausible_seq;
+  telemetry_.rejected_operator_control =
+      edge_->rejected_operator_control() + robot_loop_->estop_mapping().authority().refused_resets();
+  telemetry_.rejected_link_stats = edge_->rejected_link_stats();
   telemetry_.latch = so.latch;
   telemetry_.latch_version = so.latch_version;
   telemetry_slot_.write(telemetry_);

@@ -27,6 +27,7 @@ void RobotCore::step(const RobotStepInput& in, RobotStepOutput& out) noexcept {
     s.command.age_s = static_cast<double>(in.now_mono_ns - c.receive_mono_ns) * 1e-9;
     s.command.session_id = c.session_id;
     s.command.seq = c.seq;
+    s.command.writer = c.writer;
     s.command.setpoint = c.setpoint;
   }
   s.link = in.link;

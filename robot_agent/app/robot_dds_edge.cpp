@@ -46,9 +46,18 @@ OperatorSample to_operator_sample(const msg::OperatorControl& m) noexcept {
   return s;
 }
 
+OperatorSample to_operator_sample(const dds::Received<msg::OperatorControl>& r) noexcept {
+  OperatorSample s = to_operator_sample(r.sample);
+  s.writer = r.writer;
+  s.receive_mono_ns = r.rx_mono_ns;
+  return s;
+}
+
 RobotDdsEdge::RobotDdsEdge(const dds::DdsConfig& dds, const link::LinkMonitorConfig& link, std::uint64_t session_id,
                            std::int64_t start_realtime_ns)
-    : session_id_(session_id), link_(link, link::LinkSide::kRobot, session_id) {
+    : session_id_(session_id),
+      authenticated_hmis_(dds.security.enabled),
+      link_(link, link::LinkSide::kRobot, session_id) {
   dds_ = std::make_unique<dds::Participant>(dds, "satyrr_robot_agent", 0);
   hello_ = std::make_unique<agent::HelloExchange>(*dds_, peers::kRoleRobot, peers::kRoleHmi, session_id,
                                                   start_realtime_ns);
@@ -72,37 +81,74 @@ void RobotDdsEdge::close() {
   link_.refresh_summaries();
 }
 
-// Listener thread: count at arrival, hand the newest sample to the loop.
+// Listener thread: authority, then count at arrival, then hand the newest sample to the loop.
 void RobotDdsEdge::on_command(const dds::Received<msg::TeleopCommand>& r) {
   const CommandSample s = to_command_sample(r);
+  // The controlling session's id from another writer: rejected before the link monitor or
+  // the slot see it, so it can neither displace the real HMI's sample nor advance the
+  // session's highest seq (which would make the real commands "replayed").
+  safety::ControlBinding control{};
+  control_slot_.read(control);
+  if (safety::command_origin(control, s.session_id, s.writer) == safety::CommandOrigin::kForeignWriter) {
+    rejected_foreign_writer_.fetch_add(1, std::memory_order_relaxed);
+    return;
+  }
   const link::ArrivalVerdict v = link_.rx().on_arrival({s.session_id, s.seq, s.sample_stamp_realtime_ns,
                                                         s.send_stamp_realtime_ns, s.receive_stamp_realtime_ns,
-                                                        s.receive_mono_ns});
+                                                        s.receive_mono_ns, s.writer});
   if (v == link::ArrivalVerdict::kUseNewSession) {
     rx_session_.store(s.session_id, std::memory_order_relaxed);
     rx_unique_.store(0, std::memory_order_relaxed);
     rx_first_seq_.store(s.seq, std::memory_order_relaxed);
+    stream_slot_.write({s.session_id, s.writer});
   }
   if (v == link::ArrivalVerdict::kLate) rx_unique_.fetch_add(1, std::memory_order_relaxed);
   // Another session's commands are counted by the monitor (foreign_session) and never
   // reach the loop, so they cannot crowd out the controlling session's stream; once the
   // controlling session has been silent for link.session_silence_s the monitor adopts the
-  // new one, and the supervisor passes control only after its own session timeout.
+  // new one, and the supervisor passes control only after its own session timeout. Another
+  // writer of the followed session (foreign_writer) and a seq jump beyond the stream's rate
+  // (implausible_seq) are counted and dropped the same way.
   if (!link::should_use(v)) return;
   rx_highest_seq_.store(s.seq, std::memory_order_relaxed);
   rx_unique_.fetch_add(1, std::memory_order_relaxed);
   command_slot_.write(s);
 }
 
+// Sorted per writer (safety::OperatorIntake); the slots are written before the loop reads
+// them in the opposite order (read_inputs), so a reset never arrives ahead of its sample.
 void RobotDdsEdge::on_operator(const dds::Received<msg::OperatorControl>& r) {
-  operator_slot_.write(to_operator_sample(r.sample));
+  const OperatorSample s = to_operator_sample(r);
+  safety::ControlBinding control{};
+  control_slot_.read(control);
+  const safety::OperatorVerdict v = intake_.on_arrival(
+      {s.session_id, s.writer, s.estop, s.estop_reset_count, s.session_ended, s.receive_mono_ns}, control);
+  if (v.controller) operator_slot_.write(s);
+  if (v.estop_assertion) assertion_slot_.write(s);
+  if (v.reset_request) reset_slot_.write(s);
+  if (v.rejected) rejected_operator_.fetch_add(1, std::memory_order_relaxed);
 }
 
 // The HMI's offset estimate (robot - hmi) gives our one-way latency when the clocks are not
-// declared synchronised.
+// declared synchronised; only the controlling session's participant may set it (a forged
+// offset would fake the latency the supervisor judges).
 void RobotDdsEdge::on_link_stats(const dds::Received<msg::LinkStats>& r) {
   if (r.sample.side() != msg::LINK_SIDE_HMI) return;
+  safety::ControlBinding control{};
+  safety::ControlBinding stream{};
+  control_slot_.read(control);
+  stream_slot_.read(stream);
+  if (!safety::link_stats_accepted(control, stream, r.sample.header().session_id(), r.writer)) {
+    rejected_link_stats_.fetch_add(1, std::memory_order_relaxed);
+    return;
+  }
   link_.adopt_peer_clock_offset(r.sample.clock_offset_valid(), r.sample.clock_offset_ms());
+}
+
+void RobotDdsEdge::set_control(const safety::ControlBinding& control) noexcept {
+  if (control == control_written_) return;
+  control_written_ = control;
+  control_slot_.write(control);
 }
 
 void RobotDdsEdge::read_inputs(std::int64_t now_mono_ns, RobotLoopInputs& in) noexcept {
@@ -116,7 +162,22 @@ void RobotDdsEdge::read_inputs(std::int64_t now_mono_ns, RobotLoopInputs& in) no
     last_command_ = in.command;
   }
   in.link = link_.snapshot();
-  in.operator_present = operator_slot_.read(in.operator_sample) > 0;
+  // Reset requests first, the controller's sample last (the listener writes them the other
+  // way round). A read that found nothing new (0) keeps the previous values.
+  OperatorSample op{};
+  if (const std::uint64_t n = reset_slot_.read(op); n > 0) {
+    in.reset_requests = n;
+    in.reset_request = op;
+  }
+  if (const std::uint64_t n = assertion_slot_.read(op); n > 0) {
+    in.estop_assertions = n;
+    in.estop_assertion = op;
+  }
+  if (operator_slot_.read(op) > 0) {
+    in.operator_present = true;
+    in.operator_sample = op;
+  }
+  in.authenticated_hmis = authenticated_hmis_;
   in.no_compatible_hmi = hello_->only_incompatible_watched();
 }
 
@@ -154,6 +215,10 @@ void RobotDdsEdge::publish_state(const RobotStepOutput& out, const RobotTelemetr
   state_msg_.hip_torque_nm({out.control.hip_torque_nm[0], out.control.hip_torque_nm[1]});
   state_msg_.device_fault_flags(t.device_faults);
   state_msg_.loop_overruns(static_cast<std::uint32_t>(loop_overruns));
+  state_msg_.rejected_foreign_writer(static_cast<std::uint32_t>(t.rejected_foreign_writer));
+  state_msg_.rejected_implausible_seq(static_cast<std::uint32_t>(t.rejected_implausible_seq));
+  state_msg_.rejected_operator_control(static_cast<std::uint32_t>(t.rejected_operator_control));
+  state_msg_.rejected_link_stats(static_cast<std::uint32_t>(t.rejected_link_stats));
   agent::stamp_header(state_msg_.header(), session_id_, state_seq_);
   state_writer_->write(&state_msg_);
 }

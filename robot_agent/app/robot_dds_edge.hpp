@@ -1,11 +1,17 @@
 #pragma once
 // The robot agent's DDS edge, the one place that sees the IDL types:
 //   listener threads: each TeleopCommand, OperatorControl and LinkStats sample arrives as a
-//     dds::Received (sample, writer, reception stamps). A command is counted at arrival (link
-//     monitor, rx counters) and converted once to a CommandSample (TeleopSetpoint + arrival
-//     metadata) for the loop's LatestSlot; another session's commands never reach the loop.
-//     OperatorControl becomes an OperatorSample; the HMI's LinkStats give the monitor the
-//     clock offset.
+//     dds::Received (sample, writer, reception stamps). Authority first (issue 14, without DDS
+//     Security): the loop hands the edge the supervisor's control binding (set_control); a
+//     command with the controlling session's id from another writer is rejected before
+//     anything else sees it (rejected_foreign_writer), then the link monitor judges the
+//     stream (session, writer, sequence plausibility) and counts; only its verdict "use"
+//     reaches the loop's LatestSlot as a CommandSample. OperatorControl is sorted per writer
+//     by safety::OperatorIntake into the controlling participant's samples, e-stop
+//     assertions (anyone's) and explicit reset requests, each its own slot, so no other
+//     writer can displace the controller's sample or an assertion. The HMI's LinkStats give
+//     the monitor the clock offset only from the controlling session's participant (or,
+//     while nobody controls, the participant of the command stream the monitor follows).
 //   loop thread: read_inputs() hands RobotLoop the newest samples and the link snapshot
 //     (counting the use); publish_state() writes RobotState after each step.
 //   status thread: publish_link_stats(); command_counts(), link(), peers() and
@@ -31,6 +37,8 @@
 #include "satyrr/link/link_monitor.hpp"
 #include "satyrr/robot/loop/command_sample.hpp"
 #include "satyrr/robot/loop/robot_loop.hpp"
+#include "satyrr/robot/safety/control_binding.hpp"
+#include "satyrr/robot/safety/operator_intake.hpp"
 
 namespace satyrr::robot {
 
@@ -38,6 +46,7 @@ namespace satyrr::robot {
 TeleopSetpoint to_setpoint(const satyrr::wire::TeleopCommand& m) noexcept;
 CommandSample to_command_sample(const dds::Received<satyrr::wire::TeleopCommand>& r) noexcept;
 OperatorSample to_operator_sample(const satyrr::wire::OperatorControl& m) noexcept;
+OperatorSample to_operator_sample(const dds::Received<satyrr::wire::OperatorControl>& r) noexcept;
 
 // TeleopCommand counters of the session in use (RobotState and the exit summary).
 struct CommandCounts {
@@ -62,6 +71,13 @@ class RobotDdsEdge {
   void read_inputs(std::int64_t now_mono_ns, RobotLoopInputs& in) noexcept;
   // Loop thread, after each step: RobotState (best effort, keep-last 1: does not block).
   void publish_state(const RobotStepOutput& out, const RobotTelemetry& t, std::uint64_t loop_overruns);
+  // Loop thread, after each step: the supervisor's control binding for the listeners.
+  void set_control(const safety::ControlBinding& control) noexcept;
+
+  // Any thread: rejections at the edge (totals).
+  std::uint64_t rejected_foreign_writer() const { return rejected_foreign_writer_.load(std::memory_order_relaxed); }
+  std::uint64_t rejected_operator_control() const { return rejected_operator_.load(std::memory_order_relaxed); }
+  std::uint64_t rejected_link_stats() const { return rejected_link_stats_.load(std::memory_order_relaxed); }
 
   // Status thread.
   void publish_link_stats();
@@ -84,6 +100,7 @@ class RobotDdsEdge {
   void on_link_stats(const dds::Received<satyrr::wire::LinkStats>& r);
 
   const std::uint64_t session_id_;
+  const bool authenticated_hmis_;  // DDS Security on: every HMI writer is an HMI identity
   link::LinkMonitor link_;
   std::unique_ptr<dds::Participant> dds_;
   std::unique_ptr<agent::HelloExchange> hello_;  // its listener outlives the participant
@@ -97,7 +114,16 @@ class RobotDdsEdge {
 
   // Listener threads -> loop.
   LatestSlot<CommandSample> command_slot_;
-  LatestSlot<OperatorSample> operator_slot_;
+  LatestSlot<OperatorSample> operator_slot_;    // the controlling participant's
+  LatestSlot<OperatorSample> assertion_slot_;   // e-stop assertions, anyone's
+  LatestSlot<OperatorSample> reset_slot_;       // explicit reset requests
+  LatestSlot<safety::ControlBinding> stream_slot_;  // the command stream the monitor follows
+  safety::OperatorIntake intake_;               // OperatorControl listener thread only
+  std::atomic<std::uint64_t> rejected_foreign_writer_{0};
+  std::atomic<std::uint64_t> rejected_operator_{0};
+  std::atomic<std::uint64_t> rejected_link_stats_{0};
+  // Loop -> listeners.
+  LatestSlot<safety::ControlBinding> control_slot_;
   std::atomic<std::uint64_t> rx_session_{0};
   std::atomic<std::uint32_t> rx_unique_{0};
   std::atomic<std::uint32_t> rx_first_seq_{0};
@@ -106,6 +132,7 @@ class RobotDdsEdge {
   // Loop thread.
   bool command_present_ = false;
   CommandSample last_command_{};
+  safety::ControlBinding control_written_{};
   std::atomic<std::uint64_t> commands_used_{0};
   satyrr::wire::RobotState state_msg_;
   std::uint32_t state_seq_ = 0;

@@ -34,6 +34,10 @@ std::string RobotAgent::status_line(const RobotTelemetry& t) const {
   if (static_cast<safety::SafetyReason>(t.command_status) == safety::SafetyReason::kNoCompatibleHmi) {
     os << "  ARMING REFUSED (" << reason_name(t.command_status) << ")";
   }
+  if (t.rejected_foreign_writer + t.rejected_implausible_seq + t.rejected_operator_control + t.rejected_link_stats != 0) {
+    os << "  REJECTED writer " << t.rejected_foreign_writer << " seq-jump " << t.rejected_implausible_seq
+       << " operator " << t.rejected_operator_control << " link-stats " << t.rejected_link_stats;
+  }
   os << "  | " << link::format_status(edge_->link().snapshot());
   const std::string wire = agent::format_wire_status(edge_->peers(), edge_->deserialise_failures(), true);
   if (!wire.empty()) os << "  | " << wire;
@@ -69,6 +73,10 @@ void RobotAgent::print_summary(const RobotTelemetry& t, const RobotTelemetry& en
   out << YAML::Key << "motors_damped" << YAML::Value << t.motors_damped;
   out << YAML::Key << "controller_session_id" << YAML::Value << t.controller_session_id;
   out << YAML::Key << "rejected_foreign_commands" << YAML::Value << t.rejected_foreign_commands;
+  out << YAML::Key << "rejected_foreign_writer" << YAML::Value << t.rejected_foreign_writer;
+  out << YAML::Key << "rejected_implausible_seq" << YAML::Value << t.rejected_implausible_seq;
+  out << YAML::Key << "rejected_operator_control" << YAML::Value << t.rejected_operator_control;
+  out << YAML::Key << "rejected_link_stats" << YAML::Value << t.rejected_link_stats;
   out << YAML::Key << "device_fault_flags" << YAML::Value << t.device_faults;
   out << YAML::Key << "device_faults" << YAML::Value << msg_names::device_fault_names(t.device_faults);
   out << YAML::Key << "estop_latched_hmi" << YAML::Value << t.latch.hmi;

@@ -3,6 +3,8 @@
 # e-stop latch store (file I/O, used at setup and from the status thread only).
 add_library(satyrr_robot_safety STATIC
   src/command_check.cpp
+  src/operator_authority.cpp
+  src/operator_intake.cpp
   src/estop_latch_store.cpp
   src/safety_config.cpp
   src/safety_state.cpp

@@ -114,9 +114,9 @@ TEST(WireLayout, when_idlc_compiles_idl_expect_every_topic_type_plain_cdr) {
 TEST(WireLayout, when_fast_dds_serialises_expect_the_pinned_plain_cdr_sizes) {
   // Fixed-size types: the size does not depend on the values.
   EXPECT_EQ(fastdds_bytes<msg::TeleopCommandPubSubType>(msg::TeleopCommand{}).size(), 81U);
-  EXPECT_EQ(fastdds_bytes<msg::RobotStatePubSubType>(msg::RobotState{}).size(), 216U);
+  EXPECT_EQ(fastdds_bytes<msg::RobotStatePubSubType>(msg::RobotState{}).size(), 232U);
   EXPECT_EQ(fastdds_bytes<msg::OperatorControlPubSubType>(msg::OperatorControl{}).size(), 41U);
-  EXPECT_EQ(fastdds_bytes<msg::LinkStatsPubSubType>(msg::LinkStats{}).size(), 296U);
+  EXPECT_EQ(fastdds_bytes<msg::LinkStatsPubSubType>(msg::LinkStats{}).size(), 312U);
   EXPECT_EQ(fastdds_bytes<msg::ForceFeedbackPubSubType>(msg::ForceFeedback{}).size(), 88U);
   EXPECT_EQ(fastdds_bytes<msg::HmiStatePubSubType>(msg::HmiState{}).size(), 190U);
 }
@@ -174,6 +174,10 @@ TEST(WireLayout, when_cyclone_reads_a_fast_dds_robot_state_expect_every_field_an
   EXPECT_EQ(c.hip_torque_nm[1], m.hip_torque_nm()[1]);
   EXPECT_EQ(c.device_fault_flags, m.device_fault_flags());
   EXPECT_EQ(c.loop_overruns, m.loop_overruns());
+  EXPECT_EQ(c.rejected_foreign_writer, m.rejected_foreign_writer());
+  EXPECT_EQ(c.rejected_implausible_seq, m.rejected_implausible_seq());
+  EXPECT_EQ(c.rejected_operator_control, m.rejected_operator_control());
+  EXPECT_EQ(c.rejected_link_stats, m.rejected_link_stats());
   EXPECT_EQ(cyclone_bytes(c, cy::RobotState_desc), cdr);
 }
 

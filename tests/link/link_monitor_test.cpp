@@ -211,3 +211,27 @@ TEST(LinkMonitor, rtt_window_is_valid_only_with_latency_min_samples_echoes) {
   hmi.refresh_echo_summaries();
   EXPECT_TRUE(hmi.snapshot().rtt.valid);
 }
+
+TEST(LinkMonitorConfig, seq_plausibility_keys_parsed_with_defaults_and_out_of_range_values_named) {
+  using satyrr::config::ConfigError;
+  using satyrr::config::ConfigSection;
+  auto parse = [](const std::string& y) {
+    return parse_link_monitor_config(ConfigSection::load_string(y, "t.yaml").section("link"));
+  };
+  EXPECT_DOUBLE_EQ(parse("other: 1\n").seq_rate_hz, 1100.0);
+  EXPECT_EQ(parse("other: 1\n").seq_margin, 200U);
+  const LinkMonitorConfig c = parse("link:\n  seq_rate_hz: 900\n  seq_margin: 50\n");
+  EXPECT_DOUBLE_EQ(c.seq_rate_hz, 900.0);
+  EXPECT_EQ(c.seq_margin, 50U);
+  try {
+    parse("link:\n  seq_rate_hz: 0\n");
+    FAIL() << "a rate of 0 would refuse every advance";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("t.yaml"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("seq_rate_hz"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(parse("link:\n  seq_margin: 0\n"), ConfigError);
+  LinkMonitorConfig bad;
+  bad.seq_rate_hz = -1.0;
+  EXPECT_THROW(bad.validate(), std::invalid_argument);
+}

@@ -202,3 +202,86 @@ TEST(StreamMonitor, one_way_window_is_valid_only_with_latency_min_samples) {
   EXPECT_NEAR(a.one_way.p99_ms, 1.0, 0.04) << "one late sample is not the p99 of 500";
   EXPECT_NEAR(a.one_way.max_ms, 90.0, 1e-9);
 }
+
+namespace {
+satyrr::WriterId writer(std::uint8_t participant, std::uint8_t entity) {
+  satyrr::WriterId w;
+  w.guid[0] = participant;
+  w.guid[15] = entity;
+  return w;
+}
+Arrival from(const satyrr::WriterId& w, Arrival a) {
+  a.writer = w;
+  return a;
+}
+}  // namespace
+
+TEST(StreamMonitorAuthority, when_another_writer_sends_the_followed_session_expect_counted_and_stream_unaffected) {
+  StreamMonitor m(sync_config());
+  const auto hmi = writer(1, 3);
+  const auto intruder = writer(2, 3);
+  EXPECT_EQ(m.on_arrival(from(hmi, sample(7, 1))), ArrivalVerdict::kUseNewSession);
+  EXPECT_EQ(m.on_arrival(from(hmi, sample(7, 2))), ArrivalVerdict::kUse);
+  // The intruder copies the session id with a higher seq: not used, and the real stream's
+  // next samples are still new (not "replayed" behind the intruder's seq).
+  EXPECT_EQ(m.on_arrival(from(intruder, sample(7, 50))), ArrivalVerdict::kForeignWriter);
+  EXPECT_EQ(m.on_arrival(from(intruder, sample(7, 3))), ArrivalVerdict::kForeignWriter);
+  EXPECT_EQ(m.on_arrival(from(hmi, sample(7, 3))), ArrivalVerdict::kUse);
+  EXPECT_EQ(m.on_arrival(from(hmi, sample(7, 4))), ArrivalVerdict::kUse);
+  const StreamStats s = m.snapshot();
+  EXPECT_EQ(s.foreign_writer, 2U);
+  EXPECT_EQ(s.received, 4U);
+  EXPECT_EQ(s.replayed, 0U);
+  EXPECT_EQ(s.duplicates, 0U);
+  EXPECT_EQ(s.lost, 0U);
+  EXPECT_TRUE(m.current_writer() == hmi);
+}
+
+TEST(StreamMonitorAuthority, when_the_followed_session_goes_silent_expect_another_writer_of_it_never_adopted) {
+  StreamMonitor m(sync_config());
+  EXPECT_EQ(m.on_arrival(from(writer(1, 3), sample(7, 1))), ArrivalVerdict::kUseNewSession);
+  Arrival late = from(writer(2, 3), sample(7, 2000));  // 2 s later: the session was silent
+  EXPECT_EQ(m.on_arrival(late), ArrivalVerdict::kForeignWriter);
+  EXPECT_EQ(m.current_session(), 7U);
+  EXPECT_EQ(m.on_arrival(from(writer(1, 3), sample(7, 2001))), ArrivalVerdict::kUse);
+}
+
+TEST(StreamMonitorAuthority, when_seq_jumps_100000_within_1_ms_expect_implausible_and_the_stream_unaffected) {
+  StreamMonitor m(sync_config());  // seq_rate_hz 1100, seq_margin 200
+  EXPECT_EQ(m.on_arrival(sample(7, 1)), ArrivalVerdict::kUseNewSession);
+  Arrival jump = sample(7, 2);
+  jump.seq = 100'002;  // arrives 1 ms after seq 1
+  EXPECT_EQ(m.on_arrival(jump), ArrivalVerdict::kImplausibleSeq);
+  EXPECT_EQ(m.on_arrival(sample(7, 2)), ArrivalVerdict::kUse);
+  EXPECT_EQ(m.on_arrival(sample(7, 3)), ArrivalVerdict::kUse);
+  const StreamStats s = m.snapshot();
+  EXPECT_EQ(s.implausible_seq, 1U);
+  EXPECT_EQ(s.lost, 0U) << "the jump opened no gap";
+  EXPECT_EQ(s.replayed, 0U);
+}
+
+TEST(StreamMonitorAuthority, when_the_jump_fits_the_rate_plus_margin_expect_used_and_one_more_rejected) {
+  LinkMonitorConfig c = sync_config();
+  c.seq_rate_hz = 1000.0;
+  c.seq_margin = 100;
+  StreamMonitor m(c);
+  Arrival a = sample(7, 1);
+  EXPECT_EQ(m.on_arrival(a), ArrivalVerdict::kUseNewSession);
+  // 10 ms later: 100 + 1000 * 0.010 = 110 seqs allowed.
+  Arrival ok = a;
+  ok.receive_mono_ns += 10 * kMs;
+  ok.seq = 1 + 110;
+  Arrival too_far = ok;
+  too_far.seq = 1 + 111;
+  EXPECT_EQ(m.on_arrival(too_far), ArrivalVerdict::kImplausibleSeq);
+  EXPECT_EQ(m.on_arrival(ok), ArrivalVerdict::kUse);
+}
+
+TEST(StreamMonitorAuthority, when_the_real_stream_returns_after_a_5_s_blackout_expect_its_next_sample_used) {
+  StreamMonitor m(sync_config());
+  for (std::uint32_t seq = 1; seq <= 100; ++seq) m.on_arrival(sample(7, seq));
+  // 5 s of blackout (the HMI kept counting): seq 5100 arrives 5 s after seq 100.
+  EXPECT_EQ(m.on_arrival(sample(7, 5100)), ArrivalVerdict::kUse);
+  EXPECT_EQ(m.snapshot().implausible_seq, 0U);
+  EXPECT_EQ(m.snapshot().lost, 4999U);
+}

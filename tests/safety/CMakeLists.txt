@@ -1,6 +1,7 @@
 satyrr_add_gtest(robot_safety_unit_tests
   SOURCES
     safety_supervisor_test.cpp
+    safety_authority_test.cpp
     safety_link_test.cpp
     safety_estop_test.cpp
     safety_session_test.cpp

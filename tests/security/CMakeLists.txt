@@ -11,6 +11,7 @@ satyrr_add_gtest(secure_agents_test SOURCES secure_agents_test.cpp
                  LIBS satyrr::test_support satyrr::test_dds yaml-cpp LABELS security TIMEOUT 400)
 target_compile_definitions(secure_agents_test PRIVATE
   SATYRR_TEST_DOMAIN_ID=150
+  SATYRR_SECURE_AUTHORITY_DOMAIN_ID=164
   SATYRR_PKI="${PROJECT_SOURCE_DIR}/deploy/security/satyrr-pki"
   SATYRR_ROBOT_AGENT="$<TARGET_FILE:robot_agent>"
   SATYRR_HMI_AGENT="$<TARGET_FILE:hmi_agent>"

@@ -7,7 +7,12 @@
 //    arming and driving commands never reach the robot (while the same attack arms and
 //    drives a robot without DDS Security);
 //  - a participant with a certificate of another CA is refused authentication: its commands
-//    never reach the robot either.
+//    never reach the robot either;
+//  - what a full-protocol attacker could do without DDS Security (robot_agent/safety
+//    SAFETY.md, "Control authority"): start a new session once the HMI went silent, reset an
+//    e-stop latch whose session is gone. An authenticated participant without an HMI identity
+//    (the monitor) can do neither: its TeleopCommand and OperatorControl writers are refused.
+//    An HMI identity's explicit reset does clear the orphaned latch (positive control).
 #include <gtest/gtest.h>
 #include <satyrr_msgs/wire.hpp>
 #include <yaml-cpp/yaml.h>
@@ -21,6 +26,11 @@
 #include <string>
 #include <thread>
 #include <vector>
+
+#include <satyrr_msgs/OperatorControl.h>
+
+#include <csignal>
+#include <fstream>
 
 #include "satyrr/testing/dds_observer.hpp"
 #include "satyrr/testing/process.hpp"
@@ -218,6 +228,86 @@ TEST_F(SecureAgents, when_a_participant_has_a_certificate_of_another_ca_expect_i
   EXPECT_GE(rs["security"]["unauthenticated_participants"].as<std::uint64_t>() + attacker.unauthenticated_participants(),
             1U)
       << "neither side counted a failed authentication";
+}
+
+TEST_F(SecureAgents, when_the_hmi_is_gone_expect_an_attacker_without_an_hmi_identity_neither_drives_nor_resets) {
+  const int domain = SATYRR_SECURE_AUTHORITY_DOMAIN_ID;
+  const std::string tag = "authority";
+  auto make_monitor = [&] { return std::make_unique<DdsObserver>(domain, SATYRR_PROFILES_FILE, bundle(dir_ + "/monitor"), 6); };
+  auto monitor_ptr = make_monitor();
+  auto r = robot(domain, tag, 120, secure("robot"));
+  const auto fifo = [&](const std::string& name) { return dir_ + "/" + tag + "_" + name + ".fifo"; };
+  const auto say = [&](const std::string& name, const char* word) { std::ofstream(fifo(name)) << word << "\n"; };
+  const auto start_hmi = [&](const std::string& name) {
+    auto extra = secure("hmi");
+    extra.insert(extra.end(), {"--set", "input=scripted", "--set", "script.points=[{t_s: 0, forward_velocity_mps: 0.0}]",
+                               "--set", "operator.fifo=" + fifo(name)});
+    return hmi(domain, tag + "_" + name, 120, extra);
+  };
+  const auto teleop_by = [&](std::uint64_t not_session) {
+    return [not_session](const RobotStateRecord& s) {
+      return s.state == msg::SAFETY_STATE_TELEOPERATED && s.controller_session_id != 0 &&
+             s.controller_session_id != not_session;
+    };
+  };
+  // 1. The HMI drives, then dies: the attacker's new session must not take control.
+  auto h1 = start_hmi("hmi1");
+  RobotStateRecord first = monitor_ptr->wait_robot(teleop_by(0), 30.0);
+  if (first.t_s < 0.0 && monitor_ptr->robot_states().empty()) {
+    // As in the first test: the monitor's handshake with the robot may never complete
+    // (Fast DDS 2.9.1); a fresh monitor once.
+    std::fprintf(stderr, "secure_agents_test: the monitor read nothing; a fresh monitor\n");
+    monitor_ptr = make_monitor();
+    first = monitor_ptr->wait_robot(teleop_by(0), 15.0);
+  }
+  DdsObserver& monitor = *monitor_ptr;
+  ASSERT_GE(first.t_s, 0.0) << "the secure HMI never armed (or the monitor read nothing)";
+  h1->signal(SIGKILL);
+  h1->wait(5);
+  const double t_kill = monitor.now_s();
+  attack(monitor, 6.0);
+  EXPECT_TRUE(monitor.command_writer_refused());
+  for (const auto& s : monitor.robot_states()) {
+    if (s.t_s > t_kill) EXPECT_FALSE(teleop_by(first.controller_session_id)(s)) << "another session took control";
+  }
+  // 2. A new HMI latches an e-stop and dies: the attacker's resets are refused by permissions.
+  auto h2 = start_hmi("hmi2");
+  const auto second = monitor.wait_robot(teleop_by(first.controller_session_id), 40.0);
+  ASSERT_GE(second.t_s, 0.0) << "the second HMI never armed";
+  say("hmi2", "estop");
+  ASSERT_GE(monitor.wait_robot([&](const RobotStateRecord& s) { return s.t_s > second.t_s && s.state == msg::SAFETY_STATE_ESTOPPED; }, 5.0).t_s, 0.0);
+  h2->signal(SIGKILL);
+  h2->wait(5);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // the latching session is gone
+  const double t_forge = monitor.now_s();
+  msg::OperatorControl oc;
+  oc.header().session_id(0xA77AC4);
+  for (std::uint32_t i = 1; i <= 10; ++i) {
+    oc.header().seq(i);
+    oc.estop_reset_count(i);
+    monitor.publish_operator_control(oc);
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  EXPECT_TRUE(monitor.operator_control_writer_refused()) << "the monitor identity was allowed an OperatorControl writer";
+  for (const auto& s : monitor.robot_states()) {
+    if (s.t_s > t_forge) EXPECT_EQ(s.state, msg::SAFETY_STATE_ESTOPPED) << "the orphaned latch was cleared at t " << s.t_s;
+  }
+  // 3. Positive control: an HMI identity's explicit reset clears the orphaned latch (its first
+  //    sample does not).
+  auto h3 = start_hmi("hmi3");
+  std::this_thread::sleep_for(std::chrono::milliseconds(8000));  // authenticated and heard
+  const auto before_reset = monitor.robot_states().back();
+  EXPECT_EQ(before_reset.state, msg::SAFETY_STATE_ESTOPPED) << "a new HMI's first samples cleared the latch";
+  const double t_reset = monitor.now_s();
+  say("hmi3", "reset");
+  EXPECT_GE(monitor.wait_robot([&](const RobotStateRecord& s) { return s.t_s > t_reset && s.state != msg::SAFETY_STATE_ESTOPPED; }, 5.0).t_s, 0.0)
+      << "an authenticated HMI's explicit reset did not clear the orphaned latch";
+  h3->signal(SIGTERM);
+  h3->wait(10);
+  r->signal(SIGTERM);
+  const auto rc = r->wait(15);
+  ASSERT_TRUE(rc.has_value());
+  EXPECT_TRUE(*rc == 0 || *rc == 3) << "robot_agent exit " << *rc;  // a damped WIP may fall (SAFETY.md)
 }
 
 }  // namespace

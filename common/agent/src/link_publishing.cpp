@@ -49,6 +49,8 @@ void fill_link_stats(const link::LinkSnapshot& s, satyrr::wire::LinkStats& out) 
   rx.duplicates(s.rx.duplicates);
   rx.foreign_session(s.rx.foreign_session);
   rx.replayed(s.rx.replayed);
+  rx.foreign_writer(s.rx.foreign_writer);
+  rx.implausible_seq(s.rx.implausible_seq);
   rx.max_loss_run(s.rx.max_loss_run);
   rx.loss_percent_window(s.rx.loss_percent_window);
   rx.loss_percent_total(s.rx.loss_percent_total);
@@ -73,6 +75,8 @@ void emit_link_report(YAML::Emitter& out, const link::LinkReport& r) {
   out << YAML::Key << "duplicates" << YAML::Value << w.rx.duplicates;
   out << YAML::Key << "foreign_session" << YAML::Value << w.rx.foreign_session;
   out << YAML::Key << "replayed" << YAML::Value << w.rx.replayed;
+  out << YAML::Key << "foreign_writer" << YAML::Value << w.rx.foreign_writer;
+  out << YAML::Key << "implausible_seq" << YAML::Value << w.rx.implausible_seq;
   out << YAML::Key << "max_loss_run" << YAML::Value << w.rx.max_loss_run;
   out << YAML::Key << "loss_percent_total" << YAML::Value << w.rx.loss_percent_total;
   out << YAML::Key << "loss_percent_window" << YAML::Value << w.rx.loss_percent_window;

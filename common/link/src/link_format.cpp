@@ -52,6 +52,9 @@ std::string format_status(const LinkSnapshot& s) {
       " dup %" PRIu64 " sup %" PRIu64 " foreign %" PRIu64 " replay %" PRIu64,
       to_string(s.side), r.received, r.lost, r.loss_percent_window, r.loss_percent_total,
       r.max_loss_run, r.reordered, r.duplicates, r.superseded, r.foreign_session, r.replayed);
+  if (r.foreign_writer != 0 || r.implausible_seq != 0) {
+    line += printf_string(" fwriter %" PRIu64 " jump %" PRIu64, r.foreign_writer, r.implausible_seq);
+  }
   line += " | " + short_latency((std::string("1way(") + method_tag(s.one_way_method) + ")").c_str(), r.one_way);
   line += " | " + short_latency("age", r.age_at_use);
   line += " | " + short_latency("rtt", s.rtt);
@@ -70,8 +73,9 @@ std::string format_summary(const LinkReport& rep) {
                        "  max loss run %u\n",
                        r.received, r.lost, r.loss_percent_total, r.loss_percent_window, r.max_loss_run);
   out += printf_string("  reordered %" PRIu64 "  duplicates %" PRIu64 "  foreign session %" PRIu64
-                       "  replayed %" PRIu64 "\n",
-                       r.reordered, r.duplicates, r.foreign_session, r.replayed);
+                       "  replayed %" PRIu64 "  foreign writer %" PRIu64 "  implausible seq %" PRIu64 "\n",
+                       r.reordered, r.duplicates, r.foreign_session, r.replayed, r.foreign_writer,
+                       r.implausible_seq);
   out += printf_string("  loop uses %" PRIu64 "  superseded %" PRIu64 "  repeated uses %" PRIu64 "\n",
                        rep.uses, r.superseded, rep.repeated_uses);
   out += printf_string("  one-way method: %s", to_string(s.one_way_method));

@@ -20,6 +20,8 @@ void LinkMonitorConfig::validate() const {
             "must not exceed window_s (" + std::to_string(window_s) + " s)");
   f.range("offset_filter_samples", std::int64_t{offset_filter_samples}, 1, kMaxOffsetFilterSamples);
   f.range("latency_min_samples", std::int64_t{latency_min_samples}, 1, kMaxLatencyMinSamples);
+  f.range("seq_rate_hz", seq_rate_hz, Range{0.0, kMaxSeqRateHz, false, true});
+  f.range("seq_margin", std::int64_t{seq_margin}, 1, kMaxSeqMargin);
 }
 
 }  // namespace satyrr::link

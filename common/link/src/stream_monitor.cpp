@@ -30,9 +30,10 @@ StreamMonitor::StreamMonitor(const LinkMonitorConfig& config)
   arrival_.one_way_method = method_;
 }
 
-void StreamMonitor::adopt(std::uint64_t session_id) noexcept {
+void StreamMonitor::adopt(std::uint64_t session_id, const WriterId& writer) noexcept {
   if (session_ != 0) ++session_changes_;
   session_ = session_id;
+  writer_ = writer;
   tracker_.restart();
   current_session_.store(session_id, std::memory_order_relaxed);
 }
@@ -48,17 +49,31 @@ void StreamMonitor::record_latency(const Arrival& a) noexcept {
   one_way_.record(a.receive_mono_ns, one_way_ns);
 }
 
+// A new seq may advance over the highest by the margin plus what the stream's rate can
+// send in the time since the highest arrived (older and equal seqs: the tracker's business).
+bool StreamMonitor::plausible(const Arrival& a) const noexcept {
+  if (!tracker_.started()) return true;
+  const auto d = static_cast<std::int32_t>(a.seq - tracker_.highest());
+  if (d <= 0) return true;
+  const double since_s = static_cast<double>(std::max<std::int64_t>(a.receive_mono_ns - highest_mono_ns_, 0)) * 1e-9;
+  return static_cast<double>(d) <= static_cast<double>(config_.seq_margin) + config_.seq_rate_hz * since_s;
+}
+
 ArrivalVerdict StreamMonitor::on_arrival(const Arrival& a) noexcept {
   ArrivalVerdict verdict = ArrivalVerdict::kUse;
   if (a.session_id == 0) {
     verdict = ArrivalVerdict::kForeignSession;
-  } else if (a.session_id != session_) {
+  } else if (a.session_id == session_) {
+    if (!writer_.valid()) writer_ = a.writer;
+    if (a.writer.valid() && a.writer != writer_) verdict = ArrivalVerdict::kForeignWriter;
+    else if (!plausible(a)) verdict = ArrivalVerdict::kImplausibleSeq;
+  } else {
     const bool silent = session_ == 0 ||
                         (config_.session_silence_s > 0.0 &&
                          a.receive_mono_ns - session_last_mono_ns_ >= config_.session_silence_ns());
     const bool requested = requested_session_.load(std::memory_order_relaxed) == a.session_id;
     if (silent || requested) {
-      adopt(a.session_id);
+      adopt(a.session_id, a.writer);
       verdict = ArrivalVerdict::kUseNewSession;
     } else {
       verdict = ArrivalVerdict::kForeignSession;
@@ -67,12 +82,17 @@ ArrivalVerdict StreamMonitor::on_arrival(const Arrival& a) noexcept {
 
   if (verdict == ArrivalVerdict::kForeignSession) {
     ++foreign_;
+  } else if (verdict == ArrivalVerdict::kForeignWriter) {
+    ++foreign_writer_;
+  } else if (verdict == ArrivalVerdict::kImplausibleSeq) {
+    ++implausible_;
   } else {
     session_last_mono_ns_ = a.receive_mono_ns;
     const std::uint64_t lost_before = tracker_.lost();
     const SeqEvent ev = tracker_.on_seq(a.seq);
     switch (ev) {
       case SeqEvent::kNew:
+        highest_mono_ns_ = a.receive_mono_ns;
         break;
       case SeqEvent::kLate:
         verdict = ArrivalVerdict::kLate;
@@ -118,6 +138,8 @@ void StreamMonitor::publish_arrival(std::int64_t mono_ns) noexcept {
   s.duplicates = tracker_.duplicates();
   s.replayed = tracker_.replayed();
   s.foreign_session = foreign_;
+  s.foreign_writer = foreign_writer_;
+  s.implausible_seq = implausible_;
   s.session_changes = session_changes_;
   s.one_way_method = method_;
   loss_window_.advance(mono_ns);
@@ -185,6 +207,8 @@ StreamStats stream_stats_from(const ArrivalStats& a, const UseStats& u) noexcept
   s.duplicates = a.duplicates;
   s.foreign_session = a.foreign_session;
   s.replayed = a.replayed;
+  s.foreign_writer = a.foreign_writer;
+  s.implausible_seq = a.implausible_seq;
   s.max_loss_run = a.max_loss_run;
   s.loss_percent_window = a.loss_percent_window;
   s.loss_percent_total = a.loss_percent_total;

@@ -22,16 +22,26 @@ safety::LinkInput link_input(const link::LinkSnapshot& s) noexcept {
   return l;
 }
 
-const safety::EstopInput& EstopMapping::update(const RobotLoopInputs& in) noexcept {
-  if (in.operator_present) {
-    const OperatorSample& op = in.operator_sample;
-    estop_.hmi_estop = op.estop;
-    estop_.hmi_reset = op.estop_reset_count != last_reset_count_;
-    last_reset_count_ = op.estop_reset_count;
-    estop_.ended_session_id = op.session_ended ? op.session_id : 0;
-  } else {
-    estop_.hmi_reset = false;
-  }
+namespace {
+safety::OperatorNote note_of(const OperatorSample& s) noexcept {
+  return {s.session_id, s.writer, s.estop, s.session_ended, s.receive_mono_ns};
+}
+}  // namespace
+
+const safety::EstopInput& EstopMapping::update(const RobotLoopInputs& in, const safety::EstopLatch& latch,
+                                               std::int64_t now_mono_ns) noexcept {
+  safety::OperatorAuthorityInput a;
+  a.now_mono_ns = now_mono_ns;
+  a.controller_present = in.operator_present;
+  a.controller = note_of(in.operator_sample);
+  a.assertions = in.estop_assertions;
+  a.assertion = note_of(in.estop_assertion);
+  a.resets = in.reset_requests;
+  a.reset = note_of(in.reset_request);
+  a.authenticated_hmis = in.authenticated_hmis;
+  a.local_reset = in.local_reset;
+  a.latch = latch;
+  authority_.update(a, estop_);
   estop_.local_estop = in.local_estop;
   estop_.local_reset = in.local_reset;
   estop_.shutdown = estop_.shutdown || in.shutdown;

@@ -43,6 +43,7 @@ struct SafetySupervisor::CommandView {
   bool fresh = false;    // age within command_stale_s
   bool own = false;      // nobody holds control, or this session does
   bool foreign = false;  // another session holds control
+  bool foreign_writer = false;  // the controlling session's id from another writer
   SafetyReason value_status = SafetyReason::kNone;
   std::int64_t rx_ns = 0;
 };
@@ -83,6 +84,18 @@ void SafetySupervisor::update_latch(const SafetyInput& in) noexcept {
   if (!(latch_ == before)) ++latch_version_;
 }
 
+CommandOrigin SafetySupervisor::origin_of(const CommandInput& c) const noexcept {
+  return command_origin({controller_session_, controller_writer_}, c.session_id, c.writer);
+}
+
+// The controlling session's id from another writer: counted once per distinct seq.
+void SafetySupervisor::count_foreign_writer(const CommandView& v, const CommandInput& c) noexcept {
+  if (!v.foreign_writer || (counted_foreign_writer_ && last_foreign_writer_seq_ == c.seq)) return;
+  ++counters_.rejected_foreign_writer;
+  counted_foreign_writer_ = true;
+  last_foreign_writer_seq_ = c.seq;
+}
+
 void SafetySupervisor::update_control(const SafetyInput& in, CommandView& v) noexcept {
   const CommandInput& c = in.command;
   const std::int64_t now = in.now_mono_ns;
@@ -99,7 +112,7 @@ void SafetySupervisor::update_control(const SafetyInput& in, CommandView& v) noe
       controller_session_ = 0;
       session_ended_event_ = true;
     } else {
-      if (v.present && c.session_id == controller_session_ && v.rx_ns > controller_last_rx_ns_)
+      if (v.present && origin_of(c) == CommandOrigin::kController && v.rx_ns > controller_last_rx_ns_)
         controller_last_rx_ns_ = v.rx_ns;
       if (elapsed_s(now, controller_last_rx_ns_) > cfg_.session_timeout_s) {
         controller_session_ = 0;
@@ -107,9 +120,12 @@ void SafetySupervisor::update_control(const SafetyInput& in, CommandView& v) noe
       }
     }
   }
-  v.own = v.present && (controller_session_ == 0 || c.session_id == controller_session_);
+  const CommandOrigin origin = origin_of(c);
+  v.own = v.present && (origin == CommandOrigin::kFree || origin == CommandOrigin::kController);
+  v.foreign_writer = v.present && origin == CommandOrigin::kForeignWriter;
   v.foreign = v.present && !v.own;
-  if (v.foreign && !(counted_foreign_ && last_foreign_session_ == c.session_id && last_foreign_seq_ == c.seq)) {
+  count_foreign_writer(v, c);
+  if (v.foreign && !v.foreign_writer && !(counted_foreign_ && last_foreign_session_ == c.session_id && last_foreign_seq_ == c.seq)) {
     ++counters_.rejected_foreign_commands;
     counted_foreign_ = true;
     last_foreign_session_ = c.session_id;
@@ -271,6 +287,7 @@ void SafetySupervisor::step(const SafetyInput& in, SafetyOutput& out) noexcept {
       case SafetyState::kSafeStop:
         if (arm) {
           controller_session_ = in.command.session_id;
+          controller_writer_ = in.command.writer;  // bound to the writer that armed it
           controller_last_rx_ns_ = v.rx_ns;
           if (link_bad(in.link, why)) enter(SafetyState::kDegraded, why, now);
           else enter(SafetyState::kTeleoperated, SafetyReason::kArmed, now);
@@ -336,6 +353,7 @@ void SafetySupervisor::fill_output(const SafetyInput& in, const CommandView& v, 
   out.standstill = std::fabs(in.controller.measured_forward_speed_mps) < cfg_.standstill_speed_mps;
   out.lower_body = state_ == SafetyState::kEstopped && active_ && lowering_;
   out.controller_session_id = controller_session_;
+  out.control = {controller_session_, controller_session_ != 0 ? controller_writer_ : WriterId{}};
   out.latch = latch_;
   out.latch_changed = latch_version_ != saved_step_version_;
   out.latch_version = latch_version_;

@@ -2,6 +2,8 @@
 
 #include <satyrr_msgs/ForceFeedbackPubSubTypes.h>
 #include <satyrr_msgs/HmiStatePubSubTypes.h>
+#include <satyrr_msgs/LinkStatsPubSubTypes.h>
+#include <satyrr_msgs/OperatorControlPubSubTypes.h>
 #include <satyrr_msgs/RobotStatePubSubTypes.h>
 #include <satyrr_msgs/TeleopCommandPubSubTypes.h>
 #include <satyrr_msgs/wire.hpp>
@@ -32,9 +34,22 @@ struct DdsObserver::Impl {
   fdds::DataReader* state_reader = nullptr;
   fdds::DataReader* command_reader = nullptr;
   fdds::DataWriter* ff_writer = nullptr;
+  fdds::DataWriter* operator_writer = nullptr;
+  fdds::DataWriter* link_stats_writer = nullptr;
   msg::ForceFeedback ff;
   std::uint32_t ff_seq = 0;
 
+  dds::Participant* participant_ptr = nullptr;
+  bool secure = false;
+  fdds::DataWriter* lazy_writer(fdds::DataWriter*& w, fdds::Topic* t, const char* profile) {
+    if (w != nullptr) return w;
+    try {
+      w = participant_ptr->writer(t, profile);
+    } catch (const std::runtime_error&) {
+      if (!secure) throw;
+    }
+    return w;
+  }
   double now_s() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); }
 };
 
@@ -72,6 +87,13 @@ DdsObserver::DdsObserver(int domain_id, const std::string& profiles_file, const 
     r.rejected_foreign_commands = m.rejected_foreign_commands();
     r.device_fault_flags = m.device_fault_flags();
     r.echo_session_id = m.echo().session_id();
+    r.echo_seq = m.echo().seq();
+    r.yaw_rad = m.yaw_rad();
+    r.loop_overruns = m.loop_overruns();
+    r.rejected_foreign_writer = m.rejected_foreign_writer();
+    r.rejected_implausible_seq = m.rejected_implausible_seq();
+    r.rejected_operator_control = m.rejected_operator_control();
+    r.rejected_link_stats = m.rejected_link_stats();
     std::lock_guard<std::mutex> lock(impl->mutex);
     impl->robot.push_back(r);
   });
@@ -99,6 +121,7 @@ DdsObserver::DdsObserver(int domain_id, const std::string& profiles_file, const 
     r.seq = m.header().seq();
     r.mode = static_cast<std::uint32_t>(m.mode());
     r.forward_velocity_mps = m.forward_velocity_mps();
+    r.yaw_rate_radps = m.yaw_rate_radps();
     r.tilt_des_rad = m.tilt_des_rad();
     r.arm_request = m.arm_request();
     std::lock_guard<std::mutex> lock(impl->mutex);
@@ -128,6 +151,10 @@ DdsObserver::DdsObserver(int domain_id, const std::string& profiles_file, const 
   reader_or_refused(hmi_topic, "hmi_state_reader", impl_->hmi_listener.get());
   impl_->command_writer = writer_or_refused(cmd_topic, "command_writer");
   impl_->ff_writer = writer_or_refused(ff_topic, "force_feedback_writer");
+  // The third party's OperatorControl and LinkStats writers (the attacker of tests/authority):
+  // created on first use, so an observer that never publishes them offers nothing.
+  impl_->participant_ptr = &p;
+  impl_->secure = security.enabled;
 }
 
 bool DdsObserver::command_writer_refused() const { return impl_->command_writer == nullptr; }
@@ -221,6 +248,39 @@ void DdsObserver::publish_commands(msg::TeleopCommand& cmd, std::uint32_t& seq, 
     publish_command(cmd);
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
+}
+
+namespace {
+std::int64_t realtime_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_REALTIME, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000LL + ts.tv_nsec;
+}
+}  // namespace
+
+void DdsObserver::publish_operator_control(msg::OperatorControl& m) {
+  auto& p = *impl_->participant;
+  auto* w = impl_->operator_writer != nullptr
+                ? impl_->operator_writer
+                : impl_->lazy_writer(impl_->operator_writer,
+                                     p.topic<msg::OperatorControlPubSubType>("satyrr/operator_control"),
+                                     "operator_control_writer");
+  m.header().sample_stamp_realtime_ns(realtime_ns());
+  m.header().send_stamp_realtime_ns(m.header().sample_stamp_realtime_ns());
+  if (w != nullptr) w->write(&m);
+}
+
+bool DdsObserver::operator_control_writer_refused() const { return impl_->operator_writer == nullptr; }
+
+void DdsObserver::publish_link_stats(msg::LinkStats& m) {
+  auto& p = *impl_->participant;
+  auto* w = impl_->link_stats_writer != nullptr
+                ? impl_->link_stats_writer
+                : impl_->lazy_writer(impl_->link_stats_writer, p.topic<msg::LinkStatsPubSubType>("satyrr/link_stats"),
+                                     "link_stats_writer");
+  m.header().sample_stamp_realtime_ns(realtime_ns());
+  m.header().send_stamp_realtime_ns(m.header().sample_stamp_realtime_ns());
+  if (w != nullptr) w->write(&m);
 }
 
 void DdsObserver::publish_force_feedback(bool valid, double force_x_n, double torque_z_nm) {

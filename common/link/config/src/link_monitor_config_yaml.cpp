@@ -26,6 +26,8 @@ LinkMonitorConfig parse_link_monitor_config(config::ConfigSection s) {
       "offset_filter_samples", c.offset_filter_samples, 1, LinkMonitorConfig::kMaxOffsetFilterSamples));
   c.latency_min_samples = static_cast<int>(
       s.integer("latency_min_samples", c.latency_min_samples, 1, LinkMonitorConfig::kMaxLatencyMinSamples));
+  c.seq_rate_hz = s.number("seq_rate_hz", c.seq_rate_hz, Range{0.0, LinkMonitorConfig::kMaxSeqRateHz, false, true});
+  c.seq_margin = static_cast<std::uint32_t>(s.integer("seq_margin", c.seq_margin, 1, LinkMonitorConfig::kMaxSeqMargin));
   s.finish();
   return config::validated(s, c);
 }

@@ -16,6 +16,12 @@
 //                                # at least this many samples (a p99 of fewer than 100 is
 //                                # just the maximum); the robot's supervisor judges that p99
 //     offset_filter_samples: 64  # clock offset = offset of the min-RTT echo among the last N
+//     seq_rate_hz: 1100          # sequence plausibility: a new seq may advance over the highest
+//     seq_margin: 200            # by seq_margin + seq_rate_hz * (time since the highest arrived);
+//                                # a bigger jump is counted (implausible_seq) and not used. The
+//                                # rate bounds the sender's (1 kHz HMI, 833 Hz robot) with 10 %
+//                                # to spare; the margin covers a highest that arrived late (0.2 s
+//                                # of queueing at 1 kHz)
 #include <cstdint>
 
 namespace satyrr::link {
@@ -29,11 +35,15 @@ struct LinkMonitorConfig {
   double publish_period_s = 0.1;
   int offset_filter_samples = 64;
   int latency_min_samples = 100;
+  double seq_rate_hz = 1100.0;
+  std::uint32_t seq_margin = 200;
 
   static constexpr int kMaxSubWindows = 64;
   static constexpr int kMaxOffsetFilterSamples = 1024;
   static constexpr int kMaxLatencyMinSamples = 1'000'000;
   static constexpr std::uint32_t kMaxReplayWindow = 1U << 16;
+  static constexpr double kMaxSeqRateHz = 1e6;
+  static constexpr std::uint32_t kMaxSeqMargin = 1U << 30;
 
   std::int64_t window_ns() const { return static_cast<std::int64_t>(window_s * 1e9); }
   std::int64_t publish_period_ns() const { return static_cast<std::int64_t>(publish_period_s * 1e9); }

@@ -31,6 +31,8 @@ struct StreamStats {
   std::uint64_t duplicates = 0;
   std::uint64_t foreign_session = 0;
   std::uint64_t replayed = 0;
+  std::uint64_t foreign_writer = 0;   // the current session from another DataWriter
+  std::uint64_t implausible_seq = 0;  // seq jumps beyond the stream's rate (seq_rate_hz, seq_margin)
   std::uint32_t max_loss_run = 0;
   double loss_percent_window = 0.0;
   double loss_percent_total = 0.0;

@@ -22,6 +22,19 @@
 // then it is adopted (verdict kUseNewSession) and the sequence space restarts; counters
 // accumulate over sessions.
 //
+// Writers: the stream is (session, writer). A sample of the current session from another
+// DataWriter (Arrival::writer, when both are valid) is counted as foreign_writer and not
+// used: it never advances the session's highest seq nor refreshes its silence timer, so a
+// second participant that copies the session id cannot make the real writer's samples look
+// replayed. A session belongs to the writer it was adopted with (a session id is a process's,
+// so it legitimately has one writer); the silence rule adopts other sessions, never another
+// writer of the current one.
+//
+// Sequence plausibility: a new seq of the current session may advance over the highest by at
+// most seq_margin + seq_rate_hz * (time since the highest arrived); more is counted as
+// implausible_seq and not used (a jump of 100 000 within a millisecond). After a blackout the
+// allowance has grown with the silence, so the real stream's next sample passes.
+//
 // One-way latency = receive_stamp - send_stamp (+ peer_minus_local offset), recorded for
 // every sample of the current session that is new or late: directly when
 // clocks_synchronised, else with the latest ClockOffset from set_clock_offset(), else not
@@ -30,6 +43,7 @@
 #include <cstdint>
 
 #include "satyrr/common/latest_slot.hpp"
+#include "satyrr/common/writer_id.hpp"
 #include "satyrr/link/link_monitor_config.hpp"
 #include "satyrr/link/link_snapshot.hpp"
 #include "satyrr/link/rtt_estimator.hpp"
@@ -45,6 +59,7 @@ struct Arrival {
   std::int64_t send_stamp_realtime_ns = 0;     // sender's clock
   std::int64_t receive_stamp_realtime_ns = 0;  // DDS SampleInfo reception timestamp, our clock
   std::int64_t receive_mono_ns = 0;            // our CLOCK_MONOTONIC at the listener
+  WriterId writer;                             // the DataWriter (invalid: unknown, not checked)
 };
 
 enum class ArrivalVerdict : std::uint8_t {
@@ -54,6 +69,8 @@ enum class ArrivalVerdict : std::uint8_t {
   kDuplicate,       // counted, not used
   kReplayed,        // seq older than the replay window: counted, not used
   kForeignSession,  // another (or zero) session id: counted, not used
+  kForeignWriter,   // the current session from another DataWriter: counted, not used
+  kImplausibleSeq,  // a seq jump the stream's rate cannot explain: counted, not used
 };
 
 constexpr bool should_use(ArrivalVerdict v) {
@@ -69,6 +86,8 @@ struct ArrivalStats {
   std::uint64_t duplicates;
   std::uint64_t foreign_session;
   std::uint64_t replayed;
+  std::uint64_t foreign_writer;
+  std::uint64_t implausible_seq;
   std::uint64_t session_changes;
   std::uint32_t max_loss_run;
   OneWayMethod one_way_method;
@@ -118,6 +137,8 @@ class StreamMonitor {
     offset_in_.read(off);
     return off;
   }
+  // Arrival thread: the writer the current session was adopted with (invalid: none yet).
+  const WriterId& current_writer() const noexcept { return writer_; }
   // Any thread: adopt `session_id` at its next sample, whatever the silence rule says.
   void request_session(std::uint64_t session_id) noexcept {
     requested_session_.store(session_id, std::memory_order_relaxed);
@@ -130,7 +151,8 @@ class StreamMonitor {
   StreamStats snapshot() const noexcept;
 
  private:
-  void adopt(std::uint64_t session_id) noexcept;
+  void adopt(std::uint64_t session_id, const WriterId& writer) noexcept;
+  bool plausible(const Arrival& a) const noexcept;
   void record_latency(const Arrival& a) noexcept;
   void publish_arrival(std::int64_t mono_ns) noexcept;
   void publish_use(std::int64_t mono_ns) noexcept;
@@ -143,6 +165,10 @@ class StreamMonitor {
   std::uint64_t session_ = 0;
   std::int64_t session_last_mono_ns_ = 0;
   std::uint64_t foreign_ = 0;
+  WriterId writer_;
+  std::int64_t highest_mono_ns_ = 0;  // arrival of the session's highest seq
+  std::uint64_t foreign_writer_ = 0;
+  std::uint64_t implausible_ = 0;
   std::uint64_t session_changes_ = 0;
   OneWayMethod method_ = OneWayMethod::kNone;
   std::int64_t arrival_summary_mono_ns_ = 0;

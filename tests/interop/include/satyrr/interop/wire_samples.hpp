@@ -56,6 +56,10 @@ inline satyrr::wire::RobotState sample_state() {
   m.hip_torque_nm({-3.0, -3.1});
   m.device_fault_flags(0x10);
   m.loop_overruns(2);
+  m.rejected_foreign_writer(11);
+  m.rejected_implausible_seq(12);
+  m.rejected_operator_control(13);
+  m.rejected_link_stats(14);
   return m;
 }
 

@@ -3,6 +3,8 @@
 // agents publish on a domain (with the test's receive time), and can publish TeleopCommand
 // and OperatorControl as a third party (an intruding HMI, malformed commands).
 #include <satyrr_msgs/HmiState.h>
+#include <satyrr_msgs/LinkStats.h>
+#include <satyrr_msgs/OperatorControl.h>
 #include <satyrr_msgs/RobotState.h>
 #include <satyrr_msgs/TeleopCommand.h>
 #include <satyrr_msgs/wire.hpp>
@@ -32,6 +34,13 @@ struct RobotStateRecord {
   std::uint32_t rejected_foreign_commands = 0;
   std::uint32_t device_fault_flags = 0;
   std::uint64_t echo_session_id = 0;
+  std::uint32_t echo_seq = 0;
+  double yaw_rad = 0.0;
+  std::uint32_t loop_overruns = 0;
+  std::uint32_t rejected_foreign_writer = 0;
+  std::uint32_t rejected_implausible_seq = 0;
+  std::uint32_t rejected_operator_control = 0;
+  std::uint32_t rejected_link_stats = 0;
 };
 
 struct HmiStateRecord {
@@ -52,6 +61,7 @@ struct CommandRecord {
   std::uint32_t seq = 0;
   std::uint32_t mode = 0;  // satyrr::wire::CommandMode
   double forward_velocity_mps = 0.0;
+  double yaw_rate_radps = 0.0;
   double tilt_des_rad = 0.0;
   bool arm_request = false;
 };
@@ -86,6 +96,12 @@ class DdsObserver {
   // sequence number (`seq` is advanced), forward velocity `v_mps` and arm request `arm`.
   void publish_commands(satyrr::wire::TeleopCommand& cmd, std::uint32_t& seq, double v_mps, bool arm, int n);
   void publish_force_feedback(bool valid, double force_x_n, double torque_z_nm);
+  // A third party's OperatorControl (reliable, transient local) and HMI-side LinkStats: the
+  // header's stamps are set here, the rest is as given.
+  void publish_operator_control(satyrr::wire::OperatorControl& m);
+  void publish_link_stats(satyrr::wire::LinkStats& m);
+  // DDS Security refused the OperatorControl DataWriter (known after the first publish).
+  bool operator_control_writer_refused() const;
   // DDS Security refused this participant's TeleopCommand DataWriter (its permissions).
   bool command_writer_refused() const;
   // Readers of other participants matched by the TeleopCommand writer (0 when refused).

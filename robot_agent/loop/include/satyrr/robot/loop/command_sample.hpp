@@ -25,6 +25,8 @@ struct OperatorSample {
   bool estop = false;
   std::uint32_t estop_reset_count = 0;
   bool session_ended = false;
+  WriterId writer;                  // the DataWriter that wrote it
+  std::int64_t receive_mono_ns = 0;  // robot monotonic clock at the listener
 };
 
 }  // namespace satyrr::robot

@@ -25,6 +25,7 @@
 #include "satyrr/robot/loop/command_sample.hpp"
 #include "satyrr/robot/loop/robot_step.hpp"
 #include "satyrr/robot/loop_devices.hpp"
+#include "satyrr/robot/safety/operator_authority.hpp"
 
 namespace satyrr::robot {
 
@@ -42,8 +43,14 @@ LoopPeriod loop_period_from_seconds(double period_s) noexcept;
 struct RobotLoopInputs {
   bool command_present = false;    // a command has arrived (any session, any time)
   CommandSample command;           // the newest one (valid when present)
-  bool operator_present = false;   // an OperatorControl sample has arrived
-  OperatorSample operator_sample;  // the newest one (valid when present)
+  // OperatorControl as the edge's OperatorIntake sorted it (safety/operator_intake.hpp):
+  bool operator_present = false;   // a sample of the controlling session's participant arrived
+  OperatorSample operator_sample;  // its newest (valid when present)
+  std::uint64_t estop_assertions = 0;  // e-stop assertions from any HMI writer (a count)
+  OperatorSample estop_assertion;      // the newest of them
+  std::uint64_t reset_requests = 0;    // explicit reset requests (a count)
+  OperatorSample reset_request;        // the newest of them
+  bool authenticated_hmis = false;     // DDS Security on: every HMI writer is an HMI identity
   link::LinkSnapshot link;         // the robot's link monitor (rx = TeleopCommand)
   bool local_estop = false;        // the local e-stop input is asserted
   bool local_reset = false;        // a local reset request (one step)
@@ -59,16 +66,19 @@ inline constexpr std::uint64_t kLinkLossMinSamples = 50;
 // on) and the one-way latency p99 of the received commands.
 safety::LinkInput link_input(const link::LinkSnapshot& snapshot) noexcept;
 
-// The operator's OperatorControl and the local e-stop input as the supervisor's EstopInput.
-// The HMI's reset is a counter: a change since the previous step is one reset request. The
-// e-stop flag and an announced session end are as the newest sample says.
+// The operator's OperatorControl and the local e-stop input as the supervisor's EstopInput:
+// the HMI part decided by safety::OperatorAuthority (who latched, who may reset) from the
+// edge's sorted samples and the supervisor's latch after the previous step; the local inputs
+// as they are.
 class EstopMapping {
  public:
-  const safety::EstopInput& update(const RobotLoopInputs& in) noexcept;
+  const safety::EstopInput& update(const RobotLoopInputs& in, const safety::EstopLatch& latch,
+                                   std::int64_t now_mono_ns) noexcept;
+  const safety::OperatorAuthority& authority() const noexcept { return authority_; }
 
  private:
   safety::EstopInput estop_{};
-  std::uint32_t last_reset_count_ = 0;
+  safety::OperatorAuthority authority_;
 };
 
 template <RobotStepCore Core>
@@ -95,7 +105,7 @@ class RobotLoop {
     in_.command_present = inputs_.command_present;
     if (inputs_.command_present) in_.command = inputs_.command;
     in_.link = link_input(inputs_.link);
-    in_.estop = estop_.update(inputs_);
+    in_.estop = estop_.update(inputs_, out_.safety.latch, now_mono_ns);
     in_.peers.no_compatible_hmi = inputs_.no_compatible_hmi;
     in_.now_mono_ns = now_mono_ns;
     in_.device_now_mono_ns = device_now;
@@ -120,6 +130,7 @@ class RobotLoop {
   // Of the last step: what the core saw, what it decided, the devices' status.
   const RobotStepInput& core_input() const { return in_; }
   const RobotStepOutput& output() const { return out_; }
+  const EstopMapping& estop_mapping() const { return estop_; }
   DeviceStatus motors_status() const { return motors_status_; }
   DeviceStatus imu_status() const { return imu_status_; }
   std::uint64_t steps() const { return steps_; }

@@ -6,6 +6,8 @@
 #include <limits>
 
 #include "satyrr/common/teleop_setpoint.hpp"
+#include "satyrr/common/writer_id.hpp"
+#include "satyrr/robot/safety/control_binding.hpp"
 #include "satyrr/robot/safety/estop_latch.hpp"
 #include "satyrr/robot/safety/safety_state.hpp"
 
@@ -17,6 +19,7 @@ struct CommandInput {
   double age_s = 0.0;            // now - reception stamp (robot monotonic clock)
   std::uint64_t session_id = 0;  // StreamHeader.session_id (never 0 when present)
   std::uint32_t seq = 0;
+  WriterId writer;               // the DataWriter that wrote it (control binds to it at arm)
   TeleopSetpoint setpoint;
 };
 
@@ -89,6 +92,8 @@ inline constexpr std::uint32_t kFaultSupervisorMask = 0xFFu;
 struct SafetyCounters {
   std::uint64_t transitions = 0;
   std::uint64_t rejected_foreign_commands = 0;  // distinct (session, seq) rejected
+  std::uint64_t rejected_foreign_writer = 0;    // distinct seqs of the controlling session from
+                                                // another writer (control_binding.hpp)
   std::uint64_t invalid_commands = 0;           // distinct commands non-finite/out of range
   std::uint64_t refused_estop_resets = 0;       // reset edges while a cause persisted
 };
@@ -113,6 +118,7 @@ struct SafetyOutput {
   // at standstill) before the motors are damped.
   bool lower_body = false;
   std::uint64_t controller_session_id = 0;  // 0: nobody holds control
+  ControlBinding control;                   // the controlling session and the writer that armed it
   EstopLatch latch;
   bool latch_changed = false;     // latch differs from the previous step
   std::uint64_t latch_version = 0;  // +1 on every latch change (status thread saves on change)

@@ -43,6 +43,8 @@ class SafetySupervisor {
   void update_latch(const SafetyInput& in) noexcept;
   void update_latency(const SafetyInput& in) noexcept;
   void update_control(const SafetyInput& in, CommandView& v) noexcept;
+  CommandOrigin origin_of(const CommandInput& c) const noexcept;
+  void count_foreign_writer(const CommandView& v, const CommandInput& c) noexcept;
   SafetyReason device_fault(const SafetyInput& in, std::uint32_t& flags) noexcept;
   bool link_bad(const LinkInput& l, SafetyReason& why) const noexcept;
   bool link_good(const LinkInput& l) const noexcept;
@@ -66,6 +68,7 @@ class SafetySupervisor {
   std::int64_t estop_entered_ns_ = 0;
 
   std::uint64_t controller_session_ = 0;
+  WriterId controller_writer_;  // the arming command's writer (control_binding.hpp)
   std::int64_t controller_last_rx_ns_ = 0;
   bool session_ended_event_ = false;
   bool session_timeout_event_ = false;
@@ -87,6 +90,8 @@ class SafetySupervisor {
   std::uint32_t last_invalid_seq_ = 0;
   bool counted_invalid_ = false;
   bool counted_foreign_ = false;
+  std::uint32_t last_foreign_writer_seq_ = 0;
+  bool counted_foreign_writer_ = false;
   SafetyCounters counters_;
 };
 
