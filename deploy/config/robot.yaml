@@ -17,6 +17,8 @@ dds:
 link:
   window_s: 1.0              # sliding window of the loss and latency figures
   latency_min_samples: 500   # the window's latency p99 counts only over >= 500 samples
+  seq_rate_hz: 1100          # a command's seq may advance over the highest by at most
+  seq_margin: 200            # seq_margin + seq_rate_hz * (time since it): the 1 kHz HMI + 10 %
   clocks_synchronised: true  # one machine: one clock (two computers: only with chrony/PTP)
 # DDS Security (deploy/security/satyrr-pki, DEPLOYMENT.md). Off here: both agents on one
 # machine with simulated devices. A two-host profile or a real device backend refuses to

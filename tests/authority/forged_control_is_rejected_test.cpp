@@ -53,9 +53,9 @@ struct LivePair {
       robot->wait(15);
     }
   }
-  RobotStateRecord last() const { return sys.observer().robot_states().back(); }
+  RobotStateRecord last() { return sys.observer().robot_states().back(); }
   // The robot's RobotState records since t_s.
-  std::vector<RobotStateRecord> since(double t_s) const {
+  std::vector<RobotStateRecord> since(double t_s) {
     std::vector<RobotStateRecord> out;
     for (const auto& r : sys.observer().robot_states()) {
       if (r.t_s >= t_s) out.push_back(r);
@@ -64,7 +64,7 @@ struct LivePair {
   }
   // Everything since t_s: in TELEOPERATED under the HMI's session, |v| small, barely moved,
   // no loop overrun added.
-  void expect_held_by_the_hmi_since(double t_s, const char* what) const {
+  void expect_held_by_the_hmi_since(double t_s, const char* what) {
     const auto rs = since(t_s);
     ASSERT_FALSE(rs.empty()) << what << ": no RobotState";
     double max_v = 0.0, min_x = rs.front().position_m, max_x = min_x;
@@ -96,7 +96,7 @@ msg::TeleopCommand drive_command(std::uint64_t session, double v_mps) {
 }
 
 // The HMI's newest seq as the robot echoes it.
-std::uint32_t hmi_seq(const LivePair& p) { return p.last().echo_seq; }
+std::uint32_t hmi_seq(LivePair& p) { return p.last().echo_seq; }
 
 TEST(ForgedControl, when_another_participant_forges_commands_expect_the_robot_not_to_move_and_the_hmi_to_keep_control) {
   LivePair p(SATYRR_TEST_DOMAIN_ID, {"--set", "link.clocks_synchronised=false"},
@@ -206,7 +206,9 @@ TEST(ForgedControl, when_another_participant_floods_10_khz_expect_no_safe_stop_n
   std::this_thread::sleep_for(milliseconds(300));
   p.expect_held_by_the_hmi_since(t0, "flood");
   const auto rs = p.since(t0);
-  for (const auto& r : rs) EXPECT_NE(r.state, msg::SAFETY_STATE_SAFE_STOP) << "safe-stop at t " << r.t_s;
+  for (const auto& r : rs) {
+    EXPECT_NE(r.state, msg::SAFETY_STATE_SAFE_STOP) << "safe-stop at t " << r.t_s;
+  }
   EXPECT_GE(p.last().rejected_foreign_writer, writer_before + static_cast<std::uint32_t>(sent / 2))
       << "the flood's samples were not counted";
   const double after = attacker.now_s();
@@ -251,7 +253,9 @@ TEST(ForgedControl, when_another_participant_forges_an_estop_reset_or_a_session_
     }
   }
   std::this_thread::sleep_for(milliseconds(500));
-  for (const auto& r : p.since(t_forge)) EXPECT_EQ(r.state, kEstopped) << "the latch was cleared at t " << r.t_s;
+  for (const auto& r : p.since(t_forge)) {
+    EXPECT_EQ(r.state, kEstopped) << "the latch was cleared at t " << r.t_s;
+  }
   EXPECT_GE(p.last().rejected_operator_control, refused_before + 2U) << "the forged resets were not counted";
   EXPECT_EQ(p.last().controller_session_id, p.hmi_session);
   // The latching session's own explicit reset still works.
@@ -294,7 +298,9 @@ TEST(ForgedControl, when_hmi_restarts_while_latched_expect_still_latched_and_res
   SystemFixture::say(sys.fifo("hmi2"), "reset");
   std::this_thread::sleep_for(milliseconds(1500));
   for (const auto& r : sys.observer().robot_states()) {
-    if (r.t_s > t_restart) EXPECT_EQ(r.state, kEstopped) << "the latch was cleared at t " << r.t_s << " (restart at " << t_restart << ")";
+    if (r.t_s > t_restart) {
+      EXPECT_EQ(r.state, kEstopped) << "the latch was cleared at t " << r.t_s << " (restart at " << t_restart << ")";
+    }
   }
   EXPECT_GE(sys.observer().robot_states().back().rejected_operator_control, 1U) << "the refused reset was not counted";
   // The explicit action at the robot: the local reset.

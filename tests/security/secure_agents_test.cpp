@@ -268,7 +268,9 @@ TEST_F(SecureAgents, when_the_hmi_is_gone_expect_an_attacker_without_an_hmi_iden
   attack(monitor, 6.0);
   EXPECT_TRUE(monitor.command_writer_refused());
   for (const auto& s : monitor.robot_states()) {
-    if (s.t_s > t_kill) EXPECT_FALSE(teleop_by(first.controller_session_id)(s)) << "another session took control";
+    if (s.t_s > t_kill) {
+      EXPECT_FALSE(teleop_by(first.controller_session_id)(s)) << "another session took control";
+    }
   }
   // 2. A new HMI latches an e-stop and dies: the attacker's resets are refused by permissions.
   auto h2 = start_hmi("hmi2");
@@ -290,7 +292,9 @@ TEST_F(SecureAgents, when_the_hmi_is_gone_expect_an_attacker_without_an_hmi_iden
   }
   EXPECT_TRUE(monitor.operator_control_writer_refused()) << "the monitor identity was allowed an OperatorControl writer";
   for (const auto& s : monitor.robot_states()) {
-    if (s.t_s > t_forge) EXPECT_EQ(s.state, msg::SAFETY_STATE_ESTOPPED) << "the orphaned latch was cleared at t " << s.t_s;
+    if (s.t_s > t_forge) {
+      EXPECT_EQ(s.state, msg::SAFETY_STATE_ESTOPPED) << "the orphaned latch was cleared at t " << s.t_s;
+    }
   }
   // 3. Positive control: an HMI identity's explicit reset clears the orphaned latch (its first
   //    sample does not).

@@ -21,6 +21,8 @@ dds:
 link:
   window_s: 1.0              # sliding window of the loss and latency figures
   latency_min_samples: 500   # the window's latency p99 counts only over >= 500 samples
+  seq_rate_hz: 1100          # a command's seq may advance over the highest by at most
+  seq_margin: 200            # seq_margin + seq_rate_hz * (time since it): the 1 kHz HMI + 10 %
   clocks_synchronised: false # true only when chrony/PTP keeps the two computers in sync (satyrr_host_check)
 # DDS Security (Fast DDS builtin plugins): the bundle that satyrr-pki export wrote to
 # /etc/satyrr/security (DEPLOYMENT.md, "Provisioning DDS Security"); the file names are the
