@@ -233,36 +233,39 @@ TEST(RobotLoopEstop, when_no_operator_sample_expect_no_hmi_estop_and_local_input
 TEST(RobotLoopEstop, when_the_edge_counts_a_new_assertion_or_reset_expect_one_request_each) {
   EstopMapping m;
   RobotLoopInputs in;
-  safety::EstopLatch latch;
+  safety::SafetyOutput last;
+  safety::EstopLatch& latch = last.latch;
   std::int64_t now = 1'000'000'000;
   in.estop_assertions = 1;
   in.estop_assertion.session_id = 0xA;
   in.estop_assertion.estop = true;
   in.estop_assertion.receive_mono_ns = now;
-  EXPECT_TRUE(m.update(in, latch, now).hmi_estop);
+  EXPECT_TRUE(m.update(in, last, now).hmi_estop);
   latch.hmi = true;  // the supervisor latched it
-  EXPECT_FALSE(m.update(in, latch, now += 1'000'000).hmi_estop) << "the same count is no new assertion";
+  EXPECT_FALSE(m.update(in, last, now += 1'000'000).hmi_estop) << "the same count is no new assertion";
   in.reset_requests = 1;
   in.reset_request.session_id = 0xA;  // the latching session
-  EXPECT_TRUE(m.update(in, latch, now += 1'000'000).hmi_reset);
-  EXPECT_FALSE(m.update(in, latch, now += 1'000'000).hmi_reset) << "the same count is no new request";
+  EXPECT_TRUE(m.update(in, last, now += 1'000'000).hmi_reset);
+  EXPECT_FALSE(m.update(in, last, now += 1'000'000).hmi_reset) << "the same count is no new request";
   in.reset_requests = 2;
   in.reset_request.session_id = 0xB;  // another session, the owner alive
-  EXPECT_FALSE(m.update(in, latch, now += 1'000'000).hmi_reset);
+  EXPECT_FALSE(m.update(in, last, now += 1'000'000).hmi_reset);
   EXPECT_EQ(m.authority().refused_resets(), 1U);
 }
 
 TEST(RobotLoopEstop, when_the_controller_says_its_session_ended_expect_ended_session_id_until_a_sample_says_otherwise) {
   EstopMapping m;
   RobotLoopInputs in;
+  safety::SafetyOutput last;
+  last.control.session_id = 0xABCD;  // it holds control
   in.operator_present = true;
   in.operator_sample.session_id = 0xABCD;
-  EXPECT_EQ(m.update(in, {}, 1).ended_session_id, 0U);
+  EXPECT_EQ(m.update(in, last, 1).ended_session_id, 0U);
   in.operator_sample.session_ended = true;
-  EXPECT_EQ(m.update(in, {}, 2).ended_session_id, 0xABCDU);
-  EXPECT_EQ(m.update(in, {}, 3).ended_session_id, 0xABCDU);
+  EXPECT_EQ(m.update(in, last, 2).ended_session_id, 0xABCDU);
+  EXPECT_EQ(m.update(in, last, 3).ended_session_id, 0xABCDU);
   in.operator_sample.session_ended = false;
-  EXPECT_EQ(m.update(in, {}, 4).ended_session_id, 0U);
+  EXPECT_EQ(m.update(in, last, 4).ended_session_id, 0U);
 }
 
 TEST(RobotLoopPeriod, when_from_rate_expect_rounded_ns_and_dt_from_the_ns) {

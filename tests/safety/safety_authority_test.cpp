@@ -274,12 +274,36 @@ TEST_F(AuthorityTest, when_the_latch_was_restored_without_an_owner_expect_the_ne
   EXPECT_TRUE(e.hmi_reset);
 }
 
+TEST_F(AuthorityTest, when_a_former_controllers_last_sample_says_estop_expect_no_cause_once_it_lost_control) {
+  in.control = {kSessionA, kHmiCommands};
+  in.controller_present = true;
+  in.controller = note(kSessionA, kHmiOperator, true);
+  assert_estop(in.controller);
+  step();
+  EXPECT_TRUE(e.hmi_estop);
+  step();
+  EXPECT_TRUE(e.hmi_estop) << "the controller's flag is the cause while it holds control";
+  in.control = {};  // its session timed out (the HMI died): its sample stays in the slot
+  step(2 * kS);
+  EXPECT_FALSE(e.hmi_estop);
+  in.local_reset = false;
+  step();
+  in.local_reset = true;
+  step();
+  EXPECT_TRUE(e.hmi_reset) << "the local reset of the orphaned latch";
+}
+
 TEST_F(AuthorityTest, when_only_the_controller_may_end_expect_its_session_ended_passed) {
+  in.control = {kSessionA, kHmiCommands};
   in.controller_present = true;
   in.controller = note(kSessionA, kHmiOperator, false, true);
   step();
   EXPECT_EQ(e.ended_session_id, kSessionA);
   in.controller.session_ended = false;
+  step();
+  EXPECT_EQ(e.ended_session_id, 0U);
+  in.controller.session_ended = true;
+  in.control = {kSessionB, kIntruder};  // no longer the controller
   step();
   EXPECT_EQ(e.ended_session_id, 0U);
 }
@@ -312,6 +336,7 @@ TEST_F(SupervisorTest, when_hmi_restarts_while_latched_expect_latched_until_the_
   const auto step_with_authority = [&] {
     ai.now_mono_ns = in.now_mono_ns + kStepNs;
     ai.latch = out.latch;
+    ai.control = out.control;
     ai.local_reset = in.estop.local_reset;
     const bool local_estop = in.estop.local_estop, local_reset = in.estop.local_reset;
     authority.update(ai, in.estop);

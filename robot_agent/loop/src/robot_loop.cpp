@@ -28,7 +28,7 @@ safety::OperatorNote note_of(const OperatorSample& s) noexcept {
 }
 }  // namespace
 
-const safety::EstopInput& EstopMapping::update(const RobotLoopInputs& in, const safety::EstopLatch& latch,
+const safety::EstopInput& EstopMapping::update(const RobotLoopInputs& in, const safety::SafetyOutput& last,
                                                std::int64_t now_mono_ns) noexcept {
   safety::OperatorAuthorityInput a;
   a.now_mono_ns = now_mono_ns;
@@ -40,7 +40,8 @@ const safety::EstopInput& EstopMapping::update(const RobotLoopInputs& in, const 
   a.reset = note_of(in.reset_request);
   a.authenticated_hmis = in.authenticated_hmis;
   a.local_reset = in.local_reset;
-  a.latch = latch;
+  a.latch = last.latch;
+  a.control = last.control;
   authority_.update(a, estop_);
   estop_.local_estop = in.local_estop;
   estop_.local_reset = in.local_reset;

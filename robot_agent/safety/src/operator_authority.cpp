@@ -1,5 +1,7 @@
 #include "satyrr/robot/safety/operator_authority.hpp"
 
+#include "satyrr/robot/safety/operator_intake.hpp"
+
 namespace satyrr::robot::safety {
 
 bool OperatorAuthority::owner_gone(std::int64_t now_mono_ns) const noexcept {
@@ -27,9 +29,11 @@ void OperatorAuthority::update(const OperatorAuthorityInput& in, EstopInput& e) 
     owner_ended_ = owner_ended_ || n.session_ended;
   };
   if (new_assertion) heard(in.assertion);
+  const bool controller = in.controller_present &&
+                          from_controller(in.control, in.controller.session_id, in.controller.writer);
   if (in.controller_present) heard(in.controller);
 
-  e.hmi_estop = new_assertion || (in.controller_present && in.controller.estop);
+  e.hmi_estop = new_assertion || (controller && in.controller.estop);
   e.hmi_reset = false;
   if (new_reset && in.latch.hmi) {
     const bool by_owner = is_owner(in.reset);
@@ -39,7 +43,7 @@ void OperatorAuthority::update(const OperatorAuthorityInput& in, EstopInput& e) 
   // At the robot: the local reset also resets an HMI latch nobody can reset any more.
   if (in.local_reset && !prev_local_reset_ && in.latch.hmi && owner_gone(in.now_mono_ns)) e.hmi_reset = true;
   prev_local_reset_ = in.local_reset;
-  e.ended_session_id = in.controller_present && in.controller.session_ended ? in.controller.session_id : 0;
+  e.ended_session_id = controller && in.controller.session_ended ? in.controller.session_id : 0;
 }
 
 }  // namespace satyrr::robot::safety

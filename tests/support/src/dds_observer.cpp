@@ -8,6 +8,7 @@
 #include <satyrr_msgs/TeleopCommandPubSubTypes.h>
 #include <satyrr_msgs/wire.hpp>
 
+#include <atomic>
 #include <ctime>
 #include <stdexcept>
 #include <chrono>
@@ -26,6 +27,7 @@ struct DdsObserver::Impl {
   std::vector<RobotStateRecord> robot;
   std::vector<HmiStateRecord> hmi;
   std::vector<CommandRecord> commands;
+  std::atomic<bool> record_commands{true};
   std::unique_ptr<dds::SampleListener<msg::TeleopCommand>> command_listener;
   std::unique_ptr<dds::Participant> participant;
   std::unique_ptr<dds::SampleListener<msg::RobotState>> robot_listener;
@@ -114,6 +116,7 @@ DdsObserver::DdsObserver(int domain_id, const std::string& profiles_file, const 
     impl->hmi.push_back(r);
   });
   impl_->command_listener = std::make_unique<dds::SampleListener<msg::TeleopCommand>>([impl](const dds::Received<msg::TeleopCommand>& rx) {
+    if (!impl->record_commands.load(std::memory_order_relaxed)) return;
     const msg::TeleopCommand& m = rx.sample;
     CommandRecord r;
     r.t_s = impl->now_s();
@@ -191,6 +194,8 @@ std::vector<HmiStateRecord> DdsObserver::hmi_states() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
   return impl_->hmi;
 }
+
+void DdsObserver::record_commands(bool on) { impl_->record_commands.store(on, std::memory_order_relaxed); }
 
 std::vector<CommandRecord> DdsObserver::commands() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);

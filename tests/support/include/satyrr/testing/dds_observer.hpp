@@ -86,6 +86,8 @@ class DdsObserver {
   std::vector<RobotStateRecord> robot_states() const;
   std::vector<HmiStateRecord> hmi_states() const;
   std::vector<CommandRecord> commands() const;  // TeleopCommand as any subscriber sees it
+  // Off: TeleopCommand samples are taken but not recorded (a flood of this observer's own).
+  void record_commands(bool on);
   // Waits up to timeout_s for a RobotState satisfying pred; returns it (t_s < 0: none).
   RobotStateRecord wait_robot(const std::function<bool(const RobotStateRecord&)>& pred, double timeout_s) const;
   HmiStateRecord wait_hmi(const std::function<bool(const HmiStateRecord&)>& pred, double timeout_s) const;

@@ -72,7 +72,8 @@ safety::LinkInput link_input(const link::LinkSnapshot& snapshot) noexcept;
 // as they are.
 class EstopMapping {
  public:
-  const safety::EstopInput& update(const RobotLoopInputs& in, const safety::EstopLatch& latch,
+  // `last`: the supervisor's output of the previous step (its latch and control binding).
+  const safety::EstopInput& update(const RobotLoopInputs& in, const safety::SafetyOutput& last,
                                    std::int64_t now_mono_ns) noexcept;
   const safety::OperatorAuthority& authority() const noexcept { return authority_; }
 
@@ -105,7 +106,7 @@ class RobotLoop {
     in_.command_present = inputs_.command_present;
     if (inputs_.command_present) in_.command = inputs_.command;
     in_.link = link_input(inputs_.link);
-    in_.estop = estop_.update(inputs_, out_.safety.latch, now_mono_ns);
+    in_.estop = estop_.update(inputs_, out_.safety, now_mono_ns);
     in_.peers.no_compatible_hmi = inputs_.no_compatible_hmi;
     in_.now_mono_ns = now_mono_ns;
     in_.device_now_mono_ns = device_now;

@@ -15,10 +15,12 @@
 //            before, and then the orphaned HMI latch too).
 //   session_ended: only the controlling session's own (the edge passes no other).
 //   hmi_estop (the cause, for the supervisor's "reset refused while the cause persists"):
-//            a new assertion this step, or the controlling session's newest sample set.
+//            a new assertion this step, or the controlling session's newest sample set (only
+//            while that session still holds control).
 #include <cstdint>
 
 #include "satyrr/common/writer_id.hpp"
+#include "satyrr/robot/safety/control_binding.hpp"
 #include "satyrr/robot/safety/estop_latch.hpp"
 #include "satyrr/robot/safety/safety_io.hpp"
 
@@ -44,6 +46,9 @@ struct OperatorAuthorityInput {
   bool authenticated_hmis = false;  // DDS Security on: every HMI writer is an authenticated identity
   bool local_reset = false;         // the local reset input this step (at the robot)
   EstopLatch latch;                 // the supervisor's latch after the previous step
+  ControlBinding control;           // ... and its control binding: the controller's sample counts
+                                    // only while its session still holds control (a dead HMI's
+                                    // last sample stays in the slot)
 };
 
 class OperatorAuthority {
