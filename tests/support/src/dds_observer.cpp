@@ -2,11 +2,13 @@
 
 #include <satyrr_msgs/ForceFeedbackPubSubTypes.h>
 #include <satyrr_msgs/HmiStatePubSubTypes.h>
+#include <satyrr_msgs/LinkStatsPubSubTypes.h>
 #include <satyrr_msgs/OperatorControlPubSubTypes.h>
 #include <satyrr_msgs/RobotStatePubSubTypes.h>
 #include <satyrr_msgs/TeleopCommandPubSubTypes.h>
 #include <satyrr_msgs/wire.hpp>
 
+#include <atomic>
 #include <ctime>
 #include <stdexcept>
 #include <chrono>
@@ -25,6 +27,7 @@ struct DdsObserver::Impl {
   std::vector<RobotStateRecord> robot;
   std::vector<HmiStateRecord> hmi;
   std::vector<CommandRecord> commands;
+  std::atomic<bool> record_commands{true};
   std::unique_ptr<dds::SampleListener<msg::TeleopCommand>> command_listener;
   std::unique_ptr<dds::Participant> participant;
   std::unique_ptr<dds::SampleListener<msg::RobotState>> robot_listener;
@@ -34,6 +37,7 @@ struct DdsObserver::Impl {
   fdds::DataReader* command_reader = nullptr;
   fdds::DataWriter* ff_writer = nullptr;
   fdds::DataWriter* operator_writer = nullptr;
+  fdds::DataWriter* link_stats_writer = nullptr;
   msg::ForceFeedback ff;
   std::uint32_t ff_seq = 0;
   msg::OperatorControl checkin;
@@ -41,6 +45,17 @@ struct DdsObserver::Impl {
   bool checking_in = true;
   double last_checkin_s = -1.0;
 
+  dds::Participant* participant_ptr = nullptr;
+  bool secure = false;
+  fdds::DataWriter* lazy_writer(fdds::DataWriter*& w, fdds::Topic* t, const char* profile) {
+    if (w != nullptr) return w;
+    try {
+      w = participant_ptr->writer(t, profile);
+    } catch (const std::runtime_error&) {
+      if (!secure) throw;
+    }
+    return w;
+  }
   double now_s() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); }
 };
 
@@ -61,7 +76,6 @@ DdsObserver::DdsObserver(int domain_id, const std::string& profiles_file, const 
   auto* hmi_topic = p.topic("satyrr/hmi_state", fdds::TypeSupport(new msg::HmiStatePubSubType()));
   auto* cmd_topic = p.topic("satyrr/teleop_command", fdds::TypeSupport(new msg::TeleopCommandPubSubType()));
   auto* ff_topic = p.topic("satyrr/force_feedback", fdds::TypeSupport(new msg::ForceFeedbackPubSubType()));
-  auto* op_topic = p.topic("satyrr/operator_control", fdds::TypeSupport(new msg::OperatorControlPubSubType()));
   Impl* impl = impl_.get();
   impl_->robot_listener = std::make_unique<dds::SampleListener<msg::RobotState>>([impl](const dds::Received<msg::RobotState>& rx) {
     const msg::RobotState& m = rx.sample;
@@ -79,6 +93,13 @@ DdsObserver::DdsObserver(int domain_id, const std::string& profiles_file, const 
     r.rejected_foreign_commands = m.rejected_foreign_commands();
     r.device_fault_flags = m.device_fault_flags();
     r.echo_session_id = m.echo().session_id();
+    r.echo_seq = m.echo().seq();
+    r.yaw_rad = m.yaw_rad();
+    r.loop_overruns = m.loop_overruns();
+    r.rejected_foreign_writer = m.rejected_foreign_writer();
+    r.rejected_implausible_seq = m.rejected_implausible_seq();
+    r.rejected_operator_control = m.rejected_operator_control();
+    r.rejected_link_stats = m.rejected_link_stats();
     std::lock_guard<std::mutex> lock(impl->mutex);
     impl->robot.push_back(r);
   });
@@ -99,6 +120,7 @@ DdsObserver::DdsObserver(int domain_id, const std::string& profiles_file, const 
     impl->hmi.push_back(r);
   });
   impl_->command_listener = std::make_unique<dds::SampleListener<msg::TeleopCommand>>([impl](const dds::Received<msg::TeleopCommand>& rx) {
+    if (!impl->record_commands.load(std::memory_order_relaxed)) return;
     const msg::TeleopCommand& m = rx.sample;
     CommandRecord r;
     r.t_s = impl->now_s();
@@ -106,6 +128,7 @@ DdsObserver::DdsObserver(int domain_id, const std::string& profiles_file, const 
     r.seq = m.header().seq();
     r.mode = static_cast<std::uint32_t>(m.mode());
     r.forward_velocity_mps = m.forward_velocity_mps();
+    r.yaw_rate_radps = m.yaw_rate_radps();
     r.tilt_des_rad = m.tilt_des_rad();
     r.arm_request = m.arm_request();
     std::lock_guard<std::mutex> lock(impl->mutex);
@@ -135,7 +158,11 @@ DdsObserver::DdsObserver(int domain_id, const std::string& profiles_file, const 
   reader_or_refused(hmi_topic, "hmi_state_reader", impl_->hmi_listener.get());
   impl_->command_writer = writer_or_refused(cmd_topic, "command_writer");
   impl_->ff_writer = writer_or_refused(ff_topic, "force_feedback_writer");
-  impl_->operator_writer = writer_or_refused(op_topic, "operator_control_writer");
+  // The third party's OperatorControl and LinkStats writers (the attacker of tests/authority,
+  // and the check-in of an observer that drives): created on first use, so an observer that
+  // never publishes them offers nothing.
+  impl_->participant_ptr = &p;
+  impl_->secure = security.enabled;
 }
 
 bool DdsObserver::command_writer_refused() const { return impl_->command_writer == nullptr; }
@@ -172,6 +199,8 @@ std::vector<HmiStateRecord> DdsObserver::hmi_states() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
   return impl_->hmi;
 }
+
+void DdsObserver::record_commands(bool on) { impl_->record_commands.store(on, std::memory_order_relaxed); }
 
 std::vector<CommandRecord> DdsObserver::commands() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
@@ -227,7 +256,7 @@ void DdsObserver::check_in(std::uint64_t session_id) {
   c.header().seq(++impl_->checkin_seq);
   c.estop(false);
   c.session_ended(false);
-  if (impl_->operator_writer != nullptr) impl_->operator_writer->write(&c);
+  publish_operator_control(c);  // stamps it; the writer is made on first use
   impl_->last_checkin_s = impl_->now_s();
 }
 
@@ -243,6 +272,39 @@ void DdsObserver::publish_commands(msg::TeleopCommand& cmd, std::uint32_t& seq, 
     publish_command(cmd);
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
+}
+
+namespace {
+std::int64_t realtime_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_REALTIME, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000LL + ts.tv_nsec;
+}
+}  // namespace
+
+void DdsObserver::publish_operator_control(msg::OperatorControl& m) {
+  auto& p = *impl_->participant;
+  auto* w = impl_->operator_writer != nullptr
+                ? impl_->operator_writer
+                : impl_->lazy_writer(impl_->operator_writer,
+                                     p.topic<msg::OperatorControlPubSubType>("satyrr/operator_control"),
+                                     "operator_control_writer");
+  m.header().sample_stamp_realtime_ns(realtime_ns());
+  m.header().send_stamp_realtime_ns(m.header().sample_stamp_realtime_ns());
+  if (w != nullptr) w->write(&m);
+}
+
+bool DdsObserver::operator_control_writer_refused() const { return impl_->operator_writer == nullptr; }
+
+void DdsObserver::publish_link_stats(msg::LinkStats& m) {
+  auto& p = *impl_->participant;
+  auto* w = impl_->link_stats_writer != nullptr
+                ? impl_->link_stats_writer
+                : impl_->lazy_writer(impl_->link_stats_writer, p.topic<msg::LinkStatsPubSubType>("satyrr/link_stats"),
+                                     "link_stats_writer");
+  m.header().sample_stamp_realtime_ns(realtime_ns());
+  m.header().send_stamp_realtime_ns(m.header().sample_stamp_realtime_ns());
+  if (w != nullptr) w->write(&m);
 }
 
 void DdsObserver::publish_force_feedback(bool valid, double force_x_n, double torque_z_nm) {

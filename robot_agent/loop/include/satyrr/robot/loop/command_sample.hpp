@@ -26,7 +26,9 @@ struct OperatorSample {
   bool estop = false;
   std::uint32_t estop_reset_count = 0;
   bool session_ended = false;
-  std::uint32_t enable_count = 0;  // the operator's enables (a change within a session: one)
+  std::uint32_t enable_count = 0;   // the operator's enables (a change within a session: one)
+  WriterId writer;                  // the DataWriter that wrote it
+  std::int64_t receive_mono_ns = 0;  // robot monotonic clock at the listener
 };
 
 // The e-stop check-in: the newest arrival of an OperatorControl of the session whose
