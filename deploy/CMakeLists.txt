@@ -15,6 +15,10 @@ install(TARGETS robot_agent hmi_agent satyrr_host_check RUNTIME DESTINATION ${CM
 install(PROGRAMS can/satyrr-can-up DESTINATION ${SATYRR_INSTALL_LIBEXECDIR})
 # The DDS Security PKI tool (run on the provisioning machine; DEPLOYMENT.md).
 install(PROGRAMS security/satyrr-pki DESTINATION ${CMAKE_INSTALL_BINDIR})
+# Recording (recorder/, README "Recording"): the recorder, the bag tool and the plot script
+# (which finds satyrr_bag beside itself).
+install(TARGETS satyrr_record satyrr_bag RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(PROGRAMS ${PROJECT_BINARY_DIR}/recorder/tools/satyrr_plot DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # Configs (conffiles in the package): hardware defaults, simulation profile, DDS profiles.
 install(FILES packaging/etc/robot.yaml packaging/etc/hmi.yaml packaging/etc/hmi_devices.yaml can/can.conf

@@ -25,6 +25,9 @@ packages=(
   # real-time robustness: loads both cores at normal priority (the stress loopback test and
   # dds_pingpong_bench's loaded runs)
   stress-ng
+  # recording (recorder/): bags are SQLite databases (satyrr_record, satyrr_bag); their plots
+  # (satyrr_plot) use matplotlib
+  libsqlite3-dev python3-matplotlib
 )
 
 missing=()

@@ -297,5 +297,38 @@
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_reader>
+    <!-- The recorder's readers (recorder/, satyrr_record): one per topic, matching its writers'
+         QoS (best effort / reliable / reliable + transient local) with a deep history, so a
+         sample is taken from the listener before the next can replace it. -->
+    <data_reader profile_name="recorder_best_effort_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+    </data_reader>
+    <data_reader profile_name="recorder_reliable_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+    </data_reader>
+    <data_reader profile_name="recorder_durable_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+    </data_reader>
   </profiles>
 </dds>

@@ -9,6 +9,7 @@ set(CPACK_PACKAGE_CONTACT "SATYRR lab <satyrr@localhost>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "SATYRR teleoperation middleware: robot and HMI agents over Fast DDS")
 set(CPACK_PACKAGE_DESCRIPTION "robot_agent and hmi_agent as systemd services on two real-time
 computers, the satyrr_host_check readiness check, the satyrr-pki DDS Security tool, CAN bring-up,
+the recorder and bag tools (satyrr_record, satyrr_bag, satyrr_plot),
 Fast DDS profiles and the
 hardware and simulation configs under /etc/satyrr.")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
@@ -19,6 +20,7 @@ set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 # from dpkg-shlibdeps; the tools the scripts and units call are listed here.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "iproute2, systemd, openssl")  # openssl: satyrr-pki
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "python3-matplotlib")  # satyrr_plot
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "chrony | linuxptp, linux-image-rt-amd64, fastddstools")
 set(CPACK_STRIP_FILES TRUE)
 set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION TRUE)

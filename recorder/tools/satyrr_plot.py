@@ -1,0 +1,214 @@
+#!/usr/bin/env python3
+"""satyrr_plot BAG [--out DIR]: PNG plots of a recorded run (python3-matplotlib).
+
+Reads the bag through `satyrr_bag export --csv` (the same CSV files the experiment harness
+reads; --csv DIR uses an export that exists already) and writes into DIR (default
+BAG/plots):
+  velocity.png      robot velocity actual vs desired, and the commanded velocity
+  pitch.png         body pitch
+  yaw_rate.png      yaw rate actual vs commanded
+  torques.png       wheel and hip torques
+  safety_state.png  the supervisor's safety state over time
+  link.png          command one-way latency (robot's echo) and loss over time, both directions
+  pilot.png         the pilot's lean (p_x) and the torso actuators' spring force (HmiState)
+A plot whose topic is not in the bag is skipped with a line on stderr. Exit 0, or 1 when the
+bag cannot be exported, 2 on a bad command line.
+"""
+import argparse
+import csv
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+SAFETY_STATES = ["IDLE", "BALANCING", "TELEOPERATED", "DEGRADED", "SAFE_STOP", "FALLEN", "FAULTED", "ESTOPPED"]
+
+
+def read_csv(path):
+    """Columns of a CSV file as lists of floats (text values stay text)."""
+    if not os.path.exists(path):
+        return None
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    if len(rows) < 2:
+        return None
+    cols = {name: [] for name in rows[0]}
+    for r in rows[1:]:
+        for name, v in zip(rows[0], r):
+            try:
+                cols[name].append(float(v))
+            except ValueError:
+                cols[name].append(v)
+    return cols
+
+
+def times(cols, t0):
+    return [(t - t0) * 1e-9 for t in cols["recv_stamp_realtime_ns"]]
+
+
+def save(fig, out, name, written):
+    path = os.path.join(out, name)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    written.append(path)
+
+
+def find_satyrr_bag(given):
+    if given:
+        return given
+    here = os.path.dirname(os.path.realpath(__file__))
+    for cand in (os.path.join(here, "satyrr_bag"), shutil.which("satyrr_bag")):
+        if cand and os.access(cand, os.X_OK):
+            return cand
+    sys.exit("satyrr_plot: satyrr_bag not found (next to this script or on PATH); give --satyrr-bag")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("bag", help="bag folder (or .db3 file)")
+    ap.add_argument("--out", help="folder for the PNGs (default BAG/plots)")
+    ap.add_argument("--csv", help="use this existing `satyrr_bag export --csv` folder")
+    ap.add_argument("--satyrr-bag", help="path of satyrr_bag")
+    a = ap.parse_args()
+    out = a.out or os.path.join(a.bag.rstrip("/"), "plots")
+    os.makedirs(out, mode=0o700, exist_ok=True)
+    tmp = None
+    csv_dir = a.csv
+    if not csv_dir:
+        tmp = tempfile.mkdtemp(prefix="satyrr_plot_")
+        csv_dir = os.path.join(tmp, "csv")
+        r = subprocess.run([find_satyrr_bag(a.satyrr_bag), "export", "--csv", csv_dir, a.bag],
+                           stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        if r.returncode != 0:
+            sys.stderr.write(r.stderr)
+            sys.exit(1)
+    try:
+        written = plot_all(csv_dir, out)
+    finally:
+        if tmp:
+            shutil.rmtree(tmp, ignore_errors=True)
+    for p in written:
+        print(p)
+    return 0
+
+
+def plot_all(csv_dir, out):
+    rs = read_csv(os.path.join(csv_dir, "satyrr_robot_state.csv"))
+    cmd = read_csv(os.path.join(csv_dir, "satyrr_teleop_command.csv"))
+    hmi = read_csv(os.path.join(csv_dir, "satyrr_hmi_state.csv"))
+    link = read_csv(os.path.join(csv_dir, "satyrr_link_stats.csv"))
+    firsts = [c["recv_stamp_realtime_ns"][0] for c in (rs, cmd, hmi, link) if c]
+    if not firsts:
+        sys.stderr.write("satyrr_plot: the bag holds none of RobotState, TeleopCommand, HmiState, LinkStats\n")
+        return []
+    t0 = min(firsts)
+    written = []
+    if rs:
+        t = times(rs, t0)
+        fig, ax = plt.subplots(figsize=(9, 4))
+        ax.plot(t, rs["velocity_mps"], label="actual velocity_mps")
+        ax.plot(t, rs["velocity_des_mps"], label="desired velocity_des_mps")
+        if cmd:
+            ax.plot(times(cmd, t0), cmd["forward_velocity_mps"], label="commanded forward_velocity_mps", alpha=0.6)
+        ax.set_xlabel("time [s]")
+        ax.set_ylabel("velocity [m/s]")
+        ax.set_title("Velocity: actual vs desired")
+        ax.legend()
+        ax.grid(True)
+        save(fig, out, "velocity.png", written)
+
+        fig, ax = plt.subplots(figsize=(9, 4))
+        ax.plot(t, [v * 57.29577951308232 for v in rs["pitch_rad"]])
+        ax.set_xlabel("time [s]")
+        ax.set_ylabel("pitch [deg]")
+        ax.set_title("Body pitch")
+        ax.grid(True)
+        save(fig, out, "pitch.png", written)
+
+        fig, ax = plt.subplots(figsize=(9, 4))
+        ax.plot(t, rs["yaw_rate_radps"], label="actual yaw_rate_radps")
+        if cmd:
+            ax.plot(times(cmd, t0), cmd["yaw_rate_radps"], label="commanded yaw_rate_radps", alpha=0.6)
+        ax.set_xlabel("time [s]")
+        ax.set_ylabel("yaw rate [rad/s]")
+        ax.set_title("Yaw rate")
+        ax.legend()
+        ax.grid(True)
+        save(fig, out, "yaw_rate.png", written)
+
+        fig, ax = plt.subplots(figsize=(9, 4))
+        for col in ("wheel_torque_nm[0]", "wheel_torque_nm[1]", "hip_torque_nm[0]", "hip_torque_nm[1]"):
+            ax.plot(t, rs[col], label=col)
+        ax.set_xlabel("time [s]")
+        ax.set_ylabel("torque [N m]")
+        ax.set_title("Wheel and hip torques")
+        ax.legend()
+        ax.grid(True)
+        save(fig, out, "torques.png", written)
+
+        fig, ax = plt.subplots(figsize=(9, 3.5))
+        ax.step(t, rs["safety_state"], where="post")
+        ax.set_yticks(range(len(SAFETY_STATES)))
+        ax.set_yticklabels(SAFETY_STATES)
+        ax.set_xlabel("time [s]")
+        ax.set_title("Safety state")
+        ax.grid(True)
+        save(fig, out, "safety_state.png", written)
+    else:
+        sys.stderr.write("satyrr_plot: no RobotState: velocity, pitch, yaw rate, torques, safety state skipped\n")
+
+    if rs or link:
+        fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
+        if rs:
+            lat_t, lat = [], []
+            for i, valid in enumerate(rs["echo.valid"]):
+                if valid == 1.0:
+                    lat_t.append((rs["recv_stamp_realtime_ns"][i] - t0) * 1e-9)
+                    lat.append((rs["echo.receive_stamp_realtime_ns"][i] - rs["echo.send_stamp_realtime_ns"][i]) * 1e-6)
+            ax1.plot(lat_t, lat, ".", markersize=2, label="command one-way (robot echo: t2 - t1)")
+        if link:
+            for side, name in ((0.0, "HMI's view of the state link"), (1.0, "robot's view of the command link")):
+                idx = [i for i, s in enumerate(link["side"]) if s == side]
+                lt = [(link["recv_stamp_realtime_ns"][i] - t0) * 1e-9 for i in idx]
+                ax1.plot(lt, [link["rx.one_way.p50_ms"][i] for i in idx], label="p50 one-way, " + name)
+                ax2.plot(lt, [link["rx.loss_percent_window"][i] for i in idx], label=name)
+        ax1.set_ylabel("latency [ms]")
+        ax1.set_title("Command latency and loss")
+        ax1.legend(fontsize=8)
+        ax1.grid(True)
+        ax2.set_xlabel("time [s]")
+        ax2.set_ylabel("loss in window [%]")
+        ax2.legend(fontsize=8)
+        ax2.grid(True)
+        save(fig, out, "link.png", written)
+
+    if hmi:
+        t = times(hmi, t0)
+        fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
+        ax1.plot(t, hmi["torso_px_m"], label="torso_px_m (lean)")
+        ax1.plot(t, hmi["p_x_input_m"], label="p_x_input_m (mapping input)")
+        ax1.set_ylabel("lean [m]")
+        ax1.set_title("Pilot's lean and spring force")
+        ax1.legend()
+        ax1.grid(True)
+        ax2.plot(t, hmi["actuator_force_n[0]"], label="actuator_force_n[0]")
+        ax2.plot(t, hmi["actuator_force_n[1]"], label="actuator_force_n[1]")
+        ax2.set_xlabel("time [s]")
+        ax2.set_ylabel("force [N]")
+        ax2.legend()
+        ax2.grid(True)
+        save(fig, out, "pilot.png", written)
+    else:
+        sys.stderr.write("satyrr_plot: no HmiState: pilot plot skipped\n")
+    return written
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,98 @@
+// satyrr_record: records every project topic (idl/) of a DDS domain into a bag (rosbag2
+// sqlite3 layout, recorder/bag/include/satyrr/recorder/bag_writer.hpp) until SIGINT/SIGTERM
+// or --duration. Thin main: options, the participant, Recorder + DdsRecording, the summary.
+// Exit: 0 recorded and closed, 1 set-up error, 2 bad command line, 3 recording stopped
+// early (full disk or write error; the bag holds every batch committed before).
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cinttypes>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "satyrr/agent/process.hpp"
+#include "satyrr/dds/participant.hpp"
+#include "satyrr/recorder/dds_recording.hpp"
+#include "satyrr/recorder/recorder.hpp"
+
+namespace {
+
+std::string summary_yaml(const satyrr::recorder::Recorder& rec) {
+  std::ostringstream o;
+  o << "satyrr_record:\n  bag: \"" << rec.dir() << "\"\n  state: \"" << satyrr::recorder::recorder_state_name(rec.state())
+    << "\"\n";
+  if (!rec.stop_message().empty()) o << "  message: \"" << rec.stop_message() << "\"\n";
+  o << "  files: " << rec.file_count() << "\n  topics:\n";
+  for (const auto& c : rec.counts()) {
+    o << "    " << c.topic << ":\n      received: " << c.received << "\n      written: " << c.written
+      << "\n      dropped_ring: " << c.dropped_ring << "\n      dropped_write: " << c.dropped_write << "\n";
+  }
+  return o.str();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  satyrr::agent::block_shutdown_signals();
+  CLI::App app{"satyrr_record: record every SATYRR topic into a bag (rosbag2 sqlite3 layout)"};
+  std::string out;
+  std::string profiles = "/etc/satyrr/dds/satyrr_profiles.xml";
+  std::string profile = "satyrr_loopback";
+  int domain_id = 0;
+  double duration_s = 0.0;
+  double max_file_mb = 256.0;
+  double batch_period_s = 0.1;
+  std::string summary_file;
+  app.add_option("-o,--out", out, "the bag folder to create (must not exist)")->required();
+  app.add_option("--profiles", profiles, "Fast DDS XML profiles file")->check(CLI::ExistingFile);
+  app.add_option("--profile", profile, "participant profile (DDS Security is not supported by the recorder yet)");
+  app.add_option("--domain-id", domain_id, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--duration", duration_s, "seconds to record (0: until SIGINT/SIGTERM)")->check(CLI::Range(0.0, 1e7));
+  app.add_option("--max-file-mb", max_file_mb, "start a new .db3 file once one is this big")->check(CLI::Range(0.01, 1e6));
+  app.add_option("--batch-period-s", batch_period_s, "commit a transaction this often")->check(CLI::Range(0.001, 10.0));
+  app.add_option("--summary-file", summary_file, "also write the summary (YAML) here");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : satyrr::agent::kExitConfigError;
+  }
+
+  std::unique_ptr<satyrr::dds::Participant> participant;
+  std::unique_ptr<satyrr::recorder::Recorder> rec;
+  std::unique_ptr<satyrr::recorder::DdsRecording> sub;
+  try {
+    satyrr::dds::DdsConfig cfg;
+    cfg.profiles_file = profiles;
+    cfg.participant_profile = profile;
+    cfg.domain_id = domain_id;
+    participant = std::make_unique<satyrr::dds::Participant>(cfg, "satyrr_record", 6);
+    satyrr::recorder::RecorderConfig rc;
+    rc.bag.dir = out;
+    rc.bag.max_file_bytes = static_cast<std::uint64_t>(max_file_mb * 1024.0 * 1024.0);
+    rc.batch_period_s = batch_period_s;
+    rec = std::make_unique<satyrr::recorder::Recorder>(rc, satyrr::recorder::project_bag_topics(*participant));
+    rec->start();
+    sub = std::make_unique<satyrr::recorder::DdsRecording>(*participant, *rec);
+  } catch (const std::exception& e) {
+    std::cerr << "satyrr_record: " << e.what() << "\n";
+    participant.reset();
+    return satyrr::agent::kExitRuntimeError;
+  }
+  std::cerr << "satyrr_record: recording domain " << domain_id << " into " << out << "\n";
+
+  const auto start = std::chrono::steady_clock::now();
+  while (true) {
+    if (satyrr::agent::wait_for_shutdown_signal(100) != 0) break;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (duration_s > 0.0 && elapsed >= duration_s) break;
+  }
+  participant.reset();  // no more samples: the readers go first
+  rec->stop();
+  const std::string summary = summary_yaml(*rec);
+  std::cout << summary;
+  if (!summary_file.empty()) std::ofstream(summary_file) << summary;
+  return rec->state() == satyrr::recorder::RecorderState::closed ? 0 : 3;
+}
