@@ -16,5 +16,6 @@ foreach(major IN LISTS SATYRR_WIRE_MAJORS)
   target_link_libraries(satyrr_hmi_dds_edge${sfx} PUBLIC satyrr_hmi_app satyrr_agent_wire${sfx} satyrr_idl${sfx}
                         PRIVATE satyrr::warnings)
   add_executable(hmi_agent${sfx} app/main.cpp app/hmi_agent.cpp app/hmi_report.cpp)
-  target_link_libraries(hmi_agent${sfx} PRIVATE satyrr_hmi_dds_edge${sfx} satyrr_msg_names${sfx} satyrr::warnings)
+  target_link_libraries(hmi_agent${sfx} PRIVATE satyrr_hmi_dds_edge${sfx} satyrr_msg_names${sfx} satyrr::agent_recording
+                        satyrr::warnings)
 endforeach()

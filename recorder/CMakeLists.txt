@@ -6,6 +6,7 @@
 #   core/      satyrr::recorder: SPSC rings of fixed-size samples, the writer thread
 #   dds/       satyrr::recorder_dds: raw (undecoded) readers of every project topic, the
 #              embedded IDL texts
+#   agent/     satyrr::agent_recording: the same recording inside an agent (`recording:`)
 #   replay/    satyrr::replay: what `satyrr_bag replay` plays and the DDS edge playing it
 #   tools/     satyrr_record, satyrr_bag (info / export / replay), satyrr_plot (python3)
 find_package(SQLite3 REQUIRED)
@@ -25,7 +26,7 @@ target_include_directories(satyrr_bag_analysis PUBLIC analysis/include)
 target_link_libraries(satyrr_bag_analysis PUBLIC satyrr::bag satyrr::bag_schema PRIVATE satyrr::warnings)
 add_library(satyrr::bag_analysis ALIAS satyrr_bag_analysis)
 
-add_library(satyrr_recorder STATIC core/src/recorder.cpp)
+add_library(satyrr_recorder STATIC core/src/recorder.cpp core/src/recorder_summary.cpp)
 target_include_directories(satyrr_recorder PUBLIC core/include)
 target_link_libraries(satyrr_recorder PUBLIC satyrr::bag satyrr::common Threads::Threads PRIVATE satyrr::warnings)
 add_library(satyrr::recorder ALIAS satyrr_recorder)
@@ -63,6 +64,12 @@ target_include_directories(satyrr_recorder_dds PUBLIC dds/include)
 target_link_libraries(satyrr_recorder_dds PUBLIC satyrr::recorder satyrr::dds satyrr::bag_schema satyrr::idl
                                                  satyrr::hello_idl PRIVATE satyrr::warnings)
 add_library(satyrr::recorder_dds ALIAS satyrr_recorder_dds)
+
+# An agent's own recording (the agents' `recording:` section).
+add_library(satyrr_agent_recording STATIC agent/src/agent_recording.cpp)
+target_include_directories(satyrr_agent_recording PUBLIC agent/include)
+target_link_libraries(satyrr_agent_recording PUBLIC satyrr::agent PRIVATE satyrr::recorder_dds satyrr::warnings)
+add_library(satyrr::agent_recording ALIAS satyrr_agent_recording)
 
 # Replay: the plan (pure, over the generated types) and the DDS edge that plays it.
 add_library(satyrr_replay STATIC replay/src/replay_plan.cpp replay/src/replay_main.cpp)

@@ -28,5 +28,6 @@ foreach(major IN LISTS SATYRR_WIRE_MAJORS)
   target_link_libraries(satyrr_robot_dds_edge${sfx} PUBLIC satyrr_robot_app satyrr::dds satyrr_agent_wire${sfx}
                         satyrr_idl${sfx} PRIVATE satyrr::warnings)
   add_executable(robot_agent${sfx} app/main.cpp app/robot_agent.cpp app/robot_report.cpp)
-  target_link_libraries(robot_agent${sfx} PRIVATE satyrr_robot_dds_edge${sfx} satyrr_msg_names${sfx} satyrr::warnings)
+  target_link_libraries(robot_agent${sfx} PRIVATE satyrr_robot_dds_edge${sfx} satyrr_msg_names${sfx} satyrr::agent_recording
+                        satyrr::warnings)
 endforeach()

@@ -20,6 +20,11 @@ link:
 # start without it (exit 2) unless allow_insecure: true (then warned at every start).
 security:
   enabled: false
+# Record every topic into a bag of this agent's own (README "Recording": rosbag2 sqlite3
+# layout, files 0600; a participant and writer thread of its own, never in the loop):
+# enabled, dir (each start makes dir/<agent>-<UTC time>-<session>), max_file_mb, batch_period_s.
+recording:
+  enabled: false
 # Operator input: "devices" (force plate + torso actuators through the pipeline; the
 # backend — simulated pilot or the I/O controller — is chosen in the devices file) or
 # "scripted" (the velocity profile below, for link tests).

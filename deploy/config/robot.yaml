@@ -23,6 +23,11 @@ link:
 # start without it (exit 2) unless allow_insecure: true (then warned at every start).
 security:
   enabled: false
+# Record every topic into a bag of this agent's own (README "Recording": rosbag2 sqlite3
+# layout, files 0600; a participant and writer thread of its own, never in the loop):
+# enabled, dir (each start makes dir/<agent>-<UTC time>-<session>), max_file_mb, batch_period_s.
+recording:
+  enabled: false
 # Robot model, controller gains and the plant simulation (sections model, control, sim).
 model_file: robot_model.yaml
 devices:

@@ -39,6 +39,8 @@ HmiAgent::HmiAgent(HmiAgentConfig cfg, agent::AgentOptions options)
   if (!cfg_.op.fifo.empty()) fifo_ = std::make_unique<OperatorFifo>(cfg_.op.fifo);
   dds_warnings_ = agent::create_dds_entities(cfg_.base.realtime, [&] {
     edge_ = std::make_unique<HmiDdsEdge>(cfg_.base.dds, cfg_.base.link, id_);
+     recording_ = std::make_unique<recorder::AgentRecording>(cfg_.base.recording, cfg_.base.dds, "hmi_agent",
+                                                            id_.session_id, 9);
   });
   publish_operator_control(false);
 }
@@ -103,6 +105,8 @@ int HmiAgent::run() {
                                               [this](std::uint64_t, std::int64_t) { step(); });
   loop_->start();
   for (const auto& w : dds_warnings_) std::fprintf(stderr, "hmi_agent: warning: %s\n", w.c_str());
+  if (!recording_->warning().empty()) std::fprintf(stderr, "hmi_agent: warning: %s\n", recording_->warning().c_str());
+  if (recording_->recording()) std::fprintf(stderr, "hmi_agent: recording into %s\n", recording_->bag_dir().c_str());
   for (const auto& w : loop_->realtime_warnings()) std::fprintf(stderr, "hmi_agent: warning: %s\n", w.c_str());
 
   int ticks = 0;
@@ -119,6 +123,7 @@ int HmiAgent::run() {
   edge_->wait_operator_control_acknowledged(200'000'000);
   loop_->stop();
   edge_->close();  // no listener callbacks after this: the monitor's final summaries are exact
+  if (recording_->recording()) std::fprintf(stderr, "hmi_agent: %s\n", recording_->stop().c_str());
   print_summary();
   return agent::kExitOk;
 }

@@ -15,6 +15,7 @@
 #include "satyrr/agent/agent_identity.hpp"
 #include "satyrr/agent/loop_thread.hpp"
 #include "satyrr/agent/options.hpp"
+#include "satyrr/recorder/agent_recording.hpp"
 #include "satyrr/hmi/loop/hmi_loop.hpp"
 #include "satyrr/hmi_io/hmi_device.hpp"
 #include "satyrr/hmi_io/joystick.hpp"
@@ -46,6 +47,7 @@ class HmiAgent {
   std::unique_ptr<OperatorFifo> fifo_;
   std::unique_ptr<HmiDdsEdge> edge_;  // made on the DDS set-up thread (its threads' priority)
   std::vector<std::string> dds_warnings_;
+  std::unique_ptr<recorder::AgentRecording> recording_;  // `recording:`; made with the DDS entities
 
   // Status thread -> loop (operator actions).
   std::atomic<std::int64_t> arm_press_mono_ns_{0};

@@ -17,23 +17,8 @@
 #include "satyrr/dds/participant.hpp"
 #include "satyrr/recorder/dds_recording.hpp"
 #include "satyrr/recorder/recorder.hpp"
+#include "satyrr/recorder/recorder_summary.hpp"
 
-namespace {
-
-std::string summary_yaml(const satyrr::recorder::Recorder& rec) {
-  std::ostringstream o;
-  o << "satyrr_record:\n  bag: \"" << rec.dir() << "\"\n  state: \"" << satyrr::recorder::recorder_state_name(rec.state())
-    << "\"\n";
-  if (!rec.stop_message().empty()) o << "  message: \"" << rec.stop_message() << "\"\n";
-  o << "  files: " << rec.file_count() << "\n  topics:\n";
-  for (const auto& c : rec.counts()) {
-    o << "    " << c.topic << ":\n      received: " << c.received << "\n      written: " << c.written
-      << "\n      dropped_ring: " << c.dropped_ring << "\n      dropped_write: " << c.dropped_write << "\n";
-  }
-  return o.str();
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   satyrr::agent::block_shutdown_signals();
@@ -91,7 +76,7 @@ int main(int argc, char** argv) {
   }
   participant.reset();  // no more samples: the readers go first
   rec->stop();
-  const std::string summary = summary_yaml(*rec);
+  const std::string summary = satyrr::recorder::format_recorder_summary(*rec, "satyrr_record");
   std::cout << summary;
   if (!summary_file.empty()) std::ofstream(summary_file) << summary;
   return rec->state() == satyrr::recorder::RecorderState::closed ? 0 : 3;

@@ -38,6 +38,8 @@ RobotAgent::RobotAgent(RobotAgentConfig cfg, agent::AgentOptions options)
   devices_->motors().enable();
   dds_warnings_ = agent::create_dds_entities(cfg_.base.realtime, [&] {
     edge_ = std::make_unique<RobotDdsEdge>(cfg_.base.dds, cfg_.base.link, id_.session_id, id_.start_realtime_ns);
+     recording_ = std::make_unique<recorder::AgentRecording>(cfg_.base.recording, cfg_.base.dds, "robot_agent",
+                                                            id_.session_id, 8);
   });
 }
 
@@ -129,6 +131,8 @@ int RobotAgent::run() {
                                               [this](std::uint64_t, std::int64_t deadline) { step(deadline); });
   loop_->start();
   for (const auto& w : dds_warnings_) std::fprintf(stderr, "robot_agent: warning: %s\n", w.c_str());
+  if (!recording_->warning().empty()) std::fprintf(stderr, "robot_agent: warning: %s\n", recording_->warning().c_str());
+  if (recording_->recording()) std::fprintf(stderr, "robot_agent: recording into %s\n", recording_->bag_dir().c_str());
   for (const auto& w : loop_->realtime_warnings()) std::fprintf(stderr, "robot_agent: warning: %s\n", w.c_str());
   std::fprintf(stderr, "robot_agent: %s, %.0f Hz, session %016llx\n", devices_->description(),
                cfg_.base.loop.rate_hz, static_cast<unsigned long long>(id_.session_id));
@@ -170,6 +174,7 @@ int RobotAgent::run() {
   drain_and_save();
   devices_->motors().disable();
   edge_->close();  // no listener callbacks after this: the monitor's final summaries are exact
+  if (recording_->recording()) std::fprintf(stderr, "robot_agent: %s\n", recording_->stop().c_str());
   print_summary(at_stop, t, report);
   return state == safety::SafetyState::kFaulted || state == safety::SafetyState::kFallen ? agent::kExitSafetyStop
                                                                                          : agent::kExitOk;

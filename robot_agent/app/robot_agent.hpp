@@ -18,6 +18,7 @@
 #include "satyrr/agent/agent_identity.hpp"
 #include "satyrr/agent/loop_thread.hpp"
 #include "satyrr/agent/options.hpp"
+#include "satyrr/recorder/agent_recording.hpp"
 #include "satyrr/common/latest_slot.hpp"
 #include "satyrr/common/spsc_ring.hpp"
 #include "satyrr/robot/loop/robot_loop.hpp"
@@ -54,6 +55,7 @@ class RobotAgent {
   std::unique_ptr<RobotLoop<RobotCore>> robot_loop_;
   std::unique_ptr<RobotDdsEdge> edge_;  // made on the DDS set-up thread (its threads' priority)
   std::vector<std::string> dds_warnings_;
+  std::unique_ptr<recorder::AgentRecording> recording_;  // `recording:`; made with the DDS entities
 
   // Status thread -> loop: local e-stop input (a file on the robot computer).
   std::atomic<bool> local_estop_{false};

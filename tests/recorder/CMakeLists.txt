@@ -4,6 +4,8 @@ satyrr_add_gtest(idl_schema_test SOURCES idl_schema_test.cpp LIBS satyrr::bag_sc
 satyrr_add_gtest(bag_writer_test SOURCES bag_writer_test.cpp LIBS satyrr::recorder satyrr::test_support LABELS unit)
 satyrr_add_gtest(csv_export_round_trip_test SOURCES csv_export_round_trip_test.cpp
                  LIBS satyrr::bag_analysis satyrr::recorder_dds satyrr::test_support LABELS unit)
+satyrr_add_gtest(replay_plan_test SOURCES replay_plan_test.cpp LIBS satyrr::replay LABELS unit)
+satyrr_add_gtest(recording_config_test SOURCES recording_config_test.cpp LIBS satyrr::agent LABELS unit)
 # Runs recorder/tools/satyrr_plot (python3-matplotlib) on a bag made here.
 satyrr_add_gtest(satyrr_plot_writes_pngs_test SOURCES satyrr_plot_writes_pngs_test.cpp
                  LIBS satyrr::recorder_dds satyrr::test_support LABELS unit TIMEOUT 180)
@@ -36,3 +38,4 @@ satyrr_recording_test(replay_reproduces_recorded_drive_test 177 SOURCES replay_r
 # Mounts a tmpfs in its own mount namespace: root, like the fault tests.
 satyrr_recording_test(recorder_disk_full_stops_recording_test 179 SOURCES recorder_disk_full_stops_recording_test.cpp
                       TIMEOUT 90)
+satyrr_recording_test(agents_record_when_enabled_test 180 SOURCES agents_record_when_enabled_test.cpp TIMEOUT 90)

@@ -22,6 +22,7 @@ AgentBaseConfig parse_agent_base_config(config::ConfigSection& root, double defa
   c.dds = dds::parse_dds_config(root.section("dds"), config_dir_of(root.file()));
   c.link = link::parse_link_monitor_config(root.section("link"));
   c.dds.security = dds::parse_security_config(root.section("security"), config_dir_of(root.file()));
+  c.recording = parse_recording_config(root.section("recording"), config_dir_of(root.file()));
   return c;
 }
 
