@@ -59,8 +59,8 @@ int main(int argc, char** argv) {
     rc.bag.max_file_bytes = static_cast<std::uint64_t>(max_file_mb * 1024.0 * 1024.0);
     rc.batch_period_s = batch_period_s;
     rec = std::make_unique<satyrr::recorder::Recorder>(rc, satyrr::recorder::project_bag_topics(*participant));
-    rec->start();
     sub = std::make_unique<satyrr::recorder::DdsRecording>(*participant, *rec);
+    rec->start();  // after every producer ring exists (samples arriving meanwhile wait in them)
   } catch (const std::exception& e) {
     std::cerr << "satyrr_record: " << e.what() << "\n";
     participant.reset();

@@ -46,11 +46,11 @@ AgentRecording::AgentRecording(const agent::RecordingConfig& cfg, const dds::Dds
     rc.bag.max_file_bytes = static_cast<std::uint64_t>(cfg.max_file_mb * 1024.0 * 1024.0);
     rc.batch_period_s = cfg.batch_period_s;
     recorder_ = std::make_unique<Recorder>(rc, project_bag_topics(*participant_));
-    recorder_->start();
     subscription_ = std::make_unique<DdsRecording>(*participant_, *recorder_);
+    recorder_->start();  // after every producer ring exists
   } catch (const std::exception& e) {
     warning_ = std::string("recording off: ") + e.what();
-    participant_.reset();
+    participant_.reset();  // readers first
     subscription_.reset();
     recorder_.reset();
   }

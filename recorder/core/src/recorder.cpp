@@ -31,6 +31,7 @@ Recorder::Recorder(const RecorderConfig& cfg, const std::vector<BagTopic>& topic
 Recorder::~Recorder() { stop(); }
 
 RecordRing& Recorder::add_producer() {
+  if (thread_.joinable() || closed_) throw std::logic_error("recorder: add_producer() after start()");
   rings_.push_back(std::make_unique<RecordRing>());
   return *rings_.back();
 }

@@ -89,8 +89,16 @@ DdsRecording::DdsRecording(dds::Participant& p, Recorder& rec) {
   for (std::size_t i = 0; i < topics.size(); ++i) {
     listeners_.push_back(std::make_unique<Listener>(rec, rec.add_producer(), static_cast<std::uint16_t>(i)));
   }
-  for (std::size_t i = 0; i < topics.size(); ++i) {
-    p.reader(p.topic(topics[i].name, topics[i].raw_type()), topics[i].recorder_profile, listeners_[i].get());
+  std::vector<fdds::DataReader*> readers;
+  try {
+    for (std::size_t i = 0; i < topics.size(); ++i) {
+      readers.push_back(
+          p.reader(p.topic(topics[i].name, topics[i].raw_type()), topics[i].recorder_profile, listeners_[i].get()));
+    }
+  } catch (...) {
+    // The listeners die with this half-made object: detach them from the readers made so far.
+    for (auto* r : readers) r->set_listener(nullptr);
+    throw;
   }
 }
 

@@ -109,8 +109,10 @@ int replay_main(const ReplayOptions& o) {
   }
 
   LatestState latest;
-  std::unique_ptr<dds::Participant> p;
+  // Declared before the participant, so every return destroys the participant (its readers)
+  // first: the listener outlives the reader.
   std::unique_ptr<dds::ReaderEndpoint<msg::RobotStatePubSubType>> state_reader;
+  std::unique_ptr<dds::Participant> p;
   eprosima::fastdds::dds::DataWriter* cmd_writer = nullptr;
   eprosima::fastdds::dds::DataWriter* op_writer = nullptr;
   try {
@@ -178,8 +180,8 @@ int replay_main(const ReplayOptions& o) {
   bye.session_ended(true);
   send_op(bye);
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  p.reset();  // the readers go first: the listener must outlive them
   state_reader.reset();
-  p.reset();
 
   std::ostringstream s;
   s << "satyrr_bag_replay:\n  bag: \"" << o.bag << "\"\n  recorded_session_id: " << plan.recorded_session_id

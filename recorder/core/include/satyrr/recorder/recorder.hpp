@@ -42,7 +42,7 @@ class Recorder {
   Recorder(const Recorder&) = delete;
   Recorder& operator=(const Recorder&) = delete;
 
-  // One ring per producer thread; set-up only (before start()).
+  // One ring per producer thread; set-up only: before start() (std::logic_error after).
   RecordRing& add_producer();
   // Producer side: counts and pushes; false when the ring was full (counted). Wait-free.
   bool push(RecordRing& ring, const RecordSample& s) noexcept;
@@ -55,7 +55,7 @@ class Recorder {
   std::string stop_message() const;  // why recording stopped (empty while recording)
   std::vector<RecorderTopicCounts> counts() const;
   const std::string& dir() const { return cfg_.bag.dir; }
-  std::size_t file_count() const;
+  std::size_t file_count() const;  // after stop() (the writer thread owns the bag until then)
 
  private:
   void run();
