@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """satyrr_plot BAG [--out DIR]: PNG plots of a recorded run (python3-matplotlib).
 
 Reads the bag through `satyrr_bag export --csv` (the same CSV files the experiment harness
