@@ -154,6 +154,18 @@ Participant::~Participant() {
   }
 }
 
+std::size_t Participant::writer_count() const {
+  std::vector<fdds::DataWriter*> writers;
+  if (publisher_ != nullptr) publisher_->get_datawriters(writers);
+  return writers.size();
+}
+
+std::size_t Participant::reader_count() const {
+  std::vector<fdds::DataReader*> readers;
+  if (subscriber_ != nullptr) subscriber_->get_datareaders(readers);
+  return readers.size();
+}
+
 fdds::Topic* Participant::find_topic(const std::string& name) const {
   return dynamic_cast<fdds::Topic*>(participant_->lookup_topicdescription(name));
 }

@@ -49,6 +49,9 @@ class Participant {
   eprosima::fastdds::dds::DataReader* reader(eprosima::fastdds::dds::Topic* t, const std::string& profile,
                                              eprosima::fastdds::dds::DataReaderListener* listener);
   eprosima::fastdds::dds::DomainParticipant* raw() const { return participant_; }
+  // DataWriters and DataReaders created so far (a read-only participant has no writer).
+  std::size_t writer_count() const;
+  std::size_t reader_count() const;
 
   // With DDS Security: remote participants that failed authentication (another CA, a
   // revoked or expired certificate, a bad handshake) and that passed it, as this side saw
