@@ -1,7 +1,9 @@
 #!/bin/bash
 # The main job: robot_agent and hmi_agent on this machine over Fast DDS (loopback profile),
-# with simulated hardware; the HMI's live status line, then both agents' summaries.
+# with simulated hardware, and the live web monitor (satyrr_monitor); the HMI's live status
+# line, then both agents' summaries.
 #   deploy/run-demo.sh [duration_s]      (default 20; Ctrl-C stops early)
+#   SATYRR_MONITOR_PORT=8080             the monitor's port (on 127.0.0.1)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 duration=${1:-20}
@@ -11,9 +13,14 @@ domain=$(( 10 + RANDOM % 200 ))
 build/robot_agent/robot_agent -c deploy/config/robot.yaml --domain-id "$domain" -q --state-dir "$log_dir" \
   --summary-file "$log_dir/robot_summary.yaml" >"$log_dir/robot.log" 2>&1 &
 robot=$!
-trap 'kill -TERM $robot 2>/dev/null || true' EXIT
+monitor_port=${SATYRR_MONITOR_PORT:-8080}
+build/monitor/satyrr_monitor -c deploy/config/monitor.yaml --domain-id "$domain" --port "$monitor_port" \
+  >"$log_dir/monitor.log" 2>&1 &
+monitor=$!
+trap 'kill -TERM $robot $monitor 2>/dev/null || true' EXIT
 trap 'true' INT   # Ctrl-C reaches hmi_agent, which stops cleanly; the script goes on
 echo "satyrr demo: robot_agent (pid $robot) and hmi_agent on DDS domain $domain for ${duration} s; logs in $log_dir"
+echo "satyrr demo: live monitor at http://127.0.0.1:$monitor_port/ (satyrr_monitor pid $monitor; log $log_dir/monitor.log)"
 set +e
 build/hmi_agent/hmi_agent -c deploy/config/hmi.yaml --domain-id "$domain" --duration "$duration" \
   --summary-file "$log_dir/hmi_summary.yaml"
@@ -21,6 +28,8 @@ hmi_rc=$?
 kill -TERM "$robot" 2>/dev/null
 wait "$robot"
 robot_rc=$?
+kill -TERM "$monitor" 2>/dev/null
+wait "$monitor" 2>/dev/null
 set -e
 trap - EXIT
 echo

@@ -1,7 +1,7 @@
 # satyrr::agent — what both agents' mains share: options, signals, loop thread, status line.
 # No IDL: the wire-protocol part is satyrr::agent_wire below.
 add_library(satyrr_agent STATIC src/agent_config.cpp src/dds_setup_thread.cpp src/loop_thread.cpp src/options.cpp
-                                src/process.cpp src/status_printer.cpp
+                                src/process.cpp src/status_line.cpp src/status_printer.cpp
                                 src/systemd_notify.cpp src/status_loop.cpp src/security_gate.cpp)
 target_include_directories(satyrr_agent PUBLIC include)
 target_link_libraries(satyrr_agent PUBLIC satyrr::common satyrr::os satyrr::config satyrr::dds satyrr::link

@@ -102,9 +102,9 @@ HmiDdsEdge::HmiDdsEdge(const dds::DdsConfig& dds, const link::LinkMonitorConfig&
   hmi_state_writer_ = p.writer(p.topic<msg::HmiStatePubSubType>("satyrr/hmi_state"), "hmi_state_writer");
   state_reader_ = std::make_unique<dds::ReaderEndpoint<msg::RobotStatePubSubType>>(
       p, "satyrr/robot_state", "state_reader", [this](const auto& r) { on_robot_state(r); });
-  // The robot's LinkStats are for operators and logs (the HMI's own monitor is local).
+  // The robot's LinkStats: its view of the command link, for the status line and the summary.
   link_reader_ = std::make_unique<dds::ReaderEndpoint<msg::LinkStatsPubSubType>>(
-      p, "satyrr/link_stats", "link_stats_reader", [](const auto&) {});
+      p, "satyrr/link_stats", "link_stats_reader", [this](const auto& r) { on_link_stats(r); });
   ff_reader_ = std::make_unique<dds::ReaderEndpoint<msg::ForceFeedbackPubSubType>>(
       p, "satyrr/force_feedback", "force_feedback_reader", [this](const auto& r) { on_force_feedback(r); });
 }
@@ -141,6 +141,21 @@ void HmiDdsEdge::on_robot_state(const dds::Received<msg::RobotState>& r) {
 
 void HmiDdsEdge::on_force_feedback(const dds::Received<msg::ForceFeedback>& r) {
   ff_slot_.write(to_input(r.sample, r.rx_mono_ns));
+}
+
+// DDS listener thread: the robot's LinkStats (our own come back too: skipped by side).
+void HmiDdsEdge::on_link_stats(const dds::Received<msg::LinkStats>& r) {
+  if (r.sample.side() != msg::LINK_SIDE_ROBOT) return;
+  robot_link_.snapshot = agent::link_snapshot_of(r.sample);
+  robot_link_.rx_mono_ns = r.rx_mono_ns;
+  ++robot_link_.samples;
+  robot_link_slot_.write(robot_link_);
+}
+
+agent::PeerLinkView HmiDdsEdge::robot_link() const noexcept {
+  agent::PeerLinkView v{};
+  robot_link_slot_.read(v);
+  return v;
 }
 
 // Loop thread.

@@ -4,7 +4,8 @@
 // arrival on the DDS listener threads (link monitor arrival side, the robot's echo of our
 // commands, the counters below) and handed to the loop through LatestSlots.
 //   loop thread:   read_inputs -> HmiLoop::step -> publish_command (+ publish_hmi_state)
-//   status thread: publish_operator_control, publish_link_stats, counters, link, peers,
+//   status thread: publish_operator_control, publish_link_stats, counters, link, robot_link
+//                  (the robot's LinkStats: its view of the command link), peers,
 //                  deserialise_failures
 //   hello topic (agent::HelloExchange): the HMI announces itself and reads the peers'.
 #include <satyrr_msgs/ForceFeedbackPubSubTypes.h>
@@ -21,6 +22,7 @@
 
 #include "satyrr/agent/agent_identity.hpp"
 #include "satyrr/agent/hello_exchange.hpp"
+#include "satyrr/agent/link_publishing.hpp"
 #include "satyrr/agent/wire_report.hpp"
 #include "satyrr/common/latest_slot.hpp"
 #include "satyrr/dds/participant.hpp"
@@ -64,6 +66,8 @@ class HmiDdsEdge {
   void publish_link_stats();
   HmiRxCounters counters() const noexcept;
   const link::LinkMonitor& link() const noexcept { return link_; }
+  // The robot's newest LinkStats: its view of the command link (HMI -> robot).
+  agent::PeerLinkView robot_link() const noexcept;
   peers::PeerTable peers() const { return hello_->peers(); }
   // Undecodable samples per read topic (the counts at close() once closed).
   agent::TopicCounts deserialise_failures() const;
@@ -77,6 +81,7 @@ class HmiDdsEdge {
  private:
   void on_robot_state(const dds::Received<satyrr::wire::RobotState>& r);
   void on_force_feedback(const dds::Received<satyrr::wire::ForceFeedback>& r);
+  void on_link_stats(const dds::Received<satyrr::wire::LinkStats>& r);
 
   std::uint64_t session_id_;
   link::LinkMonitor link_;
@@ -98,6 +103,9 @@ class HmiDdsEdge {
   // RobotState listener thread (the only writer) -> status thread.
   HmiRxCounters rx_{};
   LatestSlot<HmiRxCounters> rx_slot_;
+  // LinkStats listener thread (the only writer) -> status thread.
+  agent::PeerLinkView robot_link_{};
+  LatestSlot<agent::PeerLinkView> robot_link_slot_;
 
   // Loop thread.
   satyrr::wire::TeleopCommand command_msg_;

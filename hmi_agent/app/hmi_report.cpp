@@ -1,6 +1,7 @@
 // hmi_agent's status line and exit summary (status thread; allocation is fine here).
 #include <yaml-cpp/yaml.h>
 
+#include <bit>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -8,33 +9,37 @@
 #include "hmi_agent.hpp"
 #include "satyrr/agent/link_publishing.hpp"
 #include "satyrr/agent/security_gate.hpp"
+#include "satyrr/agent/status_line.hpp"
 #include "satyrr/agent/wire_report.hpp"
+#include "satyrr/common/clock.hpp"
 #include "satyrr/link/link_format.hpp"
 #include "satyrr/msg_names/msg_names.hpp"
 
 namespace satyrr::hmi {
 
+// One 80-column line (satyrr/agent/status_line.hpp): the robot's state as the HMI sees it;
+// the details are on satyrr_monitor and in the exit summary.
 std::string HmiAgent::status_line() const {
-  std::ostringstream os;
-  os.setf(std::ios::fixed);
-  os.precision(2);
-  os << "hmi ";
+  agent::StatusLineParts p;
+  p.who = "hmi";
   if (link_up_.load()) {
-    os << "robot " << msg_names::safety_state_name(robot_state_seen_.load()) << " (" << msg_names::safety_reason_name(robot_reason_seen_.load())
-       << ") x " << robot_position_.load() << " m";
-    if (const std::uint32_t f = robot_faults_seen_.load(); f != 0) os << "  faults: " << msg_names::device_fault_names(f);
+    p.state = msg_names::safety_state_name(robot_state_seen_.load());
+    p.reason = msg_names::safety_reason_name(robot_reason_seen_.load());
   } else {
-    os << "LINK DOWN (spring kept, no motion commanded)";
+    p.state = "LINK-DOWN";  // spring kept, no motion commanded
   }
-  if (estop_.load()) os << "  E-STOP";
-  os << "  cmd v " << last_velocity_cmd_.load() << " m/s  sent " << edge_->commands_sent() << "  robot rx "
-     << edge_->counters().robot_received_unique << "  overruns " << loop_->overruns() << "  | "
-     << link::format_status(edge_->link().snapshot());
-  const std::string wire = agent::format_wire_status(edge_->peers(), edge_->deserialise_failures(), false);
-  if (!wire.empty()) os << "  | " << wire;
-  const std::string sec = agent::format_security_status(cfg_.base, edge_->unauthenticated_participants());
-  if (!sec.empty()) os << "  | " << sec;
-  return os.str();
+  char detail[48];
+  std::snprintf(detail, sizeof detail, "cmd %.2f", last_velocity_cmd_.load());
+  p.detail = detail;
+  p.hmi_to_robot = agent::peer_link_brief(edge_->robot_link(), mono_now_ns());
+  p.robot_to_hmi = agent::brief_of(edge_->link().snapshot());
+  if (estop_.load()) p.warnings.emplace_back("E-STOP");
+  if (const std::uint32_t f = robot_faults_seen_.load(); f != 0 && link_up_.load()) {
+    p.warnings.push_back("FLT " + std::to_string(std::popcount(f)));
+  }
+  p.warnings.push_back(agent::security_warning(!cfg_.base.insecure_warning.empty(), edge_->unauthenticated_participants()));
+  p.warnings.push_back(agent::compact_wire_warning(edge_->peers(), edge_->deserialise_failures()));
+  return agent::compose_status_line(p);
 }
 
 void HmiAgent::print_summary() const {
@@ -76,6 +81,9 @@ void HmiAgent::print_summary() const {
   }
   out << YAML::Key << "link" << YAML::Value;
   agent::emit_link_report(out, edge_->link().report());
+  // The peer's view of the other direction (its newest LinkStats).
+  out << YAML::Key << "robot_link_view" << YAML::Value;
+  agent::emit_peer_link(out, edge_->robot_link());
   agent::emit_wire_report(out, edge_->peers(), edge_->deserialise_failures());
   agent::emit_security_report(out, cfg_.base, edge_->unauthenticated_participants());
   out << YAML::EndMap << YAML::EndMap;

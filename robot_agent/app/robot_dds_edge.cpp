@@ -103,6 +103,16 @@ void RobotDdsEdge::on_operator(const dds::Received<msg::OperatorControl>& r) {
 void RobotDdsEdge::on_link_stats(const dds::Received<msg::LinkStats>& r) {
   if (r.sample.side() != msg::LINK_SIDE_HMI) return;
   link_.adopt_peer_clock_offset(r.sample.clock_offset_valid(), r.sample.clock_offset_ms());
+  hmi_link_.snapshot = agent::link_snapshot_of(r.sample);
+  hmi_link_.rx_mono_ns = r.rx_mono_ns;
+  ++hmi_link_.samples;
+  hmi_link_slot_.write(hmi_link_);
+}
+
+agent::PeerLinkView RobotDdsEdge::hmi_link() const noexcept {
+  agent::PeerLinkView v{};
+  hmi_link_slot_.read(v);
+  return v;
 }
 
 void RobotDdsEdge::read_inputs(std::int64_t now_mono_ns, RobotLoopInputs& in) noexcept {

@@ -4,8 +4,8 @@
 //     dds::Received (sample, writer, reception stamps). A command is counted at arrival (link
 //     monitor, rx counters) and converted once to a CommandSample (TeleopSetpoint + arrival
 //     metadata) for the loop's LatestSlot; another session's commands never reach the loop.
-//     OperatorControl becomes an OperatorSample; the HMI's LinkStats give the monitor the
-//     clock offset.
+//     OperatorControl becomes an OperatorSample; the HMI's LinkStats give the link monitor the
+//     clock offset, and the status line and summary the HMI's view of the state link.
 //   loop thread: read_inputs() hands RobotLoop the newest samples and the link snapshot
 //     (counting the use); publish_state() writes RobotState after each step.
 //   status thread: publish_link_stats(); command_counts(), link(), peers() and
@@ -24,6 +24,7 @@
 
 #include "robot_telemetry.hpp"
 #include "satyrr/agent/hello_exchange.hpp"
+#include "satyrr/agent/link_publishing.hpp"
 #include "satyrr/agent/wire_report.hpp"
 #include "satyrr/common/latest_slot.hpp"
 #include "satyrr/dds/participant.hpp"
@@ -67,6 +68,8 @@ class RobotDdsEdge {
   void publish_link_stats();
   CommandCounts command_counts() const;
   const link::LinkMonitor& link() const { return link_; }
+  // The HMI's newest LinkStats: its view of the state link (robot -> HMI).
+  agent::PeerLinkView hmi_link() const noexcept;
   peers::PeerTable peers() const { return hello_->peers(); }
   // Undecodable samples per read topic (the counts at close() once closed).
   agent::TopicCounts deserialise_failures() const;
@@ -98,6 +101,9 @@ class RobotDdsEdge {
   // Listener threads -> loop.
   LatestSlot<CommandSample> command_slot_;
   LatestSlot<OperatorSample> operator_slot_;
+  // HMI LinkStats listener thread (the only writer) -> status thread.
+  agent::PeerLinkView hmi_link_{};
+  LatestSlot<agent::PeerLinkView> hmi_link_slot_;
   std::atomic<std::uint64_t> rx_session_{0};
   std::atomic<std::uint32_t> rx_unique_{0};
   std::atomic<std::uint32_t> rx_first_seq_{0};

@@ -1,6 +1,7 @@
 // robot_agent's status line and exit summary (status thread; allocation is fine here).
 #include <yaml-cpp/yaml.h>
 
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -9,7 +10,9 @@
 #include "robot_agent.hpp"
 #include "satyrr/agent/link_publishing.hpp"
 #include "satyrr/agent/security_gate.hpp"
+#include "satyrr/agent/status_line.hpp"
 #include "satyrr/agent/wire_report.hpp"
+#include "satyrr/common/clock.hpp"
 #include "satyrr/link/link_format.hpp"
 #include "satyrr/msg_names/msg_names.hpp"
 
@@ -22,24 +25,25 @@ constexpr double kRadToDeg = 57.29577951308232;
 
 }  // namespace
 
+// One 80-column line (satyrr/agent/status_line.hpp); the details are on satyrr_monitor and
+// in the exit summary.
 std::string RobotAgent::status_line(const RobotTelemetry& t) const {
-  std::ostringstream os;
-  os.setf(std::ios::fixed);
-  os.precision(2);
-  os << "robot " << state_name(t.safety_state) << " (" << reason_name(t.safety_reason) << ")  v "
-     << t.velocity_mps << "/" << t.velocity_des_mps << " m/s  x " << t.position_m << " m  pitch "
-     << t.pitch_rad * kRadToDeg << " deg  cmd rx " << edge_->command_counts().received_unique << "  overruns "
-     << loop_->overruns();
-  if (t.device_faults != 0) os << "  faults: " << msg_names::device_fault_names(t.device_faults);
+  agent::StatusLineParts p;
+  p.who = "robot";
+  p.state = state_name(t.safety_state);
+  p.reason = reason_name(t.safety_reason);
+  char detail[48];
+  std::snprintf(detail, sizeof detail, "v %.2f/%.2f", t.velocity_mps, t.velocity_des_mps);
+  p.detail = detail;
+  p.hmi_to_robot = agent::brief_of(edge_->link().snapshot());
+  p.robot_to_hmi = agent::peer_link_brief(edge_->hmi_link(), mono_now_ns());
+  if (t.device_faults != 0) p.warnings.push_back("FLT " + std::to_string(std::popcount(t.device_faults)));
   if (static_cast<safety::SafetyReason>(t.command_status) == safety::SafetyReason::kNoCompatibleHmi) {
-    os << "  ARMING REFUSED (" << reason_name(t.command_status) << ")";
+    p.warnings.emplace_back("ARM-REFUSED");  // no compatible HMI (SAFETY.md, protocol peers)
   }
-  os << "  | " << link::format_status(edge_->link().snapshot());
-  const std::string wire = agent::format_wire_status(edge_->peers(), edge_->deserialise_failures(), true);
-  if (!wire.empty()) os << "  | " << wire;
-  const std::string sec = agent::format_security_status(cfg_.base, edge_->unauthenticated_participants());
-  if (!sec.empty()) os << "  | " << sec;
-  return os.str();
+  p.warnings.push_back(agent::security_warning(!cfg_.base.insecure_warning.empty(), edge_->unauthenticated_participants()));
+  p.warnings.push_back(agent::compact_wire_warning(edge_->peers(), edge_->deserialise_failures()));
+  return agent::compose_status_line(p);
 }
 
 void RobotAgent::print_summary(const RobotTelemetry& t, const RobotTelemetry& end,
@@ -114,6 +118,9 @@ void RobotAgent::print_summary(const RobotTelemetry& t, const RobotTelemetry& en
   out << YAML::EndMap;
   out << YAML::Key << "link" << YAML::Value;
   agent::emit_link_report(out, edge_->link().report());
+  // The peer's view of the other direction (its newest LinkStats).
+  out << YAML::Key << "hmi_link_view" << YAML::Value;
+  agent::emit_peer_link(out, edge_->hmi_link());
   agent::emit_wire_report(out, edge_->peers(), edge_->deserialise_failures());
   agent::emit_security_report(out, cfg_.base, edge_->unauthenticated_participants());
   out << YAML::EndMap << YAML::EndMap;

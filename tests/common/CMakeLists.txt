@@ -7,3 +7,8 @@ satyrr_add_gtest(common_unit_tests
 
 # Its own process: Fast DDS's log thread is a process-wide singleton.
 satyrr_add_gtest(dds_setup_thread_test SOURCES dds_setup_thread_test.cpp LIBS satyrr::agent LABELS unit TIMEOUT 30)
+
+# The agents' 80-column status line (pure).
+satyrr_add_gtest(status_line_test SOURCES status_line_test.cpp LIBS satyrr::agent LABELS unit TIMEOUT 30)
+# The peer's LinkStats as the status line and the summary show them.
+satyrr_add_gtest(peer_link_view_test SOURCES peer_link_view_test.cpp LIBS satyrr::agent_wire LABELS unit TIMEOUT 30)

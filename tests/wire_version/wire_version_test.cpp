@@ -110,11 +110,11 @@ void expect_mismatch_refused(const PairRun& r, unsigned robot_major, unsigned hm
   EXPECT_FALSE(robot_seen["compatible"].as<bool>());
   EXPECT_FALSE(robot_seen["alive"].as<bool>()) << "the robot left first";
   // ... and on their status lines.
-  const std::string robot_says = "peer hmi v" + std::to_string(hmi_major) + " INCOMPATIBLE";
-  const std::string hmi_says = "peer robot v" + std::to_string(robot_major) + " INCOMPATIBLE";
+  const std::string robot_says = "INCOMPAT hmi v" + std::to_string(hmi_major);
+  const std::string hmi_says = "INCOMPAT robot v" + std::to_string(robot_major);
   EXPECT_NE(r.robot_stdout.find(robot_says), std::string::npos) << r.robot_stdout;
   EXPECT_NE(r.hmi_stdout.find(hmi_says), std::string::npos) << r.hmi_stdout;
-  EXPECT_NE(r.robot_stdout.find("ARMING REFUSED (no compatible HMI)"), std::string::npos) << r.robot_stdout;
+  EXPECT_NE(r.robot_stdout.find("ARM-REFUSED"), std::string::npos) << r.robot_stdout;
   // The robot balanced but never armed, and says why.
   EXPECT_FALSE(robot_ever_driven(r.robot)) << YAML::Dump(r.robot["safety"]);
   EXPECT_EQ(r.robot["safety"]["state"].as<std::string>(), "BALANCING");
@@ -149,8 +149,8 @@ TEST(WireVersion, when_both_agents_speak_the_newer_major_expect_commands_compati
   const YAML::Node robot_seen = peer(r.hmi, "robot");
   ASSERT_TRUE(robot_seen);
   EXPECT_TRUE(robot_seen["compatible"].as<bool>());
-  EXPECT_EQ(r.robot_stdout.find("INCOMPATIBLE"), std::string::npos);
-  EXPECT_EQ(r.hmi_stdout.find("INCOMPATIBLE"), std::string::npos);
+  EXPECT_EQ(r.robot_stdout.find("INCOMPAT"), std::string::npos);
+  EXPECT_EQ(r.hmi_stdout.find("INCOMPAT"), std::string::npos);
   EXPECT_EQ(total_deserialise_failures(r.robot), 0U);
   EXPECT_EQ(total_deserialise_failures(r.hmi), 0U);
 }

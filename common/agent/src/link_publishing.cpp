@@ -25,6 +25,18 @@ satyrr::wire::OneWayMethod to_msg(link::OneWayMethod m) {
   }
 }
 
+link::LatencySummary from_msg(const satyrr::wire::LatencySummary& m) {
+  return {m.valid(), m.count(), m.p50_ms(), m.p99_ms(), m.p999_ms(), m.max_ms()};
+}
+
+link::OneWayMethod from_msg(satyrr::wire::OneWayMethod m) {
+  switch (m) {
+    case satyrr::wire::ONE_WAY_METHOD_SYNCHRONISED_CLOCKS: return link::OneWayMethod::kSynchronisedClocks;
+    case satyrr::wire::ONE_WAY_METHOD_OFFSET_ESTIMATE: return link::OneWayMethod::kOffsetEstimate;
+    default: return link::OneWayMethod::kNone;
+  }
+}
+
 void emit(YAML::Emitter& out, const char* key, const link::LatencySummary& s) {
   out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap;
   out << YAML::Key << "valid" << YAML::Value << s.valid;
@@ -60,6 +72,54 @@ void fill_link_stats(const link::LinkSnapshot& s, satyrr::wire::LinkStats& out) 
   out.clock_offset_ms(s.clock_offset_ms);
   out.deadline_missed(s.deadline_missed);
   out.liveliness_lost(s.liveliness_lost);
+}
+
+link::LinkSnapshot link_snapshot_of(const satyrr::wire::LinkStats& m) {
+  link::LinkSnapshot s;
+  s.side = m.side() == satyrr::wire::LINK_SIDE_HMI ? link::LinkSide::kHmi : link::LinkSide::kRobot;
+  const auto& rx = m.rx();
+  s.rx.session_id = rx.session_id();
+  s.rx.received = rx.received();
+  s.rx.lost = rx.lost();
+  s.rx.superseded = rx.superseded();
+  s.rx.reordered = rx.reordered();
+  s.rx.duplicates = rx.duplicates();
+  s.rx.foreign_session = rx.foreign_session();
+  s.rx.replayed = rx.replayed();
+  s.rx.max_loss_run = rx.max_loss_run();
+  s.rx.loss_percent_window = rx.loss_percent_window();
+  s.rx.loss_percent_total = rx.loss_percent_total();
+  s.rx.one_way = from_msg(rx.one_way());
+  s.rx.age_at_use = from_msg(rx.age_at_use());
+  s.rtt = from_msg(m.rtt());
+  s.one_way_method = from_msg(m.one_way_method());
+  s.clock_offset_valid = m.clock_offset_valid();
+  s.clock_offset_ms = m.clock_offset_ms();
+  s.deadline_missed = m.deadline_missed();
+  s.liveliness_lost = m.liveliness_lost();
+  return s;
+}
+
+LinkBrief peer_link_brief(const PeerLinkView& v, std::int64_t now_mono_ns) {
+  if (v.samples == 0) return LinkBrief{};
+  LinkBrief b = brief_of(v.snapshot);
+  b.stale = static_cast<double>(now_mono_ns - v.rx_mono_ns) * 1e-9 > kPeerLinkStaleS;
+  return b;
+}
+
+void emit_peer_link(YAML::Emitter& out, const PeerLinkView& v) {
+  const auto& s = v.snapshot;
+  out << YAML::BeginMap;
+  out << YAML::Key << "link_stats_received" << YAML::Value << v.samples;
+  out << YAML::Key << "received" << YAML::Value << s.rx.received;
+  out << YAML::Key << "lost" << YAML::Value << s.rx.lost;
+  out << YAML::Key << "loss_percent_total" << YAML::Value << s.rx.loss_percent_total;
+  out << YAML::Key << "loss_percent_window" << YAML::Value << s.rx.loss_percent_window;
+  out << YAML::Key << "max_loss_run" << YAML::Value << s.rx.max_loss_run;
+  emit(out, "one_way", s.rx.one_way);
+  emit(out, "age_at_use", s.rx.age_at_use);
+  emit(out, "rtt", s.rtt);
+  out << YAML::EndMap;
 }
 
 void emit_link_report(YAML::Emitter& out, const link::LinkReport& r) {

@@ -1,5 +1,7 @@
 #include "satyrr/agent/wire_report.hpp"
 
+#include "satyrr/agent/status_line.hpp"
+
 #include <satyrr_msgs/wire.hpp>
 
 #include "satyrr/agent/hello_exchange.hpp"
@@ -48,6 +50,19 @@ std::string format_wire_status(const peers::PeerTable& t, const TopicCounts& fai
   }
   if (!any && always_count) add("undecodable 0");
   return s;
+}
+
+std::string compact_wire_warning(const peers::PeerTable& t, const TopicCounts& failures) {
+  std::vector<std::string> incompatible;
+  for (std::size_t i = 0; i < t.count(); ++i) {
+    const peers::Peer& p = t.peer(i);
+    if (!p.alive || p.compatible) continue;
+    incompatible.push_back((p.hello.role.empty() ? std::string("?") : p.hello.role) + " v" +
+                           std::to_string(p.hello.protocol_major));
+  }
+  std::uint64_t undecodable = 0;
+  for (const auto& [topic, n] : failures) undecodable += n;
+  return wire_warning(incompatible, undecodable);
 }
 
 }  // namespace satyrr::agent

@@ -8,6 +8,7 @@
 #include <satyrr_msgs/Common.h>
 #include <satyrr_msgs/wire.hpp>
 
+#include "satyrr/agent/status_line.hpp"
 #include "satyrr/common/loop_timer.hpp"
 #include "satyrr/link/link_monitor.hpp"
 #include "satyrr/link/link_snapshot.hpp"
@@ -15,6 +16,22 @@
 namespace satyrr::agent {
 
 void fill_link_stats(const link::LinkSnapshot& s, satyrr::wire::LinkStats& out);
+// The reverse: a peer's LinkStats (what it measured of the stream it receives) as a snapshot.
+link::LinkSnapshot link_snapshot_of(const satyrr::wire::LinkStats& m);
+
+// The peer's view of the link (its newest LinkStats), taken at arrival on a listener thread
+// and read by the status thread through a LatestSlot. Trivially copyable.
+struct PeerLinkView {
+  link::LinkSnapshot snapshot;
+  std::int64_t rx_mono_ns = 0;  // 0: none arrived
+  std::uint64_t samples = 0;
+};
+// Older than this, the peer's view is marked stale (LinkStats come at the peer's loop.status_rate_hz, >= 0.2 Hz).
+inline constexpr double kPeerLinkStaleS = 6.0;
+// Status line: the peer's view as a LinkBrief (stale when older than kPeerLinkStaleS).
+LinkBrief peer_link_brief(const PeerLinkView& v, std::int64_t now_mono_ns);
+// Summary: the peer's view as a YAML map value {received_link_stats, loss..., one_way, rtt}.
+void emit_peer_link(YAML::Emitter& out, const PeerLinkView& v);
 // Emits the report as a YAML map value (the caller has written the key).
 void emit_link_report(YAML::Emitter& out, const link::LinkReport& r);
 // Emits a loop's timing as a YAML map value (rate, cycles, overruns, lateness, step time).

@@ -25,5 +25,8 @@ void emit_wire_report(YAML::Emitter& out, const peers::PeerTable& peers, const T
 // any. Joined by "  "; empty when there is nothing to say.
 std::string format_wire_status(const peers::PeerTable& peers, const TopicCounts& deserialise_failures,
                                bool always_count);
+// The 80-column status line's version warning (status_line.hpp's wire_warning), e.g.
+// "INCOMPAT hmi v2 UNDEC 3"; empty when every alive peer is compatible and all decoded.
+std::string compact_wire_warning(const peers::PeerTable& peers, const TopicCounts& deserialise_failures);
 
 }  // namespace satyrr::agent
