@@ -13,7 +13,8 @@
 //     stream's session that the intake accepts is also its e-stop check-in (its arrival time,
 //     OperatorCheckin). The HMI's LinkStats give the monitor the clock offset only from the
 //     controlling session's participant (or, while nobody controls, the participant of the
-//     command stream the monitor follows).
+//     command stream the monitor follows); they also give the status line and summary the HMI's
+//     view of the state link.
 //   loop thread: read_inputs() hands RobotLoop the newest samples and the link snapshot
 //     (counting the use); publish_state() writes RobotState after each step.
 //   status thread: publish_link_stats(); command_counts(), link(), peers() and
@@ -32,6 +33,7 @@
 
 #include "robot_telemetry.hpp"
 #include "satyrr/agent/hello_exchange.hpp"
+#include "satyrr/agent/link_publishing.hpp"
 #include "satyrr/agent/wire_report.hpp"
 #include "satyrr/common/latest_slot.hpp"
 #include "satyrr/dds/participant.hpp"
@@ -86,6 +88,8 @@ class RobotDdsEdge {
   CommandCounts command_counts() const;
   std::uint64_t operator_controls_received() const { return operator_rx_.load(std::memory_order_relaxed); }
   const link::LinkMonitor& link() const { return link_; }
+  // The HMI's newest LinkStats: its view of the state link (robot -> HMI).
+  agent::PeerLinkView hmi_link() const noexcept;
   peers::PeerTable peers() const { return hello_->peers(); }
   // Undecodable samples per read topic (the counts at close() once closed).
   agent::TopicCounts deserialise_failures() const;
@@ -129,6 +133,9 @@ class RobotDdsEdge {
   std::atomic<std::uint64_t> rejected_link_stats_{0};
   // Loop -> listeners.
   LatestSlot<safety::ControlBinding> control_slot_;
+  // HMI LinkStats listener thread (the only writer) -> status thread.
+  agent::PeerLinkView hmi_link_{};
+  LatestSlot<agent::PeerLinkView> hmi_link_slot_;
   std::atomic<std::uint64_t> rx_session_{0};
   std::atomic<std::uint32_t> rx_unique_{0};
   std::atomic<std::uint32_t> rx_first_seq_{0};
