@@ -160,7 +160,12 @@ std::vector<Check> check_scenario(const Scenario& s, const ScenarioResult& r, co
       expected += 100.0 * static_cast<double>(d->delayer.overtaken) / static_cast<double>(d->sent);
       how = "wire + overtaken (discarded late by DDS)";
     }
-    const double tol = loss_tolerance_pp(expected);
+    // tbf's counters are per packet of the whole direction: besides the commands (~85 %) the
+    // OperatorControl check-in (20 Hz) with its 50 ms writer heartbeats, LinkStats and
+    // discovery, and its byte-budget drops fall on those at their own rate; measured: monitor
+    // 25.3 % vs wire 28.1 % with a 2 Hz OperatorControl, 26.1 % vs 31.1 % at 20 Hz. So the wire
+    // figure only approximates the command loss there, and the tolerance is wider.
+    const double tol = s.kind == FaultKind::kBandwidth ? std::max(1.0, 0.25 * expected) : loss_tolerance_pp(expected);
     add(out, name + " loss: monitor within " + fmt(tol) + " pp of the " + how,
         std::fabs(d->loss_percent - expected) <= tol,
         "monitor " + fmt(d->loss_percent) + " %, expected " + fmt(expected) + " %, wire drop " +
