@@ -50,7 +50,6 @@ std::string RobotAgent::status_line(const RobotTelemetry& t) const {
   const std::uint64_t rejected =
       t.rejected_foreign_writer + t.rejected_implausible_seq + t.rejected_operator_control + t.rejected_link_stats;
   if (rejected != 0) p.warnings.push_back("REJ " + std::to_string(rejected));  // per kind in the summary
-  }
   p.warnings.push_back(agent::security_warning(!cfg_.base.insecure_warning.empty(), edge_->unauthenticated_participants()));
   p.warnings.push_back(agent::compact_wire_warning(edge_->peers(), edge_->deserialise_failures()));
   return agent::compose_status_line(p);

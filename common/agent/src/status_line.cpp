@@ -7,7 +7,7 @@ namespace {
 
 std::string link_part(const char* tag, const LinkBrief& b, bool with_latency) {
   std::string s = tag;
-  if (!b.known) return s + " -";
+  if (!b.known) return s.append(" -");
   char buf[48];
   std::snprintf(buf, sizeof buf, b.loss_percent_window < 9.95 ? " %.1f%%" : " %.0f%%", b.loss_percent_window);
   s += buf;
@@ -24,12 +24,15 @@ std::string link_part(const char* tag, const LinkBrief& b, bool with_latency) {
 }
 
 std::string assemble(const StatusLineParts& p, const std::string& reason, bool detail, bool latency) {
-  std::string s = p.who + " " + p.state;
-  if (!reason.empty()) s += " (" + reason + ")";
-  if (detail && !p.detail.empty()) s += " " + p.detail;
-  s += " " + link_part("h>r", p.hmi_to_robot, latency) + " " + link_part("r>h", p.robot_to_hmi, latency);
+  // Appends only: GCC 12 at -O3 warns -Wrestrict on `"literal" + std::string&&` (PR 105651).
+  std::string s = p.who;
+  s.append(" ").append(p.state);
+  if (!reason.empty()) s.append(" (").append(reason).append(")");
+  if (detail && !p.detail.empty()) s.append(" ").append(p.detail);
+  s.append(" ").append(link_part("h>r", p.hmi_to_robot, latency));
+  s.append(" ").append(link_part("r>h", p.robot_to_hmi, latency));
   for (const auto& w : p.warnings) {
-    if (!w.empty()) s += " " + w;
+    if (!w.empty()) s.append(" ").append(w);
   }
   return s;
 }
@@ -57,21 +60,26 @@ std::string compose_status_line(const StatusLineParts& p, std::size_t columns) {
   // the limit.
   const std::size_t over = s.size() - columns;
   const std::size_t keep = p.reason.size() > over + 1 ? p.reason.size() - over - 1 : 0;
-  s = assemble(p, keep > 0 ? p.reason.substr(0, keep) + "~" : std::string(), false, false);
-  if (s.size() > columns) s = s.substr(0, columns - 1) + "~";
+  std::string cut_reason;
+  if (keep > 0) cut_reason.assign(p.reason, 0, keep).append("~");
+  s = assemble(p, cut_reason, false, false);
+  if (s.size() > columns) {
+    s.resize(columns - 1);
+    s.append("~");
+  }
   return s;
 }
 
 std::string security_warning(bool insecure, std::uint64_t unauthenticated_participants) {
   if (insecure) return "INSECURE";
-  if (unauthenticated_participants > 0) return "AUTH-REF " + std::to_string(unauthenticated_participants);
+  if (unauthenticated_participants > 0) return std::string("AUTH-REF ").append(std::to_string(unauthenticated_participants));
   return "";
 }
 
 std::string wire_warning(const std::vector<std::string>& incompatible_peers, std::uint64_t undecodable_samples) {
   std::string s;
-  for (const auto& p : incompatible_peers) s += (s.empty() ? "INCOMPAT " : " INCOMPAT ") + p;
-  if (undecodable_samples > 0) s += (s.empty() ? "" : " ") + std::string("UNDEC ") + std::to_string(undecodable_samples);
+  for (const auto& p : incompatible_peers) s.append(s.empty() ? "INCOMPAT " : " INCOMPAT ").append(p);
+  if (undecodable_samples > 0) s.append(s.empty() ? "" : " ").append("UNDEC ").append(std::to_string(undecodable_samples));
   return s;
 }
 

@@ -28,7 +28,7 @@ std::string index_suffix(const IdlField& f, std::size_t flat) {
     idx[k] = flat % f.dims[k];
     flat /= f.dims[k];
   }
-  for (const auto i : idx) s += "[" + std::to_string(i) + "]";
+  for (const auto i : idx) s.append("[").append(std::to_string(i)).append("]");
   return s;
 }
 
@@ -61,7 +61,7 @@ class Reader {
   template <typename T>
   T read() {
     align(sizeof(T));
-    if (pos_ + sizeof(T) > n_) throw Failure("sample too short at byte " + std::to_string(pos_));
+    if (pos_ + sizeof(T) > n_) throw Failure(std::string("sample too short at byte ").append(std::to_string(pos_)));
     std::uint8_t b[sizeof(T)];
     std::memcpy(b, d_ + pos_, sizeof(T));
     if (swap_) {
@@ -74,8 +74,8 @@ class Reader {
   }
   std::string read_string(std::size_t bound) {
     const auto len = read<std::uint32_t>();  // including the terminating NUL
-    if (len == 0 || pos_ + len > n_) throw Failure("bad string length " + std::to_string(len));
-    if (bound != 0 && len - 1 > bound) throw Failure("string longer than its bound " + std::to_string(bound));
+    if (len == 0 || pos_ + len > n_) throw Failure(std::string("bad string length ").append(std::to_string(len)));
+    if (bound != 0 && len - 1 > bound) throw Failure(std::string("string longer than its bound ").append(std::to_string(bound)));
     std::string s(reinterpret_cast<const char*>(d_ + pos_), len - 1);
     pos_ += len;
     return s;
