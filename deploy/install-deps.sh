@@ -22,9 +22,8 @@ packages=(
   # interoperability test: a CycloneDDS C client built with idlc from idl/ (tests/interop),
   # and ddsperf for hand checks
   cyclonedds-dev cyclonedds-tools
-  # the live web monitor (satyrr_monitor): cpp-httplib, Debian's dygraphs for the charts,
-  # and headless Chromium for its browser test
-  libcpp-httplib-dev libjs-dygraphs chromium
+  # the live web monitor (satyrr_monitor): cpp-httplib, Debian's dygraphs for the charts
+  libcpp-httplib-dev libjs-dygraphs
   # real-time robustness: loads both cores at normal priority (the stress loopback test and
   # dds_pingpong_bench's loaded runs)
   stress-ng
