@@ -146,16 +146,7 @@ void HmiDdsEdge::on_force_feedback(const dds::Received<msg::ForceFeedback>& r) {
 // DDS listener thread: the robot's LinkStats (our own come back too: skipped by side).
 void HmiDdsEdge::on_link_stats(const dds::Received<msg::LinkStats>& r) {
   if (r.sample.side() != msg::LINK_SIDE_ROBOT) return;
-  robot_link_.snapshot = agent::link_snapshot_of(r.sample);
-  robot_link_.rx_mono_ns = r.rx_mono_ns;
-  ++robot_link_.samples;
-  robot_link_slot_.write(robot_link_);
-}
-
-agent::PeerLinkView HmiDdsEdge::robot_link() const noexcept {
-  agent::PeerLinkView v{};
-  robot_link_slot_.read(v);
-  return v;
+  robot_link_.on_link_stats(r.sample, r.rx_mono_ns);
 }
 
 // Loop thread.

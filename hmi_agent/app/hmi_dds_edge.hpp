@@ -68,7 +68,7 @@ class HmiDdsEdge {
   HmiRxCounters counters() const noexcept;
   const link::LinkMonitor& link() const noexcept { return link_; }
   // The robot's newest LinkStats: its view of the command link (HMI -> robot).
-  agent::PeerLinkView robot_link() const noexcept;
+  agent::PeerLinkView robot_link() const noexcept { return robot_link_.view(); }
   peers::PeerTable peers() const { return hello_->peers(); }
   // Undecodable samples per read topic (the counts at close() once closed).
   agent::TopicCounts deserialise_failures() const;
@@ -105,8 +105,7 @@ class HmiDdsEdge {
   HmiRxCounters rx_{};
   LatestSlot<HmiRxCounters> rx_slot_;
   // LinkStats listener thread (the only writer) -> status thread.
-  agent::PeerLinkView robot_link_{};
-  LatestSlot<agent::PeerLinkView> robot_link_slot_;
+  agent::PeerLinkTracker robot_link_;
 
   // Loop thread.
   satyrr::wire::TeleopCommand command_msg_;

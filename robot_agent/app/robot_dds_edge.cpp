@@ -155,16 +155,7 @@ void RobotDdsEdge::on_link_stats(const dds::Received<msg::LinkStats>& r) {
     return;
   }
   link_.adopt_peer_clock_offset(r.sample.clock_offset_valid(), r.sample.clock_offset_ms());
-  hmi_link_.snapshot = agent::link_snapshot_of(r.sample);
-  hmi_link_.rx_mono_ns = r.rx_mono_ns;
-  ++hmi_link_.samples;
-  hmi_link_slot_.write(hmi_link_);
-}
-
-agent::PeerLinkView RobotDdsEdge::hmi_link() const noexcept {
-  agent::PeerLinkView v{};
-  hmi_link_slot_.read(v);
-  return v;
+  hmi_link_.on_link_stats(r.sample, r.rx_mono_ns);
 }
 
 void RobotDdsEdge::set_control(const safety::ControlBinding& control) noexcept {

@@ -89,7 +89,7 @@ class RobotDdsEdge {
   std::uint64_t operator_controls_received() const { return operator_rx_.load(std::memory_order_relaxed); }
   const link::LinkMonitor& link() const { return link_; }
   // The HMI's newest LinkStats: its view of the state link (robot -> HMI).
-  agent::PeerLinkView hmi_link() const noexcept;
+  agent::PeerLinkView hmi_link() const noexcept { return hmi_link_.view(); }
   peers::PeerTable peers() const { return hello_->peers(); }
   // Undecodable samples per read topic (the counts at close() once closed).
   agent::TopicCounts deserialise_failures() const;
@@ -134,8 +134,7 @@ class RobotDdsEdge {
   // Loop -> listeners.
   LatestSlot<safety::ControlBinding> control_slot_;
   // HMI LinkStats listener thread (the only writer) -> status thread.
-  agent::PeerLinkView hmi_link_{};
-  LatestSlot<agent::PeerLinkView> hmi_link_slot_;
+  agent::PeerLinkTracker hmi_link_;
   std::atomic<std::uint64_t> rx_session_{0};
   std::atomic<std::uint32_t> rx_unique_{0};
   std::atomic<std::uint32_t> rx_first_seq_{0};

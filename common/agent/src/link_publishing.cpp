@@ -102,6 +102,19 @@ link::LinkSnapshot link_snapshot_of(const satyrr::wire::LinkStats& m) {
   return s;
 }
 
+void PeerLinkTracker::on_link_stats(const satyrr::wire::LinkStats& m, std::int64_t rx_mono_ns) noexcept {
+  last_.snapshot = link_snapshot_of(m);
+  last_.rx_mono_ns = rx_mono_ns;
+  ++last_.samples;
+  slot_.write(last_);
+}
+
+PeerLinkView PeerLinkTracker::view() const noexcept {
+  PeerLinkView v{};
+  slot_.read(v);
+  return v;
+}
+
 LinkBrief peer_link_brief(const PeerLinkView& v, std::int64_t now_mono_ns) {
   if (v.samples == 0) return LinkBrief{};
   LinkBrief b = brief_of(v.snapshot);

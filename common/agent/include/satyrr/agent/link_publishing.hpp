@@ -9,6 +9,7 @@
 #include <satyrr_msgs/wire.hpp>
 
 #include "satyrr/agent/status_line.hpp"
+#include "satyrr/common/latest_slot.hpp"
 #include "satyrr/common/loop_timer.hpp"
 #include "satyrr/link/link_monitor.hpp"
 #include "satyrr/link/link_snapshot.hpp"
@@ -25,6 +26,17 @@ struct PeerLinkView {
   link::LinkSnapshot snapshot;
   std::int64_t rx_mono_ns = 0;  // 0: none arrived
   std::uint64_t samples = 0;
+};
+// The peer's LinkStats kept as its view: on_link_stats() on the LinkStats listener thread
+// (the only writer), view() from any thread (a zero view until one arrived).
+class PeerLinkTracker {
+ public:
+  void on_link_stats(const satyrr::wire::LinkStats& m, std::int64_t rx_mono_ns) noexcept;
+  PeerLinkView view() const noexcept;
+
+ private:
+  PeerLinkView last_{};
+  LatestSlot<PeerLinkView> slot_;
 };
 // Older than this, the peer's view is marked stale (LinkStats come at the peer's loop.status_rate_hz, >= 0.2 Hz).
 inline constexpr double kPeerLinkStaleS = 6.0;
