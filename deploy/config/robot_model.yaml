@@ -93,7 +93,7 @@ control:
 
 sim:
   # The plant uses the model section above; these are the simulation's own settings.
-  integration_rate_hz: 20000        # RK4 substeps (issue: >= 10 kHz); 24 per 833 Hz tick
+  integration_rate_hz: 20000        # RK4 substeps (>= 833 Hz: the experiment harness uses 833, by convergence); 25 per 833 Hz tick
   actuation_delay_s: 0.0005         # assumed: CAN transfer + firmware current loop
   wheel_viscous_friction_nm_s_per_rad: 0.005  # assumed: bearings + gearbox
   wheel_coulomb_friction_nm: 0.03   # assumed: gearbox stiction (smoothed, tanh)

@@ -1,5 +1,6 @@
 #!/usr/bin/python3
 """satyrr_plot BAG [--out DIR]: PNG plots of a recorded run (python3-matplotlib).
+satyrr_plot --experiment DIR: the experiment harness's figures (satyrr_experiment --out DIR).
 
 Reads the bag through `satyrr_bag export --csv` (the same CSV files the experiment harness
 reads; --csv DIR uses an export that exists already) and writes into DIR (default
@@ -11,8 +12,17 @@ BAG/plots):
   safety_state.png  the supervisor's safety state over time
   link.png          command one-way latency (robot's echo) and loss over time, both directions
   pilot.png         the pilot's lean (p_x) and the torso actuators' spring force (HmiState)
-A plot whose topic is not in the bag is skipped with a line on stderr. Exit 0, or 1 when the
-bag cannot be exported, 2 on a bad command line.
+A plot whose topic is not in the bag is skipped with a line on stderr.
+--experiment DIR reads DIR/runs.csv, DIR/courses.csv and the per-run traces DIR/runs/*.csv
+and writes into DIR (or --out):
+  paths.png         the robot's paths over each course with the cones and the finish line,
+                    true (solid) and wheel odometry (dotted), one panel per combination
+                    (like the paper's odometry figure)
+  single_run.png    one run per mapping on the cone course with the HMI (else the first
+                    run with a trace): actual vs desired speed and position, pitch, wheel
+                    torques, pilot CoM (CoP) and lean (like the paper's single-run figure)
+  ct.png            CT mean per combination with min/max bars and the failed runs
+Exit 0, or 1 when the bag cannot be exported (or DIR holds no runs.csv), 2 on a bad command line.
 """
 import argparse
 import csv
@@ -72,11 +82,19 @@ def find_satyrr_bag(given):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("bag", help="bag folder (or .db3 file)")
+    ap.add_argument("bag", nargs="?", help="bag folder (or .db3 file)")
+    ap.add_argument("--experiment", help="a satyrr_experiment --out folder: its figures")
     ap.add_argument("--out", help="folder for the PNGs (default BAG/plots)")
     ap.add_argument("--csv", help="use this existing `satyrr_bag export --csv` folder")
     ap.add_argument("--satyrr-bag", help="path of satyrr_bag")
     a = ap.parse_args()
+    if a.experiment:
+        written = plot_experiment(a.experiment, a.out or a.experiment)
+        for p in written:
+            print(p)
+        return 0 if written else 1
+    if not a.bag:
+        ap.error("a bag folder or --experiment DIR is required")
     out = a.out or os.path.join(a.bag.rstrip("/"), "plots")
     os.makedirs(out, mode=0o700, exist_ok=True)
     tmp = None
@@ -207,6 +225,137 @@ def plot_all(csv_dir, out):
         save(fig, out, "pilot.png", written)
     else:
         sys.stderr.write("satyrr_plot: no HmiState: pilot plot skipped\n")
+    return written
+
+
+def read_rows(path):
+    """A CSV file as a list of dicts (text), or None."""
+    if not os.path.exists(path):
+        return None
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def draw_course(ax, course):
+    for c in course["cones"]:
+        ax.add_patch(plt.Circle((c[0], c[1]), course["cone_radius_m"], color="orange", zorder=3))
+        ax.add_patch(plt.Circle((c[0], c[1]), course["cone_radius_m"] + course["footprint_radius_m"], color="orange",
+                                fill=False, linestyle=":", zorder=3))
+    ax.axvline(course["finish_x_m"], color="k", linewidth=2)
+    ax.axvline(0.0, color="gray", linewidth=1, linestyle="--")
+    ax.set_xlim(-0.5, course["finish_x_m"] + 1.0)
+    ax.set_ylim(course["region_y_m"][0], course["region_y_m"][1])
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.grid(True)
+
+
+def read_courses(path):
+    courses = {}
+    for r in read_rows(path) or []:
+        c = courses.setdefault(r["course"], {"cones": [], "cone_radius_m": float(r["cone_radius_m"]),
+                                             "footprint_radius_m": float(r["footprint_radius_m"]),
+                                             "finish_x_m": float(r["finish_x_m"]),
+                                             "region_y_m": (float(r["region_y_min_m"]), float(r["region_y_max_m"]))})
+        if r["cone_x_m"] != "":
+            c["cones"].append((float(r["cone_x_m"]), float(r["cone_y_m"])))
+    return courses
+
+
+def plot_experiment(d, out):
+    runs = read_rows(os.path.join(d, "runs.csv"))
+    if not runs:
+        sys.stderr.write("satyrr_plot: %s holds no runs.csv\n" % d)
+        return []
+    courses = read_courses(os.path.join(d, "courses.csv"))
+    os.makedirs(out, exist_ok=True)
+    written = []
+    combos = []
+    for r in runs:
+        if r["combination"] not in combos:
+            combos.append(r["combination"])
+
+    def trace(r):
+        return read_csv(os.path.join(d, "runs", "%s-run%s.csv" % (r["combination"], r["run"])))
+
+    def course_of(combo):
+        return "straight_line" if combo.endswith("straight") else "three_cone_weave"
+
+    # Paths: one panel per combination, every successful run.
+    n = len(combos)
+    cols = 2 if n > 1 else 1
+    rows = (n + cols - 1) // cols
+    fig, axes = plt.subplots(rows, cols, figsize=(7 * cols, 2.6 * rows), squeeze=False)
+    for i, combo in enumerate(combos):
+        ax = axes[i // cols][i % cols]
+        course = courses.get(course_of(combo))
+        if course:
+            draw_course(ax, course)
+        for r in runs:
+            if r["combination"] != combo:
+                continue
+            t = trace(r)
+            if not t:
+                continue
+            ok = r["success"] == "1"
+            line, = ax.plot(t["x_m"], t["y_m"], linewidth=1, alpha=0.8 if ok else 0.4, color=None if ok else "red")
+            ax.plot(t["odo_x_m"], t["odo_y_m"], linewidth=0.8, linestyle=":", color=line.get_color())
+        ax.set_title("%s (solid: true, dotted: odometry, red: failed)" % combo, fontsize=9)
+    for j in range(n, rows * cols):
+        axes[j // cols][j % cols].axis("off")
+    save(fig, out, "paths.png", written)
+
+    # Single run(s): the HMI on the cone course, one per mapping.
+    picks = []
+    for m in ("velocity", "acceleration"):
+        for r in runs:
+            if r["combination"] == "hmi-%s-cone" % m and r["success"] == "1":
+                picks.append(r)
+                break
+    if not picks:
+        picks = [r for r in runs if r["success"] == "1"][:1] or runs[:1]
+    fig, axes = plt.subplots(5, 1, figsize=(9, 12), sharex=True)
+    for r in picks:
+        t = trace(r)
+        if not t:
+            continue
+        tag = "VM" if "velocity" in r["combination"] else "AM"
+        ts = t["t_s"]
+        axes[0].plot(ts, t["speed_mps"], label="%s actual" % tag)
+        axes[0].plot(ts, t["des_speed_mps"], linestyle="--", label="%s desired" % tag)
+        axes[1].plot(ts, t["est_x_m"], label="%s x_w actual" % tag)
+        axes[1].plot(ts, t["des_x_m"], linestyle="--", label="%s x_w desired" % tag)
+        axes[2].plot(ts, [p * 57.2958 for p in t["pitch_rad"]], label="%s pitch" % tag)
+        axes[2].plot(ts, [p * 57.2958 for p in t["des_tilt_rad"]], linestyle="--", label="%s tilt desired" % tag)
+        axes[3].plot(ts, t["wheel_torque_l_nm"], label="%s wheel L" % tag)
+        axes[3].plot(ts, t["wheel_torque_r_nm"], label="%s wheel R" % tag)
+        axes[4].plot(ts, t["pilot_cop_x_m"], label="%s pilot CoM (CoP x)" % tag)
+        axes[4].plot(ts, t["pilot_lean_m"], linestyle="--", label="%s lean p_x" % tag)
+    for ax, yl in zip(axes, ("speed [m/s]", "wheel position [m]", "pitch [deg]", "torque [N m]", "pilot [m]")):
+        ax.set_ylabel(yl)
+        ax.grid(True)
+        ax.legend(fontsize=7, loc="upper left")
+    axes[-1].set_xlabel("time from the start of the countdown [s]")
+    axes[0].set_title("single run: " + ", ".join("%s run %s" % (r["combination"], r["run"]) for r in picks), fontsize=9)
+    save(fig, out, "single_run.png", written)
+
+    # CT per combination with min/max bars.
+    fig, ax = plt.subplots(figsize=(max(6, 1.1 * n), 4.5))
+    for i, combo in enumerate(combos):
+        cts = [float(r["ct_s"]) for r in runs if r["combination"] == combo and r["success"] == "1"]
+        failed = sum(1 for r in runs if r["combination"] == combo and r["success"] != "1")
+        if cts:
+            mean = sum(cts) / len(cts)
+            ax.bar(i, mean, color="tab:blue" if combo.endswith("straight") else "tab:green")
+            ax.errorbar(i, mean, yerr=[[mean - min(cts)], [max(cts) - mean]], color="k", capsize=5)
+            ax.text(i, max(cts) + 0.2, "%.1f s\n%d failed" % (mean, failed), ha="center", fontsize=7)
+    ax.set_xticks(range(n))
+    ax.set_xticklabels(combos, rotation=30, ha="right", fontsize=8)
+    ax.set_ylabel("completion time [s]")
+    ax.set_title("CT per combination: mean, min/max over the successful runs")
+    ax.grid(True, axis="y")
+    save(fig, out, "ct.png", written)
     return written
 
 

@@ -115,7 +115,8 @@ TEST(SimConfig, deployed_yaml_sim_section_parses_and_rejects_slow_integration) {
   EXPECT_GE(c.integration_rate_hz, 10000.0);
   EXPECT_EQ(c.encoder_counts_per_rev, 4096);
   EXPECT_DOUBLE_EQ(c.imu_rate_hz, 200.0);
-  auto slow = satyrr::config::ConfigSection::load_string("integration_rate_hz: 2000\n", "s.yaml");
+  // Below one RK4 step per 833 Hz robot tick (the bound by convergence, tests/experiment).
+  auto slow = satyrr::config::ConfigSection::load_string("integration_rate_hz: 500\n", "s.yaml");
   EXPECT_THROW(ss::parse_sim_config(slow, m), satyrr::config::ConfigError);
 }
 
@@ -123,12 +124,12 @@ TEST(SimConfig, when_built_in_code_expect_defaults_valid_and_the_plant_refusing_
   const ss::SimConfig d = ss::default_sim_config(sc::RobotModel{});
   EXPECT_NO_THROW(d.validate());
   ss::SimConfig c = d;
-  c.integration_rate_hz = 2000.0;
+  c.integration_rate_hz = 500.0;
   try {
     c.validate();
-    FAIL() << "2 kHz integration must be refused";
+    FAIL() << "500 Hz integration must be refused";
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "sim.integration_rate_hz: must be in [10000, 1e+06] (got 2000)");
+    EXPECT_STREQ(e.what(), "sim.integration_rate_hz: must be in [833, 1e+06] (got 500)");
   }
   EXPECT_THROW(ss::Plant{c}, std::invalid_argument);
   c = d;

@@ -15,7 +15,9 @@ SimConfig default_sim_config(const control::RobotModel& model) {
 void SimConfig::validate() const {
   plant.validate("sim.plant");
   const FieldCheck f("sim");
-  f.range("integration_rate_hz", integration_rate_hz, Range::closed(10000.0, 1e6));
+  // >= one RK4 step per 833 Hz robot tick: tests/experiment/plant_rate_convergence_test shows
+  // a course-like run at 833 Hz within 0.6 mm of 20 kHz (the bound was 10 kHz by habit).
+  f.range("integration_rate_hz", integration_rate_hz, Range::closed(833.0, 1e6));
   f.range("actuation_delay_s", actuation_delay_s, Range::closed(0.0, 0.03));
   f.range("wheel_viscous_friction_nm_s_per_rad", wheel_viscous_friction_nm_s_per_rad, Range::non_negative());
   f.range("wheel_coulomb_friction_nm", wheel_coulomb_friction_nm, Range::non_negative());

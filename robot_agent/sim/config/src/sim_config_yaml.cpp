@@ -6,7 +6,7 @@ using config::Range;
 
 SimConfig parse_sim_config(config::ConfigSection s, const control::RobotModel& model) {
   SimConfig c = default_sim_config(model);
-  c.integration_rate_hz = s.number("integration_rate_hz", c.integration_rate_hz, Range::closed(10000.0, 1e6));
+  c.integration_rate_hz = s.number("integration_rate_hz", c.integration_rate_hz, Range::closed(833.0, 1e6));
   c.actuation_delay_s = s.number("actuation_delay_s", c.actuation_delay_s, Range::closed(0.0, 0.03));
   c.wheel_viscous_friction_nm_s_per_rad =
       s.number("wheel_viscous_friction_nm_s_per_rad", c.wheel_viscous_friction_nm_s_per_rad, Range::non_negative());

@@ -11,7 +11,7 @@ struct SimConfig {
   // The simulated robot's parameters (the `model:` section); the Plant multiplies body mass
   // and inertias by the mismatch scales below.
   control::RobotModel plant;
-  double integration_rate_hz = 20000.0;       // RK4 substeps per second (>= 10 kHz)
+  double integration_rate_hz = 20000.0;       // RK4 substeps per second (>= 833 Hz, see sim_config.cpp)
   double actuation_delay_s = 0.0005;          // command -> torque at the shaft
   double wheel_viscous_friction_nm_s_per_rad = 0.005;
   double wheel_coulomb_friction_nm = 0.03;

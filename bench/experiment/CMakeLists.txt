@@ -1,0 +1,2 @@
+add_executable(experiment_bench experiment_bench.cpp)
+target_link_libraries(experiment_bench PRIVATE satyrr_experiment_app satyrr::warnings)

@@ -1,0 +1,130 @@
+#include "report.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+namespace satyrr::experiment {
+namespace {
+
+std::string num(double v, int d) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", d, v);
+  return b;
+}
+
+const CombinationSummary* find(const std::vector<CombinationSummary>& s, const std::string& name) {
+  for (const auto& c : s) {
+    if (c.combination == name) return &c;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+std::string report_markdown(const std::vector<CombinationSummary>& s, const HarnessConfig& h, const ReportContext& c) {
+  std::ostringstream o;
+  o << "# SATYRR telelocomotion experiment in simulation: " << c.preset << "\n\n";
+  o << "Command: `" << c.command_line << "`  \n";
+  o << "Each combination until " << c.successes_per_combination
+    << " successful runs (failed runs counted on the way, as in the paper). "
+    << "Whole chain lock-step in one process: simulated pilot -> HMI devices -> HmiLoop -> CDR -> transport model ("
+    << num(h.transport.delay_s * 1e3, 1) << " ms + " << num(h.transport.jitter_s * 1e3, 1) << " ms jitter, "
+    << num(h.transport.loss_probability * 100.0, 1) << " % loss) -> RobotLoop over the frame-level robot (plant at "
+    << num(h.plant_integration_rate_hz, 0) << " Hz). " << num(c.simulated_s, 0) << " s simulated in " << num(c.wall_s, 1)
+    << " s wall on " << c.jobs << " threads.\n\n";
+  o << "## Results\n\n" << results_markdown(s) << "\n";
+  o << "CT: from the end of the 3 s countdown to the wheel axle crossing the finish line. Path: true path from the "
+       "go signal to the line; odometry: the robot's wheel odometry over the same span. Failures: fall, cone contact "
+       "(axle within cone radius + footprint), region exit, wrong side of a cone, timeout, unstable within 2 s after "
+       "the line. Speed bound: what limited the speed at the run's fastest moment (motor: wheel beyond the torque "
+       "knee of the torque-speed curve; cap: the robot's top speed; mapping: the mapping's output limit; pilot: none, "
+       "the pilot asked for no more).\n\n";
+  if (c.preset == "paper-exp1") {
+    o << "## Compared with the paper (pilot A, experiment 1)\n\n";
+    o << "| figure | paper | simulation | status |\n|---|---|---|---|\n";
+    double best_hmi_straight = 1e9;
+    for (const char* m : {"hmi-velocity-straight", "hmi-acceleration-straight"}) {
+      if (const auto* x = find(s, m); x && x->successes > 0) best_hmi_straight = std::min(best_hmi_straight, x->ct_min_s);
+    }
+    double best_js_cone = 1e9;
+    for (const char* m : {"joystick-velocity-cone", "joystick-acceleration-cone"}) {
+      if (const auto* x = find(s, m); x && x->successes > 0) best_js_cone = std::min(best_js_cone, x->ct_min_s);
+    }
+    auto mean_path = [&](const char* a, const char* b) {
+      double sum = 0.0;
+      int n = 0;
+      for (const char* m : {a, b}) {
+        if (const auto* x = find(s, m); x && x->successes > 0) {
+          sum += x->path_mean_m * x->successes;
+          n += x->successes;
+        }
+      }
+      return n > 0 ? sum / n : 0.0;
+    };
+    o << "| straight line, HMI, best CT | 5.9 s | " << num(best_hmi_straight, 2)
+      << " s | fitted (pilot_a_hmi.perception_delay_s, speed_gain_per_s) |\n";
+    o << "| 3-cone, joystick, best CT | 9.2 s | " << num(best_js_cone, 2)
+      << " s | fitted (pilot_a_joystick.planner.lateral_accel_mps2) |\n";
+    o << "| 3-cone, joystick, mean path | 5.03 m | " << num(mean_path("joystick-velocity-cone", "joystick-acceleration-cone"), 2)
+      << " m | prediction (cone layout assumed, see three_cone_weave.yaml) |\n";
+    o << "| 3-cone, HMI, mean path | 5.18 m | " << num(mean_path("hmi-velocity-cone", "hmi-acceleration-cone"), 2)
+      << " m | prediction |\n";
+    auto mean_ct = [&](const char* a, const char* b) {
+      double sum = 0.0;
+      int n = 0;
+      for (const char* m : {a, b}) {
+        if (const auto* x = find(s, m); x && x->successes > 0) {
+          sum += x->ct_mean_s * x->successes;
+          n += x->successes;
+        }
+      }
+      return n > 0 ? sum / n : 0.0;
+    };
+    o << "| 3-cone mean CT, HMI vs joystick | HMI seconds slower | " << num(mean_ct("hmi-velocity-cone", "hmi-acceleration-cone"), 2)
+      << " s vs " << num(mean_ct("joystick-velocity-cone", "joystick-acceleration-cone"), 2) << " s | prediction |\n";
+    o << "| failed runs velocity / acceleration mapping | 18 / 7 | see table | prediction (the model has no "
+         "learning or fatigue; failures come from its noise and limits only) |\n\n";
+  }
+  if (c.preset == "paper-exp2") {
+    o << "## Experiment 2 trend (pilot B, velocity mapping, HMI)\n\n";
+    o << "Paper: fixed gains (1.0 m/s) cone CT 12.65 s on day 1, 11.41 s on day 3 (learning); variable gains "
+         "(+10/25/35 % by day 3) 8.79 s; no significant difference on the straight line (limited by the robot's "
+         "1.4 m/s). The simulated pilot does not learn: the fixed-gain rows stand for every day; the variable-gain "
+         "rows show what the gains alone do (a prediction).\n\n";
+    o << "| gains | straight CT mean (s) | cone CT mean (s) |\n|---|---|---|\n";
+    for (const char* g : {"B-fixed", "B-var+10%", "B-var+25%", "B-var+35%"}) {
+      const auto* a = find(s, std::string(g) + "-straight");
+      const auto* b = find(s, std::string(g) + "-cone");
+      o << "| " << g << " | " << (a && a->successes ? num(a->ct_mean_s, 2) : "-") << " | "
+        << (b && b->successes ? num(b->ct_mean_s, 2) : "-") << " |\n";
+    }
+    o << "\n";
+  }
+  o << "## Fidelity notes\n\n";
+  o << "- The pilot is a model: a delayed (perception_delay_s: FPV video + visual reaction) noisy view of the true "
+       "pose, a pure-pursuit plan through gates beside the cones, the inverse of its own mapping, and the simulated "
+       "body's reaction lag and postural bandwidth (hmi_sim::SimulatedPilot) or a first-order hand lag (joystick). "
+       "It has no dizziness, no fatigue, no learning between runs and no fear; it never misjudges where the wheels "
+       "are (the paper's pilots sometimes did not notice a cone contact).\n";
+  o << "- Fitted: the parameters named in the comparison table, to those paper numbers only. Everything else "
+       "(delays, bandwidths, noise, lean limits) is an assumption stated in deploy/experiments/harness.yaml; the "
+       "cone layout is assumed (three_cone_weave.yaml).\n";
+  o << "- The robot's speed cap (control.reference.top_speed_mps = 1.4 m/s) is below the wheel's motor-speed limit "
+       "(30 rad/s x 0.06 m = 1.8 m/s): a balancing robot at its motor limit could not roll faster to catch a forward "
+       "lean. In the acceleration mapping the paper says the velocity is not limited; here the cap still holds it "
+       "at 1.4 m/s (the tilt reference is then held by the controller), and every run reports which limit bound it.\n";
+  if (c.oscillation_default_m >= 0.0) {
+    o << "- Standing oscillation (paper: about +-0.075 m around the desired wheel position, from actuation delay and "
+         "wheel friction): default plant (actuation delay "
+      << "from robot_model.yaml) +-" << num(c.oscillation_default_m, 3) << " m; the paper-matching profile (actuation delay "
+      << num(h.paper_oscillation_actuation_delay_s * 1e3, 1) << " ms, wheel Coulomb friction "
+      << num(h.paper_oscillation_wheel_coulomb_nm, 2) << " N m) +-" << num(c.oscillation_paper_profile_m, 3) << " m.\n";
+  }
+  o << "- Not modelled: wheel slip (the paper's odometry drifts with it; here odometry and truth differ only by "
+       "the encoders' quantisation and the turns), camera field of view, the cones as obstacles the robot can push.\n\n";
+  o << "## Figures\n\n";
+  o << "![paths](paths.png)\n\n![single run](single_run.png)\n\n![CT per combination](ct.png)\n";
+  return o.str();
+}
+
+}  // namespace satyrr::experiment

@@ -1,0 +1,88 @@
+#pragma once
+// The simulated pilot's mind (pure, seeded): what it sees of the robot and what it wants.
+//   perception: the robot's pose and speed as the pilot sees them through the FPV goggles,
+//               perception_delay_s old (video latency + visual reaction), with white noise;
+//   plan:       PathPlanner on that estimate -> desired speed and yaw rate; nothing before
+//               the go signal (the end of the countdown), a stop after the finish line;
+//   lean:       the caller turns the wish into a lean/twist (HMI) or stick deflection
+//               (joystick) through the pilot's mapping (experiment_pilot.hpp), then
+//               limit_and_perturb() clamps it to what the body (or hand) can do, adds the
+//               motor noise and any extra lean offset (e.g. a balance reflex against a
+//               rendered torso force, composed in from outside through set_lean_offset_m()).
+// The body's own dynamics (reaction lag, neuromuscular bandwidth) are the simulated pilot's
+// (hmi_sim::SimulatedPilot) for the HMI and a first-order hand lag for the joystick.
+#include <array>
+#include <cstdint>
+#include <random>
+
+#include "satyrr/experiment/path_planner.hpp"
+
+namespace satyrr::experiment {
+
+struct PilotParams {
+  // Perception (first-person view).
+  double perception_delay_s = 0.25;
+  double pose_noise_m = 0.01;
+  double yaw_noise_rad = 0.01;
+  // Planning.
+  PlannerParams planner;
+  double speed_gain_per_s = 1.5;   // acceleration mapping: desired accel = gain x speed error
+  double brake_fraction = 0.6;     // acceleration mapping: plans stops at this share of g tilt_max
+  // Body (HMI) or hand (joystick).
+  double max_lean_m = 0.13;        // |p_x| the pilot reaches at most
+  double max_twist_rad = 0.35;     // |gamma_h| at most
+  double lean_noise_m = 0.002;     // white, per 1 ms step (the body low-passes it)
+  double twist_noise_rad = 0.005;
+  double reaction_lag_s = 0.15;    // HMI body (hmi_sim::PilotBodyParams)
+  double lean_bandwidth_hz = 1.2;
+  double twist_bandwidth_hz = 1.5;
+  double hand_lag_s = 0.05;        // joystick: first-order lag of the thumb
+  // Run-to-run variability: each run draws factors uniform in [1 - v, 1 + v].
+  double variability = 0.1;
+
+  void validate() const;  // throws std::invalid_argument naming the field
+};
+
+// The params of one run: delay, lateral acceleration and cruise speed scaled by the run's
+// draws (seeded), everything else as given.
+PilotParams vary_for_run(const PilotParams& p, std::uint64_t seed);
+
+struct SeenRobot {
+  double t_s = 0.0;
+  double x_m = 0.0, y_m = 0.0, yaw_rad = 0.0, speed_mps = 0.0;
+};
+
+struct PilotWish {
+  bool go = false;              // the countdown is over (and the pilot has seen it)
+  bool past_line = false;
+  double speed_mps = 0.0;       // desired robot speed
+  double seen_speed_mps = 0.0;  // the robot's speed as seen
+  double yaw_rate_radps = 0.0;  // desired yaw rate
+  SeenRobot seen;
+};
+
+class PilotModel {
+ public:
+  PilotModel(const Course& course, const PilotParams& params, double go_s, std::uint64_t seed);
+  // Each HMI step: what the robot truly is now; returns the wish from the delayed view.
+  const PilotWish& step(const SeenRobot& truth) noexcept;
+  // Clamp (lean, twist) to the body's limits, add motor noise and the extra lean offset.
+  void limit_and_perturb(double& lean_m, double& twist_rad) noexcept;
+  void set_lean_offset_m(double offset_m) noexcept { lean_offset_m_ = offset_m; }
+  const PilotParams& params() const noexcept { return p_; }
+  const PathPlanner& planner() const noexcept { return planner_; }
+
+ private:
+  static constexpr std::size_t kHistory = 2048;  // 2 s at 1 kHz
+  PilotParams p_;
+  PathPlanner planner_;
+  double go_s_;
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> unit_{0.0, 1.0};
+  std::array<SeenRobot, kHistory> history_{};
+  std::size_t head_ = 0, size_ = 0;
+  PilotWish wish_{};
+  double lean_offset_m_ = 0.0;
+};
+
+}  // namespace satyrr::experiment

@@ -1,0 +1,86 @@
+#include "satyrr/experiment/pilot_model.hpp"
+
+#include <algorithm>
+
+#include "satyrr/common/field_check.hpp"
+
+namespace satyrr::experiment {
+
+void PilotParams::validate() const {
+  const FieldCheck f("pilot");
+  f.range("perception_delay_s", perception_delay_s, Range::closed(0.0, 1.5));
+  f.range("pose_noise_m", pose_noise_m, Range::closed(0.0, 0.5));
+  f.range("yaw_noise_rad", yaw_noise_rad, Range::closed(0.0, 0.5));
+  const FieldCheck pl = f.at("planner");
+  pl.range("cruise_speed_mps", planner.cruise_speed_mps, Range::closed(0.05, 3.0));
+  pl.range("lateral_accel_mps2", planner.lateral_accel_mps2, Range::closed(0.05, 10.0));
+  pl.range("lookahead_m", planner.lookahead_m, Range::closed(0.1, 5.0));
+  pl.range("preview_m", planner.preview_m, Range::closed(0.0, 5.0));
+  pl.range("gate_offset_m", planner.gate_offset_m, Range::closed(0.0, 2.0));
+  pl.range("gate_half_length_m", planner.gate_half_length_m, Range::closed(0.0, 1.0));
+  pl.range("run_out_m", planner.run_out_m, Range::closed(0.0, 10.0));
+  f.range("speed_gain_per_s", speed_gain_per_s, Range::closed(0.05, 20.0));
+  f.range("brake_fraction", brake_fraction, Range::closed(0.05, 1.0));
+  f.range("max_lean_m", max_lean_m, Range::closed(0.0, 1.0));
+  f.range("max_twist_rad", max_twist_rad, Range::closed(0.0, 1.5));
+  f.range("lean_noise_m", lean_noise_m, Range::closed(0.0, 0.1));
+  f.range("twist_noise_rad", twist_noise_rad, Range::closed(0.0, 0.5));
+  f.range("reaction_lag_s", reaction_lag_s, Range::closed(0.0, 1.0));
+  f.range("lean_bandwidth_hz", lean_bandwidth_hz, Range::closed(0.1, 20.0));
+  f.range("twist_bandwidth_hz", twist_bandwidth_hz, Range::closed(0.1, 20.0));
+  f.range("hand_lag_s", hand_lag_s, Range::closed(0.0, 1.0));
+  f.range("variability", variability, Range::closed(0.0, 0.5));
+}
+
+PilotParams vary_for_run(const PilotParams& p, std::uint64_t seed) {
+  std::mt19937_64 rng(seed ^ 0x9E3779B97F4A7C15ULL);
+  std::uniform_real_distribution<double> u(1.0 - p.variability, 1.0 + p.variability);
+  PilotParams r = p;
+  r.perception_delay_s *= u(rng);
+  r.planner.lateral_accel_mps2 *= u(rng);
+  r.planner.cruise_speed_mps *= std::min(1.0, u(rng));
+  r.planner.gate_offset_m *= u(rng);
+  return r;
+}
+
+PilotModel::PilotModel(const Course& course, const PilotParams& params, double go_s, std::uint64_t seed)
+    : p_(params), planner_(course, params.planner), go_s_(go_s), rng_(seed) {
+  p_.validate();
+}
+
+const PilotWish& PilotModel::step(const SeenRobot& truth) noexcept {
+  history_[head_] = truth;
+  head_ = (head_ + 1) % kHistory;
+  size_ = std::min(size_ + 1, kHistory);
+  // The newest sample at least perception_delay_s old (else the oldest kept).
+  std::size_t back = 0;
+  while (back + 1 < size_ && truth.t_s - history_[(head_ + kHistory - 1 - back) % kHistory].t_s < p_.perception_delay_s) {
+    ++back;
+  }
+  SeenRobot seen = history_[(head_ + kHistory - 1 - back) % kHistory];
+  seen.x_m += p_.pose_noise_m * unit_(rng_);
+  seen.y_m += p_.pose_noise_m * unit_(rng_);
+  seen.yaw_rad += p_.yaw_noise_rad * unit_(rng_);
+  wish_.seen = seen;
+  wish_.seen_speed_mps = seen.speed_mps;
+  // The go signal is seen with the same delay as the robot.
+  wish_.go = truth.t_s - p_.perception_delay_s >= go_s_;
+  if (!wish_.go) {
+    wish_.speed_mps = 0.0;
+    wish_.yaw_rate_radps = 0.0;
+    wish_.past_line = false;
+    return wish_;
+  }
+  const PlanOutput o = planner_.plan({seen.x_m, seen.y_m, seen.yaw_rad});
+  wish_.past_line = o.past_line;
+  wish_.speed_mps = o.speed_mps;
+  wish_.yaw_rate_radps = o.yaw_rate_radps;
+  return wish_;
+}
+
+void PilotModel::limit_and_perturb(double& lean_m, double& twist_rad) noexcept {
+  lean_m = std::clamp(lean_m + p_.lean_noise_m * unit_(rng_) + lean_offset_m_, -p_.max_lean_m, p_.max_lean_m);
+  twist_rad = std::clamp(twist_rad + p_.twist_noise_rad * unit_(rng_), -p_.max_twist_rad, p_.max_twist_rad);
+}
+
+}  // namespace satyrr::experiment
