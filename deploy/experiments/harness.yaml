@@ -28,6 +28,8 @@ pilots:
     perception_delay_s: 0.20   # assumed: FPV goggles ~30 ms + visuomotor reaction ~170 ms
     pose_noise_m: 0.01         # assumed
     yaw_noise_rad: 0.01        # assumed
+    prediction_s: 0.35         # assumed: anticipates its own delay + lag (0.2 + 0.15 s)
+    start_delay_s: 0.2         # assumed: a predictable countdown, no visual reaction needed
     speed_gain_per_s: 1.5      # assumed: acceleration mapping, accel asked per m/s of speed error
     brake_fraction: 0.6        # assumed
     max_lean_m: 0.13           # pilot_a.yaml: p_max_m (the calibrated comfortable lean)
@@ -41,7 +43,7 @@ pilots:
     variability: 0.1           # assumed: +-10 % run to run (delay, turn speed, cruise, gate offset)
     planner:
       cruise_speed_mps: 1.4    # paper: the pilot throttled maximum input on the straight line
-      lateral_accel_mps2: 1.0  # assumed
+      lateral_accel_mps2: 0.4  # FITTED: pilot A's turn speed, one value for both devices (see pilot_a_joystick)
       lookahead_m: 0.6         # assumed
       preview_m: 1.0           # assumed
       gate_offset_m: 0.45      # assumed: aims 0.45 m beside a cone's centre (0.2 m clear of contact)
@@ -50,6 +52,8 @@ pilots:
     perception_delay_s: 0.20
     pose_noise_m: 0.01
     yaw_noise_rad: 0.01
+    prediction_s: 0.25         # assumed: delay + thumb lag
+    start_delay_s: 0.2         # assumed: as pilot A on the HMI would without the fit
     speed_gain_per_s: 1.5
     brake_fraction: 0.6
     max_lean_m: 1.0            # full stick deflection (units of the stick: -1..1)
@@ -63,15 +67,17 @@ pilots:
     variability: 0.1
     planner:
       cruise_speed_mps: 1.4
-      lateral_accel_mps2: 1.2  # assumed
+      lateral_accel_mps2: 0.4  # FITTED (with pilot_a_hmi's): the paper's best 3-cone joystick CT, 9.2 s
       lookahead_m: 0.6
       preview_m: 1.0
-      gate_offset_m: 0.40
+      gate_offset_m: 0.45
       run_out_m: 2.0
   pilot_b_hmi:            # pilot B on the HMI (velocity mapping, paper Sec. V-C)
     perception_delay_s: 0.20
     pose_noise_m: 0.01
     yaw_noise_rad: 0.01
+    prediction_s: 0.35
+    start_delay_s: 0.2         # assumed
     speed_gain_per_s: 1.5
     brake_fraction: 0.6
     max_lean_m: 0.14           # pilot_b.yaml: derived p_max_m
@@ -85,7 +91,7 @@ pilots:
     variability: 0.1
     planner:
       cruise_speed_mps: 1.4
-      lateral_accel_mps2: 1.0
+      lateral_accel_mps2: 0.4  # assumed: as pilot A (fitted there)
       lookahead_m: 0.6
       preview_m: 1.0
       gate_offset_m: 0.45

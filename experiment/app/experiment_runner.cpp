@@ -3,6 +3,7 @@
 #include <time.h>
 
 #include <atomic>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -33,7 +34,7 @@ RunnerResult run_all(const std::vector<Combination>& combos, const RunnerOptions
   const double t0 = wall_now_s();
   if (!o.out_dir.empty()) std::filesystem::create_directories(std::filesystem::path(o.out_dir) / "runs");
 
-  auto worker = [&]() {
+  auto work = [&]() {
     for (std::size_t c = next++; c < combos.size(); c = next++) {
       int ok = 0;
       bool bag_written = false;
@@ -72,9 +73,20 @@ RunnerResult run_all(const std::vector<Combination>& combos, const RunnerOptions
       }
     }
   };
+  std::exception_ptr error;
+  auto worker = [&]() {
+    try {
+      work();
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(print_mutex);
+      if (!error) error = std::current_exception();
+      next = combos.size();  // the others stop after their current combination
+    }
+  };
   std::vector<std::thread> threads;
   for (int j = 0; j < std::min<int>(jobs, static_cast<int>(combos.size())); ++j) threads.emplace_back(worker);
   for (auto& t : threads) t.join();
+  if (error) std::rethrow_exception(error);
   if (progress != nullptr) std::fprintf(progress, "\n");
   RunnerResult r;
   for (std::size_t c = 0; c < combos.size(); ++c) {

@@ -109,16 +109,17 @@ TEST(PathPlanner, when_a_turn_lies_ahead_expect_the_speed_limited_by_the_lateral
   EXPECT_EQ(q.plan({4.1, 0.0, 0.0}).speed_mps, 0.0) << "a stop after the line";
 }
 
-TEST(PilotModel, when_the_robot_moves_expect_the_pilot_to_see_it_perception_delay_late_and_go_late) {
+TEST(PilotModel, when_the_robot_moves_expect_the_pilot_to_see_it_perception_delay_late_and_go_start_delay_late) {
   PilotParams pp;
   pp.perception_delay_s = 0.2;
+  pp.start_delay_s = 0.2;
   pp.pose_noise_m = 0.0;
   pp.yaw_noise_rad = 0.0;
   PilotModel m(straight(), pp, 1.0, 7);
   PilotWish w;
   for (int k = 0; k <= 1100; ++k) w = m.step({k * 0.001, k * 0.001, 0.0, 0.0, 1.0});
   EXPECT_NEAR(w.seen.x_m, 0.9, 0.0015) << "the pose 0.2 s old";
-  EXPECT_FALSE(w.go) << "the go signal at 1.0 s is seen at 1.2 s";
+  EXPECT_FALSE(w.go) << "the countdown ends at 1.0 s, the pilot starts at 1.2 s";
   for (int k = 1101; k <= 1201; ++k) w = m.step({k * 0.001, k * 0.001, 0.0, 0.0, 1.0});
   EXPECT_TRUE(w.go);
 }

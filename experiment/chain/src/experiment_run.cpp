@@ -363,7 +363,7 @@ RunOutput run_course(const RunSpec& spec) {
       hin.now_realtime_ns = now;
       if (pilot && !stand_only) {
         const robot::sim::PlantState truth = plant.state();
-        wish = pilot->step({run_t, truth.pos_x_m, truth.pos_y_m, truth.yaw_rad, truth.xd_mps});
+        wish = pilot->step({run_t, truth.pos_x_m, truth.pos_y_m, truth.yaw_rad, truth.xd_mps, truth.yaw_rate_radps});
         // The wish through the inverse of the pilot's own mapping.
         double lean = 0.0, twist = 0.0;
         if (wish.go) {

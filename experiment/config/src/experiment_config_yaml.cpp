@@ -13,7 +13,7 @@ namespace {
 
 std::string relative_to(const std::string& file, const std::string& p) {
   if (p.empty() || std::filesystem::path(p).is_absolute()) return p;
-  return (std::filesystem::path(file).parent_path() / p).lexically_normal().string();
+  return std::filesystem::absolute(std::filesystem::path(file).parent_path() / p).lexically_normal().string();
 }
 
 PilotParams parse_pilot(ConfigSection s) {
@@ -21,6 +21,8 @@ PilotParams parse_pilot(ConfigSection s) {
   p.perception_delay_s = s.number("perception_delay_s", p.perception_delay_s, Range::closed(0.0, 1.5));
   p.pose_noise_m = s.number("pose_noise_m", p.pose_noise_m, Range::closed(0.0, 0.5));
   p.yaw_noise_rad = s.number("yaw_noise_rad", p.yaw_noise_rad, Range::closed(0.0, 0.5));
+  p.prediction_s = s.number("prediction_s", p.prediction_s, Range::closed(0.0, 2.0));
+  p.start_delay_s = s.number("start_delay_s", p.start_delay_s, Range::closed(-0.5, 2.0));
   p.speed_gain_per_s = s.number("speed_gain_per_s", p.speed_gain_per_s, Range::closed(0.05, 20.0));
   p.brake_fraction = s.number("brake_fraction", p.brake_fraction, Range::closed(0.05, 1.0));
   p.max_lean_m = s.number("max_lean_m", p.max_lean_m, Range::closed(0.0, 1.0));

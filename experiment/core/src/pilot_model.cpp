@@ -1,6 +1,7 @@
 #include "satyrr/experiment/pilot_model.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "satyrr/common/field_check.hpp"
 
@@ -11,6 +12,8 @@ void PilotParams::validate() const {
   f.range("perception_delay_s", perception_delay_s, Range::closed(0.0, 1.5));
   f.range("pose_noise_m", pose_noise_m, Range::closed(0.0, 0.5));
   f.range("yaw_noise_rad", yaw_noise_rad, Range::closed(0.0, 0.5));
+  f.range("prediction_s", prediction_s, Range::closed(0.0, 2.0));
+  f.range("start_delay_s", start_delay_s, Range::closed(-0.5, 2.0));
   const FieldCheck pl = f.at("planner");
   pl.range("cruise_speed_mps", planner.cruise_speed_mps, Range::closed(0.05, 3.0));
   pl.range("lateral_accel_mps2", planner.lateral_accel_mps2, Range::closed(0.05, 10.0));
@@ -63,15 +66,23 @@ const PilotWish& PilotModel::step(const SeenRobot& truth) noexcept {
   seen.yaw_rad += p_.yaw_noise_rad * unit_(rng_);
   wish_.seen = seen;
   wish_.seen_speed_mps = seen.speed_mps;
-  // The go signal is seen with the same delay as the robot.
-  wish_.go = truth.t_s - p_.perception_delay_s >= go_s_;
+  wish_.go = truth.t_s >= go_s_ + p_.start_delay_s;
   if (!wish_.go) {
     wish_.speed_mps = 0.0;
     wish_.yaw_rate_radps = 0.0;
     wish_.past_line = false;
     return wish_;
   }
-  const PlanOutput o = planner_.plan({seen.x_m, seen.y_m, seen.yaw_rad});
+  // Extrapolate along the seen motion (an arc) over the prediction horizon.
+  PlannerPose pose{seen.x_m, seen.y_m, seen.yaw_rad};
+  constexpr int kSteps = 10;
+  const double h = p_.prediction_s / kSteps;
+  for (int i = 0; i < kSteps; ++i) {
+    pose.x_m += seen.speed_mps * std::cos(pose.yaw_rad) * h;
+    pose.y_m += seen.speed_mps * std::sin(pose.yaw_rad) * h;
+    pose.yaw_rad += seen.yaw_rate_radps * h;
+  }
+  const PlanOutput o = planner_.plan(pose);
   wish_.past_line = o.past_line;
   wish_.speed_mps = o.speed_mps;
   wish_.yaw_rate_radps = o.yaw_rate_radps;

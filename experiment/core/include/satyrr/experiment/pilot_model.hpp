@@ -2,8 +2,9 @@
 // The simulated pilot's mind (pure, seeded): what it sees of the robot and what it wants.
 //   perception: the robot's pose and speed as the pilot sees them through the FPV goggles,
 //               perception_delay_s old (video latency + visual reaction), with white noise;
-//   plan:       PathPlanner on that estimate -> desired speed and yaw rate; nothing before
-//               the go signal (the end of the countdown), a stop after the finish line;
+//   predict:    that view extrapolated prediction_s ahead (speed and yaw rate as seen);
+//   plan:       PathPlanner on the prediction -> desired speed and yaw rate; nothing before
+//               the go signal (the countdown's end + start_delay_s), a stop after the line;
 //   lean:       the caller turns the wish into a lean/twist (HMI) or stick deflection
 //               (joystick) through the pilot's mapping (experiment_pilot.hpp), then
 //               limit_and_perturb() clamps it to what the body (or hand) can do, adds the
@@ -24,6 +25,13 @@ struct PilotParams {
   double perception_delay_s = 0.25;
   double pose_noise_m = 0.01;
   double yaw_noise_rad = 0.01;
+  // Anticipation: the pilot extrapolates what it sees this far ahead (its internal model of
+  // its own delay and lag, as in McRuer's crossover model: a human closing a delayed loop
+  // adds lead) along the seen speed and yaw rate before planning.
+  double prediction_s = 0.3;
+  // The start: the countdown is predictable, so the pilot does not react to its end through
+  // the perception delay but starts start_delay_s after it (< 0: leans a little early).
+  double start_delay_s = 0.2;
   // Planning.
   PlannerParams planner;
   double speed_gain_per_s = 1.5;   // acceleration mapping: desired accel = gain x speed error
@@ -49,7 +57,7 @@ PilotParams vary_for_run(const PilotParams& p, std::uint64_t seed);
 
 struct SeenRobot {
   double t_s = 0.0;
-  double x_m = 0.0, y_m = 0.0, yaw_rad = 0.0, speed_mps = 0.0;
+  double x_m = 0.0, y_m = 0.0, yaw_rad = 0.0, speed_mps = 0.0, yaw_rate_radps = 0.0;
 };
 
 struct PilotWish {
