@@ -62,9 +62,9 @@ std::string report_markdown(const std::vector<CombinationSummary>& s, const Harn
       return n > 0 ? sum / n : 0.0;
     };
     o << "| straight line, HMI, best CT | 5.9 s | " << num(best_hmi_straight, 2)
-      << " s | fitted (pilot_a_hmi.perception_delay_s, speed_gain_per_s) |\n";
+      << " s | prediction (the acceleration mapping's 1.5 deg tilt limit alone needs >= 5.6 s for 4 m from rest) |\n";
     o << "| 3-cone, joystick, best CT | 9.2 s | " << num(best_js_cone, 2)
-      << " s | fitted (pilot_a_joystick.planner.lateral_accel_mps2) |\n";
+      << " s | FITTED (pilot A's planner.lateral_accel_mps2, one value for HMI and joystick) |\n";
     o << "| 3-cone, joystick, mean path | 5.03 m | " << num(mean_path("joystick-velocity-cone", "joystick-acceleration-cone"), 2)
       << " m | prediction (cone layout assumed, see three_cone_weave.yaml) |\n";
     o << "| 3-cone, HMI, mean path | 5.18 m | " << num(mean_path("hmi-velocity-cone", "hmi-acceleration-cone"), 2)
@@ -106,9 +106,13 @@ std::string report_markdown(const std::vector<CombinationSummary>& s, const Harn
        "body's reaction lag and postural bandwidth (hmi_sim::SimulatedPilot) or a first-order hand lag (joystick). "
        "It has no dizziness, no fatigue, no learning between runs and no fear; it never misjudges where the wheels "
        "are (the paper's pilots sometimes did not notice a cone contact).\n";
-  o << "- Fitted: the parameters named in the comparison table, to those paper numbers only. Everything else "
-       "(delays, bandwidths, noise, lean limits) is an assumption stated in deploy/experiments/harness.yaml; the "
-       "cone layout is assumed (three_cone_weave.yaml).\n";
+  o << "- Fitted: pilot A's accepted turn speed (planner.lateral_accel_mps2 = 0.4 m/s^2, HMI and joystick alike) "
+       "to the best 3-cone joystick CT (9.2 s), and the paper-matching oscillation profile to +-0.075 m. Everything "
+       "else (delays, bandwidths, anticipation, noise, lean limits, pilot B's turn speed) is an assumption stated in "
+       "deploy/experiments/harness.yaml, the mapping gains are the pilot profiles', the cone layout is assumed "
+       "(three_cone_weave.yaml): every other number is a prediction.\n";
+  o << "- The model fails only through its noise and limits: it has no fatigue or inattention, so it fails far less "
+       "often than the paper's pilots (18 and 7 failed runs).\n";
   o << "- The robot's speed cap (control.reference.top_speed_mps = 1.4 m/s) is below the wheel's motor-speed limit "
        "(30 rad/s x 0.06 m = 1.8 m/s): a balancing robot at its motor limit could not roll faster to catch a forward "
        "lean. In the acceleration mapping the paper says the velocity is not limited; here the cap still holds it "

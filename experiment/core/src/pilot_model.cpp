@@ -43,6 +43,7 @@ PilotParams vary_for_run(const PilotParams& p, std::uint64_t seed) {
   r.planner.lateral_accel_mps2 *= u(rng);
   r.planner.cruise_speed_mps *= std::min(1.0, u(rng));
   r.planner.gate_offset_m *= u(rng);
+  r.start_delay_s += u(rng) - 1.0;  // +-variability seconds: the start's timing
   return r;
 }
 

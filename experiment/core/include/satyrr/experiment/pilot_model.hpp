@@ -45,14 +45,15 @@ struct PilotParams {
   double lean_bandwidth_hz = 1.2;
   double twist_bandwidth_hz = 1.5;
   double hand_lag_s = 0.05;        // joystick: first-order lag of the thumb
-  // Run-to-run variability: each run draws factors uniform in [1 - v, 1 + v].
+  // Run-to-run variability: each run draws factors uniform in [1 - v, 1 + v] (vary_for_run).
   double variability = 0.1;
 
   void validate() const;  // throws std::invalid_argument naming the field
 };
 
-// The params of one run: delay, lateral acceleration and cruise speed scaled by the run's
-// draws (seeded), everything else as given.
+// The params of one run: delay, lateral acceleration, cruise speed (never above the
+// given) and gate offset scaled by the run's draws (seeded), the start delay shifted by up
+// to +-variability seconds; everything else as given.
 PilotParams vary_for_run(const PilotParams& p, std::uint64_t seed);
 
 struct SeenRobot {
