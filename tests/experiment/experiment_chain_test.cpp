@@ -101,6 +101,24 @@ TEST(ExperimentChain, when_the_straight_line_starts_in_the_velocity_mapping_expe
   }
 }
 
+TEST(ExperimentChain, when_an_extra_lean_offset_is_composed_in_expect_the_pilot_to_lean_by_it_and_the_robot_to_respond) {
+  // A constant forward offset while the pilot otherwise stands still before its start: the
+  // robot is driven by the offset alone (velocity mapping: beyond the dead band it moves).
+  RunSpec s = single_combination({"straight", "hmi", "velocity", "a", 1.0}, harness()).spec;
+  s.keep_trace = true;
+  s.pilot.start_delay_s = 1.5;  // the pilot's own plan starts late
+  s.pilot.variability = 0.0;
+  s.lean_offset = [](double t, const std::array<double, 2>&) { return t > 3.0 && t < 4.0 ? 0.05 : 0.0; };
+  const RunOutput r = run_course(s);
+  double lean_at_3_9 = 0.0, speed_at_4_2 = 0.0;
+  for (const TraceRow& row : r.trace) {
+    if (row.t_s <= 3.9) lean_at_3_9 = row.pilot_lean_m;
+    if (row.t_s <= 4.2) speed_at_4_2 = row.speed_mps;
+  }
+  EXPECT_GT(lean_at_3_9, 0.03) << "the body leans toward the 5 cm offset";
+  EXPECT_GT(speed_at_4_2, 0.1) << "the robot drives from the offset before the pilot's own start";
+}
+
 TEST(ExperimentChain, when_a_run_keeps_its_trace_expect_a_bag_with_the_wire_topics_and_a_csv_row_per_step) {
   RunSpec s = single_combination({"straight", "joystick", "velocity", "a", 1.0}, harness()).spec;
   s.keep_trace = true;

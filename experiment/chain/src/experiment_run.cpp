@@ -362,6 +362,7 @@ RunOutput run_course(const RunSpec& spec) {
       }
       hin.now_realtime_ns = now;
       if (pilot && !stand_only) {
+        if (spec.lean_offset) pilot->set_lean_offset_m(spec.lean_offset(run_t, hloop.output().pipeline.actuator_force_n));
         const robot::sim::PlantState truth = plant.state();
         wish = pilot->step({run_t, truth.pos_x_m, truth.pos_y_m, truth.yaw_rad, truth.xd_mps, truth.yaw_rate_radps});
         // The wish through the inverse of the pilot's own mapping.

@@ -16,7 +16,9 @@
 // Sequence: the robot balances by itself, the HMI's simulated operator arms it (auto_arm),
 // the 3 s countdown starts when the robot is teleoperated, the pilot goes at its end (seen
 // perception_delay_s later), the RunJudge decides.
+#include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -54,6 +56,11 @@ struct RunSpec {
   double push_from_s = 0.0, push_until_s = 0.0;  // run time (0 = start of the countdown)
   double stand_still_s = 0.0;     // > 0: no pilot, only stand this long after arming (oscillation)
   bool keep_trace = true;
+  // An extra lean (m, added to the pilot's lean target before its limits) from what the
+  // pilot feels: called every HMI step with the run time and the torso actuators' commanded
+  // forces (spring + rendered force feedback, N). Empty: none. The hook for a pilot balance
+  // reflex that leans against a rendered torso force (composed in from outside).
+  std::function<double(double run_t_s, const std::array<double, 2>& actuator_force_n)> lean_offset;
 };
 
 // One row of the per-run trace (robot step rate).
