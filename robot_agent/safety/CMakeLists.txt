@@ -9,7 +9,10 @@ add_library(satyrr_robot_safety STATIC
   src/run_marker.cpp
   src/safety_config.cpp
   src/safety_state.cpp
-  src/safety_supervisor.cpp)
+  src/safety_supervisor.cpp
+  src/supervisor_arming.cpp
+  src/supervisor_control.cpp
+  src/supervisor_health.cpp)
 target_include_directories(satyrr_robot_safety PUBLIC include)
 target_link_libraries(satyrr_robot_safety PUBLIC satyrr::common PRIVATE satyrr::warnings)
 add_library(satyrr::robot_safety ALIAS satyrr_robot_safety)
