@@ -42,10 +42,10 @@ std::string report_markdown(const std::vector<CombinationSummary>& s, const Harn
   if (c.preset == "paper-exp1") {
     o << "## Compared with the paper (pilot A, experiment 1)\n\n";
     o << "| figure | paper | simulation | status |\n|---|---|---|---|\n";
-    double best_hmi_straight = 1e9;
-    for (const char* m : {"hmi-velocity-straight", "hmi-acceleration-straight"}) {
-      if (const auto* x = find(s, m); x && x->successes > 0) best_hmi_straight = std::min(best_hmi_straight, x->ct_min_s);
-    }
+    auto best = [&](const char* m) {
+      const auto* x = find(s, m);
+      return x && x->successes > 0 ? x->ct_min_s : 0.0;
+    };
     double best_js_cone = 1e9;
     for (const char* m : {"joystick-velocity-cone", "joystick-acceleration-cone"}) {
       if (const auto* x = find(s, m); x && x->successes > 0) best_js_cone = std::min(best_js_cone, x->ct_min_s);
@@ -61,8 +61,10 @@ std::string report_markdown(const std::vector<CombinationSummary>& s, const Harn
       }
       return n > 0 ? sum / n : 0.0;
     };
-    o << "| straight line, HMI, best CT | 5.9 s | " << num(best_hmi_straight, 2)
-      << " s | prediction (the acceleration mapping's 1.5 deg tilt limit alone needs >= 5.6 s for 4 m from rest) |\n";
+    o << "| straight line, HMI, best CT (paper: acceleration mapping) | 5.9 s | acceleration " << num(best("hmi-acceleration-straight"), 2)
+      << " s, velocity " << num(best("hmi-velocity-straight"), 2)
+      << " s | prediction (pilot A's 1.5 deg tilt limit alone needs >= 5.6 s for 4 m from rest in the acceleration "
+         "mapping; the velocity mapping reaches 1.4 m/s at once and has no hesitation in the model) |\n";
     o << "| 3-cone, joystick, best CT | 9.2 s | " << num(best_js_cone, 2)
       << " s | FITTED (pilot A's planner.lateral_accel_mps2, one value for HMI and joystick) |\n";
     o << "| 3-cone, joystick, mean path | 5.03 m | " << num(mean_path("joystick-velocity-cone", "joystick-acceleration-cone"), 2)
@@ -116,13 +118,18 @@ std::string report_markdown(const std::vector<CombinationSummary>& s, const Harn
   o << "- The robot's speed cap (control.reference.top_speed_mps = 1.4 m/s) is below the wheel's motor-speed limit "
        "(30 rad/s x 0.06 m = 1.8 m/s): a balancing robot at its motor limit could not roll faster to catch a forward "
        "lean. In the acceleration mapping the paper says the velocity is not limited; here the cap still holds it "
-       "at 1.4 m/s (the tilt reference is then held by the controller), and every run reports which limit bound it.\n";
+       "too (the reference generator caps xd_des in both mappings), and every run reports which limit bound it. "
+       "The wheel overshoots the cap while the body un-leans (max speed in the table: the wheel axle's, up to "
+       "~1.65 m/s), which is why the cap must stay below the motor limit.\n";
   if (c.oscillation_default_m >= 0.0) {
     o << "- Standing oscillation (paper: about +-0.075 m around the desired wheel position, from actuation delay and "
-         "wheel friction): default plant (actuation delay "
-      << "from robot_model.yaml) +-" << num(c.oscillation_default_m, 3) << " m; the paper-matching profile (actuation delay "
+         "wheel friction; measured: half the wheel position's peak-to-peak over the last 60 % of 12 s standing): "
+         "default plant (robot_model.yaml: 0.5 ms actuation delay, 0.03 N m Coulomb) +-"
+      << num(c.oscillation_default_m, 3) << " m; the paper-matching profile (harness.yaml paper_oscillation, chosen "
+         "to reproduce it: actuation delay "
       << num(h.paper_oscillation_actuation_delay_s * 1e3, 1) << " ms, wheel Coulomb friction "
-      << num(h.paper_oscillation_wheel_coulomb_nm, 2) << " N m) +-" << num(c.oscillation_paper_profile_m, 3) << " m.\n";
+      << num(h.paper_oscillation_wheel_coulomb_nm, 2) << " N m) +-" << num(c.oscillation_paper_profile_m, 3)
+      << " m. The runs above use the default plant.\n";
   }
   o << "- Not modelled: wheel slip (the paper's odometry drifts with it; here odometry and truth differ only by "
        "the encoders' quantisation and the turns), camera field of view, the cones as obstacles the robot can push.\n\n";
