@@ -350,6 +350,8 @@ def plot_experiment(d, out):
             ax.bar(i, mean, color="tab:blue" if combo.endswith("straight") else "tab:green")
             ax.errorbar(i, mean, yerr=[[mean - min(cts)], [max(cts) - mean]], color="k", capsize=5)
             ax.text(i, max(cts) + 0.2, "%.1f s\n%d failed" % (mean, failed), ha="center", fontsize=7)
+    top = max([float(r["ct_s"]) for r in runs if r["success"] == "1"] or [1.0])
+    ax.set_ylim(0.0, 1.2 * top)
     ax.set_xticks(range(n))
     ax.set_xticklabels(combos, rotation=30, ha="right", fontsize=8)
     ax.set_ylabel("completion time [s]")

@@ -20,3 +20,14 @@ satyrr_add_gtest(experiment_chain_sim_tests
   LABELS sim
   TIMEOUT 300)
 target_compile_definitions(experiment_chain_sim_tests PRIVATE SATYRR_EXPERIMENTS_DIR="${PROJECT_SOURCE_DIR}/deploy/experiments")
+
+# The command: satyrr_experiment -> report, tables, trace (CSV + bag read by satyrr_bag) ->
+# satyrr_plot --experiment figures.
+satyrr_add_gtest(satyrr_experiment_command_test
+  SOURCES satyrr_experiment_command_test.cpp
+  LABELS sim
+  TIMEOUT 120)
+target_compile_definitions(satyrr_experiment_command_test PRIVATE
+  SATYRR_EXPERIMENT="$<TARGET_FILE:satyrr_experiment>" SATYRR_BAG="$<TARGET_FILE:satyrr_bag>"
+  SATYRR_PLOT="${PROJECT_BINARY_DIR}/recorder/tools/satyrr_plot")
+add_dependencies(satyrr_experiment_command_test satyrr_experiment satyrr_bag)
