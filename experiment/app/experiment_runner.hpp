@@ -1,7 +1,8 @@
 #pragma once
 // Runs combinations over the machine's cores: each combination until `successes` runs
 // succeeded (the paper's "10 successful runs", failures counted on the way) or
-// max_attempts runs were made; combinations are spread over `jobs` threads, each run is
+// max_attempts runs were made. Runs go in rounds (each combination as many new attempts
+// as it lacks successes), a round's runs spread over `jobs` threads; each run is
 // single-threaded and deterministic (seed = base_seed + 1000 x combination + attempt), so
 // the results do not depend on the number of jobs. A progress line goes to `progress`.
 #include <cstdio>
