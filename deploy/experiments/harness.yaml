@@ -31,7 +31,6 @@ pilots:
     prediction_s: 0.35         # assumed: anticipates its own delay + lag (0.2 + 0.15 s)
     start_delay_s: 0.2         # assumed: a predictable countdown, no visual reaction needed
     speed_gain_per_s: 1.5      # assumed: acceleration mapping, accel asked per m/s of speed error
-    brake_fraction: 0.6        # assumed
     max_lean_m: 0.13           # pilot_a.yaml: p_max_m (the calibrated comfortable lean)
     max_twist_rad: 0.40        # pilot_a.yaml: gamma_max_rad
     lean_noise_m: 0.002        # assumed: postural sway input (low-passed by the body)
@@ -40,27 +39,27 @@ pilots:
     lean_bandwidth_hz: 1.2     # hmi_sim default: postural loop bandwidth
     twist_bandwidth_hz: 1.5    # hmi_sim default
     hand_lag_s: 0.05           # (joystick only)
-    variability: 0.1           # assumed: +-10 % run to run (delay, turn speed, cruise, gate offset)
+    variability: 0.1           # assumed: +-10 % run to run (delay, turn speed, cruise, gate offset), start +-0.1 s
     planner:
       cruise_speed_mps: 1.4    # paper: the pilot throttled maximum input on the straight line
       lateral_accel_mps2: 0.4  # FITTED: pilot A's turn speed, one value for both devices (see pilot_a_joystick)
       lookahead_m: 0.6         # assumed
       preview_m: 1.0           # assumed
       gate_offset_m: 0.45      # assumed: aims 0.45 m beside a cone's centre (0.2 m clear of contact)
+      gate_half_length_m: 0.2  # assumed: ... along a 0.4 m straight beside it
       run_out_m: 2.0
   pilot_a_joystick:       # pilot A's thumb on the joystick: same planner, faster hand
     perception_delay_s: 0.20
     pose_noise_m: 0.01
     yaw_noise_rad: 0.01
     prediction_s: 0.25         # assumed: delay + thumb lag
-    start_delay_s: 0.2         # assumed: as pilot A on the HMI would without the fit
+    start_delay_s: 0.2         # assumed: as on the HMI
     speed_gain_per_s: 1.5
-    brake_fraction: 0.6
     max_lean_m: 1.0            # full stick deflection (units of the stick: -1..1)
     max_twist_rad: 1.0
     lean_noise_m: 0.01         # assumed: stick deflection noise
     twist_noise_rad: 0.01
-    reaction_lag_s: 0.15
+    reaction_lag_s: 0.15       # (HMI body only: the joystick pilot stands still)
     lean_bandwidth_hz: 1.2
     twist_bandwidth_hz: 1.5
     hand_lag_s: 0.05           # assumed: thumb ~3 Hz
@@ -71,6 +70,7 @@ pilots:
       lookahead_m: 0.6
       preview_m: 1.0
       gate_offset_m: 0.45
+      gate_half_length_m: 0.2
       run_out_m: 2.0
   pilot_b_hmi:            # pilot B on the HMI (velocity mapping, paper Sec. V-C)
     perception_delay_s: 0.20
@@ -79,7 +79,6 @@ pilots:
     prediction_s: 0.35
     start_delay_s: 0.2         # assumed
     speed_gain_per_s: 1.5
-    brake_fraction: 0.6
     max_lean_m: 0.14           # pilot_b.yaml: derived p_max_m
     max_twist_rad: 0.40
     lean_noise_m: 0.002
@@ -95,4 +94,5 @@ pilots:
       lookahead_m: 0.6
       preview_m: 1.0
       gate_offset_m: 0.45
+      gate_half_length_m: 0.2
       run_out_m: 2.0

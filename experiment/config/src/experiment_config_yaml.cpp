@@ -24,7 +24,6 @@ PilotParams parse_pilot(ConfigSection s) {
   p.prediction_s = s.number("prediction_s", p.prediction_s, Range::closed(0.0, 2.0));
   p.start_delay_s = s.number("start_delay_s", p.start_delay_s, Range::closed(-0.5, 2.0));
   p.speed_gain_per_s = s.number("speed_gain_per_s", p.speed_gain_per_s, Range::closed(0.05, 20.0));
-  p.brake_fraction = s.number("brake_fraction", p.brake_fraction, Range::closed(0.05, 1.0));
   p.max_lean_m = s.number("max_lean_m", p.max_lean_m, Range::closed(0.0, 1.0));
   p.max_twist_rad = s.number("max_twist_rad", p.max_twist_rad, Range::closed(0.0, 1.5));
   p.lean_noise_m = s.number("lean_noise_m", p.lean_noise_m, Range::closed(0.0, 0.1));

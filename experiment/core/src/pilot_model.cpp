@@ -23,7 +23,6 @@ void PilotParams::validate() const {
   pl.range("gate_half_length_m", planner.gate_half_length_m, Range::closed(0.0, 1.0));
   pl.range("run_out_m", planner.run_out_m, Range::closed(0.0, 10.0));
   f.range("speed_gain_per_s", speed_gain_per_s, Range::closed(0.05, 20.0));
-  f.range("brake_fraction", brake_fraction, Range::closed(0.05, 1.0));
   f.range("max_lean_m", max_lean_m, Range::closed(0.0, 1.0));
   f.range("max_twist_rad", max_twist_rad, Range::closed(0.0, 1.5));
   f.range("lean_noise_m", lean_noise_m, Range::closed(0.0, 0.1));

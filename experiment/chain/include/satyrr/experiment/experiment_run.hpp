@@ -14,8 +14,8 @@
 // The HMI steps every 1 ms, the robot every 1/833 s, on one integer-ns time line (the robot's
 // plant time is the clock of both): the same seed gives the same run, bit for bit.
 // Sequence: the robot balances by itself, the HMI's simulated operator arms it (auto_arm),
-// the 3 s countdown starts when the robot is teleoperated, the pilot goes at its end (seen
-// perception_delay_s later), the RunJudge decides.
+// the 3 s countdown starts when the robot is teleoperated, the pilot starts start_delay_s
+// after its end, the RunJudge decides.
 #include <array>
 #include <cstdint>
 #include <functional>

@@ -35,7 +35,6 @@ struct PilotParams {
   // Planning.
   PlannerParams planner;
   double speed_gain_per_s = 1.5;   // acceleration mapping: desired accel = gain x speed error
-  double brake_fraction = 0.6;     // acceleration mapping: plans stops at this share of g tilt_max
   // Body (HMI) or hand (joystick).
   double max_lean_m = 0.13;        // |p_x| the pilot reaches at most
   double max_twist_rad = 0.35;     // |gamma_h| at most
