@@ -13,9 +13,9 @@ target_link_libraries(satyrr_hmi_app PUBLIC satyrr::agent satyrr::hmi_loop satyr
 foreach(major IN LISTS SATYRR_WIRE_MAJORS)
   satyrr_wire_suffix(${major} sfx)
   add_library(satyrr_hmi_dds_edge${sfx} STATIC app/hmi_dds_edge.cpp)
-  target_link_libraries(satyrr_hmi_dds_edge${sfx} PUBLIC satyrr_hmi_app satyrr_agent_wire${sfx} satyrr_idl${sfx}
+  target_link_libraries(satyrr_hmi_dds_edge${sfx} PUBLIC satyrr_hmi_app satyrr_agent_wire${sfx} satyrr_idl${sfx} satyrr::agent_recording
                         PRIVATE satyrr::warnings)
   add_executable(hmi_agent${sfx} app/main.cpp app/hmi_agent.cpp app/hmi_report.cpp)
-  target_link_libraries(hmi_agent${sfx} PRIVATE satyrr_hmi_dds_edge${sfx} satyrr_msg_names${sfx} satyrr::agent_recording
+  target_link_libraries(hmi_agent${sfx} PRIVATE satyrr_hmi_dds_edge${sfx} satyrr_msg_names${sfx}
                         satyrr::warnings)
 endforeach()

@@ -3,10 +3,12 @@
 #              decoding by it (a bag decodes by the definitions stored in it)
 #   bag/       satyrr::bag (satyrr_bag_store): the SQLite bag writer and reader, metadata.yaml (libsqlite3)
 #   analysis/  satyrr::bag_analysis: `info` (counts, rates, sequence gaps) and CSV export
-#   core/      satyrr::recorder: SPSC rings of fixed-size samples, the writer thread
+#   core/      satyrr::recorder: SPSC rings of fixed-size samples, the writer thread, and
+#              RecordTap (an agent edge serialising what it publishes and takes into a ring)
 #   dds/       satyrr::recorder_dds: raw (undecoded) readers of every project topic, the
 #              embedded IDL texts
-#   agent/     satyrr::agent_recording: the same recording inside an agent (`recording:`)
+#   agent/     satyrr::agent_recording: the same bags inside an agent (`recording:`), on the
+#              agent's own participant, fed by its DDS edge through RecordTaps
 #   replay/    satyrr::replay: what `satyrr_bag replay` plays and the DDS edge playing it
 #   tools/     satyrr_record, satyrr_bag (info / export / replay), satyrr_plot (python3)
 find_package(SQLite3 REQUIRED)
@@ -28,7 +30,8 @@ add_library(satyrr::bag_analysis ALIAS satyrr_bag_analysis)
 
 add_library(satyrr_recorder STATIC core/src/recorder.cpp core/src/recorder_summary.cpp)
 target_include_directories(satyrr_recorder PUBLIC core/include)
-target_link_libraries(satyrr_recorder PUBLIC satyrr::bag satyrr::common Threads::Threads PRIVATE satyrr::warnings)
+# record_tap.hpp (header only) serialises with fastcdr.
+target_link_libraries(satyrr_recorder PUBLIC satyrr::bag satyrr::common fastcdr Threads::Threads PRIVATE satyrr::warnings)
 add_library(satyrr::recorder ALIAS satyrr_recorder)
 
 # The IDL texts the types of this build were generated from (idl/'s copies for this wire

@@ -25,9 +25,9 @@ target_link_libraries(satyrr_robot_app PUBLIC satyrr::agent satyrr::robot_loop s
 foreach(major IN LISTS SATYRR_WIRE_MAJORS)
   satyrr_wire_suffix(${major} sfx)
   add_library(satyrr_robot_dds_edge${sfx} STATIC app/robot_dds_edge.cpp)
-  target_link_libraries(satyrr_robot_dds_edge${sfx} PUBLIC satyrr_robot_app satyrr::dds satyrr_agent_wire${sfx}
+  target_link_libraries(satyrr_robot_dds_edge${sfx} PUBLIC satyrr_robot_app satyrr::dds satyrr_agent_wire${sfx} satyrr::agent_recording
                         satyrr_idl${sfx} PRIVATE satyrr::warnings)
   add_executable(robot_agent${sfx} app/main.cpp app/robot_agent.cpp app/robot_report.cpp)
-  target_link_libraries(robot_agent${sfx} PRIVATE satyrr_robot_dds_edge${sfx} satyrr_msg_names${sfx} satyrr::agent_recording
+  target_link_libraries(robot_agent${sfx} PRIVATE satyrr_robot_dds_edge${sfx} satyrr_msg_names${sfx}
                         satyrr::warnings)
 endforeach()

@@ -1,6 +1,7 @@
 // Benchmark (prints figures, asserts nothing): the cost of in-agent recording (`recording:`).
 // Runs robot_agent + hmi_agent (loopback, simulated devices, scripted steady stream) with
-// recording off and on (both agents recording every topic into their own bag), alternating
+// recording off and on (each agent recording what its own DDS edge writes and takes, fed
+// from its loop, status and listener threads through RecordTaps, into its own bag), alternating
 // `rounds` times in one invocation, and prints per run both agents' loop lateness
 // (p50/p99/max, from their summaries), the command latency the robot's link monitor
 // measured (HMI send stamp -> robot arrival: p50/p99/p99.9/max) and, with recording on,

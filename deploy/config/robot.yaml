@@ -25,8 +25,9 @@ link:
 # start without it (exit 2) unless allow_insecure: true (then warned at every start).
 security:
   enabled: false
-# Record every topic into a bag of this agent's own (README "Recording": rosbag2 sqlite3
-# layout, files 0600; a participant and writer thread of its own, never in the loop):
+# Record what this agent writes and takes into a bag of its own (README "Recording": rosbag2
+# sqlite3 layout, files 0600; fed by the agent's DDS edge through rings, written by a
+# SCHED_OTHER thread; the loop only pushes into its ring, no allocation):
 # enabled, dir (each start makes dir/<agent>-<UTC time>-<session>), max_file_mb, batch_period_s.
 recording:
   enabled: false

@@ -42,9 +42,10 @@ HmiAgent::HmiAgent(HmiAgentConfig cfg, agent::AgentOptions options)
                                         device_.get(), joystick_.get());
   if (!cfg_.op.fifo.empty()) fifo_ = std::make_unique<OperatorFifo>(cfg_.op.fifo);
   dds_warnings_ = agent::create_dds_entities(cfg_.base.realtime, [&] {
-    edge_ = std::make_unique<HmiDdsEdge>(cfg_.base.dds, cfg_.base.link, id_);
-     recording_ = std::make_unique<recorder::AgentRecording>(cfg_.base.recording, cfg_.base.dds, "hmi_agent",
-                                                            id_.session_id, 9);
+    // The recording is fed by the edge (its taps), on the edge's participant.
+    recording_ = std::make_unique<recorder::AgentRecording>(cfg_.base.recording, "hmi_agent", id_.session_id);
+    edge_ = std::make_unique<HmiDdsEdge>(cfg_.base.dds, cfg_.base.link, id_, recording_.get());
+    recording_->start();
   });
   publish_operator_control(false);
 }

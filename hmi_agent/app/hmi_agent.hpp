@@ -47,9 +47,9 @@ class HmiAgent {
   std::unique_ptr<hmi_io::JoystickDevice> joystick_;
   std::unique_ptr<HmiLoop> hmi_loop_;
   std::unique_ptr<OperatorFifo> fifo_;
+  std::unique_ptr<recorder::AgentRecording> recording_;  // `recording:`, fed by the edge: outlives it
   std::unique_ptr<HmiDdsEdge> edge_;  // made on the DDS set-up thread (its threads' priority)
   std::vector<std::string> dds_warnings_;
-  std::unique_ptr<recorder::AgentRecording> recording_;  // `recording:`; made with the DDS entities
 
   // Status thread -> loop (operator actions).
   std::atomic<std::int64_t> arm_press_mono_ns_{0};

@@ -89,12 +89,22 @@ void to_msg(const HmiStepOutput& o, msg::HmiState& m) {
 }  // namespace
 
 HmiDdsEdge::HmiDdsEdge(const dds::DdsConfig& dds, const link::LinkMonitorConfig& link,
-                       const agent::AgentIdentity& id)
+                       const agent::AgentIdentity& id, recorder::AgentRecording* recording)
     : session_id_(id.session_id), link_(link, link::LinkSide::kHmi, id.session_id) {
   dds_ = std::make_unique<dds::Participant>(dds, "satyrr_hmi_agent", 1);
   auto& p = *dds_;
+  recorder::Recorder* rec = recording != nullptr ? recording->open(p) : nullptr;
+  if (rec != nullptr) {
+    command_tap_ = {*rec, "satyrr/teleop_command"};
+    hmi_state_tap_ = {*rec, "satyrr/hmi_state"};
+    link_tap_ = {*rec, "satyrr/link_stats"};
+    operator_tap_ = {*rec, "satyrr/operator_control"};
+    state_rx_tap_ = {*rec, "satyrr/robot_state"};
+    link_rx_tap_ = {*rec, "satyrr/link_stats"};
+    ff_rx_tap_ = {*rec, "satyrr/force_feedback"};
+  }
   hello_ = std::make_unique<agent::HelloExchange>(p, peers::kRoleHmi, peers::kRoleRobot, id.session_id,
-                                                  id.start_realtime_ns);
+                                                  id.start_realtime_ns, rec);
   command_writer_ = p.writer(p.topic<msg::TeleopCommandPubSubType>("satyrr/teleop_command"), "command_writer");
   link_writer_ = p.writer(p.topic<msg::LinkStatsPubSubType>("satyrr/link_stats"), "link_stats_writer");
   operator_writer_ =
@@ -113,6 +123,7 @@ HmiDdsEdge::~HmiDdsEdge() { dds_.reset(); }  // the readers' listeners outlive t
 
 // DDS listener thread: count at arrival, hand the newest sample to the loop.
 void HmiDdsEdge::on_robot_state(const dds::Received<msg::RobotState>& r) {
+  state_rx_tap_.record(r.sample, r.rx_realtime_ns, r.source_realtime_ns);  // as taken
   const auto& m = r.sample;
   const auto& h = m.header();
   const link::ArrivalVerdict v = link_.rx().on_arrival({h.session_id(), h.seq(), h.sample_stamp_realtime_ns(),
@@ -140,12 +151,14 @@ void HmiDdsEdge::on_robot_state(const dds::Received<msg::RobotState>& r) {
 }
 
 void HmiDdsEdge::on_force_feedback(const dds::Received<msg::ForceFeedback>& r) {
+  ff_rx_tap_.record(r.sample, r.rx_realtime_ns, r.source_realtime_ns);
   ff_slot_.write(to_input(r.sample, r.rx_mono_ns));
 }
 
 // DDS listener thread: the robot's LinkStats (our own come back too: skipped by side).
 void HmiDdsEdge::on_link_stats(const dds::Received<msg::LinkStats>& r) {
-  if (r.sample.side() != msg::LINK_SIDE_ROBOT) return;
+  if (r.sample.side() != msg::LINK_SIDE_ROBOT) return;  // our own: recorded as written
+  link_rx_tap_.record(r.sample, r.rx_realtime_ns, r.source_realtime_ns);
   robot_link_.on_link_stats(r.sample, r.rx_mono_ns);
 }
 
@@ -165,6 +178,7 @@ void HmiDdsEdge::publish_command(const HmiLoopOutput& out, std::int64_t now_real
   h.send_stamp_realtime_ns(now_realtime_ns);
   command_writer_->write(&command_msg_);
   command_seq_.store(h.seq(), std::memory_order_relaxed);
+  command_tap_.record(command_msg_, now_realtime_ns, now_realtime_ns);
 }
 
 void HmiDdsEdge::publish_hmi_state(const HmiLoopOutput& out, bool estop, std::int64_t now_realtime_ns) noexcept {
@@ -180,6 +194,7 @@ void HmiDdsEdge::publish_hmi_state(const HmiLoopOutput& out, bool estop, std::in
   h.sample_stamp_realtime_ns(sampled != 0 ? sampled : now_realtime_ns);
   h.send_stamp_realtime_ns(now_realtime_ns);
   hmi_state_writer_->write(&m);
+  hmi_state_tap_.record(m, now_realtime_ns, now_realtime_ns);
 }
 
 // Status thread.
@@ -191,6 +206,8 @@ void HmiDdsEdge::publish_operator_control(bool estop, std::uint32_t estop_reset_
   operator_msg_.session_ended(session_ended);
   agent::stamp_header(operator_msg_.header(), session_id_, operator_seq_);
   operator_writer_->write(&operator_msg_);
+  const std::int64_t sent = operator_msg_.header().send_stamp_realtime_ns();
+  operator_tap_.record(operator_msg_, sent, sent);
 }
 
 void HmiDdsEdge::wait_operator_control_acknowledged(std::int64_t timeout_ns) {

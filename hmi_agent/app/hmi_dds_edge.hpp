@@ -29,6 +29,8 @@
 #include "satyrr/dds/reader_endpoint.hpp"
 #include "satyrr/hmi/loop/hmi_loop.hpp"
 #include "satyrr/link/link_monitor.hpp"
+#include "satyrr/recorder/agent_recording.hpp"
+#include "satyrr/recorder/record_tap.hpp"
 
 namespace satyrr::hmi {
 
@@ -47,7 +49,10 @@ struct HmiRxCounters {
 
 class HmiDdsEdge {
  public:
-  HmiDdsEdge(const dds::DdsConfig& dds, const link::LinkMonitorConfig& link, const agent::AgentIdentity& id);
+  // With `recording` (the agent's own, or null) every sample this edge writes or takes goes
+  // into it too (recorder::RecordTap, one per topic and thread); the caller starts it after.
+  HmiDdsEdge(const dds::DdsConfig& dds, const link::LinkMonitorConfig& link, const agent::AgentIdentity& id,
+             recorder::AgentRecording* recording = nullptr);
   ~HmiDdsEdge();
   HmiDdsEdge(const HmiDdsEdge&) = delete;
   HmiDdsEdge& operator=(const HmiDdsEdge&) = delete;
@@ -117,6 +122,15 @@ class HmiDdsEdge {
   std::uint32_t link_seq_ = 0;
   satyrr::wire::OperatorControl operator_msg_;
   std::uint32_t operator_seq_ = 0;
+
+  // The agent's own recording (off: every tap is a null check). One per producer thread.
+  recorder::RecordTap<satyrr::wire::TeleopCommandPubSubType> command_tap_;  // loop thread
+  recorder::RecordTap<satyrr::wire::HmiStatePubSubType> hmi_state_tap_;     // loop thread
+  recorder::RecordTap<satyrr::wire::LinkStatsPubSubType> link_tap_;         // status thread
+  recorder::RecordTap<satyrr::wire::OperatorControlPubSubType> operator_tap_;  // status (and main) thread
+  recorder::RecordTap<satyrr::wire::RobotStatePubSubType> state_rx_tap_;    // listeners:
+  recorder::RecordTap<satyrr::wire::LinkStatsPubSubType> link_rx_tap_;
+  recorder::RecordTap<satyrr::wire::ForceFeedbackPubSubType> ff_rx_tap_;
 };
 
 }  // namespace satyrr::hmi

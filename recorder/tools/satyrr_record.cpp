@@ -1,6 +1,9 @@
 // satyrr_record: records every project topic (idl/) of a DDS domain into a bag (rosbag2
 // sqlite3 layout, recorder/bag/include/satyrr/recorder/bag_writer.hpp) until SIGINT/SIGTERM
 // or --duration. Thin main: options, the participant, Recorder + DdsRecording, the summary.
+// DDS Security: --config FILE (deploy/config/recorder.yaml: a `security:` section as the
+// agents have it, the "recorder" identity of deploy/security/satyrr-pki: subscribe-only,
+// every topic), with --set overrides.
 // Exit: 0 recorded and closed, 1 set-up error, 2 bad command line, 3 recording stopped
 // early (full disk or write error; the bag holds every batch committed before).
 #include <CLI/CLI.hpp>
@@ -15,6 +18,7 @@
 
 #include "satyrr/agent/process.hpp"
 #include "satyrr/dds/participant.hpp"
+#include "satyrr/dds/security_config.hpp"
 #include "satyrr/recorder/dds_recording.hpp"
 #include "satyrr/recorder/recorder.hpp"
 #include "satyrr/recorder/recorder_summary.hpp"
@@ -31,9 +35,14 @@ int main(int argc, char** argv) {
   double max_file_mb = 256.0;
   double batch_period_s = 0.1;
   std::string summary_file;
+  std::string config_file;
+  std::vector<std::string> overrides;
   app.add_option("-o,--out", out, "the bag folder to create (must not exist)")->required();
   app.add_option("--profiles", profiles, "Fast DDS XML profiles file")->check(CLI::ExistingFile);
-  app.add_option("--profile", profile, "participant profile (DDS Security is not supported by the recorder yet)");
+  app.add_option("--profile", profile, "participant profile");
+  app.add_option("-c,--config", config_file, "YAML file with a security: section (DDS Security identity)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--set", overrides, "override a key of --config, e.g. security.dir=/etc/satyrr/recorder-security");
   app.add_option("--domain-id", domain_id, "DDS domain id")->check(CLI::Range(0, 232));
   app.add_option("--duration", duration_s, "seconds to record (0: until SIGINT/SIGTERM)")->check(CLI::Range(0.0, 1e7));
   app.add_option("--max-file-mb", max_file_mb, "start a new .db3 file once one is this big")->check(CLI::Range(0.01, 1e6));
@@ -53,6 +62,9 @@ int main(int argc, char** argv) {
     cfg.profiles_file = profiles;
     cfg.participant_profile = profile;
     cfg.domain_id = domain_id;
+    if (!config_file.empty()) cfg.security = satyrr::dds::load_security_config_file(config_file, overrides);
+    if (config_file.empty() && !overrides.empty()) throw std::runtime_error("--set needs --config");
+    if (!cfg.security.enabled) std::cerr << "satyrr_record: no DDS Security (a secured domain records nothing)\n";
     participant = std::make_unique<satyrr::dds::Participant>(cfg, "satyrr_record", 6);
     satyrr::recorder::RecorderConfig rc;
     rc.bag.dir = out;

@@ -61,9 +61,11 @@ RobotAgent::RobotAgent(RobotAgentConfig cfg, agent::AgentOptions options)
                                                        cfg_.control, cfg_.safety, start);
   devices_->motors().enable();
   dds_warnings_ = agent::create_dds_entities(cfg_.base.realtime, [&] {
-    edge_ = std::make_unique<RobotDdsEdge>(cfg_.base.dds, cfg_.base.link, id_.session_id, id_.start_realtime_ns);
-     recording_ = std::make_unique<recorder::AgentRecording>(cfg_.base.recording, cfg_.base.dds, "robot_agent",
-                                                            id_.session_id, 8);
+    // The recording is fed by the edge (its taps), on the edge's participant.
+    recording_ = std::make_unique<recorder::AgentRecording>(cfg_.base.recording, "robot_agent", id_.session_id);
+    edge_ = std::make_unique<RobotDdsEdge>(cfg_.base.dds, cfg_.base.link, id_.session_id, id_.start_realtime_ns,
+                                           recording_.get());
+    recording_->start();
   });
 }
 

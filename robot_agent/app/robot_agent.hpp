@@ -57,9 +57,9 @@ class RobotAgent {
   bool marker_failed_ = false;  // status thread
   std::unique_ptr<RobotDevices> devices_;
   std::unique_ptr<RobotLoop<RobotCore>> robot_loop_;
+  std::unique_ptr<recorder::AgentRecording> recording_;  // `recording:`, fed by the edge: outlives it
   std::unique_ptr<RobotDdsEdge> edge_;  // made on the DDS set-up thread (its threads' priority)
   std::vector<std::string> dds_warnings_;
-  std::unique_ptr<recorder::AgentRecording> recording_;  // `recording:`; made with the DDS entities
 
   // Status thread -> loop: local e-stop input (a file on the robot computer).
   std::atomic<bool> local_estop_{false};

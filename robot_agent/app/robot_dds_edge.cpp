@@ -55,13 +55,21 @@ OperatorSample to_operator_sample(const dds::Received<msg::OperatorControl>& r) 
 }
 
 RobotDdsEdge::RobotDdsEdge(const dds::DdsConfig& dds, const link::LinkMonitorConfig& link, std::uint64_t session_id,
-                           std::int64_t start_realtime_ns)
+                           std::int64_t start_realtime_ns, recorder::AgentRecording* recording)
     : session_id_(session_id),
       authenticated_hmis_(dds.security.enabled),
       link_(link, link::LinkSide::kRobot, session_id) {
   dds_ = std::make_unique<dds::Participant>(dds, "satyrr_robot_agent", 0);
+  recorder::Recorder* rec = recording != nullptr ? recording->open(*dds_) : nullptr;
+  if (rec != nullptr) {
+    state_tap_ = {*rec, "satyrr/robot_state"};
+    link_tap_ = {*rec, "satyrr/link_stats"};
+    command_rx_tap_ = {*rec, "satyrr/teleop_command"};
+    operator_rx_tap_ = {*rec, "satyrr/operator_control"};
+    link_rx_tap_ = {*rec, "satyrr/link_stats"};
+  }
   hello_ = std::make_unique<agent::HelloExchange>(*dds_, peers::kRoleRobot, peers::kRoleHmi, session_id,
-                                                  start_realtime_ns);
+                                                  start_realtime_ns, rec);
   state_writer_ = dds_->writer(dds_->topic<msg::RobotStatePubSubType>("satyrr/robot_state"), "state_writer");
   link_writer_ = dds_->writer(dds_->topic<msg::LinkStatsPubSubType>("satyrr/link_stats"), "link_stats_writer");
   commands_ = std::make_unique<dds::ReaderEndpoint<msg::TeleopCommandPubSubType>>(
@@ -84,6 +92,7 @@ void RobotDdsEdge::close() {
 
 // Listener thread: authority, then count at arrival, then hand the newest sample to the loop.
 void RobotDdsEdge::on_command(const dds::Received<msg::TeleopCommand>& r) {
+  command_rx_tap_.record(r.sample, r.rx_realtime_ns, r.source_realtime_ns);  // as taken, rejected ones too
   const CommandSample s = to_command_sample(r);
   // The controlling session's id from another writer: rejected before the link monitor or
   // the slot see it, so it can neither displace the real HMI's sample nor advance the
@@ -123,6 +132,7 @@ void RobotDdsEdge::on_command(const dds::Received<msg::TeleopCommand>& r) {
 // of the command stream's session is also its e-stop check-in: only its arrival time goes to
 // the loop (the supervisor judges it), another session's samples never refresh it.
 void RobotDdsEdge::on_operator(const dds::Received<msg::OperatorControl>& r) {
+  operator_rx_tap_.record(r.sample, r.rx_realtime_ns, r.source_realtime_ns);
   const OperatorSample s = to_operator_sample(r);
   safety::ControlBinding control{};
   safety::ControlBinding stream{};
@@ -145,7 +155,8 @@ void RobotDdsEdge::on_operator(const dds::Received<msg::OperatorControl>& r) {
 // declared synchronised; only the controlling session's participant may set it (a forged
 // offset would fake the latency the supervisor judges).
 void RobotDdsEdge::on_link_stats(const dds::Received<msg::LinkStats>& r) {
-  if (r.sample.side() != msg::LINK_SIDE_HMI) return;
+  if (r.sample.side() != msg::LINK_SIDE_HMI) return;  // our own come back: recorded as written
+  link_rx_tap_.record(r.sample, r.rx_realtime_ns, r.source_realtime_ns);
   safety::ControlBinding control{};
   safety::ControlBinding stream{};
   control_slot_.read(control);
@@ -235,11 +246,15 @@ void RobotDdsEdge::publish_state(const RobotStepOutput& out, const RobotTelemetr
   state_msg_.rejected_link_stats(static_cast<std::uint32_t>(t.rejected_link_stats));
   agent::stamp_header(state_msg_.header(), session_id_, state_seq_);
   state_writer_->write(&state_msg_);
+  const std::int64_t sent = state_msg_.header().send_stamp_realtime_ns();
+  state_tap_.record(state_msg_, sent, sent);
 }
 
 void RobotDdsEdge::publish_link_stats() {
   agent::publish_link_stats(link_, commands_->listener().deadline_missed(), commands_->listener().liveliness_lost(),
                             session_id_, link_seq_, link_msg_, *link_writer_);
+  const std::int64_t sent = link_msg_.header().send_stamp_realtime_ns();
+  link_tap_.record(link_msg_, sent, sent);
 }
 
 CommandCounts RobotDdsEdge::command_counts() const {

@@ -39,6 +39,8 @@
 #include "satyrr/dds/participant.hpp"
 #include "satyrr/dds/reader_endpoint.hpp"
 #include "satyrr/link/link_monitor.hpp"
+#include "satyrr/recorder/agent_recording.hpp"
+#include "satyrr/recorder/record_tap.hpp"
 #include "satyrr/robot/loop/command_sample.hpp"
 #include "satyrr/robot/loop/robot_loop.hpp"
 #include "satyrr/robot/safety/control_binding.hpp"
@@ -63,9 +65,11 @@ struct CommandCounts {
 
 class RobotDdsEdge {
  public:
-  // Setup only (throws like dds::Participant).
+  // Setup only (throws like dds::Participant). With `recording` (the agent's own, or null)
+  // every sample this edge writes or takes goes into it too (recorder::RecordTap, one per
+  // topic and thread); the caller starts it after this.
   RobotDdsEdge(const dds::DdsConfig& dds, const link::LinkMonitorConfig& link, std::uint64_t session_id,
-               std::int64_t start_realtime_ns);
+               std::int64_t start_realtime_ns, recorder::AgentRecording* recording = nullptr);
   ~RobotDdsEdge();
   RobotDdsEdge(const RobotDdsEdge&) = delete;
   RobotDdsEdge& operator=(const RobotDdsEdge&) = delete;
@@ -151,6 +155,13 @@ class RobotDdsEdge {
   // Status thread.
   satyrr::wire::LinkStats link_msg_;
   std::uint32_t link_seq_ = 0;
+
+  // The agent's own recording (off: every tap is a null check). One per producer thread.
+  recorder::RecordTap<satyrr::wire::RobotStatePubSubType> state_tap_;          // loop thread
+  recorder::RecordTap<satyrr::wire::LinkStatsPubSubType> link_tap_;            // status thread
+  recorder::RecordTap<satyrr::wire::TeleopCommandPubSubType> command_rx_tap_;  // listeners:
+  recorder::RecordTap<satyrr::wire::OperatorControlPubSubType> operator_rx_tap_;
+  recorder::RecordTap<satyrr::wire::LinkStatsPubSubType> link_rx_tap_;
 };
 
 }  // namespace satyrr::robot

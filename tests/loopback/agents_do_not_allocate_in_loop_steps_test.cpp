@@ -2,7 +2,8 @@
 // with the allocation counter preloaded (tests/support, satyrr/testing/alloc_counter.h) for
 // ~10 s of loopback teleoperation; each one's loop thread must make zero malloc / operator
 // new calls after its first step (the step publishes too: the DDS writes are held to the
-// rule). Positive control in the same test: the counter, preloaded the same way into a
+// rule), with in-agent recording on: the loop serialises what it writes into its ring
+// (recorder::RecordTap), held to the same rule. Positive control in the same test: the counter, preloaded the same way into a
 // program whose LoopThread allocates once on purpose, reports that allocation.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
@@ -52,18 +53,26 @@ TEST(AgentAllocations, loop_steps_of_both_agents_make_no_heap_allocation_over_10
   ChildProcess robot("/usr/bin/env",
                      preloaded(dir + "/robot-alloc", SATYRR_ROBOT_AGENT,
                                {"-c", SATYRR_CONFIG_DIR "/robot.yaml", "--domain-id", domain, "--duration", "14", "-q",
-                                "--summary-file", dir + "/robot.yaml", "--state-dir", dir}),
+                                "--summary-file", dir + "/robot.yaml", "--state-dir", dir, "--set",
+                                "recording.enabled=true", "--set", "recording.dir=" + dir + "/bags"}),
                      dir + "/robot");
   ChildProcess hmi("/usr/bin/env",
                    preloaded(dir + "/hmi-alloc", SATYRR_HMI_AGENT,
                              {"-c", SATYRR_CONFIG_DIR "/hmi.yaml", "--domain-id", domain, "--duration", "12", "-q",
-                              "--summary-file", dir + "/hmi.yaml"}),
+                              "--summary-file", dir + "/hmi.yaml", "--set", "recording.enabled=true", "--set",
+                              "recording.dir=" + dir + "/bags"}),
                    dir + "/hmi");
   const auto hmi_rc = hmi.wait(40);
   const auto robot_rc = robot.wait(40);
   ASSERT_TRUE(hmi_rc && robot_rc) << "an agent did not stop";
   ASSERT_EQ(*hmi_rc, 0) << hmi.stderr_text();
   ASSERT_EQ(*robot_rc, 0) << robot.stderr_text();
+
+  // Both recorded (what their loops wrote went through the rings), nothing dropped.
+  EXPECT_NE(robot.stderr_text().find("robot_agent: recording closed:"), std::string::npos) << robot.stderr_text();
+  EXPECT_NE(robot.stderr_text().find(" 0 dropped"), std::string::npos) << robot.stderr_text();
+  EXPECT_NE(hmi.stderr_text().find("hmi_agent: recording closed:"), std::string::npos) << hmi.stderr_text();
+  EXPECT_NE(hmi.stderr_text().find(" 0 dropped"), std::string::npos) << hmi.stderr_text();
 
   // The loops did teleoperate: commands flowed and were used.
   const YAML::Node rs = YAML::LoadFile(dir + "/robot.yaml")["robot_agent"];

@@ -4,6 +4,9 @@ satyrr_add_gtest(idl_schema_test SOURCES idl_schema_test.cpp LIBS satyrr::bag_sc
 satyrr_add_gtest(bag_writer_test SOURCES bag_writer_test.cpp LIBS satyrr::recorder satyrr::test_support LABELS unit)
 satyrr_add_gtest(csv_export_round_trip_test SOURCES csv_export_round_trip_test.cpp
                  LIBS satyrr::bag_analysis satyrr::recorder_dds satyrr::test_support LABELS unit)
+# The agents' feed of their own recording (RecordTap) with the allocation counter linked in.
+satyrr_add_gtest(record_tap_test SOURCES record_tap_test.cpp
+                 LIBS satyrr::recorder satyrr::recorder_dds satyrr::alloc_counter satyrr::test_support LABELS unit)
 satyrr_add_gtest(replay_plan_test SOURCES replay_plan_test.cpp LIBS satyrr::replay LABELS unit)
 satyrr_add_gtest(recording_config_test SOURCES recording_config_test.cpp LIBS satyrr::agent LABELS unit)
 # Runs recorder/tools/satyrr_plot (python3-matplotlib) on a bag made here.

@@ -1,8 +1,10 @@
 #include "satyrr/agent/hello_exchange.hpp"
 
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
-#include <satyrr_hello/HelloPubSubTypes.h>
 #include <satyrr_msgs/wire.hpp>
+
+#include "satyrr/common/clock.hpp"
+#include "satyrr/dds/sample_listener.hpp"
 
 #include <stdexcept>
 
@@ -16,7 +18,13 @@ class HelloExchange::Listener : public fdds::DataReaderListener {
   explicit Listener(HelloExchange& owner) : owner_(owner) {}
   void on_data_available(fdds::DataReader* reader) override {
     while (reader->take_next_sample(&msg_, &info_) == ReturnCode_t::RETCODE_OK) {
-      if (info_.valid_data) owner_.on_hello(msg_, info_.publication_handle);
+      if (!info_.valid_data) continue;
+      // Recorded as taken (this agent's own hello comes back to it: recorded once, as written).
+      if (owner_.rx_tap_.on() && eprosima::fastrtps::rtps::iHandle2GUID(info_.publication_handle).guidPrefix !=
+                                     owner_.own_prefix_) {
+        owner_.rx_tap_.record(msg_, dds::to_ns(info_.reception_timestamp), dds::to_ns(info_.source_timestamp));
+      }
+      owner_.on_hello(msg_, info_.publication_handle);
     }
   }
   // A hello writer unmatched: its agent stopped (or was lost to the liveliness timeout).
@@ -31,11 +39,12 @@ class HelloExchange::Listener : public fdds::DataReaderListener {
 };
 
 HelloExchange::HelloExchange(dds::Participant& p, std::string_view role, std::string_view watch_role,
-                             std::uint64_t session_id, std::int64_t start_realtime_ns)
-    : watch_role_(watch_role), table_(kWireMajor, session_id), listener_(std::make_unique<Listener>(*this)) {
-  auto* topic = p.topic<satyrr::hello::ProtocolHelloPubSubType>(kHelloTopic);
-  reader_ = p.reader(topic, "hello_reader", listener_.get());
-  writer_ = p.writer(topic, "hello_writer");
+                             std::uint64_t session_id, std::int64_t start_realtime_ns, recorder::Recorder* rec)
+    : watch_role_(watch_role),
+      table_(kWireMajor, session_id),
+      own_prefix_(p.raw()->guid().guidPrefix),
+      listener_(std::make_unique<Listener>(*this)) {
+  if (rec != nullptr) rx_tap_ = recorder::RecordTap<satyrr::hello::ProtocolHelloPubSubType>(*rec, kHelloTopic);
   satyrr::hello::ProtocolHello own;
   own.session_id(session_id);
   own.role(std::string(role));
@@ -43,6 +52,13 @@ HelloExchange::HelloExchange(dds::Participant& p, std::string_view role, std::st
   own.protocol_minor(kWireMinor);
   own.software_version(software_version());
   own.start_stamp_realtime_ns(start_realtime_ns);
+  // This agent's hello goes into the recording (the tap's producer is this thread until the
+  // reader exists, the listener's after: the reader's creation orders the two).
+  const std::int64_t written_ns = realtime_now_ns();
+  rx_tap_.record(own, written_ns, written_ns);
+  auto* topic = p.topic<satyrr::hello::ProtocolHelloPubSubType>(kHelloTopic);
+  reader_ = p.reader(topic, "hello_reader", listener_.get());
+  writer_ = p.writer(topic, "hello_writer");
   if (!writer_->write(&own)) throw std::runtime_error("could not publish this agent's hello on " + std::string(kHelloTopic));
 }
 

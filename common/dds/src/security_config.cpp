@@ -50,6 +50,14 @@ SecurityConfig parse_security_config(config::ConfigSection s, const std::string&
   return c;
 }
 
+SecurityConfig load_security_config_file(const std::string& path, const std::vector<std::string>& overrides) {
+  config::ConfigSection root = config::ConfigSection::load_file(path, overrides);
+  const auto parent = std::filesystem::path(root.file()).parent_path();
+  SecurityConfig c = parse_security_config(root.section("security"), parent.empty() ? "." : parent.string());
+  root.finish();
+  return c;
+}
+
 std::vector<std::pair<std::string, std::string>> security_properties(const SecurityConfig& c) {
   if (!c.enabled) return {};
   const auto uri = [](const std::string& path) { return "file://" + path; };  // file:///etc/...

@@ -29,9 +29,9 @@ std::string bag_name(const std::string& agent, std::uint64_t session) {
 
 }  // namespace
 
-AgentRecording::AgentRecording(const agent::RecordingConfig& cfg, const dds::DdsConfig& dds, const std::string& agent_name,
-                               std::uint64_t session_id, int participant_id)
-    : agent_name_(agent_name) {
+AgentRecording::AgentRecording(const agent::RecordingConfig& cfg, const std::string& agent_name,
+                               std::uint64_t session_id)
+    : cfg_(cfg) {
   if (!cfg.enabled) return;
   cfg.validate();
   if (::mkdir(cfg.dir.c_str(), 0700) != 0 && errno != EEXIST) {
@@ -39,29 +39,32 @@ AgentRecording::AgentRecording(const agent::RecordingConfig& cfg, const dds::Dds
     return;
   }
   bag_dir_ = cfg.dir + "/" + bag_name(agent_name, session_id);
-  try {
-    participant_ = std::make_unique<dds::Participant>(dds, agent_name + "_recorder", participant_id);
-    RecorderConfig rc;
-    rc.bag.dir = bag_dir_;
-    rc.bag.max_file_bytes = static_cast<std::uint64_t>(cfg.max_file_mb * 1024.0 * 1024.0);
-    rc.batch_period_s = cfg.batch_period_s;
-    recorder_ = std::make_unique<Recorder>(rc, project_bag_topics(*participant_));
-    subscription_ = std::make_unique<DdsRecording>(*participant_, *recorder_);
-    recorder_->start();  // after every producer ring exists
-  } catch (const std::exception& e) {
-    warning_ = std::string("recording off: ") + e.what();
-    participant_.reset();  // readers first
-    subscription_.reset();
-    recorder_.reset();
-  }
 }
 
 AgentRecording::~AgentRecording() { stop(); }
 
+Recorder* AgentRecording::open(dds::Participant& p) {
+  if (!cfg_.enabled || bag_dir_.empty() || recorder_) return recorder_.get();
+  try {
+    RecorderConfig rc;
+    rc.bag.dir = bag_dir_;
+    rc.bag.max_file_bytes = static_cast<std::uint64_t>(cfg_.max_file_mb * 1024.0 * 1024.0);
+    rc.batch_period_s = cfg_.batch_period_s;
+    recorder_ = std::make_unique<Recorder>(rc, project_bag_topics(p));
+  } catch (const std::exception& e) {
+    warning_ = std::string("recording off: ") + e.what();
+    recorder_.reset();
+  }
+  return recorder_.get();
+}
+
+void AgentRecording::start() {
+  if (recorder_) recorder_->start();
+}
+
 std::string AgentRecording::stop() {
   if (!recorder_) return warning_;
-  participant_.reset();  // readers first: no listener runs after this
-  subscription_.reset();
+  if (!stop_line_.empty()) return stop_line_;
   recorder_->stop();
   const std::string summary = format_recorder_summary(*recorder_, "recording");
   std::ofstream(bag_dir_ + "/record_summary.yaml") << summary;
@@ -73,7 +76,9 @@ std::string AgentRecording::stop() {
   std::string line = "recording " + std::string(recorder_state_name(recorder_->state())) + ": " +
                      std::to_string(written) + " samples in " + bag_dir_ + ", " + std::to_string(dropped) + " dropped";
   if (!recorder_->stop_message().empty()) line += " (" + recorder_->stop_message() + ")";
-  recorder_.reset();
+  // The Recorder stays (closed: a late push is counted, never a use after free); the next
+  // stop() returns the same line.
+  stop_line_ = line;
   return line;
 }
 

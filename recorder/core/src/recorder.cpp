@@ -51,6 +51,13 @@ bool Recorder::push(RecordRing& ring, const RecordSample& s) noexcept {
   return true;
 }
 
+int Recorder::topic_index(const std::string& name) const {
+  for (std::size_t i = 0; i < topics_.size(); ++i) {
+    if (topics_[i].name == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
 void Recorder::start() {
   if (thread_.joinable() || closed_) return;
   thread_ = std::thread([this] {

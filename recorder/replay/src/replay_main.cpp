@@ -15,6 +15,7 @@
 
 #include "satyrr/agent/process.hpp"
 #include "satyrr/dds/participant.hpp"
+#include "satyrr/dds/security_config.hpp"
 #include "satyrr/dds/reader_endpoint.hpp"
 #include "satyrr/recorder/bag_reader.hpp"
 #include "satyrr/recorder/idl_schema.hpp"
@@ -84,6 +85,9 @@ void add_replay_options(CLI::App& app, ReplayOptions& o) {
   app.add_option("--wait-s", o.wait_s, "wait this long for a robot ready to arm")->check(CLI::Range(0.1, 3600.0));
   app.add_option("--tail-s", o.tail_s, "observe the robot this long after the last command")->check(CLI::Range(0.0, 600.0));
   app.add_option("--summary-file", o.summary_file, "also write the summary (YAML) here");
+  app.add_option("-c,--config", o.config_file, "YAML file with a security: section (DDS Security identity)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--set", o.overrides, "override a key of --config, e.g. security.dir=/etc/satyrr/replay-security");
 }
 
 int replay_main(const ReplayOptions& o) {
@@ -120,6 +124,8 @@ int replay_main(const ReplayOptions& o) {
     cfg.profiles_file = o.profiles_file;
     cfg.participant_profile = o.profile;
     cfg.domain_id = o.domain_id;
+    if (!o.config_file.empty()) cfg.security = dds::load_security_config_file(o.config_file, o.overrides);
+    if (o.config_file.empty() && !o.overrides.empty()) throw std::runtime_error("--set needs --config");
     p = std::make_unique<dds::Participant>(cfg, "satyrr_bag_replay", 7);
     cmd_writer = p->writer(p->topic<msg::TeleopCommandPubSubType>("satyrr/teleop_command"), "command_writer");
     op_writer = p->writer(p->topic<msg::OperatorControlPubSubType>("satyrr/operator_control"), "operator_control_writer");

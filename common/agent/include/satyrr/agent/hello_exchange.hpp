@@ -14,6 +14,7 @@
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <satyrr_hello/Hello.h>
+#include <satyrr_hello/HelloPubSubTypes.h>
 
 #include <array>
 #include <atomic>
@@ -26,6 +27,7 @@
 
 #include "satyrr/dds/participant.hpp"
 #include "satyrr/peers/peer_table.hpp"
+#include "satyrr/recorder/record_tap.hpp"
 
 namespace satyrr::agent {
 
@@ -38,8 +40,9 @@ class HelloExchange {
  public:
   // Setup only (throws like dds::Participant). Publishes this agent's hello. `watch_role`:
   // the role whose compatibility only_incompatible_watched() reports (the robot: "hmi").
+  // `rec` (the agent's own recording, or null) gets this agent's hello and every peer's.
   HelloExchange(dds::Participant& p, std::string_view role, std::string_view watch_role, std::uint64_t session_id,
-                std::int64_t start_realtime_ns);
+                std::int64_t start_realtime_ns, recorder::Recorder* rec = nullptr);
   ~HelloExchange();
   HelloExchange(const HelloExchange&) = delete;
   HelloExchange& operator=(const HelloExchange&) = delete;
@@ -64,6 +67,8 @@ class HelloExchange {
   std::vector<std::pair<eprosima::fastrtps::rtps::InstanceHandle_t, std::uint64_t>> writers_;
   std::atomic<bool> only_incompatible_{false};
   std::atomic<std::uint64_t> hellos_{0};
+  eprosima::fastrtps::rtps::GuidPrefix_t own_prefix_;
+  recorder::RecordTap<satyrr::hello::ProtocolHelloPubSubType> rx_tap_;  // own hello (set-up), then the listener's
   std::unique_ptr<Listener> listener_;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;

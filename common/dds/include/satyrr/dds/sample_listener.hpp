@@ -39,6 +39,7 @@ struct Received {
   WriterId writer;                  // DataWriter GUID (SampleInfo publication handle)
   std::int64_t rx_realtime_ns = 0;  // DDS reception stamp (this host's realtime clock)
   std::int64_t rx_mono_ns = 0;      // this host's monotonic clock when the listener took it
+  std::int64_t source_realtime_ns = 0;  // DDS source stamp (the writer's realtime clock)
 };
 
 template <typename Msg>
@@ -54,7 +55,8 @@ class SampleListener : public eprosima::fastdds::dds::DataReaderListener {
       clock_gettime(CLOCK_MONOTONIC, &mono);
       const Received<Msg> r{msg_, to_writer_id(eprosima::fastrtps::rtps::iHandle2GUID(info_.publication_handle)),
                             to_ns(info_.reception_timestamp),
-                            static_cast<std::int64_t>(mono.tv_sec) * 1'000'000'000LL + mono.tv_nsec};
+                            static_cast<std::int64_t>(mono.tv_sec) * 1'000'000'000LL + mono.tv_nsec,
+                            to_ns(info_.source_timestamp)};
       handler_(r);
     }
   }

@@ -46,6 +46,8 @@ class Recorder {
   RecordRing& add_producer();
   // Producer side: counts and pushes; false when the ring was full (counted). Wait-free.
   bool push(RecordRing& ring, const RecordSample& s) noexcept;
+  // The index of topic `name` in this recorder's list (RecordSample::topic), -1 if none.
+  int topic_index(const std::string& name) const;
 
   void start();
   // Drains the rings, commits, closes the bag (metadata.yaml complete). Idempotent.

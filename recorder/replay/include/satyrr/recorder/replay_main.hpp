@@ -6,12 +6,15 @@
 // (BALANCING) and reports the distance the robot drove next to the recorded one.
 // Never against a real robot: neither the hello topic nor RobotState says which backend a
 // robot runs, so replay runs only on a loopback participant profile (satyrr_loopback*: this
-// host only) and refuses any other (exit 2, saying why). No DDS Security identity of its own
-// yet: a robot that requires DDS Security is not reachable by it.
+// host only) and refuses any other (exit 2, saying why). Under DDS Security it has its own
+// identity (--config FILE: a `security:` section as the agents have it, deploy/config/
+// replay.yaml; the "replay" role of deploy/security/satyrr-pki: it may publish the HMI's
+// topics, so the robot treats it as one more operator session under its authority rules).
 #include <CLI/CLI.hpp>
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace satyrr::recorder {
 
@@ -24,6 +27,8 @@ struct ReplayOptions {
   double wait_s = 30.0;          // for a robot ready to arm
   double tail_s = 3.0;           // observing after the last command
   std::string summary_file;
+  std::string config_file;             // YAML with a security: section; empty: no DDS Security
+  std::vector<std::string> overrides;  // --set KEY=VALUE on config_file
 };
 
 void add_replay_options(CLI::App& app, ReplayOptions& o);
