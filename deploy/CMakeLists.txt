@@ -19,17 +19,21 @@ install(PROGRAMS security/satyrr-pki DESTINATION ${CMAKE_INSTALL_BINDIR})
 # (which finds satyrr_bag beside itself).
 install(TARGETS satyrr_record satyrr_bag RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(PROGRAMS ${PROJECT_BINARY_DIR}/recorder/tools/satyrr_plot DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The live web monitor (monitor/; its charts use Debian's libjs-dygraphs, a package dependency)
+# and its unit satyrr-monitor.service (not enabled by the package).
+install(TARGETS satyrr_monitor RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # Configs (conffiles in the package): hardware defaults, simulation profile, DDS profiles.
 install(FILES packaging/etc/robot.yaml packaging/etc/hmi.yaml packaging/etc/hmi_devices.yaml can/can.conf
-              config/robot_model.yaml DESTINATION ${SATYRR_INSTALL_CONFDIR})
+              config/robot_model.yaml packaging/etc/monitor.yaml packaging/etc/recorder.yaml packaging/etc/replay.yaml
+        DESTINATION ${SATYRR_INSTALL_CONFDIR})
 install(FILES config/pilots/pilot_a.yaml config/pilots/pilot_b.yaml DESTINATION ${SATYRR_INSTALL_CONFDIR}/pilots)
 install(FILES config/sim/robot.yaml config/sim/hmi.yaml config/hmi_devices.yaml DESTINATION ${SATYRR_INSTALL_CONFDIR}/sim)
 install(FILES dds/satyrr_profiles.xml DESTINATION ${SATYRR_INSTALL_CONFDIR}/dds)
 
 # systemd units: their paths follow the prefix used at install time (cpack: /usr), so they
 # are filled in by the install step itself rather than at configure time.
-foreach(unit satyrr-robot-agent.service satyrr-hmi-agent.service satyrr-can@.service)
+foreach(unit satyrr-robot-agent.service satyrr-hmi-agent.service satyrr-monitor.service satyrr-can@.service)
   install(CODE "
     set(BINDIR \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}\")
     set(LIBEXECDIR \"\${CMAKE_INSTALL_PREFIX}/${SATYRR_INSTALL_LIBEXECDIR}\")

@@ -22,8 +22,10 @@ packages=(
   # interoperability test: a CycloneDDS C client built with idlc from idl/ (tests/interop),
   # and ddsperf for hand checks
   cyclonedds-dev cyclonedds-tools
-  # the live web monitor (satyrr_monitor): cpp-httplib, Debian's dygraphs for the charts
-  libcpp-httplib-dev libjs-dygraphs
+  # the live web monitor (satyrr_monitor): cpp-httplib, Debian's dygraphs for the charts,
+  # and headless Chromium for its browser test (driven over the DevTools protocol by a
+  # python3 standard-library script: nothing from npm)
+  libcpp-httplib-dev libjs-dygraphs chromium
   # real-time robustness: loads both cores at normal priority (the stress loopback test and
   # dds_pingpong_bench's loaded runs)
   stress-ng

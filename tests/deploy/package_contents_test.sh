@@ -19,7 +19,7 @@ etc_files=$(echo "$actual" | grep '^/etc/' | sort)
 [ "$conffiles" = "$etc_files" ] || fail "conffiles ($conffiles) are not exactly the /etc files ($etc_files)"
 
 depends=$(dpkg-deb -f "$pkg" Depends)
-for lib in libfastrtps2.9 libfastcdr1 libyaml-cpp0.7 libstdc++6 iproute2; do
+for lib in libfastrtps2.9 libfastcdr1 libyaml-cpp0.7 libstdc++6 iproute2 libjs-dygraphs libsqlite3-0; do
   [[ "$depends" == *"$lib"* ]] || fail "Depends lacks $lib: $depends"
 done
 note "Depends: $depends"
@@ -46,3 +46,21 @@ grep -q '^ExecStart=/usr/bin/robot_agent -c /etc/satyrr/robot.yaml' "$root/usr/l
   || fail "robot unit does not start /usr/bin/robot_agent with /etc/satyrr/robot.yaml"
 file "$root/usr/bin/robot_agent" | grep -q ELF || fail "robot_agent is not an ELF binary"
 note "units point at packaged binaries"
+
+# The monitor: its binary, its config and its unit, which the package does not enable (no
+# [Install] symlink shipped, no enable in any maintainer script), reading what it serves from
+# the dygraphs dependency's path.
+monitor_unit="$root/usr/lib/systemd/system/satyrr-monitor.service"
+grep -q '^ExecStart=/usr/bin/satyrr_monitor -c /etc/satyrr/monitor.yaml$' "$monitor_unit" \
+  || fail "monitor unit does not start /usr/bin/satyrr_monitor with /etc/satyrr/monitor.yaml"
+file "$root/usr/bin/satyrr_monitor" | grep -q ELF || fail "satyrr_monitor is not an ELF binary"
+grep -q '^  dygraphs_dir: /usr/share/javascript/dygraphs' "$root/etc/satyrr/monitor.yaml" \
+  || fail "/etc/satyrr/monitor.yaml does not read dygraphs from libjs-dygraphs' path"
+grep -q '^  enabled: true' "$root/etc/satyrr/monitor.yaml" || fail "/etc/satyrr/monitor.yaml runs without DDS Security"
+if dpkg-deb -c "$pkg" | grep -q 'wants/satyrr-monitor'; then fail "the package enables satyrr-monitor"; fi
+for script in postinst prerm postrm; do
+  if grep -vE '^\s*(#|echo|")' "$1/$script" | grep -qE '(systemctl|deb-systemd-helper)[^|;]*enable[^|;]*satyrr-monitor'; then
+    fail "$script enables satyrr-monitor"
+  fi
+done
+note "monitor packaged: binary, config, unit (not enabled)"

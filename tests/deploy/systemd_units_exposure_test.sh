@@ -30,3 +30,21 @@ for name in satyrr-robot-agent satyrr-hmi-agent; do
   # SCHED_FIFO must stay possible (RLIMIT_RTPRIO, no capability): RestrictRealtime would forbid it.
   if grep -q '^RestrictRealtime=yes' "$unit"; then fail "$name: RestrictRealtime=yes forbids the SCHED_FIFO loop"; fi
 done
+# The monitor (issue 17): no real-time rights, no device, nothing writable, at or below the
+# same threshold.
+unit="$units/satyrr-monitor.service"
+expect_file "$unit"
+set +e
+out=$(systemd-analyze security --offline=yes --threshold="$threshold" "$unit" 2>&1)
+rc=$?
+set -e
+level=$(echo "$out" | sed -n 's/.*Overall exposure level for [^:]*: \([0-9.]*\).*/\1/p')
+note "satyrr-monitor: exposure $level (threshold $threshold/10)"
+[ -n "$level" ] || { echo "$out"; fail "satyrr-monitor: no exposure level in the output of systemd-analyze security"; }
+[ $rc -eq 0 ] || { echo "$out" | grep '✗'; fail "satyrr-monitor: exposure $level above $threshold"; }
+for key in NoNewPrivileges=yes ProtectSystem=strict ProtectHome=yes PrivateTmp=yes PrivateDevices=yes \
+           "RestrictAddressFamilies=AF_UNIX AF_INET AF_INET6 AF_NETLINK" "CapabilityBoundingSet=" UMask=0077 \
+           RestrictRealtime=yes User=satyrr; do
+  grep -qx "$key" "$unit" || fail "satyrr-monitor lacks $key"
+done
+if grep -q '^ReadWritePaths=' "$unit"; then fail "satyrr-monitor needs no writable path"; fi

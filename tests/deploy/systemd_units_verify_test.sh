@@ -15,7 +15,7 @@ for unit in "$root"/usr/lib/systemd/system/*.service; do
   sed -E "s#^(Exec[A-Za-z]+=)/usr/#\1$root/usr/#" "$unit" > "$work/$(basename "$unit")"
   units+=("$work/$(basename "$unit")")
 done
-[ ${#units[@]} -eq 3 ] || fail "expected 3 units, found ${#units[@]}"
+[ ${#units[@]} -eq 4 ] || fail "expected 4 units, found ${#units[@]}"
 set +e
 out=$(cd "$work" && SYSTEMD_LOG_LEVEL=warning systemd-analyze verify "${units[@]}" 2>&1)
 rc=$?
