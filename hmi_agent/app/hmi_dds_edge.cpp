@@ -219,6 +219,8 @@ void HmiDdsEdge::publish_link_stats() {
   const auto& l = state_reader_->listener();
   agent::publish_link_stats(link_, l.deadline_missed(), l.liveliness_lost(), session_id_, link_seq_, link_msg_,
                             *link_writer_);
+  const std::int64_t sent = link_msg_.header().send_stamp_realtime_ns();
+  link_tap_.record(link_msg_, sent, sent);
 }
 
 HmiRxCounters HmiDdsEdge::counters() const noexcept {

@@ -17,17 +17,21 @@ target_compile_definitions(monitor_is_read_only_test PRIVATE SATYRR_TEST_DOMAIN_
 # Both agents and the monitor, the page in headless Chromium driven over the DevTools
 # protocol by cdp_page_probe.py (python3 standard library). RUN_SERIAL: Chromium loads both
 # cores while the agents' loops run. The screenshot stays in this build folder.
-# DESIGN (why not `chromium --dump-dom --virtual-time-budget`, the test's first form, which
-# passed 5 runs then failed 4 of 5): --virtual-time-budget pauses virtual time while any fetch
-# is pending, and the page's event stream (/events) is a fetch that never ends, so that form
-# depended on the page closing its stream after N updates (?frames=N) before Chromium would
-# dump at all; and it started a new Chromium for each look (three per run, each 7-15 s of
-# start-up on this shared 2-core machine, measured at load 12), with 90 s per start. A slow
-# start, an event stream that dropped and reconnected (EventSource retries on a virtual-time
-# timer that never runs while a fetch is pending), or any look that did not reach N updates
-# left Chromium waiting until the test's wait ran out. One Chromium with the page open and
-# read over CDP has no virtual time, one start-up (timed and printed by the probe) and no
-# dependence on the stream ending.
+# DESIGN (why not the test's first form, one `chromium --headless --virtual-time-budget=1000`
+# per look: --dump-dom at 20 updates, --dump-dom at 40, then --screenshot at 40, same
+# profile; it passed 5 runs, then failed 4 of 5): in each failing run (their temp folders
+# survived) both --dump-dom loads had finished (BALANCING at 20 updates, TELEOPERATED at 40),
+# and the third Chromium, the --screenshot load, started 1 s later and never finished: its
+# profile's session log has its start and no exit, it was still writing its profile 70 s
+# on, no "bytes written", and the test's 90 s wait ran out. --virtual-time-budget lets the
+# budget run only while no fetch is pending, and the page's event stream (/events) is a
+# fetch that never ends unless the page closes it (?frames=N), so every look depended on
+# Chromium's virtual-time machinery ending exactly right; the old form, rerun 5 + 5 times
+# here at load 12-14 (two builds beside it), passed every time, so what made that one step
+# hang is Chromium-internal and was not reproduced. This form has no virtual time, no
+# --dump-dom or --screenshot mode and one Chromium start (7-15 s on this machine): the page
+# stays open on the live stream and is read with Runtime.evaluate, the PNG comes from
+# Page.captureScreenshot.
 satyrr_agent_test(monitor_page_in_browser_test 189 SOURCES monitor_page_in_browser_test.cpp LIBS satyrr::test_dds
                   LABELS loopback TIMEOUT 300)
 target_compile_definitions(monitor_page_in_browser_test PRIVATE SATYRR_MONITOR="$<TARGET_FILE:satyrr_monitor>"

@@ -102,6 +102,13 @@ TEST(AgentRecording, when_both_agents_record_expect_each_bag_to_hold_what_its_ag
   EXPECT_LT(rows_with_equal_stamps(hmi_bag.path, "satyrr/robot_state"), hmi_bag.rows.at("satyrr/robot_state") / 10)
       << "received samples: reception and source stamps differ";
 
+  // LinkStats both ways in both bags: the agent's own (write time as both stamps) and its peer's.
+  for (const AgentBag* b : {&robot_bag, &hmi_bag}) {
+    const std::uint64_t own = rows_with_equal_stamps(b->path, "satyrr/link_stats");
+    EXPECT_GT(own, 10U) << b->path << ": its own LinkStats";
+    EXPECT_GT(b->rows.at("satyrr/link_stats") - own, 10U) << b->path << ": its peer's LinkStats";
+  }
+
   // Across the two: the robot took no more commands than the HMI sent, the HMI no more
   // RobotStates than the robot wrote; on a clean loopback nearly all of them.
   EXPECT_LE(robot_bag.rows.at("satyrr/teleop_command"), hmi_bag.rows.at("satyrr/teleop_command"));
