@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 #include <pthread.h>
 #include <sched.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <fastdds/dds/log/Log.hpp>
 
@@ -16,6 +19,7 @@
 #include <vector>
 
 #include "satyrr/agent/dds_setup_thread.hpp"
+#include "satyrr/common/realtime.hpp"
 
 namespace {
 
@@ -74,6 +78,51 @@ TEST(DdsSetupThread, a_thread_made_in_make_inherits_the_dds_priority_and_the_nam
   sched_param sp{};
   pthread_getschedparam(pthread_self(), &own, &sp);
   EXPECT_EQ(own, SCHED_OTHER);
+}
+
+// RLIMIT_RTTIME guards a runaway real-time step: set-up (participant creation, with DDS
+// Security's certificate checks) runs under the set-up limit, the step limit comes back after.
+TEST(DdsSetupThread, make_runs_under_the_setup_rttime_limit_and_the_step_limit_is_restored_after) {
+  satyrr::RealtimeConfig rt = rt_config();
+  rt.rttime_limit_s = 0.25;
+  rlimit during{};
+  satyrr::agent::create_dds_entities(rt, [&] { getrlimit(RLIMIT_RTTIME, &during); });
+  rlimit after{};
+  getrlimit(RLIMIT_RTTIME, &after);
+  EXPECT_EQ(during.rlim_cur, static_cast<rlim_t>(satyrr::kSetupRttimeLimitS * 1e6));
+  EXPECT_EQ(after.rlim_cur, static_cast<rlim_t>(250'000));
+  // Without a real-time DDS thread there is nothing to guard: the limit is left alone.
+  rt.dds_sched_fifo_priority = 0;
+  rlimit during_other{};
+  satyrr::agent::create_dds_entities(rt, [&] { getrlimit(RLIMIT_RTTIME, &during_other); });
+  EXPECT_EQ(during_other.rlim_cur, after.rlim_cur);
+}
+
+// Under a unit's lower hard limit (LimitRTTIME=, which the process cannot raise) the limits are
+// capped at it, with a warning, and the step limit is still set. In a child: a hard limit
+// only comes down.
+TEST(DdsSetupThread, under_a_lower_hard_rttime_limit_the_limits_are_capped_with_a_warning) {
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const rlimit unit{1'000'000, 1'000'000};
+    if (setrlimit(RLIMIT_RTTIME, &unit) != 0) _exit(10);
+    std::vector<std::string> w;
+    satyrr::set_rttime_limit(0.5, w);
+    rlimit step{};
+    getrlimit(RLIMIT_RTTIME, &step);
+    if (!w.empty() || step.rlim_cur != 500'000 || step.rlim_max != 1'000'000) _exit(11);
+    satyrr::set_rttime_limit(satyrr::kSetupRttimeLimitS, w);
+    rlimit setup{};
+    getrlimit(RLIMIT_RTTIME, &setup);
+    if (w.size() != 1 || w[0].find("capped at the hard limit") == std::string::npos) _exit(12);
+    if (setup.rlim_cur != 1'000'000) _exit(13);
+    _exit(0);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "10: could not lower the hard limit, 11: step limit, 12: no warning, 13: cap";
 }
 
 TEST(DdsSetupThread, what_make_throws_reaches_the_caller) {

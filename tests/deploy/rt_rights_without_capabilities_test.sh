@@ -2,7 +2,7 @@
 # The hardened units give the agent no capability (empty CapabilityBoundingSet=,
 # NoNewPrivileges=yes) and rely on the unit's limits for real time: run robot_agent as an
 # unprivileged user exactly so (setpriv: no capabilities in any set, no_new_privs; prlimit:
-# the unit's LimitRTPRIO=99, LimitMEMLOCK=infinity, LimitRTTIME=1s) and require that none of
+# the unit's LimitRTPRIO=99, LimitMEMLOCK=infinity, LimitRTTIME=11s) and require that none of
 # its real-time settings was refused (SCHED_FIFO of the loop and of the DDS threads, mlockall,
 # RLIMIT_RTTIME), and that the loop thread really runs SCHED_FIFO.
 #   rt_rights_without_capabilities_test.sh ROBOT_AGENT CONFIG WORK_DIR DOMAIN_ID

@@ -10,6 +10,11 @@
 //   3. Fast DDS's log thread is started there too (satyrr::dds::start_log_thread), since it
 //      would otherwise start on the first log entry, possibly inside a loop step;
 //   4. the thread ends; what `make` threw is rethrown to the caller.
+// RLIMIT_RTTIME (realtime.rttime_limit_s) guards a runaway real-time step, not set-up: `make`
+// runs under satyrr::kSetupRttimeLimitS (10 s) instead (participant creation under DDS Security verifies
+// certificates and signed documents and creates keys on this SCHED_FIFO thread; with the
+// 0.5 s step limit a loaded host killed the HMI with SIGXCPU during it), and the configured
+// limit is set again once the set-up thread has ended.
 // Setup only.
 #include <functional>
 #include <string>

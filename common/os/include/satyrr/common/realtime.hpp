@@ -23,4 +23,13 @@ std::vector<std::string> apply_realtime(const RealtimeConfig& cfg);
 // that for the whole process). Returns the warnings.
 std::vector<std::string> apply_dds_realtime(const RealtimeConfig& cfg);
 
+// RLIMIT_RTTIME's soft limit during set-up (satyrr/agent/dds_setup_thread.hpp); the hard
+// limit always leaves room for it, so going up to it and back needs no privilege.
+inline constexpr double kSetupRttimeLimitS = 10.0;
+
+// Sets the process's RLIMIT_RTTIME: soft limit_s, hard 0.1 s above max(limit_s,
+// kSetupRttimeLimitS), both capped at the current hard limit (which only a privileged
+// process may raise). A refusal or a cap is a warning.
+void set_rttime_limit(double limit_s, std::vector<std::string>& warnings);
+
 }  // namespace satyrr
