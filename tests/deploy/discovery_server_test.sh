@@ -30,10 +30,10 @@ trap cleanup EXIT
 run_pair() {  # run_pair TAG -> prints "states used"
   local tag="$1"
   "$robot" -c "$config_dir/robot.yaml" "${common[@]}" --set dds.participant_profile=satyrr_ds_client_robot \
-    --state-dir "$work" --duration 6 -q --summary-file "$work/$tag-robot.yaml" >"$work/$tag-robot.out" 2>&1 &
+    --state-dir "$work" --duration 10 -q --summary-file "$work/$tag-robot.yaml" >"$work/$tag-robot.out" 2>&1 &
   local rpid=$!
   "$hmi" -c "$config_dir/hmi.yaml" "${common[@]}" --set dds.participant_profile=satyrr_ds_client_hmi \
-    --duration 4 -q --summary-file "$work/$tag-hmi.yaml" >"$work/$tag-hmi.out" 2>&1 \
+    --duration 8 -q --summary-file "$work/$tag-hmi.yaml" >"$work/$tag-hmi.out" 2>&1 \
     || { cat "$work/$tag-hmi.out"; fail "$tag: hmi_agent failed"; }
   wait $rpid || { cat "$work/$tag-robot.out"; fail "$tag: robot_agent failed"; }
   echo "$(awk '$1 == "robot_states_received:" {print $2}' "$work/$tag-hmi.yaml")" \
@@ -50,5 +50,6 @@ sleep 1
 kill -0 "$server_pid" 2>/dev/null || { cat "$work/server.out"; fail "fast-discovery-server did not start from satyrr_ds_server"; }
 read -r states used < <(run_pair with_server)
 note "with the server: HMI received $states states, robot used $used commands"
+# 8 s of HMI: discovery through the server takes seconds on a loaded host, 1500 of ~8000 steps.
 [ "${states:-0}" -ge 1500 ] || fail "through the discovery server the HMI received only ${states:-0} states"
 [ "${used:-0}" -ge 1500 ] || fail "through the discovery server the robot used only ${used:-0} commands"

@@ -2,6 +2,7 @@
 // stops with a message naming the full disk, the drops are counted, and both agents run on
 // undisturbed (clean exit, commands echoed). Needs root (mount namespace), like the fault tests.
 #include <csignal>
+#include <cstdlib>
 #include <sys/stat.h>
 
 #include <thread>
@@ -13,6 +14,10 @@ namespace {
 using namespace satyrr::recorder::testing;
 
 TEST(Recording, when_the_disk_fills_up_expect_recording_stopped_with_a_message_and_the_agents_running_on) {
+  // A chroot's root is no mount point, so unshare cannot make the new namespace's mounts
+  // private there; a tmpfs mounted anyway would propagate to the host's namespace.
+  if (std::system("/usr/bin/unshare --mount --propagation private /bin/true >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "no private mount namespace here (inside a chroot?): the 512 KiB tmpfs cannot be mounted";
   const std::string dir = satyrr::testing::make_temp_dir("recording_full");
   const std::string tiny = dir + "/tiny";
   const int domain = SATYRR_TEST_DOMAIN_ID;
