@@ -90,6 +90,11 @@ control:
   fall:
     pitch_limit_rad: 0.6        # assumed: ~35 deg is not recoverable with 24 N m
     damping_kd_nm_s_per_rad: 0.5
+  disturbance:                  # external horizontal force on the body (force feedback, FORCE_FEEDBACK.md)
+    enabled: true
+    bandwidth_hz: 10.0          # momentum observer's low pass: 90 % of a step in 37 ms (issue 19: 100 ms)
+    output_filter_hz: 20.0      # low pass on the estimate against the IMU rate noise (0: none)
+    max_force_n: 200.0          # estimate clamped here
 
 sim:
   # The plant uses the model section above; these are the simulation's own settings.

@@ -10,7 +10,8 @@ add_library(satyrr_robot_control STATIC
   src/balance_gain.cpp
   src/state_estimator.cpp
   src/reference_generator.cpp
-  src/balance_controller.cpp)
+  src/balance_controller.cpp
+  src/disturbance_observer.cpp)
 target_include_directories(satyrr_robot_control PUBLIC include)
 target_link_libraries(satyrr_robot_control
   PUBLIC Eigen3::Eigen satyrr::common satyrr::robot_devices

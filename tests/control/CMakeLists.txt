@@ -1,6 +1,6 @@
 satyrr_add_gtest(control_unit_tests
   SOURCES wip_model_test.cpp dare_test.cpp balance_gain_test.cpp config_test.cpp
-          reference_generator_test.cpp balance_controller_test.cpp
+          reference_generator_test.cpp balance_controller_test.cpp disturbance_observer_test.cpp
   LIBS satyrr::robot_control satyrr::robot_control_config
   LABELS unit
   TIMEOUT 60)

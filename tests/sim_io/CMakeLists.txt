@@ -13,7 +13,7 @@ satyrr_add_gtest(sim_io_unit_tests
 target_compile_definitions(sim_io_unit_tests PRIVATE ${SATYRR_SIM_IO_CONFIGS})
 
 satyrr_add_gtest(sim_io_closed_loop_tests
-  SOURCES frame_level_balance_test.cpp wheel_range_drive_test.cpp
+  SOURCES frame_level_balance_test.cpp wheel_range_drive_test.cpp disturbance_observer_sim_test.cpp
   LIBS satyrr::robot_loop satyrr::robot_sim_io satyrr::robot_control satyrr::robot_control_config
        satyrr::robot_sim_config satyrr::robot_sim_io_config
   LABELS sim

@@ -128,6 +128,7 @@ class FrameLevelLoop {
   const robot::MotorSetReading& reading() const { return loop_.core_input().motors; }
   const robot::ImuSample& imu() const { return loop_.core_input().imu; }
   const sc::StateEstimate& estimate() const { return loop_.output().control.estimate; }
+  const sc::ControlStatus& status() const { return loop_.output().control; }
   double max_abs_pitch_rad() const { return max_abs_pitch_rad_; }
   bool fallen() const { return fallen_; }
   std::uint64_t cycles() const { return cycles_; }

@@ -20,11 +20,13 @@ BalanceController::BalanceController(const ControlConfig& config)
       schedule_(design_balance_gain_schedule(config)),
       height_ref_m_(config.height.height_des_m),
       estimator_(config),
-      reference_(config) {}
+      reference_(config),
+      disturbance_(config.model, config.disturbance, config.loop_period_s) {}
 
 void BalanceController::reset() noexcept {
   estimator_.reset();
   reference_.reset(0.0, 0.0);
+  disturbance_.reset();
   height_ref_m_ = cfg_.height.height_des_m;
   fallen_ = false;
 }
@@ -73,6 +75,7 @@ void BalanceController::step(const ControlInput& in, ControlOutput& out) noexcep
   st.height_settled = height_ref_m_ == h_cmd && std::abs(est.height_m - h_cmd) < 0.01 &&
                       std::abs(est.height_rate_mps) < 0.02;
   if (!est.valid) {
+    disturbance_.reset();
     reference_.reset(est.x_m, est.yaw_rad);
     st.reference = reference_.reference();
     damping_command(out);
@@ -80,6 +83,18 @@ void BalanceController::step(const ControlInput& in, ControlOutput& out) noexcep
   }
   if (std::abs(est.pitch_rad) > cfg_.fall.pitch_limit_rad) fallen_ = true;
   st.fallen = fallen_;
+  {
+    DisturbanceInput di;
+    di.valid = !fallen_;
+    di.pitch_rad = est.pitch_rad;
+    di.pitch_rate_radps = est.pitch_rate_radps;
+    di.xd_mps = est.xd_mps;
+    di.height_m = est.height_m;
+    di.wheel_torque_sum_nm = in.motors.motors[index(Motor::kWheelLeft)].torque_nm +
+                             in.motors.motors[index(Motor::kWheelRight)].torque_nm;
+    di.rate_sample_count = in.imu.sample_count;
+    st.disturbance = disturbance_.update(di, dt);
+  }
   const Reference& ref = reference_.update(in.command, est.x_m, est.yaw_rad, dt);
   st.reference = ref;
   if (fallen_) {

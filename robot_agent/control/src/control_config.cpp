@@ -82,6 +82,8 @@ void ControlConfig::validate() const {
   const FieldCheck fa = f.at("fall");
   fa.range("pitch_limit_rad", fall.pitch_limit_rad, Range::closed(0.05, 1.5));
   fa.range("damping_kd_nm_s_per_rad", fall.damping_kd_nm_s_per_rad, Range::non_negative());
+
+  disturbance.validate(loop_period_s);
 }
 
 }  // namespace satyrr::robot::control

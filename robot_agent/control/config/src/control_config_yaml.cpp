@@ -96,6 +96,16 @@ ControlConfig parse_control_config(ConfigSection s, const RobotModel& model) {
   c.fall.damping_kd_nm_s_per_rad =
       f.number("damping_kd_nm_s_per_rad", c.fall.damping_kd_nm_s_per_rad, Range::non_negative());
   f.finish();
+
+  auto d = s.section("disturbance");
+  c.disturbance.enabled = d.boolean("enabled", c.disturbance.enabled);
+  c.disturbance.bandwidth_hz = d.number("bandwidth_hz", c.disturbance.bandwidth_hz, Range::closed(0.5, 100.0));
+  c.disturbance.output_filter_hz = d.number("output_filter_hz", c.disturbance.output_filter_hz, Range::closed(0.0, 200.0));
+  c.disturbance.max_force_n = d.number("max_force_n", c.disturbance.max_force_n, Range::positive());
+  if (2.0 * 3.14159265358979323846 * c.disturbance.bandwidth_hz * c.loop_period_s > 0.5) {
+    d.fail("bandwidth_hz", "must keep 2 pi bandwidth_hz x loop period <= 0.5 (the discrete observer's margin)");
+  }
+  d.finish();
   s.finish();
   return config::validated(s, c);
 }

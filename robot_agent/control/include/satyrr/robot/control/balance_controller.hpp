@@ -18,6 +18,8 @@
 // Height: the reference slews at height.max_rate toward command.height_m (NaN: height_des),
 //   clamped to [height.min_height, height_des]; K is the gain schedule's at the measured
 //   height (balance_gain.hpp), u_ff's model at the measured height too.
+// Disturbance: the observer (disturbance_observer.hpp) runs on the step's estimate and the
+// wheel torques the motors report (it restarts while the estimate is invalid or fallen).
 // Fall: |th| > fall.pitch_limit latches `fallen`; from then on every motor gets pure
 // damping (kd = fall.damping_kd, no torque) until reset(). Until the first IMU sample the
 // output is the same damping command (estimate not valid), not latched.
@@ -27,6 +29,7 @@
 #include <cstdint>
 
 #include "satyrr/robot/control/balance_gain.hpp"
+#include "satyrr/robot/control/disturbance_observer.hpp"
 #include "satyrr/robot/control/reference_generator.hpp"
 #include "satyrr/robot/control/state_estimator.hpp"
 #include "satyrr/robot/imu.hpp"
@@ -57,6 +60,9 @@ struct ControlStatus {
   bool hip_torque_saturated = false;
   bool speed_limited = false;
   bool yaw_torque_limited = false;            // yaw got less than it asked (balance first)
+  // External horizontal force on the body (disturbance_observer.hpp), from this step's
+  // estimate and the motors' wheel torques; not valid until the estimate is, and after a fall.
+  DisturbanceEstimate disturbance;
 };
 
 struct ControlOutput {
@@ -87,6 +93,7 @@ class BalanceController {
   double height_ref_m_ = 0.0;
   StateEstimator estimator_;
   ReferenceGenerator reference_;
+  DisturbanceObserver disturbance_;
   bool fallen_ = false;
 };
 

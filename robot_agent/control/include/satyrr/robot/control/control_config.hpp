@@ -5,6 +5,7 @@
 // deploy/config/robot_model.yaml.
 #include <array>
 
+#include "satyrr/robot/control/disturbance_observer.hpp"
 #include "satyrr/robot/control/robot_model.hpp"
 
 namespace satyrr::robot::control {
@@ -77,6 +78,7 @@ struct ControlConfig {
   LimitConfig limits;
   EstimatorConfig estimator;
   FallConfig fall;
+  DisturbanceObserverConfig disturbance;  // disturbance_observer.hpp (force feedback, issue 19)
 
   // The model, then every range and cross-field rule of the `control:` section (against this
   // config's model); throws std::invalid_argument naming the field ("control.lqr.r") and the
