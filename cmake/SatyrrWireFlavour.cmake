@@ -7,7 +7,7 @@
 # of a versioned type's layout bumps the major (both here and in idl/, one commit).
 # SATYRR_WIRE_MINOR is informational (carried in the hello topic): same major = compatible.
 set(SATYRR_WIRE_MAJOR 1)
-set(SATYRR_WIRE_MINOR 0)
+set(SATYRR_WIRE_MINOR 1)
 
 # A second copy of both agents built with the major bumped (robot_agent_wire_v<N+1>,
 # hmi_agent_wire_v<N+1>: the same sources, the IDL generated with module v<N+1>), for

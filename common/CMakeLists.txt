@@ -8,6 +8,7 @@
 add_library(satyrr_common STATIC
   src/field_check.cpp
   src/histogram.cpp
+  src/passivity_port.cpp
   src/range.cpp
   src/realtime_config.cpp)
 target_include_directories(satyrr_common PUBLIC include)

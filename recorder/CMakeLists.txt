@@ -35,7 +35,7 @@ add_library(satyrr::recorder ALIAS satyrr_recorder)
 # major, written at configure time by satyrr_add_wire_idl, and Hello.idl), as C++ strings.
 set(idl_copies ${PROJECT_BINARY_DIR}/idl/wire_v${SATYRR_WIRE_MAJOR}/idl)
 set(idl_entries "")
-foreach(stem Common TeleopCommand RobotState LinkStats ForceFeedback OperatorControl HmiState Hello)
+foreach(stem Common TeleopCommand RobotState LinkStats ForceFeedback PassivityPort OperatorControl HmiState Hello)
   if(stem STREQUAL "Hello")
     set(src ${PROJECT_SOURCE_DIR}/idl/Hello.idl)
   else()

@@ -27,12 +27,18 @@ actuators:
   ramp_in_s: 1.0
   ramp_out_s: 0.5
   max_sample_age_ms: 20.0        # older raw sample = HMI device fault (ramp out, stop)
-force_feedback:
-  renderer: none                 # none | direct (renders gain * (F_x, M_z))
-  gain: 1.0
-  max_age_ms: 50.0
+force_feedback:                  # the robot's disturbance on the torso (robot_agent/FORCE_FEEDBACK.md)
+  renderer: none                 # none | direct (renders gain * (F_x, M_z)); off unless chosen
+  gain: 1.0                      # the paper's "similar force": rendered = gain x estimate
+  max_age_ms: 50.0               # older samples ramp the feedback out
   ramp_in_s: 0.3
   ramp_out_s: 0.3
+  max_rate_n_per_s: 500.0        # slew limit of the rendered force
+  enabled_at_start: true         # operator switch: FIFO "feedback_on" / "feedback_off"
+  passivity:                     # the HMI port of the two-port passivity network
+    mode: control                # control | observe (no dissipation: tests, tuning)
+    tolerance_j: 0.0             # observed energy may go this far below 0 before it acts
+    port_rate_hz: 250.0          # PassivityPort published this often
 joystick:                        # alternative p_x / gamma_h source (axes -1..1)
   axis_px: 1                     # js axis number for forward lean
   axis_gamma: 0                  # js axis number for twist
@@ -47,4 +53,9 @@ backends:
     stream_epoch_silence_s: 0.5  # a restarted sequence (controller reboot) is believed after this silence
   sim:
     script: ""                   # pilot script YAML; empty = stand still
+    reflex:                      # the simulated pilot's balance reflex (hmi_agent/sim balance_reflex.hpp)
+      enabled: false             # leans against unexpected torso forces (the rendered feedback)
+      gain_m_per_n: 0.003        # 10 N -> 3 cm lean against it
+      latency_s: 0.12            # reflex lag
+      max_lean_m: 0.06
   joystick_device: /dev/input/js0

@@ -30,6 +30,12 @@ security:
 # enabled, dir (each start makes dir/<agent>-<UTC time>-<session>), max_file_mb, batch_period_s.
 recording:
   enabled: false
+# Force feedback (robot_agent/FORCE_FEEDBACK.md): the disturbance observer's estimate of the
+# external horizontal force on the body (control.disturbance of the model file) published on
+# ForceFeedback, and the robot's port of the two-port passivity network on PassivityPort.
+force_feedback:
+  enabled: true
+  rate_hz: 250               # >= 200 Hz, at most loop.rate_hz (published from the loop thread)
 # Robot model, controller gains and the plant simulation (sections model, control, sim).
 model_file: robot_model.yaml
 devices:

@@ -32,6 +32,11 @@ std::unique_ptr<hmi_io::HmiDevice> make_device(const HmiAgentConfig& c, double p
 HmiAgent::HmiAgent(HmiAgentConfig cfg, agent::AgentOptions options)
     : cfg_(std::move(cfg)), options_(std::move(options)), id_(agent::make_agent_identity(cfg_.base.loop.rate_hz)) {
   hmi_state_every_ = static_cast<std::uint32_t>(std::max(1.0, std::round(cfg_.base.loop.rate_hz / cfg_.op.hmi_state_rate_hz)));
+  const ForceFeedbackConfig& ff = cfg_.setup.core.force_feedback;
+  feedback_enable_.store(ff.enabled_at_start);
+  if (cfg_.input == InputKind::kDevices && ff.renderer != ForceFeedbackConfig::Renderer::kNone) {
+    port_pacer_ = PublishPacer(ff.port_rate_hz);
+  }
   if (cfg_.input == InputKind::kDevices) {
     device_ = make_device(cfg_, id_.period_s());
     if (cfg_.setup.core.pilot.source == InputSource::kJoystick) {
@@ -67,17 +72,37 @@ void HmiAgent::step() {
   const std::int64_t now = mono_now_ns();
   in_.arm_press_mono_ns = arm_press_mono_ns_.load(std::memory_order_relaxed);
   in_.now_realtime_ns = realtime_now_ns();
+  in_.feedback_enable = feedback_enable_.load(std::memory_order_relaxed);
   edge_->read_inputs(now, in_);
   const HmiLoopOutput& out = hmi_loop_->step(now, in_);
   const std::int64_t sent_rt = realtime_now_ns();
   edge_->publish_command(out, sent_rt);
   if (++steps_ % hmi_state_every_ == 0) edge_->publish_hmi_state(out, estop_.load(std::memory_order_relaxed), sent_rt);
+  force_feedback_bookkeeping(out, now);
   link_up_.store(out.link_up, std::memory_order_relaxed);
   last_velocity_cmd_.store(out.setpoint.forward_velocity_mps, std::memory_order_relaxed);
   robot_position_.store(in_.robot.position_m, std::memory_order_relaxed);
   robot_state_seen_.store(in_.robot.safety_state, std::memory_order_relaxed);
   robot_reason_seen_.store(in_.robot.safety_reason, std::memory_order_relaxed);
   robot_faults_seen_.store(in_.robot.device_fault_flags, std::memory_order_relaxed);
+}
+
+// Loop thread, after the command: the HMI port's PassivityPort (paced) and the force
+// feedback's figures for the summary: latency from the robot's sample to this render (the
+// step's realtime stamp; one clock only in loopback or with synchronised clocks), the largest
+// rendered force, the lowest observed energy of the HMI port.
+void HmiAgent::force_feedback_bookkeeping(const HmiLoopOutput& out, std::int64_t now_mono_ns) {
+  const HmiStepOutput& p = out.pipeline;
+  const std::int64_t stamp = p.feedback_sample_stamp_realtime_ns;
+  if (stamp != 0 && stamp != last_ff_stamp_ && p.feedback_ramp > 0.0) {
+    ff_latency_ns_.record(std::max<std::int64_t>(0, in_.now_realtime_ns - stamp));
+  }
+  last_ff_stamp_ = stamp;
+  ff_max_abs_force_n_ = std::max(ff_max_abs_force_n_, std::abs(p.feedback_force_n));
+  ff_min_observed_energy_j_ = std::min(ff_min_observed_energy_j_, p.port.observed_energy_j);
+  if (p.passivity_scale < 1.0) ++ff_dissipating_steps_;
+  ff_port_ = p.port;
+  if (port_pacer_.due(now_mono_ns)) edge_->publish_port(out, in_.now_realtime_ns);
 }
 
 // Status thread.
@@ -103,8 +128,10 @@ void HmiAgent::handle_operator_words() {
     } else if (w == "enable") {  // start balancing (a real-motor robot never does by itself)
       ++enable_count_;
       publish_operator_control(false);
+    } else if (w == "feedback_on" || w == "feedback_off") {  // force feedback: ramps in / out
+      feedback_enable_.store(w == "feedback_on");
     } else {
-      std::fprintf(stderr, "hmi_agent: operator FIFO: unknown command '%s' (arm, estop, reset, enable)\n", w.c_str());
+      std::fprintf(stderr, "hmi_agent: operator FIFO: unknown command '%s' (arm, estop, reset, enable, feedback_on, feedback_off)\n", w.c_str());
     }
   }
 }

@@ -16,6 +16,8 @@
 #include "satyrr/agent/agent_identity.hpp"
 #include "satyrr/agent/loop_thread.hpp"
 #include "satyrr/agent/options.hpp"
+#include "satyrr/common/histogram.hpp"
+#include "satyrr/common/publish_pacer.hpp"
 #include "satyrr/recorder/agent_recording.hpp"
 #include "satyrr/hmi/loop/hmi_loop.hpp"
 #include "satyrr/hmi_io/hmi_device.hpp"
@@ -34,6 +36,7 @@ class HmiAgent {
   void publish_operator_control(bool session_ended);
   void wait_robot_released(std::int64_t timeout_ns);
   void handle_operator_words();
+  void force_feedback_bookkeeping(const HmiLoopOutput& out, std::int64_t now_mono_ns);
   std::string status_line() const;
   void print_summary() const;
 
@@ -58,6 +61,16 @@ class HmiAgent {
   std::uint32_t enable_count_ = 0;       // status thread only
   std::uint64_t operator_controls_sent_ = 0;
   std::atomic<std::uint64_t> arms_sent_{0};
+  std::atomic<bool> feedback_enable_{true};  // "feedback_on" / "feedback_off"
+
+  // Loop thread: force feedback (FORCE_FEEDBACK.md), read by the summary after the loop stopped.
+  PublishPacer port_pacer_{0.0};
+  Histogram ff_latency_ns_;              // robot sample -> HMI render, per new sample rendered
+  std::int64_t last_ff_stamp_ = 0;
+  double ff_max_abs_force_n_ = 0.0;      // rendered
+  double ff_min_observed_energy_j_ = 0.0;
+  std::uint64_t ff_dissipating_steps_ = 0;
+  passivity::PortEnergies ff_port_{};
 
   // Loop thread.
   HmiLoopInput in_{};

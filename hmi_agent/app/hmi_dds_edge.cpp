@@ -50,6 +50,7 @@ ForceFeedbackInput to_input(const msg::ForceFeedback& m, std::int64_t rx_mono_ns
   f.present = true;
   f.valid = m.valid();
   f.receive_stamp_mono_ns = rx_mono_ns;
+  f.sample_stamp_realtime_ns = m.header().sample_stamp_realtime_ns();
   for (std::size_t i = 0; i < 3; ++i) {
     f.force_n[i] = m.force_n()[i];
     f.torque_nm[i] = m.torque_nm()[i];
@@ -107,6 +108,33 @@ HmiDdsEdge::HmiDdsEdge(const dds::DdsConfig& dds, const link::LinkMonitorConfig&
       p, "satyrr/link_stats", "link_stats_reader", [this](const auto& r) { on_link_stats(r); });
   ff_reader_ = std::make_unique<dds::ReaderEndpoint<msg::ForceFeedbackPubSubType>>(
       p, "satyrr/force_feedback", "force_feedback_reader", [this](const auto& r) { on_force_feedback(r); });
+  port_writer_ = p.writer(p.topic<msg::PassivityPortPubSubType>("satyrr/passivity_port"), "passivity_port_writer");
+  port_reader_ = std::make_unique<dds::ReaderEndpoint<msg::PassivityPortPubSubType>>(
+      p, "satyrr/passivity_port", "passivity_port_reader", [this](const auto& r) { on_passivity_port(r); });
+}
+
+// DDS listener thread: the robot's port of the passivity network (our own come back: skipped by side).
+void HmiDdsEdge::on_passivity_port(const dds::Received<msg::PassivityPort>& r) {
+  if (r.sample.side() != msg::PASSIVITY_PORT_ROBOT) return;
+  if (r.sample.header().session_id() != followed_robot_session_.load(std::memory_order_relaxed)) {
+    rejected_feedback_.fetch_add(1, std::memory_order_relaxed);
+    return;
+  }
+  robot_port_slot_.write({true, r.sample.header().session_id(), r.sample.energy_in_j()});
+}
+
+void HmiDdsEdge::publish_port(const HmiLoopOutput& out, std::int64_t sample_realtime_ns) noexcept {
+  const HmiStepOutput& o = out.pipeline;
+  agent::PortSample s;
+  s.valid = o.feedback_ramp > 0.0;
+  s.effort_n = o.feedback_force_n;
+  s.flow_mps = o.port_flow_mps;
+  s.feedback_sample_stamp_realtime_ns = o.feedback_sample_stamp_realtime_ns;
+  s.feedback_scaled_n = o.feedback_scaled_n;
+  agent::fill_passivity_port(msg::PASSIVITY_PORT_HMI, s, o.port, port_msg_);
+  agent::stamp_header(port_msg_.header(), session_id_, port_seq_);
+  port_msg_.header().sample_stamp_realtime_ns(sample_realtime_ns);
+  port_writer_->write(&port_msg_);
 }
 
 HmiDdsEdge::~HmiDdsEdge() { dds_.reset(); }  // the readers' listeners outlive the readers
@@ -121,6 +149,7 @@ void HmiDdsEdge::on_robot_state(const dds::Received<msg::RobotState>& r) {
   if (v == link::ArrivalVerdict::kUseNewSession) ++rx_.robot_sessions_seen;
   ++rx_.robot_states;
   rx_.robot_session_id = h.session_id();
+  followed_robot_session_.store(h.session_id(), std::memory_order_relaxed);
   state_slot_.write(to_sample(m, r.rx_mono_ns));
 
   const auto& e = m.echo();
@@ -140,6 +169,10 @@ void HmiDdsEdge::on_robot_state(const dds::Received<msg::RobotState>& r) {
 }
 
 void HmiDdsEdge::on_force_feedback(const dds::Received<msg::ForceFeedback>& r) {
+  if (r.sample.header().session_id() != followed_robot_session_.load(std::memory_order_relaxed)) {
+    rejected_feedback_.fetch_add(1, std::memory_order_relaxed);
+    return;
+  }
   ff_slot_.write(to_input(r.sample, r.rx_mono_ns));
 }
 
@@ -154,6 +187,7 @@ void HmiDdsEdge::read_inputs(std::int64_t now_mono_ns, HmiLoopInput& in) noexcep
   in.robot_samples = state_slot_.read(in.robot);
   if (in.robot_samples > 0) link_.rx().on_use(in.robot_samples, in.robot.receive_mono_ns, now_mono_ns);
   ff_slot_.read(in.force_feedback);
+  robot_port_slot_.read(in.robot_port);
 }
 
 void HmiDdsEdge::publish_command(const HmiLoopOutput& out, std::int64_t now_realtime_ns) noexcept {

@@ -9,6 +9,7 @@
 //                  deserialise_failures
 //   hello topic (agent::HelloExchange): the HMI announces itself and reads the peers'.
 #include <satyrr_msgs/ForceFeedbackPubSubTypes.h>
+#include <satyrr_msgs/PassivityPortPubSubTypes.h>
 #include <satyrr_msgs/HmiStatePubSubTypes.h>
 #include <satyrr_msgs/LinkStatsPubSubTypes.h>
 #include <satyrr_msgs/OperatorControlPubSubTypes.h>
@@ -23,6 +24,7 @@
 #include "satyrr/agent/agent_identity.hpp"
 #include "satyrr/agent/hello_exchange.hpp"
 #include "satyrr/agent/link_publishing.hpp"
+#include "satyrr/agent/passivity_wire.hpp"
 #include "satyrr/agent/wire_report.hpp"
 #include "satyrr/common/latest_slot.hpp"
 #include "satyrr/dds/participant.hpp"
@@ -57,7 +59,12 @@ class HmiDdsEdge {
   void read_inputs(std::int64_t now_mono_ns, HmiLoopInput& in) noexcept;
   void publish_command(const HmiLoopOutput& out, std::int64_t now_realtime_ns) noexcept;
   void publish_hmi_state(const HmiLoopOutput& out, bool estop, std::int64_t now_realtime_ns) noexcept;
+  // Loop thread, paced (force_feedback.passivity.port_rate_hz): the HMI's port of the
+  // passivity network, with the ForceFeedback sample it rendered (latency, FORCE_FEEDBACK.md).
+  void publish_port(const HmiLoopOutput& out, std::int64_t sample_realtime_ns) noexcept;
   std::uint32_t commands_sent() const noexcept { return command_seq_.load(std::memory_order_relaxed); }
+  // ForceFeedback / PassivityPort samples dropped: not of the robot session in use.
+  std::uint64_t rejected_feedback() const noexcept { return rejected_feedback_.load(std::memory_order_relaxed); }
 
   // Status thread.
   void publish_operator_control(bool estop, std::uint32_t estop_reset_count, std::uint32_t enable_count,
@@ -82,6 +89,7 @@ class HmiDdsEdge {
  private:
   void on_robot_state(const dds::Received<satyrr::wire::RobotState>& r);
   void on_force_feedback(const dds::Received<satyrr::wire::ForceFeedback>& r);
+  void on_passivity_port(const dds::Received<satyrr::wire::PassivityPort>& r);
   void on_link_stats(const dds::Received<satyrr::wire::LinkStats>& r);
 
   std::uint64_t session_id_;
@@ -97,10 +105,17 @@ class HmiDdsEdge {
   std::unique_ptr<dds::ReaderEndpoint<satyrr::wire::RobotStatePubSubType>> state_reader_;
   std::unique_ptr<dds::ReaderEndpoint<satyrr::wire::LinkStatsPubSubType>> link_reader_;
   std::unique_ptr<dds::ReaderEndpoint<satyrr::wire::ForceFeedbackPubSubType>> ff_reader_;
+  std::unique_ptr<dds::ReaderEndpoint<satyrr::wire::PassivityPortPubSubType>> port_reader_;
+  eprosima::fastdds::dds::DataWriter* port_writer_ = nullptr;
 
   // Listener threads -> loop.
   LatestSlot<RobotStateSample> state_slot_;
   LatestSlot<ForceFeedbackInput> ff_slot_;
+  LatestSlot<passivity::RemotePort> robot_port_slot_;
+  // The robot session whose RobotStates are used: ForceFeedback and PassivityPort of any
+  // other writer session are dropped (counted).
+  std::atomic<std::uint64_t> followed_robot_session_{0};
+  std::atomic<std::uint64_t> rejected_feedback_{0};
   // RobotState listener thread (the only writer) -> status thread.
   HmiRxCounters rx_{};
   LatestSlot<HmiRxCounters> rx_slot_;
@@ -112,6 +127,8 @@ class HmiDdsEdge {
   satyrr::wire::HmiState hmi_state_msg_;
   std::atomic<std::uint32_t> command_seq_{0};
   std::uint32_t hmi_state_seq_ = 0;
+  satyrr::wire::PassivityPort port_msg_;
+  std::uint32_t port_seq_ = 0;
   // Status thread.
   satyrr::wire::LinkStats link_msg_;
   std::uint32_t link_seq_ = 0;

@@ -84,6 +84,25 @@ void HmiAgent::print_summary() const {
     out << YAML::Key << "rejected" << YAML::Value << c.rejected << YAML::Key << "epochs" << YAML::Value << c.epochs;
     out << YAML::Key << "sent" << YAML::Value << c.sent << YAML::EndMap;
   }
+  // Force feedback (FORCE_FEEDBACK.md).
+  out << YAML::Key << "force_feedback" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "rendered_samples" << YAML::Value << ff_latency_ns_.count();
+  out << YAML::Key << "latency_ms" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  out << YAML::Key << "p50" << YAML::Value << static_cast<double>(ff_latency_ns_.quantile(0.5)) * 1e-6;
+  out << YAML::Key << "p99" << YAML::Value << static_cast<double>(ff_latency_ns_.quantile(0.99)) * 1e-6;
+  out << YAML::Key << "max" << YAML::Value << static_cast<double>(ff_latency_ns_.max()) * 1e-6 << YAML::EndMap;
+  out << YAML::Key << "max_abs_force_n" << YAML::Value << ff_max_abs_force_n_;
+  out << YAML::Key << "passivity" << YAML::Value
+      << (cfg_.setup.core.force_feedback.passivity_control ? "control" : "observe");
+  out << YAML::Key << "energy_in_j" << YAML::Value << ff_port_.energy_in_j;
+  out << YAML::Key << "energy_out_j" << YAML::Value << ff_port_.energy_out_j;
+  out << YAML::Key << "robot_energy_in_j" << YAML::Value << ff_port_.remote_energy_in_j;
+  out << YAML::Key << "dissipated_j" << YAML::Value << ff_port_.dissipated_j;
+  out << YAML::Key << "observed_energy_j" << YAML::Value << ff_port_.observed_energy_j;
+  out << YAML::Key << "min_observed_energy_j" << YAML::Value << ff_min_observed_energy_j_;
+  out << YAML::Key << "dissipating_steps" << YAML::Value << ff_dissipating_steps_;
+  out << YAML::Key << "rejected_other_session" << YAML::Value << edge_->rejected_feedback();
+  out << YAML::EndMap;
   out << YAML::Key << "link" << YAML::Value;
   agent::emit_link_report(out, edge_->link().report());
   // The peer's view of the other direction (its newest LinkStats).

@@ -16,7 +16,10 @@
 namespace satyrr::robot {
 
 RobotAgent::RobotAgent(RobotAgentConfig cfg, agent::AgentOptions options)
-    : cfg_(std::move(cfg)), options_(std::move(options)), id_(agent::make_agent_identity(cfg_.base.loop.rate_hz)) {
+    : cfg_(std::move(cfg)),
+      options_(std::move(options)),
+      id_(agent::make_agent_identity(cfg_.base.loop.rate_hz)),
+      ff_pacer_(cfg_.force_feedback.enabled ? cfg_.force_feedback.rate_hz : 0.0) {
   // E-stop latch: restored before anything can move.
   std::string latch_file = cfg_.safety.latch_file;
   if (!options_.state_dir.empty()) {
@@ -95,6 +98,29 @@ void RobotAgent::step(std::int64_t deadline_mono_ns) {
   edge_->set_control(robot_loop_->output().safety.control);
   update_telemetry();
   edge_->publish_state(robot_loop_->output(), telemetry_, loop_->overruns());
+  force_feedback_step(now);
+}
+
+// Loop thread, after RobotState: the robot's port of the passivity network at every step
+// (effort: the disturbance estimate, flow: the velocity reference the controller follows;
+// observe only, FORCE_FEEDBACK.md), ForceFeedback and PassivityPort at force_feedback.rate_hz.
+void RobotAgent::force_feedback_step(std::int64_t now_mono_ns) {
+  if (!cfg_.force_feedback.enabled) return;
+  const RobotStepOutput& out = robot_loop_->output();
+  const auto& d = out.control.disturbance;
+  const bool valid = d.valid && out.safety.motor_mode == safety::MotorMode::kBalancing && !out.control.fallen;
+  agent::PeerPortReport hmi;
+  if (edge_->read_hmi_port(hmi)) robot_port_.on_remote(hmi.session_id, hmi.energy_in_j);
+  const double effort = valid ? d.body_force_n : 0.0;
+  const double flow = valid ? out.control.reference.xd_mps : 0.0;
+  robot_port_.step(effort, flow, false, id_.period_s());
+  if (!ff_pacer_.due(now_mono_ns)) return;
+  // The sample time: the step's device reading, on the realtime clock of this host.
+  const std::int64_t sample_rt = id_.start_realtime_ns + (now_mono_ns - id_.start_mono_ns);
+  edge_->publish_force_feedback(valid, effort, sample_rt);
+  edge_->publish_port({valid, effort, flow, 0, 0.0}, robot_port_.energies(), sample_rt);
+  port_slot_.write(robot_port_.energies());
+  ++ff_published_;
 }
 
 void RobotAgent::update_telemetry() {

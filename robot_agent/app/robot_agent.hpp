@@ -21,6 +21,8 @@
 #include "satyrr/agent/options.hpp"
 #include "satyrr/recorder/agent_recording.hpp"
 #include "satyrr/common/latest_slot.hpp"
+#include "satyrr/common/passivity_port.hpp"
+#include "satyrr/common/publish_pacer.hpp"
 #include "satyrr/common/spsc_ring.hpp"
 #include "satyrr/robot/loop/robot_loop.hpp"
 #include "satyrr/robot/safety/estop_latch_store.hpp"
@@ -37,6 +39,7 @@ class RobotAgent {
  private:
   void step(std::int64_t deadline_mono_ns);
   void update_telemetry();
+  void force_feedback_step(std::int64_t now_mono_ns);
   void poll_local_estop();
   std::string status_line(const RobotTelemetry& t) const;
   struct ShutdownReport {
@@ -74,6 +77,11 @@ class RobotAgent {
   LatestSlot<RobotTelemetry> telemetry_slot_;
   SpscRing<SafetyTransition, 256> transitions_;
   std::uint32_t last_state_ = 0xFFFFFFFFU;
+  // Force feedback (FORCE_FEEDBACK.md): ForceFeedback + PassivityPort pacing, the robot's port.
+  PublishPacer ff_pacer_;
+  passivity::PassivityPort robot_port_{{passivity::PortSign::kRobot, false, 0.0}};
+  std::uint64_t ff_published_ = 0;
+  LatestSlot<passivity::PortEnergies> port_slot_;  // loop -> status thread (summary)
 
   // Status thread.
   std::vector<SafetyTransition> transition_log_;

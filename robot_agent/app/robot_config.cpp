@@ -40,19 +40,33 @@ RobotAgentConfig load_robot_agent_config(const std::string& path, const std::vec
                                   : motor == "wheel_right" ? 3 : -1;
   c.devices.inject_silent_after_s = inject.number("silent_after_s", -1.0, config::Range::closed(-1.0, 3600.0));
   c.devices.inject_imu_stop_after_s = inject.number("imu_stop_after_s", -1.0, config::Range::closed(-1.0, 3600.0));
+  c.devices.inject_push_n = inject.number("push_n", 0.0, config::Range::closed(-200.0, 200.0));
+  c.devices.inject_push_after_s = inject.number("push_after_s", -1.0, config::Range::closed(-1.0, 3600.0));
+  c.devices.inject_push_duration_s = inject.number("push_duration_s", 0.5, config::Range::closed(0.0, 3600.0));
+  c.devices.inject_push_period_s = inject.number("push_period_s", 0.0, config::Range::closed(0.0, 3600.0));
+  if (c.devices.inject_push_period_s > 0.0 && c.devices.inject_push_period_s <= c.devices.inject_push_duration_s) {
+    inject.fail("push_period_s", "must exceed push_duration_s (or be 0: once)");
+  }
   inject.finish();
   devices.finish();
   c.io = robot_io::parse_robot_io_config(root.section("io"));
   c.sim_bus = robot_sim_io::parse_sim_bus_config(root.section("sim_bus"));
   const bool sim_devices = c.io.motors_backend != robot_io::DeviceBackend::kReal &&
                            c.io.imu.backend != robot_io::DeviceBackend::kReal;
-  if ((c.devices.inject_silent_motor >= 0 || c.devices.inject_imu_stop_after_s >= 0.0) && !sim_devices) {
+  if ((c.devices.inject_silent_motor >= 0 || c.devices.inject_imu_stop_after_s >= 0.0 ||
+       c.devices.inject_push_after_s >= 0.0) &&
+      !sim_devices) {
     root.section("devices").section("inject").fail("", "fault injection needs simulated motors and IMU");
   }
   if (c.devices.inject_silent_motor >= 0 && c.io.motors_backend != robot_io::DeviceBackend::kSimCan) {
     root.section("devices").section("inject").fail("silent_motor", "a silent motor needs io.motors.backend: sim_can");
   }
   c.safety = safety::parse_safety_config(root.section("safety"));
+  auto ff = root.section("force_feedback");
+  c.force_feedback.enabled = ff.boolean("enabled", c.force_feedback.enabled);
+  c.force_feedback.rate_hz = ff.number("rate_hz", c.force_feedback.rate_hz, config::Range::closed(200.0, 10000.0));
+  if (c.force_feedback.rate_hz > c.base.loop.rate_hz) ff.fail("rate_hz", "must not exceed loop.rate_hz");
+  ff.finish();
   // One speed cap per concern: the top speed is the model file's, the supervisor only lowers
   // it (DEGRADED) and rejects absurd commands above it.
   const double top_mps = c.control.reference.top_speed_mps;

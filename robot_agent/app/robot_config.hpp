@@ -25,6 +25,19 @@ struct DevicesConfig {
   int inject_silent_motor = -1;       // robot::Motor index
   double inject_silent_after_s = -1.0;
   double inject_imu_stop_after_s = -1.0;
+  // A horizontal push on the simulated body's CoM (plant.hpp; force feedback tests): push_n
+  // from push_after_s (plant time since start) for push_duration_s, repeated every
+  // push_period_s (0: once). push_after_s < 0: never.
+  double inject_push_n = 0.0;
+  double inject_push_after_s = -1.0;
+  double inject_push_duration_s = 0.5;
+  double inject_push_period_s = 0.0;
+};
+
+// Force feedback (FORCE_FEEDBACK.md): the disturbance observer's estimate on ForceFeedback.
+struct ForceFeedbackPublishConfig {
+  bool enabled = true;
+  double rate_hz = 250.0;  // >= 200 Hz (issue 19), at most the loop rate
 };
 
 struct RobotAgentConfig {
@@ -37,6 +50,7 @@ struct RobotAgentConfig {
   robot_io::RobotIoConfig io;
   robot_sim_io::SimBusConfig sim_bus;  // the virtual CAN bus and VN-100 stream (sim_can / sim_packets)
   safety::SafetyConfig safety;
+  ForceFeedbackPublishConfig force_feedback;
 };
 
 // Throws config::ConfigError naming file, line and key.

@@ -64,12 +64,41 @@ RobotDdsEdge::RobotDdsEdge(const dds::DdsConfig& dds, const link::LinkMonitorCon
                                                   start_realtime_ns);
   state_writer_ = dds_->writer(dds_->topic<msg::RobotStatePubSubType>("satyrr/robot_state"), "state_writer");
   link_writer_ = dds_->writer(dds_->topic<msg::LinkStatsPubSubType>("satyrr/link_stats"), "link_stats_writer");
+  ff_writer_ = dds_->writer(dds_->topic<msg::ForceFeedbackPubSubType>("satyrr/force_feedback"), "force_feedback_writer");
+  port_writer_ =
+      dds_->writer(dds_->topic<msg::PassivityPortPubSubType>("satyrr/passivity_port"), "passivity_port_writer");
   commands_ = std::make_unique<dds::ReaderEndpoint<msg::TeleopCommandPubSubType>>(
       *dds_, "satyrr/teleop_command", "command_reader", [this](const auto& r) { on_command(r); });
   operator_ = std::make_unique<dds::ReaderEndpoint<msg::OperatorControlPubSubType>>(
       *dds_, "satyrr/operator_control", "operator_control_reader", [this](const auto& r) { on_operator(r); });
   peer_link_ = std::make_unique<dds::ReaderEndpoint<msg::LinkStatsPubSubType>>(
       *dds_, "satyrr/link_stats", "link_stats_reader", [this](const auto& r) { on_link_stats(r); });
+  peer_port_ = std::make_unique<dds::ReaderEndpoint<msg::PassivityPortPubSubType>>(
+      *dds_, "satyrr/passivity_port", "passivity_port_reader", [this](const auto& r) { on_passivity_port(r); });
+}
+
+// Listener thread: the HMI's port of the passivity network (our own come back: skipped by side).
+void RobotDdsEdge::on_passivity_port(const dds::Received<msg::PassivityPort>& r) {
+  if (r.sample.side() != msg::PASSIVITY_PORT_HMI) return;
+  hmi_port_slot_.write(agent::to_peer_report(r.sample, r.rx_mono_ns));
+}
+
+// Loop thread. The estimate is the body force along +x (robot frame = HMI frame: x forward).
+void RobotDdsEdge::publish_force_feedback(bool valid, double body_force_n, std::int64_t sample_realtime_ns) {
+  ff_msg_.valid(valid);
+  ff_msg_.force_n({valid ? body_force_n : 0.0, 0.0, 0.0});
+  ff_msg_.torque_nm({0.0, 0.0, 0.0});
+  agent::stamp_header(ff_msg_.header(), session_id_, ff_seq_);
+  ff_msg_.header().sample_stamp_realtime_ns(sample_realtime_ns);
+  ff_writer_->write(&ff_msg_);
+}
+
+void RobotDdsEdge::publish_port(const agent::PortSample& s, const passivity::PortEnergies& e,
+                                std::int64_t sample_realtime_ns) {
+  agent::fill_passivity_port(msg::PASSIVITY_PORT_ROBOT, s, e, port_msg_);
+  agent::stamp_header(port_msg_.header(), session_id_, port_seq_);
+  port_msg_.header().sample_stamp_realtime_ns(sample_realtime_ns);
+  port_writer_->write(&port_msg_);
 }
 
 RobotDdsEdge::~RobotDdsEdge() { close(); }

@@ -22,7 +22,9 @@
 //   hello topic (agent::HelloExchange): the robot announces itself and reads the peers'; the
 //     loop gets "only incompatible HMIs seen" (RobotLoopInputs::no_compatible_hmi).
 #include <satyrr_msgs/LinkStatsPubSubTypes.h>
+#include <satyrr_msgs/ForceFeedbackPubSubTypes.h>
 #include <satyrr_msgs/OperatorControlPubSubTypes.h>
+#include <satyrr_msgs/PassivityPortPubSubTypes.h>
 #include <satyrr_msgs/RobotStatePubSubTypes.h>
 #include <satyrr_msgs/TeleopCommandPubSubTypes.h>
 #include <satyrr_msgs/wire.hpp>
@@ -34,6 +36,7 @@
 #include "robot_telemetry.hpp"
 #include "satyrr/agent/hello_exchange.hpp"
 #include "satyrr/agent/link_publishing.hpp"
+#include "satyrr/agent/passivity_wire.hpp"
 #include "satyrr/agent/wire_report.hpp"
 #include "satyrr/common/latest_slot.hpp"
 #include "satyrr/dds/participant.hpp"
@@ -75,6 +78,13 @@ class RobotDdsEdge {
   void read_inputs(std::int64_t now_mono_ns, RobotLoopInputs& in) noexcept;
   // Loop thread, after each step: RobotState (best effort, keep-last 1: does not block).
   void publish_state(const RobotStepOutput& out, const RobotTelemetry& t, std::uint64_t loop_overruns);
+  // Loop thread, paced (force_feedback.rate_hz): the disturbance estimate on ForceFeedback
+  // (sample stamp: the step's device reading, `sample_realtime_ns`) and the robot's port of
+  // the passivity network on PassivityPort. Best effort, keep-last 1: does not block.
+  void publish_force_feedback(bool valid, double body_force_n, std::int64_t sample_realtime_ns);
+  void publish_port(const agent::PortSample& s, const passivity::PortEnergies& e, std::int64_t sample_realtime_ns);
+  // Loop thread: the HMI's newest PassivityPort (false: none since the last call).
+  bool read_hmi_port(agent::PeerPortReport& r) noexcept { return hmi_port_slot_.read(r) > 0; }
   // Loop thread, after each step: the supervisor's control binding for the listeners.
   void set_control(const safety::ControlBinding& control) noexcept;
 
@@ -105,6 +115,7 @@ class RobotDdsEdge {
   void on_command(const dds::Received<satyrr::wire::TeleopCommand>& r);
   void on_operator(const dds::Received<satyrr::wire::OperatorControl>& r);
   void on_link_stats(const dds::Received<satyrr::wire::LinkStats>& r);
+  void on_passivity_port(const dds::Received<satyrr::wire::PassivityPort>& r);
 
   const std::uint64_t session_id_;
   const bool authenticated_hmis_;  // DDS Security on: every HMI writer is an HMI identity
@@ -115,9 +126,12 @@ class RobotDdsEdge {
   std::uint64_t final_unauthenticated_ = 0;
   eprosima::fastdds::dds::DataWriter* state_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* link_writer_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* ff_writer_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* port_writer_ = nullptr;
   std::unique_ptr<dds::ReaderEndpoint<satyrr::wire::TeleopCommandPubSubType>> commands_;
   std::unique_ptr<dds::ReaderEndpoint<satyrr::wire::OperatorControlPubSubType>> operator_;
   std::unique_ptr<dds::ReaderEndpoint<satyrr::wire::LinkStatsPubSubType>> peer_link_;
+  std::unique_ptr<dds::ReaderEndpoint<satyrr::wire::PassivityPortPubSubType>> peer_port_;
 
   // Listener threads -> loop.
   LatestSlot<CommandSample> command_slot_;
@@ -125,6 +139,7 @@ class RobotDdsEdge {
   LatestSlot<OperatorSample> assertion_slot_;   // e-stop assertions, anyone's
   LatestSlot<OperatorSample> reset_slot_;       // explicit reset requests
   LatestSlot<OperatorCheckin> checkin_slot_;    // the command stream's session's arrivals
+  LatestSlot<agent::PeerPortReport> hmi_port_slot_;  // the HMI's PassivityPort
   std::atomic<std::uint64_t> operator_rx_{0};
   LatestSlot<safety::ControlBinding> stream_slot_;  // the command stream the monitor follows
   safety::OperatorIntake intake_;               // OperatorControl listener thread only
@@ -147,6 +162,10 @@ class RobotDdsEdge {
   std::atomic<std::uint64_t> commands_used_{0};
   satyrr::wire::RobotState state_msg_;
   std::uint32_t state_seq_ = 0;
+  satyrr::wire::ForceFeedback ff_msg_;
+  std::uint32_t ff_seq_ = 0;
+  satyrr::wire::PassivityPort port_msg_;
+  std::uint32_t port_seq_ = 0;
 
   // Status thread.
   satyrr::wire::LinkStats link_msg_;

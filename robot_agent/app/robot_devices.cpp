@@ -1,5 +1,7 @@
 #include "robot_devices.hpp"
 
+#include <cmath>
+
 #include <array>
 
 #include "satyrr/robot_io/mini_cheetah_motor_set.hpp"
@@ -96,6 +98,12 @@ void RobotDevices::tick(std::int64_t period_ns, std::int64_t now_mono_ns) noexce
       sim_->now_mono_ns() - origin_mono_ns_ >= static_cast<std::int64_t>(inject_.inject_silent_after_s * 1e9)) {
     frames_->bus().set_silent(static_cast<Motor>(inject_.inject_silent_motor), true);
     silenced_ = true;
+  }
+  if (inject_.inject_push_after_s >= 0.0) {
+    const double t = static_cast<double>(sim_->now_mono_ns() - origin_mono_ns_) * 1e-9 - inject_.inject_push_after_s;
+    const double phase = inject_.inject_push_period_s > 0.0 && t >= 0.0 ? std::fmod(t, inject_.inject_push_period_s) : t;
+    const bool on = t >= 0.0 && phase < inject_.inject_push_duration_s;
+    sim_->plant().set_external_body_force(on ? inject_.inject_push_n : 0.0);
   }
 }
 

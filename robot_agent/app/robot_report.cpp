@@ -130,6 +130,20 @@ void RobotAgent::print_summary(const RobotTelemetry& t, const RobotTelemetry& en
   out << YAML::Key << "distance_m" << YAML::Value << t.position_m;
   out << YAML::Key << "final_yaw_rad" << YAML::Value << t.yaw_rad;
   out << YAML::EndMap;
+  // Force feedback (FORCE_FEEDBACK.md): samples published, the robot port's energies.
+  {
+    passivity::PortEnergies e{};
+    port_slot_.read(e);
+    out << YAML::Key << "force_feedback" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "enabled" << YAML::Value << cfg_.force_feedback.enabled;
+    out << YAML::Key << "rate_hz" << YAML::Value << cfg_.force_feedback.rate_hz;
+    out << YAML::Key << "published" << YAML::Value << ff_published_;
+    out << YAML::Key << "energy_in_j" << YAML::Value << e.energy_in_j;
+    out << YAML::Key << "energy_out_j" << YAML::Value << e.energy_out_j;
+    out << YAML::Key << "hmi_energy_in_j" << YAML::Value << e.remote_energy_in_j;
+    out << YAML::Key << "observed_energy_j" << YAML::Value << e.observed_energy_j;
+    out << YAML::EndMap;
+  }
   out << YAML::Key << "link" << YAML::Value;
   agent::emit_link_report(out, edge_->link().report());
   // The peer's view of the other direction (its newest LinkStats).

@@ -1,6 +1,6 @@
 satyrr_add_gtest(common_unit_tests
   SOURCES config_reader_test.cpp field_check_test.cpp histogram_test.cpp latest_slot_test.cpp loop_timer_test.cpp
-          unique_fd_test.cpp
+          unique_fd_test.cpp passivity_port_test.cpp
   LIBS satyrr::common satyrr::config satyrr::os
   LABELS unit
   TIMEOUT 30)

@@ -11,7 +11,7 @@ satyrr_add_gtest(hmi_force_plate_tests
   TIMEOUT 30)
 target_compile_definitions(hmi_force_plate_tests PRIVATE SATYRR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 satyrr_add_gtest(hmi_spring_tests
-  SOURCES torso_spring_test.cpp
+  SOURCES torso_spring_test.cpp force_feedback_test.cpp
   LIBS satyrr::hmi_sim satyrr::hmi_core_config
   LABELS unit
   TIMEOUT 60)

@@ -231,7 +231,13 @@ TEST(HmiLoop, when_the_link_is_down_expect_force_feedback_ignored_and_ramped_out
     robot.in.force_feedback.receive_stamp_mono_ns = now + kStepNs;
     tick(loop, robot, now);
   }
-  EXPECT_GT(loop.output().pipeline.feedback_ramp, 0.99) << "link up: the feedback ramps in";
+  EXPECT_EQ(loop.output().pipeline.feedback_ramp, 0.0) << "link up, robot not driven: no feedback";
+  robot.driven();
+  for (int k = 0; k < 1000; ++k) {
+    robot.in.force_feedback.receive_stamp_mono_ns = now + kStepNs;
+    tick(loop, robot, now);
+  }
+  EXPECT_GT(loop.output().pipeline.feedback_ramp, 0.99) << "link up, robot driven: the feedback ramps in";
   robot.fresh = false;
   for (int k = 0; k < 1000; ++k) {
     robot.in.force_feedback.receive_stamp_mono_ns = now + kStepNs;  // still arriving, still fresh

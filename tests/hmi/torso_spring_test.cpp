@@ -136,6 +136,7 @@ TEST(ForceFeedbackHook, a_feedback_sample_changes_the_force_within_limits_and_st
   HmiPipeline p(cfg);
   SimulatedPilot pilot(cfg, PilotBodyParams{}, PilotScript{}.then(0.0, 0.0));
   HmiStepInput in;
+  in.feedback.driving = true;  // the robot is driven: the feedback may render
   HmiStepOutput base;
   run(p, pilot, 1500, [&](int, const HmiStepOutput& o) { base = o; }, in);
   // Robot pushes the operator forward with 40 N (stamped fresh at every step).

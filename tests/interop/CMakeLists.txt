@@ -19,7 +19,7 @@ target_include_directories(satyrr_cyclone_msgs SYSTEM PUBLIC ${CMAKE_CURRENT_BIN
 # idlc names the C types after the versioned module (satyrr_msg_v<major>_RobotState); C++ code
 # here uses satyrr::cyclone::RobotState, so it never spells the major.
 set(cyclone_aliases "")
-foreach(t TeleopCommand RobotState OperatorControl LinkStats ForceFeedback HmiState)
+foreach(t TeleopCommand RobotState OperatorControl LinkStats ForceFeedback PassivityPort HmiState)
   string(APPEND cyclone_aliases "using ${t} = satyrr_msg_v${SATYRR_WIRE_MAJOR}_${t};\n"
                                 "inline const dds_topic_descriptor_t& ${t}_desc = satyrr_msg_v${SATYRR_WIRE_MAJOR}_${t}_desc;\n")
 endforeach()
@@ -31,6 +31,7 @@ file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/satyrr_cyclone_wire.hpp CONTEN
 
 #include "ForceFeedback.h"
 #include "HmiState.h"
+#include "PassivityPort.h"
 #include "LinkStats.h"
 #include "OperatorControl.h"
 #include "RobotState.h"

@@ -9,6 +9,7 @@
 #include <satyrr_msgs/HmiStatePubSubTypes.h>
 #include <satyrr_msgs/LinkStatsPubSubTypes.h>
 #include <satyrr_msgs/OperatorControlPubSubTypes.h>
+#include <satyrr_msgs/PassivityPortPubSubTypes.h>
 #include <satyrr_msgs/RobotStatePubSubTypes.h>
 #include <satyrr_msgs/TeleopCommandPubSubTypes.h>
 #include <satyrr_msgs/wire.hpp>
@@ -50,6 +51,7 @@ const std::map<std::string, std::function<std::vector<std::uint8_t>(const std::v
     {"satyrr/hmi_state", generated_round_trip<satyrr::wire::HmiStatePubSubType>},
     {"satyrr/link_stats", generated_round_trip<satyrr::wire::LinkStatsPubSubType>},
     {"satyrr/force_feedback", generated_round_trip<satyrr::wire::ForceFeedbackPubSubType>},
+    {"satyrr/passivity_port", generated_round_trip<satyrr::wire::PassivityPortPubSubType>},
     {"satyrr/operator_control", generated_round_trip<satyrr::wire::OperatorControlPubSubType>},
     {"satyrr/hello", generated_round_trip<satyrr::hello::ProtocolHelloPubSubType>},
 };

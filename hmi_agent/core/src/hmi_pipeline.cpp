@@ -19,6 +19,8 @@ HmiPipeline::HmiPipeline(const HmiConfig& config)
       forces_(config.pilot.spring, config.actuators),
       ff_renderer_(make_force_feedback_renderer(config.force_feedback)),
       ff_gate_(config.force_feedback),
+      port_({passivity::PortSign::kHmi, config.force_feedback.passivity_control,
+             config.force_feedback.passivity_tolerance_j}),
       tilt_filter_(config.pilot.tilt_derivative_cutoff_hz) {}
 
 void HmiPipeline::step(const HmiStepInput& in, double dt_s, HmiStepOutput& out) noexcept {
@@ -108,7 +110,23 @@ void HmiPipeline::step(const HmiStepInput& in, double dt_s, HmiStepOutput& out) 
 
   // Actuator forces: the spring stays on while the HMI's own devices are healthy, whatever
   // the robot link does; the feedback hook is gated by its own freshness.
-  const Eigen::Vector2d tau_ff = ff_gate_.step(*ff_renderer_, in.force_feedback, q_, in.now_mono_ns, dt_s);
+  Eigen::Vector2d tau_ff = ff_gate_.step(*ff_renderer_, in.force_feedback, q_, in.feedback, in.now_mono_ns, dt_s);
+  // The HMI port of the passivity network: effort = the feedback force on p_x, flow = the
+  // velocity the operator commands: the velocity command in the velocity mapping, the robot's
+  // reported velocity in the acceleration mapping (there the robot integrates the command), 0
+  // while stopped (FORCE_FEEDBACK.md).
+  if (in.robot_port.present) port_.on_remote(in.robot_port.session_id, in.robot_port.energy_in_j);
+  const double flow = sp.mode == TeleopMode::kVelocity       ? sp.forward_velocity_mps
+                      : sp.mode == TeleopMode::kAcceleration ? in.feedback.robot_velocity_mps
+                                                             : 0.0;
+  const passivity::PortStep ps = port_.step(tau_ff(0), flow, true, dt_s);
+  tau_ff(0) = ps.output;
+  out.feedback_scaled_n = ff_gate_.scaled()(0);
+  out.feedback_force_n = tau_ff(0);
+  out.passivity_scale = ps.scale;
+  out.port = port_.energies();
+  out.port_flow_mps = flow;
+  out.feedback_sample_stamp_realtime_ns = in.force_feedback.present ? in.force_feedback.sample_stamp_realtime_ns : 0;
   const bool healthy = !out.device_fault && kinematics_ok;
   const TorsoForces f = forces_.step(q_, qdot_, jac, tau_ff, in.actuators_enable && healthy, dt_s);
   out.actuator_force_n = {f.actuator_force_n(0), f.actuator_force_n(1)};

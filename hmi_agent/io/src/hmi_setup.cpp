@@ -35,6 +35,12 @@ HmiSetup load_hmi_setup(const std::string& devices_path, const std::string& pilo
   io.finish();
   auto sim = b.section("sim");
   s.sim_script = sim.string("script", "");
+  auto reflex = sim.section("reflex");
+  s.sim_reflex.enabled = reflex.boolean("enabled", s.sim_reflex.enabled);
+  s.sim_reflex.gain_m_per_n = reflex.number("gain_m_per_n", s.sim_reflex.gain_m_per_n, Range::closed(0.0, 0.05));
+  s.sim_reflex.latency_s = reflex.number("latency_s", s.sim_reflex.latency_s, Range::closed(0.0, 1.0));
+  s.sim_reflex.max_lean_m = reflex.number("max_lean_m", s.sim_reflex.max_lean_m, Range::closed(0.0, 0.2));
+  reflex.finish();
   sim.finish();
   s.joystick_device = b.string("joystick_device", "/dev/input/js0");
   b.finish();
@@ -50,7 +56,9 @@ std::unique_ptr<HmiDevice> make_hmi_device(const HmiSetup& s, double period_s) {
 std::unique_ptr<SimHmiDevice> make_sim_hmi_device(const HmiSetup& s, double period_s) {
   auto script = s.sim_script.empty() ? satyrr::hmi_sim::PilotScript{}.then(0.0, 0.0)
                                      : satyrr::hmi_sim::load_pilot_script(s.sim_script, s.core.pilot.pivot_height_m);
-  return std::make_unique<SimHmiDevice>(s.core, satyrr::hmi_sim::PilotBodyParams{}, std::move(script), period_s);
+  satyrr::hmi_sim::PilotBodyParams body;
+  body.reflex = s.sim_reflex;
+  return std::make_unique<SimHmiDevice>(s.core, body, std::move(script), period_s);
 }
 
 }  // namespace satyrr::hmi_io

@@ -57,6 +57,10 @@ void HmiLoop::compute_setpoint(std::int64_t now, const HmiLoopInput& in) noexcep
   // Force feedback only while the robot link is up: on a link loss it ramps out, the local
   // spring stays (the operator is leaning on it).
   step_in_.force_feedback = out_.link_up ? in.force_feedback : ForceFeedbackInput{};
+  step_in_.feedback.operator_enable = in.feedback_enable;
+  step_in_.feedback.driving = driven;
+  step_in_.feedback.robot_velocity_mps = robot.velocity_mps;
+  step_in_.robot_port = in.robot_port;
   step_in_.actuators_enable = true;
   step_in_.now_mono_ns = now;
   pipeline_->step(step_in_, config_.period_s, out_.pipeline);

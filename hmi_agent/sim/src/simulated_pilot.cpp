@@ -10,7 +10,13 @@ constexpr double kG = 9.81;
 
 SimulatedPilot::SimulatedPilot(const satyrr::hmi::HmiConfig& config, const PilotBodyParams& body, PilotScript script,
                                unsigned seed)
-    : config_(config), body_(body), script_(std::move(script)), plate_(config.plate), kin_(config.torso), rng_(seed) {}
+    : config_(config),
+      body_(body),
+      script_(std::move(script)),
+      plate_(config.plate),
+      kin_(config.torso),
+      rng_(seed),
+      reflex_(body.reflex, config.pilot.spring.stiffness_px_npm, config.pilot.spring.damping_px_nspm) {}
 
 void SimulatedPilot::set_state(const Eigen::Vector2d& q, const Eigen::Vector2d& qdot) noexcept {
   q_ = q;
@@ -30,6 +36,7 @@ void SimulatedPilot::advance(double dt_s) noexcept {
   const double height = config_.pilot.pivot_height_m;
   const Eigen::Vector2d mass(body_.torso_mass_kg, body_.twist_inertia_kgm2);
   const Eigen::Vector2d w(2.0 * std::numbers::pi * body_.lean_bandwidth_hz, 2.0 * std::numbers::pi * body_.twist_bandwidth_hz);
+  const double lean_m = body_.active ? reflex_.step(device_tau()(0), q_(0) - config_.pilot.spring.rest_px_m, qdot_(0), dt_s) : 0.0;
   for (int k = 0; k < n; ++k) {
     const PilotTarget tgt = has_override_ ? override_ : script_.target_at(t_s_);
     on_plate_ = tgt.on_plate;
@@ -37,7 +44,7 @@ void SimulatedPilot::advance(double dt_s) noexcept {
     Eigen::Vector2d u = Eigen::Vector2d::Zero();
     Eigen::Vector2d topple = Eigen::Vector2d::Zero();
     if (body_.active) {
-      const Eigen::Vector2d r(tgt.p_x_m, tgt.gamma_rad);
+      const Eigen::Vector2d r(tgt.p_x_m + lean_m, tgt.gamma_rad);
       r_f_ += (r - r_f_) * (h / (body_.reaction_lag_s + h));
       felt_ += (tau - felt_) * (h / (body_.force_adapt_s + h));
       topple(0) = mass(0) * kG / height * q_(0);

@@ -2,6 +2,7 @@
 
 #include <satyrr_hello/HelloPubSubTypes.h>
 #include <satyrr_msgs/ForceFeedbackPubSubTypes.h>
+#include <satyrr_msgs/PassivityPortPubSubTypes.h>
 #include <satyrr_msgs/HmiStatePubSubTypes.h>
 #include <satyrr_msgs/LinkStatsPubSubTypes.h>
 #include <satyrr_msgs/OperatorControlPubSubTypes.h>
@@ -77,6 +78,8 @@ const std::vector<ProjectTopic>& project_topics() {
     v.push_back(make<w::LinkStatsPubSubType>("satyrr/link_stats", "LinkStats", "link_stats_writer",
                                              "recorder_reliable_reader", true));
     v.push_back(make<w::ForceFeedbackPubSubType>("satyrr/force_feedback", "ForceFeedback", "force_feedback_writer",
+                                                 "recorder_best_effort_reader", true));
+    v.push_back(make<w::PassivityPortPubSubType>("satyrr/passivity_port", "PassivityPort", "passivity_port_writer",
                                                  "recorder_best_effort_reader", true));
     v.push_back(make<w::OperatorControlPubSubType>("satyrr/operator_control", "OperatorControl",
                                                    "operator_control_writer", "recorder_durable_reader", true));

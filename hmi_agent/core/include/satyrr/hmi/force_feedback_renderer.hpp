@@ -3,7 +3,10 @@
 // frame, at the torso point) into a generalised force on q = (p_x, gamma_h), added on top
 // of the virtual spring. The two-actuator device can render F_x and M_z only.
 // The default renders nothing. A sample older than max_age or marked invalid is gated out
-// through a ramp (ForceFeedbackGate), never dropped in one step.
+// through a ramp (ForceFeedbackGate), never dropped in one step; so is the feedback while
+// the operator has it off or the robot is not driven (TELEOPERATED / DEGRADED). The rendered
+// generalised force is rate limited (max_rate_n_per_s per component).
+#include "satyrr/common/passivity_port.hpp"
 #include <Eigen/Dense>
 #include <cstdint>
 #include <memory>
@@ -18,6 +21,7 @@ struct ForceFeedbackInput {
   std::int64_t receive_stamp_mono_ns = 0;
   double force_n[3] = {0.0, 0.0, 0.0};
   double torque_nm[3] = {0.0, 0.0, 0.0};
+  std::int64_t sample_stamp_realtime_ns = 0;  // the robot's sample time (its realtime clock)
 };
 
 class ForceFeedbackRenderer {
@@ -52,6 +56,12 @@ struct ForceFeedbackConfig {
   double max_age_s = 0.05;
   double ramp_in_s = 0.3;
   double ramp_out_s = 0.3;
+  double max_rate_n_per_s = 500.0;  // slew limit of the rendered force (and N m/s of the moment)
+  bool enabled_at_start = true;     // the operator's enable before any "feedback on/off"
+  // The HMI's port of the two-port passivity network (FORCE_FEEDBACK.md).
+  bool passivity_control = true;    // false: observe only (test and tuning)
+  double passivity_tolerance_j = 0.0;
+  double port_rate_hz = 250.0;      // PassivityPort published this often
 
   // Throws std::invalid_argument naming the field ("force_feedback.gain") and the value.
   // Parsed from YAML by satyrr::hmi_core_config (satyrr/hmi/hmi_config_yaml.hpp).
@@ -60,26 +70,43 @@ struct ForceFeedbackConfig {
 std::unique_ptr<ForceFeedbackRenderer> make_force_feedback_renderer(const ForceFeedbackConfig& c);
 
 // Freshness gate: ramps the feedback in while samples are present, valid and younger than
-// max_age_s, and out otherwise; holds the last good wrench while ramping out.
+// max_age_s, the operator has it on and the robot is driven, and out
+// otherwise; holds the last good wrench while ramping out; then slews the result at
+// max_rate_n_per_s.
+struct FeedbackConditions {
+  bool operator_enable = true;  // the operator's switch
+  bool driving = false;         // the robot is driven (TELEOPERATED / DEGRADED) and the link is up
+  double robot_velocity_mps = 0.0;  // RobotState: the passivity port's flow in the acceleration mapping
+};
+
 class ForceFeedbackGate {
  public:
   explicit ForceFeedbackGate(const ForceFeedbackConfig& c) : config_(c), ramp_(c.ramp_in_s, c.ramp_out_s) {}
   Eigen::Vector2d step(ForceFeedbackRenderer& renderer, const ForceFeedbackInput& in, const Eigen::Vector2d& q,
-                       std::int64_t now_mono_ns, double dt_s) noexcept {
+                       const FeedbackConditions& cond, std::int64_t now_mono_ns, double dt_s) noexcept {
     const double age_s = static_cast<double>(now_mono_ns - in.receive_stamp_mono_ns) * 1e-9;
     const bool fresh = in.present && in.valid && age_s <= config_.max_age_s && age_s >= -config_.max_age_s;
+    const bool on = fresh && cond.operator_enable && cond.driving;
     if (fresh) {
       const Eigen::Vector2d tau = renderer.render(in, q);
       if (tau.allFinite()) last_tau_ = tau;
     }
-    return ramp_.step(fresh, dt_s) * last_tau_;
+    scaled_ = fresh ? last_tau_ : Eigen::Vector2d::Zero();
+    const Eigen::Vector2d target = ramp_.step(on, dt_s) * last_tau_;
+    const double max_step = config_.max_rate_n_per_s * (dt_s > 0.0 ? dt_s : 0.0);
+    out_ += (target - out_).cwiseMax(-max_step).cwiseMin(max_step);
+    return out_;
   }
   double ramp() const noexcept { return ramp_.value(); }
+  // gain x the newest fresh sample (before ramp, rate limit and passivity), zero when stale.
+  const Eigen::Vector2d& scaled() const noexcept { return scaled_; }
 
  private:
   ForceFeedbackConfig config_;
   Ramp ramp_;
   Eigen::Vector2d last_tau_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d scaled_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d out_ = Eigen::Vector2d::Zero();
 };
 
 }  // namespace satyrr::hmi

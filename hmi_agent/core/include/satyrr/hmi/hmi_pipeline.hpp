@@ -7,6 +7,8 @@
 //   source (torso | CoP | joystick) --> p_x_in, gamma_in;  theta_H = atan2(p_x_in, h_pivot)
 //   velocity mode: xdot = V(p_x_in), yaw = Y(gamma_in)
 //   acceleration mode: theta_R = T(theta_H) -> TiltDerivativeFilter -> (tilt, rate, accel), yaw = Y(gamma_in)
+//   force feedback --gate (fresh, operator on, driven, velocity mapping), ramp, slew-->
+//     --HMI port of the passivity network (effort: feedback force, flow: velocity command)-->
 //   spring + force feedback --J^-T, saturate, ramp--> actuator forces
 // Stop (mode kStop, all set-points 0, the tilt filter reset) when: nobody on the plate (plate
 // or torso source), the HMI device sample is invalid or older than max_sample_age, the
@@ -41,6 +43,8 @@ struct HmiStepInput {
   HmiRawSample raw;
   JoystickState joystick;
   ForceFeedbackInput force_feedback;
+  FeedbackConditions feedback;        // operator enable, robot driven (HmiLoop)
+  passivity::RemotePort robot_port;   // the robot's newest PassivityPort
   bool actuators_enable = true;
   std::int64_t now_mono_ns = 0;
 };
@@ -74,6 +78,15 @@ struct HmiStepOutput {
   // Actuator force commands to write (N, left/right), |f| <= max_force_n.
   std::array<double, 2> actuator_force_n{};
   double spring_ramp = 0.0, feedback_ramp = 0.0;
+  // Force feedback (FORCE_FEEDBACK.md): gain x the received estimate (fresh samples only),
+  // the force rendered after ramps, rate limit and the passivity controller (generalised
+  // force on p_x, N), the controller's scale this step and the HMI port's energies.
+  double feedback_scaled_n = 0.0;
+  double feedback_force_n = 0.0;
+  double passivity_scale = 1.0;
+  passivity::PortEnergies port;
+  double port_flow_mps = 0.0;          // the port's flow: the velocity command
+  std::int64_t feedback_sample_stamp_realtime_ns = 0;  // the ForceFeedback sample rendered (0: none)
 };
 
 class HmiPipeline {
@@ -92,6 +105,7 @@ class HmiPipeline {
   TorsoForceRenderer forces_;
   std::unique_ptr<ForceFeedbackRenderer> ff_renderer_;
   ForceFeedbackGate ff_gate_;
+  passivity::PassivityPort port_;
   TiltDerivativeFilter tilt_filter_;
   Eigen::Vector2d q_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d q_prev_ = Eigen::Vector2d::Zero();

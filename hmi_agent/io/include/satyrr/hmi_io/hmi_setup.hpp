@@ -13,6 +13,7 @@
 #include "satyrr/hmi_io/iocontroller_client.hpp"
 #include "satyrr/hmi_io/joystick.hpp"
 #include "satyrr/hmi_io/sim_hmi_device.hpp"
+#include "satyrr/hmi_sim/balance_reflex.hpp"
 
 namespace satyrr::hmi_io {
 
@@ -21,6 +22,7 @@ struct HmiSetup {
   enum class Backend { kSim, kIoController } backend = Backend::kSim;
   IoControllerConfig iocontroller;
   std::string sim_script;  // empty: stand upright
+  satyrr::hmi_sim::BalanceReflexParams sim_reflex;  // backends.sim.reflex (balance_reflex.hpp)
   std::string joystick_device = "/dev/input/js0";
   JoystickAxes joystick_axes;
 };

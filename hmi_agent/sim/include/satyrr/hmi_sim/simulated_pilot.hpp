@@ -11,6 +11,8 @@
 //   u_p = m_t (w^2 (r_f - p) - 2 w p') - m_t (g/h) p - F_felt,  F_felt' = (tau_dev - F_felt)/T_a
 // so it reaches its target against the spring, with lag, and reacts to force changes.
 // Passive mode (active = false, no toppling) leaves only the device acting: for passivity tests.
+// Balance reflex (body.reflex, balance_reflex.hpp; off by default): the active pilot's lean
+// target r gets the reflex's lean against unexpected device forces, updated once per advance().
 // Plate: total weight m g; horizontal GRF F_x = m_t p'' - tau_dev_p; CoP
 //   c_x = ankle_x + p - (h/g) (m_t/m) p'' + h_dev tau_dev_p / (m g);  free moment T_z = I_z g'' - tau_dev_g.
 // Raw load cells come from the plate's own calibration inverted; lengths from the geometry.
@@ -19,6 +21,7 @@
 
 #include "satyrr/hmi/hmi_config.hpp"
 #include "satyrr/hmi/hmi_pipeline.hpp"
+#include "satyrr/hmi_sim/balance_reflex.hpp"
 #include "satyrr/hmi_sim/pilot_script.hpp"
 
 namespace satyrr::hmi_sim {
@@ -35,6 +38,7 @@ struct PilotBodyParams {
   bool active = true;                    // false: passive torso (no human, no toppling)
   double cell_noise_v = 0.0;             // white noise on raw load cells
   int substeps = 4;
+  BalanceReflexParams reflex;            // leans against unexpected torso forces (balance_reflex.hpp)
 };
 
 class SimulatedPilot {
@@ -61,6 +65,7 @@ class SimulatedPilot {
   Eigen::Vector2d device_tau() const noexcept;  // J^T f at the current pose
   const PilotScript& script() const noexcept { return script_; }
   double kinetic_energy_j() const noexcept;
+  double reflex_lean_m() const noexcept { return reflex_.lean_m(); }
 
  private:
   satyrr::hmi::HmiConfig config_;
@@ -76,6 +81,7 @@ class SimulatedPilot {
   Eigen::Vector2d r_f_ = Eigen::Vector2d::Zero(), felt_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d force_ = Eigen::Vector2d::Zero();
   bool on_plate_ = true;
+  BalanceReflex reflex_;
 };
 
 }  // namespace satyrr::hmi_sim

@@ -8,7 +8,8 @@
 //   input, devices: the operator's view of the robot to the HMI device (a simulated operator
 //         acts on it), read the device (and joystick) -> HmiPipeline -> write the actuator
 //         forces; force feedback reaches the pipeline only while the link is up (it ramps out
-//         on a loss; the local spring stays);
+//         on a loss; the local spring stays), and renders only while the robot is driven and
+//         the operator has it on;
 //   input, scripted: stand still (velocity mode, zero) until the robot is driven, then play
 //         the profile from that moment;
 //   arming: arm_request is held for arm_pulse_s from each operator press; with auto_arm, a
@@ -57,6 +58,8 @@ struct HmiLoopInput {
   RobotStateSample robot;              // newest RobotState taken (kept until a newer one)
   std::uint64_t robot_samples = 0;     // RobotStates taken so far (0: none yet)
   ForceFeedbackInput force_feedback;   // newest ForceFeedback (present = false: none yet)
+  passivity::RemotePort robot_port;    // the robot's newest PassivityPort (present = false: none yet)
+  bool feedback_enable = true;         // the operator's force-feedback switch
   std::int64_t arm_press_mono_ns = 0;  // the operator's newest "arm" (0: none); a new value starts a pulse
   std::int64_t now_realtime_ns = 0;    // sample stamp of a scripted set-point
 };
