@@ -101,6 +101,12 @@ void HmiAgent::force_feedback_bookkeeping(const HmiLoopOutput& out, std::int64_t
   ff_max_abs_force_n_ = std::max(ff_max_abs_force_n_, std::abs(p.feedback_force_n));
   ff_min_observed_energy_j_ = std::min(ff_min_observed_energy_j_, p.port.observed_energy_j);
   if (p.passivity_scale < 1.0) ++ff_dissipating_steps_;
+  ff_max_abs_scaled_n_ = std::max(ff_max_abs_scaled_n_, std::abs(p.feedback_scaled_n));
+  if (p.feedback_ramp >= 1.0) {
+    const double e = p.feedback_force_n - p.feedback_scaled_n;
+    ff_tracking_sq_sum_ += e * e;
+    ++ff_tracking_steps_;
+  }
   ff_port_ = p.port;
   if (port_pacer_.due(now_mono_ns)) edge_->publish_port(out, in_.now_realtime_ns);
 }

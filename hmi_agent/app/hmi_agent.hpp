@@ -70,6 +70,9 @@ class HmiAgent {
   double ff_max_abs_force_n_ = 0.0;      // rendered
   double ff_min_observed_energy_j_ = 0.0;
   std::uint64_t ff_dissipating_steps_ = 0;
+  double ff_max_abs_scaled_n_ = 0.0;     // gain x received estimate
+  double ff_tracking_sq_sum_ = 0.0;      // (rendered - scaled)^2 over fully ramped-in steps
+  std::uint64_t ff_tracking_steps_ = 0;
   passivity::PortEnergies ff_port_{};
 
   // Loop thread.

@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "hmi_agent.hpp"
+
+#include <cmath>
 #include "satyrr/agent/link_publishing.hpp"
 #include "satyrr/agent/security_gate.hpp"
 #include "satyrr/agent/status_line.hpp"
@@ -92,6 +94,11 @@ void HmiAgent::print_summary() const {
   out << YAML::Key << "p99" << YAML::Value << static_cast<double>(ff_latency_ns_.quantile(0.99)) * 1e-6;
   out << YAML::Key << "max" << YAML::Value << static_cast<double>(ff_latency_ns_.max()) * 1e-6 << YAML::EndMap;
   out << YAML::Key << "max_abs_force_n" << YAML::Value << ff_max_abs_force_n_;
+  out << YAML::Key << "max_abs_scaled_estimate_n" << YAML::Value << ff_max_abs_scaled_n_;
+  // RMS of rendered - gain x estimate over the steps with the feedback fully ramped in.
+  out << YAML::Key << "tracking_rms_n" << YAML::Value
+      << (ff_tracking_steps_ > 0 ? std::sqrt(ff_tracking_sq_sum_ / static_cast<double>(ff_tracking_steps_)) : 0.0);
+  out << YAML::Key << "tracking_steps" << YAML::Value << ff_tracking_steps_;
   out << YAML::Key << "passivity" << YAML::Value
       << (cfg_.setup.core.force_feedback.passivity_control ? "control" : "observe");
   out << YAML::Key << "energy_in_j" << YAML::Value << ff_port_.energy_in_j;

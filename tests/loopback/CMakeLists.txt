@@ -28,6 +28,9 @@ satyrr_agent_test(safety_system_test 110 SOURCES safety_system_test.cpp LIBS sat
 satyrr_agent_test(shutdown_settle_then_cut_test 135 SOURCES shutdown_settle_then_cut_test.cpp LIBS satyrr::test_dds
                   LABELS loopback TIMEOUT 120)
 set_tests_properties(shutdown_settle_then_cut_test PROPERTIES RUN_SERIAL TRUE)
+# Force feedback end to end (issue 19): domain 232 (Fast DDS takes ids up to 232 only).
+satyrr_agent_test(force_feedback_system_test 232 SOURCES force_feedback_system_test.cpp LIBS satyrr::test_dds
+                  LABELS loopback TIMEOUT 180)
 satyrr_agent_test(hmi_system_test 120 SOURCES hmi_system_test.cpp LIBS satyrr::test_dds satyrr::hmi_io
                   LABELS loopback TIMEOUT 300)
 # Reads the scheduling of every thread of both agents: RUN_SERIAL, it pins the loops.

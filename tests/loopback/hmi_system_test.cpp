@@ -99,7 +99,9 @@ TEST(HmiSystem, when_the_pilot_leans_expect_1khz_commands_equal_to_the_mapping_o
   robot->wait(10);
 }
 
-TEST(HmiSystem, when_force_feedback_arrives_expect_the_actuator_forces_to_change_within_limits_then_ramp_out) {
+// The robot's own ForceFeedback is rendered (force_feedback_system_test); another writer's
+// samples (a third party, another session) are dropped at the HMI's edge and counted.
+TEST(HmiSystem, when_a_third_party_publishes_force_feedback_expect_it_dropped_and_counted) {
   SystemFixture sys(SATYRR_TEST_DOMAIN_ID + 3);
   std::string devices = read_file(SATYRR_CONFIG_DIR "/hmi_devices.yaml");
   const auto at = devices.find("renderer: none");
@@ -107,33 +109,28 @@ TEST(HmiSystem, when_force_feedback_arrives_expect_the_actuator_forces_to_change
   devices.replace(at, std::string("renderer: none").size(), "renderer: direct");
   write_file(sys.dir() + "/hmi_devices_ff.yaml", devices);
   auto robot = sys.start_robot();
-  auto hmi = sys.start_hmi({"--set", "devices_file=" + sys.dir() + "/hmi_devices_ff.yaml", "--set", "goal.enabled=false",
-                            "--set", "operator.auto_arm=false"});
-  ASSERT_GE(sys.observer().wait_hmi([](const HmiStateRecord& h) { return h.link_up; }, 20.0).t_s, 0.0);
-  std::this_thread::sleep_for(milliseconds(1500));  // spring ramped in, pilot upright
+  auto hmi = sys.start_hmi({"--set", "devices_file=" + sys.dir() + "/hmi_devices_ff.yaml", "--set", "goal.enabled=false"});
+  ASSERT_GE(sys.wait_state(msg::SAFETY_STATE_TELEOPERATED, 20.0).t_s, 0.0);
+  std::this_thread::sleep_for(milliseconds(1500));  // spring and the robot's own feedback ramped in
   const auto before = sys.observer().hmi_states().back();
   const double start = sys.observer().now_s();
   while (sys.observer().now_s() - start < 1.5) {
     sys.observer().publish_force_feedback(true, 40.0, 0.0);
     std::this_thread::sleep_for(milliseconds(10));
   }
-  const auto during = sys.observer().hmi_states().back();
-  EXPECT_GT(during.feedback_ramp, 0.9);
-  const double change = std::abs(during.actuator_force_n[0] - before.actuator_force_n[0]) +
-                        std::abs(during.actuator_force_n[1] - before.actuator_force_n[1]);
-  EXPECT_GT(change, 10.0) << "force feedback did not reach the actuators";
+  double change = 0.0;
   for (const auto& h : sys.observer().hmi_states()) {
-    EXPECT_LE(std::abs(h.actuator_force_n[0]), 100.0);
-    EXPECT_LE(std::abs(h.actuator_force_n[1]), 100.0);
+    if (h.t_s < start) continue;
+    change = std::max(change, std::abs(h.actuator_force_n[0] - before.actuator_force_n[0]) +
+                                  std::abs(h.actuator_force_n[1] - before.actuator_force_n[1]));
   }
-  // Samples stop: they go stale and the contribution ramps out.
-  const double stopped = sys.observer().now_s();
-  const auto out = sys.observer().wait_hmi([&](const HmiStateRecord& h) { return h.t_s > stopped && h.feedback_ramp == 0.0; }, 2.0);
-  EXPECT_GE(out.t_s, 0.0) << "stale force feedback did not ramp out";
+  EXPECT_LT(change, 10.0) << "a third party's 40 N reached the actuators";
   hmi->signal(SIGTERM);
   EXPECT_EQ(hmi->wait(10), 0);
   robot->signal(SIGTERM);
   robot->wait(10);
+  const YAML::Node ff = YAML::LoadFile(sys.dir() + "/hmi_summary.yaml")["hmi_agent"]["force_feedback"];
+  EXPECT_GT(ff["rejected_other_session"].as<std::uint64_t>(), 100U);
 }
 
 }  // namespace
