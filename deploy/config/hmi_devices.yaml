@@ -53,6 +53,7 @@ backends:
     stream_epoch_silence_s: 0.5  # a restarted sequence (controller reboot) is believed after this silence
   sim:
     script: ""                   # pilot script YAML; empty = stand still
+    pilot: active                # active | passive (the torso on the spring alone: passivity tests)
     reflex:                      # the simulated pilot's balance reflex (hmi_agent/sim balance_reflex.hpp)
       enabled: false             # leans against unexpected torso forces (the rendered feedback)
       gain_m_per_n: 0.003        # 10 N -> 3 cm lean against it

@@ -39,6 +39,20 @@ set_tests_properties(fault_scenarios_test PROPERTIES SKIP_REGULAR_EXPRESSION "\\
 # process test (ctest -j2 otherwise pairs it with a loopback test on this 2-core machine).
 set_tests_properties(fault_scenarios_test PROPERTIES RUN_SERIAL TRUE)
 
+# Force feedback under 50 +- 10 ms of delay both ways (issue 19): the passivity controller
+# observing only, then controlling; domain 232 (the suite uses 200-231).
+satyrr_add_gtest(fault_force_feedback_test SOURCES fault_force_feedback_test.cpp
+                 LIBS satyrr_fault_harness satyrr::test_support yaml-cpp LABELS fault TIMEOUT 300 RESOURCE_LOCK netns)
+target_compile_definitions(fault_force_feedback_test PRIVATE
+  SATYRR_ROBOT_AGENT="$<TARGET_FILE:robot_agent>"
+  SATYRR_HMI_AGENT="$<TARGET_FILE:hmi_agent>"
+  SATYRR_FAULT_DELAYER="$<TARGET_FILE:fault_delayer>"
+  SATYRR_FAULT_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config"
+  SATYRR_DEPLOY_CONFIG_DIR="${PROJECT_SOURCE_DIR}/deploy/config"
+  SATYRR_PROFILES_FILE="${PROJECT_SOURCE_DIR}/deploy/dds/satyrr_profiles.xml")
+add_dependencies(fault_force_feedback_test robot_agent hmi_agent fault_delayer)
+set_tests_properties(fault_force_feedback_test PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]" RUN_SERIAL TRUE)
+
 # The netem path on real packets: directly where the kernel has sch_netem, else inside the
 # user-mode-linux guest of tests/uml (assets: the uml_guest fixture of tests/robot_io).
 add_executable(fault_netem_path_test fault_netem_path_test.cpp)

@@ -35,6 +35,7 @@ HmiSetup load_hmi_setup(const std::string& devices_path, const std::string& pilo
   io.finish();
   auto sim = b.section("sim");
   s.sim_script = sim.string("script", "");
+  s.sim_pilot_active = sim.choice("pilot", "active", {"active", "passive"}) == "active";
   auto reflex = sim.section("reflex");
   s.sim_reflex.enabled = reflex.boolean("enabled", s.sim_reflex.enabled);
   s.sim_reflex.gain_m_per_n = reflex.number("gain_m_per_n", s.sim_reflex.gain_m_per_n, Range::closed(0.0, 0.05));
@@ -58,6 +59,7 @@ std::unique_ptr<SimHmiDevice> make_sim_hmi_device(const HmiSetup& s, double peri
                                      : satyrr::hmi_sim::load_pilot_script(s.sim_script, s.core.pilot.pivot_height_m);
   satyrr::hmi_sim::PilotBodyParams body;
   body.reflex = s.sim_reflex;
+  body.active = s.sim_pilot_active;
   return std::make_unique<SimHmiDevice>(s.core, body, std::move(script), period_s);
 }
 

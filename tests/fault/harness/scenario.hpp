@@ -28,6 +28,8 @@ struct Scenario {
   double duration_s = -1.0;     // < 0: until the end
   double run_s = 10.0;          // from the moment both streams flow until the HMI is stopped
   Expect expect = Expect::kTeleoperated;
+  // Extra command-line arguments of the agents (e.g. "--set" overrides: force feedback tests).
+  std::vector<std::string> robot_args, hmi_args;
   bool whole_run() const { return start_s <= 0.0 && duration_s < 0.0; }
   bool affects(Direction d) const { return direction == Direction::kBoth || direction == d; }
 };

@@ -228,12 +228,14 @@ ScenarioResult run_scenario(const Scenario& s, int domain_id, const RunEnv& env,
   const auto robot_start = Clock::now();
   r.robot_start_unix_s = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
   auto robot_t = [&] { return std::chrono::duration<double>(Clock::now() - robot_start).count(); };
-  Child robot_p(robot.ns, {env.robot_agent, "-c", dir + "/robot.yaml", "--domain-id", domain, "-q", "--summary-file",
-                           dir + "/robot_summary.yaml", "--state-dir", dir},
-                dir + "/robot");
+  std::vector<std::string> robot_args = {env.robot_agent, "-c", dir + "/robot.yaml", "--domain-id", domain, "-q",
+                                         "--summary-file", dir + "/robot_summary.yaml", "--state-dir", dir};
+  robot_args.insert(robot_args.end(), s.robot_args.begin(), s.robot_args.end());
+  Child robot_p(robot.ns, robot_args, dir + "/robot");
   std::vector<std::string> hmi_args = {env.hmi_agent, "-c", dir + "/hmi.yaml", "--domain-id", domain, "-q",
                                        "--summary-file", dir + "/hmi_summary.yaml"};
   hmi_args.insert(hmi_args.end(), hmi_fifo_args.begin(), hmi_fifo_args.end());
+  hmi_args.insert(hmi_args.end(), s.hmi_args.begin(), s.hmi_args.end());
   Child hmi_p(hmi.ns, hmi_args, dir + "/hmi");
   if (s.kind != FaultKind::kNone && s.whole_run()) r.fault_on_t_s = r.fault_on_done_t_s = 0.0;
 

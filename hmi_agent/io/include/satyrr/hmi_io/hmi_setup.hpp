@@ -23,6 +23,7 @@ struct HmiSetup {
   IoControllerConfig iocontroller;
   std::string sim_script;  // empty: stand upright
   satyrr::hmi_sim::BalanceReflexParams sim_reflex;  // backends.sim.reflex (balance_reflex.hpp)
+  bool sim_pilot_active = true;  // backends.sim.pilot: active | passive (a torso on the spring, no human)
   std::string joystick_device = "/dev/input/js0";
   JoystickAxes joystick_axes;
 };
