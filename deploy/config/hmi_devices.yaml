@@ -27,7 +27,7 @@ actuators:
   ramp_in_s: 1.0
   ramp_out_s: 0.5
   max_sample_age_ms: 20.0        # older raw sample = HMI device fault (ramp out, stop)
-force_feedback:                  # the robot's disturbance on the torso (robot_agent/FORCE_FEEDBACK.md)
+force_feedback:                  # the robot's disturbance on the torso (robot_agent/safety/FORCE_FEEDBACK.md)
   renderer: none                 # none | direct (renders gain * (F_x, M_z)); off unless chosen
   gain: 1.0                      # the paper's "similar force": rendered = gain x estimate
   max_age_ms: 50.0               # older samples ramp the feedback out

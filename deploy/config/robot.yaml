@@ -30,7 +30,7 @@ security:
 # enabled, dir (each start makes dir/<agent>-<UTC time>-<session>), max_file_mb, batch_period_s.
 recording:
   enabled: false
-# Force feedback (robot_agent/FORCE_FEEDBACK.md): the disturbance observer's estimate of the
+# Force feedback (robot_agent/safety/FORCE_FEEDBACK.md): the disturbance observer's estimate of the
 # external horizontal force on the body (control.disturbance of the model file) published on
 # ForceFeedback, and the robot's port of the two-port passivity network on PassivityPort.
 force_feedback:

@@ -1,6 +1,6 @@
 #pragma once
 // One port of the two-port time-domain passivity network (TDPN) across the delayed channel
-// between the HMI and the robot (force feedback, issue 19; robot_agent/FORCE_FEEDBACK.md has
+// between the HMI and the robot (force feedback, issue 19; robot_agent/safety/FORCE_FEEDBACK.md has
 // the power pairs and the equations). Pure: plain numbers in and out, time given as dt.
 //
 // Each agent runs one port. Per step, with the port's effort e and flow v:
