@@ -108,12 +108,12 @@ HmiDdsEdge::HmiDdsEdge(const dds::DdsConfig& dds, const link::LinkMonitorConfig&
       p, "satyrr/link_stats", "link_stats_reader", [this](const auto& r) { on_link_stats(r); });
   ff_reader_ = std::make_unique<dds::ReaderEndpoint<msg::ForceFeedbackPubSubType>>(
       p, "satyrr/force_feedback", "force_feedback_reader", [this](const auto& r) { on_force_feedback(r); });
-  port_writer_ = p.writer(p.topic<msg::PassivityPortPubSubType>("satyrr/passivity_port"), "passivity_port_writer");
+  port_writer_ = p.writer(p.topic<msg::PassivityPortPubSubType>("satyrr/passivity_port_hmi"), "passivity_port_writer");
   port_reader_ = std::make_unique<dds::ReaderEndpoint<msg::PassivityPortPubSubType>>(
-      p, "satyrr/passivity_port", "passivity_port_reader", [this](const auto& r) { on_passivity_port(r); });
+      p, "satyrr/passivity_port_robot", "passivity_port_reader", [this](const auto& r) { on_passivity_port(r); });
 }
 
-// DDS listener thread: the robot's port of the passivity network (our own come back: skipped by side).
+// DDS listener thread: the robot's port of the passivity network (one topic per direction).
 void HmiDdsEdge::on_passivity_port(const dds::Received<msg::PassivityPort>& r) {
   if (r.sample.side() != msg::PASSIVITY_PORT_ROBOT) return;
   if (r.sample.header().session_id() != followed_robot_session_.load(std::memory_order_relaxed)) {

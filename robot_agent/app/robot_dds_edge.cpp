@@ -66,7 +66,7 @@ RobotDdsEdge::RobotDdsEdge(const dds::DdsConfig& dds, const link::LinkMonitorCon
   link_writer_ = dds_->writer(dds_->topic<msg::LinkStatsPubSubType>("satyrr/link_stats"), "link_stats_writer");
   ff_writer_ = dds_->writer(dds_->topic<msg::ForceFeedbackPubSubType>("satyrr/force_feedback"), "force_feedback_writer");
   port_writer_ =
-      dds_->writer(dds_->topic<msg::PassivityPortPubSubType>("satyrr/passivity_port"), "passivity_port_writer");
+      dds_->writer(dds_->topic<msg::PassivityPortPubSubType>("satyrr/passivity_port_robot"), "passivity_port_writer");
   commands_ = std::make_unique<dds::ReaderEndpoint<msg::TeleopCommandPubSubType>>(
       *dds_, "satyrr/teleop_command", "command_reader", [this](const auto& r) { on_command(r); });
   operator_ = std::make_unique<dds::ReaderEndpoint<msg::OperatorControlPubSubType>>(
@@ -74,10 +74,11 @@ RobotDdsEdge::RobotDdsEdge(const dds::DdsConfig& dds, const link::LinkMonitorCon
   peer_link_ = std::make_unique<dds::ReaderEndpoint<msg::LinkStatsPubSubType>>(
       *dds_, "satyrr/link_stats", "link_stats_reader", [this](const auto& r) { on_link_stats(r); });
   peer_port_ = std::make_unique<dds::ReaderEndpoint<msg::PassivityPortPubSubType>>(
-      *dds_, "satyrr/passivity_port", "passivity_port_reader", [this](const auto& r) { on_passivity_port(r); });
+      *dds_, "satyrr/passivity_port_hmi", "passivity_port_reader", [this](const auto& r) { on_passivity_port(r); });
 }
 
-// Listener thread: the HMI's port of the passivity network (our own come back: skipped by side).
+// Listener thread: the HMI's port of the passivity network (its own topic per direction: an
+// agent never reads its own samples, whose intraprocess delivery would run on the loop thread).
 void RobotDdsEdge::on_passivity_port(const dds::Received<msg::PassivityPort>& r) {
   if (r.sample.side() != msg::PASSIVITY_PORT_HMI) return;
   hmi_port_slot_.write(agent::to_peer_report(r.sample, r.rx_mono_ns));

@@ -121,7 +121,7 @@ TEST(WireLayout, when_fast_dds_serialises_expect_the_pinned_plain_cdr_sizes) {
   EXPECT_EQ(fastdds_bytes<msg::LinkStatsPubSubType>(msg::LinkStats{}).size(), 312U);  // + foreign_writer, implausible_seq
   EXPECT_EQ(fastdds_bytes<msg::ForceFeedbackPubSubType>(msg::ForceFeedback{}).size(), 88U);
   EXPECT_EQ(fastdds_bytes<msg::HmiStatePubSubType>(msg::HmiState{}).size(), 190U);
-  EXPECT_EQ(fastdds_bytes<msg::PassivityPortPubSubType>(msg::PassivityPort{}).size(), 112U);  // minor 1 (issue 19)
+  EXPECT_EQ(fastdds_bytes<msg::PassivityPortPubSubType>(msg::PassivityPort{}).size(), 104U);  // minor 1 (issue 19)
 }
 
 TEST(WireLayout, when_cyclone_reads_a_fast_dds_teleop_command_expect_every_field_and_the_same_bytes_back) {

@@ -51,7 +51,8 @@ const std::map<std::string, std::function<std::vector<std::uint8_t>(const std::v
     {"satyrr/hmi_state", generated_round_trip<satyrr::wire::HmiStatePubSubType>},
     {"satyrr/link_stats", generated_round_trip<satyrr::wire::LinkStatsPubSubType>},
     {"satyrr/force_feedback", generated_round_trip<satyrr::wire::ForceFeedbackPubSubType>},
-    {"satyrr/passivity_port", generated_round_trip<satyrr::wire::PassivityPortPubSubType>},
+    {"satyrr/passivity_port_robot", generated_round_trip<satyrr::wire::PassivityPortPubSubType>},
+    {"satyrr/passivity_port_hmi", generated_round_trip<satyrr::wire::PassivityPortPubSubType>},
     {"satyrr/operator_control", generated_round_trip<satyrr::wire::OperatorControlPubSubType>},
     {"satyrr/hello", generated_round_trip<satyrr::hello::ProtocolHelloPubSubType>},
 };

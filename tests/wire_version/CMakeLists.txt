@@ -8,7 +8,7 @@ if(SATYRR_BUILD_WIRE_TEST_FLAVOUR)
   satyrr_wire_suffix(${SATYRR_WIRE_TEST_MAJOR} new)
   satyrr_agent_test(wire_version_test 145 SOURCES wire_version_test.cpp LABELS loopback TIMEOUT 200)
   target_compile_definitions(wire_version_test PRIVATE
-    SATYRR_WIRE_MAJOR=${SATYRR_WIRE_MAJOR} SATYRR_WIRE_TEST_MAJOR=${SATYRR_WIRE_TEST_MAJOR}
+    SATYRR_WIRE_MAJOR=${SATYRR_WIRE_MAJOR} SATYRR_WIRE_MINOR=${SATYRR_WIRE_MINOR} SATYRR_WIRE_TEST_MAJOR=${SATYRR_WIRE_TEST_MAJOR}
     SATYRR_ROBOT_AGENT_NEW="$<TARGET_FILE:robot_agent${new}>" SATYRR_HMI_AGENT_NEW="$<TARGET_FILE:hmi_agent${new}>")
   add_dependencies(wire_version_test robot_agent${new} hmi_agent${new})
   # Both agents' real-time loops, three runs of them: alone, not beside another process test.

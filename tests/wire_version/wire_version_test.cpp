@@ -98,7 +98,7 @@ void expect_mismatch_refused(const PairRun& r, unsigned robot_major, unsigned hm
   const YAML::Node hmi_seen = peer(r.robot, "hmi");
   ASSERT_TRUE(hmi_seen);
   EXPECT_EQ(hmi_seen["protocol_major"].as<unsigned>(), hmi_major);
-  EXPECT_EQ(hmi_seen["protocol"].as<std::string>(), "v" + std::to_string(hmi_major) + ".0");
+  EXPECT_EQ(hmi_seen["protocol"].as<std::string>(), "v" + std::to_string(hmi_major) + "." + std::to_string(SATYRR_WIRE_MINOR));
   EXPECT_EQ(hmi_seen["session_id"].as<std::uint64_t>(), r.hmi["session_id"].as<std::uint64_t>());
   EXPECT_FALSE(hmi_seen["compatible"].as<bool>());
   EXPECT_TRUE(hmi_seen["alive"].as<bool>()) << "the HMI outlives the robot";

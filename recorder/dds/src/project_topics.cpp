@@ -79,7 +79,9 @@ const std::vector<ProjectTopic>& project_topics() {
                                              "recorder_reliable_reader", true));
     v.push_back(make<w::ForceFeedbackPubSubType>("satyrr/force_feedback", "ForceFeedback", "force_feedback_writer",
                                                  "recorder_best_effort_reader", true));
-    v.push_back(make<w::PassivityPortPubSubType>("satyrr/passivity_port", "PassivityPort", "passivity_port_writer",
+    v.push_back(make<w::PassivityPortPubSubType>("satyrr/passivity_port_robot", "PassivityPort",
+                                                 "passivity_port_writer", "recorder_best_effort_reader", true));
+    v.push_back(make<w::PassivityPortPubSubType>("satyrr/passivity_port_hmi", "PassivityPort", "passivity_port_writer",
                                                  "recorder_best_effort_reader", true));
     v.push_back(make<w::OperatorControlPubSubType>("satyrr/operator_control", "OperatorControl",
                                                    "operator_control_writer", "recorder_durable_reader", true));
