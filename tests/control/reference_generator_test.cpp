@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 
 namespace sc = satyrr::robot::control;
 
@@ -202,4 +203,48 @@ TEST(ReferenceGenerator, speed_cap_of_zero_or_nan_holds_still_and_a_lowered_cap_
   }
   EXPECT_DOUBLE_EQ(g.reference().xd_mps, 0.5);
   EXPECT_NEAR(decel, 1.0, 1e-6) << "the cap is approached at the profile's deceleration";
+}
+
+// A command that steps back onto the profile while the profile still accelerates toward it
+// (seen in the harness, hmi-velocity-cone run 1 at t = 4.67 s: the profile 3e-5 m/s below
+// the new command with 0.176 m/s^2 left). The profile's acceleration must stay jerk-limited
+// there: a step in it goes through the lean-smoothing lag into a step of the jerk, i.e. a snap
+// impulse, and the lean-acceleration feed-forward m_o L tilt_accel asked the wheels for
+// -1116 N (-24 N m each, saturated) for one cycle, which threw the axle speed from 0.72 to
+// 0.40 m/s and back up to 1.2 m/s.
+TEST(ReferenceGenerator, velocity_command_stepping_back_onto_the_accelerating_profile_keeps_the_lean_acceleration_bounded) {
+  const sc::ControlConfig cfg = config();
+  const double j = cfg.reference.jerk_limit_mps3;
+  const double tau = cfg.reference.lean_smoothing_s;
+  const sc::WipParams wip = sc::wip_params(cfg.model, cfg.height.height_des_m);
+  const double kappa = wip.reaction * wip.wheel_radius_m * wip.m_x() / wip.m_l();
+  // A jerk-limited profile through the lag: |d jerk/dt| <= 2 j / tau (the profile's jerk
+  // reversing from +j to -j), so |tilt_accel| <= (1 + kappa) 2 j / (tau g).
+  const double bound = (1.0 + kappa) * 2.0 * j / (tau * wip.gravity_mps2);
+  for (const double ramp_mps2 : {0.2, 0.5, 1.0}) {
+    // A profile tracking a ramp runs e = a^2 / 2j + 1.5 a dt behind it; the command steps
+    // back by a fraction of that, so the profile meets it with most of its acceleration.
+    const double lag_mps = ramp_mps2 * ramp_mps2 / (2.0 * j) + 1.5 * ramp_mps2 * kDt;
+    for (int k = 1; k <= 20; ++k) {
+      const double step_back_mps = 0.05 * k * lag_mps;
+      sc::ReferenceGenerator g(cfg);
+      double target = 0.0, peak_tilt_accel = 0.0, prev_a = 0.0, peak_da = 0.0, peak_v = 0.0, target_max = 0.0;
+      for (int i = 0; i < 5 * 833; ++i) {
+        if (i < 833) target += ramp_mps2 * kDt;
+        if (i == 833) target -= step_back_mps;
+        target_max = std::max(target_max, target);
+        const sc::Reference& r = g.update(velocity(target), g.reference().x_m, 0.0, kDt);
+        peak_tilt_accel = std::max(peak_tilt_accel, std::abs(r.tilt_accel_radps2));
+        peak_da = std::max(peak_da, std::abs(r.xdd_mps2 - prev_a));
+        peak_v = std::max(peak_v, r.xd_mps);
+        prev_a = r.xdd_mps2;
+      }
+      const std::string what = std::to_string(ramp_mps2) + " m/s^2 ramp, stepped back " + std::to_string(step_back_mps) + " m/s";
+      EXPECT_LE(peak_tilt_accel, bound) << what;
+      EXPECT_LE(peak_da, 2.0 * j * kDt) << what << ": the reference's jerk stays within twice the limit";
+      EXPECT_LE(peak_v, target_max) << what << ": never beyond a command that was in force";
+      EXPECT_NEAR(g.reference().xd_mps, target, 1e-12) << what << ": settles on the command";
+      EXPECT_DOUBLE_EQ(g.reference().xdd_mps2, 0.0) << what;
+    }
+  }
 }

@@ -68,7 +68,13 @@ void ReferenceGenerator::velocity_slew(double target_mps, Limits lim, double dt_
   const double a_goal = sign(e) * std::min(lim.accel_mps2, a_stop);
   slew(a, a_goal, j * dt_s);
   double v = profile_v_mps_ + a * dt_s;
-  if ((target_mps - v) * e <= 0.0) {  // reached (or passed) the target
+  // Reached (or passed) the target: it stops there only when its acceleration can end within
+  // one jerk-limited step. A command that steps back onto a profile still accelerating toward
+  // it is passed and returned to at the jerk limit (overshoot about a^2 / 2j, never beyond a
+  // command in force before): ending the acceleration at once stepped the jerk of the lagged
+  // reference and put a snap impulse into the lean-acceleration feed-forward (one cycle of
+  // saturated wheel torque in the harness, the axle speed thrown by 0.3-0.5 m/s).
+  if ((target_mps - v) * e <= 0.0 && std::abs(profile_a_mps2_) <= j * dt_s) {
     v = target_mps;
     a = 0.0;
   }

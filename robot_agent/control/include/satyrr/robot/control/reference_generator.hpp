@@ -2,9 +2,12 @@
 // Reference generator (paper §IV-C, §V).
 //
 // Velocity mode: a profile slews toward clamp(v_cmd, +-cap) with |xdd| <= accel_limit and
-//   |xddd| <= jerk_limit (the approach curve a = sqrt(2 j |e|) avoids overshoot); xd_des
+//   |xddd| <= jerk_limit (the approach curve a = sqrt(2 j |e|) avoids overshoot; a command
+//   that steps back onto a profile still accelerating toward it is passed by ~a^2 / 2j and
+//   returned to, never beyond a command in force before: the jerk limit holds always); xd_des
 //   follows it through a first-order lag of its acceleration (lean_smoothing_s), so the
-//   lean-rate reference is continuous and the lean's acceleration finite (feed-forward).
+//   lean-rate reference is continuous and the lean's acceleration finite (feed-forward,
+//   |tilt_accel| <= (1 + kappa) 2 jerk_limit / (lean_smoothing_s g)).
 //   In a supervisor's stop and the approach of a lowered cap the profile is the body's
 //   (body_xd_mps) and the wheel's xd_des runs L tilt_rate behind it (the pendulum's
 //   non-minimum phase: the wheel surges ahead while the body leans back).
