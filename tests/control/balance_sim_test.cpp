@@ -169,6 +169,38 @@ TEST(BalanceSim, when_command_goes_invalid_expect_no_jump_and_still_balanced) {
   EXPECT_FALSE(loop.ever_fallen());
 }
 
+// The pilot's velocity command steps back onto the reference profile while the profile still
+// accelerates toward it (the harness's hmi-velocity-cone run 1 at t = 4.67 s). Before the
+// reference kept that jerk-limited, the lean-acceleration feed-forward saturated the wheels
+// for one cycle and the axle speed jumped by 0.3 m/s within 1.2 ms.
+TEST(BalanceSim, when_command_steps_back_onto_the_accelerating_profile_expect_no_wheel_torque_spike_or_axle_speed_jump) {
+  ClosedLoop loop(default_control(), default_sim());
+  loop.run(1.0, stop_command());
+  const double dt = default_control().loop_period_s;
+  double target = 0.0;
+  for (int i = 0; i < 833; ++i) {  // ramp 0.5 m/s^2: the profile runs ~0.063 m/s behind
+    target += 0.5 * dt;
+    loop.step(velocity_command(target));
+  }
+  const std::size_t from = loop.trace.size();
+  loop.run(2.0, velocity_command(target - 0.03));
+  double max_torque = 0.0, max_dv = 0.0;
+  for (std::size_t k = from; k < loop.trace.size(); ++k) {
+    const auto& s = loop.trace[k];
+    max_torque = std::max({max_torque, std::abs(s.status.wheel_torque_nm[0]), std::abs(s.status.wheel_torque_nm[1])});
+    max_dv = std::max(max_dv, std::abs(s.truth.xd_mps - loop.trace[k - 1].truth.xd_mps));
+  }
+  // Before: 24 N m (saturated) and 0.24 m/s; the jerk-limited reversal of the profile asks
+  // for ~1.3 N m and 0.02 m/s (its lean-acceleration feed-forward is bounded, see
+  // reference_generator.hpp).
+  EXPECT_LT(max_torque, 2.5) << "no feed-forward spike";
+  EXPECT_LT(max_dv, 0.05) << "axle speed change within one 1.2 ms cycle";
+  EXPECT_FALSE(loop.ever_wheel_saturated());
+  EXPECT_NEAR(loop.trace.back().truth.xd_mps, target - 0.03, 0.02);
+  std::printf("step back onto the profile: max |wheel torque| %.3f N m, max axle speed change per cycle %.4f m/s\n",
+              max_torque, max_dv);
+}
+
 TEST(BalanceSim, lock_step_runs_are_bit_identical) {
   ss::SimConfig sim = default_sim();
   sim.initial_pitch_rad = 2.0 * kDeg;
