@@ -120,7 +120,7 @@ std::string report_markdown(const std::vector<CombinationSummary>& s, const Harn
        "lean. In the acceleration mapping the paper says the velocity is not limited; here the cap still holds it "
        "too (the reference generator caps xd_des in both mappings), and every run reports which limit bound it. "
        "The wheel overshoots the cap while the body un-leans (max speed in the table: the wheel axle's, up to "
-       "~1.65 m/s), which is why the cap must stay below the motor limit.\n";
+       "~1.6 m/s), which is why the cap must stay below the motor limit.\n";
   if (c.oscillation_default_m >= 0.0) {
     o << "- Standing oscillation (paper: about +-0.075 m around the desired wheel position, from actuation delay and "
          "wheel friction; measured: half the wheel position's peak-to-peak over the last 60 % of 12 s standing): "
