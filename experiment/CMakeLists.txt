@@ -16,7 +16,7 @@ add_library(satyrr::experiment_config ALIAS satyrr_experiment_config)
 add_library(satyrr_experiment_chain STATIC chain/src/experiment_run.cpp chain/src/run_trace.cpp)
 target_include_directories(satyrr_experiment_chain PUBLIC chain/include)
 target_link_libraries(satyrr_experiment_chain PUBLIC satyrr::experiment_core
-                      PRIVATE satyrr_robot_dds_edge satyrr_hmi_app satyrr::hmi_loop satyrr::recorder_dds satyrr::bag
+                      PRIVATE satyrr_robot_dds_edge satyrr_hmi_dds_edge satyrr_hmi_app satyrr::hmi_loop satyrr::recorder_dds satyrr::bag
                               satyrr::idl satyrr::warnings)
 add_library(satyrr::experiment_chain ALIAS satyrr_experiment_chain)
 

@@ -1,5 +1,6 @@
 #include "hmi_dds_edge.hpp"
 
+#include "robot_state_sample.hpp"
 #include "satyrr/agent/link_publishing.hpp"
 
 namespace satyrr::hmi {
@@ -24,26 +25,6 @@ static_assert(same_value(StopReason::kDeviceFault, msg::HMI_STOP_DEVICE_FAULT));
 static_assert(same_value(StopReason::kKinematicsFault, msg::HMI_STOP_KINEMATICS_FAULT));
 static_assert(same_value(StopReason::kJoystickDisconnected, msg::HMI_STOP_JOYSTICK_DISCONNECTED));
 static_assert(same_value(StopReason::kLinkDown, msg::HMI_STOP_LINK_DOWN));
-
-RobotStateSample to_sample(const msg::RobotState& m, std::int64_t rx_mono_ns) {
-  const msg::SafetyState state = m.safety_state();
-  RobotStateSample s;
-  s.session_id = m.header().session_id();
-  s.seq = m.header().seq();
-  s.receive_mono_ns = rx_mono_ns;
-  s.safety_state = static_cast<std::uint32_t>(state);
-  s.safety_reason = m.safety_reason();
-  s.driven = state == msg::SAFETY_STATE_TELEOPERATED || state == msg::SAFETY_STATE_DEGRADED;
-  s.waits_for_arm = state == msg::SAFETY_STATE_BALANCING || state == msg::SAFETY_STATE_SAFE_STOP;
-  s.balance_valid = m.balance_valid();
-  s.pitch_rad = m.pitch_rad();
-  s.velocity_mps = m.velocity_mps();
-  s.position_m = m.position_m();
-  s.controller_session_id = m.controller_session_id();
-  s.motors_damped = m.motors_damped();
-  s.device_fault_flags = m.device_fault_flags();
-  return s;
-}
 
 ForceFeedbackInput to_input(const msg::ForceFeedback& m, std::int64_t rx_mono_ns) {
   ForceFeedbackInput f;
@@ -166,7 +147,7 @@ void HmiDdsEdge::on_robot_state(const dds::Received<msg::RobotState>& r) {
   ++rx_.robot_states;
   rx_.robot_session_id = h.session_id();
   followed_robot_session_.store(h.session_id(), std::memory_order_relaxed);
-  state_slot_.write(to_sample(m, r.rx_mono_ns));
+  state_slot_.write(to_robot_state_sample(m, r.rx_mono_ns));
 
   const auto& e = m.echo();
   const bool our_echo = e.valid() && e.session_id() == session_id_;

@@ -1,5 +1,7 @@
 #include "robot_dds_edge.hpp"
 
+#include "robot_state_fill.hpp"
+
 #include "satyrr/agent/link_publishing.hpp"
 
 namespace satyrr::robot {
@@ -249,8 +251,6 @@ agent::TopicCounts RobotDdsEdge::deserialise_failures() const {
 }
 
 void RobotDdsEdge::publish_state(const RobotStepOutput& out, const RobotTelemetry& t, std::uint64_t loop_overruns) {
-  const auto& est = out.control.estimate;
-  const auto& so = out.safety;
   auto& echo = state_msg_.echo();
   echo.valid(command_present_ && last_command_.session_id == rx_session_.load(std::memory_order_relaxed));
   echo.session_id(last_command_.session_id);
@@ -260,22 +260,9 @@ void RobotDdsEdge::publish_state(const RobotStepOutput& out, const RobotTelemetr
   state_msg_.cmd_received_count(rx_unique_.load(std::memory_order_relaxed));
   state_msg_.cmd_first_seq(rx_first_seq_.load(std::memory_order_relaxed));
   state_msg_.cmd_highest_seq(rx_highest_seq_.load(std::memory_order_relaxed));
-  state_msg_.safety_state(static_cast<msg::SafetyState>(so.state));
-  state_msg_.safety_reason(static_cast<std::uint32_t>(so.reason));
+  fill_robot_state(out, state_msg_);
   state_msg_.motors_damped(t.motors_damped);
-  state_msg_.controller_session_id(so.controller_session_id);
   state_msg_.rejected_foreign_commands(static_cast<std::uint32_t>(t.rejected_foreign_commands));
-  state_msg_.balance_valid(est.valid);
-  state_msg_.pitch_rad(est.pitch_rad);
-  state_msg_.pitch_rate_radps(est.pitch_rate_radps);
-  state_msg_.position_m(est.x_m);
-  state_msg_.velocity_mps(est.xd_mps);
-  state_msg_.yaw_rad(est.yaw_rad);
-  state_msg_.yaw_rate_radps(est.yaw_rate_radps);
-  state_msg_.height_m(est.height_m);
-  state_msg_.velocity_des_mps(out.control.reference.xd_mps);
-  state_msg_.wheel_torque_nm({out.control.wheel_torque_nm[0], out.control.wheel_torque_nm[1]});
-  state_msg_.hip_torque_nm({out.control.hip_torque_nm[0], out.control.hip_torque_nm[1]});
   state_msg_.device_fault_flags(t.device_faults);
   state_msg_.loop_overruns(static_cast<std::uint32_t>(loop_overruns));
   state_msg_.rejected_foreign_writer(static_cast<std::uint32_t>(t.rejected_foreign_writer));

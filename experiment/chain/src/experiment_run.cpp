@@ -19,6 +19,8 @@
 #include "robot_config.hpp"
 #include "robot_core.hpp"
 #include "robot_dds_edge.hpp"
+#include "robot_state_fill.hpp"
+#include "robot_state_sample.hpp"
 #include "robot_devices.hpp"
 #include "satyrr/common/unique_fd.hpp"
 #include "satyrr/experiment/run_judge.hpp"
@@ -41,27 +43,6 @@ constexpr std::int64_t kOriginNs = 1'000'000'000;
 constexpr std::uint64_t kHmiSession = 0xE1E1E1E1ULL;
 constexpr double kGravity = 9.81;
 constexpr double kArmTimeoutS = 10.0;
-
-// The HMI's view of a RobotState, as hmi_agent's DDS edge makes it.
-hmi::RobotStateSample to_sample(const msg::RobotState& m, std::int64_t rx_mono_ns) {
-  const msg::SafetyState state = m.safety_state();
-  hmi::RobotStateSample s;
-  s.session_id = m.header().session_id();
-  s.seq = m.header().seq();
-  s.receive_mono_ns = rx_mono_ns;
-  s.safety_state = static_cast<std::uint32_t>(state);
-  s.safety_reason = m.safety_reason();
-  s.driven = state == msg::SAFETY_STATE_TELEOPERATED || state == msg::SAFETY_STATE_DEGRADED;
-  s.waits_for_arm = state == msg::SAFETY_STATE_BALANCING || state == msg::SAFETY_STATE_SAFE_STOP;
-  s.balance_valid = m.balance_valid();
-  s.pitch_rad = m.pitch_rad();
-  s.velocity_mps = m.velocity_mps();
-  s.position_m = m.position_m();
-  s.controller_session_id = m.controller_session_id();
-  s.motors_damped = m.motors_damped();
-  s.device_fault_flags = m.device_fault_flags();
-  return s;
-}
 
 void header(msg::StreamHeader& h, std::uint64_t session, std::uint32_t seq, std::int64_t now_ns) {
   h.session_id(session);
@@ -245,21 +226,8 @@ RunOutput run_course(const RunSpec& spec) {
       const auto& est = ro.control.estimate;
       // RobotState, as robot_agent's DDS edge fills it (the fields the HMI and the bag use).
       header(state_msg.header(), 0xB0B0ULL, ++state_seq, now);
-      state_msg.safety_state(static_cast<msg::SafetyState>(ro.safety.state));
-      state_msg.safety_reason(static_cast<std::uint32_t>(ro.safety.reason));
+      robot::fill_robot_state(ro, state_msg);
       state_msg.motors_damped(ro.safety.motor_mode != robot::safety::MotorMode::kBalancing);
-      state_msg.controller_session_id(ro.safety.controller_session_id);
-      state_msg.balance_valid(est.valid);
-      state_msg.pitch_rad(est.pitch_rad);
-      state_msg.pitch_rate_radps(est.pitch_rate_radps);
-      state_msg.position_m(est.x_m);
-      state_msg.velocity_mps(est.xd_mps);
-      state_msg.yaw_rad(est.yaw_rad);
-      state_msg.yaw_rate_radps(est.yaw_rate_radps);
-      state_msg.height_m(est.height_m);
-      state_msg.velocity_des_mps(ro.control.reference.xd_mps);
-      state_msg.wheel_torque_nm({ro.control.wheel_torque_nm[0], ro.control.wheel_torque_nm[1]});
-      state_msg.hip_torque_nm({ro.control.hip_torque_nm[0], ro.control.hip_torque_nm[1]});
       const auto sbytes = state_codec.encode(state_msg);
       to_hmi.send(t_ns, sbytes);
       ++out.states_sent;
@@ -357,7 +325,7 @@ RunOutput run_course(const RunSpec& spec) {
       std::span<const std::uint8_t> bytes;
       while (to_hmi.receive(t_ns, bytes)) {
         if (!state_codec.decode(bytes, state_rx)) continue;
-        hin.robot = to_sample(state_rx, now);
+        hin.robot = hmi::to_robot_state_sample(state_rx, now);
         ++hin.robot_samples;
       }
       hin.now_realtime_ns = now;
