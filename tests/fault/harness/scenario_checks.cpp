@@ -27,6 +27,7 @@ void missing(std::vector<Check>& out, const std::string& name, const std::string
 struct Transition {
   double t_s;
   std::string state;
+  std::string reason;
 };
 
 // State names compared in lower case ("TELEOPERATED" and "teleoperated" are the same).
@@ -44,7 +45,7 @@ std::vector<Transition> transitions(const YAML::Node& rs, const ScenarioResult& 
   for (const auto& t : rs["safety"]["transitions"]) {
     const double t_s = t["t_s"].as<double>() + offset;
     if (r.hmi_stop_t_s > 0.0 && t_s >= r.hmi_stop_t_s) break;
-    v.push_back({t_s, lower(t["state"].as<std::string>())});
+    v.push_back({t_s, lower(t["state"].as<std::string>()), t["reason"] ? t["reason"].as<std::string>() : ""});
   }
   return v;
 }
@@ -87,9 +88,24 @@ void check_safety(const Scenario& s, const ScenarioResult& r, std::vector<Check>
       case Expect::kDegraded: {
         const double on = std::max(r.fault_on_t_s, 0.0);
         const double on_done = std::max(r.fault_on_done_t_s, on);
-        const double deg = first_into(tr, "degraded", on);
-        add(out, "degraded within 3 s of the fault", deg >= 0.0 && deg <= on_done + 3.0,
-            "fault on at " + fmt(on) + "-" + fmt(on_done) + " s, transitions " + seen.str());
+        double deg = first_into(tr, "degraded", on);
+        // A bandwidth cap drops by queue fill, not at random: the reliable e-stop check-in
+        // (OperatorControl) starves too, and the robot stops for that (SAFE_STOP "operator
+        // check-in lost"), before or after it degraded. Either is the designed response.
+        std::string how = "degraded";
+        if (s.kind == FaultKind::kBandwidth) {
+          for (const auto& t : tr) {
+            if (t.t_s >= on && t.state == "safe_stop" && t.reason == "operator check-in lost" && (deg < 0.0 || t.t_s < deg)) {
+              deg = t.t_s;
+              how = "safe_stop (check-in starved)";
+              break;
+            }
+          }
+        }
+        add(out, s.kind == FaultKind::kBandwidth ? "degraded (or stopped: check-in starved) within 3 s of the fault"
+                                                 : "degraded within 3 s of the fault",
+            deg >= 0.0 && deg <= on_done + 3.0,
+            how + "; fault on at " + fmt(on) + "-" + fmt(on_done) + " s, transitions " + seen.str());
         if (r.fault_off_t_s > 0.0 && s.duration_s > 0.0) {
           const double back = first_into(tr, "teleoperated", r.fault_off_t_s);
           add(out, "recovers to teleoperated within 5 s of the fault lifting",
