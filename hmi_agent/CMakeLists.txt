@@ -12,7 +12,7 @@ target_link_libraries(satyrr_hmi_app PUBLIC satyrr::agent satyrr::hmi_loop satyr
 # hmi_agent speaks SATYRR_WIRE_MAJOR, hmi_agent_wire_v<N> the test flavour's major).
 foreach(major IN LISTS SATYRR_WIRE_MAJORS)
   satyrr_wire_suffix(${major} sfx)
-  add_library(satyrr_hmi_dds_edge${sfx} STATIC app/hmi_dds_edge.cpp app/robot_state_sample.cpp)
+  add_library(satyrr_hmi_dds_edge${sfx} STATIC app/hmi_dds_edge.cpp app/hmi_wire_convert.cpp)
   target_link_libraries(satyrr_hmi_dds_edge${sfx} PUBLIC satyrr_hmi_app satyrr_agent_wire${sfx} satyrr_idl${sfx} satyrr::agent_recording
                         PRIVATE satyrr::warnings)
   add_executable(hmi_agent${sfx} app/main.cpp app/hmi_agent.cpp app/hmi_report.cpp)

@@ -20,7 +20,7 @@
 #include "robot_core.hpp"
 #include "robot_dds_edge.hpp"
 #include "robot_state_fill.hpp"
-#include "robot_state_sample.hpp"
+#include "hmi_wire_convert.hpp"
 #include "robot_devices.hpp"
 #include "satyrr/common/unique_fd.hpp"
 #include "satyrr/experiment/run_judge.hpp"
@@ -367,14 +367,7 @@ RunOutput run_course(const RunSpec& spec) {
       const hmi::HmiLoopOutput& ho = hloop.step(now, hin);
       // TeleopCommand, as hmi_agent's edge fills it.
       header(cmd_msg.header(), kHmiSession, ++cmd_seq, now);
-      cmd_msg.mode(static_cast<msg::CommandMode>(ho.setpoint.mode));
-      cmd_msg.source(static_cast<msg::InputSource>(ho.pipeline.source));
-      cmd_msg.forward_velocity_mps(ho.setpoint.forward_velocity_mps);
-      cmd_msg.yaw_rate_radps(ho.setpoint.yaw_rate_radps);
-      cmd_msg.tilt_des_rad(ho.setpoint.tilt_des_rad);
-      cmd_msg.tilt_des_rate_radps(ho.setpoint.tilt_des_rate_radps);
-      cmd_msg.tilt_des_accel_radps2(ho.setpoint.tilt_des_accel_radps2);
-      cmd_msg.arm_request(ho.setpoint.arm_request);
+      hmi::to_msg(ho, cmd_msg);
       const auto cbytes = cmd_codec.encode(cmd_msg);
       to_robot_cmd.send(t_ns, cbytes);
       record_wire(0, cbytes, now);
@@ -389,18 +382,7 @@ RunOutput run_course(const RunSpec& spec) {
       if (spec.keep_trace && t_ns >= next_hmi_state_ns) {
         const hmi::HmiStepOutput& po = ho.pipeline;
         header(hmi_state_msg.header(), kHmiSession, ++hmi_state_seq, now);
-        hmi_state_msg.cop_valid(po.cop_valid);
-        hmi_state_msg.cop_x_m(po.cop_x_m);
-        hmi_state_msg.cop_y_m(po.cop_y_m);
-        hmi_state_msg.nobody_on_plate(po.nobody_on_plate);
-        hmi_state_msg.torso_px_m(po.torso_px_m);
-        hmi_state_msg.torso_gamma_rad(po.torso_gamma_rad);
-        hmi_state_msg.p_x_input_m(po.p_x_input_m);
-        hmi_state_msg.theta_h_rad(po.theta_h_rad);
-        hmi_state_msg.sensitivity_mps_per_rad(po.sensitivity_mps_per_rad);
-        hmi_state_msg.actuator_force_n({po.actuator_force_n[0], po.actuator_force_n[1]});
-        hmi_state_msg.spring_ramp(po.spring_ramp);
-        hmi_state_msg.feedback_ramp(po.feedback_ramp);
+        hmi::to_msg(po, hmi_state_msg);
         hmi_state_msg.stop_reason(static_cast<msg::HmiStopReason>(ho.stop_reason));
         hmi_state_msg.link_up(ho.link_up);
         record_wire(3, hmi_state_codec.encode(hmi_state_msg), now);
