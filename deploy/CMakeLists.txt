@@ -15,6 +15,8 @@ install(TARGETS robot_agent hmi_agent satyrr_host_check RUNTIME DESTINATION ${CM
 install(PROGRAMS can/satyrr-can-up DESTINATION ${SATYRR_INSTALL_LIBEXECDIR})
 # The DDS Security PKI tool (run on the provisioning machine; DEPLOYMENT.md).
 install(PROGRAMS security/satyrr-pki DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The topic table it reads (idl/topics.tsv: every topic, its protection and its roles).
+install(FILES ${PROJECT_SOURCE_DIR}/idl/topics.tsv DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/satyrr)
 # Recording (recorder/, README "Recording"): the recorder, the bag tool and the plot script
 # (which finds satyrr_bag beside itself).
 install(TARGETS satyrr_record satyrr_bag RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

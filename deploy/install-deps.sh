@@ -32,6 +32,8 @@ packages=(
   # recording (recorder/): bags are SQLite databases (satyrr_record, satyrr_bag); their plots
   # (satyrr_plot) use matplotlib
   libsqlite3-dev python3-matplotlib
+  # style, enforced by the test command: the formatter (tests/style, deploy/format.sh)
+  clang-format
 )
 
 missing=()

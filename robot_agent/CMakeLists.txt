@@ -11,12 +11,13 @@ add_subdirectory(sim)
 add_subdirectory(sim_io)
 add_subdirectory(safety)
 add_subdirectory(loop)
+add_subdirectory(core)
 
-# The agent: RobotLoop over a pure step (robot_core: the control and safety cores) and the
-# devices chosen by config; its DDS edge; a thin main.
-add_library(satyrr_robot_app STATIC app/robot_core.cpp app/robot_config.cpp app/robot_devices.cpp)
+# The agent: RobotLoop over the pure step (core/: RobotCore) and the devices chosen by config;
+# its DDS edge; a thin main.
+add_library(satyrr_robot_app STATIC app/robot_config.cpp app/robot_devices.cpp)
 target_include_directories(satyrr_robot_app PUBLIC app)
-target_link_libraries(satyrr_robot_app PUBLIC satyrr::agent satyrr::robot_loop satyrr::robot_control satyrr::robot_safety
+target_link_libraries(satyrr_robot_app PUBLIC satyrr::agent satyrr::robot_core satyrr::robot_loop satyrr::robot_control satyrr::robot_safety
                       satyrr::robot_sim satyrr::robot_io satyrr::robot_sim_io satyrr::robot_devices
                       PRIVATE satyrr::robot_control_config satyrr::robot_safety_config satyrr::robot_sim_config
                               satyrr::robot_sim_io_config satyrr::warnings)
@@ -25,7 +26,7 @@ target_link_libraries(satyrr_robot_app PUBLIC satyrr::agent satyrr::robot_loop s
 foreach(major IN LISTS SATYRR_WIRE_MAJORS)
   satyrr_wire_suffix(${major} sfx)
   add_library(satyrr_robot_dds_edge${sfx} STATIC app/robot_dds_edge.cpp app/robot_state_fill.cpp)
-  target_link_libraries(satyrr_robot_dds_edge${sfx} PUBLIC satyrr_robot_app satyrr::dds satyrr_agent_wire${sfx} satyrr::agent_recording
+  target_link_libraries(satyrr_robot_dds_edge${sfx} PUBLIC satyrr_robot_app satyrr::dds satyrr_agent_wire${sfx} satyrr::agent_recording satyrr::recorder
                         satyrr_idl${sfx} PRIVATE satyrr::warnings)
   add_executable(robot_agent${sfx} app/main.cpp app/robot_agent.cpp app/robot_report.cpp)
   target_link_libraries(robot_agent${sfx} PRIVATE satyrr_robot_dds_edge${sfx} satyrr_msg_names${sfx}

@@ -14,7 +14,7 @@ foreach(major IN LISTS SATYRR_WIRE_MAJORS)
   satyrr_wire_suffix(${major} sfx)
   add_library(satyrr_agent_wire${sfx} STATIC src/link_publishing.cpp src/hello_exchange.cpp src/wire_report.cpp
                                            src/passivity_wire.cpp)
-  target_link_libraries(satyrr_agent_wire${sfx} PUBLIC satyrr::agent satyrr_idl${sfx} satyrr::hello_idl satyrr::peers satyrr::recorder
+  target_link_libraries(satyrr_agent_wire${sfx} PUBLIC satyrr::agent satyrr_idl${sfx} satyrr::hello_idl satyrr::peers
                         PRIVATE satyrr::warnings)
   target_compile_definitions(satyrr_agent_wire${sfx} PRIVATE SATYRR_SOFTWARE_VERSION="${PROJECT_VERSION}")
 endforeach()

@@ -12,16 +12,16 @@
 #include "satyrr/agent/process.hpp"
 #include "satyrr/agent/status_loop.hpp"
 #include "satyrr/common/clock.hpp"
-#include "satyrr/hmi/loop/simulated_operator_device.hpp"
+#include "satyrr/hmi_io/simulated_operator_device.hpp"
 
 namespace satyrr::hmi {
 namespace {
 
 // The simulated operator drives the simulated pilot (the config allows a goal with the sim
 // backend only).
-std::unique_ptr<hmi_io::HmiDevice> make_device(const HmiAgentConfig& c, double period_s) {
+std::unique_ptr<hmi::HmiDevice> make_device(const HmiAgentConfig& c, double period_s) {
   if (c.goal.enabled) {
-    return std::make_unique<SimulatedOperatorDevice>(hmi_io::make_sim_hmi_device(c.setup, period_s), c.goal,
+    return std::make_unique<hmi_io::SimulatedOperatorDevice>(hmi_io::make_sim_hmi_device(c.setup, period_s), c.goal,
                                                      c.setup.core.pilot);
   }
   return hmi_io::make_hmi_device(c.setup, period_s);

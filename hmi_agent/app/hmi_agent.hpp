@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "hmi_config.hpp"
+#include "hmi_agent_config.hpp"
 #include "hmi_dds_edge.hpp"
 #include "operator_fifo.hpp"
 #include "satyrr/agent/agent_identity.hpp"
@@ -20,7 +20,7 @@
 #include "satyrr/common/publish_pacer.hpp"
 #include "satyrr/recorder/agent_recording.hpp"
 #include "satyrr/hmi/loop/hmi_loop.hpp"
-#include "satyrr/hmi_io/hmi_device.hpp"
+#include "satyrr/hmi/hmi_device.hpp"
 #include "satyrr/hmi_io/joystick.hpp"
 
 namespace satyrr::hmi {
@@ -46,7 +46,7 @@ class HmiAgent {
   std::uint32_t hmi_state_every_ = 10;
 
   // Devices (input: devices), the operator loop, the operator's FIFO, DDS.
-  std::unique_ptr<hmi_io::HmiDevice> device_;
+  std::unique_ptr<hmi::HmiDevice> device_;
   std::unique_ptr<hmi_io::JoystickDevice> joystick_;
   std::unique_ptr<HmiLoop> hmi_loop_;
   std::unique_ptr<OperatorFifo> fifo_;

@@ -48,33 +48,35 @@ HmiDdsEdge::HmiDdsEdge(const dds::DdsConfig& dds, const link::LinkMonitorConfig&
   auto& p = *dds_;
   recorder::Recorder* rec = recording != nullptr ? recording->open(p) : nullptr;
   if (rec != nullptr) {
-    command_tap_ = {*rec, "satyrr/teleop_command"};
-    hmi_state_tap_ = {*rec, "satyrr/hmi_state"};
-    link_tap_ = {*rec, "satyrr/link_stats"};
-    operator_tap_ = {*rec, "satyrr/operator_control"};
-    state_rx_tap_ = {*rec, "satyrr/robot_state"};
-    link_rx_tap_ = {*rec, "satyrr/link_stats"};
-    ff_rx_tap_ = {*rec, "satyrr/force_feedback"};
-    port_tap_ = {*rec, "satyrr/passivity_port_hmi"};
-    port_rx_tap_ = {*rec, "satyrr/passivity_port_robot"};
+    command_tap_ = {*rec, topics::kTeleopCommand.name};
+    hmi_state_tap_ = {*rec, topics::kHmiState.name};
+    link_tap_ = {*rec, topics::kLinkStats.name};
+    operator_tap_ = {*rec, topics::kOperatorControl.name};
+    state_rx_tap_ = {*rec, topics::kRobotState.name};
+    link_rx_tap_ = {*rec, topics::kLinkStats.name};
+    ff_rx_tap_ = {*rec, topics::kForceFeedback.name};
+    port_tap_ = {*rec, topics::kPassivityPortHmi.name};
+    port_rx_tap_ = {*rec, topics::kPassivityPortRobot.name};
+  }
+  if (rec != nullptr) {
+    hello_tap_ = std::make_unique<recorder::SinkTap<satyrr::hello::ProtocolHelloPubSubType>>(*rec, topics::kHello.name);
   }
   hello_ = std::make_unique<agent::HelloExchange>(p, peers::kRoleHmi, peers::kRoleRobot, id.session_id,
-                                                  id.start_realtime_ns, rec);
-  command_writer_ = p.writer(p.topic<msg::TeleopCommandPubSubType>("satyrr/teleop_command"), "command_writer");
-  link_writer_ = p.writer(p.topic<msg::LinkStatsPubSubType>("satyrr/link_stats"), "link_stats_writer");
-  operator_writer_ =
-      p.writer(p.topic<msg::OperatorControlPubSubType>("satyrr/operator_control"), "operator_control_writer");
-  hmi_state_writer_ = p.writer(p.topic<msg::HmiStatePubSubType>("satyrr/hmi_state"), "hmi_state_writer");
+                                                  id.start_realtime_ns, hello_tap_.get());
+  command_writer_ = p.writer<msg::TeleopCommandPubSubType>(topics::kTeleopCommand);
+  link_writer_ = p.writer<msg::LinkStatsPubSubType>(topics::kLinkStats);
+  operator_writer_ = p.writer<msg::OperatorControlPubSubType>(topics::kOperatorControl);
+  hmi_state_writer_ = p.writer<msg::HmiStatePubSubType>(topics::kHmiState);
   state_reader_ = std::make_unique<dds::ReaderEndpoint<msg::RobotStatePubSubType>>(
-      p, "satyrr/robot_state", "state_reader", [this](const auto& r) { on_robot_state(r); });
+      p, topics::kRobotState, [this](const auto& r) { on_robot_state(r); });
   // The robot's LinkStats: its view of the command link, for the status line and the summary.
   link_reader_ = std::make_unique<dds::ReaderEndpoint<msg::LinkStatsPubSubType>>(
-      p, "satyrr/link_stats", "link_stats_reader", [this](const auto& r) { on_link_stats(r); });
+      p, topics::kLinkStats, [this](const auto& r) { on_link_stats(r); });
   ff_reader_ = std::make_unique<dds::ReaderEndpoint<msg::ForceFeedbackPubSubType>>(
-      p, "satyrr/force_feedback", "force_feedback_reader", [this](const auto& r) { on_force_feedback(r); });
-  port_writer_ = p.writer(p.topic<msg::PassivityPortPubSubType>("satyrr/passivity_port_hmi"), "passivity_port_writer");
+      p, topics::kForceFeedback, [this](const auto& r) { on_force_feedback(r); });
+  port_writer_ = p.writer<msg::PassivityPortPubSubType>(topics::kPassivityPortHmi);
   port_reader_ = std::make_unique<dds::ReaderEndpoint<msg::PassivityPortPubSubType>>(
-      p, "satyrr/passivity_port_robot", "passivity_port_reader", [this](const auto& r) { on_passivity_port(r); });
+      p, topics::kPassivityPortRobot, [this](const auto& r) { on_passivity_port(r); });
 }
 
 // DDS listener thread: the robot's port of the passivity network (one topic per direction).

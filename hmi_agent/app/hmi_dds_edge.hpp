@@ -33,6 +33,8 @@
 #include "satyrr/link/link_monitor.hpp"
 #include "satyrr/recorder/agent_recording.hpp"
 #include "satyrr/recorder/record_tap.hpp"
+#include "satyrr/recorder/sink_tap.hpp"
+#include "satyrr/topics/topic_table.hpp"
 
 namespace satyrr::hmi {
 
@@ -100,6 +102,8 @@ class HmiDdsEdge {
   std::uint64_t session_id_;
   link::LinkMonitor link_;
   std::unique_ptr<dds::Participant> dds_;
+  // The recording of the hello exchange (null when not recording); outlives the participant.
+  std::unique_ptr<recorder::SinkTap<satyrr::hello::ProtocolHelloPubSubType>> hello_tap_;
   std::unique_ptr<agent::HelloExchange> hello_;  // its listener outlives the participant
   agent::TopicCounts final_failures_;
   std::uint64_t final_unauthenticated_ = 0;

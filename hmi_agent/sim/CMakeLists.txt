@@ -1,6 +1,8 @@
-# satyrr::hmi_sim — simulated pilot (body model + script) producing raw HMI sensor values.
-# Pure; pilot script files are read by satyrr::hmi_sim_config (config/).
+# satyrr::hmi_sim — simulated pilot (body model + script) producing raw HMI sensor values, and
+# the simulated operator's decision (operator_model: a lean toward a mark). Pure; pilot script
+# files and the goal are read by satyrr::hmi_sim_config (config/).
 add_library(satyrr_hmi_sim STATIC
+  src/operator_model.cpp
   src/pilot_script.cpp
   src/simulated_pilot.cpp)
 target_include_directories(satyrr_hmi_sim PUBLIC include)

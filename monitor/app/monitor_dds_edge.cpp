@@ -1,6 +1,7 @@
 #include "monitor_dds_edge.hpp"
 
 #include "satyrr/msg_names/msg_names.hpp"
+#include "satyrr/topics/topic_table.hpp"
 
 namespace satyrr::monitor {
 namespace msg = satyrr::wire;
@@ -70,13 +71,13 @@ MonitorDdsEdge::MonitorDdsEdge(const dds::DdsConfig& dds) {
   dds_ = std::make_unique<dds::Participant>(dds, "satyrr_monitor", kMonitorParticipantId);
   auto& p = *dds_;
   state_reader_ = std::make_unique<dds::ReaderEndpoint<msg::RobotStatePubSubType>>(
-      p, "satyrr/robot_state", "state_reader", [this](const auto& r) { on_robot_state(r); });
+      p, topics::kRobotState, [this](const auto& r) { on_robot_state(r); });
   command_reader_ = std::make_unique<dds::ReaderEndpoint<msg::TeleopCommandPubSubType>>(
-      p, "satyrr/teleop_command", "command_reader", [this](const auto& r) { on_command(r); });
+      p, topics::kTeleopCommand, [this](const auto& r) { on_command(r); });
   hmi_reader_ = std::make_unique<dds::ReaderEndpoint<msg::HmiStatePubSubType>>(
-      p, "satyrr/hmi_state", "hmi_state_reader", [this](const auto& r) { on_hmi_state(r); });
+      p, topics::kHmiState, [this](const auto& r) { on_hmi_state(r); });
   link_reader_ = std::make_unique<dds::ReaderEndpoint<msg::LinkStatsPubSubType>>(
-      p, "satyrr/link_stats", "link_stats_reader", [this](const auto& r) { on_link_stats(r); });
+      p, topics::kLinkStats, [this](const auto& r) { on_link_stats(r); });
 }
 
 MonitorDdsEdge::~MonitorDdsEdge() { dds_.reset(); }  // the readers' listeners outlive the readers

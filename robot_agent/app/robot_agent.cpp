@@ -60,7 +60,7 @@ RobotAgent::RobotAgent(RobotAgentConfig cfg, agent::AgentOptions options)
     latch_save_failed_.store(latch_saver_->failed(), std::memory_order_relaxed);
   }
   devices_ = std::make_unique<RobotDevices>(cfg_, id_.start_mono_ns);
-  robot_loop_ = std::make_unique<RobotLoop<RobotCore>>(*devices_, LoopPeriod{id_.period_ns, id_.period_s()},
+  robot_loop_ = std::make_unique<RobotLoop<core::RobotCore>>(*devices_, LoopPeriod{id_.period_ns, id_.period_s()},
                                                        cfg_.control, cfg_.safety, start);
   devices_->motors().enable();
   dds_warnings_ = agent::create_dds_entities(cfg_.base.realtime, [&] {

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "robot_config.hpp"
-#include "robot_core.hpp"
+#include "satyrr/robot/core/robot_core.hpp"
 #include "robot_dds_edge.hpp"
 #include "robot_devices.hpp"
 #include "robot_telemetry.hpp"
@@ -59,7 +59,7 @@ class RobotAgent {
   std::unique_ptr<safety::RunMarker> run_marker_;
   bool marker_failed_ = false;  // status thread
   std::unique_ptr<RobotDevices> devices_;
-  std::unique_ptr<RobotLoop<RobotCore>> robot_loop_;
+  std::unique_ptr<RobotLoop<core::RobotCore>> robot_loop_;
   std::unique_ptr<recorder::AgentRecording> recording_;  // `recording:`, fed by the edge: outlives it
   std::unique_ptr<RobotDdsEdge> edge_;  // made on the DDS set-up thread (its threads' priority)
   std::vector<std::string> dds_warnings_;

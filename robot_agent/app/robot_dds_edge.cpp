@@ -64,30 +64,33 @@ RobotDdsEdge::RobotDdsEdge(const dds::DdsConfig& dds, const link::LinkMonitorCon
   dds_ = std::make_unique<dds::Participant>(dds, "satyrr_robot_agent", 0);
   recorder::Recorder* rec = recording != nullptr ? recording->open(*dds_) : nullptr;
   if (rec != nullptr) {
-    state_tap_ = {*rec, "satyrr/robot_state"};
-    link_tap_ = {*rec, "satyrr/link_stats"};
-    command_rx_tap_ = {*rec, "satyrr/teleop_command"};
-    operator_rx_tap_ = {*rec, "satyrr/operator_control"};
-    link_rx_tap_ = {*rec, "satyrr/link_stats"};
-    ff_tap_ = {*rec, "satyrr/force_feedback"};
-    port_tap_ = {*rec, "satyrr/passivity_port_robot"};
-    port_rx_tap_ = {*rec, "satyrr/passivity_port_hmi"};
+    state_tap_ = {*rec, topics::kRobotState.name};
+    link_tap_ = {*rec, topics::kLinkStats.name};
+    command_rx_tap_ = {*rec, topics::kTeleopCommand.name};
+    operator_rx_tap_ = {*rec, topics::kOperatorControl.name};
+    link_rx_tap_ = {*rec, topics::kLinkStats.name};
+    ff_tap_ = {*rec, topics::kForceFeedback.name};
+    port_tap_ = {*rec, topics::kPassivityPortRobot.name};
+    port_rx_tap_ = {*rec, topics::kPassivityPortHmi.name};
+  }
+  if (rec != nullptr) {
+    hello_tap_ = std::make_unique<recorder::SinkTap<satyrr::hello::ProtocolHelloPubSubType>>(*rec, topics::kHello.name);
   }
   hello_ = std::make_unique<agent::HelloExchange>(*dds_, peers::kRoleRobot, peers::kRoleHmi, session_id,
-                                                  start_realtime_ns, rec);
-  state_writer_ = dds_->writer(dds_->topic<msg::RobotStatePubSubType>("satyrr/robot_state"), "state_writer");
-  link_writer_ = dds_->writer(dds_->topic<msg::LinkStatsPubSubType>("satyrr/link_stats"), "link_stats_writer");
-  ff_writer_ = dds_->writer(dds_->topic<msg::ForceFeedbackPubSubType>("satyrr/force_feedback"), "force_feedback_writer");
+                                                  start_realtime_ns, hello_tap_.get());
+  state_writer_ = dds_->writer<msg::RobotStatePubSubType>(topics::kRobotState);
+  link_writer_ = dds_->writer<msg::LinkStatsPubSubType>(topics::kLinkStats);
+  ff_writer_ = dds_->writer<msg::ForceFeedbackPubSubType>(topics::kForceFeedback);
   port_writer_ =
-      dds_->writer(dds_->topic<msg::PassivityPortPubSubType>("satyrr/passivity_port_robot"), "passivity_port_writer");
+      dds_->writer<msg::PassivityPortPubSubType>(topics::kPassivityPortRobot);
   commands_ = std::make_unique<dds::ReaderEndpoint<msg::TeleopCommandPubSubType>>(
-      *dds_, "satyrr/teleop_command", "command_reader", [this](const auto& r) { on_command(r); });
+      *dds_, topics::kTeleopCommand, [this](const auto& r) { on_command(r); });
   operator_ = std::make_unique<dds::ReaderEndpoint<msg::OperatorControlPubSubType>>(
-      *dds_, "satyrr/operator_control", "operator_control_reader", [this](const auto& r) { on_operator(r); });
+      *dds_, topics::kOperatorControl, [this](const auto& r) { on_operator(r); });
   peer_link_ = std::make_unique<dds::ReaderEndpoint<msg::LinkStatsPubSubType>>(
-      *dds_, "satyrr/link_stats", "link_stats_reader", [this](const auto& r) { on_link_stats(r); });
+      *dds_, topics::kLinkStats, [this](const auto& r) { on_link_stats(r); });
   peer_port_ = std::make_unique<dds::ReaderEndpoint<msg::PassivityPortPubSubType>>(
-      *dds_, "satyrr/passivity_port_hmi", "passivity_port_reader", [this](const auto& r) { on_passivity_port(r); });
+      *dds_, topics::kPassivityPortHmi, [this](const auto& r) { on_passivity_port(r); });
 }
 
 // Listener thread: the HMI's port of the passivity network (its own topic per direction: an

@@ -44,6 +44,8 @@
 #include "satyrr/link/link_monitor.hpp"
 #include "satyrr/recorder/agent_recording.hpp"
 #include "satyrr/recorder/record_tap.hpp"
+#include "satyrr/recorder/sink_tap.hpp"
+#include "satyrr/topics/topic_table.hpp"
 #include "satyrr/robot/loop/command_sample.hpp"
 #include "satyrr/robot/loop/robot_loop.hpp"
 #include "satyrr/robot/safety/control_binding.hpp"
@@ -125,6 +127,8 @@ class RobotDdsEdge {
   const bool authenticated_hmis_;  // DDS Security on: every HMI writer is an HMI identity
   link::LinkMonitor link_;
   std::unique_ptr<dds::Participant> dds_;
+  // The recording of the hello exchange (null when not recording); outlives the participant.
+  std::unique_ptr<recorder::SinkTap<satyrr::hello::ProtocolHelloPubSubType>> hello_tap_;
   std::unique_ptr<agent::HelloExchange> hello_;  // its listener outlives the participant
   agent::TopicCounts final_failures_;
   std::uint64_t final_unauthenticated_ = 0;

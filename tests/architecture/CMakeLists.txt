@@ -84,7 +84,8 @@ endfunction()
 cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL satyrr_write_architecture_graph)
 
 # The rules. Cores: the pure libraries (plain structs in and out, no I/O).
-set(_cores satyrr_common satyrr_link satyrr_peers satyrr_monitor_core satyrr_robot_control satyrr_robot_safety satyrr_robot_sim satyrr_robot_loop
+set(_cores satyrr_common satyrr_topics satyrr_link satyrr_peers satyrr_monitor_core satyrr_robot_control satyrr_robot_safety
+           satyrr_robot_sim satyrr_robot_loop satyrr_robot_core satyrr_robot_devices satyrr_hmi_loop satyrr_hmi_devices
            satyrr_hmi_core satyrr_hmi_sim satyrr_bag_schema satyrr_experiment_core)
 set(_forbidden_links yaml-cpp satyrr_config fastrtps fastcdr satyrr_idl satyrr_hello_idl satyrr_dds satyrr_agent
                      satyrr_agent_wire satyrr_os

@@ -139,6 +139,18 @@ int run_checker(const std::string& args) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+TEST_F(ArchitectureFixture, a_core_including_a_file_or_socket_header_is_reported) {
+  // The shipped rules forbid file and socket headers in the cores (tests/architecture/
+  // CMakeLists.txt): a core that opens files belongs in a persistence or io room.
+  write(root / "clean/src/c.cpp", "#include \"clean/c.hpp\"\n#include <fstream>\n#include <sys/socket.h>\n");
+  rules.cores = {"clean"};
+  rules.forbidden_includes = {"fstream", "sys/socket.h"};
+  const auto v = arch::check_cores(graph, rules);
+  EXPECT_EQ(v.size(), 2u) << ::testing::PrintToString(v);
+  EXPECT_TRUE(any_contains(v, "clean/src/c.cpp:2: includes fstream (core clean)"));
+  EXPECT_TRUE(any_contains(v, "clean/src/c.cpp:3: includes sys/socket.h (core clean)"));
+}
+
 TEST_F(ArchitectureFixture, the_program_exits_1_on_violations_0_when_clean_and_2_on_bad_input) {
   const std::string g = (root / "graph.txt").string();
   write(g, graph_text);

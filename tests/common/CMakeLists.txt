@@ -5,6 +5,11 @@ satyrr_add_gtest(common_unit_tests
   LABELS unit
   TIMEOUT 30)
 
+# The topic table: its rows, their QoS profiles and types, no topic-name literal elsewhere.
+satyrr_add_gtest(topic_table_test SOURCES topic_table_test.cpp LIBS satyrr::topics satyrr::idl satyrr::hello_idl
+                 LABELS unit TIMEOUT 30)
+target_compile_definitions(topic_table_test PRIVATE SATYRR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # Its own process: Fast DDS's log thread is a process-wide singleton.
 satyrr_add_gtest(dds_setup_thread_test SOURCES dds_setup_thread_test.cpp LIBS satyrr::agent LABELS unit TIMEOUT 30)
 

@@ -4,6 +4,13 @@ satyrr_add_gtest(systemd_notify_test SOURCES systemd_notify_test.cpp LIBS satyrr
 satyrr_add_gtest(host_check_core_test SOURCES host_check_core_test.cpp LIBS satyrr::host_check_core
                  LABELS unit TIMEOUT 30)
 
+# The compiler launcher that keeps each compile's warnings (the test command's -Werror on the
+# demo's build/ tree without reconfiguring it).
+add_test(NAME warning_log_keeps_warnings_beside_objects_test
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/warning_log_test.sh ${PROJECT_SOURCE_DIR}/cmake/satyrr-warning-log
+                 ${CMAKE_CXX_COMPILER} ${CMAKE_CURRENT_BINARY_DIR}/warning_log)
+set_tests_properties(warning_log_keeps_warnings_beside_objects_test PROPERTIES LABELS unit TIMEOUT 60)
+
 # Shell-level deployment tests (label `deploy`): the package is built once by a fixture.
 set(_deploy_tests ${CMAKE_CURRENT_SOURCE_DIR})
 set(_pkg_dir ${CMAKE_BINARY_DIR}/deploy-test)

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include "satyrr/topics/topic_table.hpp"
 
 namespace {
 
@@ -34,7 +35,7 @@ TEST(SatyrrExperimentCommand, when_one_combination_runs_with_out_expect_report_t
   ASSERT_TRUE(std::filesystem::exists(bag)) << "the first successful run keeps a bag";
   const std::string info = std::string(SATYRR_BAG) + " info " + bag + " > " + dir + "/info.txt 2>&1";
   ASSERT_EQ(std::system(info.c_str()), 0) << slurp(dir + "/info.txt");
-  EXPECT_NE(slurp(dir + "/info.txt").find("satyrr/robot_state"), std::string::npos);
+  EXPECT_NE(slurp(dir + "/info.txt").find(satyrr::topics::kRobotState.name), std::string::npos);
   const std::string plot = std::string(SATYRR_PLOT) + " --experiment " + dir + " > " + dir + "/plot.txt 2>&1";
   ASSERT_EQ(std::system(plot.c_str()), 0) << slurp(dir + "/plot.txt");
   for (const char* png : {"paths.png", "single_run.png", "ct.png"}) {

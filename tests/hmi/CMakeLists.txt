@@ -38,7 +38,7 @@ target_compile_definitions(hmi_iocontroller_udp_tests PRIVATE SATYRR_SOURCE_DIR=
   SATYRR_IOSIM_EXE="$<TARGET_FILE:satyrr_iocontroller_sim>")
 satyrr_add_gtest(hmi_loop_tests
   SOURCES hmi_loop_test.cpp
-  LIBS satyrr::hmi_loop
+  LIBS satyrr::hmi_loop satyrr::hmi_io
   LABELS unit
   TIMEOUT 30)
 target_compile_definitions(hmi_loop_tests PRIVATE SATYRR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -8,7 +8,7 @@
 
 #include "hmi_test_config.hpp"
 #include "satyrr/hmi/loop/hmi_loop.hpp"
-#include "satyrr/hmi/loop/simulated_operator_device.hpp"
+#include "satyrr/hmi_io/simulated_operator_device.hpp"
 #include "satyrr/hmi_io/sim_hmi_device.hpp"
 
 namespace satyrr::hmi {
@@ -70,17 +70,17 @@ std::unique_ptr<hmi_io::SimHmiDevice> standing_pilot(const HmiConfig& core) {
 }
 
 // An HMI device whose samples are all invalid; remembers the last view it was given.
-class FaultyDevice final : public hmi_io::HmiDevice {
+class FaultyDevice final : public hmi::HmiDevice {
  public:
-  hmi_io::DeviceStatus read(HmiRawSample& s, std::int64_t now) noexcept override {
+  hmi::DeviceStatus read(HmiRawSample& s, std::int64_t now) noexcept override {
     s = HmiRawSample{};
     s.sample_stamp_mono_ns = now;
-    return hmi_io::DeviceStatus::kFault;
+    return hmi::DeviceStatus::kFault;
   }
-  hmi_io::DeviceStatus write(const std::array<double, 2>&, bool, std::int64_t) noexcept override {
-    return hmi_io::DeviceStatus::kOk;
+  hmi::DeviceStatus write(const std::array<double, 2>&, bool, std::int64_t) noexcept override {
+    return hmi::DeviceStatus::kOk;
   }
-  hmi_io::DeviceCounters counters() const noexcept override { return {}; }
+  hmi::DeviceCounters counters() const noexcept override { return {}; }
   void observe(const OperatorView& v) noexcept override { view = v; }
   OperatorView view;
 };
@@ -250,10 +250,10 @@ TEST(HmiLoop, when_the_link_is_down_expect_force_feedback_ignored_and_ramped_out
 
 TEST(SimulatedOperatorDevice, when_the_robot_is_driven_short_of_the_mark_expect_the_pilot_to_lean_toward_it_else_stand) {
   HmiLoopConfig c = devices_config();
-  OperatorGoalConfig goal;
+  hmi_sim::OperatorGoalConfig goal;
   goal.enabled = true;
   goal.distance_m = 4.0;
-  SimulatedOperatorDevice device(standing_pilot(c.core), goal, c.core.pilot);
+  hmi_io::SimulatedOperatorDevice device(standing_pilot(c.core), goal, c.core.pilot);
   HmiLoop loop(c, &device, nullptr);
   Robot robot;
   robot.in.robot.balance_valid = true;

@@ -20,6 +20,7 @@
 
 extern char** environ;
 using namespace satyrr::hmi_io;
+using satyrr::hmi::DeviceStatus;
 
 namespace {
 struct SimProcess {

@@ -5,9 +5,11 @@
 
 #include <vector>
 
+#include "satyrr/hmi/hmi_device.hpp"
 #include "satyrr/hmi_io/joystick.hpp"
 
 using namespace satyrr::hmi_io;
+using satyrr::hmi::DeviceStatus;
 
 namespace {
 // js_event bytes as read from /dev/input/js0 of a two-stick pad: on open the driver sends

@@ -5,6 +5,7 @@
 #include <satyrr_msgs/wire.hpp>
 
 #include "monitor_dds_edge.hpp"
+#include "satyrr/topics/topic_table.hpp"
 
 namespace {
 
@@ -25,7 +26,7 @@ TEST(MonitorReadOnly, when_monitor_edge_is_built_expect_four_readers_and_no_writ
 TEST(MonitorReadOnly, when_a_participant_creates_a_writer_expect_the_count_to_see_it) {
   satyrr::dds::Participant p(loopback_config(), "satyrr_positive_control", 7);
   EXPECT_EQ(p.writer_count(), 0U);
-  p.writer(p.topic<satyrr::wire::TeleopCommandPubSubType>("satyrr/teleop_command"), "command_writer");
+  p.writer<satyrr::wire::TeleopCommandPubSubType>(satyrr::topics::kTeleopCommand);
   EXPECT_EQ(p.writer_count(), 1U);
 }
 

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "recording_fixture.hpp"
+#include "satyrr/topics/topic_table.hpp"
 
 namespace {
 
@@ -82,39 +83,39 @@ TEST(AgentRecording, when_both_agents_record_expect_each_bag_to_hold_what_its_ag
   const YAML::Node hs = YAML::LoadFile(dir + "/hmi_summary.yaml")["hmi_agent"];
   // The robot's bag: the commands it took (one session, clean loopback: each once), the
   // operator controls it took, and its own RobotState stream (written from its loop).
-  EXPECT_EQ(robot_bag.rows.at("satyrr/teleop_command"), rs["commands"]["received_unique"].as<std::uint64_t>());
-  EXPECT_EQ(robot_bag.rows.at("satyrr/operator_control"), rs["commands"]["operator_controls_received"].as<std::uint64_t>());
-  EXPECT_GT(robot_bag.rows.at("satyrr/robot_state"), 6000U);
-  EXPECT_EQ(rows_with_equal_stamps(robot_bag.path, "satyrr/robot_state"), robot_bag.rows.at("satyrr/robot_state"))
+  EXPECT_EQ(robot_bag.rows.at(satyrr::topics::kTeleopCommand.name), rs["commands"]["received_unique"].as<std::uint64_t>());
+  EXPECT_EQ(robot_bag.rows.at(satyrr::topics::kOperatorControl.name), rs["commands"]["operator_controls_received"].as<std::uint64_t>());
+  EXPECT_GT(robot_bag.rows.at(satyrr::topics::kRobotState.name), 6000U);
+  EXPECT_EQ(rows_with_equal_stamps(robot_bag.path, satyrr::topics::kRobotState.name), robot_bag.rows.at(satyrr::topics::kRobotState.name))
       << "own samples: write time as both stamps";
-  EXPECT_GT(robot_bag.rows.at("satyrr/link_stats"), 10U) << "its own and the HMI's LinkStats";
-  EXPECT_EQ(robot_bag.rows.at("satyrr/hello"), 2U) << "its own hello and the HMI's";
-  EXPECT_EQ(robot_bag.rows.at("satyrr/hmi_state"), 0U) << "the robot neither writes nor reads HmiState";
+  EXPECT_GT(robot_bag.rows.at(satyrr::topics::kLinkStats.name), 10U) << "its own and the HMI's LinkStats";
+  EXPECT_EQ(robot_bag.rows.at(satyrr::topics::kHello.name), 2U) << "its own hello and the HMI's";
+  EXPECT_EQ(robot_bag.rows.at(satyrr::topics::kHmiState.name), 0U) << "the robot neither writes nor reads HmiState";
 
   // The HMI's bag: every command it sent (from its loop), its HmiState and OperatorControl
   // streams, and the RobotStates it took.
-  EXPECT_EQ(hmi_bag.rows.at("satyrr/teleop_command"), hs["commands"]["sent"].as<std::uint64_t>());
-  EXPECT_EQ(hmi_bag.rows.at("satyrr/operator_control"), hs["operator_control"]["sent"].as<std::uint64_t>());
-  EXPECT_GT(hmi_bag.rows.at("satyrr/hmi_state"), 500U);
-  EXPECT_EQ(hmi_bag.rows.at("satyrr/robot_state"), hs["robot_states_received"].as<std::uint64_t>());
-  EXPECT_EQ(hmi_bag.rows.at("satyrr/hello"), 2U);
-  EXPECT_EQ(rows_with_equal_stamps(hmi_bag.path, "satyrr/teleop_command"), hmi_bag.rows.at("satyrr/teleop_command"));
-  EXPECT_LT(rows_with_equal_stamps(hmi_bag.path, "satyrr/robot_state"), hmi_bag.rows.at("satyrr/robot_state") / 10)
+  EXPECT_EQ(hmi_bag.rows.at(satyrr::topics::kTeleopCommand.name), hs["commands"]["sent"].as<std::uint64_t>());
+  EXPECT_EQ(hmi_bag.rows.at(satyrr::topics::kOperatorControl.name), hs["operator_control"]["sent"].as<std::uint64_t>());
+  EXPECT_GT(hmi_bag.rows.at(satyrr::topics::kHmiState.name), 500U);
+  EXPECT_EQ(hmi_bag.rows.at(satyrr::topics::kRobotState.name), hs["robot_states_received"].as<std::uint64_t>());
+  EXPECT_EQ(hmi_bag.rows.at(satyrr::topics::kHello.name), 2U);
+  EXPECT_EQ(rows_with_equal_stamps(hmi_bag.path, satyrr::topics::kTeleopCommand.name), hmi_bag.rows.at(satyrr::topics::kTeleopCommand.name));
+  EXPECT_LT(rows_with_equal_stamps(hmi_bag.path, satyrr::topics::kRobotState.name), hmi_bag.rows.at(satyrr::topics::kRobotState.name) / 10)
       << "received samples: reception and source stamps differ";
 
   // LinkStats both ways in both bags: the agent's own (write time as both stamps) and its peer's.
   for (const AgentBag* b : {&robot_bag, &hmi_bag}) {
-    const std::uint64_t own = rows_with_equal_stamps(b->path, "satyrr/link_stats");
+    const std::uint64_t own = rows_with_equal_stamps(b->path, satyrr::topics::kLinkStats.name);
     EXPECT_GT(own, 10U) << b->path << ": its own LinkStats";
-    EXPECT_GT(b->rows.at("satyrr/link_stats") - own, 10U) << b->path << ": its peer's LinkStats";
+    EXPECT_GT(b->rows.at(satyrr::topics::kLinkStats.name) - own, 10U) << b->path << ": its peer's LinkStats";
   }
 
   // Across the two: the robot took no more commands than the HMI sent, the HMI no more
   // RobotStates than the robot wrote; on a clean loopback nearly all of them.
-  EXPECT_LE(robot_bag.rows.at("satyrr/teleop_command"), hmi_bag.rows.at("satyrr/teleop_command"));
-  EXPECT_GT(robot_bag.rows.at("satyrr/teleop_command"), hmi_bag.rows.at("satyrr/teleop_command") * 9 / 10);
-  EXPECT_LE(hmi_bag.rows.at("satyrr/robot_state"), robot_bag.rows.at("satyrr/robot_state"));
-  EXPECT_GT(hmi_bag.rows.at("satyrr/robot_state"), 5000U);
+  EXPECT_LE(robot_bag.rows.at(satyrr::topics::kTeleopCommand.name), hmi_bag.rows.at(satyrr::topics::kTeleopCommand.name));
+  EXPECT_GT(robot_bag.rows.at(satyrr::topics::kTeleopCommand.name), hmi_bag.rows.at(satyrr::topics::kTeleopCommand.name) * 9 / 10);
+  EXPECT_LE(hmi_bag.rows.at(satyrr::topics::kRobotState.name), robot_bag.rows.at(satyrr::topics::kRobotState.name));
+  EXPECT_GT(hmi_bag.rows.at(satyrr::topics::kRobotState.name), 5000U);
 }
 
 }  // namespace

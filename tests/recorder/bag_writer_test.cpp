@@ -55,9 +55,9 @@ TEST(BagWriter, when_a_bag_is_written_expect_the_rosbag2_sqlite3_schema_4_layout
   std::string error;
   ASSERT_TRUE(w.open({dir, 1u << 20}, two_topics(), error)) << error;
   const std::uint8_t a[] = {0, 1, 0, 0, 7, 0, 0, 0};
-  ASSERT_EQ(w.write(0, 10, 5, a, sizeof a), BagStatus::ok);
-  ASSERT_EQ(w.write(1, 20, 15, a, sizeof a), BagStatus::ok);
-  ASSERT_EQ(w.close(), BagStatus::ok);
+  ASSERT_EQ(w.write(0, 10, 5, a, sizeof a), BagStatus::kOk);
+  ASSERT_EQ(w.write(1, 20, 15, a, sizeof a), BagStatus::kOk);
+  ASSERT_EQ(w.close(), BagStatus::kOk);
   const std::string f = dir + "/run1_0.db3";
   EXPECT_EQ(query_text(f, "SELECT schema_version, ros_distro FROM schema"), "4|jazzy\n");
   EXPECT_EQ(query_text(f, "SELECT id, name, type, serialization_format FROM topics ORDER BY id"),
@@ -95,12 +95,12 @@ TEST(BagWriter, when_a_file_exceeds_its_size_expect_rotation_listed_and_every_me
   blob[0] = 0;
   blob[1] = 1;
   for (int i = 0; i < 2000; ++i) {
-    ASSERT_EQ(w.write(static_cast<std::size_t>(i % 2), i, i, blob.data(), blob.size()), BagStatus::ok);
+    ASSERT_EQ(w.write(static_cast<std::size_t>(i % 2), i, i, blob.data(), blob.size()), BagStatus::kOk);
     if (i % 50 == 49) {
-      ASSERT_EQ(w.commit(), BagStatus::ok) << w.last_error();
+      ASSERT_EQ(w.commit(), BagStatus::kOk) << w.last_error();
     }
   }
-  ASSERT_EQ(w.close(), BagStatus::ok);
+  ASSERT_EQ(w.close(), BagStatus::kOk);
   ASSERT_GE(w.file_count(), 3U);
   const std::string meta = satyrr::testing::read_file(dir + "/metadata.yaml");
   for (std::size_t i = 0; i < w.file_count(); ++i) {

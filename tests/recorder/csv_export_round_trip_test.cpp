@@ -27,6 +27,7 @@
 #include "satyrr/recorder/csv_export.hpp"
 #include "satyrr/recorder/project_topics.hpp"
 #include "satyrr/testing/process.hpp"
+#include "satyrr/topics/topic_table.hpp"
 
 namespace {
 
@@ -46,15 +47,15 @@ std::vector<std::uint8_t> generated_round_trip(const std::vector<std::uint8_t>& 
 }
 
 const std::map<std::string, std::function<std::vector<std::uint8_t>(const std::vector<std::uint8_t>&)>> kGenerated = {
-    {"satyrr/teleop_command", generated_round_trip<satyrr::wire::TeleopCommandPubSubType>},
-    {"satyrr/robot_state", generated_round_trip<satyrr::wire::RobotStatePubSubType>},
-    {"satyrr/hmi_state", generated_round_trip<satyrr::wire::HmiStatePubSubType>},
-    {"satyrr/link_stats", generated_round_trip<satyrr::wire::LinkStatsPubSubType>},
-    {"satyrr/force_feedback", generated_round_trip<satyrr::wire::ForceFeedbackPubSubType>},
-    {"satyrr/passivity_port_robot", generated_round_trip<satyrr::wire::PassivityPortPubSubType>},
-    {"satyrr/passivity_port_hmi", generated_round_trip<satyrr::wire::PassivityPortPubSubType>},
-    {"satyrr/operator_control", generated_round_trip<satyrr::wire::OperatorControlPubSubType>},
-    {"satyrr/hello", generated_round_trip<satyrr::hello::ProtocolHelloPubSubType>},
+    {satyrr::topics::kTeleopCommand.name, generated_round_trip<satyrr::wire::TeleopCommandPubSubType>},
+    {satyrr::topics::kRobotState.name, generated_round_trip<satyrr::wire::RobotStatePubSubType>},
+    {satyrr::topics::kHmiState.name, generated_round_trip<satyrr::wire::HmiStatePubSubType>},
+    {satyrr::topics::kLinkStats.name, generated_round_trip<satyrr::wire::LinkStatsPubSubType>},
+    {satyrr::topics::kForceFeedback.name, generated_round_trip<satyrr::wire::ForceFeedbackPubSubType>},
+    {satyrr::topics::kPassivityPortRobot.name, generated_round_trip<satyrr::wire::PassivityPortPubSubType>},
+    {satyrr::topics::kPassivityPortHmi.name, generated_round_trip<satyrr::wire::PassivityPortPubSubType>},
+    {satyrr::topics::kOperatorControl.name, generated_round_trip<satyrr::wire::OperatorControlPubSubType>},
+    {satyrr::topics::kHello.name, generated_round_trip<satyrr::hello::ProtocolHelloPubSubType>},
 };
 
 std::vector<std::string> split_csv_line(const std::string& line) {
@@ -113,9 +114,9 @@ TEST(CsvExport, when_every_project_type_is_stored_and_exported_expect_every_fiel
   for (std::size_t i = 0; i < topics.size(); ++i) {
     ASSERT_EQ(w.write(i, 1000 + static_cast<std::int64_t>(i), 500 + static_cast<std::int64_t>(i), samples[i].data(),
                       samples[i].size()),
-              BagStatus::ok);
+              BagStatus::kOk);
   }
-  ASSERT_EQ(w.close(), BagStatus::ok) << w.last_error();
+  ASSERT_EQ(w.close(), BagStatus::kOk) << w.last_error();
 
   BagReader bag;
   ASSERT_TRUE(bag.open(dir + "/bag", error)) << error;
@@ -141,7 +142,7 @@ TEST(CsvExport, when_every_project_type_is_stored_and_exported_expect_every_fiel
 TEST(CsvExport, when_robot_state_is_exported_expect_units_in_the_column_names) {
   const ProjectTopic* rs = nullptr;
   for (const auto& t : project_topics()) {
-    if (t.name == "satyrr/robot_state") rs = &t;
+    if (t.name == satyrr::topics::kRobotState.name) rs = &t;
   }
   ASSERT_NE(rs, nullptr);
   IdlSchema schema;

@@ -18,6 +18,7 @@
 #include "satyrr/recorder/recorder.hpp"
 #include "satyrr/testing/alloc_counter.h"
 #include "satyrr/testing/process.hpp"
+#include "satyrr/topics/topic_table.hpp"
 
 namespace {
 
@@ -68,7 +69,7 @@ TEST(RecordTap, samples_recorded_in_loop_steps_allocate_nothing_and_are_the_wire
   std::uint64_t allocations = 0;
   {
     Recorder rec(config(dir), bag_topics());
-    RecordTap<w::RobotStatePubSubType> tap(rec, "satyrr/robot_state");
+    RecordTap<w::RobotStatePubSubType> tap(rec, satyrr::topics::kRobotState.name);
     ASSERT_TRUE(tap.on());
     rec.start();
     std::thread loop([&] {
@@ -96,7 +97,7 @@ TEST(RecordTap, samples_recorded_in_loop_steps_allocate_nothing_and_are_the_wire
     loop.join();
     rec.stop();
     for (const auto& c : rec.counts()) {
-      EXPECT_EQ(c.received, c.topic == "satyrr/robot_state" ? kSamples : 0U) << c.topic;
+      EXPECT_EQ(c.received, c.topic == satyrr::topics::kRobotState.name ? kSamples : 0U) << c.topic;
       EXPECT_EQ(c.written, c.received) << c.topic;
       EXPECT_EQ(c.dropped_ring + c.dropped_write, 0U) << c.topic;
     }
@@ -110,7 +111,7 @@ TEST(RecordTap, samples_recorded_in_loop_steps_allocate_nothing_and_are_the_wire
   ASSERT_TRUE(r.for_each(
       [&](const BagMessage& m) {
         ++n;
-        EXPECT_EQ(r.topics()[m.topic].name, "satyrr/robot_state");
+        EXPECT_EQ(r.topics()[m.topic].name, satyrr::topics::kRobotState.name);
         EXPECT_EQ(m.recv_stamp_ns, static_cast<std::int64_t>(10 + n));
         EXPECT_EQ(m.source_stamp_ns, static_cast<std::int64_t>(9 + n));
         const std::vector<std::uint8_t> expected = wire_bytes(state_sample(n));
@@ -137,13 +138,13 @@ TEST(RecordTap, a_tap_of_a_topic_the_recording_does_not_have_is_a_setup_error) {
 TEST(RecordTap, a_full_ring_drops_and_counts_the_samples_it_cannot_take) {
   const std::string dir = satyrr::testing::make_temp_dir("record_tap_full");
   Recorder rec(config(dir), bag_topics());
-  RecordTap<w::RobotStatePubSubType> tap(rec, "satyrr/robot_state");
+  RecordTap<w::RobotStatePubSubType> tap(rec, satyrr::topics::kRobotState.name);
   // Not started: nobody drains the ring.
   std::uint32_t pushed = 0;
   for (std::uint32_t i = 1; i <= kRecordRingCapacity + 5; ++i) pushed += tap.record(state_sample(i), i, i) ? 1 : 0;
   EXPECT_EQ(pushed, kRecordRingCapacity);
   for (const auto& c : rec.counts()) {
-    if (c.topic != "satyrr/robot_state") continue;
+    if (c.topic != satyrr::topics::kRobotState.name) continue;
     EXPECT_EQ(c.received, kRecordRingCapacity + 5);
     EXPECT_EQ(c.dropped_ring, 5U);
   }

@@ -5,6 +5,7 @@
 
 #include "recording_fixture.hpp"
 #include "satyrr/recorder/bag_info.hpp"
+#include "satyrr/topics/topic_table.hpp"
 
 namespace {
 
@@ -39,12 +40,12 @@ TEST(Recording, when_10s_of_loopback_teleoperation_are_recorded_expect_rows_equa
     EXPECT_EQ(t.second["dropped_write"].as<std::uint64_t>(), 0U) << name;
   }
   // ~12 s of the HMI at 1 kHz and the robot at 833 Hz, minus discovery.
-  EXPECT_GT(rows.at("satyrr/teleop_command"), 9000U);
-  EXPECT_GT(rows.at("satyrr/robot_state"), 7500U);
-  EXPECT_GT(rows.at("satyrr/hmi_state"), 900U);
-  EXPECT_GT(rows.at("satyrr/link_stats"), 20U);
-  EXPECT_GE(rows.at("satyrr/operator_control"), 1U);
-  EXPECT_GE(rows.at("satyrr/hello"), 2U) << "both agents' hello";
+  EXPECT_GT(rows.at(satyrr::topics::kTeleopCommand.name), 9000U);
+  EXPECT_GT(rows.at(satyrr::topics::kRobotState.name), 7500U);
+  EXPECT_GT(rows.at(satyrr::topics::kHmiState.name), 900U);
+  EXPECT_GT(rows.at(satyrr::topics::kLinkStats.name), 20U);
+  EXPECT_GE(rows.at(satyrr::topics::kOperatorControl.name), 1U);
+  EXPECT_GE(rows.at(satyrr::topics::kHello.name), 2U) << "both agents' hello";
 
   BagReader reader;
   std::string error;
@@ -67,7 +68,7 @@ TEST(Recording, when_10s_of_loopback_teleoperation_are_recorded_expect_rows_equa
   const std::string exported = run_tool(SATYRR_BAG, {"export", "--csv", dir + "/csv", bag}, dir + "/export", &rc);
   EXPECT_EQ(rc, 0) << exported;
   const std::string csv = satyrr::testing::read_file(dir + "/csv/satyrr_teleop_command.csv");
-  EXPECT_EQ(static_cast<std::uint64_t>(std::count(csv.begin(), csv.end(), '\n')), rows.at("satyrr/teleop_command") + 1);
+  EXPECT_EQ(static_cast<std::uint64_t>(std::count(csv.begin(), csv.end(), '\n')), rows.at(satyrr::topics::kTeleopCommand.name) + 1);
 }
 
 }  // namespace

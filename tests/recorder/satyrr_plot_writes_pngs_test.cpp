@@ -12,6 +12,7 @@
 #include "satyrr/recorder/bag_writer.hpp"
 #include "satyrr/recorder/project_topics.hpp"
 #include "satyrr/testing/process.hpp"
+#include "satyrr/topics/topic_table.hpp"
 
 namespace {
 
@@ -23,7 +24,7 @@ void put(BagWriter& bag, std::size_t topic, std::int64_t t_ns, typename PubSubTy
   PubSubType t;
   eprosima::fastrtps::rtps::SerializedPayload_t p(t.m_typeSize);
   ASSERT_TRUE(t.serialize(&sample, &p));
-  ASSERT_EQ(bag.write(topic, t_ns, t_ns - 100000, p.data, p.length), BagStatus::ok);
+  ASSERT_EQ(bag.write(topic, t_ns, t_ns - 100000, p.data, p.length), BagStatus::kOk);
 }
 
 TEST(SatyrrPlot, when_given_a_small_bag_expect_every_documented_png_written) {
@@ -44,7 +45,7 @@ TEST(SatyrrPlot, when_given_a_small_bag_expect_every_documented_png_written) {
     w::TeleopCommand c;
     c.header().seq(static_cast<std::uint32_t>(i + 1));
     c.forward_velocity_mps(s < 1.0 ? 0.0 : 0.8);
-    put<w::TeleopCommandPubSubType>(bag, index["satyrr/teleop_command"], t, c);
+    put<w::TeleopCommandPubSubType>(bag, index[satyrr::topics::kTeleopCommand.name], t, c);
     w::RobotState r;
     r.header().seq(static_cast<std::uint32_t>(i + 1));
     r.safety_state(s < 1.0 ? w::SAFETY_STATE_BALANCING : w::SAFETY_STATE_TELEOPERATED);
@@ -56,20 +57,20 @@ TEST(SatyrrPlot, when_given_a_small_bag_expect_every_documented_png_written) {
     r.echo().valid(true);
     r.echo().send_stamp_realtime_ns(t - 2'000'000);
     r.echo().receive_stamp_realtime_ns(t - 1'500'000);
-    put<w::RobotStatePubSubType>(bag, index["satyrr/robot_state"], t, r);
+    put<w::RobotStatePubSubType>(bag, index[satyrr::topics::kRobotState.name], t, r);
     w::HmiState h;
     h.torso_px_m(0.05 * std::sin(s));
     h.actuator_force_n({10.0 * s, -10.0 * s});
-    put<w::HmiStatePubSubType>(bag, index["satyrr/hmi_state"], t, h);
+    put<w::HmiStatePubSubType>(bag, index[satyrr::topics::kHmiState.name], t, h);
     if (i % 20 == 0) {
       w::LinkStats l;
       l.side(i % 40 == 0 ? w::LINK_SIDE_ROBOT : w::LINK_SIDE_HMI);
       l.rx().one_way().p50_ms(0.4);
       l.rx().loss_percent_window(i % 80 == 0 ? 1.0 : 0.0);
-      put<w::LinkStatsPubSubType>(bag, index["satyrr/link_stats"], t, l);
+      put<w::LinkStatsPubSubType>(bag, index[satyrr::topics::kLinkStats.name], t, l);
     }
   }
-  ASSERT_EQ(bag.close(), BagStatus::ok);
+  ASSERT_EQ(bag.close(), BagStatus::kOk);
 
   satyrr::testing::ChildProcess plot("/usr/bin/python3",
                                      {SATYRR_PLOT, dir + "/bag", "--out", dir + "/plots", "--satyrr-bag", SATYRR_BAG},

@@ -13,7 +13,7 @@
 #include <limits>
 
 #include "robot_config.hpp"
-#include "robot_core.hpp"
+#include "satyrr/robot/core/robot_core.hpp"
 #include "satyrr/robot/loop/robot_loop.hpp"
 #include "satyrr/robot/sim/simulated_robot.hpp"
 #include "satyrr/robot_sim_io/sim_vn100_imu.hpp"
@@ -81,7 +81,7 @@ Outcome run(Hostility h) {
   const RobotAgentConfig c = load_robot_agent_config(SATYRR_ROBOT_YAML);
   constexpr std::int64_t kHostileFromNs = 2'000'000'000;
   HostileImuDevices dev(c, h, kHostileFromNs);
-  RobotLoop<RobotCore> loop(dev, loop_period_from_rate(c.base.loop.rate_hz), c.control, c.safety,
+  RobotLoop<core::RobotCore> loop(dev, loop_period_from_rate(c.base.loop.rate_hz), c.control, c.safety,
                             safety::EstopLatch{}, false);
   dev.motors().enable();
   Outcome o;

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "robot_config.hpp"
-#include "robot_core.hpp"
+#include "satyrr/robot/core/robot_core.hpp"
 #include "robot_devices.hpp"
 #include "satyrr/robot/loop/robot_loop.hpp"
 
@@ -69,7 +69,7 @@ class RobotCoreSim {
  private:
   RobotAgentConfig cfg_;
   RobotDevices devices_;
-  RobotLoop<RobotCore> loop_;
+  RobotLoop<core::RobotCore> loop_;
   double max_abs_pitch_rad_ = 0.0;
   bool fell_balancing_ = false;
 };

@@ -32,6 +32,7 @@
 
 #include "satyrr/recorder/bag_reader.hpp"
 #include "satyrr/testing/process.hpp"
+#include "satyrr/topics/topic_table.hpp"
 
 namespace {
 
@@ -194,10 +195,10 @@ TEST_F(SecuredObservability, recorder_monitor_and_replay_with_their_own_identiti
     EXPECT_EQ(t.second["dropped_ring"].as<std::uint64_t>() + t.second["dropped_write"].as<std::uint64_t>(), 0U)
         << topic;
   }
-  EXPECT_GT(rows.at("satyrr/teleop_command"), 5000U);
-  EXPECT_GT(rows.at("satyrr/robot_state"), 5000U);
-  EXPECT_GT(rows.at("satyrr/operator_control"), 0U);
-  EXPECT_GT(rows.at("satyrr/link_stats"), 0U);
+  EXPECT_GT(rows.at(satyrr::topics::kTeleopCommand.name), 5000U);
+  EXPECT_GT(rows.at(satyrr::topics::kRobotState.name), 5000U);
+  EXPECT_GT(rows.at(satyrr::topics::kOperatorControl.name), 0U);
+  EXPECT_GT(rows.at(satyrr::topics::kLinkStats.name), 0U);
   // Without an identity the same recorder matched nothing on the secured domain.
   const auto plain_rows = rows_per_topic(plain_bag);
   for (const auto& [topic, n] : plain_rows) EXPECT_EQ(n, 0U) << "unsecured recorder got " << topic;
@@ -209,12 +210,12 @@ TEST_F(SecuredObservability, recorder_monitor_and_replay_with_their_own_identiti
   ASSERT_FALSE(hmi_bag.empty()) << "the HMI left no bag";
   const auto hmi_rows = rows_per_topic(hmi_bag);
   const std::uint64_t sent = hs["commands"]["sent"].as<std::uint64_t>();
-  EXPECT_EQ(hmi_rows.at("satyrr/teleop_command"), sent);
-  EXPECT_GT(hmi_rows.at("satyrr/robot_state"), 5000U);
+  EXPECT_EQ(hmi_rows.at(satyrr::topics::kTeleopCommand.name), sent);
+  EXPECT_GT(hmi_rows.at(satyrr::topics::kRobotState.name), 5000U);
   std::printf("secured session: the HMI sent %llu commands, its own bag holds %llu, satyrr_record got %llu\n",
               static_cast<unsigned long long>(sent),
-              static_cast<unsigned long long>(hmi_rows.at("satyrr/teleop_command")),
-              static_cast<unsigned long long>(rows.at("satyrr/teleop_command")));
+              static_cast<unsigned long long>(hmi_rows.at(satyrr::topics::kTeleopCommand.name)),
+              static_cast<unsigned long long>(rows.at(satyrr::topics::kTeleopCommand.name)));
 
   // Replay with its own identity into a fresh secured robot: an operator session it arms and drives.
   auto fresh = robot(kReplayDomain, "replayed", 35);

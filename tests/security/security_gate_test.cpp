@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "hmi_config.hpp"
+#include "hmi_agent_config.hpp"
 #include "robot_config.hpp"
 #include "satyrr/agent/security_gate.hpp"
 #include "satyrr/common/config_reader.hpp"

@@ -5,6 +5,7 @@
 
 #include "satyrr/common/clock.hpp"
 #include "satyrr/dds/sample_listener.hpp"
+#include "satyrr/topics/topic_table.hpp"
 
 #include <stdexcept>
 
@@ -20,9 +21,9 @@ class HelloExchange::Listener : public fdds::DataReaderListener {
     while (reader->take_next_sample(&msg_, &info_) == ReturnCode_t::RETCODE_OK) {
       if (!info_.valid_data) continue;
       // Recorded as taken (this agent's own hello comes back to it: recorded once, as written).
-      if (owner_.rx_tap_.on() && eprosima::fastrtps::rtps::iHandle2GUID(info_.publication_handle).guidPrefix !=
-                                     owner_.own_prefix_) {
-        owner_.rx_tap_.record(msg_, dds::to_ns(info_.reception_timestamp), dds::to_ns(info_.source_timestamp));
+      if (owner_.sink_ != nullptr && eprosima::fastrtps::rtps::iHandle2GUID(info_.publication_handle).guidPrefix !=
+                                         owner_.own_prefix_) {
+        owner_.sink_->record(msg_, dds::to_ns(info_.reception_timestamp), dds::to_ns(info_.source_timestamp));
       }
       owner_.on_hello(msg_, info_.publication_handle);
     }
@@ -39,12 +40,13 @@ class HelloExchange::Listener : public fdds::DataReaderListener {
 };
 
 HelloExchange::HelloExchange(dds::Participant& p, std::string_view role, std::string_view watch_role,
-                             std::uint64_t session_id, std::int64_t start_realtime_ns, recorder::Recorder* rec)
+                             std::uint64_t session_id, std::int64_t start_realtime_ns,
+                             SampleSink<satyrr::hello::ProtocolHello>* sink)
     : watch_role_(watch_role),
       table_(kWireMajor, session_id),
       own_prefix_(p.raw()->guid().guidPrefix),
+      sink_(sink),
       listener_(std::make_unique<Listener>(*this)) {
-  if (rec != nullptr) rx_tap_ = recorder::RecordTap<satyrr::hello::ProtocolHelloPubSubType>(*rec, kHelloTopic);
   satyrr::hello::ProtocolHello own;
   own.session_id(session_id);
   own.role(std::string(role));
@@ -55,11 +57,12 @@ HelloExchange::HelloExchange(dds::Participant& p, std::string_view role, std::st
   // This agent's hello goes into the recording (the tap's producer is this thread until the
   // reader exists, the listener's after: the reader's creation orders the two).
   const std::int64_t written_ns = realtime_now_ns();
-  rx_tap_.record(own, written_ns, written_ns);
-  auto* topic = p.topic<satyrr::hello::ProtocolHelloPubSubType>(kHelloTopic);
-  reader_ = p.reader(topic, "hello_reader", listener_.get());
-  writer_ = p.writer(topic, "hello_writer");
-  if (!writer_->write(&own)) throw std::runtime_error("could not publish this agent's hello on " + std::string(kHelloTopic));
+  if (sink_ != nullptr) sink_->record(own, written_ns, written_ns);
+  const topics::Topic& row = topics::kHello;
+  auto* topic = p.topic<satyrr::hello::ProtocolHelloPubSubType>(row);
+  reader_ = p.reader(topic, row.reader_qos, listener_.get());
+  writer_ = p.writer(topic, row.writer_qos);
+  if (!writer_->write(&own)) throw std::runtime_error(std::string("could not publish this agent's hello on ") + row.name);
 }
 
 // The participant (owned by the caller) goes first and takes the reader with it; the

@@ -185,6 +185,13 @@ std::vector<std::pair<std::string, std::uint64_t>> Participant::deserialise_fail
   return out;
 }
 
+void Participant::check_type(const topics::Topic& row, const std::string& generated_type) {
+  if (!row.has_type(generated_type)) {
+    throw std::logic_error(std::string("topic ") + row.name + ": the topic table (idl/topics.tsv) names type " +
+                           row.type + ", the code uses " + generated_type);
+  }
+}
+
 fdds::Topic* Participant::topic(const std::string& name, fdds::TypeSupport type) {
   // One topic per name: a topic both read and written is created once.
   if (auto* existing = find_topic(name)) {

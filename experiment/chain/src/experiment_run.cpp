@@ -15,9 +15,9 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "hmi_config.hpp"
+#include "hmi_agent_config.hpp"
 #include "robot_config.hpp"
-#include "robot_core.hpp"
+#include "satyrr/robot/core/robot_core.hpp"
 #include "robot_dds_edge.hpp"
 #include "robot_state_fill.hpp"
 #include "hmi_wire_convert.hpp"
@@ -25,7 +25,7 @@
 #include "satyrr/common/unique_fd.hpp"
 #include "satyrr/experiment/run_judge.hpp"
 #include "satyrr/hmi/loop/hmi_loop.hpp"
-#include "satyrr/hmi/loop/operator_model.hpp"
+#include "satyrr/hmi_sim/operator_model.hpp"
 #include "satyrr/hmi_io/hmi_setup.hpp"
 #include "satyrr/hmi_io/joystick.hpp"
 #include "satyrr/robot/loop/robot_loop.hpp"
@@ -110,7 +110,7 @@ RunOutput run_course(const RunSpec& spec) {
   robot::RobotDevices devices(rcfg, kOriginNs);
   robot::sim::SimulatedRobot& sim = *devices.simulation();
   const robot::LoopPeriod period = robot::loop_period_from_rate(rcfg.base.loop.rate_hz);
-  robot::RobotLoop<robot::RobotCore> rloop(devices, period, rcfg.control, rcfg.safety, robot::safety::EstopLatch{}, false);
+  robot::RobotLoop<robot::core::RobotCore> rloop(devices, period, rcfg.control, rcfg.safety, robot::safety::EstopLatch{}, false);
   devices.motors().enable();
 
   // HMI side: hmi_agent's configuration with the run's pilot profile, input and mapping.
@@ -337,12 +337,12 @@ RunOutput run_course(const RunSpec& spec) {
         double lean = 0.0, twist = 0.0;
         if (wish.go) {
           if (profile.mapping == hmi::MappingMode::kVelocity) {
-            lean = wish.speed_mps == 0.0 ? 0.0 : hmi::invert_two_slope(profile.velocity, wish.speed_mps);
+            lean = wish.speed_mps == 0.0 ? 0.0 : hmi_sim::invert_two_slope(profile.velocity, wish.speed_mps);
           } else {
             const double tilt_r = pilot_params.speed_gain_per_s * (wish.speed_mps - wish.seen_speed_mps) / kGravity;
-            lean = profile.pivot_height_m * std::tan(hmi::invert_tilt(tilt_map, tilt_r));
+            lean = profile.pivot_height_m * std::tan(hmi_sim::invert_tilt(tilt_map, tilt_r));
           }
-          twist = wish.yaw_rate_radps == 0.0 ? 0.0 : hmi::invert_two_slope(profile.yaw, wish.yaw_rate_radps);
+          twist = wish.yaw_rate_radps == 0.0 ? 0.0 : hmi_sim::invert_two_slope(profile.yaw, wish.yaw_rate_radps);
         }
         if (spec.input == InputDevice::kHmi) {
           pilot->limit_and_perturb(lean, twist);

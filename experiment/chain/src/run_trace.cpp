@@ -6,6 +6,7 @@
 #include "satyrr/experiment/experiment_run.hpp"
 #include "satyrr/recorder/bag_writer.hpp"
 #include "satyrr/recorder/project_topics.hpp"
+#include "satyrr/topics/topic_table.hpp"
 
 namespace satyrr::experiment {
 
@@ -33,8 +34,8 @@ std::string trace_csv(const std::vector<TraceRow>& trace) {
 }
 
 std::string write_trace_bag(const RunOutput& out, const std::string& dir) {
-  static const char* const kTopics[] = {"satyrr/teleop_command", "satyrr/operator_control", "satyrr/robot_state",
-                                        "satyrr/hmi_state"};
+  static const char* const kTopics[] = {topics::kTeleopCommand.name, topics::kOperatorControl.name,
+                                        topics::kRobotState.name, topics::kHmiState.name};
   std::vector<recorder::BagTopic> topics;
   for (const char* name : kTopics) {
     const recorder::ProjectTopic* found = nullptr;
@@ -51,12 +52,12 @@ std::string write_trace_bag(const RunOutput& out, const std::string& dir) {
   for (std::size_t i = 0; i < out.wire.size(); ++i) {
     const auto& [topic, bytes] = out.wire[i];
     const std::int64_t stamp = out.wire_stamp_ns[i];
-    if (w.write(static_cast<std::size_t>(topic), stamp, stamp, bytes.data(), bytes.size()) != recorder::BagStatus::ok) {
+    if (w.write(static_cast<std::size_t>(topic), stamp, stamp, bytes.data(), bytes.size()) != recorder::BagStatus::kOk) {
       return w.last_error();
     }
-    if (i % 5000 == 4999 && w.commit() != recorder::BagStatus::ok) return w.last_error();
+    if (i % 5000 == 4999 && w.commit() != recorder::BagStatus::kOk) return w.last_error();
   }
-  if (w.close() != recorder::BagStatus::ok) return w.last_error();
+  if (w.close() != recorder::BagStatus::kOk) return w.last_error();
   return {};
 }
 

@@ -49,7 +49,7 @@ HmiSetup load_hmi_setup(const std::string& devices_path, const std::string& pilo
   return s;
 }
 
-std::unique_ptr<HmiDevice> make_hmi_device(const HmiSetup& s, double period_s) {
+std::unique_ptr<hmi::HmiDevice> make_hmi_device(const HmiSetup& s, double period_s) {
   if (s.backend == HmiSetup::Backend::kIoController) return std::make_unique<IoControllerClient>(s.iocontroller);
   return make_sim_hmi_device(s, period_s);
 }

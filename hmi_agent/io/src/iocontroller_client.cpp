@@ -50,7 +50,7 @@ IoControllerClient::IoControllerClient(const IoControllerConfig& c)
   }
 }
 
-DeviceStatus IoControllerClient::read(satyrr::hmi::HmiRawSample& sample, std::int64_t now_mono_ns) noexcept {
+hmi::DeviceStatus IoControllerClient::read(satyrr::hmi::HmiRawSample& sample, std::int64_t now_mono_ns) noexcept {
   std::array<std::uint8_t, 128> buf;
   bool fresh = false;
   for (;;) {
@@ -58,7 +58,7 @@ DeviceStatus IoControllerClient::read(satyrr::hmi::HmiRawSample& sample, std::in
     if (n < 0) {
       // ECONNREFUSED: the controller is not there (ICMP); keep going, staleness reports it.
       if (errno == EAGAIN || errno == EINTR || errno == ECONNREFUSED) break;
-      return DeviceStatus::kIoError;
+      return hmi::DeviceStatus::kIoError;
     }
     SensorFrame f;
     if (decode_sensor(std::span<const std::uint8_t>(buf.data(), static_cast<std::size_t>(n)), f) != DecodeStatus::kOk) {
@@ -80,9 +80,9 @@ DeviceStatus IoControllerClient::read(satyrr::hmi::HmiRawSample& sample, std::in
   if (!fresh) {
     if (!have_last_ || static_cast<double>(now_mono_ns - last_rx_mono_ns_) * 1e-9 > config_.max_age_s) {
       sample.valid = false;
-      return DeviceStatus::kStale;
+      return hmi::DeviceStatus::kStale;
     }
-    return DeviceStatus::kNoData;
+    return hmi::DeviceStatus::kNoData;
   }
   for (std::size_t i = 0; i < 6; ++i) sample.load_cell_v[i] = last_.load_cell[i];
   sample.actuator_length_m = {last_.actuator_length_m[0], last_.actuator_length_m[1]};
@@ -90,10 +90,10 @@ DeviceStatus IoControllerClient::read(satyrr::hmi::HmiRawSample& sample, std::in
   sample.sample_stamp_realtime_ns = satyrr::realtime_now_ns();
   const bool ok = (last_.status & kStatusCellsOk) && (last_.status & kStatusActuatorsOk) && !(last_.status & kStatusDriveFault);
   sample.valid = ok;
-  return ok ? DeviceStatus::kOk : DeviceStatus::kFault;
+  return ok ? hmi::DeviceStatus::kOk : hmi::DeviceStatus::kFault;
 }
 
-DeviceStatus IoControllerClient::write(const std::array<double, 2>& force_n, bool enable, std::int64_t now_mono_ns) noexcept {
+hmi::DeviceStatus IoControllerClient::write(const std::array<double, 2>& force_n, bool enable, std::int64_t now_mono_ns) noexcept {
   CommandFrame c;
   c.flags = enable ? kCommandEnableDrives : 0;
   c.seq = ++command_seq_;
@@ -104,10 +104,10 @@ DeviceStatus IoControllerClient::write(const std::array<double, 2>& force_n, boo
   encode_command(c, buf);
   if (::send(fd_.get(), buf.data(), buf.size(), MSG_DONTWAIT) != static_cast<ssize_t>(buf.size())) {
     ++counters_.send_errors;
-    return DeviceStatus::kIoError;
+    return hmi::DeviceStatus::kIoError;
   }
   ++counters_.sent;
-  return DeviceStatus::kOk;
+  return hmi::DeviceStatus::kOk;
 }
 
 }  // namespace satyrr::hmi_io

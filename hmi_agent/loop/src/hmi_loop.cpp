@@ -4,7 +4,7 @@
 
 namespace satyrr::hmi {
 
-HmiLoop::HmiLoop(const HmiLoopConfig& config, hmi_io::HmiDevice* device, hmi_io::JoystickDevice* joystick)
+HmiLoop::HmiLoop(const HmiLoopConfig& config, HmiDevice* device, JoystickInput* joystick)
     : config_(config),
       device_(device),
       joystick_(joystick),

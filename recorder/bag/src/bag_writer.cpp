@@ -12,9 +12,9 @@ namespace satyrr::recorder {
 
 const char* bag_status_name(BagStatus s) {
   switch (s) {
-    case BagStatus::ok: return "ok";
-    case BagStatus::disk_full: return "disk full";
-    case BagStatus::io_error: return "write error";
+    case BagStatus::kOk: return "ok";
+    case BagStatus::kDiskFull: return "disk full";
+    case BagStatus::kIoError: return "write error";
   }
   return "?";
 }
@@ -159,12 +159,12 @@ BagStatus BagWriter::fail(int rc, const char* what) {
   in_batch_ = false;
   for (auto& c : batch_count_) c = 0;
   const int primary = rc & 0xff;
-  return primary == SQLITE_FULL ? BagStatus::disk_full : BagStatus::io_error;
+  return primary == SQLITE_FULL ? BagStatus::kDiskFull : BagStatus::kIoError;
 }
 
 BagStatus BagWriter::write(std::size_t topic_index, std::int64_t recv_stamp_ns, std::int64_t source_stamp_ns,
                            const std::uint8_t* data, std::size_t size) {
-  if (db_ == nullptr || topic_index >= topics_.size()) return BagStatus::io_error;
+  if (db_ == nullptr || topic_index >= topics_.size()) return BagStatus::kIoError;
   if (!in_batch_) {
     const int rc = sqlite3_exec(db_, "BEGIN", nullptr, nullptr, nullptr);
     if (rc != SQLITE_OK) return fail(rc, "begin");
@@ -181,12 +181,12 @@ BagStatus BagWriter::write(std::size_t topic_index, std::int64_t recv_stamp_ns, 
   ++batch_count_[topic_index];
   if (recv_stamp_ns < batch_first_ns_) batch_first_ns_ = recv_stamp_ns;
   if (recv_stamp_ns > batch_last_ns_) batch_last_ns_ = recv_stamp_ns;
-  return BagStatus::ok;
+  return BagStatus::kOk;
 }
 
 BagStatus BagWriter::commit() {
-  if (db_ == nullptr) return BagStatus::io_error;
-  if (!in_batch_) return BagStatus::ok;
+  if (db_ == nullptr) return BagStatus::kIoError;
+  if (!in_batch_) return BagStatus::kOk;
   const int rc = sqlite3_exec(db_, "COMMIT", nullptr, nullptr, nullptr);
   if (rc != SQLITE_OK) return fail(rc, "commit");
   in_batch_ = false;
@@ -210,19 +210,19 @@ BagStatus BagWriter::commit() {
     std::string err;
     if (!open_file(err)) {
       error_ = err;
-      return err.find("No space") != std::string::npos ? BagStatus::disk_full : BagStatus::io_error;
+      return err.find("No space") != std::string::npos ? BagStatus::kDiskFull : BagStatus::kIoError;
     }
   }
   std::string err;
   if (!write_metadata_yaml(cfg_.dir, meta_, err)) {
     error_ = err;
-    return err.find("No space") != std::string::npos ? BagStatus::disk_full : BagStatus::io_error;
+    return err.find("No space") != std::string::npos ? BagStatus::kDiskFull : BagStatus::kIoError;
   }
-  return BagStatus::ok;
+  return BagStatus::kOk;
 }
 
 BagStatus BagWriter::close() {
-  if (db_ == nullptr) return BagStatus::ok;
+  if (db_ == nullptr) return BagStatus::kOk;
   BagStatus s = commit();
   if (db_ != nullptr) {
     // rosbag2 keeps the bag's metadata in the file too (metadata table, the YAML text).
@@ -238,9 +238,9 @@ BagStatus BagWriter::close() {
   }
   close_file();
   std::string err;
-  if (!write_metadata_yaml(cfg_.dir, meta_, err) && s == BagStatus::ok) {
+  if (!write_metadata_yaml(cfg_.dir, meta_, err) && s == BagStatus::kOk) {
     error_ = err;
-    s = BagStatus::io_error;
+    s = BagStatus::kIoError;
   }
   return s;
 }

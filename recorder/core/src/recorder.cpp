@@ -80,7 +80,7 @@ void Recorder::on_failure(BagStatus s) {
     message_ = std::string("recording stopped: ") + bag_status_name(s) + " (" + writer_.last_error() + "); bag " +
                cfg_.bag.dir + " holds every batch committed before";
   }
-  state_.store(s == BagStatus::disk_full ? RecorderState::stopped_disk_full : RecorderState::stopped_write_error,
+  state_.store(s == BagStatus::kDiskFull ? RecorderState::stopped_disk_full : RecorderState::stopped_write_error,
                std::memory_order_release);
   std::fprintf(stderr, "satyrr recorder: %s\n", stop_message().c_str());
 }
@@ -94,7 +94,7 @@ void Recorder::drain(bool* wrote_any) {
         continue;
       }
       const BagStatus st = writer_.write(s.topic, s.recv_stamp_ns, s.source_stamp_ns, s.data, s.size);
-      if (st != BagStatus::ok) {
+      if (st != BagStatus::kOk) {
         counters_[s.topic].dropped_write.fetch_add(1, std::memory_order_relaxed);
         on_failure(st);
         continue;
@@ -113,7 +113,7 @@ void Recorder::run() {
   const auto commit = [&] {
     if (!pending || state_.load() != RecorderState::recording) return;
     const BagStatus st = writer_.commit();
-    if (st != BagStatus::ok) {
+    if (st != BagStatus::kOk) {
       on_failure(st);
     } else {
       for (std::size_t i = 0; i < uncommitted_.size(); ++i) {
@@ -142,7 +142,7 @@ void Recorder::stop() {
   if (thread_.joinable()) thread_.join();
   if (state_.load() == RecorderState::recording) {
     const BagStatus st = writer_.close();
-    if (st != BagStatus::ok) on_failure(st);
+    if (st != BagStatus::kOk) on_failure(st);
   } else {
     writer_.close();
   }

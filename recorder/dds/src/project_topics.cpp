@@ -14,6 +14,7 @@
 
 #include "satyrr/recorder/idl_schema.hpp"
 #include "satyrr/recorder/raw_pub_sub_type.hpp"
+#include "satyrr/topics/topic_table.hpp"
 
 namespace satyrr::recorder {
 
@@ -39,15 +40,20 @@ std::string ros2idl(const std::string& type, const std::vector<std::string>& ste
 }
 
 template <typename PubSubType>
-ProjectTopic make(const std::string& name, const std::string& stem, const std::string& writer_profile,
-                  const std::string& recorder_profile, bool versioned) {
+ProjectTopic make(const topics::Topic& row) {
   PubSubType generated;
+  if (!row.has_type(generated.getName())) {
+    throw std::logic_error(std::string("recorder: topic ") + row.name + " is of type " + row.type +
+                           " in the topic table, the code records " + generated.getName());
+  }
   ProjectTopic t;
-  t.name = name;
+  t.name = row.name;
   t.type = resource_from_scoped(generated.getName());
-  t.writer_profile = writer_profile;
-  t.recorder_profile = recorder_profile;
-  t.idl_definition = versioned ? ros2idl(t.type, {stem, "Common"}) : ros2idl(t.type, {stem});
+  t.writer_profile = row.writer_qos;
+  t.recorder_profile = row.recorder_qos;
+  // The wire types' files are named after their type (and use Common.idl); the hello's is Hello.idl.
+  t.idl_definition = row.module == topics::Module::kWire ? ros2idl(t.type, {row.type, "Common"})
+                                                         : ros2idl(t.type, {"Hello"});
   t.raw_type = [] { return eprosima::fastdds::dds::TypeSupport(new RawPubSubType<PubSubType>()); };
   t.max_serialized_bytes = generated.m_typeSize;
   // The embedded text must define the very type this build generated (same major, same name).
@@ -69,24 +75,17 @@ const std::vector<ProjectTopic>& project_topics() {
   static const std::vector<ProjectTopic> topics = [] {
     namespace w = satyrr::wire;
     std::vector<ProjectTopic> v;
-    v.push_back(make<w::TeleopCommandPubSubType>("satyrr/teleop_command", "TeleopCommand", "command_writer",
-                                                 "recorder_best_effort_reader", true));
-    v.push_back(make<w::RobotStatePubSubType>("satyrr/robot_state", "RobotState", "state_writer",
-                                              "recorder_best_effort_reader", true));
-    v.push_back(make<w::HmiStatePubSubType>("satyrr/hmi_state", "HmiState", "hmi_state_writer",
-                                            "recorder_best_effort_reader", true));
-    v.push_back(make<w::LinkStatsPubSubType>("satyrr/link_stats", "LinkStats", "link_stats_writer",
-                                             "recorder_reliable_reader", true));
-    v.push_back(make<w::ForceFeedbackPubSubType>("satyrr/force_feedback", "ForceFeedback", "force_feedback_writer",
-                                                 "recorder_best_effort_reader", true));
-    v.push_back(make<w::PassivityPortPubSubType>("satyrr/passivity_port_robot", "PassivityPort",
-                                                 "passivity_port_writer", "recorder_best_effort_reader", true));
-    v.push_back(make<w::PassivityPortPubSubType>("satyrr/passivity_port_hmi", "PassivityPort", "passivity_port_writer",
-                                                 "recorder_best_effort_reader", true));
-    v.push_back(make<w::OperatorControlPubSubType>("satyrr/operator_control", "OperatorControl",
-                                                   "operator_control_writer", "recorder_durable_reader", true));
-    v.push_back(make<satyrr::hello::ProtocolHelloPubSubType>("satyrr/hello", "Hello", "hello_writer",
-                                                             "recorder_durable_reader", false));
+    v.push_back(make<w::TeleopCommandPubSubType>(topics::kTeleopCommand));
+    v.push_back(make<w::RobotStatePubSubType>(topics::kRobotState));
+    v.push_back(make<w::HmiStatePubSubType>(topics::kHmiState));
+    v.push_back(make<w::LinkStatsPubSubType>(topics::kLinkStats));
+    v.push_back(make<w::ForceFeedbackPubSubType>(topics::kForceFeedback));
+    v.push_back(make<w::PassivityPortPubSubType>(topics::kPassivityPortRobot));
+    v.push_back(make<w::PassivityPortPubSubType>(topics::kPassivityPortHmi));
+    v.push_back(make<w::OperatorControlPubSubType>(topics::kOperatorControl));
+    v.push_back(make<satyrr::hello::ProtocolHelloPubSubType>(topics::kHello));
+    // Every topic of the table, each once (the recorder records the whole project).
+    if (v.size() != topics::kAll.size()) throw std::logic_error("recorder: not every topic of the table is recorded");
     return v;
   }();
   return topics;

@@ -20,6 +20,7 @@
 #include "satyrr/recorder/bag_reader.hpp"
 #include "satyrr/recorder/idl_schema.hpp"
 #include "satyrr/recorder/replay_plan.hpp"
+#include "satyrr/topics/topic_table.hpp"
 
 namespace satyrr::recorder {
 
@@ -103,9 +104,9 @@ int replay_main(const ReplayOptions& o) {
   std::vector<Timed<msg::OperatorControl>> ops;
   std::vector<Timed<msg::RobotState>> states;
   ReplayPlan plan;
-  if (!bag.open(o.bag, error) || !load<msg::TeleopCommandPubSubType>(bag, "satyrr/teleop_command", commands, error) ||
-      !load<msg::OperatorControlPubSubType>(bag, "satyrr/operator_control", ops, error) ||
-      !load<msg::RobotStatePubSubType>(bag, "satyrr/robot_state", states, error) ||
+  if (!bag.open(o.bag, error) || !load<msg::TeleopCommandPubSubType>(bag, topics::kTeleopCommand.name, commands, error) ||
+      !load<msg::OperatorControlPubSubType>(bag, topics::kOperatorControl.name, ops, error) ||
+      !load<msg::RobotStatePubSubType>(bag, topics::kRobotState.name, states, error) ||
       !make_replay_plan(commands, ops, states, o.session_id ? std::optional<std::uint64_t>(o.session_id) : std::nullopt,
                         plan, error)) {
     std::cerr << "satyrr_bag replay: " << o.bag << ": " << error << "\n";
@@ -127,10 +128,10 @@ int replay_main(const ReplayOptions& o) {
     if (!o.config_file.empty()) cfg.security = dds::load_security_config_file(o.config_file, o.overrides);
     if (o.config_file.empty() && !o.overrides.empty()) throw std::runtime_error("--set needs --config");
     p = std::make_unique<dds::Participant>(cfg, "satyrr_bag_replay", 7);
-    cmd_writer = p->writer(p->topic<msg::TeleopCommandPubSubType>("satyrr/teleop_command"), "command_writer");
-    op_writer = p->writer(p->topic<msg::OperatorControlPubSubType>("satyrr/operator_control"), "operator_control_writer");
+    cmd_writer = p->writer<msg::TeleopCommandPubSubType>(topics::kTeleopCommand);
+    op_writer = p->writer<msg::OperatorControlPubSubType>(topics::kOperatorControl);
     state_reader = std::make_unique<dds::ReaderEndpoint<msg::RobotStatePubSubType>>(
-        *p, "satyrr/robot_state", "state_reader", [&latest](const dds::Received<msg::RobotState>& r) {
+        *p, topics::kRobotState, [&latest](const dds::Received<msg::RobotState>& r) {
           std::lock_guard<std::mutex> lock(latest.mutex);
           latest.state = r.sample;
           latest.seen = true;

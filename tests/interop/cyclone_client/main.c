@@ -33,16 +33,17 @@
 #include "TeleopCommand.h"
 #include "drive_plan.h"
 #include "qos.h"
+#include "satyrr_topics.h"
 
 _Static_assert(satyrr_msg_v1_SAFETY_STATE_BALANCING == 1 && satyrr_msg_v1_SAFETY_STATE_TELEOPERATED == 2 &&
                    satyrr_msg_v1_SAFETY_STATE_DEGRADED == 3 && satyrr_msg_v1_SAFETY_STATE_SAFE_STOP == 4,
                "drive_plan.c's safety state numbers are idl/Common.idl's");
 
-/* The agents' topic names (robot_agent/app/robot_agent.cpp, hmi_agent/app/hmi_agent.cpp). */
-static const char kTeleopTopic[] = "satyrr/teleop_command";
-static const char kStateTopic[] = "satyrr/robot_state";
-static const char kOperatorTopic[] = "satyrr/operator_control";
-static const char kLinkTopic[] = "satyrr/link_stats";
+/* The agents' topic names: the project's topic table (idl/topics.tsv, satyrr_topics.h). */
+static const char kTeleopTopic[] = SATYRR_TOPIC_TELEOP_COMMAND;
+static const char kStateTopic[] = SATYRR_TOPIC_ROBOT_STATE;
+static const char kOperatorTopic[] = SATYRR_TOPIC_OPERATOR_CONTROL;
+static const char kLinkTopic[] = SATYRR_TOPIC_LINK_STATS;
 
 enum { kMaxTransitions = 32 };
 static const double kRateWarmupS = 1.0;  /* rates are measured from 1 s after the first sample */

@@ -16,6 +16,7 @@
 
 #include "satyrr/dds/participant.hpp"
 #include "satyrr/dds/sample_listener.hpp"
+#include "satyrr/topics/topic_table.hpp"
 
 namespace satyrr::testing {
 namespace fdds = eprosima::fastdds::dds;
@@ -72,10 +73,10 @@ DdsObserver::DdsObserver(int domain_id, const std::string& profiles_file, const 
   cfg.security = security;
   impl_->participant = std::make_unique<dds::Participant>(cfg, "satyrr_test_observer", participant_id);
   auto& p = *impl_->participant;
-  auto* state_topic = p.topic("satyrr/robot_state", fdds::TypeSupport(new msg::RobotStatePubSubType()));
-  auto* hmi_topic = p.topic("satyrr/hmi_state", fdds::TypeSupport(new msg::HmiStatePubSubType()));
-  auto* cmd_topic = p.topic("satyrr/teleop_command", fdds::TypeSupport(new msg::TeleopCommandPubSubType()));
-  auto* ff_topic = p.topic("satyrr/force_feedback", fdds::TypeSupport(new msg::ForceFeedbackPubSubType()));
+  auto* state_topic = p.topic(satyrr::topics::kRobotState.name, fdds::TypeSupport(new msg::RobotStatePubSubType()));
+  auto* hmi_topic = p.topic(satyrr::topics::kHmiState.name, fdds::TypeSupport(new msg::HmiStatePubSubType()));
+  auto* cmd_topic = p.topic(satyrr::topics::kTeleopCommand.name, fdds::TypeSupport(new msg::TeleopCommandPubSubType()));
+  auto* ff_topic = p.topic(satyrr::topics::kForceFeedback.name, fdds::TypeSupport(new msg::ForceFeedbackPubSubType()));
   Impl* impl = impl_.get();
   impl_->robot_listener = std::make_unique<dds::SampleListener<msg::RobotState>>([impl](const dds::Received<msg::RobotState>& rx) {
     const msg::RobotState& m = rx.sample;
@@ -287,7 +288,7 @@ void DdsObserver::publish_operator_control(msg::OperatorControl& m) {
   auto* w = impl_->operator_writer != nullptr
                 ? impl_->operator_writer
                 : impl_->lazy_writer(impl_->operator_writer,
-                                     p.topic<msg::OperatorControlPubSubType>("satyrr/operator_control"),
+                                     p.topic<msg::OperatorControlPubSubType>(satyrr::topics::kOperatorControl.name),
                                      "operator_control_writer");
   m.header().sample_stamp_realtime_ns(realtime_ns());
   m.header().send_stamp_realtime_ns(m.header().sample_stamp_realtime_ns());
@@ -300,7 +301,7 @@ void DdsObserver::publish_link_stats(msg::LinkStats& m) {
   auto& p = *impl_->participant;
   auto* w = impl_->link_stats_writer != nullptr
                 ? impl_->link_stats_writer
-                : impl_->lazy_writer(impl_->link_stats_writer, p.topic<msg::LinkStatsPubSubType>("satyrr/link_stats"),
+                : impl_->lazy_writer(impl_->link_stats_writer, p.topic<msg::LinkStatsPubSubType>(satyrr::topics::kLinkStats.name),
                                      "link_stats_writer");
   m.header().sample_stamp_realtime_ns(realtime_ns());
   m.header().send_stamp_realtime_ns(m.header().sample_stamp_realtime_ns());

@@ -1,5 +1,5 @@
 #pragma once
-// The hello topic ("satyrr/hello", idl/Hello.idl, never versioned): this agent announces
+// The hello topic (topics::kHello, idl/Hello.idl, never versioned): this agent announces
 // its role, wire protocol (satyrr::kWireMajor/kWireMinor of the build) and software version
 // once at setup (reliable, transient-local: later peers get it too) and reads every other
 // agent's into a peers::PeerTable. Peers of another protocol major cannot exchange a sample
@@ -25,13 +25,11 @@
 #include <utility>
 #include <vector>
 
+#include "satyrr/common/sample_sink.hpp"
 #include "satyrr/dds/participant.hpp"
 #include "satyrr/peers/peer_table.hpp"
-#include "satyrr/recorder/record_tap.hpp"
 
 namespace satyrr::agent {
-
-inline constexpr const char* kHelloTopic = "satyrr/hello";
 
 // This build's software version (the project's version).
 const char* software_version() noexcept;
@@ -40,9 +38,10 @@ class HelloExchange {
  public:
   // Setup only (throws like dds::Participant). Publishes this agent's hello. `watch_role`:
   // the role whose compatibility only_incompatible_watched() reports (the robot: "hmi").
-  // `rec` (the agent's own recording, or null) gets this agent's hello and every peer's.
+  // `sink` (the agent's own recording, or null; it outlives the participant) gets this
+  // agent's hello and every peer's.
   HelloExchange(dds::Participant& p, std::string_view role, std::string_view watch_role, std::uint64_t session_id,
-                std::int64_t start_realtime_ns, recorder::Recorder* rec = nullptr);
+                std::int64_t start_realtime_ns, SampleSink<satyrr::hello::ProtocolHello>* sink = nullptr);
   ~HelloExchange();
   HelloExchange(const HelloExchange&) = delete;
   HelloExchange& operator=(const HelloExchange&) = delete;
@@ -68,7 +67,7 @@ class HelloExchange {
   std::atomic<bool> only_incompatible_{false};
   std::atomic<std::uint64_t> hellos_{0};
   eprosima::fastrtps::rtps::GuidPrefix_t own_prefix_;
-  recorder::RecordTap<satyrr::hello::ProtocolHelloPubSubType> rx_tap_;  // own hello (set-up), then the listener's
+  SampleSink<satyrr::hello::ProtocolHello>* sink_ = nullptr;  // own hello (set-up), then the listener's
   std::unique_ptr<Listener> listener_;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;

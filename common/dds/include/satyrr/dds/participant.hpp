@@ -22,6 +22,7 @@
 
 #include "satyrr/dds/counting_pub_sub_type.hpp"
 #include "satyrr/dds/dds_config.hpp"
+#include "satyrr/topics/topic.hpp"
 
 namespace satyrr::dds {
 
@@ -36,13 +37,26 @@ class Participant {
 
   // The topic `name` (created on first use; the same Topic for every later call).
   eprosima::fastdds::dds::Topic* topic(const std::string& name, eprosima::fastdds::dds::TypeSupport type);
-  // The topic of a generated type, e.g. topic<satyrr::wire::RobotStatePubSubType>("satyrr/robot_state"),
+  // The topic of a generated type, e.g. topic<satyrr::wire::RobotStatePubSubType>(name),
   // its samples decoded by a CountingPubSubType that counts the undecodable ones for this
   // topic (deserialise_failures). One type per topic: the type registered first decodes
   // (a later call for the same topic returns the existing Topic, its type name checked).
   template <typename PubSubType>
   eprosima::fastdds::dds::Topic* topic(const std::string& name) {
     return topic(name, eprosima::fastdds::dds::TypeSupport(new CountingPubSubType<PubSubType>(&failures_of(name))));
+  }
+  // The topic of a row of the topic table (satyrr/topics/topic_table.hpp), e.g.
+  // topic<satyrr::wire::RobotStatePubSubType>(topics::kRobotState); throws std::logic_error
+  // when the generated type is not the row's.
+  template <typename PubSubType>
+  eprosima::fastdds::dds::Topic* topic(const topics::Topic& row) {
+    check_type(row, PubSubType().getName());
+    return topic<PubSubType>(row.name);
+  }
+  // A DataWriter of a table topic, with the row's writer profile.
+  template <typename PubSubType>
+  eprosima::fastdds::dds::DataWriter* writer(const topics::Topic& row) {
+    return writer(topic<PubSubType>(row), row.writer_qos);
   }
   // Endpoint QoS from the XML profile named `profile` (e.g. "command_writer").
   eprosima::fastdds::dds::DataWriter* writer(eprosima::fastdds::dds::Topic* t, const std::string& profile);
@@ -66,6 +80,7 @@ class Participant {
   std::vector<std::pair<std::string, std::uint64_t>> deserialise_failures() const;
 
  private:
+  static void check_type(const topics::Topic& row, const std::string& generated_type);
   eprosima::fastdds::dds::Topic* find_topic(const std::string& name) const;
   std::atomic<std::uint64_t>& failures_of(const std::string& topic_name);
 

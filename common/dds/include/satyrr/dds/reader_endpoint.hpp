@@ -16,9 +16,13 @@ class ReaderEndpoint {
   using Msg = typename PubSubType::type;
   using Handler = typename SampleListener<Msg>::Handler;
 
-  ReaderEndpoint(Participant& p, const std::string& topic_name, const std::string& reader_profile, Handler handler)
+  // A reader of a table topic (satyrr/topics/topic_table.hpp) with the row's reader profile.
+  ReaderEndpoint(Participant& p, const topics::Topic& row, Handler handler)
+      : ReaderEndpoint(p, row, row.reader_qos, std::move(handler)) {}
+  // The same with another profile of deploy/dds/satyrr_profiles.xml.
+  ReaderEndpoint(Participant& p, const topics::Topic& row, const std::string& reader_profile, Handler handler)
       : listener_(std::make_unique<SampleListener<Msg>>(std::move(handler))) {
-    reader_ = p.reader(p.topic<PubSubType>(topic_name), reader_profile, listener_.get());
+    reader_ = p.reader(p.topic<PubSubType>(row), reader_profile, listener_.get());
   }
 
   const SampleListener<Msg>& listener() const { return *listener_; }

@@ -1,6 +1,6 @@
 #pragma once
 // Loads hmi_devices.yaml + a pilot profile into the core config and the backend choices,
-// and builds the configured HmiDevice. For hmi_agent's main:
+// and builds the configured hmi::HmiDevice. For hmi_agent's main:
 //   auto setup = load_hmi_setup(devices_path, pilot_path);
 //   HmiPipeline pipeline(setup.core);
 //   auto device = make_hmi_device(setup, 0.001);
@@ -9,7 +9,7 @@
 #include <string>
 
 #include "satyrr/hmi/hmi_config.hpp"
-#include "satyrr/hmi_io/hmi_device.hpp"
+#include "satyrr/hmi/hmi_device.hpp"
 #include "satyrr/hmi_io/iocontroller_client.hpp"
 #include "satyrr/hmi_io/joystick.hpp"
 #include "satyrr/hmi_io/sim_hmi_device.hpp"
@@ -29,7 +29,7 @@ struct HmiSetup {
 };
 
 HmiSetup load_hmi_setup(const std::string& devices_path, const std::string& pilot_path);
-std::unique_ptr<HmiDevice> make_hmi_device(const HmiSetup& s, double period_s);
+std::unique_ptr<hmi::HmiDevice> make_hmi_device(const HmiSetup& s, double period_s);
 // The sim backend's device (the simulated pilot following s.sim_script), whatever s.backend.
 std::unique_ptr<SimHmiDevice> make_sim_hmi_device(const HmiSetup& s, double period_s);
 

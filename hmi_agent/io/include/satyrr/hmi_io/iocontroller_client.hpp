@@ -1,5 +1,5 @@
 #pragma once
-// HmiDevice backend for the lab's I/O controller (the paper's cRIO), over UDP protocol v1
+// hmi::HmiDevice backend for the lab's I/O controller (the paper's cRIO), over UDP protocol v1
 // (IOCONTROLLER_PROTOCOL.md). Non-blocking: read() drains the socket and keeps the newest
 // valid sensor frame. Sequence numbers are judged by IoSequenceCheck (wrap-aware): slightly
 // older or repeated ones are "late" and dropped; far-off ones are "rejected" unless the
@@ -11,7 +11,7 @@
 #include <string>
 
 #include "satyrr/common/unique_fd.hpp"
-#include "satyrr/hmi_io/hmi_device.hpp"
+#include "satyrr/hmi/hmi_device.hpp"
 #include "satyrr/hmi_io/io_sequence_check.hpp"
 #include "satyrr/hmi_io/iocontroller_protocol.hpp"
 
@@ -29,13 +29,13 @@ struct IoControllerConfig {
   void validate() const;  // throws std::invalid_argument naming the field
 };
 
-class IoControllerClient final : public HmiDevice {
+class IoControllerClient final : public hmi::HmiDevice {
  public:
   explicit IoControllerClient(const IoControllerConfig& c);  // throws std::system_error
 
-  DeviceStatus read(satyrr::hmi::HmiRawSample& sample, std::int64_t now_mono_ns) noexcept override;
-  DeviceStatus write(const std::array<double, 2>& force_n, bool enable_drives, std::int64_t now_mono_ns) noexcept override;
-  DeviceCounters counters() const noexcept override { return counters_; }
+  hmi::DeviceStatus read(satyrr::hmi::HmiRawSample& sample, std::int64_t now_mono_ns) noexcept override;
+  hmi::DeviceStatus write(const std::array<double, 2>& force_n, bool enable_drives, std::int64_t now_mono_ns) noexcept override;
+  hmi::DeviceCounters counters() const noexcept override { return counters_; }
   std::uint32_t last_echo_command_seq() const noexcept { return last_.echo_command_seq; }
   std::uint16_t local_port() const noexcept { return local_port_; }
 
@@ -43,7 +43,7 @@ class IoControllerClient final : public HmiDevice {
   UniqueFd fd_;
   IoControllerConfig config_;
   std::uint16_t local_port_ = 0;
-  DeviceCounters counters_;
+  hmi::DeviceCounters counters_;
   SensorFrame last_;
   bool have_last_ = false;
   IoSequenceCheck seq_;

@@ -13,6 +13,7 @@
 
 #include "satyrr/common/unique_fd.hpp"
 #include "satyrr/hmi/hmi_pipeline.hpp"
+#include "satyrr/hmi/joystick_input.hpp"
 
 namespace satyrr::hmi_io {
 
@@ -46,7 +47,7 @@ class JoystickParser {
 
 satyrr::hmi::JoystickState joystick_state(const JoystickParser& p, const JoystickAxes& axes, bool connected) noexcept;
 
-class JoystickDevice {
+class JoystickDevice final : public satyrr::hmi::JoystickInput {
  public:
   // Opens the device (O_RDONLY | O_NONBLOCK); throws std::system_error naming it on failure.
   JoystickDevice(const std::string& path, const JoystickAxes& axes);
@@ -54,8 +55,8 @@ class JoystickDevice {
   JoystickDevice(int fd, const JoystickAxes& axes);
 
   // Drains pending events; never blocks.
-  satyrr::hmi::JoystickState poll() noexcept;
-  bool connected() const noexcept { return fd_.valid(); }
+  satyrr::hmi::JoystickState poll() noexcept override;
+  bool connected() const noexcept override { return fd_.valid(); }
 
  private:
   UniqueFd fd_;

@@ -26,7 +26,7 @@
 
 namespace satyrr::recorder {
 
-enum class BagStatus { ok, disk_full, io_error };
+enum class BagStatus { kOk, kDiskFull, kIoError };
 const char* bag_status_name(BagStatus s);
 
 struct BagWriterConfig {

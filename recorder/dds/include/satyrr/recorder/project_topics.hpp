@@ -13,7 +13,7 @@
 namespace satyrr::recorder {
 
 struct ProjectTopic {
-  std::string name;              // "satyrr/teleop_command"
+  std::string name;              // the DDS topic (a name of the topic table, idl/topics.tsv)
   std::string type;              // rosbag2 resource form: "satyrr/msg/v1/TeleopCommand"
   std::string writer_profile;    // "command_writer"
   std::string recorder_profile;  // "recorder_best_effort_reader"

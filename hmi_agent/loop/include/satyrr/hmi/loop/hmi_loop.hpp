@@ -25,8 +25,8 @@
 #include "satyrr/hmi/hmi_pipeline.hpp"
 #include "satyrr/hmi/loop/robot_state_sample.hpp"
 #include "satyrr/hmi/loop/scripted_profile.hpp"
-#include "satyrr/hmi_io/hmi_device.hpp"
-#include "satyrr/hmi_io/joystick.hpp"
+#include "satyrr/hmi/hmi_device.hpp"
+#include "satyrr/hmi/joystick_input.hpp"
 
 namespace satyrr::hmi {
 
@@ -78,7 +78,7 @@ class HmiLoop {
   // Input kDevices needs `device` (and `joystick` when the pilot's source is the joystick);
   // both are the caller's and outlive the loop. Setup: throws std::invalid_argument when a
   // device is missing, and as HmiPipeline on an inconsistent geometry.
-  HmiLoop(const HmiLoopConfig& config, hmi_io::HmiDevice* device, hmi_io::JoystickDevice* joystick);
+  HmiLoop(const HmiLoopConfig& config, HmiDevice* device, JoystickInput* joystick);
 
   const HmiLoopOutput& step(std::int64_t now_mono_ns, const HmiLoopInput& in) noexcept;
   const HmiLoopOutput& output() const noexcept { return out_; }
@@ -89,8 +89,8 @@ class HmiLoop {
   void update_arming(std::int64_t now, const HmiLoopInput& in) noexcept;
 
   HmiLoopConfig config_;
-  hmi_io::HmiDevice* device_;
-  hmi_io::JoystickDevice* joystick_;
+  HmiDevice* device_;
+  JoystickInput* joystick_;
   std::unique_ptr<HmiPipeline> pipeline_;
   std::int64_t arm_pulse_ns_;
   HmiStepInput step_in_{};

@@ -5,7 +5,6 @@
 #include <cstddef>
 #include <vector>
 
-#include "satyrr/common/config_reader.hpp"
 
 namespace satyrr::hmi {
 
@@ -26,7 +25,5 @@ struct ScriptOutput {
 };
 
 ScriptOutput evaluate(const ScriptedProfile& p, double t_s);
-
-ScriptedProfile parse_scripted_profile(config::ConfigSection s);
 
 }  // namespace satyrr::hmi

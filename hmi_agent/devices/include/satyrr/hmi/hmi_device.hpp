@@ -1,5 +1,6 @@
 #pragma once
-// The HMI hardware behind one interface: read the newest raw sample (six load cells, two
+// Device interface (the HMI's devices room: interfaces only, as robot_agent/devices): the HMI
+// hardware behind one interface: read the newest raw sample (six load cells, two
 // actuator lengths), write the two actuator force commands. Non-blocking, no allocation,
 // status codes (the loop never throws). Backends: IoControllerClient (UDP to the lab's
 // I/O controller) and SimHmiDevice (the simulated pilot), chosen by config.
@@ -8,7 +9,7 @@
 #include "satyrr/hmi/hmi_pipeline.hpp"
 #include "satyrr/hmi/operator_view.hpp"
 
-namespace satyrr::hmi_io {
+namespace satyrr::hmi {
 
 enum class DeviceStatus {
   kOk,        // a new sample was returned
@@ -28,13 +29,13 @@ struct DeviceCounters {
 class HmiDevice {
  public:
   virtual ~HmiDevice() = default;
-  virtual DeviceStatus read(satyrr::hmi::HmiRawSample& sample, std::int64_t now_mono_ns) noexcept = 0;
+  virtual DeviceStatus read(HmiRawSample& sample, std::int64_t now_mono_ns) noexcept = 0;
   virtual DeviceStatus write(const std::array<double, 2>& force_n, bool enable_drives,
                              std::int64_t now_mono_ns) noexcept = 0;
   virtual DeviceCounters counters() const noexcept = 0;
   // What the operator sees of the robot, before each read(). The hardware ignores it; a
   // simulated operator acts on it (hmi_agent's SimulatedOperatorDevice).
-  virtual void observe(const satyrr::hmi::OperatorView& /*view*/) noexcept {}
+  virtual void observe(const OperatorView& /*view*/) noexcept {}
 };
 
-}  // namespace satyrr::hmi_io
+}  // namespace satyrr::hmi

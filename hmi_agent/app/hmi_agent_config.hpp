@@ -5,7 +5,7 @@
 
 #include "satyrr/agent/agent_config.hpp"
 #include "satyrr/hmi/loop/hmi_loop.hpp"
-#include "satyrr/hmi/loop/operator_model.hpp"
+#include "satyrr/hmi_sim/operator_model.hpp"
 #include "satyrr/hmi/loop/scripted_profile.hpp"
 #include "satyrr/hmi_io/hmi_setup.hpp"
 
@@ -19,7 +19,7 @@ struct HmiAgentConfig {
   std::string pilot_file;          // input: devices (pilot profile: mapping and gains)
   hmi_io::HmiSetup setup;          // loaded from the two files above
   OperatorConfig op;
-  OperatorGoalConfig goal;         // simulated operator driving to a mark (sim backend)
+  hmi_sim::OperatorGoalConfig goal;         // simulated operator driving to a mark (sim backend)
 };
 
 // Throws config::ConfigError naming file, line and key.

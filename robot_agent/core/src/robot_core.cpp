@@ -1,8 +1,8 @@
-#include "robot_core.hpp"
+#include "satyrr/robot/core/robot_core.hpp"
 
 #include <cmath>
 
-namespace satyrr::robot {
+namespace satyrr::robot::core {
 namespace {
 
 constexpr std::uint32_t kMotorSilentBits = kMotorFaultNoReply;
@@ -105,4 +105,4 @@ void RobotCore::step(const RobotStepInput& in, RobotStepOutput& out) noexcept {
   last_balancing_ = so.motor_mode == safety::MotorMode::kBalancing;
 }
 
-}  // namespace satyrr::robot
+}  // namespace satyrr::robot::core

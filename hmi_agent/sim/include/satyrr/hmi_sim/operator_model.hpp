@@ -4,11 +4,16 @@
 // into a lean through the inverse of the pilot's own mapping. It sets the simulated pilot
 // body's target; the body's lag, the raw sensors, the CoP/kinematics and the mapping then
 // run exactly as with a human. Pure: robot state in, lean target out; no allocation.
-#include "satyrr/common/config_reader.hpp"
 #include "satyrr/hmi/operator_view.hpp"
 #include "satyrr/hmi/pilot_profile.hpp"
 
-namespace satyrr::hmi {
+namespace satyrr::hmi_sim {
+
+using hmi::MappingMode;
+using hmi::OperatorView;
+using hmi::PilotProfile;
+using hmi::TiltMap;
+using hmi::TwoSlopeMap;
 
 struct OperatorGoalConfig {
   bool enabled = false;
@@ -19,8 +24,6 @@ struct OperatorGoalConfig {
   double arrive_tolerance_m = 0.03;// closer than this: stand upright
 };
 
-OperatorGoalConfig parse_operator_goal_config(config::ConfigSection s);
-
 // Lean target (torso p_x in m) for the pilot body.
 double operator_lean_target_m(const OperatorGoalConfig& goal, const PilotProfile& pilot, const OperatorView& view);
 
@@ -28,4 +31,4 @@ double operator_lean_target_m(const OperatorGoalConfig& goal, const PilotProfile
 double invert_two_slope(const TwoSlopeMap& map, double output);
 double invert_tilt(const TiltMap& map, double output);
 
-}  // namespace satyrr::hmi
+}  // namespace satyrr::hmi_sim

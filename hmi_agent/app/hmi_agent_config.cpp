@@ -1,8 +1,10 @@
-#include "hmi_config.hpp"
+#include "hmi_agent_config.hpp"
 
 #include <filesystem>
 
 #include "satyrr/agent/security_gate.hpp"
+#include "satyrr/hmi/loop/scripted_profile_yaml.hpp"
+#include "satyrr/hmi_sim/operator_goal_yaml.hpp"
 
 namespace satyrr::hmi {
 namespace {
@@ -42,7 +44,7 @@ HmiAgentConfig load_hmi_agent_config(const std::string& path, const std::vector<
   // acknowledged).
   c.op.checkin_period_s = op.number("checkin_period_s", c.op.checkin_period_s, config::Range::closed(0.01, 0.1));
   op.finish();
-  c.goal = parse_operator_goal_config(root.section("goal"));
+  c.goal = hmi_sim::parse_operator_goal_config(root.section("goal"));
   if (c.goal.enabled && c.setup.backend != hmi_io::HmiSetup::Backend::kSim) {
     root.section("goal").fail("enabled", "the simulated operator needs backends.hmi_device: sim in " + c.devices_file);
   }

@@ -12,7 +12,7 @@
 #include "satyrr/robot/loop/robot_step.hpp"
 #include "satyrr/robot/safety/safety_supervisor.hpp"
 
-namespace satyrr::robot {
+namespace satyrr::robot::core {
 
 class RobotCore {
  public:
@@ -33,4 +33,4 @@ class RobotCore {
   double upright_reset_pitch_rad_;
 };
 
-}  // namespace satyrr::robot
+}  // namespace satyrr::robot::core
