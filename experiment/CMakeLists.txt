@@ -13,7 +13,11 @@ target_include_directories(satyrr_experiment_config PUBLIC config/include)
 target_link_libraries(satyrr_experiment_config PUBLIC satyrr::experiment_core satyrr::config PRIVATE satyrr::warnings)
 add_library(satyrr::experiment_config ALIAS satyrr_experiment_config)
 
-add_library(satyrr_experiment_chain STATIC chain/src/experiment_run.cpp chain/src/run_trace.cpp)
+# chain: run_course over its parts (lockstep_robot, lockstep_hmi, pilot_driver with the
+# joystick_pipe, run_observer with trace_row) and the trace's CSV and bag (run_trace).
+add_library(satyrr_experiment_chain STATIC chain/src/experiment_run.cpp chain/src/lockstep_robot.cpp
+            chain/src/lockstep_hmi.cpp chain/src/joystick_pipe.cpp chain/src/pilot_driver.cpp
+            chain/src/run_observer.cpp chain/src/trace_row.cpp chain/src/run_trace.cpp)
 target_include_directories(satyrr_experiment_chain PUBLIC chain/include)
 target_link_libraries(satyrr_experiment_chain PUBLIC satyrr::experiment_core
                       PRIVATE satyrr_robot_dds_edge satyrr_hmi_dds_edge satyrr_hmi_app satyrr::hmi_loop satyrr::recorder_dds satyrr::bag

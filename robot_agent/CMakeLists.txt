@@ -24,7 +24,7 @@ target_link_libraries(satyrr_robot_app PUBLIC satyrr::agent satyrr::robot_loop s
 # robot_agent speaks SATYRR_WIRE_MAJOR, robot_agent_wire_v<N> the test flavour's major).
 foreach(major IN LISTS SATYRR_WIRE_MAJORS)
   satyrr_wire_suffix(${major} sfx)
-  add_library(satyrr_robot_dds_edge${sfx} STATIC app/robot_dds_edge.cpp app/robot_state_fill.cpp)
+  add_library(satyrr_robot_dds_edge${sfx} STATIC app/robot_dds_edge.cpp app/robot_wire_convert.cpp)
   target_link_libraries(satyrr_robot_dds_edge${sfx} PUBLIC satyrr_robot_app satyrr::dds satyrr_agent_wire${sfx} satyrr::agent_recording
                         satyrr_idl${sfx} PRIVATE satyrr::warnings)
   add_executable(robot_agent${sfx} app/main.cpp app/robot_agent.cpp app/robot_report.cpp)

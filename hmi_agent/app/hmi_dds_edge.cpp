@@ -174,10 +174,7 @@ void HmiDdsEdge::publish_command(const HmiLoopOutput& out, std::int64_t now_real
 
 void HmiDdsEdge::publish_hmi_state(const HmiLoopOutput& out, bool estop, std::int64_t now_realtime_ns) noexcept {
   auto& m = hmi_state_msg_;
-  to_msg(out.pipeline, m);
-  m.stop_reason(static_cast<msg::HmiStopReason>(out.stop_reason));
-  m.link_up(out.link_up);
-  m.estop(estop);
+  to_msg(out, estop, m);
   auto& h = m.header();
   h.session_id(session_id_);
   h.seq(++hmi_state_seq_);

@@ -52,4 +52,11 @@ void to_msg(const HmiStepOutput& o, msg::HmiState& m) {
   m.feedback_ramp(o.feedback_ramp);
 }
 
+void to_msg(const HmiLoopOutput& o, bool estop, msg::HmiState& m) {
+  to_msg(o.pipeline, m);
+  m.stop_reason(static_cast<msg::HmiStopReason>(o.stop_reason));
+  m.link_up(o.link_up);
+  m.estop(estop);
+}
+
 }  // namespace satyrr::hmi

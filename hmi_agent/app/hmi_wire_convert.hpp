@@ -19,5 +19,8 @@ RobotStateSample to_robot_state_sample(const satyrr::wire::RobotState& m, std::i
 void to_msg(const HmiLoopOutput& o, satyrr::wire::TeleopCommand& m);
 // The pipeline's fields of HmiState (stop reason, link, e-stop and header left to the caller).
 void to_msg(const HmiStepOutput& o, satyrr::wire::HmiState& m);
+// The step's HmiState: the pipeline's fields, the stop reason, the link and the operator's
+// e-stop (header left to the caller).
+void to_msg(const HmiLoopOutput& o, bool estop, satyrr::wire::HmiState& m);
 
 }  // namespace satyrr::hmi

@@ -1,59 +1,16 @@
 #include "robot_dds_edge.hpp"
 
-#include "robot_state_fill.hpp"
-
 #include "satyrr/agent/link_publishing.hpp"
 
 namespace satyrr::robot {
 namespace msg = satyrr::wire;
 
-static_assert(static_cast<int>(TeleopMode::kStop) == msg::COMMAND_MODE_STOP);
-static_assert(static_cast<int>(TeleopMode::kVelocity) == msg::COMMAND_MODE_VELOCITY);
-static_assert(static_cast<int>(TeleopMode::kAcceleration) == msg::COMMAND_MODE_ACCELERATION);
-
-TeleopSetpoint to_setpoint(const msg::TeleopCommand& m) noexcept {
-  TeleopSetpoint s;
-  const auto mode = static_cast<std::uint32_t>(m.mode());
-  s.mode = mode <= static_cast<std::uint32_t>(TeleopMode::kAcceleration) ? static_cast<TeleopMode>(mode)
-                                                                          : TeleopMode::kStop;
-  s.forward_velocity_mps = m.forward_velocity_mps();
-  s.yaw_rate_radps = m.yaw_rate_radps();
-  s.tilt_des_rad = m.tilt_des_rad();
-  s.tilt_des_rate_radps = m.tilt_des_rate_radps();
-  s.tilt_des_accel_radps2 = m.tilt_des_accel_radps2();
-  s.arm_request = m.arm_request();
-  return s;
-}
-
 CommandSample to_command_sample(const dds::Received<msg::TeleopCommand>& r) noexcept {
-  const auto& h = r.sample.header();
-  CommandSample s;
-  s.session_id = h.session_id();
-  s.seq = h.seq();
-  s.sample_stamp_realtime_ns = h.sample_stamp_realtime_ns();
-  s.send_stamp_realtime_ns = h.send_stamp_realtime_ns();
-  s.receive_stamp_realtime_ns = r.rx_realtime_ns;
-  s.receive_mono_ns = r.rx_mono_ns;
-  s.writer = r.writer;
-  s.setpoint = to_setpoint(r.sample);
-  return s;
-}
-
-OperatorSample to_operator_sample(const msg::OperatorControl& m) noexcept {
-  OperatorSample s;
-  s.session_id = m.header().session_id();
-  s.estop = m.estop();
-  s.estop_reset_count = m.estop_reset_count();
-  s.session_ended = m.session_ended();
-  s.enable_count = m.enable_count();
-  return s;
+  return to_command_sample(r.sample, r.writer, r.rx_realtime_ns, r.rx_mono_ns);
 }
 
 OperatorSample to_operator_sample(const dds::Received<msg::OperatorControl>& r) noexcept {
-  OperatorSample s = to_operator_sample(r.sample);
-  s.writer = r.writer;
-  s.receive_mono_ns = r.rx_mono_ns;
-  return s;
+  return to_operator_sample(r.sample, r.writer, r.rx_mono_ns);
 }
 
 RobotDdsEdge::RobotDdsEdge(const dds::DdsConfig& dds, const link::LinkMonitorConfig& link, std::uint64_t session_id,
@@ -94,15 +51,13 @@ RobotDdsEdge::RobotDdsEdge(const dds::DdsConfig& dds, const link::LinkMonitorCon
 // agent never reads its own samples, whose intraprocess delivery would run on the loop thread).
 void RobotDdsEdge::on_passivity_port(const dds::Received<msg::PassivityPort>& r) {
   port_rx_tap_.record(r.sample, r.rx_realtime_ns, r.source_realtime_ns);
-  if (r.sample.side() != msg::PASSIVITY_PORT_HMI) return;
-  hmi_port_slot_.write(agent::to_peer_report(r.sample, r.rx_mono_ns));
+  agent::PeerPortReport report;
+  if (to_hmi_port_report(r.sample, r.rx_mono_ns, report)) hmi_port_slot_.write(report);
 }
 
-// Loop thread. The estimate is the body force along +x (robot frame = HMI frame: x forward).
+// Loop thread. The estimate as the body force along +x (robot_wire_convert).
 void RobotDdsEdge::publish_force_feedback(bool valid, double body_force_n, std::int64_t sample_realtime_ns) {
-  ff_msg_.valid(valid);
-  ff_msg_.force_n({valid ? body_force_n : 0.0, 0.0, 0.0});
-  ff_msg_.torque_nm({0.0, 0.0, 0.0});
+  fill_force_feedback(valid, body_force_n, ff_msg_);
   agent::stamp_header(ff_msg_.header(), session_id_, ff_seq_);
   ff_msg_.header().sample_stamp_realtime_ns(sample_realtime_ns);
   ff_writer_->write(&ff_msg_);
@@ -112,7 +67,7 @@ void RobotDdsEdge::publish_force_feedback(bool valid, double body_force_n, std::
 
 void RobotDdsEdge::publish_port(const agent::PortSample& s, const passivity::PortEnergies& e,
                                 std::int64_t sample_realtime_ns) {
-  agent::fill_passivity_port(msg::PASSIVITY_PORT_ROBOT, s, e, port_msg_);
+  fill_robot_port(s, e, port_msg_);
   agent::stamp_header(port_msg_.header(), session_id_, port_seq_);
   port_msg_.header().sample_stamp_realtime_ns(sample_realtime_ns);
   port_writer_->write(&port_msg_);
@@ -260,8 +215,7 @@ void RobotDdsEdge::publish_state(const RobotStepOutput& out, const RobotTelemetr
   state_msg_.cmd_received_count(rx_unique_.load(std::memory_order_relaxed));
   state_msg_.cmd_first_seq(rx_first_seq_.load(std::memory_order_relaxed));
   state_msg_.cmd_highest_seq(rx_highest_seq_.load(std::memory_order_relaxed));
-  fill_robot_state(out, state_msg_);
-  state_msg_.motors_damped(t.motors_damped);
+  fill_robot_state(out, state_msg_);  // motors_damped too (as t.motors_damped)
   state_msg_.rejected_foreign_commands(static_cast<std::uint32_t>(t.rejected_foreign_commands));
   state_msg_.device_fault_flags(t.device_faults);
   state_msg_.loop_overruns(static_cast<std::uint32_t>(loop_overruns));

@@ -34,6 +34,7 @@
 #include <memory>
 
 #include "robot_telemetry.hpp"
+#include "robot_wire_convert.hpp"
 #include "satyrr/agent/hello_exchange.hpp"
 #include "satyrr/agent/link_publishing.hpp"
 #include "satyrr/agent/passivity_wire.hpp"
@@ -51,10 +52,9 @@
 
 namespace satyrr::robot {
 
-// The IDL's values as plain structs, once per sample (an unknown mode is stop).
-TeleopSetpoint to_setpoint(const satyrr::wire::TeleopCommand& m) noexcept;
+// A received sample as the loop's plain struct, once per sample (robot_wire_convert with the
+// sample's writer and reception stamps).
 CommandSample to_command_sample(const dds::Received<satyrr::wire::TeleopCommand>& r) noexcept;
-OperatorSample to_operator_sample(const satyrr::wire::OperatorControl& m) noexcept;
 OperatorSample to_operator_sample(const dds::Received<satyrr::wire::OperatorControl>& r) noexcept;
 
 // TeleopCommand counters of the session in use (RobotState and the exit summary).

@@ -33,8 +33,9 @@ std::string trace_csv(const std::vector<TraceRow>& trace) {
 }
 
 std::string write_trace_bag(const RunOutput& out, const std::string& dir) {
-  static const char* const kTopics[] = {"satyrr/teleop_command", "satyrr/operator_control", "satyrr/robot_state",
-                                        "satyrr/hmi_state"};
+  // By TraceTopic: the bag's topic index is the enum's value.
+  static const char* const kTopics[kTraceTopics] = {
+      "satyrr/teleop_command", "satyrr/operator_control", "satyrr/robot_state", "satyrr/hmi_state"};
   std::vector<recorder::BagTopic> topics;
   for (const char* name : kTopics) {
     const recorder::ProjectTopic* found = nullptr;

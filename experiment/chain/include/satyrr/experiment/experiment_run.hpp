@@ -17,9 +17,11 @@
 // the 3 s countdown starts when the robot is teleoperated, the pilot starts start_delay_s
 // after its end, the RunJudge decides.
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "satyrr/experiment/course.hpp"
@@ -63,6 +65,10 @@ struct RunSpec {
   std::function<double(double run_t_s, const std::array<double, 2>& actuator_force_n)> lean_offset;
 };
 
+// The wire topics a run's trace keeps (write_trace_bag names them as the agents' topics).
+enum class TraceTopic : std::uint8_t { kTeleopCommand, kOperatorControl, kRobotState, kHmiState };
+inline constexpr std::size_t kTraceTopics = 4;
+
 // One row of the per-run trace (robot step rate).
 struct TraceRow {
   double t_s = 0.0;                   // run time: 0 at the start of the countdown
@@ -87,7 +93,7 @@ struct RunOutput {
   // Standing oscillation (stand_still_s): peak-to-peak / 2 of the wheel position, last 60 %.
   double standing_amplitude_m = 0.0;
   // Bag (the wire messages of the run: TeleopCommand, OperatorControl, RobotState, HmiState)
-  std::vector<std::pair<int, std::vector<std::uint8_t>>> wire;   // (topic: 0..3, CDR bytes)
+  std::vector<std::pair<TraceTopic, std::vector<std::uint8_t>>> wire;  // (topic, CDR bytes)
   std::vector<std::int64_t> wire_stamp_ns;
 };
 
