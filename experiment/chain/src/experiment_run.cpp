@@ -1,5 +1,9 @@
-// One run of a course: the chain built from its named parts (the robot side,
-// the HMI side, the link, the pilot, the observer) on one lock-step time line.
+// One run of a course: the chain from its named parts on one lock-step time line.
+//   LockStepRobot  robot_agent's RobotLoop<RobotCore> over the frame-level robot (CDR in/out)
+//   LockStepHmi    hmi_agent's HmiLoop over the simulated HMI or a piped joystick (CDR in/out)
+//   ChainLink      the transport model per stream
+//   PilotDriver    the simulated pilot on the HMI's input device
+//   RunObserver    arming, the judge, the results, the trace and the wire messages
 #include "satyrr/experiment/experiment_run.hpp"
 
 #include "chain_link.hpp"
@@ -25,8 +29,7 @@ RunOutput run_course(const RunSpec& spec) {
   ChainLink link(spec.transport, spec.seed);
   PilotDriver pilot(spec, pilot_params);
   RunObserver observer(spec, hmi.profile(), robot.top_speed_mps());
-  // The robot every period, the HMI every 1 ms, on one integer-ns line (the
-  // robot on a tie).
+  // The robot every period, the HMI every 1 ms, on one integer-ns line (the robot on a tie).
   std::int64_t t_ns = 0, next_robot_ns = 0, next_hmi_ns = 0;
   while (true) {
     const bool robot_turn = next_robot_ns <= next_hmi_ns;

@@ -16,6 +16,8 @@
 // Sequence: the robot balances by itself, the HMI's simulated operator arms it (auto_arm),
 // the 3 s countdown starts when the robot is teleoperated, the pilot starts start_delay_s
 // after its end, the RunJudge decides.
+// The conversions between wire and loop are the agents' own (robot_wire_convert,
+// hmi_wire_convert); the parts are in chain/src (see experiment_run.cpp).
 #include <array>
 #include <cstddef>
 #include <cstdint>
