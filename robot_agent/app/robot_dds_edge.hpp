@@ -1,5 +1,6 @@
 #pragma once
-// The robot agent's DDS edge, the one place that sees the IDL types:
+// The robot agent's DDS edge, the one place that sees the IDL types (converted by
+// robot_wire_convert, which the experiment harness shares):
 //   listener threads: each TeleopCommand, OperatorControl and LinkStats sample arrives as a
 //     dds::Received (sample, writer, reception stamps). Authority first (issue 14, without DDS
 //     Security): the loop hands the edge the supervisor's control binding (set_control); a

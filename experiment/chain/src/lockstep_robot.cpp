@@ -7,6 +7,9 @@
 namespace satyrr::experiment {
 namespace {
 
+// The run starts unlatched from a sound (absent) latch store: no persistence in a run.
+constexpr bool kLatchStoreCorrupt = false;
+
 // robot_agent's config with the run's plant: its integration rate, seeds, overrides.
 robot::RobotAgentConfig robot_config_for(const RunSpec& spec) {
   robot::RobotAgentConfig c = robot::load_robot_agent_config(spec.robot_config);
@@ -28,7 +31,7 @@ LockStepRobot::LockStepRobot(const RunSpec& spec)
       devices_(cfg_, kChainOriginNs),
       sim_(*devices_.simulation()),
       loop_(devices_, robot::loop_period_from_rate(cfg_.base.loop.rate_hz), cfg_.control,
-            cfg_.safety, robot::safety::EstopLatch{}, false),
+            cfg_.safety, robot::safety::EstopLatch{}, kLatchStoreCorrupt),
       push_force_n_(spec.push_force_n),
       push_from_s_(spec.push_from_s),
       push_until_s_(spec.push_until_s),

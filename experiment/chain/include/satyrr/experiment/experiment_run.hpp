@@ -69,7 +69,7 @@ struct RunSpec {
 
 // The wire topics a run's trace keeps (write_trace_bag names them as the agents' topics).
 enum class TraceTopic : std::uint8_t { kTeleopCommand, kOperatorControl, kRobotState, kHmiState };
-inline constexpr std::size_t kTraceTopics = 4;
+inline constexpr std::size_t kTraceTopics = static_cast<std::size_t>(TraceTopic::kHmiState) + 1;
 
 // One row of the per-run trace (robot step rate).
 struct TraceRow {
