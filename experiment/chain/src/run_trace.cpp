@@ -34,8 +34,9 @@ std::string trace_csv(const std::vector<TraceRow>& trace) {
 }
 
 std::string write_trace_bag(const RunOutput& out, const std::string& dir) {
-  static const char* const kTopics[] = {topics::kTeleopCommand.name, topics::kOperatorControl.name,
-                                        topics::kRobotState.name, topics::kHmiState.name};
+  // By TraceTopic: the bag's topic index is the enum's value.
+  static const char* const kTopics[kTraceTopics] = {topics::kTeleopCommand.name, topics::kOperatorControl.name,
+                                                    topics::kRobotState.name, topics::kHmiState.name};
   std::vector<recorder::BagTopic> topics;
   for (const char* name : kTopics) {
     const recorder::ProjectTopic* found = nullptr;
