@@ -10,6 +10,7 @@ add_subdirectory(control)
 add_subdirectory(sim)
 add_subdirectory(sim_io)
 add_subdirectory(safety)
+add_subdirectory(persistence)
 add_subdirectory(loop)
 add_subdirectory(core)
 
@@ -29,6 +30,6 @@ foreach(major IN LISTS SATYRR_WIRE_MAJORS)
   target_link_libraries(satyrr_robot_dds_edge${sfx} PUBLIC satyrr_robot_app satyrr::dds satyrr_agent_wire${sfx} satyrr::agent_recording satyrr::recorder
                         satyrr_idl${sfx} PRIVATE satyrr::warnings)
   add_executable(robot_agent${sfx} app/main.cpp app/robot_agent.cpp app/robot_report.cpp)
-  target_link_libraries(robot_agent${sfx} PRIVATE satyrr_robot_dds_edge${sfx} satyrr_msg_names${sfx}
+  target_link_libraries(robot_agent${sfx} PRIVATE satyrr_robot_dds_edge${sfx} satyrr_msg_names${sfx} satyrr::robot_persistence
                         satyrr::warnings)
 endforeach()

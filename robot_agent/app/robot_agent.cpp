@@ -25,13 +25,13 @@ RobotAgent::RobotAgent(RobotAgentConfig cfg, agent::AgentOptions options)
   if (!options_.state_dir.empty()) {
     latch_file = (std::filesystem::path(options_.state_dir) / std::filesystem::path(latch_file).filename()).string();
   }
-  latch_store_ = std::make_unique<safety::FileEstopLatchStore>(latch_file);
-  const safety::LatchLoadResult latch = latch_store_->load();
+  latch_store_ = std::make_unique<persistence::FileEstopLatchStore>(latch_file);
+  const persistence::LatchLoadResult latch = latch_store_->load();
   // Restart is not re-enable: a run marker left behind means the last run did not end cleanly.
-  run_marker_ = std::make_unique<safety::RunMarker>(safety::RunMarker::path_for_latch(latch_file));
+  run_marker_ = std::make_unique<persistence::RunMarker>(persistence::RunMarker::path_for_latch(latch_file));
   const bool unclean = run_marker_->present();
-  const safety::SupervisorStart start = safety::supervisor_start(latch, cfg_.safety.latch_store_required, unclean);
-  if (latch.status == safety::LatchLoadStatus::kCorrupt) {
+  const safety::SupervisorStart start = persistence::supervisor_start(latch, cfg_.safety.latch_store_required, unclean);
+  if (latch.status == persistence::LatchLoadStatus::kCorrupt) {
     std::fprintf(stderr, "robot_agent: e-stop latch %s unreadable (%s): starting e-stopped\n", latch_file.c_str(),
                  latch.detail.c_str());
   } else if (start.reason == safety::SafetyReason::kLatchStoreMissing) {
@@ -47,7 +47,7 @@ RobotAgent::RobotAgent(RobotAgentConfig cfg, agent::AgentOptions options)
   } else if (start.latch.latched()) {
     std::fprintf(stderr, "robot_agent: e-stop latch %s restored: starting e-stopped\n", latch_file.c_str());
   }
-  latch_saver_ = std::make_unique<safety::EstopLatchSaver>(*latch_store_);
+  latch_saver_ = std::make_unique<persistence::EstopLatchSaver>(*latch_store_);
   // The store must be writable before anything may arm (a failed save refuses arming; the
   // status thread retries). The start latch is written as it is (a rewrite_store start is
   // saved again by the first poll with its version).

@@ -5,7 +5,7 @@
 // publishes RobotState at the end of each step, after the motors' cycle and the control
 // computation (on the loop thread: no publisher thread); a status thread publishes LinkStats, saves the
 // e-stop latch, reads the local e-stop, prints status. A run marker beside the latch file
-// exists while the loop runs (safety/run_marker.hpp): restart is not re-enable.
+// exists while the loop runs (persistence/run_marker.hpp): restart is not re-enable.
 #include <atomic>
 #include <cstddef>
 #include <memory>
@@ -25,8 +25,8 @@
 #include "satyrr/common/publish_pacer.hpp"
 #include "satyrr/common/spsc_ring.hpp"
 #include "satyrr/robot/loop/robot_loop.hpp"
-#include "satyrr/robot/safety/estop_latch_store.hpp"
-#include "satyrr/robot/safety/run_marker.hpp"
+#include "satyrr/robot/persistence/estop_latch_store.hpp"
+#include "satyrr/robot/persistence/run_marker.hpp"
 
 namespace satyrr::robot {
 
@@ -54,9 +54,9 @@ class RobotAgent {
   agent::AgentOptions options_;
   agent::AgentIdentity id_;
 
-  std::unique_ptr<safety::FileEstopLatchStore> latch_store_;
-  std::unique_ptr<safety::EstopLatchSaver> latch_saver_;
-  std::unique_ptr<safety::RunMarker> run_marker_;
+  std::unique_ptr<persistence::FileEstopLatchStore> latch_store_;
+  std::unique_ptr<persistence::EstopLatchSaver> latch_saver_;
+  std::unique_ptr<persistence::RunMarker> run_marker_;
   bool marker_failed_ = false;  // status thread
   std::unique_ptr<RobotDevices> devices_;
   std::unique_ptr<RobotLoop<core::RobotCore>> robot_loop_;

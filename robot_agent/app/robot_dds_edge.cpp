@@ -3,6 +3,7 @@
 #include "robot_state_fill.hpp"
 
 #include "satyrr/agent/link_publishing.hpp"
+#include "satyrr/robot/safety/authority_rule.hpp"
 
 namespace satyrr::robot {
 namespace msg = satyrr::wire;
@@ -134,6 +135,8 @@ void RobotDdsEdge::close() {
 }
 
 // Listener thread: authority, then count at arrival, then hand the newest sample to the loop.
+// Every "who may" here is safety/authority_rule.hpp's, the rule the supervisor and the loop's
+// OperatorAuthority apply too.
 void RobotDdsEdge::on_command(const dds::Received<msg::TeleopCommand>& r) {
   command_rx_tap_.record(r.sample, r.rx_realtime_ns, r.source_realtime_ns);  // as taken, rejected ones too
   const CommandSample s = to_command_sample(r);

@@ -52,5 +52,5 @@ set_tests_properties(teleop_holds_under_cpu_stress_test PROPERTIES RUN_SERIAL TR
 # Issue 14's robot-side rules end to end: e-stop check-in (timed: RUN_SERIAL), latch store
 # fail-safe, balancing only on the operator's enable. Domains 165-169.
 satyrr_agent_test(checkin_system_test 165 SOURCES checkin_system_test.cpp
-                  LIBS satyrr::test_dds satyrr::msg_names satyrr::robot_safety LABELS loopback TIMEOUT 300)
+                  LIBS satyrr::test_dds satyrr::msg_names satyrr::robot_persistence LABELS loopback TIMEOUT 300)
 set_tests_properties(checkin_system_test PROPERTIES RUN_SERIAL TRUE)

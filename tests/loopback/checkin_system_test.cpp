@@ -16,7 +16,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "satyrr/msg_names/msg_names.hpp"
-#include "satyrr/robot/safety/estop_latch_store.hpp"
+#include "satyrr/robot/persistence/estop_latch_store.hpp"
 #include "system_fixture.hpp"
 
 namespace satyrr::testing {
@@ -144,8 +144,8 @@ TEST(CheckinSystem, when_the_latch_file_is_missing_and_required_expect_estopped_
     EXPECT_EQ(r.state, msg::SAFETY_STATE_ESTOPPED) << "left ESTOPPED without a reset (" << reason_of(r) << ")";
   }
   // The latched start was written: the store exists now and says latched (local).
-  const auto stored = robot::safety::FileEstopLatchStore(sys.dir() + "/estop_latch").load();
-  EXPECT_EQ(stored.status, robot::safety::LatchLoadStatus::kOk);
+  const auto stored = robot::persistence::FileEstopLatchStore(sys.dir() + "/estop_latch").load();
+  EXPECT_EQ(stored.status, robot::persistence::LatchLoadStatus::kOk);
   EXPECT_TRUE(stored.latch.local);
   const double reset_t = sys.observer().now_s();
   { std::ofstream(estop_file + ".reset") << "\n"; }
@@ -161,7 +161,7 @@ TEST(CheckinSystem, when_the_latch_file_is_missing_and_required_expect_estopped_
 TEST(CheckinSystem, when_the_latch_store_cannot_be_written_expect_balancing_not_armed_with_the_reason_then_armed_once_it_can) {
   SystemFixture sys(SATYRR_TEST_DOMAIN_ID + 3);
   const std::string latch = sys.dir() + "/estop_latch";
-  ASSERT_TRUE(robot::safety::FileEstopLatchStore(latch).save({}, nullptr));
+  ASSERT_TRUE(robot::persistence::FileEstopLatchStore(latch).save({}, nullptr));
   // A directory where the store writes its temporary file: every save fails (as root, a
   // chmod would not stop it), the valid unlatched file stays readable.
   std::filesystem::create_directories(latch + ".tmp");

@@ -5,12 +5,21 @@
 #include <string>
 
 #include "safety_fixture.hpp"
-#include "satyrr/robot/safety/estop_latch_store.hpp"
-#include "satyrr/robot/safety/run_marker.hpp"
+#include "satyrr/robot/persistence/estop_latch_store.hpp"
+#include "satyrr/robot/persistence/run_marker.hpp"
 #include "satyrr/robot/safety/safety_config_yaml.hpp"
 
 namespace satyrr::robot::safety::test {
 namespace {
+
+using persistence::EstopLatchSaver;
+using persistence::EstopLatchStore;
+using persistence::FileEstopLatchStore;
+using persistence::LatchLoadResult;
+using persistence::LatchLoadStatus;
+using persistence::RunMarker;
+using persistence::supervisor_start;
+using safety::supervisor_start;
 
 constexpr double kStepS = static_cast<double>(kStepNs) * 1e-9;
 

@@ -1,6 +1,6 @@
 #include "satyrr/robot/safety/operator_authority.hpp"
 
-#include "satyrr/robot/safety/operator_intake.hpp"
+#include "satyrr/robot/safety/authority_rule.hpp"
 
 namespace satyrr::robot::safety {
 
@@ -37,11 +37,12 @@ void OperatorAuthority::update(const OperatorAuthorityInput& in, EstopInput& e) 
   e.hmi_reset = false;
   if (new_reset && in.latch.hmi) {
     const bool by_owner = is_owner(in.reset);
-    if (by_owner || (owner_gone(in.now_mono_ns) && in.authenticated_hmis)) e.hmi_reset = true;
+    if (hmi_reset_allowed(by_owner, owner_gone(in.now_mono_ns), in.authenticated_hmis)) e.hmi_reset = true;
     else ++refused_resets_;
   }
   // At the robot: the local reset also resets an HMI latch nobody can reset any more.
-  if (in.local_reset && !prev_local_reset_ && in.latch.hmi && owner_gone(in.now_mono_ns)) e.hmi_reset = true;
+  if (in.local_reset && !prev_local_reset_ && in.latch.hmi && local_reset_clears_hmi_latch(owner_gone(in.now_mono_ns)))
+    e.hmi_reset = true;
   prev_local_reset_ = in.local_reset;
   e.ended_session_id = controller && in.controller.session_ended ? in.controller.session_id : 0;
 }

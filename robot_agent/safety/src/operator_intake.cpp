@@ -2,21 +2,6 @@
 
 namespace satyrr::robot::safety {
 
-bool from_controller(const ControlBinding& control, std::uint64_t session_id, const WriterId& writer) noexcept {
-  if (!control.bound() || session_id != control.session_id) return false;
-  return !control.writer.valid() || writer.same_participant(control.writer);
-}
-
-bool from_control_participant(const ControlBinding& control, const ControlBinding& stream, std::uint64_t session_id,
-                              const WriterId& writer) noexcept {
-  return from_controller(control.bound() ? control : stream, session_id, writer);
-}
-
-bool link_stats_accepted(const ControlBinding& control, const ControlBinding& stream, std::uint64_t session_id,
-                         const WriterId& writer) noexcept {
-  return from_control_participant(control, stream, session_id, writer);
-}
-
 OperatorIntake::Entry& OperatorIntake::entry_for(const WriterId& writer, bool& found) noexcept {
   Entry* oldest = &table_[0];
   for (Entry& e : table_) {

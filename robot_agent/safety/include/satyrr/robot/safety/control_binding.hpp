@@ -6,7 +6,7 @@
 // counted as rejected_foreign_writer. The robot's DDS edge applies the same verdict at arrival
 // (RobotDdsEdge::on_command) so such samples never reach the loop's latest slot or the link
 // monitor; the supervisor's check is the core's own (it decides, the edge only applies it).
-// Pure, trivially copyable.
+// The verdict on a command is command_origin() (authority_rule.hpp). Pure, trivially copyable.
 #include <cstdint>
 
 #include "satyrr/common/writer_id.hpp"
@@ -19,21 +19,5 @@ struct ControlBinding {
   bool bound() const noexcept { return session_id != 0; }
   bool operator==(const ControlBinding&) const = default;
 };
-
-enum class CommandOrigin : std::uint8_t {
-  kFree,            // nobody holds control: any session may arm
-  kController,      // the controlling session from its bound writer
-  kForeignSession,  // another session while one holds control
-  kForeignWriter,   // the controlling session's id from another writer
-};
-
-// A binding without a valid writer (a test's plain input) binds the session only.
-inline CommandOrigin command_origin(const ControlBinding& b, std::uint64_t session_id,
-                                       const WriterId& writer) noexcept {
-  if (!b.bound()) return CommandOrigin::kFree;
-  if (session_id != b.session_id) return CommandOrigin::kForeignSession;
-  if (b.writer.valid() && writer != b.writer) return CommandOrigin::kForeignWriter;
-  return CommandOrigin::kController;
-}
 
 }  // namespace satyrr::robot::safety

@@ -20,6 +20,7 @@
 #include <cstdint>
 
 #include "satyrr/common/writer_id.hpp"
+#include "satyrr/robot/safety/authority_rule.hpp"
 #include "satyrr/robot/safety/control_binding.hpp"
 #include "satyrr/robot/safety/estop_latch.hpp"
 #include "satyrr/robot/safety/safety_io.hpp"
@@ -67,7 +68,7 @@ class OperatorAuthority {
 
  private:
   bool is_owner(const OperatorNote& n) const noexcept {
-    return owner_known_ && n.session_id == owner_.session_id && n.writer.same_participant(owner_.writer);
+    return owner_known_ && same_operator(n.session_id, n.writer, owner_.session_id, owner_.writer);
   }
 
   std::uint64_t seen_assertions_ = 0;

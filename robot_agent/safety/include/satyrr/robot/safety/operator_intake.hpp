@@ -20,6 +20,7 @@
 #include <cstdint>
 
 #include "satyrr/common/writer_id.hpp"
+#include "satyrr/robot/safety/authority_rule.hpp"
 #include "satyrr/robot/safety/control_binding.hpp"
 
 namespace satyrr::robot::safety {
@@ -40,21 +41,8 @@ struct OperatorVerdict {
   bool rejected = false;
 };
 
-// Of the controlling session's participant: the session id and the GUID prefix (a binding
-// without a valid writer checks the session only).
-bool from_controller(const ControlBinding& control, std::uint64_t session_id, const WriterId& writer) noexcept;
-
-// The participant whose OperatorControl (e-stop flag, session end, enable, check-in) and
-// LinkStats count: the controlling session's; while nobody controls, the participant of the
-// command stream the link monitor follows (`stream`: its session and writer).
-bool from_control_participant(const ControlBinding& control, const ControlBinding& stream, std::uint64_t session_id,
-                              const WriterId& writer) noexcept;
-
-// LinkStats (its clock offset sets the one-way latency the supervisor judges): accepted only
-// from the controlling session's participant; while nobody controls, from the participant of
-// the command stream the link monitor follows (`stream`: its session and writer).
-bool link_stats_accepted(const ControlBinding& control, const ControlBinding& stream, std::uint64_t session_id,
-                         const WriterId& writer) noexcept;
+// Whose flags count: from_controller(), from_control_participant() and link_stats_accepted()
+// (authority_rule.hpp, the one rule the edge, OperatorAuthority and the supervisor share).
 
 class OperatorIntake {
  public:

@@ -3,23 +3,37 @@
 //
 //   IDLE --ready & standstill (& operator enable, balance_start: operator_enable)--> BALANCING
 //   BALANCING --fresh own command, near zero, operator checked in, arm--> TELEOPERATED
-//   TELEOPERATED <--loss above, or latency above for its hold / both below for hold--> DEGRADED (speed capped)
-//   TELEOPERATED|DEGRADED --stale, session ended, bad value, check-in lost--> SAFE_STOP (ramp to 0, balancing)
-//   SAFE_STOP --standstill & fresh own command, near zero, arm--> TELEOPERATED
-//   any --fault--> FAULTED (damped) --clear for hold--> IDLE
-//   any --fall--> FALLEN (damped) --upright for hold--> IDLE
-//   any --e-stop latch--> ESTOPPED (controlled stop, lower, then damped) --every latch reset--> BALANCING|IDLE
+//   TELEOPERATED <--loss above, or latency above for its hold / both below for hold--> DEGRADED
+//   (speed capped) TELEOPERATED|DEGRADED --stale, session ended, bad value, check-in lost-->
+//   SAFE_STOP (ramp to 0, balancing) SAFE_STOP --standstill & fresh own command, near zero, arm-->
+//   TELEOPERATED any --fault--> FAULTED (damped) --clear for hold--> IDLE any --fall--> FALLEN
+//   (damped) --upright for hold--> IDLE any --e-stop latch--> ESTOPPED (controlled stop, lower,
+//   then damped) --every latch reset--> BALANCING|IDLE
 // Full table with thresholds: robot_agent/safety/SAFETY.md.
+//
+// A step: each value type that owns its state (latch, device health, link judge, control
+// session, check-in watch, arm edge) gives its verdict, next_state() (state_table.hpp, pure)
+// picks the transition, the transition's effects follow (control bound at arm, settle then cut
+// begun at the e-stop), then the output.
 //
 // Pure: time comes in as SafetyInput::now_mono_ns; step() does no allocation, lock, I/O,
 // log or throw. The e-stop latch is persisted by the caller outside the loop whenever
-// SafetyOutput::latch_version changes (see EstopLatchSaver).
+// SafetyOutput::latch_version changes (persistence::EstopLatchSaver).
 #include <cstdint>
 
+#include "satyrr/robot/safety/arm_edge.hpp"
+#include "satyrr/robot/safety/checkin_watch.hpp"
+#include "satyrr/robot/safety/control_session.hpp"
+#include "satyrr/robot/safety/device_health.hpp"
 #include "satyrr/robot/safety/estop_latch.hpp"
+#include "satyrr/robot/safety/estop_settle.hpp"
+#include "satyrr/robot/safety/hold_timer.hpp"
+#include "satyrr/robot/safety/latch_keeper.hpp"
+#include "satyrr/robot/safety/link_judge.hpp"
 #include "satyrr/robot/safety/safety_config.hpp"
 #include "satyrr/robot/safety/safety_io.hpp"
 #include "satyrr/robot/safety/safety_state.hpp"
+#include "satyrr/robot/safety/state_table.hpp"
 #include "satyrr/robot/safety/supervisor_start.hpp"
 
 namespace satyrr::robot::safety {
@@ -44,70 +58,33 @@ class SafetySupervisor {
   const SafetyConfig& config() const noexcept { return cfg_; }
 
  private:
-  struct CommandView;
-  void update_latch(const SafetyInput& in) noexcept;
-  void update_latency(const SafetyInput& in) noexcept;
-  void update_control(const SafetyInput& in, CommandView& v) noexcept;
-  CommandOrigin origin_of(const CommandInput& c) const noexcept;
-  void count_foreign_writer(const CommandView& v, const CommandInput& c) noexcept;
-  SafetyReason device_fault(const SafetyInput& in, std::uint32_t& flags) noexcept;
-  bool link_bad(const LinkInput& l, SafetyReason& why) const noexcept;
-  bool link_good(const LinkInput& l) const noexcept;
-  bool arm_possible(const SafetyInput& in, const CommandView& v) const noexcept;
-  bool arm_triggered(const SafetyInput& in, const CommandView& v, bool possible) noexcept;
-  // E-stop check-in (OperatorControl of the command's / controlling session).
-  void update_checkin(const SafetyInput& in) noexcept;
-  bool checked_in(std::int64_t now_ns) const noexcept;
-  // IDLE -> BALANCING allowed this step (balance_start; refused enables counted).
-  bool balance_start_allowed(const SafetyInput& in, bool can_balance) noexcept;
+  // The step's verdicts besides the table's own.
+  struct StepView {
+    CommandVerdict command;
+    HealthVerdict health;
+    bool checked_in = false;
+    bool standstill = false;
+  };
+  Verdicts judge(const SafetyInput& in, StepView& view) noexcept;
+  bool arm_possible(const SafetyInput& in, const StepView& view) const noexcept;
   bool store_refuses_arming(const SafetyInput& in) const noexcept;
-  void enter(SafetyState s, SafetyReason why, std::int64_t now_ns) noexcept;
-  void fill_output(const SafetyInput& in, const CommandView& v, std::uint32_t flags,
-                   SafetyOutput& out) const noexcept;
+  bool motors_balancing() const noexcept;
+  void apply(const Transition& t, const SafetyInput& in, const StepView& view) noexcept;
+  void fill_output(const SafetyInput& in, const StepView& view, SafetyOutput& out) const noexcept;
 
   SafetyConfig cfg_;
   SafetyState state_ = SafetyState::kIdle;
   SafetyReason reason_ = SafetyReason::kStartup;
-  bool active_ = false;  // motors balancing (ESTOPPED: still in its controlled stop)
-  bool lowering_ = false;  // ESTOPPED: stopped, lowering the body before damping
-
-  EstopLatch latch_;
-  std::uint64_t latch_version_ = 0;
-  std::uint64_t saved_step_version_ = 0;  // latch_version_ at the end of the last step
-  bool prev_hmi_reset_ = true;  // "held" until seen low: a reset held at start does not act
-  bool prev_local_reset_ = true;
-  std::int64_t estop_entered_ns_ = 0;
-
-  std::uint64_t controller_session_ = 0;
-  WriterId controller_writer_;  // the arming command's writer (control_binding.hpp)
-  std::int64_t controller_last_rx_ns_ = 0;
-  bool session_ended_event_ = false;
-  bool session_timeout_event_ = false;
-
-  std::uint64_t arm_session_ = 0;
-  bool last_arm_level_ = true;  // unknown counts as held: an edge needs a low first
-  std::int64_t arm_hold_since_ns_ = -1;
-
-  std::int64_t torque_sat_since_ns_ = -1;
-  std::int64_t speed_sat_since_ns_ = -1;
-  std::int64_t recover_since_ns_ = -1;
-  std::int64_t latency_high_since_ns_ = -1;  // p99 above degrade_latency_p99_ms since (-1: not)
-  bool latency_high_held_ = false;           // ... for degrade_latency_hold_s
-  std::int64_t clear_since_ns_ = -1;
-
-  std::uint64_t checkin_session_ = 0;         // the session whose check-ins count (0: none)
-  std::int64_t checkin_rx_ns_ = -1;           // its newest check-in's arrival (-1: none yet)
-  bool enabled_this_step_ = false;            // an operator enable started balancing this step
-
-  std::uint64_t last_foreign_session_ = 0;
-  std::uint32_t last_foreign_seq_ = 0;
-  std::uint64_t last_invalid_session_ = 0;
-  std::uint32_t last_invalid_seq_ = 0;
-  bool counted_invalid_ = false;
-  bool counted_foreign_ = false;
-  std::uint32_t last_foreign_writer_seq_ = 0;
-  bool counted_foreign_writer_ = false;
-  SafetyCounters counters_;
+  LatchKeeper latch_;
+  ControlSession control_;
+  CheckinWatch checkin_;
+  ArmEdge arm_;
+  LinkJudge link_;
+  DeviceHealth health_;
+  EstopSettle settle_;
+  HoldTimer clear_hold_;  // FALLEN / FAULTED: the cause gone for its hold
+  std::uint64_t transitions_ = 0;
+  std::uint64_t refused_enables_ = 0;
 };
 
 }  // namespace satyrr::robot::safety

@@ -1,11 +1,12 @@
+// FROZEN REFERENCE (tests only), see reference_supervisor.hpp.
 // SafetySupervisor: device faults and link quality (degrade and recover thresholds).
-#include "supervisor_detail.hpp"
+#include "reference_supervisor_detail.hpp"
 
 #include <cmath>
 
 #include "satyrr/robot/safety/device_fault_flags.hpp"
 
-namespace satyrr::robot::safety {
+namespace satyrr::robot::safety_reference {
 using namespace supervisor_detail;
 
 SafetyReason SafetySupervisor::device_fault(const SafetyInput& in, std::uint32_t& flags) noexcept {
@@ -66,4 +67,4 @@ bool SafetySupervisor::link_good(const LinkInput& l) const noexcept {
   const bool lat_measured = l.latency_valid && std::isfinite(l.latency_p99_ms);
   return loss_ok && (!lat_measured || l.latency_p99_ms < cfg_.recover_latency_p99_ms);
 }
-}  // namespace satyrr::robot::safety
+}  // namespace satyrr::robot::safety_reference

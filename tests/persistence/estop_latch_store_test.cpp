@@ -5,11 +5,18 @@
 #include <fstream>
 #include <sstream>
 
-#include "satyrr/robot/safety/estop_latch_store.hpp"
+#include "satyrr/robot/persistence/estop_latch_store.hpp"
 #include "satyrr/robot/safety/safety_supervisor.hpp"
 
-namespace satyrr::robot::safety {
+namespace satyrr::robot::persistence {
 namespace {
+
+using safety::SafetyConfig;
+using safety::SafetyInput;
+using safety::SafetyOutput;
+using safety::SafetyReason;
+using safety::SafetyState;
+using safety::SafetySupervisor;
 
 class LatchStoreTest : public ::testing::Test {
  protected:

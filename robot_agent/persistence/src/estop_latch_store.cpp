@@ -1,4 +1,4 @@
-#include "satyrr/robot/safety/estop_latch_store.hpp"
+#include "satyrr/robot/persistence/estop_latch_store.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -10,7 +10,7 @@
 #include <fstream>
 #include <sstream>
 
-namespace satyrr::robot::safety {
+namespace satyrr::robot::persistence {
 namespace {
 
 constexpr const char* kMagic = "satyrr-estop-latch 1";
@@ -83,7 +83,8 @@ LatchLoadResult FileEstopLatchStore::load() {
       }
     }
   }
-  return corrupt(path_ + ": not a valid e-stop latch file (" + std::to_string(text.size()) + " bytes)");
+  return corrupt(path_ + ": not a valid e-stop latch file (" + std::to_string(text.size()) +
+                 " bytes)");
 }
 
 bool FileEstopLatchStore::save(const EstopLatch& latch, std::string* error) {
@@ -127,29 +128,4 @@ bool EstopLatchSaver::probe(const EstopLatch& latch, std::string* error) {
   return !failed_;
 }
 
-SupervisorStart supervisor_start(const LatchLoadResult& loaded, bool latch_store_required, bool unclean_exit) {
-  SupervisorStart s;
-  if (loaded.status == LatchLoadStatus::kCorrupt) {
-    s.latch = EstopLatch{true, true};
-    s.reason = SafetyReason::kLatchStoreCorrupt;
-    s.rewrite_store = true;
-    return s;
-  }
-  if (loaded.status == LatchLoadStatus::kMissing && latch_store_required) {
-    s.latch = EstopLatch{false, true};
-    s.reason = SafetyReason::kLatchStoreMissing;
-    s.rewrite_store = true;
-    return s;
-  }
-  s.latch = loaded.status == LatchLoadStatus::kOk ? loaded.latch : EstopLatch{};
-  if (unclean_exit) {
-    s.rewrite_store = !s.latch.local;
-    s.latch.local = true;
-    s.reason = SafetyReason::kUncleanExit;
-    return s;
-  }
-  if (s.latch.latched()) s.reason = SafetyReason::kEstopRestored;
-  return s;
-}
-
-}  // namespace satyrr::robot::safety
+}  // namespace satyrr::robot::persistence

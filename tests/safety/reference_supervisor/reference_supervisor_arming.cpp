@@ -1,11 +1,12 @@
+// FROZEN REFERENCE (tests only), see reference_supervisor.hpp.
 // SafetySupervisor: arming, the operator check-in and the balance start.
-#include "supervisor_detail.hpp"
+#include "reference_supervisor_detail.hpp"
 
 #include <cmath>
 
-#include "satyrr/robot/safety/command_check.hpp"
+#include "reference_supervisor_detail.hpp"
 
-namespace satyrr::robot::safety {
+namespace satyrr::robot::safety_reference {
 using namespace supervisor_detail;
 
 bool SafetySupervisor::arm_possible(const SafetyInput& in, const CommandView& v) const noexcept {
@@ -67,4 +68,4 @@ bool SafetySupervisor::balance_start_allowed(const SafetyInput& in, bool can_bal
 bool SafetySupervisor::store_refuses_arming(const SafetyInput& in) const noexcept {
   return cfg_.latch_store_required && in.store.latch_save_failed;
 }
-}  // namespace satyrr::robot::safety
+}  // namespace satyrr::robot::safety_reference

@@ -1,5 +1,7 @@
 #pragma once
-// Persistence of the e-stop latch across a restart of the robot agent.
+// Persistence of the e-stop latch across a restart of the robot agent (file I/O: kept out of
+// the pure safety core, satyrr::robot_safety, which only decides what a finding means:
+// safety::supervisor_start()).
 //
 // Used only at setup (load) and from the agent's status thread (save on change), never in
 // the loop. Handoff: the loop's SafetyOutput carries latch + latch_version; the status
@@ -10,13 +12,14 @@
 #include "satyrr/robot/safety/estop_latch.hpp"
 #include "satyrr/robot/safety/supervisor_start.hpp"
 
-namespace satyrr::robot::safety {
+namespace satyrr::robot::persistence {
 
-enum class LatchLoadStatus {
-  kOk,       // file read and valid
-  kMissing,  // no file yet (first start): not latched
-  kCorrupt,  // unreadable or invalid: the caller must treat it as latched
-};
+using safety::EstopLatch;
+using safety::SupervisorStart;
+
+// kOk: file read and valid; kMissing: no file yet (first start); kCorrupt: unreadable or
+// invalid, the caller must treat it as latched.
+using LatchLoadStatus = safety::StoredLatchStatus;
 
 struct LatchLoadResult {
   LatchLoadStatus status = LatchLoadStatus::kMissing;
@@ -50,15 +53,12 @@ class FileEstopLatchStore final : public EstopLatchStore {
   std::string path_;
 };
 
-// Supervisor construction from a load result (SafetySupervisor sup(cfg, start)), in order:
-//   corrupt or unreadable          both latched, kLatchStoreCorrupt, store rewritten
-//   missing, `latch_store_required` local latched, kLatchStoreMissing, store written latched
-//   `unclean_exit` (run marker)     local latched (added to what was stored), kUncleanExit,
-//                                   store rewritten
-//   stored latched                 as stored, kEstopRestored
-//   otherwise                      unlatched (kStartup); a missing file with
-//                                  latch_store_required false is unlatched too
-SupervisorStart supervisor_start(const LatchLoadResult& loaded, bool latch_store_required, bool unclean_exit);
+// Supervisor construction from a load result (SafetySupervisor sup(cfg, start)): the rule is the
+// safety core's (safety::supervisor_start(status, latch, ...), supervisor_start.hpp).
+inline SupervisorStart supervisor_start(const LatchLoadResult& loaded, bool latch_store_required,
+                                        bool unclean_exit) noexcept {
+  return safety::supervisor_start(loaded.status, loaded.latch, latch_store_required, unclean_exit);
+}
 
 class EstopLatchSaver {
  public:
@@ -81,4 +81,4 @@ class EstopLatchSaver {
   bool failed_ = false;
 };
 
-}  // namespace satyrr::robot::safety
+}  // namespace satyrr::robot::persistence

@@ -3,17 +3,19 @@
 // ("<latch_file>.running"), written when the robot agent's loop starts and removed only on
 // its clean exit (after settle then cut and the motors disabled). Found at the next start,
 // it says the previous run ended otherwise (crash, watchdog abort, SIGKILL, power loss): the
-// supervisor then starts ESTOPPED with a local latch (supervisor_start(), kUncleanExit).
+// supervisor then starts ESTOPPED with a local latch (safety::supervisor_start(), kUncleanExit).
 // Setup and shutdown only (file I/O), never in the loop.
 #include <string>
 
-namespace satyrr::robot::safety {
+namespace satyrr::robot::persistence {
 
 class RunMarker {
  public:
   explicit RunMarker(std::string path) : path_(std::move(path)) {}
   // The latch file's marker path.
-  static std::string path_for_latch(const std::string& latch_file) { return latch_file + ".running"; }
+  static std::string path_for_latch(const std::string& latch_file) {
+    return latch_file + ".running";
+  }
 
   // The marker is there (the previous run did not end cleanly). An unreadable folder counts
   // as "there" (fail safe).
@@ -29,4 +31,4 @@ class RunMarker {
   std::string path_;
 };
 
-}  // namespace satyrr::robot::safety
+}  // namespace satyrr::robot::persistence

@@ -1,11 +1,12 @@
+// FROZEN REFERENCE (tests only), see reference_supervisor.hpp.
 // SafetySupervisor: the e-stop latch and who controls (session, writer, foreign and invalid command counts).
-#include "supervisor_detail.hpp"
+#include "reference_supervisor_detail.hpp"
 
 #include <cmath>
 
-#include "satyrr/robot/safety/command_check.hpp"
+#include "reference_supervisor_detail.hpp"
 
-namespace satyrr::robot::safety {
+namespace satyrr::robot::safety_reference {
 using namespace supervisor_detail;
 
 void SafetySupervisor::update_latch(const SafetyInput& in) noexcept {
@@ -85,4 +86,4 @@ void SafetySupervisor::update_control(const SafetyInput& in, CommandView& v) noe
     last_invalid_seq_ = c.seq;
   }
 }
-}  // namespace satyrr::robot::safety
+}  // namespace satyrr::robot::safety_reference

@@ -1,4 +1,4 @@
-#include "satyrr/robot/safety/run_marker.hpp"
+#include "satyrr/robot/persistence/run_marker.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -7,7 +7,7 @@
 #include <cstring>
 #include <filesystem>
 
-namespace satyrr::robot::safety {
+namespace satyrr::robot::persistence {
 namespace {
 
 void fsync_folder_of(const std::string& path) {
@@ -35,7 +35,8 @@ bool RunMarker::write(std::string* error) {
     if (error) *error = path_ + ": open: " + std::strerror(errno);
     return false;
   }
-  const bool ok = ::write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size()) && ::fsync(fd) == 0;
+  const bool ok = ::write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size()) &&
+                  ::fsync(fd) == 0;
   const int saved = errno;
   ::close(fd);
   if (!ok) {
@@ -55,4 +56,4 @@ bool RunMarker::remove(std::string* error) {
   return true;
 }
 
-}  // namespace satyrr::robot::safety
+}  // namespace satyrr::robot::persistence

@@ -1,11 +1,12 @@
 #pragma once
+// FROZEN REFERENCE (tests only), see reference_supervisor.hpp.
 // Private to the supervisor's translation units (safety_supervisor.cpp and the supervisor_*.cpp
 // files it is split into): timing helpers, state classes and the per-step view of the command.
 #include <cstdint>
 
-#include "satyrr/robot/safety/safety_supervisor.hpp"
+#include "reference_supervisor.hpp"
 
-namespace satyrr::robot::safety {
+namespace satyrr::robot::safety_reference {
 namespace supervisor_detail {
 
 inline double elapsed_s(std::int64_t now_ns, std::int64_t since_ns) noexcept {
@@ -37,6 +38,10 @@ inline bool is_driving_state(SafetyState s) noexcept {
 
 }  // namespace supervisor_detail
 
+// The copy of command_check.hpp (reference_command_check.cpp).
+SafetyReason check_command_values(const CommandInput& c, const CommandLimits& limits) noexcept;
+bool command_near_zero(const CommandInput& c, const ArmConfig& arm) noexcept;
+
 struct SafetySupervisor::CommandView {
   bool present = false;
   bool fresh = false;    // age within command_stale_s
@@ -47,4 +52,4 @@ struct SafetySupervisor::CommandView {
   std::int64_t rx_ns = 0;
 };
 
-}  // namespace satyrr::robot::safety
+}  // namespace satyrr::robot::safety_reference
