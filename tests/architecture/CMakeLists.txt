@@ -1,9 +1,10 @@
 # Architecture checks (label unit), on the build's own link graph and on the sources:
 #  - the pure cores reach neither yaml-cpp, Fast DDS nor the OS/real-time library
 #    (satyrr::os: clocks, loop timer, SCHED_FIFO/mlockall, pthread), through any link, and
-#    no file of a core or of anything it links includes their headers, nor the file headers
-#    (<fstream>, <filesystem>, <fcntl.h>, <unistd.h>, <sys/stat.h>: files are the edges' and
-#    satyrr::robot_persistence's, e.g. the e-stop latch store and the run marker);
+#    no file of a core or of anything it links includes their headers, nor the file and socket
+#    headers (<fstream>, <filesystem>, <fcntl.h>, <unistd.h>, <sys/stat.h>, <sys/socket.h>,
+#    <netinet/...>, <linux/can.h>, ...: files are the edges' and satyrr::robot_persistence's,
+#    e.g. the e-stop latch store and the run marker; sockets are the io rooms');
 #  - nothing in hmi_agent/ links or includes robot_agent/ code.
 # The graph is written at generate time (file(GENERATE), after every directory is configured)
 # with CMake's own LINK_LIBRARIES / INTERFACE_LINK_LIBRARIES of every target.
@@ -96,7 +97,8 @@ set(_forbidden_includes yaml-cpp/ fastdds/ fastrtps/ fastcdr/ satyrr_msgs/ satyr
                         satyrr/common/config_reader.hpp satyrr/common/clock.hpp satyrr/common/loop_timer.hpp
                         satyrr/common/realtime.hpp satyrr/common/unique_fd.hpp
                         thread mutex condition_variable chrono ctime time.h pthread.h sched.h sys/mman.h
-                        fstream filesystem fcntl.h unistd.h sys/stat.h)
+                        fstream filesystem fcntl.h unistd.h sys/stat.h dirent.h
+                        sys/socket.h sys/un.h netinet/ arpa/ sys/ioctl.h poll.h termios.h linux/can.h net/if.h)
 set(_rules "")
 foreach(c IN LISTS _cores)
   list(APPEND _rules --core ${c})
