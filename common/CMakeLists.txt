@@ -6,6 +6,7 @@
 #   satyrr::os (common/os): clocks, the loop timer, SCHED_FIFO/mlockall, UniqueFd (pthread).
 # No DDS in any of them: satyrr::dds (common/dds) wraps Fast DDS for the agents.
 add_library(satyrr_common STATIC
+  src/config_example.cpp
   src/field_check.cpp
   src/histogram.cpp
   src/passivity_port.cpp

@@ -9,13 +9,19 @@
 
 namespace satyrr::robot::control {
 
+void check_bandwidth_rule(const DisturbanceObserverConfig& c, double loop_period_s,
+                          std::string_view field, const fields::RuleCheck& r) {
+  r.require(2.0 * std::numbers::pi * c.bandwidth_hz * loop_period_s <= 0.5, field,
+            "must keep 2 pi bandwidth_hz x loop period <= 0.5 (the discrete observer's margin)");
+}
+
 void DisturbanceObserverConfig::validate(double loop_period_s) const {
   const FieldCheck f("control.disturbance");
-  f.range("bandwidth_hz", bandwidth_hz, Range::closed(0.5, 100.0));
-  f.require(2.0 * std::numbers::pi * bandwidth_hz * loop_period_s <= 0.5, "bandwidth_hz",
-            "must keep 2 pi bandwidth_hz x loop period <= 0.5 (the discrete observer's margin)");
-  f.range("output_filter_hz", output_filter_hz, Range::closed(0.0, 200.0));
-  f.range("max_force_n", max_force_n, Range::positive());
+  fields::validate_fields(*this, f);
+  check_bandwidth_rule(*this, loop_period_s, "bandwidth_hz",
+                       fields::RuleCheck([&f](std::string_view field, const std::string& what) {
+                         f.fail(field, what);
+                       }));
 }
 
 DisturbanceObserver::DisturbanceObserver(const RobotModel& model, const DisturbanceObserverConfig& config,

@@ -27,7 +27,10 @@
 // [c r, 1] annihilates B), so torque-constant errors, gearbox and axle friction go to d, not
 // to F. update() does not allocate, lock, log or throw.
 #include <cstdint>
+#include <string_view>
 
+#include "satyrr/common/config_fields.hpp"
+#include "satyrr/common/range.hpp"
 #include "satyrr/robot/control/robot_model.hpp"
 
 namespace satyrr::robot::control {
@@ -42,6 +45,22 @@ struct DisturbanceObserverConfig {
   // bandwidth must keep K_o dt <= 0.5 at `loop_period_s`.
   void validate(double loop_period_s) const;
 };
+
+template <class V, fields::Of<DisturbanceObserverConfig> C>
+void visit_fields(V& v, C& c) {
+  v.boolean("enabled", c.enabled, "estimate the external force (ForceFeedback)");
+  v.number("bandwidth_hz", c.bandwidth_hz, Range::closed(0.5, 100.0),
+           "momentum observer's low pass: 90 % of a step in 37 ms (issue 19: 100 ms)");
+  v.number("output_filter_hz", c.output_filter_hz, Range::closed(0.0, 200.0),
+           "low pass on the estimate against the IMU rate noise (0: none)");
+  v.number("max_force_n", c.max_force_n, Range::positive(),
+           "|F| clamped here (a fall, a collision: no wild values downstream)");
+}
+
+// The discrete observer's margin at `loop_period_s`: 2 pi bandwidth_hz x period <= 0.5;
+// `field` names bandwidth_hz for the caller's path.
+void check_bandwidth_rule(const DisturbanceObserverConfig& c, double loop_period_s,
+                          std::string_view field, const fields::RuleCheck& r);
 
 // One step's inputs, plain (the balance step's estimate and motor readings).
 struct DisturbanceInput {

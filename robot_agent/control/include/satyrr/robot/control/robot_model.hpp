@@ -10,8 +10,13 @@
 //   J_c(th1)    = dh/dth1 = -2 l sin th1
 // theta_1 = 0 is the fully extended leg; theta_1 > 0 folds it (h decreases).
 // The pendulum length of the WIP is L = h + com_above_hip (wheel centre to body CoM).
-// Parsed from YAML by satyrr::robot_control_config (satyrr/robot/control/robot_model_yaml.hpp).
+// Parsed from YAML by satyrr::robot_control_config (satyrr/robot/control/robot_model_yaml.hpp)
+// through the field table below (satyrr/common/config_fields.hpp); the sources of the numbers
+// are in deploy/config/robot_model.yaml.
 #include <string>
+
+#include "satyrr/common/config_fields.hpp"
+#include "satyrr/common/range.hpp"
 
 namespace satyrr::robot::control {
 
@@ -40,6 +45,40 @@ struct RobotModel {
   // "<path>.<field>" (path "model" for the `model:` section, "sim.plant" for the plant).
   void validate(const std::string& path = "model") const;
 };
+
+template <class V, fields::Of<RobotModel> C>
+void visit_fields(V& v, C& c) {
+  v.number("gravity_mps2", c.gravity_mps2, Range::closed(9.0, 10.0), "on Earth");
+  v.number("body_mass_kg", c.body_mass_kg, Range::positive(),
+           "m_o: everything carried by the wheel axles (paper: 6.8 kg in all)");
+  v.number("body_pitch_inertia_kgm2", c.body_pitch_inertia_kgm2, Range::positive(),
+           "I_o about the body CoM, pitch axis");
+  v.number("body_yaw_inertia_kgm2", c.body_yaw_inertia_kgm2, Range::positive(),
+           "about the vertical axis through the axle centre");
+  v.number("wheel_mass_kg", c.wheel_mass_kg, Range::positive(), "one wheel");
+  v.number("wheel_inertia_kgm2", c.wheel_inertia_kgm2, Range::positive(),
+           "one wheel about its axle, incl. the reflected rotor");
+  v.number("wheel_radius_m", c.wheel_radius_m, Range::positive(), "r = r_w");
+  v.number("wheel_separation_m", c.wheel_separation_m, Range::positive(),
+           "r_c, between the wheel contact points");
+  v.number("leg_link_length_m", c.leg_link_length_m, Range::positive(), "l, both links");
+  v.number("leg_inertia_kgm2", c.leg_inertia_kgm2, Range::positive(),
+           "one leg about the hip axis, incl. the reflected rotor");
+  v.number("com_above_hip_m", c.com_above_hip_m, Range::any(), "body CoM above the hip axis");
+  v.number("nominal_height_m", c.nominal_height_m, Range::positive(),
+           "h at the nominal stance (paper: hip 0.28 m above ground)");
+  v.number("motor_peak_torque_nm", c.motor_peak_torque_nm, Range::positive(),
+           "at the actuator output (paper: Mini Cheetah)");
+  v.number("motor_max_speed_radps", c.motor_max_speed_radps, Range::positive(),
+           "at the actuator output");
+  v.number("motor_torque_knee_radps", c.motor_torque_knee_radps, Range::non_negative(),
+           "full torque up to here, derated to 0 at max speed");
+  v.number("gear_ratio", c.gear_ratio, Range::closed(1.0, 100.0), "rotor turns per output turn");
+  v.boolean("wheel_torque_reacts_on_body", c.wheel_torque_reacts_on_body,
+            "physics: the wheel torque reacts on the body; false: eq. (1) exactly as printed");
+}
+// Leg geometry: the nominal height inside the leg's reach, a positive pendulum length.
+void check_rules(const RobotModel& m, const fields::RuleCheck& r);
 
 // Leg geometry (see header comment). Angles in rad, lengths in m.
 double leg_height_m(const RobotModel& m, double hip_angle_rad);

@@ -1,6 +1,6 @@
 #pragma once
 // The `safety:` section of robot.yaml -> SafetyConfig (satyrr/robot/safety/safety_config.hpp).
-// Each default is justified where it is read, in safety_config_yaml.cpp.
+// The keys, ranges and reasons are the field table in safety_config.hpp.
 #include "satyrr/common/config_reader.hpp"
 #include "satyrr/robot/safety/safety_config.hpp"
 

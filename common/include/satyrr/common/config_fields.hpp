@@ -1,0 +1,149 @@
+#pragma once
+// A config struct's one field table, and the check of configs built in code that walks it.
+//
+// Each config struct has ONE table, a function template beside the struct (pure core header):
+//     template <class V, fields::Of<SafetyConfig> C>
+//     void visit_fields(V& v, C& c) {
+//       v.number("command_stale_s", c.command_stale_s, Range::closed(0.005, 5.0), "why ...");
+//       v.section("arm", c.arm, "why ...");
+//     }
+// naming each key, the member it sets, its range and a one-line why; the member's
+// initialiser is the single default. Cross-field rules live once too, in
+//     void check_rules(const SafetyConfig& c, const fields::RuleCheck& r);
+// (optional; found by argument-dependent lookup). Three walks read the same table:
+//   - the YAML reader (satyrr::config::read_table, satyrr/common/config_table_reader.hpp):
+//     file:line: key errors, unknown keys refused;
+//   - validate_fields() below, for configs built in code (FieldCheck: "path.key: why (got v)");
+//   - the commented example (satyrr::fields::example_yaml, satyrr/common/config_example.hpp).
+// A walk visits the fields of a struct in table order, then its sections' fields and rules
+// (each where the table names the section), then the struct's own rules.
+//
+// The visitor calls (`why` is a one-line reason, shown in the generated example):
+//   number(key, double&, Range, why)
+//   reciprocal(key, member_name, double&, Range, why)  the key is 1 / member (a rate in the
+//       file, a period in the struct); Range is the key's; validate() checks the member
+//       against its reciprocal under member_name
+//   integer(key, integral&, min, max, why)
+//   boolean(key, bool&, why)
+//   string(key, std::string&, why, StringOpts)         non-empty, a path relative to the file
+//   choice(key, enum&, const Named<enum> (&names)[N], why)  the words in the error's order
+//   numbers(key, std::array<double, N>&, Range, why)    exactly N elements, each in Range
+//   section(key, struct&, why)                         a nested mapping with its own table
+// Setup only: nothing here runs in a loop step.
+#include <array>
+#include <concepts>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <utility>
+
+#include "satyrr/common/field_check.hpp"
+#include "satyrr/common/range.hpp"
+
+namespace satyrr::fields {
+
+// C is T or const T: one table serves the reader (T&) and validate() (const T&).
+template <class C, class T>
+concept Of = std::same_as<std::remove_const_t<C>, T>;
+
+// One word of a choice key and the enum value it selects.
+template <class E>
+struct Named {
+  const char* name;
+  E value;
+};
+
+struct StringOpts {
+  // Non-null: an empty value is refused with this reason.
+  const char* non_empty_why = nullptr;
+  // A relative path is taken relative to the config file's folder (by the YAML reader).
+  bool path_relative_to_file = false;
+};
+
+// The failure of a cross-field rule: `field` is the key's path below the struct
+// ("recover_loss_percent", "height.min_height_m"), `what` the reason. The walk's fail throws.
+class RuleCheck {
+ public:
+  using Fail = std::function<void(std::string_view field, const std::string& what)>;
+  explicit RuleCheck(Fail fail) : fail_(std::move(fail)) {}
+  void require(bool ok, std::string_view field, const std::string& what) const {
+    if (!ok) fail_(field, what);
+  }
+
+ private:
+  Fail fail_;
+};
+
+template <class C>
+concept HasRules = requires(const C& c, const RuleCheck& r) {
+  check_rules(c, r);
+};
+
+template <class C>
+void run_rules(const C& c, const RuleCheck& r) {
+  if constexpr (HasRules<C>) check_rules(c, r);
+}
+
+// The member range of a reciprocal key whose range is `key_range` (both ends > 0).
+inline Range reciprocal_range(const Range& key_range) {
+  return {1.0 / key_range.max, 1.0 / key_range.min, key_range.max_inclusive,
+          key_range.min_inclusive};
+}
+
+template <class C>
+void validate_fields(const C& c, const FieldCheck& f);
+
+// The walk of validate(): every range of the table, the non-empty strings, then the rules.
+class FieldValidator {
+ public:
+  explicit FieldValidator(const FieldCheck& f) : f_(f) {}
+
+  void number(std::string_view key, double m, const Range& r, std::string_view) const {
+    f_.range(key, m, r);
+  }
+  void reciprocal(std::string_view, std::string_view member, double m, const Range& r,
+                  std::string_view) const {
+    f_.range(member, m, reciprocal_range(r));
+  }
+  template <class T>
+  void integer(std::string_view key, const T& m, std::int64_t min, std::int64_t max,
+               std::string_view) const {
+    f_.range(key, static_cast<std::int64_t>(m), min, max);
+  }
+  void boolean(std::string_view, bool, std::string_view) const {}
+  void string(std::string_view key, const std::string& m, std::string_view,
+              StringOpts o = {}) const {
+    if (o.non_empty_why != nullptr) f_.require(!m.empty(), key, o.non_empty_why);
+  }
+  // An enum member holds one of its values: nothing to check.
+  template <class E, std::size_t N>
+  void choice(std::string_view, const E&, const Named<E> (&)[N], std::string_view) const {}
+  template <std::size_t N>
+  void numbers(std::string_view key, const std::array<double, N>& m, const Range& r,
+               std::string_view) const {
+    for (std::size_t i = 0; i < N; ++i) {
+      f_.range(std::string(key) + "[" + std::to_string(i) + "]", m[i], r);
+    }
+  }
+  template <class S>
+  void section(std::string_view key, const S& m, std::string_view) const {
+    validate_fields(m, f_.at(key));
+  }
+
+ private:
+  const FieldCheck& f_;
+};
+
+// Throws std::invalid_argument "<path>.<key>: <why> (got <value>)" for the first bad field.
+template <class C>
+void validate_fields(const C& c, const FieldCheck& f) {
+  FieldValidator v(f);
+  visit_fields(v, c);
+  run_rules(
+      c, RuleCheck([&f](std::string_view field, const std::string& what) { f.fail(field, what); }));
+}
+
+}  // namespace satyrr::fields
