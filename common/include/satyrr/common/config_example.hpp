@@ -15,6 +15,11 @@ namespace satyrr::fields {
 
 // Shortest text that reads back as `v` (17 significant digits at most).
 std::string format_number(double v);
+// 1 / v to 15 significant digits (a rate from its period: 833, not 833.0000000000001).
+std::string format_reciprocal(double v);
+
+// Comment lines are wrapped to this width.
+inline constexpr std::size_t kExampleColumns = 100;
 
 class ExampleWriter {
  public:
@@ -25,7 +30,7 @@ class ExampleWriter {
   }
   void reciprocal(std::string_view key, std::string_view, double m, const Range& r,
                   std::string_view why) {
-    entry(key, format_number(1.0 / m), why, r.describe());
+    entry(key, format_reciprocal(m), why, r.describe());
   }
   template <class T>
   void integer(std::string_view key, const T& m, std::int64_t min, std::int64_t max,

@@ -1,0 +1,115 @@
+// The generated examples (satyrr_config_example) against the shipped config files: every key
+// a shipped file gives is in the field table of its section, and the table keys the file
+// leaves out (at their defaults) are listed in the test's output.
+#include "satyrr/common/config_example.hpp"
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <iostream>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "satyrr/common/config_reader.hpp"
+#include "satyrr/robot/control/control_config_yaml.hpp"
+#include "satyrr/robot/control/robot_model_yaml.hpp"
+#include "satyrr/robot/safety/safety_config_yaml.hpp"
+#include "satyrr/tools/config_examples.hpp"
+
+namespace {
+
+using satyrr::tools::ExampleFile;
+
+// Leaf key paths below `n` ("arm.hold_s"); a list is a leaf (its elements are values).
+void collect_keys(const YAML::Node& n, const std::string& prefix, std::set<std::string>& out) {
+  for (const auto& kv : n) {
+    const std::string key = prefix.empty() ? kv.first.Scalar() : prefix + "." + kv.first.Scalar();
+    if (kv.second.IsMap()) {
+      collect_keys(kv.second, key, out);
+    } else {
+      out.insert(key);
+    }
+  }
+}
+
+std::set<std::string> keys_of(const YAML::Node& section) {
+  std::set<std::string> out;
+  if (section && section.IsMap()) collect_keys(section, "", out);
+  return out;
+}
+
+const ExampleFile& example_for(const std::string& name) {
+  static const std::vector<ExampleFile> files = satyrr::tools::config_examples();
+  for (const auto& f : files) {
+    if (f.name == name) return f;
+  }
+  throw std::runtime_error("no example for " + name);
+}
+
+// `shipped` (a path below deploy/config, or absolute) documented by the example of `example`.
+void expect_shipped_keys_in_tables(const std::string& shipped, const std::string& example) {
+  const std::string path = shipped.front() == '/' ? shipped : SATYRR_CONFIG_DIR "/" + shipped;
+  const YAML::Node file = YAML::LoadFile(path);
+  for (const auto& s : example_for(example).sections) {
+    const std::set<std::string> table = keys_of(YAML::Load(s.yaml)[s.key]);
+    ASSERT_FALSE(table.empty()) << s.key;
+    const std::set<std::string> given = keys_of(file[s.key]);
+    std::string omitted;
+    for (const auto& k : given) {
+      EXPECT_TRUE(table.count(k) == 1) << shipped << ": " << s.key << "." << k
+                                       << " is not in the field table of `" << s.key << "`";
+    }
+    for (const auto& k : table) {
+      if (given.count(k) == 0) omitted += " " + k;
+    }
+    std::cout << shipped << ": " << s.key << ": " << given.size() << " of " << table.size()
+              << " table keys given; omitted (defaults):" << (omitted.empty() ? " none" : omitted)
+              << "\n";
+  }
+}
+
+TEST(ConfigExample, when_shipped_robot_configs_read_expect_every_key_in_a_field_table) {
+  expect_shipped_keys_in_tables("robot.yaml", "robot.yaml");
+  expect_shipped_keys_in_tables("sim/robot.yaml", "robot.yaml");
+  expect_shipped_keys_in_tables(SATYRR_SAFETY_EXAMPLE_YAML, "robot.yaml");
+  expect_shipped_keys_in_tables("robot_model.yaml", "robot_model.yaml");
+}
+
+// What the tool prints is valid config: read back through the parsers it gives the defaults,
+// so printing the parsed config again gives the same text.
+TEST(ConfigExample, when_generated_example_read_back_expect_the_defaults) {
+  using satyrr::config::ConfigSection;
+  namespace ctl = satyrr::robot::control;
+  namespace saf = satyrr::robot::safety;
+  auto robot = ConfigSection::load_string(example_text(example_for("robot.yaml")), "robot.yaml");
+  const saf::SafetyConfig safety = saf::parse_safety_config(robot.section("safety"));
+  robot.finish();
+  EXPECT_EQ(satyrr::fields::example_yaml("safety", safety,
+                                         "safety supervisor (robot_agent/safety/SAFETY.md)"),
+            example_for("robot.yaml").sections[0].yaml);
+
+  const auto& model_example = example_for("robot_model.yaml");
+  auto root = ConfigSection::load_string(example_text(model_example), "robot_model.yaml");
+  const ctl::RobotModel model = ctl::parse_robot_model(root.section("model"));
+  const ctl::ControlConfig control = ctl::parse_control_config(root.section("control"), model);
+  root.finish();
+  EXPECT_EQ(satyrr::fields::example_yaml("model", model, "physical parameters of SATYRR"),
+            model_example.sections[0].yaml);
+  EXPECT_EQ(satyrr::fields::example_yaml("control", control, "balance controller"),
+            model_example.sections[1].yaml);
+  EXPECT_DOUBLE_EQ(control.loop_period_s, 1.0 / 833.0);
+}
+
+TEST(ConfigExample, when_generated_expect_each_key_commented_with_its_range_and_why) {
+  const std::string& yaml = example_for("robot.yaml").sections[0].yaml;
+  EXPECT_NE(yaml.find("safety:\n"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("(must be in [0.005, 5])\n  command_stale_s: 0.1\n"), std::string::npos)
+      << yaml;
+  EXPECT_NE(yaml.find("(one of {rising_edge, hold})\n    trigger: rising_edge\n"),
+            std::string::npos)
+      << yaml;
+  EXPECT_NE(yaml.find("  latch_file: 'estop_latch'\n"), std::string::npos) << yaml;
+}
+
+}  // namespace

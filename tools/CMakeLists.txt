@@ -1,0 +1,2 @@
+# Developer tools (not packaged).
+add_subdirectory(config_example)
