@@ -15,6 +15,7 @@
 #include "satyrr/robot/control/control_config_yaml.hpp"
 #include "satyrr/robot/control/robot_model_yaml.hpp"
 #include "satyrr/robot/safety/safety_config_yaml.hpp"
+#include "satyrr/robot/sim/sim_config_yaml.hpp"
 #include "satyrr/tools/config_examples.hpp"
 
 namespace {
@@ -93,12 +94,17 @@ TEST(ConfigExample, when_generated_example_read_back_expect_the_defaults) {
   auto root = ConfigSection::load_string(example_text(model_example), "robot_model.yaml");
   const ctl::RobotModel model = ctl::parse_robot_model(root.section("model"));
   const ctl::ControlConfig control = ctl::parse_control_config(root.section("control"), model);
-  root.finish();
   EXPECT_EQ(satyrr::fields::example_yaml("model", model, "physical parameters of SATYRR"),
             model_example.sections[0].yaml);
   EXPECT_EQ(satyrr::fields::example_yaml("control", control, "balance controller"),
             model_example.sections[1].yaml);
   EXPECT_DOUBLE_EQ(control.loop_period_s, 1.0 / 833.0);
+  const satyrr::robot::sim::SimConfig sim =
+      satyrr::robot::sim::parse_sim_config(root.section("sim"), model);
+  EXPECT_EQ(satyrr::fields::example_yaml("sim", sim,
+                                         "plant simulation (the plant is the model section above)"),
+            model_example.sections[2].yaml);
+  root.finish();
 }
 
 TEST(ConfigExample, when_generated_expect_each_key_commented_with_its_range_and_why) {

@@ -4,7 +4,8 @@
 add_library(satyrr_config_examples STATIC src/config_examples.cpp)
 target_include_directories(satyrr_config_examples PUBLIC include)
 target_link_libraries(satyrr_config_examples PUBLIC satyrr::common
-                      PRIVATE satyrr::robot_safety satyrr::robot_control satyrr::warnings)
+                      PRIVATE satyrr::robot_safety satyrr::robot_control satyrr::robot_sim
+                              satyrr::warnings)
 add_library(satyrr::config_examples ALIAS satyrr_config_examples)
 
 add_executable(satyrr_config_example src/main.cpp)

@@ -4,6 +4,7 @@
 #include "satyrr/robot/control/control_config.hpp"
 #include "satyrr/robot/control/robot_model.hpp"
 #include "satyrr/robot/safety/safety_config.hpp"
+#include "satyrr/robot/sim/sim_config.hpp"
 
 namespace satyrr::tools {
 
@@ -17,7 +18,9 @@ std::vector<ExampleFile> config_examples() {
       {"robot_model.yaml",
        {{"model", example_yaml("model", model, "physical parameters of SATYRR")},
         {"control", example_yaml("control", robot::control::default_control_config(model),
-                                 "balance controller")}}},
+                                 "balance controller")},
+        {"sim", example_yaml("sim", robot::sim::default_sim_config(model),
+                             "plant simulation (the plant is the model section above)")}}},
   };
 }
 

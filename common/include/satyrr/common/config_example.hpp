@@ -70,6 +70,13 @@ class ExampleWriter {
     ExampleWriter sub(out_, indent_ + 2);
     visit_fields(sub, m);
   }
+  template <class Fn>
+  void group(std::string_view key, std::string_view why, Fn&& fn) {
+    comment(why, "");
+    out_ += std::string(static_cast<std::size_t>(indent_), ' ') + std::string(key) + ":\n";
+    ExampleWriter sub(out_, indent_ + 2);
+    fn(sub);
+  }
 
  private:
   void comment(std::string_view why, const std::string& what);

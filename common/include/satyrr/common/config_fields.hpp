@@ -29,6 +29,8 @@
 //   choice(key, enum&, const Named<enum> (&names)[N], why)  the words in the error's order
 //   numbers(key, std::array<double, N>&, Range, why)    exactly N elements, each in Range
 //   section(key, struct&, why)                         a nested mapping with its own table
+//   group(key, why, fn)    a nested mapping of members of this struct: fn(visitor) visits them
+//       (validate() names them by their key path, "sim.ground.friction")
 // Setup only: nothing here runs in a loop step.
 #include <array>
 #include <concepts>
@@ -111,6 +113,11 @@ class FieldValidator {
   template <class T>
   void integer(std::string_view key, const T& m, std::int64_t min, std::int64_t max,
                std::string_view) const {
+    if constexpr (std::is_unsigned_v<T>) {
+      // Beyond int64: the reader's range without a value it could print.
+      f_.require(m <= static_cast<std::uint64_t>(max), key,
+                 "must be in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+    }
     f_.range(key, static_cast<std::int64_t>(m), min, max);
   }
   void boolean(std::string_view, bool, std::string_view) const {}
@@ -131,6 +138,12 @@ class FieldValidator {
   template <class S>
   void section(std::string_view key, const S& m, std::string_view) const {
     validate_fields(m, f_.at(key));
+  }
+  template <class Fn>
+  void group(std::string_view key, std::string_view, Fn&& fn) const {
+    const FieldCheck g = f_.at(key);
+    FieldValidator v(g);
+    fn(v);
   }
 
  private:

@@ -70,6 +70,13 @@ class TableReader {
     ConfigSection sub = s_.section(key);
     read_table(sub, m);
   }
+  template <class Fn>
+  void group(const std::string& key, std::string_view, Fn&& fn) {
+    ConfigSection sub = s_.section(key);
+    TableReader r(sub);
+    fn(r);
+    sub.finish();
+  }
 
  private:
   ConfigSection& s_;

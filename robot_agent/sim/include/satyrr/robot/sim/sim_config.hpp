@@ -1,8 +1,13 @@
 #pragma once
 // Settings of the plant simulation (the `sim:` section of robot_model.yaml, parsed by
-// satyrr::robot_sim_config: satyrr/robot/sim/sim_config_yaml.hpp).
+// satyrr::robot_sim_config: satyrr/robot/sim/sim_config_yaml.hpp). Each key is written once,
+// in the field table below (satyrr/common/config_fields.hpp); the member initialisers are
+// the defaults.
 #include <cstdint>
+#include <limits>
 
+#include "satyrr/common/config_fields.hpp"
+#include "satyrr/common/range.hpp"
 #include "satyrr/robot/control/robot_model.hpp"
 
 namespace satyrr::robot::sim {
@@ -11,7 +16,7 @@ struct SimConfig {
   // The simulated robot's parameters (the `model:` section); the Plant multiplies body mass
   // and inertias by the mismatch scales below.
   control::RobotModel plant;
-  double integration_rate_hz = 20000.0;       // RK4 substeps per second (>= 833 Hz, see sim_config.cpp)
+  double integration_rate_hz = 20000.0;       // RK4 substeps per second (>= 833 Hz, see below)
   double actuation_delay_s = 0.0005;          // command -> torque at the shaft
   double wheel_viscous_friction_nm_s_per_rad = 0.005;
   double wheel_coulomb_friction_nm = 0.03;
@@ -40,5 +45,51 @@ struct SimConfig {
 };
 // Every default, the plant equal to `model`.
 SimConfig default_sim_config(const control::RobotModel& model);
+
+// The `sim:` section (the plant model is the `model:` section, validated as "sim.plant").
+template <class V, fields::Of<SimConfig> C>
+void visit_fields(V& v, C& c) {
+  v.number("integration_rate_hz", c.integration_rate_hz, Range::closed(833.0, 1e6),
+           "RK4 substeps per second; >= one per 833 Hz tick: a course-like run at 833 Hz is "
+           "within 0.6 mm of 20 kHz (tests/experiment/plant_rate_convergence_test)");
+  v.number("actuation_delay_s", c.actuation_delay_s, Range::closed(0.0, 0.03),
+           "command -> torque at the shaft: CAN transfer + firmware current loop");
+  v.number("wheel_viscous_friction_nm_s_per_rad", c.wheel_viscous_friction_nm_s_per_rad,
+           Range::non_negative(), "bearings + gearbox");
+  v.number("wheel_coulomb_friction_nm", c.wheel_coulomb_friction_nm, Range::non_negative(),
+           "gearbox stiction (smoothed, tanh)");
+  v.number("hip_viscous_friction_nm_s_per_rad", c.hip_viscous_friction_nm_s_per_rad,
+           Range::non_negative(), "hip bearings + gearbox");
+  v.integer("encoder_counts_per_rev", c.encoder_counts_per_rev, 16, 1 << 24,
+            "paper: 12-bit encoders");
+  v.boolean("encoder_on_rotor", c.encoder_on_rotor,
+            "Mini Cheetah: the encoder reads the rotor (resolution divided by the gear ratio)");
+  v.number("imu_rate_hz", c.imu_rate_hz, Range::closed(1.0, 2000.0),
+           "VN-100 output rate (paper: 200 Hz), sample and hold");
+  v.number("imu_pitch_noise_rad", c.imu_pitch_noise_rad, Range::non_negative(), "1 sigma, white");
+  v.number("imu_rate_noise_radps", c.imu_rate_noise_radps, Range::non_negative(),
+           "1 sigma, white (pitch and yaw rate)");
+  v.integer("seed", c.seed, 0, std::numeric_limits<std::int64_t>::max(),
+            "IMU noise seed: lock-step runs are reproducible");
+  v.number("initial_pitch_rad", c.initial_pitch_rad, Range::closed(-0.5, 0.5),
+           "the plant's pitch at start");
+  v.number("mass_scale", c.mass_scale, Range::closed(0.5, 2.0),
+           "plant body mass / model (mismatch studies)");
+  v.number("inertia_scale", c.inertia_scale, Range::closed(0.5, 2.0),
+           "plant body inertias / model");
+  v.group("ground", "contact of torso and knees with the floor (a fall ends lying down)",
+          [&c](auto& g) {
+            g.number("body_top_above_hip_m", c.body_top_above_hip_m, Range::closed(0.0, 2.0),
+                     "torso top above the hip axis");
+            g.number("body_half_depth_m", c.body_half_depth_m, Range::closed(0.0, 1.0),
+                     "torso half depth (fore-aft)");
+            g.number("stiffness_n_per_m", c.ground_stiffness_n_per_m, Range::closed(1000.0, 1e6),
+                     "hard floor: a fall from full height sinks in ~1 cm");
+            g.number("damping_n_s_per_m", c.ground_damping_n_s_per_m, Range::closed(0.0, 1e4),
+                     "~0.8 of critical for the torso top's contact");
+            g.number("friction", c.ground_friction, Range::closed(0.0, 2.0),
+                     "Coulomb coefficient, body on floor");
+          });
+}
 
 }  // namespace satyrr::robot::sim
