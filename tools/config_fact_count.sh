@@ -1,6 +1,7 @@
 #!/bin/sh
 # Counts, per config, the places its limits are written (issue 24 item 1, "each config fact
-# once"): in the config's files (header, YAML parser, validate()), every `Range::` literal and
+# once"): in the config's files (header, YAML parser, validate()), every `Range::` literal (and
+# Range{...} / {lo, hi, incl, incl} literal) and
 # every integer limit (a reader's integer()/integers() call, a table's v.integer(), a
 # FieldCheck integer range). A fact written once is one place; before the field tables each
 # was written in the parser and again in validate().
@@ -24,7 +25,8 @@ count() {  # name files...
     { sub(/\/\/.*/, "") }                      # comments do not count
     { stmt = stmt " " $0 }
     /;/ || /\{ *$/ || /^ *\} *$/ {
-      n = gsub(/Range::/, "&", stmt); ranges += n
+      n = gsub(/Range::|Range *[A-Za-z_]* *\{|[(,] *\{ *-?[0-9.]+, *[-0-9.A-Za-z_:]+, *(true|false)/, "&", stmt)
+      ranges += n
       if (stmt ~ /[.>](integers?)\(/) ints++
       else if (n == 0 && stmt ~ /\.range\("[^"]*", *[^,]+, *[-0-9A-Za-z_:{}]+, *[-0-9A-Za-z_:<> ]+\)/) ints++
       stmt = ""

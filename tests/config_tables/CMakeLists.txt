@@ -5,6 +5,7 @@ satyrr_add_gtest(config_tables_unit_tests
   SOURCES config_example_test.cpp config_table_walk_test.cpp
   LIBS satyrr::config_examples satyrr::robot_safety_config satyrr::robot_control_config
        satyrr::robot_sim_config
+       satyrr::robot_sim_io_config
        satyrr::config yaml-cpp
   LABELS unit
   TIMEOUT 30)

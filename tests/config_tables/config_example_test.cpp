@@ -16,6 +16,7 @@
 #include "satyrr/robot/control/robot_model_yaml.hpp"
 #include "satyrr/robot/safety/safety_config_yaml.hpp"
 #include "satyrr/robot/sim/sim_config_yaml.hpp"
+#include "satyrr/robot_sim_io/sim_bus_config_yaml.hpp"
 #include "satyrr/tools/config_examples.hpp"
 
 namespace {
@@ -85,6 +86,11 @@ TEST(ConfigExample, when_generated_example_read_back_expect_the_defaults) {
   namespace saf = satyrr::robot::safety;
   auto robot = ConfigSection::load_string(example_text(example_for("robot.yaml")), "robot.yaml");
   const saf::SafetyConfig safety = saf::parse_safety_config(robot.section("safety"));
+  const auto bus = satyrr::robot_sim_io::parse_sim_bus_config(robot.section("sim_bus"));
+  EXPECT_EQ(satyrr::fields::example_yaml("sim_bus", bus,
+                                         "frame-level simulated devices (io backends sim_can, "
+                                         "sim_packets)"),
+            example_for("robot.yaml").sections[1].yaml);
   robot.finish();
   EXPECT_EQ(satyrr::fields::example_yaml("safety", safety,
                                          "safety supervisor (robot_agent/safety/SAFETY.md)"),

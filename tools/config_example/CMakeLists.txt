@@ -5,6 +5,7 @@ add_library(satyrr_config_examples STATIC src/config_examples.cpp)
 target_include_directories(satyrr_config_examples PUBLIC include)
 target_link_libraries(satyrr_config_examples PUBLIC satyrr::common
                       PRIVATE satyrr::robot_safety satyrr::robot_control satyrr::robot_sim
+                              satyrr::robot_sim_io
                               satyrr::warnings)
 add_library(satyrr::config_examples ALIAS satyrr_config_examples)
 

@@ -5,6 +5,7 @@
 #include "satyrr/robot/control/robot_model.hpp"
 #include "satyrr/robot/safety/safety_config.hpp"
 #include "satyrr/robot/sim/sim_config.hpp"
+#include "satyrr/robot_sim_io/sim_bus_config.hpp"
 
 namespace satyrr::tools {
 
@@ -14,7 +15,10 @@ std::vector<ExampleFile> config_examples() {
   return {
       {"robot.yaml",
        {{"safety", example_yaml("safety", robot::safety::SafetyConfig{},
-                                "safety supervisor (robot_agent/safety/SAFETY.md)")}}},
+                                "safety supervisor (robot_agent/safety/SAFETY.md)")},
+        {"sim_bus", example_yaml("sim_bus", robot_sim_io::SimBusConfig{},
+                                 "frame-level simulated devices (io backends sim_can, "
+                                 "sim_packets)")}}},
       {"robot_model.yaml",
        {{"model", example_yaml("model", model, "physical parameters of SATYRR")},
         {"control", example_yaml("control", robot::control::default_control_config(model),
