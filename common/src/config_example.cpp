@@ -7,11 +7,13 @@
 
 namespace satyrr::fields {
 
-std::string format_reciprocal(double v) {
+std::string format_scaled(double v) {
   std::array<char, 64> buf{};
-  std::snprintf(buf.data(), buf.size(), "%.15g", 1.0 / v);
+  std::snprintf(buf.data(), buf.size(), "%.15g", v);
   return format_number(std::strtod(buf.data(), nullptr));
 }
+
+std::string format_reciprocal(double v) { return format_scaled(1.0 / v); }
 
 std::string format_number(double v) {
   std::array<char, 64> buf{};

@@ -6,6 +6,7 @@ satyrr_add_gtest(config_tables_unit_tests
   LIBS satyrr::config_examples satyrr::robot_safety_config satyrr::robot_control_config
        satyrr::robot_sim_config
        satyrr::robot_sim_io_config
+       satyrr::hmi_core_config
        satyrr::config yaml-cpp
   LABELS unit
   TIMEOUT 30)

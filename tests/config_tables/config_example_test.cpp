@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "satyrr/common/config_reader.hpp"
+#include "satyrr/hmi/hmi_config_yaml.hpp"
 #include "satyrr/robot/control/control_config_yaml.hpp"
 #include "satyrr/robot/control/robot_model_yaml.hpp"
 #include "satyrr/robot/safety/safety_config_yaml.hpp"
@@ -50,10 +51,13 @@ const ExampleFile& example_for(const std::string& name) {
 }
 
 // `shipped` (a path below deploy/config, or absolute) documented by the example of `example`.
-void expect_shipped_keys_in_tables(const std::string& shipped, const std::string& example) {
+// `only`: just these sections of the example (empty: all).
+void expect_shipped_keys_in_tables(const std::string& shipped, const std::string& example,
+                                   const std::set<std::string>& only = {}) {
   const std::string path = shipped.front() == '/' ? shipped : SATYRR_CONFIG_DIR "/" + shipped;
   const YAML::Node file = YAML::LoadFile(path);
   for (const auto& s : example_for(example).sections) {
+    if (!only.empty() && only.count(s.key) == 0) continue;
     const std::set<std::string> table = keys_of(YAML::Load(s.yaml)[s.key]);
     ASSERT_FALSE(table.empty()) << s.key;
     const std::set<std::string> given = keys_of(file[s.key]);
@@ -74,8 +78,12 @@ void expect_shipped_keys_in_tables(const std::string& shipped, const std::string
 TEST(ConfigExample, when_shipped_robot_configs_read_expect_every_key_in_a_field_table) {
   expect_shipped_keys_in_tables("robot.yaml", "robot.yaml");
   expect_shipped_keys_in_tables("sim/robot.yaml", "robot.yaml");
-  expect_shipped_keys_in_tables(SATYRR_SAFETY_EXAMPLE_YAML, "robot.yaml");
+  expect_shipped_keys_in_tables(SATYRR_SAFETY_EXAMPLE_YAML, "robot.yaml", {"safety"});
   expect_shipped_keys_in_tables("robot_model.yaml", "robot_model.yaml");
+}
+
+TEST(ConfigExample, when_shipped_hmi_configs_read_expect_every_key_in_a_field_table) {
+  expect_shipped_keys_in_tables("hmi_devices.yaml", "hmi_devices.yaml");
 }
 
 // What the tool prints is valid config: read back through the parsers it gives the defaults,
@@ -111,6 +119,18 @@ TEST(ConfigExample, when_generated_example_read_back_expect_the_defaults) {
                                          "plant simulation (the plant is the model section above)"),
             model_example.sections[2].yaml);
   root.finish();
+}
+
+TEST(ConfigExample, when_generated_hmi_example_read_back_expect_the_defaults) {
+  const auto& example = example_for("hmi_devices.yaml");
+  auto root = satyrr::config::ConfigSection::load_string(example_text(example), "hmi_devices.yaml");
+  const auto ff = satyrr::hmi::parse_force_feedback(root.section("force_feedback"));
+  root.finish();
+  EXPECT_EQ(satyrr::fields::example_yaml("force_feedback", ff,
+                                         "the robot's disturbance rendered on the torso "
+                                         "(robot_agent/safety/FORCE_FEEDBACK.md)"),
+            example.sections[0].yaml);
+  EXPECT_DOUBLE_EQ(ff.max_age_s, satyrr::hmi::ForceFeedbackConfig{}.max_age_s);
 }
 
 TEST(ConfigExample, when_generated_expect_each_key_commented_with_its_range_and_why) {

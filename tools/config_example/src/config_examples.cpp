@@ -1,6 +1,7 @@
 #include "satyrr/tools/config_examples.hpp"
 
 #include "satyrr/common/config_example.hpp"
+#include "satyrr/hmi/force_feedback_renderer.hpp"
 #include "satyrr/robot/control/control_config.hpp"
 #include "satyrr/robot/control/robot_model.hpp"
 #include "satyrr/robot/safety/safety_config.hpp"
@@ -25,6 +26,10 @@ std::vector<ExampleFile> config_examples() {
                                  "balance controller")},
         {"sim", example_yaml("sim", robot::sim::default_sim_config(model),
                              "plant simulation (the plant is the model section above)")}}},
+      {"hmi_devices.yaml",
+       {{"force_feedback", example_yaml("force_feedback", hmi::ForceFeedbackConfig{},
+                                        "the robot's disturbance rendered on the torso "
+                                        "(robot_agent/safety/FORCE_FEEDBACK.md)")}}},
   };
 }
 

@@ -18,6 +18,9 @@ std::string format_number(double v);
 // 1 / v to 15 significant digits (a rate from its period: 833, not 833.0000000000001).
 std::string format_reciprocal(double v);
 
+// v to 15 significant digits (50, not 50.00000000000001).
+std::string format_scaled(double v);
+
 // Comment lines are wrapped to this width.
 inline constexpr std::size_t kExampleColumns = 100;
 
@@ -31,6 +34,10 @@ class ExampleWriter {
   void reciprocal(std::string_view key, std::string_view, double m, const Range& r,
                   std::string_view why) {
     entry(key, format_reciprocal(m), why, r.describe());
+  }
+  void scaled(std::string_view key, std::string_view, double m, double member_per_key,
+              const Range& r, std::string_view why) {
+    entry(key, format_scaled(m / member_per_key), why, r.describe());
   }
   template <class T>
   void integer(std::string_view key, const T& m, std::int64_t min, std::int64_t max,

@@ -23,6 +23,8 @@
 //   reciprocal(key, member_name, double&, Range, why)  the key is 1 / member (a rate in the
 //       file, a period in the struct); Range is the key's; validate() checks the member
 //       against its reciprocal under member_name
+//   scaled(key, member_name, double&, member_per_key, Range, why)  the key in other units
+//       (max_age_ms for max_age_s: member = key x member_per_key); Range is the key's
 //   integer(key, integral&, min, max, why)
 //   boolean(key, bool&, why)
 //   string(key, std::string&, why, StringOpts)         non-empty, a path relative to the file
@@ -95,6 +97,12 @@ inline Range reciprocal_range(const Range& key_range) {
           key_range.min_inclusive};
 }
 
+// The member range of a scaled key (member = key x member_per_key, member_per_key > 0).
+inline Range scaled_range(const Range& key_range, double member_per_key) {
+  return {key_range.min * member_per_key, key_range.max * member_per_key, key_range.min_inclusive,
+          key_range.max_inclusive};
+}
+
 template <class C>
 void validate_fields(const C& c, const FieldCheck& f);
 
@@ -109,6 +117,10 @@ class FieldValidator {
   void reciprocal(std::string_view, std::string_view member, double m, const Range& r,
                   std::string_view) const {
     f_.range(member, m, reciprocal_range(r));
+  }
+  void scaled(std::string_view, std::string_view member, double m, double member_per_key,
+              const Range& r, std::string_view) const {
+    f_.range(member, m, scaled_range(r, member_per_key));
   }
   template <class T>
   void integer(std::string_view key, const T& m, std::int64_t min, std::int64_t max,

@@ -36,6 +36,11 @@ class TableReader {
     const double v = s_.number(key, 1.0 / m, r);
     if (s_.has(key)) m = 1.0 / v;
   }
+  void scaled(const std::string& key, std::string_view, double& m, double member_per_key,
+              const Range& r, std::string_view) {
+    const double v = s_.number(key, m / member_per_key, r);
+    if (s_.has(key)) m = v * member_per_key;
+  }
   template <class T>
   void integer(const std::string& key, T& m, std::int64_t min, std::int64_t max, std::string_view) {
     m = static_cast<T>(s_.integer(key, static_cast<std::int64_t>(m), min, max));

@@ -6,11 +6,13 @@
 // through a ramp (ForceFeedbackGate), never dropped in one step; so is the feedback while
 // the operator has it off or the robot is not driven (TELEOPERATED / DEGRADED). The rendered
 // generalised force is rate limited (max_rate_n_per_s per component).
-#include "satyrr/common/passivity_port.hpp"
 #include <Eigen/Dense>
 #include <cstdint>
 #include <memory>
 
+#include "satyrr/common/config_fields.hpp"
+#include "satyrr/common/passivity_port.hpp"
+#include "satyrr/common/range.hpp"
 #include "satyrr/hmi/torso_force_renderer.hpp"
 
 namespace satyrr::hmi {
@@ -67,6 +69,40 @@ struct ForceFeedbackConfig {
   // Parsed from YAML by satyrr::hmi_core_config (satyrr/hmi/hmi_config_yaml.hpp).
   void validate() const;
 };
+
+// The field table of the `force_feedback:` section (satyrr/common/config_fields.hpp): each
+// key once; the member initialisers are the defaults.
+inline constexpr fields::Named<ForceFeedbackConfig::Renderer> kRendererNames[] = {
+    {"none", ForceFeedbackConfig::Renderer::kNone},
+    {"direct", ForceFeedbackConfig::Renderer::kDirect}};
+inline constexpr fields::Named<bool> kPassivityModeNames[] = {{"control", true},
+                                                              {"observe", false}};
+
+template <class V, fields::Of<ForceFeedbackConfig> C>
+void visit_fields(V& v, C& c) {
+  v.choice("renderer", c.renderer, kRendererNames,
+           "none: no force on the torso; direct: the robot's disturbance estimate x gain");
+  v.number("gain", c.gain, Range::closed(0.0, 10.0), "rendered force per estimated force");
+  v.scaled("max_age_ms", "max_age_s", c.max_age_s, 1e-3, Range{0.0, 1000.0, false, true},
+           "older ForceFeedback samples are not rendered (ramped out)");
+  v.number("ramp_in_s", c.ramp_in_s, Range::non_negative(), "fade in: never a step");
+  v.number("ramp_out_s", c.ramp_out_s, Range::non_negative(), "fade out: never a step");
+  v.number("max_rate_n_per_s", c.max_rate_n_per_s, Range::positive(),
+           "slew limit of the rendered force (and N m/s of the moment)");
+  v.boolean("enabled_at_start", c.enabled_at_start,
+            "the operator's enable before any feedback on/off");
+  v.group("passivity", "the HMI's port of the two-port passivity network (FORCE_FEEDBACK.md)",
+          [&c](auto& g) {
+            g.choice("mode", c.passivity_control, kPassivityModeNames,
+                     "control: the passivity controller dissipates; observe: no dissipation "
+                     "(tests, tuning)");
+            g.number("tolerance_j", c.passivity_tolerance_j, Range::non_negative(),
+                     "observed energy may go this far below 0 before it acts");
+            g.number("port_rate_hz", c.port_rate_hz, Range::closed(10.0, 1000.0),
+                     "PassivityPort published this often");
+          });
+}
+
 std::unique_ptr<ForceFeedbackRenderer> make_force_feedback_renderer(const ForceFeedbackConfig& c);
 
 // Freshness gate: ramps the feedback in while samples are present, valid and younger than
