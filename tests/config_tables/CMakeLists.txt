@@ -7,6 +7,7 @@ satyrr_add_gtest(config_tables_unit_tests
        satyrr::robot_sim_config
        satyrr::robot_sim_io_config
        satyrr::hmi_core_config
+       satyrr::link_config satyrr::agent
        satyrr::config yaml-cpp
   LABELS unit
   TIMEOUT 30)

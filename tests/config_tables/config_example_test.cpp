@@ -11,8 +11,11 @@
 #include <string>
 #include <vector>
 
+#include "satyrr/agent/recording_config.hpp"
 #include "satyrr/common/config_reader.hpp"
+#include "satyrr/common/realtime_config_yaml.hpp"
 #include "satyrr/hmi/hmi_config_yaml.hpp"
+#include "satyrr/link/link_monitor_config_yaml.hpp"
 #include "satyrr/robot/control/control_config_yaml.hpp"
 #include "satyrr/robot/control/robot_model_yaml.hpp"
 #include "satyrr/robot/safety/safety_config_yaml.hpp"
@@ -50,6 +53,13 @@ const ExampleFile& example_for(const std::string& name) {
   throw std::runtime_error("no example for " + name);
 }
 
+const std::string& yaml_of(const std::string& file, const std::string& key) {
+  for (const auto& s : example_for(file).sections) {
+    if (s.key == key) return s.yaml;
+  }
+  throw std::runtime_error("no section " + key + " in the example of " + file);
+}
+
 // `shipped` (a path below deploy/config, or absolute) documented by the example of `example`.
 // `only`: just these sections of the example (empty: all).
 void expect_shipped_keys_in_tables(const std::string& shipped, const std::string& example,
@@ -84,6 +94,8 @@ TEST(ConfigExample, when_shipped_robot_configs_read_expect_every_key_in_a_field_
 
 TEST(ConfigExample, when_shipped_hmi_configs_read_expect_every_key_in_a_field_table) {
   expect_shipped_keys_in_tables("hmi_devices.yaml", "hmi_devices.yaml");
+  expect_shipped_keys_in_tables("hmi.yaml", "hmi.yaml");
+  expect_shipped_keys_in_tables("sim/hmi.yaml", "hmi.yaml");
 }
 
 // What the tool prints is valid config: read back through the parsers it gives the defaults,
@@ -98,26 +110,41 @@ TEST(ConfigExample, when_generated_example_read_back_expect_the_defaults) {
   EXPECT_EQ(satyrr::fields::example_yaml("sim_bus", bus,
                                          "frame-level simulated devices (io backends sim_can, "
                                          "sim_packets)"),
-            example_for("robot.yaml").sections[1].yaml);
-  robot.finish();
+            yaml_of("robot.yaml", "sim_bus"));
+  // The sections both agents share, read back the same way.
+  for (const std::string file : {"robot.yaml", "hmi.yaml"}) {
+    auto agent = file == "robot.yaml"
+                     ? robot
+                     : ConfigSection::load_string(example_text(example_for(file)), file);
+    const auto rt = satyrr::parse_realtime_config(agent.section("realtime"));
+    const auto link = satyrr::link::parse_link_monitor_config(agent.section("link"));
+    const auto rec = satyrr::agent::parse_recording_config(agent.section("recording"), "/");
+    EXPECT_EQ(satyrr::fields::example_yaml("realtime", rt, "the loop thread and DDS threads"),
+              yaml_of(file, "realtime"));
+    EXPECT_EQ(satyrr::fields::example_yaml("link", link, "the link monitor"),
+              yaml_of(file, "link"));
+    EXPECT_EQ(satyrr::fields::example_yaml("recording", rec, "in-agent recording (default off)"),
+              yaml_of(file, "recording"));
+    agent.finish();
+  }
   EXPECT_EQ(satyrr::fields::example_yaml("safety", safety,
                                          "safety supervisor (robot_agent/safety/SAFETY.md)"),
-            example_for("robot.yaml").sections[0].yaml);
+            yaml_of("robot.yaml", "safety"));
 
   const auto& model_example = example_for("robot_model.yaml");
   auto root = ConfigSection::load_string(example_text(model_example), "robot_model.yaml");
   const ctl::RobotModel model = ctl::parse_robot_model(root.section("model"));
   const ctl::ControlConfig control = ctl::parse_control_config(root.section("control"), model);
   EXPECT_EQ(satyrr::fields::example_yaml("model", model, "physical parameters of SATYRR"),
-            model_example.sections[0].yaml);
+            yaml_of("robot_model.yaml", "model"));
   EXPECT_EQ(satyrr::fields::example_yaml("control", control, "balance controller"),
-            model_example.sections[1].yaml);
+            yaml_of("robot_model.yaml", "control"));
   EXPECT_DOUBLE_EQ(control.loop_period_s, 1.0 / 833.0);
   const satyrr::robot::sim::SimConfig sim =
       satyrr::robot::sim::parse_sim_config(root.section("sim"), model);
   EXPECT_EQ(satyrr::fields::example_yaml("sim", sim,
                                          "plant simulation (the plant is the model section above)"),
-            model_example.sections[2].yaml);
+            yaml_of("robot_model.yaml", "sim"));
   root.finish();
 }
 
@@ -129,12 +156,12 @@ TEST(ConfigExample, when_generated_hmi_example_read_back_expect_the_defaults) {
   EXPECT_EQ(satyrr::fields::example_yaml("force_feedback", ff,
                                          "the robot's disturbance rendered on the torso "
                                          "(robot_agent/safety/FORCE_FEEDBACK.md)"),
-            example.sections[0].yaml);
+            yaml_of("hmi_devices.yaml", "force_feedback"));
   EXPECT_DOUBLE_EQ(ff.max_age_s, satyrr::hmi::ForceFeedbackConfig{}.max_age_s);
 }
 
 TEST(ConfigExample, when_generated_expect_each_key_commented_with_its_range_and_why) {
-  const std::string& yaml = example_for("robot.yaml").sections[0].yaml;
+  const std::string& yaml = yaml_of("robot.yaml", "safety");
   EXPECT_NE(yaml.find("safety:\n"), std::string::npos) << yaml;
   EXPECT_NE(yaml.find("(must be in [0.005, 5])\n  command_stale_s: 0.1\n"), std::string::npos)
       << yaml;

@@ -6,7 +6,8 @@ target_include_directories(satyrr_config_examples PUBLIC include)
 target_link_libraries(satyrr_config_examples PUBLIC satyrr::common
                       PRIVATE satyrr::robot_safety satyrr::robot_control satyrr::robot_sim
                               satyrr::robot_sim_io
-                              satyrr::hmi_core
+                              satyrr::hmi_core satyrr::link
+                              satyrr::agent
                               satyrr::warnings)
 add_library(satyrr::config_examples ALIAS satyrr_config_examples)
 

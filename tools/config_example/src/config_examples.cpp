@@ -1,7 +1,10 @@
 #include "satyrr/tools/config_examples.hpp"
 
+#include "satyrr/agent/recording_config.hpp"
 #include "satyrr/common/config_example.hpp"
+#include "satyrr/common/realtime_config.hpp"
 #include "satyrr/hmi/force_feedback_renderer.hpp"
+#include "satyrr/link/link_monitor_config.hpp"
 #include "satyrr/robot/control/control_config.hpp"
 #include "satyrr/robot/control/robot_model.hpp"
 #include "satyrr/robot/safety/safety_config.hpp"
@@ -10,16 +13,39 @@
 
 namespace satyrr::tools {
 
+namespace {
+
+// The sections both agents' files have.
+std::vector<ExampleSection> agent_sections() {
+  using fields::example_yaml;
+  return {
+      {"realtime", example_yaml("realtime", RealtimeConfig{}, "the loop thread and DDS threads")},
+      {"link", example_yaml("link", link::LinkMonitorConfig{}, "the link monitor")},
+      {"recording",
+       example_yaml("recording", agent::RecordingConfig{}, "in-agent recording (default off)")},
+  };
+}
+
+template <class T>
+std::vector<T> joined(std::vector<T> a, const std::vector<T>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+}  // namespace
+
 std::vector<ExampleFile> config_examples() {
   using fields::example_yaml;
   const robot::control::RobotModel model;
   return {
       {"robot.yaml",
-       {{"safety", example_yaml("safety", robot::safety::SafetyConfig{},
-                                "safety supervisor (robot_agent/safety/SAFETY.md)")},
-        {"sim_bus", example_yaml("sim_bus", robot_sim_io::SimBusConfig{},
-                                 "frame-level simulated devices (io backends sim_can, "
-                                 "sim_packets)")}}},
+       joined(agent_sections(),
+              {{"safety", example_yaml("safety", robot::safety::SafetyConfig{},
+                                       "safety supervisor (robot_agent/safety/SAFETY.md)")},
+               {"sim_bus", example_yaml("sim_bus", robot_sim_io::SimBusConfig{},
+                                        "frame-level simulated devices (io backends sim_can, "
+                                        "sim_packets)")}})},
+      {"hmi.yaml", agent_sections()},
       {"robot_model.yaml",
        {{"model", example_yaml("model", model, "physical parameters of SATYRR")},
         {"control", example_yaml("control", robot::control::default_control_config(model),

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "satyrr/common/config_fields.hpp"
 #include "satyrr/common/range.hpp"
@@ -44,6 +45,16 @@ class ExampleWriter {
                std::string_view why) {
     entry(key, std::to_string(static_cast<std::int64_t>(m)), why,
           "an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+  }
+  template <class T>
+  void integers(std::string_view key, const std::vector<T>& m, std::int64_t min, std::int64_t max,
+                std::string_view why) {
+    std::string list = "[";
+    for (std::size_t i = 0; i < m.size(); ++i) {
+      list += (i == 0 ? "" : ", ") + std::to_string(static_cast<std::int64_t>(m[i]));
+    }
+    entry(key, list + "]", why,
+          "integers in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
   }
   void boolean(std::string_view key, bool m, std::string_view why) {
     entry(key, m ? "true" : "false", why, "true or false");

@@ -26,6 +26,7 @@
 //   scaled(key, member_name, double&, member_per_key, Range, why)  the key in other units
 //       (max_age_ms for max_age_s: member = key x member_per_key); Range is the key's
 //   integer(key, integral&, min, max, why)
+//   integers(key, std::vector<integral>&, min, max, why)  a list of any length
 //   boolean(key, bool&, why)
 //   string(key, std::string&, why, StringOpts)         non-empty, a path relative to the file
 //   choice(key, enum&, const Named<enum> (&names)[N], why)  the words in the error's order
@@ -43,6 +44,7 @@
 #include <string_view>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 #include "satyrr/common/field_check.hpp"
 #include "satyrr/common/range.hpp"
@@ -131,6 +133,14 @@ class FieldValidator {
                  "must be in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
     }
     f_.range(key, static_cast<std::int64_t>(m), min, max);
+  }
+  template <class T>
+  void integers(std::string_view key, const std::vector<T>& m, std::int64_t min, std::int64_t max,
+                std::string_view) const {
+    for (std::size_t i = 0; i < m.size(); ++i) {
+      f_.range(std::string(key) + "[" + std::to_string(i) + "]", static_cast<std::int64_t>(m[i]),
+               min, max);
+    }
   }
   void boolean(std::string_view, bool, std::string_view) const {}
   void string(std::string_view key, const std::string& m, std::string_view,

@@ -1,8 +1,12 @@
 #pragma once
 // Real-time settings of an agent (the `realtime:` section): its loop thread's, applied by
 // satyrr::apply_realtime, and its DDS threads', applied by satyrr::apply_dds_realtime on the
-// thread that creates the DDS entities (satyrr/common/realtime.hpp, in satyrr::os).
+// thread that creates the DDS entities (satyrr/common/realtime.hpp, in satyrr::os). Each key
+// is written once, in the field table below (satyrr/common/config_fields.hpp).
 #include <vector>
+
+#include "satyrr/common/config_fields.hpp"
+#include "satyrr/common/range.hpp"
 
 namespace satyrr {
 
@@ -21,5 +25,18 @@ struct RealtimeConfig {
   // priority at or above the loop's (or with the loop at SCHED_OTHER) is refused.
   void validate() const;
 };
+
+template <class V, fields::Of<RealtimeConfig> C>
+void visit_fields(V& v, C& c) {
+  v.integer("sched_fifo_priority", c.sched_fifo_priority, 0, 99,
+            "loop thread. 0: stay SCHED_OTHER; 1..99: SCHED_FIFO");
+  v.integer("dds_sched_fifo_priority", c.dds_sched_fifo_priority, 0, 99,
+            "Fast DDS's threads. 0: SCHED_OTHER; else SCHED_FIFO strictly below the loop's");
+  v.integers("cpu_affinity", c.cpu_affinity, 0, RealtimeConfig::kMaxCpu,
+             "the loop thread's CPUs; empty: any CPU");
+  v.boolean("lock_memory", c.lock_memory, "mlockall(MCL_CURRENT | MCL_FUTURE)");
+  v.number("rttime_limit_s", c.rttime_limit_s, Range::closed(0.01, 60.0),
+           "RLIMIT_RTTIME: CPU time without blocking before SIGXCPU/SIGKILL");
+}
 
 }  // namespace satyrr

@@ -45,6 +45,13 @@ class TableReader {
   void integer(const std::string& key, T& m, std::int64_t min, std::int64_t max, std::string_view) {
     m = static_cast<T>(s_.integer(key, static_cast<std::int64_t>(m), min, max));
   }
+  template <class T>
+  void integers(const std::string& key, std::vector<T>& m, std::int64_t min, std::int64_t max,
+                std::string_view) {
+    const std::vector<std::int64_t> v =
+        s_.integers(key, std::vector<std::int64_t>(m.begin(), m.end()), min, max);
+    m.assign(v.begin(), v.end());
+  }
   void boolean(const std::string& key, bool& m, std::string_view) { m = s_.boolean(key, m); }
   void string(const std::string& key, std::string& m, std::string_view, fields::StringOpts o = {}) {
     std::string v = s_.string(key, m);
