@@ -61,6 +61,7 @@ count force_feedback $h/include/satyrr/hmi/force_feedback_renderer.hpp \
 count torso_kinematics $h/include/satyrr/hmi/torso_kinematics.hpp \
   $h/config/src/torso_geometry_yaml.cpp $h/src/torso_kinematics.cpp
 count hmi_config $h/include/satyrr/hmi/hmi_config.hpp $h/src/hmi_config.cpp \
+  $h/config/src/hmi_config_yaml.cpp \
   hmi_agent/app/hmi_config.cpp
 count link common/link/include/satyrr/link/link_monitor_config.hpp \
   common/link/config/src/link_monitor_config_yaml.cpp common/link/src/link_monitor_config.cpp
