@@ -160,7 +160,7 @@ void visit_fields(V& v, C& c) {
   v.number("fault_clear_hold_s", c.fault_clear_hold_s, Range::closed(0.0, 60.0),
            "a fault or fall gone this long before IDLE: a flickering device does not cycle");
   v.number("upright_hold_s", c.upright_hold_s, Range::closed(0.0, 60.0),
-           "upright this long before balancing starts");
+           "FALLEN -> IDLE only once not fallen this long");
   v.number("operator_checkin_timeout_s", c.operator_checkin_timeout_s, Range::closed(0.2, 5.0),
            "e-stop check-in: 10 missing OperatorControl periods (0.05 s); >= 2 of the slowest");
   v.choice("balance_start", c.balance_start, kBalanceStartNames,
