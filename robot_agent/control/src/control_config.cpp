@@ -1,7 +1,6 @@
 #include "satyrr/robot/control/control_config.hpp"
 
 #include <cmath>
-
 #include <string>
 
 #include "satyrr/common/field_check.hpp"

@@ -24,7 +24,8 @@ void DisturbanceObserverConfig::validate(double loop_period_s) const {
                        }));
 }
 
-DisturbanceObserver::DisturbanceObserver(const RobotModel& model, const DisturbanceObserverConfig& config,
+DisturbanceObserver::DisturbanceObserver(const RobotModel& model,
+                                         const DisturbanceObserverConfig& config,
                                          double loop_period_s)
     : model_(model), cfg_(config), gain_per_s_(2.0 * std::numbers::pi * config.bandwidth_hz) {
   model_.validate();
@@ -38,10 +39,11 @@ void DisturbanceObserver::reset() noexcept {
   est_ = DisturbanceEstimate{};
 }
 
-const DisturbanceEstimate& DisturbanceObserver::update(const DisturbanceInput& in, double dt_s) noexcept {
-  const bool finite = std::isfinite(in.pitch_rad) && std::isfinite(in.pitch_rate_radps) && std::isfinite(in.xd_mps) &&
-                      std::isfinite(in.height_m) && std::isfinite(in.wheel_torque_sum_nm) && std::isfinite(dt_s) &&
-                      dt_s > 0.0;
+const DisturbanceEstimate& DisturbanceObserver::update(const DisturbanceInput& in,
+                                                       double dt_s) noexcept {
+  const bool finite = std::isfinite(in.pitch_rad) && std::isfinite(in.pitch_rate_radps) &&
+                      std::isfinite(in.xd_mps) && std::isfinite(in.height_m) &&
+                      std::isfinite(in.wheel_torque_sum_nm) && std::isfinite(dt_s) && dt_s > 0.0;
   if (!cfg_.enabled || !in.valid || !finite) {
     reset();
     return est_;
@@ -65,7 +67,8 @@ const DisturbanceEstimate& DisturbanceObserver::update(const DisturbanceInput& i
   } else {
     const double u = in.wheel_torque_sum_nm / r;
     const double beta_x = u;
-    const double beta_th = ml * p.gravity_mps2 * sth - ml * sth * in.pitch_rate_radps * in.xd_mps - c * r * u;
+    const double beta_th =
+        ml * p.gravity_mps2 * sth - ml * sth * in.pitch_rate_radps * in.xd_mps - c * r * u;
     s_x_ += dt_s * (beta_x + r_x_);
     s_th_ += dt_s * (beta_th + r_th_);
     if (in.rate_sample_count != last_rate_sample_) {  // p is current only with a new rate sample

@@ -13,7 +13,7 @@ namespace satyrr {
 struct RealtimeConfig {
   static constexpr int kMaxCpu = 1023;  // CPU_SETSIZE - 1 (checked where the affinity is applied)
 
-  int sched_fifo_priority = 0;    // loop thread. 0: stay SCHED_OTHER; 1..99: SCHED_FIFO
+  int sched_fifo_priority = 0;  // loop thread. 0: stay SCHED_OTHER; 1..99: SCHED_FIFO
   // Fast DDS's threads (receive, event, listener, log). 0: SCHED_OTHER; else SCHED_FIFO
   // strictly below sched_fifo_priority, so they preempt normal work but never a control step.
   int dds_sched_fifo_priority = 0;

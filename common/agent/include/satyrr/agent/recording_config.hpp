@@ -13,8 +13,8 @@ namespace satyrr::agent {
 
 struct RecordingConfig {
   bool enabled = false;
-  std::string dir;              // folder of the bags (absolute, resolved against the config's folder);
-                                // each start makes <dir>/<agent>-<UTC time>-<session>
+  std::string dir;  // folder of the bags (absolute, resolved against the config's folder);
+                    // each start makes <dir>/<agent>-<UTC time>-<session>
   double max_file_mb = 256.0;   // a new .db3 file once one is this big
   double batch_period_s = 0.1;  // one transaction this often (a crash loses at most this)
   // Throws std::invalid_argument naming the field and the value.

@@ -31,8 +31,12 @@ struct LinkMonitorConfig {
   static constexpr std::uint32_t kMaxSeqMargin = 1U << 30;
 
   std::int64_t window_ns() const { return static_cast<std::int64_t>(window_s * 1e9); }
-  std::int64_t publish_period_ns() const { return static_cast<std::int64_t>(publish_period_s * 1e9); }
-  std::int64_t session_silence_ns() const { return static_cast<std::int64_t>(session_silence_s * 1e9); }
+  std::int64_t publish_period_ns() const {
+    return static_cast<std::int64_t>(publish_period_s * 1e9);
+  }
+  std::int64_t session_silence_ns() const {
+    return static_cast<std::int64_t>(session_silence_s * 1e9);
+  }
 
   // window_s > 0, 1 <= sub_windows <= 64, replay_window a power of two in [64, 65536],
   // publish_period_s in (0, window_s], ...: throws std::invalid_argument naming the field.

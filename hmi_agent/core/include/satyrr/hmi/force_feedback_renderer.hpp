@@ -30,7 +30,8 @@ class ForceFeedbackRenderer {
  public:
   virtual ~ForceFeedbackRenderer() = default;
   // Generalised force (N, N m) for the current torso state. Called at 1 kHz: no allocation.
-  virtual Eigen::Vector2d render(const ForceFeedbackInput& in, const Eigen::Vector2d& q) noexcept = 0;
+  virtual Eigen::Vector2d render(const ForceFeedbackInput& in,
+                                 const Eigen::Vector2d& q) noexcept = 0;
 };
 
 class NullForceFeedbackRenderer final : public ForceFeedbackRenderer {
@@ -61,9 +62,9 @@ struct ForceFeedbackConfig {
   double max_rate_n_per_s = 500.0;  // slew limit of the rendered force (and N m/s of the moment)
   bool enabled_at_start = true;     // the operator's enable before any "feedback on/off"
   // The HMI's port of the two-port passivity network (FORCE_FEEDBACK.md).
-  bool passivity_control = true;    // false: observe only (test and tuning)
+  bool passivity_control = true;  // false: observe only (test and tuning)
   double passivity_tolerance_j = 0.0;
-  double port_rate_hz = 250.0;      // PassivityPort published this often
+  double port_rate_hz = 250.0;  // PassivityPort published this often
 
   // Throws std::invalid_argument naming the field ("force_feedback.gain") and the value.
   // Parsed from YAML by satyrr::hmi_core_config (satyrr/hmi/hmi_config_yaml.hpp).
@@ -112,16 +113,20 @@ std::unique_ptr<ForceFeedbackRenderer> make_force_feedback_renderer(const ForceF
 struct FeedbackConditions {
   bool operator_enable = true;  // the operator's switch
   bool driving = false;         // the robot is driven (TELEOPERATED / DEGRADED) and the link is up
-  double robot_velocity_mps = 0.0;  // RobotState: the passivity port's flow in the acceleration mapping
+  double robot_velocity_mps =
+      0.0;  // RobotState: the passivity port's flow in the acceleration mapping
 };
 
 class ForceFeedbackGate {
  public:
-  explicit ForceFeedbackGate(const ForceFeedbackConfig& c) : config_(c), ramp_(c.ramp_in_s, c.ramp_out_s) {}
-  Eigen::Vector2d step(ForceFeedbackRenderer& renderer, const ForceFeedbackInput& in, const Eigen::Vector2d& q,
-                       const FeedbackConditions& cond, std::int64_t now_mono_ns, double dt_s) noexcept {
+  explicit ForceFeedbackGate(const ForceFeedbackConfig& c)
+      : config_(c), ramp_(c.ramp_in_s, c.ramp_out_s) {}
+  Eigen::Vector2d step(ForceFeedbackRenderer& renderer, const ForceFeedbackInput& in,
+                       const Eigen::Vector2d& q, const FeedbackConditions& cond,
+                       std::int64_t now_mono_ns, double dt_s) noexcept {
     const double age_s = static_cast<double>(now_mono_ns - in.receive_stamp_mono_ns) * 1e-9;
-    const bool fresh = in.present && in.valid && age_s <= config_.max_age_s && age_s >= -config_.max_age_s;
+    const bool fresh =
+        in.present && in.valid && age_s <= config_.max_age_s && age_s >= -config_.max_age_s;
     const bool on = fresh && cond.operator_enable && cond.driving;
     if (fresh) {
       const Eigen::Vector2d tau = renderer.render(in, q);

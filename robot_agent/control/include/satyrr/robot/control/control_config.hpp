@@ -27,45 +27,45 @@ struct LqrConfig {
 };
 
 struct HeightConfig {
-  double height_des_m = 0.22;        // hip-to-wheel distance h to hold
-  double kp_nm_per_rad = 100.0;      // paper
-  double kd_nm_s_per_rad = 1.0;      // paper
+  double height_des_m = 0.22;    // hip-to-wheel distance h to hold
+  double kp_nm_per_rad = 100.0;  // paper
+  double kd_nm_s_per_rad = 1.0;  // paper
   // Lowest height the controller balances at (the e-stop's settle height): the balance gain
   // is scheduled over [min_height_m, height_des_m] (balance_gain.hpp).
   double min_height_m = 0.10;
-  double max_rate_mps = 0.15;        // slew of the height reference
+  double max_rate_mps = 0.15;  // slew of the height reference
 };
 
 struct YawConfig {
-  double kp_nm_per_rad = 1.0;        // paper
-  double kd_nm_s_per_rad = 0.1;      // paper
-  double max_error_rad = 0.5;        // gamma_des is dragged along beyond this (no wind-up)
+  double kp_nm_per_rad = 1.0;    // paper
+  double kd_nm_s_per_rad = 0.1;  // paper
+  double max_error_rad = 0.5;    // gamma_des is dragged along beyond this (no wind-up)
 };
 
 struct ReferenceConfig {
-  double top_speed_mps = 1.4;            // cap on xd_des (paper's top speed)
-  double accel_limit_mps2 = 1.5;         // velocity mode slew rate of xd_des
-  double jerk_limit_mps3 = 2.0;          // velocity mode slew rate of xdd_des (smooth lean)
-  double lean_smoothing_s = 0.03;        // first-order lag on xdd_des: continuous lean rate
-  double max_position_error_m = 0.25;    // x_des is dragged along beyond this (no wind-up)
+  double top_speed_mps = 1.4;          // cap on xd_des (paper's top speed)
+  double accel_limit_mps2 = 1.5;       // velocity mode slew rate of xd_des
+  double jerk_limit_mps3 = 2.0;        // velocity mode slew rate of xdd_des (smooth lean)
+  double lean_smoothing_s = 0.03;      // first-order lag on xdd_des: continuous lean rate
+  double max_position_error_m = 0.25;  // x_des is dragged along beyond this (no wind-up)
   // While stopping (stop mode) the wheel overshoots the decelerating reference; a tighter
   // window keeps x_des with the robot, so it does not roll back to where x_des stopped.
   double stop_max_position_error_m = 0.05;
   double max_yaw_rate_radps = 2.0;
   double yaw_accel_limit_radps2 = 6.0;
-  double max_tilt_rad = 0.087;           // acceleration mode |th_R^des| cap (5 deg)
-  double tilt_rate_limit_radps = 0.5;    // acceleration mode slew of th_R^des
+  double max_tilt_rad = 0.087;         // acceleration mode |th_R^des| cap (5 deg)
+  double tilt_rate_limit_radps = 0.5;  // acceleration mode slew of th_R^des
 };
 
 struct LimitConfig {
   double wheel_torque_nm = 24.0;
   double hip_torque_nm = 24.0;
-  double speed_limit_radps = 30.0;       // no torque that drives a motor beyond this
+  double speed_limit_radps = 30.0;  // no torque that drives a motor beyond this
 };
 
 struct EstimatorConfig {
-  double imu_max_age_s = 0.05;           // older IMU samples flag imu_stale
-  bool extrapolate_pitch = true;         // th = th_imu + thd_imu * age (age capped at max)
+  double imu_max_age_s = 0.05;    // older IMU samples flag imu_stale
+  bool extrapolate_pitch = true;  // th = th_imu + thd_imu * age (age capped at max)
 };
 
 struct FallConfig {
@@ -74,7 +74,7 @@ struct FallConfig {
 };
 
 struct ControlConfig {
-  RobotModel model;                      // the controller's model (may differ from the plant)
+  RobotModel model;  // the controller's model (may differ from the plant)
   double loop_period_s = 1.0 / 833.0;
   LqrConfig lqr;
   HeightConfig height;

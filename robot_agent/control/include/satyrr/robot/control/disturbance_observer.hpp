@@ -37,9 +37,10 @@ namespace satyrr::robot::control {
 
 struct DisturbanceObserverConfig {
   bool enabled = true;
-  double bandwidth_hz = 10.0;  // f_o: 63 % of a step in 1 / (2 pi f_o) = 16 ms, 90 % in 37 ms
+  double bandwidth_hz = 10.0;      // f_o: 63 % of a step in 1 / (2 pi f_o) = 16 ms, 90 % in 37 ms
   double output_filter_hz = 20.0;  // low pass on F (0: none); 10 + 20 Hz: 90 % of a step in 50 ms
-  double max_force_n = 200.0;  // |F| is clamped here (a fall, a collision: no wild values downstream)
+  double max_force_n =
+      200.0;  // |F| is clamped here (a fall, a collision: no wild values downstream)
 
   // Throws std::invalid_argument naming the field ("control.disturbance.bandwidth_hz"); the
   // bandwidth must keep K_o dt <= 0.5 at `loop_period_s`.
@@ -64,28 +65,30 @@ void check_bandwidth_rule(const DisturbanceObserverConfig& c, double loop_period
 
 // One step's inputs, plain (the balance step's estimate and motor readings).
 struct DisturbanceInput {
-  bool valid = false;               // estimate valid and upright (not fallen): else the observer restarts
+  bool valid = false;  // estimate valid and upright (not fallen): else the observer restarts
   double pitch_rad = 0.0;
   double pitch_rate_radps = 0.0;
-  double xd_mps = 0.0;              // wheel axle velocity
-  double height_m = 0.0;            // hip-to-wheel distance (L = h + com_above_hip)
-  double wheel_torque_sum_nm = 0.0; // tau_L + tau_R as the motors report them
-  std::uint64_t rate_sample_count = 0;  // the IMU's sample counter: a change = a new pitch-rate sample
+  double xd_mps = 0.0;               // wheel axle velocity
+  double height_m = 0.0;             // hip-to-wheel distance (L = h + com_above_hip)
+  double wheel_torque_sum_nm = 0.0;  // tau_L + tau_R as the motors report them
+  std::uint64_t rate_sample_count =
+      0;  // the IMU's sample counter: a change = a new pitch-rate sample
 };
 
 struct DisturbanceEstimate {
-  bool valid = false;               // the observer ran this step (it restarts after an invalid step)
-  double body_force_n = 0.0;        // F: horizontal, +x forward, at the body CoM (clamped)
+  bool valid = false;         // the observer ran this step (it restarts after an invalid step)
+  double body_force_n = 0.0;  // F: horizontal, +x forward, at the body CoM (clamped)
   double wheel_torque_residual_nm = 0.0;  // d: unmodelled wheel torque (friction, torque error)
-  double residual_x_n = 0.0;        // r_x
-  double residual_pitch_nm = 0.0;   // r_th
+  double residual_x_n = 0.0;              // r_x
+  double residual_pitch_nm = 0.0;         // r_th
   double com_height_above_axle_m = 0.0;   // L, where F acts
 };
 
 class DisturbanceObserver {
  public:
   // Throws std::invalid_argument when config.validate(loop_period_s) or model.validate() does.
-  DisturbanceObserver(const RobotModel& model, const DisturbanceObserverConfig& config, double loop_period_s);
+  DisturbanceObserver(const RobotModel& model, const DisturbanceObserverConfig& config,
+                      double loop_period_s);
   void reset() noexcept;  // next valid update starts from zero
   const DisturbanceEstimate& update(const DisturbanceInput& in, double dt_s) noexcept;
   const DisturbanceEstimate& estimate() const noexcept { return est_; }
@@ -96,8 +99,8 @@ class DisturbanceObserver {
   DisturbanceObserverConfig cfg_;
   double gain_per_s_ = 0.0;
   bool started_ = false;
-  double s_x_ = 0.0, s_th_ = 0.0;   // integral state
-  double r_x_ = 0.0, r_th_ = 0.0;   // residual of the last step
+  double s_x_ = 0.0, s_th_ = 0.0;  // integral state
+  double r_x_ = 0.0, r_th_ = 0.0;  // residual of the last step
   double force_filtered_n_ = 0.0;
   std::uint64_t last_rate_sample_ = 0;
   DisturbanceEstimate est_{};

@@ -22,21 +22,21 @@ namespace satyrr::robot::control {
 
 struct RobotModel {
   double gravity_mps2 = 9.81;
-  double body_mass_kg = 6.1;               // m_o: everything carried by the wheel axles
-  double body_pitch_inertia_kgm2 = 0.12;   // I_o about the body CoM, pitch axis
-  double body_yaw_inertia_kgm2 = 0.06;     // about the vertical axis through the axle centre
-  double wheel_mass_kg = 0.35;             // one wheel (m_w of eq. 1 is both: 2x this)
-  double wheel_inertia_kgm2 = 1.5e-3;      // one wheel about its axle, incl. reflected rotor
-  double wheel_radius_m = 0.06;            // r = r_w
-  double wheel_separation_m = 0.26;        // r_c, between the wheel contact points
-  double leg_link_length_m = 0.14;         // l, both links
-  double leg_inertia_kgm2 = 0.01;          // one leg about the hip axis, incl. reflected rotor
-  double com_above_hip_m = 0.08;           // body CoM above the hip axis
-  double nominal_height_m = 0.22;          // h at the nominal stance (hip 0.28 m above ground)
-  double motor_peak_torque_nm = 24.0;      // at the actuator output
-  double motor_max_speed_radps = 30.0;     // at the actuator output
-  double motor_torque_knee_radps = 20.0;   // full torque up to here, derated to 0 at max speed
-  double gear_ratio = 6.0;                 // rotor turns per output turn
+  double body_mass_kg = 6.1;              // m_o: everything carried by the wheel axles
+  double body_pitch_inertia_kgm2 = 0.12;  // I_o about the body CoM, pitch axis
+  double body_yaw_inertia_kgm2 = 0.06;    // about the vertical axis through the axle centre
+  double wheel_mass_kg = 0.35;            // one wheel (m_w of eq. 1 is both: 2x this)
+  double wheel_inertia_kgm2 = 1.5e-3;     // one wheel about its axle, incl. reflected rotor
+  double wheel_radius_m = 0.06;           // r = r_w
+  double wheel_separation_m = 0.26;       // r_c, between the wheel contact points
+  double leg_link_length_m = 0.14;        // l, both links
+  double leg_inertia_kgm2 = 0.01;         // one leg about the hip axis, incl. reflected rotor
+  double com_above_hip_m = 0.08;          // body CoM above the hip axis
+  double nominal_height_m = 0.22;         // h at the nominal stance (hip 0.28 m above ground)
+  double motor_peak_torque_nm = 24.0;     // at the actuator output
+  double motor_max_speed_radps = 30.0;    // at the actuator output
+  double motor_torque_knee_radps = 20.0;  // full torque up to here, derated to 0 at max speed
+  double gear_ratio = 6.0;                // rotor turns per output turn
   // true: the wheel torque reacts on the body (-r u on the pitch equation), as physics says;
   // false: eq. (1) exactly as printed (u is an external force on the axle).
   bool wheel_torque_reacts_on_body = true;

@@ -21,10 +21,10 @@ enum class BalanceStart { kAutomatic, kOperatorEnable };
 
 struct ArmConfig {
   ArmTrigger trigger = ArmTrigger::kRisingEdge;
-  double hold_s = 0.5;                    // kHold: arm_request held this long
+  double hold_s = 0.5;                     // kHold: arm_request held this long
   double max_forward_velocity_mps = 0.05;  // |command| below these to arm
   double max_yaw_rate_radps = 0.1;
-  double max_tilt_rad = 0.02;             // acceleration mode: operator standing upright
+  double max_tilt_rad = 0.02;  // acceleration mode: operator standing upright
   double max_tilt_rate_radps = 0.2;
 };
 
