@@ -9,16 +9,23 @@
 
 namespace satyrr::robot::control {
 
-void DisturbanceObserverConfig::validate(double loop_period_s) const {
-  const FieldCheck f("control.disturbance");
-  f.range("bandwidth_hz", bandwidth_hz, Range::closed(0.5, 100.0));
-  f.require(2.0 * std::numbers::pi * bandwidth_hz * loop_period_s <= 0.5, "bandwidth_hz",
+void check_bandwidth_rule(const DisturbanceObserverConfig& c, double loop_period_s,
+                          std::string_view field, const fields::RuleCheck& r) {
+  r.require(2.0 * std::numbers::pi * c.bandwidth_hz * loop_period_s <= 0.5, field,
             "must keep 2 pi bandwidth_hz x loop period <= 0.5 (the discrete observer's margin)");
-  f.range("output_filter_hz", output_filter_hz, Range::closed(0.0, 200.0));
-  f.range("max_force_n", max_force_n, Range::positive());
 }
 
-DisturbanceObserver::DisturbanceObserver(const RobotModel& model, const DisturbanceObserverConfig& config,
+void DisturbanceObserverConfig::validate(double loop_period_s) const {
+  const FieldCheck f("control.disturbance");
+  fields::validate_fields(*this, f);
+  check_bandwidth_rule(*this, loop_period_s, "bandwidth_hz",
+                       fields::RuleCheck([&f](std::string_view field, const std::string& what) {
+                         f.fail(field, what);
+                       }));
+}
+
+DisturbanceObserver::DisturbanceObserver(const RobotModel& model,
+                                         const DisturbanceObserverConfig& config,
                                          double loop_period_s)
     : model_(model), cfg_(config), gain_per_s_(2.0 * std::numbers::pi * config.bandwidth_hz) {
   model_.validate();
@@ -32,10 +39,11 @@ void DisturbanceObserver::reset() noexcept {
   est_ = DisturbanceEstimate{};
 }
 
-const DisturbanceEstimate& DisturbanceObserver::update(const DisturbanceInput& in, double dt_s) noexcept {
-  const bool finite = std::isfinite(in.pitch_rad) && std::isfinite(in.pitch_rate_radps) && std::isfinite(in.xd_mps) &&
-                      std::isfinite(in.height_m) && std::isfinite(in.wheel_torque_sum_nm) && std::isfinite(dt_s) &&
-                      dt_s > 0.0;
+const DisturbanceEstimate& DisturbanceObserver::update(const DisturbanceInput& in,
+                                                       double dt_s) noexcept {
+  const bool finite = std::isfinite(in.pitch_rad) && std::isfinite(in.pitch_rate_radps) &&
+                      std::isfinite(in.xd_mps) && std::isfinite(in.height_m) &&
+                      std::isfinite(in.wheel_torque_sum_nm) && std::isfinite(dt_s) && dt_s > 0.0;
   if (!cfg_.enabled || !in.valid || !finite) {
     reset();
     return est_;
@@ -59,7 +67,8 @@ const DisturbanceEstimate& DisturbanceObserver::update(const DisturbanceInput& i
   } else {
     const double u = in.wheel_torque_sum_nm / r;
     const double beta_x = u;
-    const double beta_th = ml * p.gravity_mps2 * sth - ml * sth * in.pitch_rate_radps * in.xd_mps - c * r * u;
+    const double beta_th =
+        ml * p.gravity_mps2 * sth - ml * sth * in.pitch_rate_radps * in.xd_mps - c * r * u;
     s_x_ += dt_s * (beta_x + r_x_);
     s_th_ += dt_s * (beta_th + r_th_);
     if (in.rate_sample_count != last_rate_sample_) {  // p is current only with a new rate sample

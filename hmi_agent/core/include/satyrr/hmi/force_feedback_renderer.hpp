@@ -6,11 +6,13 @@
 // through a ramp (ForceFeedbackGate), never dropped in one step; so is the feedback while
 // the operator has it off or the robot is not driven (TELEOPERATED / DEGRADED). The rendered
 // generalised force is rate limited (max_rate_n_per_s per component).
-#include "satyrr/common/passivity_port.hpp"
 #include <Eigen/Dense>
 #include <cstdint>
 #include <memory>
 
+#include "satyrr/common/config_fields.hpp"
+#include "satyrr/common/passivity_port.hpp"
+#include "satyrr/common/range.hpp"
 #include "satyrr/hmi/torso_force_renderer.hpp"
 
 namespace satyrr::hmi {
@@ -28,7 +30,8 @@ class ForceFeedbackRenderer {
  public:
   virtual ~ForceFeedbackRenderer() = default;
   // Generalised force (N, N m) for the current torso state. Called at 1 kHz: no allocation.
-  virtual Eigen::Vector2d render(const ForceFeedbackInput& in, const Eigen::Vector2d& q) noexcept = 0;
+  virtual Eigen::Vector2d render(const ForceFeedbackInput& in,
+                                 const Eigen::Vector2d& q) noexcept = 0;
 };
 
 class NullForceFeedbackRenderer final : public ForceFeedbackRenderer {
@@ -59,14 +62,48 @@ struct ForceFeedbackConfig {
   double max_rate_n_per_s = 500.0;  // slew limit of the rendered force (and N m/s of the moment)
   bool enabled_at_start = true;     // the operator's enable before any "feedback on/off"
   // The HMI's port of the two-port passivity network (FORCE_FEEDBACK.md).
-  bool passivity_control = true;    // false: observe only (test and tuning)
+  bool passivity_control = true;  // false: observe only (test and tuning)
   double passivity_tolerance_j = 0.0;
-  double port_rate_hz = 250.0;      // PassivityPort published this often
+  double port_rate_hz = 250.0;  // PassivityPort published this often
 
   // Throws std::invalid_argument naming the field ("force_feedback.gain") and the value.
   // Parsed from YAML by satyrr::hmi_core_config (satyrr/hmi/hmi_config_yaml.hpp).
   void validate() const;
 };
+
+// The field table of the `force_feedback:` section (satyrr/common/config_fields.hpp): each
+// key once; the member initialisers are the defaults.
+inline constexpr fields::Named<ForceFeedbackConfig::Renderer> kRendererNames[] = {
+    {"none", ForceFeedbackConfig::Renderer::kNone},
+    {"direct", ForceFeedbackConfig::Renderer::kDirect}};
+inline constexpr fields::Named<bool> kPassivityModeNames[] = {{"control", true},
+                                                              {"observe", false}};
+
+template <class V, fields::Of<ForceFeedbackConfig> C>
+void visit_fields(V& v, C& c) {
+  v.choice("renderer", c.renderer, kRendererNames,
+           "none: no force on the torso; direct: the robot's disturbance estimate x gain");
+  v.number("gain", c.gain, Range::closed(0.0, 10.0), "rendered force per estimated force");
+  v.scaled("max_age_ms", "max_age_s", c.max_age_s, 1e-3, Range{0.0, 1000.0, false, true},
+           "older ForceFeedback samples are not rendered (ramped out)");
+  v.number("ramp_in_s", c.ramp_in_s, Range::non_negative(), "fade in: never a step");
+  v.number("ramp_out_s", c.ramp_out_s, Range::non_negative(), "fade out: never a step");
+  v.number("max_rate_n_per_s", c.max_rate_n_per_s, Range::positive(),
+           "slew limit of the rendered force (and N m/s of the moment)");
+  v.boolean("enabled_at_start", c.enabled_at_start,
+            "the operator's enable before any feedback on/off");
+  v.group("passivity", "the HMI's port of the two-port passivity network (FORCE_FEEDBACK.md)",
+          [&c](auto& g) {
+            g.choice("mode", c.passivity_control, kPassivityModeNames,
+                     "control: the passivity controller dissipates; observe: no dissipation "
+                     "(tests, tuning)");
+            g.number("tolerance_j", c.passivity_tolerance_j, Range::non_negative(),
+                     "observed energy may go this far below 0 before it acts");
+            g.number("port_rate_hz", c.port_rate_hz, Range::closed(10.0, 1000.0),
+                     "PassivityPort published this often");
+          });
+}
+
 std::unique_ptr<ForceFeedbackRenderer> make_force_feedback_renderer(const ForceFeedbackConfig& c);
 
 // Freshness gate: ramps the feedback in while samples are present, valid and younger than
@@ -76,16 +113,20 @@ std::unique_ptr<ForceFeedbackRenderer> make_force_feedback_renderer(const ForceF
 struct FeedbackConditions {
   bool operator_enable = true;  // the operator's switch
   bool driving = false;         // the robot is driven (TELEOPERATED / DEGRADED) and the link is up
-  double robot_velocity_mps = 0.0;  // RobotState: the passivity port's flow in the acceleration mapping
+  double robot_velocity_mps =
+      0.0;  // RobotState: the passivity port's flow in the acceleration mapping
 };
 
 class ForceFeedbackGate {
  public:
-  explicit ForceFeedbackGate(const ForceFeedbackConfig& c) : config_(c), ramp_(c.ramp_in_s, c.ramp_out_s) {}
-  Eigen::Vector2d step(ForceFeedbackRenderer& renderer, const ForceFeedbackInput& in, const Eigen::Vector2d& q,
-                       const FeedbackConditions& cond, std::int64_t now_mono_ns, double dt_s) noexcept {
+  explicit ForceFeedbackGate(const ForceFeedbackConfig& c)
+      : config_(c), ramp_(c.ramp_in_s, c.ramp_out_s) {}
+  Eigen::Vector2d step(ForceFeedbackRenderer& renderer, const ForceFeedbackInput& in,
+                       const Eigen::Vector2d& q, const FeedbackConditions& cond,
+                       std::int64_t now_mono_ns, double dt_s) noexcept {
     const double age_s = static_cast<double>(now_mono_ns - in.receive_stamp_mono_ns) * 1e-9;
-    const bool fresh = in.present && in.valid && age_s <= config_.max_age_s && age_s >= -config_.max_age_s;
+    const bool fresh =
+        in.present && in.valid && age_s <= config_.max_age_s && age_s >= -config_.max_age_s;
     const bool on = fresh && cond.operator_enable && cond.driving;
     if (fresh) {
       const Eigen::Vector2d tau = renderer.render(in, q);
