@@ -32,6 +32,9 @@ packages=(
   # recording (recorder/): bags are SQLite databases (satyrr_record, satyrr_bag); their plots
   # (satyrr_plot) use matplotlib
   libsqlite3-dev python3-matplotlib
+  # the MuJoCo contact plant (robot_agent/sim_mujoco, devices.sim_plant: mujoco): Debian's
+  # MuJoCo 2.2, headless (models are loaded and stepped without GL)
+  libmujoco-dev
   # style, enforced by the test command: the formatter (tests/style, deploy/format.sh)
   clang-format
 )

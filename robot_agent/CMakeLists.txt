@@ -8,6 +8,7 @@ add_subdirectory(io)
 add_subdirectory(sim_motors)
 add_subdirectory(control)
 add_subdirectory(sim)
+add_subdirectory(sim_mujoco)
 add_subdirectory(sim_io)
 add_subdirectory(safety)
 add_subdirectory(persistence)
@@ -20,6 +21,7 @@ add_library(satyrr_robot_app STATIC app/robot_config.cpp app/robot_devices.cpp)
 target_include_directories(satyrr_robot_app PUBLIC app)
 target_link_libraries(satyrr_robot_app PUBLIC satyrr::agent satyrr::robot_core satyrr::robot_loop satyrr::robot_control satyrr::robot_safety
                       satyrr::robot_sim satyrr::robot_io satyrr::robot_sim_io satyrr::robot_devices
+                      satyrr::robot_sim_mujoco
                       PRIVATE satyrr::robot_control_config satyrr::robot_safety_config satyrr::robot_sim_config
                               satyrr::robot_sim_io_config satyrr::warnings)
 # The edge and the executable see the IDL: once per wire flavour (cmake/SatyrrWireFlavour.cmake;

@@ -41,6 +41,7 @@ force_feedback:
 model_file: robot_model.yaml
 devices:
   sim_time: lock_step        # simulated plant: exactly one loop period per step
+  sim_plant: analytic        # analytic (RK4, fast) | mujoco (contacts: tyres slip); not with real devices
   local_estop_file: ""       # e.g. /run/satyrr/estop: e-stop asserted while it exists
 # Devices. Backends: motors real | sim_can | sim_plant, IMU real | sim_packets | sim_plant.
 # The demo runs the plant behind real Mini Cheetah CAN frames (the real motor manager over

@@ -118,3 +118,9 @@ sim:
     stiffness_n_per_m: 500000       # assumed: hard floor; a fall from full height sinks in ~1 cm
     damping_n_s_per_m: 2000         # ~0.8 of critical for the ~3 kg the torso top weighs at its contact
     friction: 0.6                   # assumed: plastic on floor
+  mujoco:                           # the MuJoCo plant (robot.yaml devices.sim_plant: mujoco)
+    timestep_s: 0.0005              # MuJoCo step; 0.25 ms gives the same 4 m drive within 2 mm (tests/sim_mujoco)
+    tyre_friction: 0.9              # assumed: rubber tyre on a hard floor (slides beyond it)
+    contact_time_constant_s: 0.004  # contact softness (MuJoCo solref), >= 2 timesteps
+    contact_damping_ratio: 1.0
+    torso_half_width_m: 0.10        # assumed: torso box half width across the track

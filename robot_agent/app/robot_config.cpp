@@ -33,6 +33,9 @@ RobotAgentConfig load_robot_agent_config(const std::string& path, const std::vec
   auto devices = root.section("devices");
   c.devices.sim_lock_step = devices.choice("sim_time", "lock_step", {"lock_step", "real_time"}) == "lock_step";
   c.devices.local_estop_file = devices.string("local_estop_file", "");
+  // The simulated robot's plant: analytic (fast, wheels never slip) or mujoco (contacts).
+  const bool mujoco = devices.choice("sim_plant", "analytic", {"analytic", "mujoco"}) == "mujoco";
+  c.sim.backend = mujoco ? sim::PlantBackend::kMujoco : sim::PlantBackend::kAnalytic;
   auto inject = devices.section("inject");
   const std::string motor = inject.choice("silent_motor", "none",
                                           {"none", "hip_left", "hip_right", "wheel_left", "wheel_right"});
@@ -86,6 +89,12 @@ RobotAgentConfig load_robot_agent_config(const std::string& path, const std::vec
   if (c.io.motors_backend == robot_io::DeviceBackend::kReal && c.safety.balance_start == safety::BalanceStart::kAutomatic) {
     root.section("safety").fail("balance_start", "automatic is refused with real motors (io.motors.backend: real): "
                                                  "balancing starts only on the operator's enable (operator_enable)");
+  }
+  // A simulation-only option: a config with any real device refuses the MuJoCo plant (it would
+  // simulate a robot other than the one the real devices measure).
+  if (c.sim.backend == sim::PlantBackend::kMujoco && !real_devices.empty()) {
+    root.section("devices").fail("sim_plant", "mujoco is refused with real devices (" + real_devices +
+                                                  "): the MuJoCo plant is simulation only");
   }
   root.finish();
   return c;

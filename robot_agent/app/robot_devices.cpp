@@ -7,6 +7,7 @@
 #include "satyrr/robot_io/mini_cheetah_motor_set.hpp"
 #include "satyrr/robot_io/socketcan_bus.hpp"
 #include "satyrr/robot_io/vn100_serial_imu.hpp"
+#include "satyrr/robot/sim_mujoco/make_plant.hpp"
 #include "satyrr/robot_sim_io/frame_level_sim_devices.hpp"
 
 namespace satyrr::robot {
@@ -52,7 +53,9 @@ RobotDevices::RobotDevices(const RobotAgentConfig& cfg, std::int64_t origin_mono
   const DeviceBackend ib = cfg.io.imu.backend;
   const bool sim_motors = mb != DeviceBackend::kReal;
   const bool sim_imu = ib != DeviceBackend::kReal;
-  if (sim_motors || sim_imu) sim_ = std::make_unique<sim::SimulatedRobot>(cfg.sim, origin_mono_ns);
+  if (sim_motors || sim_imu) {
+    sim_ = std::make_unique<sim::SimulatedRobot>(sim_mujoco::make_plant(cfg.sim), origin_mono_ns);
+  }
   if (mb == DeviceBackend::kSimCan || ib == DeviceBackend::kSimPackets) {
     frames_ = std::make_unique<robot_sim_io::FrameLevelSimDevices>(cfg.io, cfg.sim_bus, *sim_);
   }

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "satyrr/robot/sim/analytic_plant.hpp"
 #include "satyrr/robot/sim/simulated_robot.hpp"
 
 #include "satyrr/common/config_reader.hpp"
@@ -55,7 +56,7 @@ TEST(Plant, when_motors_hold_gravity_torque_expect_legs_stay_at_height) {
 TEST(Plant, actuation_delay_holds_torque_back_and_limits_clamp_it) {
   ss::SimConfig c = config();
   c.actuation_delay_s = 0.002;
-  ss::Plant plant(c);
+  ss::AnalyticPlant plant(c);
   plant.set_motor_torques({0.0, 0.0, 50.0, 0.0});
   plant.advance(1'000'000);
   EXPECT_EQ(plant.joint_states()[index(Motor::kWheelLeft)].torque_nm, 0.0) << "not yet: 2 ms delay";
@@ -131,7 +132,7 @@ TEST(SimConfig, when_built_in_code_expect_defaults_valid_and_the_plant_refusing_
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(), "sim.integration_rate_hz: must be in [833, 1e+06] (got 500)");
   }
-  EXPECT_THROW(ss::Plant{c}, std::invalid_argument);
+  EXPECT_THROW(ss::AnalyticPlant{c}, std::invalid_argument);
   c = d;
   c.plant.wheel_radius_m = 0.0;
   EXPECT_THROW(ss::SimulatedRobot{c}, std::invalid_argument);

@@ -19,9 +19,11 @@ void SimConfig::validate() const {
   // a course-like run at 833 Hz within 0.6 mm of 20 kHz (the bound was 10 kHz by habit).
   f.range("integration_rate_hz", integration_rate_hz, Range::closed(833.0, 1e6));
   f.range("actuation_delay_s", actuation_delay_s, Range::closed(0.0, 0.03));
-  f.range("wheel_viscous_friction_nm_s_per_rad", wheel_viscous_friction_nm_s_per_rad, Range::non_negative());
+  f.range("wheel_viscous_friction_nm_s_per_rad", wheel_viscous_friction_nm_s_per_rad,
+          Range::non_negative());
   f.range("wheel_coulomb_friction_nm", wheel_coulomb_friction_nm, Range::non_negative());
-  f.range("hip_viscous_friction_nm_s_per_rad", hip_viscous_friction_nm_s_per_rad, Range::non_negative());
+  f.range("hip_viscous_friction_nm_s_per_rad", hip_viscous_friction_nm_s_per_rad,
+          Range::non_negative());
   f.range("encoder_counts_per_rev", std::int64_t{encoder_counts_per_rev}, 16, 1 << 24);
   f.range("imu_rate_hz", imu_rate_hz, Range::closed(1.0, 2000.0));
   f.range("imu_pitch_noise_rad", imu_pitch_noise_rad, Range::non_negative());
@@ -36,6 +38,13 @@ void SimConfig::validate() const {
   f.range("ground_stiffness_n_per_m", ground_stiffness_n_per_m, Range::closed(1000.0, 1e6));
   f.range("ground_damping_n_s_per_m", ground_damping_n_s_per_m, Range::closed(0.0, 1e4));
   f.range("ground_friction", ground_friction, Range::closed(0.0, 2.0));
+  const FieldCheck mj("sim.mujoco");
+  mj.range("timestep_s", mujoco.timestep_s, Range::closed(1e-5, 0.002));
+  mj.range("tyre_friction", mujoco.tyre_friction, Range::closed(0.0, 3.0));
+  mj.range("contact_time_constant_s", mujoco.contact_time_constant_s,
+           Range::closed(2.0 * mujoco.timestep_s, 0.1));
+  mj.range("contact_damping_ratio", mujoco.contact_damping_ratio, Range::closed(0.1, 10.0));
+  mj.range("torso_half_width_m", mujoco.torso_half_width_m, Range::closed(0.01, 1.0));
 }
 
 }  // namespace satyrr::robot::sim

@@ -29,6 +29,17 @@ SimConfig parse_sim_config(config::ConfigSection s, const control::RobotModel& m
   c.ground_damping_n_s_per_m = g.number("damping_n_s_per_m", c.ground_damping_n_s_per_m, Range::closed(0.0, 1e4));
   c.ground_friction = g.number("friction", c.ground_friction, Range::closed(0.0, 2.0));
   g.finish();
+  auto mj = s.section("mujoco");
+  MujocoSimConfig& m = c.mujoco;
+  m.timestep_s = mj.number("timestep_s", m.timestep_s, Range::closed(1e-5, 0.002));
+  m.tyre_friction = mj.number("tyre_friction", m.tyre_friction, Range::closed(0.0, 3.0));
+  m.contact_time_constant_s =
+      mj.number("contact_time_constant_s", m.contact_time_constant_s, Range::closed(2e-5, 0.1));
+  m.contact_damping_ratio =
+      mj.number("contact_damping_ratio", m.contact_damping_ratio, Range::closed(0.1, 10.0));
+  m.torso_half_width_m =
+      mj.number("torso_half_width_m", m.torso_half_width_m, Range::closed(0.01, 1.0));
+  mj.finish();
   s.finish();
   return config::validated(s, c);
 }

@@ -16,7 +16,10 @@
 // motors) drive plant() directly and use imu() / tick() unchanged.
 // As LoopDevices (RobotLoop's devices) it is lock-step: the device clock is plant time and
 // each step advances the plant by exactly the loop period.
+// The plant: SimulatedRobot(config) makes the AnalyticPlant (and refuses config.backend
+// mujoco: that plant is built by satyrr::robot_sim_mujoco's make_plant(), then handed in).
 #include <cstdint>
+#include <memory>
 
 #include "satyrr/robot/loop_devices.hpp"
 #include "satyrr/robot/sim/plant.hpp"
@@ -26,7 +29,10 @@ namespace satyrr::robot::sim {
 
 class SimulatedRobot final : public LoopDevices {
  public:
+  // Throws std::invalid_argument for config.backend other than analytic.
   explicit SimulatedRobot(const SimConfig& config, std::int64_t origin_mono_ns = 0);
+  // Any plant (not null); its config() sets the devices' encoders and IMU.
+  explicit SimulatedRobot(std::unique_ptr<Plant> plant, std::int64_t origin_mono_ns = 0);
   SimulatedRobot(const SimulatedRobot&) = delete;
   SimulatedRobot& operator=(const SimulatedRobot&) = delete;
 
@@ -35,15 +41,19 @@ class SimulatedRobot final : public LoopDevices {
 
   MotorSet& motors() override { return motors_; }
   Imu& imu() override { return imu_; }
-  std::int64_t device_now_mono_ns(std::int64_t /*now_mono_ns*/) const noexcept override { return now_mono_ns(); }
-  void tick(std::int64_t period_ns, std::int64_t /*now_mono_ns*/) noexcept override { tick_ns(period_ns); }
-  Plant& plant() { return plant_; }
-  const Plant& plant() const { return plant_; }
-  PlantState truth() const { return plant_.state(); }
-  std::int64_t now_mono_ns() const { return origin_mono_ns_ + plant_.time_ns(); }
+  std::int64_t device_now_mono_ns(std::int64_t /*now_mono_ns*/) const noexcept override {
+    return now_mono_ns();
+  }
+  void tick(std::int64_t period_ns, std::int64_t /*now_mono_ns*/) noexcept override {
+    tick_ns(period_ns);
+  }
+  Plant& plant() { return *plant_; }
+  const Plant& plant() const { return *plant_; }
+  PlantState truth() const { return plant_->state(); }
+  std::int64_t now_mono_ns() const { return origin_mono_ns_ + plant_->time_ns(); }
 
  private:
-  Plant plant_;
+  std::unique_ptr<Plant> plant_;
   SimMotorSet motors_;
   SimImu imu_;
   std::int64_t origin_mono_ns_;

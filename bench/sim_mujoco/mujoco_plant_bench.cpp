@@ -1,0 +1,117 @@
+// Prints the real-time factor (simulated seconds per wall second, one core: everything runs on
+// the calling thread) of the analytic and the MuJoCo plant at two MuJoCo steps, under the
+// agent's RobotLoop (ControllerCore on a direct reference) at 833 Hz: the plant's ticks alone
+// and the whole loop step, plus MuJoCo steps per second. No assertions: figures only.
+//   mujoco_plant_bench [seconds_of_simulated_time]   (default 20)
+//   mujoco_plant_bench --print-mjcf                  the MJCF for the default model (the text
+//                                                    of robot_agent/sim_mujoco/model/satyrr.xml)
+#include <time.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+
+#include "satyrr/common/config_reader.hpp"
+#include "satyrr/robot/control/control_config_yaml.hpp"
+#include "satyrr/robot/control/robot_model_yaml.hpp"
+#include "satyrr/robot/loop/controller_core.hpp"
+#include "satyrr/robot/loop/robot_loop.hpp"
+#include "satyrr/robot/sim/sim_config_yaml.hpp"
+#include "satyrr/robot/sim/simulated_robot.hpp"
+#include "satyrr/robot/sim_mujoco/make_plant.hpp"
+#include "satyrr/robot/sim_mujoco/mjcf.hpp"
+#include "satyrr/robot/sim_mujoco/mujoco_plant.hpp"
+
+namespace sc = satyrr::robot::control;
+namespace ss = satyrr::robot::sim;
+namespace sr = satyrr::robot;
+
+namespace {
+std::int64_t mono_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+}
+
+// The SimulatedRobot with its tick timed.
+class TimedTickDevices final : public sr::LoopDevices {
+ public:
+  explicit TimedTickDevices(ss::SimulatedRobot& sim) : sim_(sim) {}
+  sr::MotorSet& motors() override { return sim_.motors(); }
+  sr::Imu& imu() override { return sim_.imu(); }
+  std::int64_t device_now_mono_ns(std::int64_t now_mono_ns) const noexcept override {
+    return sim_.device_now_mono_ns(now_mono_ns);
+  }
+  void tick(std::int64_t period_ns, std::int64_t now_mono_ns) noexcept override {
+    const std::int64_t t0 = mono_ns();
+    sim_.tick(period_ns, now_mono_ns);
+    tick_total_ns += mono_ns() - t0;
+  }
+  std::int64_t tick_total_ns = 0;
+
+ private:
+  ss::SimulatedRobot& sim_;
+};
+
+void run(const char* label, const ss::SimConfig& sim_cfg, const sc::ControlConfig& cfg,
+         double sim_seconds) {
+  ss::SimulatedRobot sim(satyrr::robot::sim_mujoco::make_plant(sim_cfg));
+  TimedTickDevices devices(sim);
+  sr::RobotLoop<sr::ControllerCore> loop(devices, sr::loop_period_from_seconds(cfg.loop_period_s),
+                                         cfg);
+  sim.motors().enable();
+  sc::ReferenceCommand ref;
+  ref.valid = true;
+  const auto steps = static_cast<long>(sim_seconds / cfg.loop_period_s);
+  const std::int64_t wall_start = mono_ns();
+  for (long i = 0; i < steps; ++i) {
+    // Stand, drive 1 m/s, turn, back up: the control bench's scenario.
+    const double t = static_cast<double>(i) * cfg.loop_period_s;
+    const double phase = std::fmod(t, 10.0);
+    ref.setpoint.mode = phase < 2.0 ? satyrr::TeleopMode::kStop : satyrr::TeleopMode::kVelocity;
+    ref.setpoint.forward_velocity_mps = phase < 6.0 ? 1.0 : -0.5;
+    ref.setpoint.yaw_rate_radps = phase > 4.0 && phase < 8.0 ? 0.8 : 0.0;
+    loop.core().set_reference(ref);
+    loop.step(sim.now_mono_ns(), sim.now_mono_ns());
+  }
+  const double wall_s = static_cast<double>(mono_ns() - wall_start) * 1e-9;
+  const double plant_s = static_cast<double>(devices.tick_total_ns) * 1e-9;
+  const double simulated_s = sim.plant().time_s();
+  const auto* mujoco = dynamic_cast<const satyrr::robot::sim_mujoco::MujocoPlant*>(&sim.plant());
+  std::printf("%-22s plant %7.1fx real time, whole loop %7.1fx", label, simulated_s / plant_s,
+              simulated_s / wall_s);
+  if (mujoco) {
+    std::printf(", %.0f MuJoCo steps/s, %d warnings",
+                static_cast<double>(mujoco->steps()) / plant_s, mujoco->mujoco_warnings());
+  }
+  std::printf("  (pitch %.3f rad, x %.2f m at %.0f s)\n", sim.truth().pitch_rad, sim.truth().x_m,
+              simulated_s);
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  auto root = satyrr::config::ConfigSection::load_file(SATYRR_ROBOT_MODEL_YAML);
+  const sc::RobotModel model = sc::parse_robot_model(root.section("model"));
+  const sc::ControlConfig cfg = sc::parse_control_config(root.section("control"), model);
+  ss::SimConfig sim_cfg = ss::parse_sim_config(root.section("sim"), model);
+  if (argc > 1 && std::strcmp(argv[1], "--print-mjcf") == 0) {
+    sim_cfg.backend = ss::PlantBackend::kMujoco;
+    const satyrr::robot::sim_mujoco::MujocoPlant plant(sim_cfg);
+    std::fputs(satyrr::robot::sim_mujoco::satyrr_mjcf(plant.model(), sim_cfg).c_str(), stdout);
+    return 0;
+  }
+  const double sim_seconds = argc > 1 ? std::atof(argv[1]) : 20.0;
+  std::printf("%.0f s simulated at %.0f Hz, one core\n", sim_seconds, 1.0 / cfg.loop_period_s);
+  char label[64];
+  std::snprintf(label, sizeof label, "analytic RK4 %.0f Hz", sim_cfg.integration_rate_hz);
+  run(label, sim_cfg, cfg, sim_seconds);
+  sim_cfg.backend = ss::PlantBackend::kMujoco;
+  for (const double step_s : {0.0005, 0.00025}) {
+    sim_cfg.mujoco.timestep_s = step_s;
+    std::snprintf(label, sizeof label, "mujoco %.2f ms", step_s * 1e3);
+    run(label, sim_cfg, cfg, sim_seconds);
+  }
+  return 0;
+}
