@@ -91,9 +91,9 @@ set(_cores satyrr_common satyrr_topics satyrr_link satyrr_peers satyrr_monitor_c
            satyrr_robot_sim satyrr_robot_loop satyrr_robot_core satyrr_robot_devices satyrr_hmi_loop satyrr_hmi_devices
            satyrr_hmi_core satyrr_hmi_sim satyrr_bag_schema satyrr_experiment_core)
 set(_forbidden_links yaml-cpp satyrr_config fastrtps fastcdr satyrr_idl satyrr_hello_idl satyrr_dds satyrr_agent
-                     satyrr_agent_wire satyrr_os
+                     satyrr_agent_wire satyrr_os satyrr_robot_sim_mujoco mujoco::mujoco
                      Threads::Threads)
-set(_forbidden_includes yaml-cpp/ fastdds/ fastrtps/ fastcdr/ satyrr_msgs/ satyrr_hello/ satyrr/dds/ satyrr/agent/ *_yaml.hpp
+set(_forbidden_includes yaml-cpp/ fastdds/ mujoco/ fastrtps/ fastcdr/ satyrr_msgs/ satyrr_hello/ satyrr/dds/ satyrr/agent/ *_yaml.hpp
                         satyrr/common/config_reader.hpp satyrr/common/clock.hpp satyrr/common/loop_timer.hpp
                         satyrr/common/realtime.hpp satyrr/common/unique_fd.hpp
                         thread mutex condition_variable chrono ctime time.h pthread.h sched.h sys/mman.h

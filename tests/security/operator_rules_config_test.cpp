@@ -46,6 +46,26 @@ TEST(OperatorRulesConfig, when_real_motors_and_balance_start_automatic_expect_re
             satyrr::robot::safety::BalanceStart::kAutomatic);
 }
 
+// The MuJoCo plant is simulation only (issue 31 item 4): any real device refuses it, by key.
+TEST(OperatorRulesConfig, when_real_devices_and_sim_plant_mujoco_expect_refusal_naming_the_key) {
+  const std::string file = SATYRR_CONFIG_DIR "/robot.yaml";
+  for (const std::string real : {"io.motors.backend=real", "io.imu.backend=real"}) {
+    try {
+      satyrr::robot::load_robot_agent_config(
+          file, {real, "security.allow_insecure=true", "safety.balance_start=operator_enable",
+                 "devices.sim_plant=mujoco"});
+      FAIL() << "the MuJoCo plant accepted with " << real;
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.key(), "devices.sim_plant") << e.what();
+      EXPECT_NE(std::string(e.what()).find("simulation only"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_EQ(satyrr::robot::load_robot_agent_config(file, {"devices.sim_plant=mujoco"}).sim.backend,
+            satyrr::robot::sim::PlantBackend::kMujoco);
+  EXPECT_EQ(satyrr::robot::load_robot_agent_config(file).sim.backend,
+            satyrr::robot::sim::PlantBackend::kAnalytic);
+}
+
 TEST(OperatorRulesConfig, when_the_packaged_robot_config_is_loaded_expect_enable_required_and_latch_store_required) {
   const std::string file = SATYRR_PACKAGED_ETC "/robot.yaml";
   std::ifstream f(file);
