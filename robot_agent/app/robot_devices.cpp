@@ -74,9 +74,11 @@ RobotDevices::RobotDevices(const RobotAgentConfig& cfg, std::int64_t origin_mono
   } else {
     imu_ = std::make_unique<robot_io::Vn100SerialImu>(cfg.io.imu);
   }
+  const bool mujoco = sim_ && cfg.sim.backend == sim::PlantBackend::kMujoco;
   description_ = mb == DeviceBackend::kSimCan && ib == DeviceBackend::kSimPackets
-                     ? "simulated plant behind Mini Cheetah CAN frames and VN-100 packets"
-                 : sim_motors && sim_imu ? "simulated plant"
+                     ? (mujoco ? "simulated MuJoCo plant behind Mini Cheetah CAN frames and VN-100 packets"
+                               : "simulated plant behind Mini Cheetah CAN frames and VN-100 packets")
+                 : sim_motors && sim_imu ? (mujoco ? "simulated MuJoCo plant" : "simulated plant")
                  : !sim_motors && !sim_imu ? "Mini Cheetah motors over SocketCAN, VN-100 over serial"
                                            : "mixed real and simulated devices";
 }
