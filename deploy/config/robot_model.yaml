@@ -119,7 +119,7 @@ sim:
     damping_n_s_per_m: 2000         # ~0.8 of critical for the ~3 kg the torso top weighs at its contact
     friction: 0.6                   # assumed: plastic on floor
   mujoco:                           # the MuJoCo plant (robot.yaml devices.sim_plant: mujoco)
-    timestep_s: 0.0005              # MuJoCo step; 0.25 ms gives the same 4 m drive within 2 mm (tests/sim_mujoco)
+    timestep_s: 0.0005              # MuJoCo step: within 0.3 mm of 0.25 ms over a 4 m drive (tests/sim_mujoco)
     tyre_friction: 0.9              # assumed: rubber tyre on a hard floor (slides beyond it)
     contact_time_constant_s: 0.004  # contact softness (MuJoCo solref), >= 2 timesteps
     contact_damping_ratio: 1.0

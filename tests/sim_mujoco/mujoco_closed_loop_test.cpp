@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "robot_core_sim_fixture.hpp"
+#include "satyrr/robot/sim_mujoco/mujoco_plant.hpp"
 
 namespace satyrr::robot::testing {
 namespace {
@@ -38,7 +39,7 @@ std::string model_file_with(const std::vector<std::pair<std::string, std::string
 }
 
 struct Sample {
-  double t_s, x_m, pitch_rad, xd_mps, odometry_m;
+  double t_s, x_m, pitch_rad, xd_mps, odometry_m, yaw_rad, pos_x_m, pos_y_m;
 };
 
 struct DriveRun {
@@ -46,6 +47,7 @@ struct DriveRun {
   double max_abs_pitch_rad = 0.0;
   SafetyState end_state{};
   int body_impacts = 0;
+  int mujoco_warnings = 0;
 };
 
 // Wheel odometry: the axle travel the wheels' turning says (no slip), x = r (psi + theta).
@@ -58,13 +60,14 @@ double odometry_m(const RobotCoreSim& sim) {
 
 // Stands 0.5 s, arms, drives at v_mps for drive_s, commands 0 for stop_s.
 DriveRun drive(const std::vector<std::string>& overrides, double v_mps, double drive_s,
-               double stop_s) {
+               double stop_s, double yaw_rate_radps = 0.0) {
   RobotCoreSim sim(SATYRR_ROBOT_YAML, overrides);
   DriveRun run;
   std::uint32_t seq = 0;
   auto record = [&] {
     const sim::PlantState p = sim.truth();
-    run.trace.push_back({sim.plant().time_s(), p.x_m, p.pitch_rad, p.xd_mps, odometry_m(sim)});
+    run.trace.push_back({sim.plant().time_s(), p.x_m, p.pitch_rad, p.xd_mps, odometry_m(sim),
+                         p.yaw_rad, p.pos_x_m, p.pos_y_m});
   };
   auto idle = velocity_command(7, ++seq, 0.0, false);
   for (int i = 0; i < 416; ++i) {
@@ -83,17 +86,21 @@ DriveRun drive(const std::vector<std::string>& overrides, double v_mps, double d
             stop_ticks = static_cast<int>(stop_s * 833);
   for (int i = 0; i < drive_ticks + stop_ticks; ++i) {
     auto c = velocity_command(7, ++seq, i < drive_ticks ? v_mps : 0.0);
+    c.setpoint.yaw_rate_radps = i < drive_ticks ? yaw_rate_radps : 0.0;
     sim.step(&c);
     record();
   }
   run.max_abs_pitch_rad = sim.max_abs_pitch_rad();
   run.end_state = sim.state();
   run.body_impacts = sim.plant().ground_impacts();
+  if (const auto* m = dynamic_cast<const sim_mujoco::MujocoPlant*>(&sim.plant())) {
+    run.mujoco_warnings = m->mujoco_warnings();
+  }
   return run;
 }
 
 struct Difference {
-  double max_x_m = 0.0, max_pitch_rad = 0.0, max_xd_mps = 0.0;
+  double max_x_m = 0.0, max_pitch_rad = 0.0, max_xd_mps = 0.0, max_yaw_rad = 0.0, max_pos_m = 0.0;
 };
 Difference compare(const DriveRun& a, const DriveRun& b) {
   Difference d;
@@ -102,6 +109,9 @@ Difference compare(const DriveRun& a, const DriveRun& b) {
     d.max_pitch_rad =
         std::max(d.max_pitch_rad, std::abs(a.trace[i].pitch_rad - b.trace[i].pitch_rad));
     d.max_xd_mps = std::max(d.max_xd_mps, std::abs(a.trace[i].xd_mps - b.trace[i].xd_mps));
+    d.max_yaw_rad = std::max(d.max_yaw_rad, std::abs(a.trace[i].yaw_rad - b.trace[i].yaw_rad));
+    d.max_pos_m = std::max(d.max_pos_m, std::hypot(a.trace[i].pos_x_m - b.trace[i].pos_x_m,
+                                                   a.trace[i].pos_y_m - b.trace[i].pos_y_m));
   }
   return d;
 }
@@ -141,6 +151,7 @@ TEST(MujocoClosedLoop, when_driven_at_1_mps_then_stopped_expect_the_analytic_tra
       d.max_pitch_rad / kDeg, analytic.max_abs_pitch_rad / kDeg, mujoco.max_abs_pitch_rad / kDeg);
   EXPECT_EQ(mujoco.end_state, SafetyState::kTeleoperated);
   EXPECT_EQ(mujoco.body_impacts, 0);
+  EXPECT_EQ(mujoco.mujoco_warnings, 0);
   EXPECT_LT(d.max_x_m, 0.03);
   EXPECT_LT(d.max_xd_mps, 0.05);
   EXPECT_LT(d.max_pitch_rad, 1.0 * kDeg);
@@ -158,6 +169,33 @@ TEST(MujocoClosedLoop, when_the_mujoco_step_halves_expect_the_same_drive_within_
               d.max_xd_mps, d.max_pitch_rad / kDeg);
   EXPECT_LT(d.max_x_m, 0.002);
   EXPECT_LT(d.max_pitch_rad, 0.1 * kDeg);
+  // Coarser steps, for the record (the contact's time constant stays 4 ms >= 2 steps). A step
+  // is at most one 833 Hz tick (1.2 ms): advance() takes ceil(tick / timestep_s) steps.
+  for (const char* step : {"0.001", "0.002"}) {
+    const std::string file = model_file_with(
+        {{"timestep_s: 0.0005", std::string("timestep_s: ") + step}}, std::string("coarse") + step);
+    const DriveRun coarser = drive({kMujoco, "model_file=" + file}, 1.0, 4.0, 3.0);
+    const Difference c = compare(coarser, fine);
+    std::printf(
+        "%s s vs 0.25 ms: max |dx| %.5f m, |dxd| %.5f m/s, |dpitch| %.4f deg, warnings %d\n", step,
+        c.max_x_m, c.max_xd_mps, c.max_pitch_rad / kDeg, coarser.mujoco_warnings);
+  }
+}
+
+// Turning: 0.5 m/s at 0.8 rad/s for 3 s, then stop. Tolerances of this test: yaw within
+// 0.05 rad and the planar position within 5 cm of the analytic plant's at every step.
+TEST(MujocoClosedLoop, when_driven_in_a_turn_expect_the_analytic_yaw_and_path) {
+  const DriveRun analytic = drive({}, 0.5, 3.0, 2.0, 0.8);
+  const DriveRun mujoco = drive({kMujoco}, 0.5, 3.0, 2.0, 0.8);
+  const Difference d = compare(analytic, mujoco);
+  std::printf(
+      "turn: end yaw analytic %.3f rad, mujoco %.3f rad; max |dyaw| %.4f rad, |dpos| %.4f m,"
+      " |dx| %.4f m\n",
+      analytic.trace.back().yaw_rad, mujoco.trace.back().yaw_rad, d.max_yaw_rad, d.max_pos_m,
+      d.max_x_m);
+  EXPECT_EQ(mujoco.end_state, SafetyState::kTeleoperated);
+  EXPECT_LT(d.max_yaw_rad, 0.05);
+  EXPECT_LT(d.max_pos_m, 0.05);
 }
 
 // What the analytic plant cannot show: on a slippery floor the tyres slip when the robot

@@ -13,7 +13,7 @@ enum class PlantBackend : std::uint8_t { kAnalytic, kMujoco };
 // The MuJoCo plant's own settings (the `sim.mujoco:` section; satyrr::robot_sim_mujoco).
 struct MujocoSimConfig {
   // MuJoCo step: the largest substep (each advance() takes ceil(dt / timestep_s) equal ones).
-  // tests/sim_mujoco shows 0.5 ms within 2 mm of 0.25 ms over a 4 m drive.
+  // tests/sim_mujoco: 0.5 ms within 0.3 mm of 0.25 ms over a 4 m drive (1 ms: 0.8 mm).
   double timestep_s = 0.0005;
   double tyre_friction = 0.9;  // Coulomb coefficient, tyre on floor (slides beyond it)
   // Contact softness (MuJoCo solref: time constant, damping ratio); >= 2 timesteps.
