@@ -10,6 +10,11 @@ SimConfig default_sim_config(const control::RobotModel& model) {
   return c;
 }
 
+void check_rules(const MujocoSimConfig& c, const fields::RuleCheck& r) {
+  r.require(c.contact_time_constant_s >= 2.0 * c.timestep_s, "contact_time_constant_s",
+            "must be at least 2 x timestep_s (a contact softer than two steps is not resolved)");
+}
+
 void SimConfig::validate() const {
   plant.validate("sim.plant");
   fields::validate_fields(*this, FieldCheck("sim"));

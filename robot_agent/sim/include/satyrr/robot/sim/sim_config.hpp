@@ -12,7 +12,25 @@
 
 namespace satyrr::robot::sim {
 
+// Which Plant implementation simulates the robot (plant.hpp).
+enum class PlantBackend : std::uint8_t { kAnalytic, kMujoco };
+
+// The MuJoCo plant's own settings (the `sim.mujoco:` section; satyrr::robot_sim_mujoco).
+struct MujocoSimConfig {
+  // MuJoCo step: the largest substep (each advance() takes ceil(dt / timestep_s) equal ones).
+  // tests/sim_mujoco: 0.5 ms within 0.3 mm of 0.25 ms over a 4 m drive (1 ms: 0.8 mm).
+  double timestep_s = 0.0005;
+  double tyre_friction = 0.9;  // Coulomb coefficient, tyre on floor (slides beyond it)
+  // Contact softness (MuJoCo solref: time constant, damping ratio); >= 2 timesteps.
+  double contact_time_constant_s = 0.004;
+  double contact_damping_ratio = 1.0;
+  double torso_half_width_m = 0.10;  // torso box, across the track (roll contacts)
+};
+
 struct SimConfig {
+  // Analytic (the fast default) or MuJoCo; chosen by devices.sim_plant in robot.yaml.
+  PlantBackend backend = PlantBackend::kAnalytic;
+  MujocoSimConfig mujoco;
   // The simulated robot's parameters (the `model:` section); the Plant multiplies body mass
   // and inertias by the mismatch scales below.
   control::RobotModel plant;
@@ -45,6 +63,23 @@ struct SimConfig {
 };
 // Every default, the plant equal to `model`.
 SimConfig default_sim_config(const control::RobotModel& model);
+
+// The `sim.mujoco:` section.
+template <class V, fields::Of<MujocoSimConfig> C>
+void visit_fields(V& v, C& c) {
+  v.number("timestep_s", c.timestep_s, Range::closed(1e-5, 0.002),
+           "MuJoCo step: 0.5 ms within 0.3 mm of 0.25 ms over a 4 m drive (tests/sim_mujoco)");
+  v.number("tyre_friction", c.tyre_friction, Range::closed(0.0, 3.0),
+           "Coulomb coefficient, tyre on floor (the tyre slides beyond it)");
+  v.number("contact_time_constant_s", c.contact_time_constant_s, Range::closed(2e-5, 0.1),
+           "contact softness (MuJoCo solref time constant), at least 2 timesteps");
+  v.number("contact_damping_ratio", c.contact_damping_ratio, Range::closed(0.1, 10.0),
+           "contact damping ratio (MuJoCo solref)");
+  v.number("torso_half_width_m", c.torso_half_width_m, Range::closed(0.01, 1.0),
+           "torso box, across the track (roll contacts)");
+}
+// A contact softer than two steps is not resolved by the integrator.
+void check_rules(const MujocoSimConfig& c, const fields::RuleCheck& r);
 
 // The `sim:` section (the plant model is the `model:` section, validated as "sim.plant").
 template <class V, fields::Of<SimConfig> C>
@@ -90,6 +125,7 @@ void visit_fields(V& v, C& c) {
             g.number("friction", c.ground_friction, Range::closed(0.0, 2.0),
                      "Coulomb coefficient, body on floor");
           });
+  v.section("mujoco", c.mujoco, "the MuJoCo plant (devices.sim_plant: mujoco in robot.yaml)");
 }
 
 }  // namespace satyrr::robot::sim
