@@ -6,3 +6,12 @@ satyrr_agent_test(forged_control_is_rejected_test 160 SOURCES forged_control_is_
                   LIBS satyrr::test_dds LABELS loopback TIMEOUT 300)
 target_include_directories(forged_control_is_rejected_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/loopback)
 set_tests_properties(forged_control_is_rejected_test PROPERTIES RUN_SERIAL TRUE)
+
+# Issue 27 item 1: a restored e-stop latch (latch file `hmi 1 local 0`) is not taken over by a
+# forged writer's assertion and reset (robot_agent alone, security off); the local reset clears it.
+satyrr_agent_test(restored_latch_is_not_taken_over_test 171
+                  SOURCES restored_latch_is_not_taken_over_test.cpp
+                  LIBS satyrr::test_dds satyrr::robot_persistence LABELS loopback TIMEOUT 120)
+target_include_directories(restored_latch_is_not_taken_over_test PRIVATE
+                           ${PROJECT_SOURCE_DIR}/tests/loopback)
+set_tests_properties(restored_latch_is_not_taken_over_test PROPERTIES RUN_SERIAL TRUE)

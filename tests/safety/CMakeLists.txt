@@ -10,6 +10,7 @@ satyrr_add_gtest(robot_safety_unit_tests
     safety_peers_test.cpp
     safety_config_test.cpp
     safety_checkin_test.cpp
+    safety_restored_latch_test.cpp
   LIBS satyrr::robot_safety satyrr::robot_safety_config satyrr::robot_persistence
   LABELS unit
   TIMEOUT 30)

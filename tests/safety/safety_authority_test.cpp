@@ -259,7 +259,9 @@ TEST_F(AuthorityTest, when_the_owner_keeps_asserting_expect_it_alive_and_its_ses
   EXPECT_TRUE(a.owner_gone(now));
 }
 
-TEST_F(AuthorityTest, when_the_latch_was_restored_without_an_owner_expect_the_next_assertion_to_own_it) {
+// Issue 27 item 1: an owner is taken only on clear -> set; asserting a restored latch used to
+// make the asserting writer its owner, and its reset then cleared it.
+TEST_F(AuthorityTest, when_the_latch_was_restored_without_an_owner_expect_no_assertion_to_own_it) {
   in.latch.hmi = true;  // restored from the latch file
   step();
   EXPECT_FALSE(a.owner_known());
@@ -268,10 +270,16 @@ TEST_F(AuthorityTest, when_the_latch_was_restored_without_an_owner_expect_the_ne
   EXPECT_FALSE(e.hmi_reset) << "nobody owns a restored latch: local reset only (no security)";
   assert_estop(note(kSessionA, kHmiOperator, true));  // the HMI still says e-stop
   step();
-  EXPECT_EQ(a.owner().session_id, kSessionA);
+  EXPECT_FALSE(a.owner_known()) << "the latch was already set: no clear -> set, no owner";
   request_reset(note(kSessionA, kHmiOperator));
   step();
-  EXPECT_TRUE(e.hmi_reset);
+  EXPECT_FALSE(e.hmi_reset);
+  EXPECT_EQ(a.refused_resets(), 2U);
+  in.local_reset = false;
+  step();
+  in.local_reset = true;
+  step();
+  EXPECT_TRUE(e.hmi_reset) << "the local reset clears it";
 }
 
 TEST_F(AuthorityTest, when_a_former_controllers_last_sample_says_estop_expect_no_cause_once_it_lost_control) {

@@ -15,9 +15,11 @@ void OperatorAuthority::update(const OperatorAuthorityInput& in, EstopInput& e) 
   seen_assertions_ = in.assertions;
   seen_resets_ = in.resets;
 
-  // The owner: who latched it (or, for a latch without one, who asserts it again).
+  // The owner: whose assertion set the clear HMI latch (clear -> set), nobody else. A latch
+  // already set when asserted (restored from the latch file, a corrupt store: owner unknown)
+  // takes no owner: it stays without one until it is cleared (issue 27 item 1).
   if (!in.latch.hmi && !new_assertion) owner_known_ = false;
-  if (new_assertion && (!in.latch.hmi || !owner_known_)) {
+  if (new_assertion && !in.latch.hmi) {
     owner_known_ = true;
     owner_ = in.assertion;
     owner_last_mono_ns_ = in.assertion.rx_mono_ns;

@@ -11,9 +11,10 @@
 //                  GUID prefix of that writer); while nobody controls, of the participant of the
 //                  command stream the link monitor follows
 //   e-stop         anyone: any HMI writer may assert it (OperatorIntake)
-//   reset          the HMI latch: by its owner (the session that latched it, same participant);
-//                  once the owner is gone, by the robot's local reset, or, with DDS Security on,
-//                  by any HMI's explicit reset
+//   reset          the HMI latch: by its owner (the session whose assertion set the clear
+//                  latch, same participant; a latch restored at start has none); once the owner
+//                  is gone or unknown, by the robot's local reset, or, with DDS Security on, by
+//                  any HMI's explicit reset
 #include <cstdint>
 
 #include "satyrr/common/writer_id.hpp"

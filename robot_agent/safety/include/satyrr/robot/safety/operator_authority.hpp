@@ -3,13 +3,16 @@
 // loop's side of OperatorControl, after the edge's OperatorIntake. Pure, stepped once per loop
 // step with the time given; fills the HMI part of the supervisor's EstopInput.
 //
-//   e-stop:  any assertion (any HMI writer) latches; the latching session becomes the latch's
-//            owner (a restored latch has no owner until an HMI asserts it again)
+//   e-stop:  any assertion (any HMI writer) latches; the session whose assertion sets the
+//            clear HMI latch (clear -> set) becomes the latch's owner. An assertion of a latch
+//            already set takes no owner: a latch restored from the latch file or set by a
+//            corrupt store has none (unknown) until it is cleared, whoever asserts it again
 //   reset:   an explicit reset request (OperatorIntake: never a writer's first sample) resets
 //            the HMI latch only when it comes from the owner (same session, same participant);
 //            once the owner is gone (silent for owner_silence_s, or it announced its end, or
 //            unknown) only the local reset at the robot does, or, with DDS Security on (every
-//            HMI writer is then an authenticated HMI identity), any HMI's explicit reset.
+//            HMI writer is then an authenticated HMI identity), any HMI's explicit reset. So
+//            without DDS Security a restored latch clears only by the local reset.
 //            Other requests while latched are refused and counted. The local reset stands in
 //            for the HMI reset of a latch whose owner is gone (it resets the local latch as
 //            before, and then the orphaned HMI latch too).
