@@ -10,3 +10,9 @@ satyrr_add_gtest(robot_wire_convert_unit_tests SOURCES robot_wire_convert_test.c
 # simulated IMU into the agent's step: an IMU fault at the supervisor.
 satyrr_add_gtest(hostile_imu_sim_tests SOURCES hostile_imu_sim_test.cpp LIBS satyrr_robot_app LABELS sim TIMEOUT 120)
 target_compile_definitions(hostile_imu_sim_tests PRIVATE SATYRR_ROBOT_YAML="${PROJECT_SOURCE_DIR}/deploy/config/robot.yaml")
+# Issue 27 item 6: the start-up window before the first IMU sample (no sample yet = stale), the
+# packet-level simulated VN-100 held back, on the agent's step: the state timeline from start.
+satyrr_add_gtest(startup_window_sim_tests SOURCES startup_window_sim_test.cpp LIBS satyrr_robot_app
+                 LABELS sim TIMEOUT 120)
+target_compile_definitions(startup_window_sim_tests PRIVATE
+                           SATYRR_ROBOT_YAML="${PROJECT_SOURCE_DIR}/deploy/config/robot.yaml")

@@ -2,6 +2,10 @@
 // reference (reference_supervisor/, the supervisor before issue 24 item 4), in lock-step on the
 // same inputs: (a) seeded random input sequences biased to reach every state and reason, (b)
 // scripted scenarios like the fault suite's. Every step's whole SafetyOutput must be equal.
+// Issue 27's deliberate changes (items 1 and 6) are not the supervisor's: who owns the HMI
+// latch is OperatorAuthority's (the loop, in front of SafetyInput::estop) and "no IMU sample
+// yet" is RobotCore's (SafetyInput::devices.imu_age_s infinite, not 0); both supervisors get
+// the same inputs and still agree on every step, an infinite age included (scenario below).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -500,6 +504,10 @@ std::vector<Scenario> scenarios() {
                           {0.002, [](World& w) { w.shutdown = false; }}})},
       {"incompatible HMI announced", with({{1.0, [](World& w) { w.no_compat = true; }},
                                            {1.0, [](World& w) { w.no_compat = false; }}})},
+      {"no IMU sample yet at start (age infinite), then samples",
+       then({{0.4, [](World& w) { w.imu_age = std::numeric_limits<double>::infinity(); }},
+             {0.002, [](World& w) { w.imu_age = 0.002; }}},
+            with({}))},
       {"loop stalled 1.5 s",
        with({{0.0015, [](World& w) { w.gap_ns = static_cast<std::int64_t>(1.5e9); }},
              {1.0, [](World& w) { w.gap_ns = kStepNs; }}})},

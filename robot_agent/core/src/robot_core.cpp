@@ -1,6 +1,8 @@
 #include "satyrr/robot/core/robot_core.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace satyrr::robot::core {
 namespace {
@@ -8,6 +10,18 @@ namespace {
 constexpr std::uint32_t kMotorSilentBits = kMotorFaultNoReply;
 
 }  // namespace
+
+// The IMU sample's age the supervisor judges: the controller's (its previous step). Before the
+// controller has had a sample, this step's sample, the age the controller computes from it in
+// this step (the first step of a robot whose IMU already streams is not stale); no sample at
+// all yet counts as stale (SAFETY.md: FAULTED, "IMU stale", until fault_clear_hold_s after the
+// first sample; issue 27 item 6; it used to be age 0, i.e. fresh).
+double RobotCore::imu_age_s(const RobotStepInput& in) const noexcept {
+  if (last_status_.estimate.valid) return last_status_.estimate.imu_age_s;
+  if (!in.imu.valid) return std::numeric_limits<double>::infinity();
+  return std::max(0.0,
+                  static_cast<double>(in.device_now_mono_ns - in.imu.sample_stamp_mono_ns) * 1e-9);
+}
 
 RobotCore::RobotCore(const control::ControlConfig& control, const safety::SafetyConfig& safety,
                      safety::EstopLatch restored_latch, bool latch_store_corrupt)
@@ -43,9 +57,7 @@ void RobotCore::step(const RobotStepInput& in, RobotStepOutput& out) noexcept {
     if (in.motors.motor_faults[i] & kMotorSilentBits) s.devices.motor_silent_mask |= 1U << i;
   }
   s.devices.can_bus_off = (in.motors.bus_faults & kBusFaultBusOff) != 0;
-  // Before the first IMU sample the controller is simply not ready (IDLE, motors damped);
-  // from then on a sample that stops coming is a stale-IMU fault.
-  s.devices.imu_age_s = last_status_.estimate.valid ? last_status_.estimate.imu_age_s : 0.0;
+  s.devices.imu_age_s = imu_age_s(in);
   // A limit clipped only what reached the motors: while they were damped (IDLE waiting for
   // the operator's enable, ESTOPPED) the controller's command was discarded, and its
   // saturation says nothing about lost authority.

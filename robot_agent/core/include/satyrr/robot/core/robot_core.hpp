@@ -25,6 +25,9 @@ class RobotCore {
   const control::BalanceController& controller() const { return controller_; }
 
  private:
+  // The IMU sample age for the supervisor (infinite: no sample yet, stale).
+  double imu_age_s(const RobotStepInput& in) const noexcept;
+
   control::BalanceController controller_;
   safety::SafetySupervisor supervisor_;
   control::ControlStatus last_status_{};
