@@ -1,6 +1,7 @@
 # Tests by area; every test carries a CTest label (unit, sim, loopback, socketcan, fault, security).
 add_subdirectory(support)
 add_subdirectory(architecture)
+add_subdirectory(style)
 add_subdirectory(alloc_counter)
 add_subdirectory(common)
 add_subdirectory(loopback)

@@ -72,7 +72,8 @@ int main(int argc, char** argv) {
   sim_cfg.initial_pitch_rad = 0.05;
   ss::SimulatedRobot sim(sim_cfg);
   TimedTickDevices devices(sim);
-  sr::RobotLoop<TimedControllerCore> loop(devices, sr::loop_period_from_seconds(cfg.loop_period_s), cfg);
+  sr::RobotLoop<TimedControllerCore> loop(devices, sr::loop_period_from_seconds(cfg.loop_period_s),
+                                          cfg);
   sim.motors().enable();
 
   sc::ReferenceCommand ref;
@@ -92,15 +93,20 @@ int main(int argc, char** argv) {
   const double wall_s = static_cast<double>(mono_ns() - wall_start) * 1e-9;
   const double plant_s = static_cast<double>(devices.tick_total_ns) * 1e-9;
   const satyrr::Histogram& step_ns = loop.core().step_ns;
-  std::printf("control step (estimate+reference+LQR+PD+limits): n=%llu p50=%lld ns p99=%lld ns max=%lld ns\n",
-              static_cast<unsigned long long>(step_ns.count()), static_cast<long long>(step_ns.quantile(0.5)),
-              static_cast<long long>(step_ns.quantile(0.99)), static_cast<long long>(step_ns.max()));
-  std::printf("lock-step closed loop: %.1f s simulated in %.3f s wall = %.1fx real time "
-              "(plant alone, %d RK4 substeps/tick: %.1fx)\n",
-              sim_seconds, wall_s, sim_seconds / wall_s,
-              static_cast<int>(std::ceil(cfg.loop_period_s * sim_cfg.integration_rate_hz - 1e-9)),
-              sim_seconds / plant_s);
-  std::printf("final state: pitch %.3f deg, x %.2f m, fallen %d\n", sim.truth().pitch_rad * 57.29578,
-              sim.truth().x_m, loop.output().control.fallen ? 1 : 0);
+  std::printf(
+      "control step (estimate+reference+LQR+PD+limits): n=%llu p50=%lld ns p99=%lld ns max=%lld "
+      "ns\n",
+      static_cast<unsigned long long>(step_ns.count()),
+      static_cast<long long>(step_ns.quantile(0.5)), static_cast<long long>(step_ns.quantile(0.99)),
+      static_cast<long long>(step_ns.max()));
+  std::printf(
+      "lock-step closed loop: %.1f s simulated in %.3f s wall = %.1fx real time "
+      "(plant alone, %d RK4 substeps/tick: %.1fx)\n",
+      sim_seconds, wall_s, sim_seconds / wall_s,
+      static_cast<int>(std::ceil(cfg.loop_period_s * sim_cfg.integration_rate_hz - 1e-9)),
+      sim_seconds / plant_s);
+  std::printf("final state: pitch %.3f deg, x %.2f m, fallen %d\n",
+              sim.truth().pitch_rad * 57.29578, sim.truth().x_m,
+              loop.output().control.fallen ? 1 : 0);
   return 0;
 }

@@ -26,7 +26,8 @@ double now_s() { return clock_s(CLOCK_MONOTONIC); }
 int main(int argc, char** argv) {
   const int runs = argc > 1 ? std::atoi(argv[1]) : 10;
   const int jobs = argc > 2 ? std::atoi(argv[2]) : 2;
-  const se::HarnessConfig h = se::load_harness_config(SATYRR_EXPERIMENTS_DEFAULT_DIR "/harness.yaml");
+  const se::HarnessConfig h =
+      se::load_harness_config(SATYRR_EXPERIMENTS_DEFAULT_DIR "/harness.yaml");
   for (const char* course : {"straight", "cone"}) {
     se::RunSpec s = se::single_combination({course, "hmi", "velocity", "a", 1.0}, h).spec;
     s.keep_trace = false;
@@ -35,10 +36,12 @@ int main(int argc, char** argv) {
     const se::RunOutput out = se::run_course(s);
     const double wall = now_s() - t0;
     const double cpu = clock_s(CLOCK_THREAD_CPUTIME_ID) - c0;
-    std::printf("one run, %s course, whole chain, 1 thread: %.2f s simulated (%s, CT %.2f s) in %.3f s wall = %.0fx real "
-                "time; %.3f s CPU = %.0fx real time per core\n",
-                course, out.simulated_s, out.result.success ? "ok" : se::to_string(out.result.failure),
-                out.result.completion_time_s, wall, out.simulated_s / wall, cpu, out.simulated_s / cpu);
+    std::printf(
+        "one run, %s course, whole chain, 1 thread: %.2f s simulated (%s, CT %.2f s) in %.3f s "
+        "wall = %.0fx real "
+        "time; %.3f s CPU = %.0fx real time per core\n",
+        course, out.simulated_s, out.result.success ? "ok" : se::to_string(out.result.failure),
+        out.result.completion_time_s, wall, out.simulated_s / wall, cpu, out.simulated_s / cpu);
   }
   se::RunnerOptions o;
   o.successes = runs;
@@ -47,10 +50,12 @@ int main(int argc, char** argv) {
   const double c0 = clock_s(CLOCK_PROCESS_CPUTIME_ID);
   const se::RunnerResult r = se::run_all(se::preset_combinations("paper-exp1", h), o, nullptr);
   const double cpu = clock_s(CLOCK_PROCESS_CPUTIME_ID) - c0;
-  std::printf("paper-exp1, %d successes per combination: %zu runs, %.0f s simulated in %.2f s wall on %d threads "
-              "(%.0fx real time in total, %.0fx per thread); %.2f s CPU = %.0fx real time per core\n",
-              runs, r.runs.size(), r.simulated_s, r.wall_s, jobs, r.simulated_s / r.wall_s,
-              r.simulated_s / r.wall_s / jobs, cpu, r.simulated_s / cpu);
+  std::printf(
+      "paper-exp1, %d successes per combination: %zu runs, %.0f s simulated in %.2f s wall on %d "
+      "threads "
+      "(%.0fx real time in total, %.0fx per thread); %.2f s CPU = %.0fx real time per core\n",
+      runs, r.runs.size(), r.simulated_s, r.wall_s, jobs, r.simulated_s / r.wall_s,
+      r.simulated_s / r.wall_s / jobs, cpu, r.simulated_s / cpu);
   std::printf("(wall figures share the machine with whatever else runs: see the load average)\n");
   return 0;
 }

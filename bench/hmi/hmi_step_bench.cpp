@@ -14,14 +14,18 @@
 
 int main(int argc, char** argv) {
   using namespace satyrr::hmi;
-  const std::string devices = argc > 1 ? argv[1] : SATYRR_SOURCE_DIR "/deploy/config/hmi_devices.yaml";
-  const std::string pilot_path = argc > 2 ? argv[2] : SATYRR_SOURCE_DIR "/deploy/config/pilots/pilot_a.yaml";
+  const std::string devices =
+      argc > 1 ? argv[1] : SATYRR_SOURCE_DIR "/deploy/config/hmi_devices.yaml";
+  const std::string pilot_path =
+      argc > 2 ? argv[2] : SATYRR_SOURCE_DIR "/deploy/config/pilots/pilot_a.yaml";
   const int steps = argc > 3 ? std::atoi(argv[3]) : 200000;
   auto top = satyrr::config::ConfigSection::load_file(devices);
   const HmiConfig cfg = parse_hmi_config(top, load_pilot_profile(pilot_path));
 
   // Record raw samples first so the timing holds the pipeline only.
-  satyrr::hmi_sim::SimulatedPilot pilot(cfg, {}, satyrr::hmi_sim::PilotScript{}.then(0.0, 0.0).then(1.0, 0.12, 0.2).then(6.0, -0.05, -0.1));
+  satyrr::hmi_sim::SimulatedPilot pilot(
+      cfg, {},
+      satyrr::hmi_sim::PilotScript{}.then(0.0, 0.0).then(1.0, 0.12, 0.2).then(6.0, -0.05, -0.1));
   std::vector<HmiRawSample> raw(10000);
   for (std::size_t k = 0; k < raw.size(); ++k) {
     const auto now = static_cast<std::int64_t>(k + 1) * 1'000'000;
@@ -43,10 +47,13 @@ int main(int argc, char** argv) {
     if (k > 1000) h.record(t1 - t0);
     sink += out.setpoint.tilt_des_rad + out.actuator_force_n[0];
   }
-  std::printf("hmi_step (pilot %s, %s mapping): n=%llu p50=%lld ns p99=%lld ns p99.9=%lld ns max=%lld ns mean=%.0f ns (sink %.3g)\n",
-              cfg.pilot.name.c_str(), cfg.pilot.mapping == MappingMode::kVelocity ? "velocity" : "acceleration",
-              static_cast<unsigned long long>(h.count()), static_cast<long long>(h.quantile(0.5)),
-              static_cast<long long>(h.quantile(0.99)), static_cast<long long>(h.quantile(0.999)),
-              static_cast<long long>(h.max()), h.mean(), sink);
+  std::printf(
+      "hmi_step (pilot %s, %s mapping): n=%llu p50=%lld ns p99=%lld ns p99.9=%lld ns max=%lld ns "
+      "mean=%.0f ns (sink %.3g)\n",
+      cfg.pilot.name.c_str(),
+      cfg.pilot.mapping == MappingMode::kVelocity ? "velocity" : "acceleration",
+      static_cast<unsigned long long>(h.count()), static_cast<long long>(h.quantile(0.5)),
+      static_cast<long long>(h.quantile(0.99)), static_cast<long long>(h.quantile(0.999)),
+      static_cast<long long>(h.max()), h.mean(), sink);
   return 0;
 }

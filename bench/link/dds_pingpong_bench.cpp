@@ -10,7 +10,6 @@
 //   dds_pingpong_bench [duration_s=10]          (runs everything itself)
 //   dds_pingpong_bench --pong DOMAIN            (the Fast DDS echo side, started by the bench)
 #include <satyrr_msgs/TeleopCommandPubSubTypes.h>
-#include <satyrr_msgs/wire.hpp>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
@@ -22,6 +21,7 @@
 #include <cstring>
 #include <fstream>
 #include <memory>
+#include <satyrr_msgs/wire.hpp>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -76,17 +76,19 @@ Endpoints make(int domain, int pid, const char* out_topic, const char* in_topic,
     e.l = std::make_unique<satyrr::dds::SampleListener<msg::TeleopCommand>>(std::move(handler));
     e.p->reader(in, "command_reader", e.l.get());
   });
-  for (const auto& w : warnings) std::fprintf(stderr, "dds_pingpong_bench: warning: %s\n", w.c_str());
+  for (const auto& w : warnings)
+    std::fprintf(stderr, "dds_pingpong_bench: warning: %s\n", w.c_str());
   return e;
 }
 
 int pong(int domain) {
   Endpoints* self = nullptr;
   msg::TeleopCommand echo;
-  Endpoints e = make(domain, 3, "bench/pong", "bench/ping", [&](const satyrr::dds::Received<msg::TeleopCommand>& r) {
-    echo = r.sample;
-    if (self) self->w->write(&echo);
-  });
+  Endpoints e = make(domain, 3, "bench/pong", "bench/ping",
+                     [&](const satyrr::dds::Received<msg::TeleopCommand>& r) {
+                       echo = r.sample;
+                       if (self) self->w->write(&echo);
+                     });
   self = &e;
   std::printf("ready\n");
   std::fflush(stdout);
@@ -128,11 +130,13 @@ bool parse_ddsperf(const std::string& text, Row& row) {
   while (std::getline(in, line)) {
     const auto at50 = line.find(" 50% "), at99 = line.find(" 99% "), atmax = line.find(" max "),
                atcnt = line.find(" cnt ");
-    if (at50 == std::string::npos || at99 == std::string::npos || atmax == std::string::npos) continue;
+    if (at50 == std::string::npos || at99 == std::string::npos || atmax == std::string::npos)
+      continue;
     p50s.push_back(std::atof(line.c_str() + at50 + 5));
     p99s.push_back(std::atof(line.c_str() + at99 + 5));
     mx = std::max(mx, std::atof(line.c_str() + atmax + 5));
-    if (atcnt != std::string::npos) row.count += std::strtoull(line.c_str() + atcnt + 5, nullptr, 10);
+    if (atcnt != std::string::npos)
+      row.count += std::strtoull(line.c_str() + atcnt + 5, nullptr, 10);
   }
   if (p50s.size() < 3) return false;
   p50s.erase(p50s.begin());  // the first second includes discovery
@@ -150,17 +154,23 @@ void run(double duration_s, bool loaded, int agent_domain, int bench_domain) {
   std::unique_ptr<ChildProcess> stress;
   if (loaded) {
     stress = std::make_unique<ChildProcess>(
-        kStressNg, std::vector<std::string>{"--cpu", "2", "--timeout", std::to_string(duration_s + 30) + "s", "--quiet"},
+        kStressNg,
+        std::vector<std::string>{"--cpu", "2", "--timeout", std::to_string(duration_s + 30) + "s",
+                                 "--quiet"},
         dir + "/stress");
     std::this_thread::sleep_for(std::chrono::seconds(1));
   }
   const std::string d = std::to_string(duration_s + 3.0);
-  ChildProcess robot(SATYRR_ROBOT_AGENT, {"-c", SATYRR_CONFIG_DIR "/robot.yaml", "--domain-id", std::to_string(agent_domain),
-                                          "--duration", d, "-q", "--summary-file", dir + "/r.yaml", "--state-dir", dir},
-                     dir + "/robot");
-  ChildProcess hmi(SATYRR_HMI_AGENT, {"-c", SATYRR_CONFIG_DIR "/hmi.yaml", "--domain-id", std::to_string(agent_domain),
-                                      "--duration", d, "-q", "--summary-file", dir + "/h.yaml"},
-                   dir + "/hmi");
+  ChildProcess robot(
+      SATYRR_ROBOT_AGENT,
+      {"-c", SATYRR_CONFIG_DIR "/robot.yaml", "--domain-id", std::to_string(agent_domain),
+       "--duration", d, "-q", "--summary-file", dir + "/r.yaml", "--state-dir", dir},
+      dir + "/robot");
+  ChildProcess hmi(
+      SATYRR_HMI_AGENT,
+      {"-c", SATYRR_CONFIG_DIR "/hmi.yaml", "--domain-id", std::to_string(agent_domain),
+       "--duration", d, "-q", "--summary-file", dir + "/h.yaml"},
+      dir + "/hmi");
   ChildProcess echo("/proc/self/exe", {"--pong", std::to_string(bench_domain)}, dir + "/pong");
   const bool cyclone = access(kDdsperf, X_OK) == 0;
   std::unique_ptr<ChildProcess> cy_pong, cy_ping;
@@ -168,19 +178,24 @@ void run(double duration_s, bool loaded, int agent_domain, int bench_domain) {
     const std::string cy_domain = std::to_string(bench_domain + 1);
     const std::string secs = std::to_string(static_cast<int>(duration_s) + 2);
     cy_pong = std::make_unique<ChildProcess>(
-        "/usr/bin/chrt", std::vector<std::string>{"-f", "70", kDdsperf, "-D", secs, "-i", cy_domain, "pong"},
+        "/usr/bin/chrt",
+        std::vector<std::string>{"-f", "70", kDdsperf, "-D", secs, "-i", cy_domain, "pong"},
         dir + "/cy_pong");
-    cy_ping = std::make_unique<ChildProcess>(
-        "/usr/bin/chrt", std::vector<std::string>{"-f", "70", kDdsperf, "-D", secs, "-i", cy_domain, "ping", "1000Hz"},
-        dir + "/cy_ping");
+    cy_ping =
+        std::make_unique<ChildProcess>("/usr/bin/chrt",
+                                       std::vector<std::string>{"-f", "70", kDdsperf, "-D", secs,
+                                                                "-i", cy_domain, "ping", "1000Hz"},
+                                       dir + "/cy_ping");
   }
 
   satyrr::Histogram half_rtt;
   std::atomic<std::int64_t> sent_ns{0};
   std::atomic<std::uint32_t> sent_seq{0};
-  Endpoints e = make(bench_domain, 4, "bench/ping", "bench/pong", [&](const satyrr::dds::Received<msg::TeleopCommand>& r) {
-    if (r.sample.header().seq() == sent_seq.load()) half_rtt.record((satyrr::mono_now_ns() - sent_ns.load()) / 2);
-  });
+  Endpoints e = make(bench_domain, 4, "bench/ping", "bench/pong",
+                     [&](const satyrr::dds::Received<msg::TeleopCommand>& r) {
+                       if (r.sample.header().seq() == sent_seq.load())
+                         half_rtt.record((satyrr::mono_now_ns() - sent_ns.load()) / 2);
+                     });
   std::this_thread::sleep_for(std::chrono::seconds(2));  // discovery on all sides
   const pid_t pids[] = {robot.pid(), hmi.pid(), echo.pid(), getpid()};
   double cpu0[4];
@@ -188,7 +203,8 @@ void run(double duration_s, bool loaded, int agent_domain, int bench_domain) {
   const std::int64_t t0 = satyrr::mono_now_ns();
   std::thread ping_loop([&] {  // the agents' loop scheduling
     auto rt = agents_realtime();
-    for (const auto& w : satyrr::apply_realtime(rt)) std::fprintf(stderr, "dds_pingpong_bench: warning: %s\n", w.c_str());
+    for (const auto& w : satyrr::apply_realtime(rt))
+      std::fprintf(stderr, "dds_pingpong_bench: warning: %s\n", w.c_str());
     msg::TeleopCommand ping;
     satyrr::LoopTimer timer(1'000'000);
     timer.start();
@@ -227,28 +243,37 @@ void run(double duration_s, bool loaded, int agent_domain, int bench_domain) {
     return;
   }
   const YAML::Node ow = YAML::LoadFile(dir + "/r.yaml")["robot_agent"]["link"]["one_way_total"];
-  std::printf("\n== %s: command latency, %.0f s at 1 kHz, TeleopCommand, best effort keep-last 1, data-sharing off\n",
-              loaded ? "under stress-ng --cpu 2" : "idle", duration_s);
+  std::printf(
+      "\n== %s: command latency, %.0f s at 1 kHz, TeleopCommand, best effort keep-last 1, "
+      "data-sharing off\n",
+      loaded ? "under stress-ng --cpu 2" : "idle", duration_s);
   std::printf("%-46s %9s %9s %9s %9s %8s\n", "", "p50_ms", "p99_ms", "p99.9_ms", "max_ms", "count");
   const Row rows[] = {
-      {"link monitor one-way (robot_agent, HMI->robot)", ow["p50_ms"].as<double>(), ow["p99_ms"].as<double>(),
-       ow["p999_ms"].as<double>(), ow["max_ms"].as<double>(), ow["count"].as<unsigned long long>()},
+      {"link monitor one-way (robot_agent, HMI->robot)", ow["p50_ms"].as<double>(),
+       ow["p99_ms"].as<double>(), ow["p999_ms"].as<double>(), ow["max_ms"].as<double>(),
+       ow["count"].as<unsigned long long>()},
       {"bare Fast DDS ping-pong, RTT/2", ms(half_rtt.quantile(0.5)), ms(half_rtt.quantile(0.99)),
-       ms(half_rtt.quantile(0.999)), ms(half_rtt.max()), static_cast<unsigned long long>(half_rtt.count())},
+       ms(half_rtt.quantile(0.999)), ms(half_rtt.max()),
+       static_cast<unsigned long long>(half_rtt.count())},
   };
   for (const Row& r : rows) {
-    std::printf("%-46s %9.3f %9.3f %9.3f %9.3f %8llu\n", r.name.c_str(), r.p50, r.p99, r.p999, r.max, r.count);
+    std::printf("%-46s %9.3f %9.3f %9.3f %9.3f %8llu\n", r.name.c_str(), r.p50, r.p99, r.p999,
+                r.max, r.count);
   }
   if (cy_ok) {
-    std::printf("%-46s %9.3f %9.3f %9s %9.3f %8llu\n", cy.name.c_str(), cy.p50, cy.p99, "n/a", cy.max, cy.count);
+    std::printf("%-46s %9.3f %9.3f %9s %9.3f %8llu\n", cy.name.c_str(), cy.p50, cy.p99, "n/a",
+                cy.max, cy.count);
   } else {
-    std::printf("%-46s %s\n", "CycloneDDS ddsperf ping-pong", cyclone ? "(no figures parsed)" : "(ddsperf not installed)");
+    std::printf("%-46s %s\n", "CycloneDDS ddsperf ping-pong",
+                cyclone ? "(no figures parsed)" : "(ddsperf not installed)");
   }
-  std::printf("monitor / bare Fast DDS: p50 %.2fx  p99 %.2fx  p99.9 %.2fx\n", rows[0].p50 / rows[1].p50,
-              rows[0].p99 / rows[1].p99, rows[0].p999 / rows[1].p999);
-  std::printf("CPU over %.1f s, %% of one core: robot_agent %.1f  hmi_agent %.1f  bare pong %.1f  bare ping "
-              "(this process) %.1f\n",
-              window_s, cpu_pct[0], cpu_pct[1], cpu_pct[2], cpu_pct[3]);
+  std::printf("monitor / bare Fast DDS: p50 %.2fx  p99 %.2fx  p99.9 %.2fx\n",
+              rows[0].p50 / rows[1].p50, rows[0].p99 / rows[1].p99, rows[0].p999 / rows[1].p999);
+  std::printf(
+      "CPU over %.1f s, %% of one core: robot_agent %.1f  hmi_agent %.1f  bare pong %.1f  bare "
+      "ping "
+      "(this process) %.1f\n",
+      window_s, cpu_pct[0], cpu_pct[1], cpu_pct[2], cpu_pct[3]);
 }
 
 }  // namespace
@@ -262,7 +287,9 @@ int main(int argc, char** argv) {
   } else {
     std::printf("\n(stress-ng not installed: no loaded run; deploy/install-deps.sh installs it)\n");
   }
-  std::printf("(1) ddsperf reports per-second RTT percentiles: p50 and p99 are the medians of the seconds', "
-              "max the largest; no p99.9.\n(the monitor's own cost per sample: link_monitor_cost_bench)\n");
+  std::printf(
+      "(1) ddsperf reports per-second RTT percentiles: p50 and p99 are the medians of the "
+      "seconds', "
+      "max the largest; no p99.9.\n(the monitor's own cost per sample: link_monitor_cost_bench)\n");
   return 0;
 }

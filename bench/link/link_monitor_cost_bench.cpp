@@ -18,7 +18,9 @@ using namespace satyrr::link;
 
 void print(const char* name, std::vector<std::int64_t>& ns) {
   std::sort(ns.begin(), ns.end());
-  auto q = [&](double p) { return ns[static_cast<std::size_t>(p * static_cast<double>(ns.size() - 1))]; };
+  auto q = [&](double p) {
+    return ns[static_cast<std::size_t>(p * static_cast<double>(ns.size() - 1))];
+  };
   std::printf("%-22s n %zu  p50 %lld  p99 %lld  p99.9 %lld  max %lld ns\n", name, ns.size(),
               static_cast<long long>(q(0.5)), static_cast<long long>(q(0.99)),
               static_cast<long long>(q(0.999)), static_cast<long long>(ns.back()));
@@ -26,7 +28,8 @@ void print(const char* name, std::vector<std::int64_t>& ns) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::size_t n = argc > 1 ? static_cast<std::size_t>(std::strtoull(argv[1], nullptr, 10)) : 2'000'000;
+  const std::size_t n =
+      argc > 1 ? static_cast<std::size_t>(std::strtoull(argv[1], nullptr, 10)) : 2'000'000;
   LinkMonitorConfig c;  // defaults: 2 s window, 8 sub-windows, publish 0.1 s
   LinkMonitor m(c, LinkSide::kRobot, 0);
   m.adopt_peer_clock_offset(true, 0.05);
@@ -40,11 +43,13 @@ int main(int argc, char** argv) {
     a.session_id = 9;
     a.seq = s;
     a.send_stamp_realtime_ns = 1'700'000'000'000'000'000LL + s * 1'000'000LL;
-    a.receive_stamp_realtime_ns = a.send_stamp_realtime_ns + 150'000 + static_cast<std::int64_t>(u(rng) * 50'000);
+    a.receive_stamp_realtime_ns =
+        a.send_stamp_realtime_ns + 150'000 + static_cast<std::int64_t>(u(rng) * 50'000);
     a.receive_mono_ns = s * 1'000'000LL;
     arrivals.push_back(a);
     if (u(rng) < 0.002) arrivals.push_back(a);
-    if (arrivals.size() > 2 && u(rng) < 0.005) std::swap(arrivals[arrivals.size() - 1], arrivals[arrivals.size() - 2]);
+    if (arrivals.size() > 2 && u(rng) < 0.005)
+      std::swap(arrivals[arrivals.size() - 1], arrivals[arrivals.size() - 2]);
   }
   std::vector<std::int64_t> arrival_ns(arrivals.size());
   std::vector<std::int64_t> use_ns(arrivals.size());

@@ -36,19 +36,39 @@ void recorder_counts(const std::string& dir, Result& r) {
     if (!std::filesystem::exists(f)) continue;
     for (const auto& t : YAML::LoadFile(f.string())["recording"]["topics"]) {
       r.written += t.second["written"].as<std::uint64_t>();
-      r.dropped += t.second["dropped_ring"].as<std::uint64_t>() + t.second["dropped_write"].as<std::uint64_t>();
+      r.dropped += t.second["dropped_ring"].as<std::uint64_t>() +
+                   t.second["dropped_write"].as<std::uint64_t>();
     }
   }
 }
 
-Result run(const std::string& dir, const std::string& tag, bool record, double duration_s, int domain) {
+Result run(const std::string& dir, const std::string& tag, bool record, double duration_s,
+           int domain) {
   const std::string d = std::to_string(duration_s + 3.0);
-  std::vector<std::string> ra = {"-c", SATYRR_CONFIG_DIR "/robot.yaml", "--domain-id", std::to_string(domain),
-                                 "--duration", d, "-q", "--summary-file", dir + "/" + tag + "_r.yaml",
-                                 "--state-dir", dir};
-  std::vector<std::string> ha = {"-c", SATYRR_CONFIG_DIR "/hmi.yaml", "--domain-id", std::to_string(domain),
-                                 "--duration", d, "-q", "--summary-file", dir + "/" + tag + "_h.yaml",
-                                 "--set", "input=scripted", "--set", "goal.enabled=false"};
+  std::vector<std::string> ra = {"-c",
+                                 SATYRR_CONFIG_DIR "/robot.yaml",
+                                 "--domain-id",
+                                 std::to_string(domain),
+                                 "--duration",
+                                 d,
+                                 "-q",
+                                 "--summary-file",
+                                 dir + "/" + tag + "_r.yaml",
+                                 "--state-dir",
+                                 dir};
+  std::vector<std::string> ha = {"-c",
+                                 SATYRR_CONFIG_DIR "/hmi.yaml",
+                                 "--domain-id",
+                                 std::to_string(domain),
+                                 "--duration",
+                                 d,
+                                 "-q",
+                                 "--summary-file",
+                                 dir + "/" + tag + "_h.yaml",
+                                 "--set",
+                                 "input=scripted",
+                                 "--set",
+                                 "goal.enabled=false"};
   const std::string bags = dir + "/" + tag + "_bags";
   if (record) {
     for (auto* a : {&ra, &ha}) {
@@ -60,7 +80,8 @@ Result run(const std::string& dir, const std::string& tag, bool record, double d
   Result res;
   const auto rr = robot.wait(duration_s + 40), hr = hmi.wait(duration_s + 40);
   if (!rr || !hr || *rr != 0 || *hr != 0) {
-    std::fprintf(stderr, "%s: an agent failed: %s %s\n", tag.c_str(), robot.stderr_text().c_str(), hmi.stderr_text().c_str());
+    std::fprintf(stderr, "%s: an agent failed: %s %s\n", tag.c_str(), robot.stderr_text().c_str(),
+                 hmi.stderr_text().c_str());
     return res;
   }
   const YAML::Node r = YAML::LoadFile(dir + "/" + tag + "_r.yaml")["robot_agent"];
@@ -82,10 +103,12 @@ Result run(const std::string& dir, const std::string& tag, bool record, double d
 }
 
 void print(const std::string& name, const Result& r) {
-  std::printf("%-22s %7.1f %7.1f %8.1f | %7.1f %7.1f %8.1f | %7.3f %7.3f %8.3f %7.3f | %9llu %7llu\n", name.c_str(),
-              r.robot_late_p50_us, r.robot_late_p99_us, r.robot_late_max_us, r.hmi_late_p50_us, r.hmi_late_p99_us,
-              r.hmi_late_max_us, r.p50_ms, r.p99_ms, r.p999_ms, r.max_ms, static_cast<unsigned long long>(r.written),
-              static_cast<unsigned long long>(r.dropped));
+  std::printf(
+      "%-22s %7.1f %7.1f %8.1f | %7.1f %7.1f %8.1f | %7.3f %7.3f %8.3f %7.3f | %9llu %7llu\n",
+      name.c_str(), r.robot_late_p50_us, r.robot_late_p99_us, r.robot_late_max_us,
+      r.hmi_late_p50_us, r.hmi_late_p99_us, r.hmi_late_max_us, r.p50_ms, r.p99_ms, r.p999_ms,
+      r.max_ms, static_cast<unsigned long long>(r.written),
+      static_cast<unsigned long long>(r.dropped));
 }
 
 }  // namespace
@@ -94,12 +117,14 @@ int main(int argc, char** argv) {
   const double duration_s = argc > 1 ? std::atof(argv[1]) : 10.0;
   const int rounds = argc > 2 ? std::atoi(argv[2]) : 2;
   const std::string dir = satyrr::testing::make_temp_dir("bench-recording");
-  std::printf("in-agent recording off vs on, %.0f s per run, %d rounds alternating, loopback, simulated devices\n",
-              duration_s, rounds);
-  std::printf("%-22s %-26s | %-26s | %-32s | %s\n", "", "robot loop lateness [us]", "hmi loop lateness [us]",
-              "command one-way [ms]", "recorded");
-  std::printf("%-22s %7s %7s %8s | %7s %7s %8s | %7s %7s %8s %7s | %9s %7s\n", "", "p50", "p99", "max", "p50", "p99",
-              "max", "p50", "p99", "p99.9", "max", "written", "dropped");
+  std::printf(
+      "in-agent recording off vs on, %.0f s per run, %d rounds alternating, loopback, simulated "
+      "devices\n",
+      duration_s, rounds);
+  std::printf("%-22s %-26s | %-26s | %-32s | %s\n", "", "robot loop lateness [us]",
+              "hmi loop lateness [us]", "command one-way [ms]", "recorded");
+  std::printf("%-22s %7s %7s %8s | %7s %7s %8s | %7s %7s %8s %7s | %9s %7s\n", "", "p50", "p99",
+              "max", "p50", "p99", "max", "p50", "p99", "p99.9", "max", "written", "dropped");
   for (int i = 0; i < rounds; ++i) {
     const Result off = run(dir, "off" + std::to_string(i), false, duration_s, 183);
     const Result on = run(dir, "on" + std::to_string(i), true, duration_s, 184);

@@ -5,9 +5,8 @@
 // command latency the robot's link monitor measured (HMI send stamp -> robot arrival, one
 // clock: p50/p99/p99.9/max) and each agent's CPU use (utime+stime over the steady part).
 //   dds_security_bench [duration_s=10] [rounds=2]
-#include <yaml-cpp/yaml.h>
-
 #include <unistd.h>
+#include <yaml-cpp/yaml.h>
 
 #include <chrono>
 #include <cstdio>
@@ -56,13 +55,23 @@ struct Result {
   bool ok = false;
 };
 
-Result run(const std::string& dir, const std::string& tag, bool secure, double duration_s, int domain) {
+Result run(const std::string& dir, const std::string& tag, bool secure, double duration_s,
+           int domain) {
   const std::string d = std::to_string(duration_s + 3.0);
-  std::vector<std::string> ra = {"-c", SATYRR_CONFIG_DIR "/robot.yaml", "--domain-id", std::to_string(domain),
-                                 "--duration", d, "-q", "--summary-file", dir + "/" + tag + "_r.yaml",
-                                 "--state-dir", dir};
-  std::vector<std::string> ha = {"-c", SATYRR_CONFIG_DIR "/hmi.yaml", "--domain-id", std::to_string(domain),
-                                 "--duration", d, "-q", "--summary-file", dir + "/" + tag + "_h.yaml",
+  std::vector<std::string> ra = {"-c",
+                                 SATYRR_CONFIG_DIR "/robot.yaml",
+                                 "--domain-id",
+                                 std::to_string(domain),
+                                 "--duration",
+                                 d,
+                                 "-q",
+                                 "--summary-file",
+                                 dir + "/" + tag + "_r.yaml",
+                                 "--state-dir",
+                                 dir};
+  std::vector<std::string> ha = {"-c", SATYRR_CONFIG_DIR "/hmi.yaml", "--domain-id",
+                                 std::to_string(domain), "--duration", d, "-q", "--summary-file",
+                                 dir + "/" + tag + "_h.yaml",
                                  // a steady stream, no drive to a mark that ends the motion
                                  "--set", "input=scripted", "--set", "goal.enabled=false"};
   if (secure) {
@@ -81,10 +90,12 @@ Result run(const std::string& dir, const std::string& tag, bool secure, double d
   Result res;
   const auto rr = robot.wait(30), hr = hmi.wait(30);
   if (!rr || !hr || *rr != 0 || *hr != 0) {
-    std::fprintf(stderr, "%s: an agent failed: %s %s\n", tag.c_str(), robot.stderr_text().c_str(), hmi.stderr_text().c_str());
+    std::fprintf(stderr, "%s: an agent failed: %s %s\n", tag.c_str(), robot.stderr_text().c_str(),
+                 hmi.stderr_text().c_str());
     return res;
   }
-  const YAML::Node ow = YAML::LoadFile(dir + "/" + tag + "_r.yaml")["robot_agent"]["link"]["one_way_total"];
+  const YAML::Node ow =
+      YAML::LoadFile(dir + "/" + tag + "_r.yaml")["robot_agent"]["link"]["one_way_total"];
   res.p50_ms = ow["p50_ms"].as<double>();
   res.p99_ms = ow["p99_ms"].as<double>();
   res.p999_ms = ow["p999_ms"].as<double>();
@@ -97,8 +108,9 @@ Result run(const std::string& dir, const std::string& tag, bool secure, double d
 }
 
 void print(const char* name, const Result& r) {
-  std::printf("%-26s %8.3f %8.3f %9.3f %8.3f %8llu %10.1f %8.1f\n", name, r.p50_ms, r.p99_ms, r.p999_ms, r.max_ms,
-              static_cast<unsigned long long>(r.count), r.robot_cpu_pct, r.hmi_cpu_pct);
+  std::printf("%-26s %8.3f %8.3f %9.3f %8.3f %8llu %10.1f %8.1f\n", name, r.p50_ms, r.p99_ms,
+              r.p999_ms, r.max_ms, static_cast<unsigned long long>(r.count), r.robot_cpu_pct,
+              r.hmi_cpu_pct);
 }
 
 }  // namespace
@@ -107,14 +119,18 @@ int main(int argc, char** argv) {
   const double duration_s = argc > 1 ? std::atof(argv[1]) : 10.0;
   const int rounds = argc > 2 ? std::atoi(argv[2]) : 2;
   const std::string dir = satyrr::testing::make_temp_dir("bench-security");
-  if (!pki(dir, {"init"}) || !pki(dir, {"host", "robot", "bench"}) || !pki(dir, {"host", "hmi", "bench"}) ||
-      !pki(dir, {"export", "robot", "bench", dir + "/robot"}) || !pki(dir, {"export", "hmi", "bench", dir + "/hmi"})) {
+  if (!pki(dir, {"init"}) || !pki(dir, {"host", "robot", "bench"}) ||
+      !pki(dir, {"host", "hmi", "bench"}) ||
+      !pki(dir, {"export", "robot", "bench", dir + "/robot"}) ||
+      !pki(dir, {"export", "hmi", "bench", dir + "/hmi"})) {
     return 1;
   }
-  std::printf("command path HMI -> robot, %.0f s per run, %d rounds alternating, loopback (builtin transports)\n",
-              duration_s, rounds);
-  std::printf("%-26s %8s %8s %9s %8s %8s %10s %8s\n", "", "p50_ms", "p99_ms", "p99.9_ms", "max_ms", "count",
-              "robot_cpu%", "hmi_cpu%");
+  std::printf(
+      "command path HMI -> robot, %.0f s per run, %d rounds alternating, loopback (builtin "
+      "transports)\n",
+      duration_s, rounds);
+  std::printf("%-26s %8s %8s %9s %8s %8s %10s %8s\n", "", "p50_ms", "p99_ms", "p99.9_ms", "max_ms",
+              "count", "robot_cpu%", "hmi_cpu%");
   for (int i = 0; i < rounds; ++i) {
     const Result off = run(dir, "off" + std::to_string(i), false, duration_s, 161);
     const Result on = run(dir, "on" + std::to_string(i), true, duration_s, 162);

@@ -21,7 +21,8 @@ std::uint64_t Histogram::upper_edge(int bucket) {
   const int sub = bucket % kSubBuckets;
   const int exp = group + kSubBits - 1;
   const int shift = exp - kSubBits;
-  const std::uint64_t base = (static_cast<std::uint64_t>(kSubBuckets) + static_cast<std::uint64_t>(sub)) << shift;
+  const std::uint64_t base =
+      (static_cast<std::uint64_t>(kSubBuckets) + static_cast<std::uint64_t>(sub)) << shift;
   return base + ((std::uint64_t{1} << shift) - 1);
 }
 

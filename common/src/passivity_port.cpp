@@ -17,7 +17,8 @@ void PassivityPort::on_remote(std::uint64_t remote_session_id, double remote_ene
   e_.observed_energy_j = e_.remote_energy_in_j - e_.energy_out_j;
 }
 
-PortStep PassivityPort::step(double effort, double flow, bool output_is_effort, double dt_s) noexcept {
+PortStep PassivityPort::step(double effort, double flow, bool output_is_effort,
+                             double dt_s) noexcept {
   PortStep r;
   if (!std::isfinite(effort) || !std::isfinite(flow) || !std::isfinite(dt_s) || dt_s <= 0.0) {
     r.output = 0.0;

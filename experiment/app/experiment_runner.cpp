@@ -24,13 +24,15 @@ std::string run_name(const RunResult& r) { return r.combination + "-run" + std::
 
 }  // namespace
 
-RunnerResult run_all(const std::vector<Combination>& combos, const RunnerOptions& o, std::FILE* progress) {
+RunnerResult run_all(const std::vector<Combination>& combos, const RunnerOptions& o,
+                     std::FILE* progress) {
   const int max_attempts = o.max_attempts > 0 ? o.max_attempts : 2 * o.successes + 5;
-  const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int jobs =
+      o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const bool files = !o.out_dir.empty();
   if (files) std::filesystem::create_directories(std::filesystem::path(o.out_dir) / "runs");
-  std::vector<std::vector<std::optional<RunResult>>> per(combos.size(),
-                                                         std::vector<std::optional<RunResult>>(max_attempts));
+  std::vector<std::vector<std::optional<RunResult>>> per(
+      combos.size(), std::vector<std::optional<RunResult>>(max_attempts));
   std::vector<double> sim_s(combos.size(), 0.0);
   std::vector<int> attempts(combos.size(), 0);
   std::mutex mutex;  // progress line, sim_s, the first error
@@ -49,13 +51,17 @@ RunnerResult run_all(const std::vector<Combination>& combos, const RunnerOptions
     spec.keep_trace = o.traces && files;
     RunOutput out = run_course(spec);
     if (spec.keep_trace) {
-      const std::filesystem::path base = std::filesystem::path(o.out_dir) / "runs" / run_name(out.result);
+      const std::filesystem::path base =
+          std::filesystem::path(o.out_dir) / "runs" / run_name(out.result);
       std::vector<TraceRow> rows;
-      for (std::size_t i = 0; i < out.trace.size(); i += static_cast<std::size_t>(o.trace_decimation)) rows.push_back(out.trace[i]);
+      for (std::size_t i = 0; i < out.trace.size();
+           i += static_cast<std::size_t>(o.trace_decimation))
+        rows.push_back(out.trace[i]);
       std::ofstream(base.string() + ".csv") << trace_csv(rows);
       if (o.bags == "all") {
         std::filesystem::remove_all(base.string() + ".bag");
-        if (write_trace_bag(out, base.string() + ".bag").empty()) out.result.trace_file = base.filename().string() + ".bag";
+        if (write_trace_bag(out, base.string() + ".bag").empty())
+          out.result.trace_file = base.filename().string() + ".bag";
       }
     }
     const std::lock_guard<std::mutex> lock(mutex);
@@ -64,8 +70,9 @@ RunnerResult run_all(const std::vector<Combination>& combos, const RunnerOptions
     ++done_runs;
     if (progress != nullptr) {
       const RunResult& r = out.result;
-      std::fprintf(progress, "\r[%3d runs, %5.1f s] %-32s run %2d: %-20s CT %5.2f s   ", done_runs, wall_now_s() - t0,
-                   r.combination.c_str(), r.run, r.success ? "ok" : to_string(r.failure), r.completion_time_s);
+      std::fprintf(progress, "\r[%3d runs, %5.1f s] %-32s run %2d: %-20s CT %5.2f s   ", done_runs,
+                   wall_now_s() - t0, r.combination.c_str(), r.run,
+                   r.success ? "ok" : to_string(r.failure), r.completion_time_s);
       std::fflush(progress);
     }
   };
@@ -87,7 +94,8 @@ RunnerResult run_all(const std::vector<Combination>& combos, const RunnerOptions
     std::atomic<std::size_t> next{0};
     auto worker = [&]() {
       try {
-        for (std::size_t t = next++; t < tasks.size(); t = next++) run_one(tasks[t].first, tasks[t].second);
+        for (std::size_t t = next++; t < tasks.size(); t = next++)
+          run_one(tasks[t].first, tasks[t].second);
       } catch (...) {
         const std::lock_guard<std::mutex> lock(mutex);
         if (!error) error = std::current_exception();
@@ -95,7 +103,8 @@ RunnerResult run_all(const std::vector<Combination>& combos, const RunnerOptions
       }
     };
     std::vector<std::thread> threads;
-    for (int j = 0; j < std::min<int>(jobs, static_cast<int>(tasks.size())); ++j) threads.emplace_back(worker);
+    for (int j = 0; j < std::min<int>(jobs, static_cast<int>(tasks.size())); ++j)
+      threads.emplace_back(worker);
     for (auto& t : threads) t.join();
     if (error) std::rethrow_exception(error);
   }
@@ -110,7 +119,8 @@ RunnerResult run_all(const std::vector<Combination>& combos, const RunnerOptions
         RunSpec spec = spec_of(c, res->run - 1);
         spec.keep_trace = true;
         const RunOutput out = run_course(spec);
-        const std::filesystem::path bag = std::filesystem::path(o.out_dir) / "runs" / (run_name(*res) + ".bag");
+        const std::filesystem::path bag =
+            std::filesystem::path(o.out_dir) / "runs" / (run_name(*res) + ".bag");
         std::filesystem::remove_all(bag);
         if (write_trace_bag(out, bag.string()).empty()) res->trace_file = bag.filename().string();
         break;

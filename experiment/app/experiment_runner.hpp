@@ -15,8 +15,8 @@ namespace satyrr::experiment {
 
 struct RunnerOptions {
   int successes = 10;
-  int max_attempts = 0;        // 0: 2 x successes + 5
-  int jobs = 0;                // 0: hardware concurrency
+  int max_attempts = 0;  // 0: 2 x successes + 5
+  int jobs = 0;          // 0: hardware concurrency
   std::uint64_t base_seed = 1;
   std::string out_dir;         // empty: no files
   std::string bags = "first";  // first (the first successful run of each combination) | all | none
@@ -25,11 +25,12 @@ struct RunnerOptions {
 };
 
 struct RunnerResult {
-  std::vector<RunResult> runs;   // combination order, then attempt order
+  std::vector<RunResult> runs;  // combination order, then attempt order
   double wall_s = 0.0;
-  double simulated_s = 0.0;      // total harness time over all runs
+  double simulated_s = 0.0;  // total harness time over all runs
 };
 
-RunnerResult run_all(const std::vector<Combination>& combos, const RunnerOptions& o, std::FILE* progress);
+RunnerResult run_all(const std::vector<Combination>& combos, const RunnerOptions& o,
+                     std::FILE* progress);
 
 }  // namespace satyrr::experiment

@@ -10,7 +10,7 @@
 namespace satyrr::experiment {
 
 struct Combination {
-  RunSpec spec;             // seed and run set per attempt
+  RunSpec spec;  // seed and run set per attempt
 };
 
 struct PresetOptions {

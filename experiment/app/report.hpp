@@ -19,6 +19,7 @@ struct ReportContext {
   double oscillation_default_m = -1.0, oscillation_paper_profile_m = -1.0;  // < 0: not measured
 };
 
-std::string report_markdown(const std::vector<CombinationSummary>& s, const HarnessConfig& h, const ReportContext& c);
+std::string report_markdown(const std::vector<CombinationSummary>& s, const HarnessConfig& h,
+                            const ReportContext& c);
 
 }  // namespace satyrr::experiment

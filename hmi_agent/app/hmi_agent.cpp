@@ -1,11 +1,10 @@
 #include "hmi_agent.hpp"
 
-#include <satyrr_msgs/wire.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <satyrr_msgs/wire.hpp>
 #include <thread>
 
 #include "satyrr/agent/dds_setup_thread.hpp"
@@ -21,8 +20,8 @@ namespace {
 // backend only).
 std::unique_ptr<hmi::HmiDevice> make_device(const HmiAgentConfig& c, double period_s) {
   if (c.goal.enabled) {
-    return std::make_unique<hmi_io::SimulatedOperatorDevice>(hmi_io::make_sim_hmi_device(c.setup, period_s), c.goal,
-                                                     c.setup.core.pilot);
+    return std::make_unique<hmi_io::SimulatedOperatorDevice>(
+        hmi_io::make_sim_hmi_device(c.setup, period_s), c.goal, c.setup.core.pilot);
   }
   return hmi_io::make_hmi_device(c.setup, period_s);
 }
@@ -30,8 +29,11 @@ std::unique_ptr<hmi::HmiDevice> make_device(const HmiAgentConfig& c, double peri
 }  // namespace
 
 HmiAgent::HmiAgent(HmiAgentConfig cfg, agent::AgentOptions options)
-    : cfg_(std::move(cfg)), options_(std::move(options)), id_(agent::make_agent_identity(cfg_.base.loop.rate_hz)) {
-  hmi_state_every_ = static_cast<std::uint32_t>(std::max(1.0, std::round(cfg_.base.loop.rate_hz / cfg_.op.hmi_state_rate_hz)));
+    : cfg_(std::move(cfg)),
+      options_(std::move(options)),
+      id_(agent::make_agent_identity(cfg_.base.loop.rate_hz)) {
+  hmi_state_every_ = static_cast<std::uint32_t>(
+      std::max(1.0, std::round(cfg_.base.loop.rate_hz / cfg_.op.hmi_state_rate_hz)));
   const ForceFeedbackConfig& ff = cfg_.setup.core.force_feedback;
   feedback_enable_.store(ff.enabled_at_start);
   if (cfg_.input == InputKind::kDevices && ff.renderer != ForceFeedbackConfig::Renderer::kNone) {
@@ -40,15 +42,18 @@ HmiAgent::HmiAgent(HmiAgentConfig cfg, agent::AgentOptions options)
   if (cfg_.input == InputKind::kDevices) {
     device_ = make_device(cfg_, id_.period_s());
     if (cfg_.setup.core.pilot.source == InputSource::kJoystick) {
-      joystick_ = std::make_unique<hmi_io::JoystickDevice>(cfg_.setup.joystick_device, cfg_.setup.joystick_axes);
+      joystick_ = std::make_unique<hmi_io::JoystickDevice>(cfg_.setup.joystick_device,
+                                                           cfg_.setup.joystick_axes);
     }
   }
-  hmi_loop_ = std::make_unique<HmiLoop>(HmiLoopConfig{cfg_.input, cfg_.script, cfg_.setup.core, cfg_.op, id_.period_s()},
-                                        device_.get(), joystick_.get());
+  hmi_loop_ = std::make_unique<HmiLoop>(
+      HmiLoopConfig{cfg_.input, cfg_.script, cfg_.setup.core, cfg_.op, id_.period_s()},
+      device_.get(), joystick_.get());
   if (!cfg_.op.fifo.empty()) fifo_ = std::make_unique<OperatorFifo>(cfg_.op.fifo);
   dds_warnings_ = agent::create_dds_entities(cfg_.base.realtime, [&] {
     // The recording is fed by the edge (its taps), on the edge's participant.
-    recording_ = std::make_unique<recorder::AgentRecording>(cfg_.base.recording, "hmi_agent", id_.session_id);
+    recording_ = std::make_unique<recorder::AgentRecording>(cfg_.base.recording, "hmi_agent",
+                                                            id_.session_id);
     edge_ = std::make_unique<HmiDdsEdge>(cfg_.base.dds, cfg_.base.link, id_, recording_.get());
     recording_->start();
   });
@@ -78,7 +83,8 @@ void HmiAgent::step() {
   const HmiLoopOutput& out = hmi_loop_->step(now, in_);
   const std::int64_t sent_rt = realtime_now_ns();
   edge_->publish_command(out, sent_rt);
-  if (++steps_ % hmi_state_every_ == 0) edge_->publish_hmi_state(out, estop_.load(std::memory_order_relaxed), sent_rt);
+  if (++steps_ % hmi_state_every_ == 0)
+    edge_->publish_hmi_state(out, estop_.load(std::memory_order_relaxed), sent_rt);
   force_feedback_bookkeeping(out, now);
   link_up_.store(out.link_up, std::memory_order_relaxed);
   last_velocity_cmd_.store(out.setpoint.forward_velocity_mps, std::memory_order_relaxed);
@@ -114,8 +120,8 @@ void HmiAgent::force_feedback_bookkeeping(const HmiLoopOutput& out, std::int64_t
 
 // Status thread.
 void HmiAgent::publish_operator_control(bool session_ended) {
-  edge_->publish_operator_control(estop_.load(std::memory_order_relaxed), estop_reset_count_, enable_count_,
-                                  session_ended);
+  edge_->publish_operator_control(estop_.load(std::memory_order_relaxed), estop_reset_count_,
+                                  enable_count_, session_ended);
   ++operator_controls_sent_;
 }
 
@@ -138,7 +144,10 @@ void HmiAgent::handle_operator_words() {
     } else if (w == "feedback_on" || w == "feedback_off") {  // force feedback: ramps in / out
       feedback_enable_.store(w == "feedback_on");
     } else {
-      std::fprintf(stderr, "hmi_agent: operator FIFO: unknown command '%s' (arm, estop, reset, enable, feedback_on, feedback_off)\n", w.c_str());
+      std::fprintf(stderr,
+                   "hmi_agent: operator FIFO: unknown command '%s' (arm, estop, reset, enable, "
+                   "feedback_on, feedback_off)\n",
+                   w.c_str());
     }
   }
 }
@@ -154,7 +163,8 @@ void HmiAgent::wait_robot_released(std::int64_t timeout_ns) {
     return s == static_cast<std::uint32_t>(satyrr::wire::SAFETY_STATE_TELEOPERATED) ||
            s == static_cast<std::uint32_t>(satyrr::wire::SAFETY_STATE_DEGRADED);
   };
-  while (driven() && mono_now_ns() < until) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  while (driven() && mono_now_ns() < until)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
 }
 
 int HmiAgent::run() {
@@ -162,9 +172,12 @@ int HmiAgent::run() {
                                               [this](std::uint64_t, std::int64_t) { step(); });
   loop_->start();
   for (const auto& w : dds_warnings_) std::fprintf(stderr, "hmi_agent: warning: %s\n", w.c_str());
-  if (!recording_->warning().empty()) std::fprintf(stderr, "hmi_agent: warning: %s\n", recording_->warning().c_str());
-  if (recording_->recording()) std::fprintf(stderr, "hmi_agent: recording into %s\n", recording_->bag_dir().c_str());
-  for (const auto& w : loop_->realtime_warnings()) std::fprintf(stderr, "hmi_agent: warning: %s\n", w.c_str());
+  if (!recording_->warning().empty())
+    std::fprintf(stderr, "hmi_agent: warning: %s\n", recording_->warning().c_str());
+  if (recording_->recording())
+    std::fprintf(stderr, "hmi_agent: recording into %s\n", recording_->bag_dir().c_str());
+  for (const auto& w : loop_->realtime_warnings())
+    std::fprintf(stderr, "hmi_agent: warning: %s\n", w.c_str());
 
   // The check-in beat: the operator's words first (an e-stop goes out at once), then the
   // periodic OperatorControl the robot needs at least every safety.operator_checkin_timeout_s.

@@ -18,10 +18,10 @@
 #include "satyrr/agent/options.hpp"
 #include "satyrr/common/histogram.hpp"
 #include "satyrr/common/publish_pacer.hpp"
-#include "satyrr/recorder/agent_recording.hpp"
-#include "satyrr/hmi/loop/hmi_loop.hpp"
 #include "satyrr/hmi/hmi_device.hpp"
+#include "satyrr/hmi/loop/hmi_loop.hpp"
 #include "satyrr/hmi_io/joystick.hpp"
+#include "satyrr/recorder/agent_recording.hpp"
 
 namespace satyrr::hmi {
 
@@ -50,7 +50,8 @@ class HmiAgent {
   std::unique_ptr<hmi_io::JoystickDevice> joystick_;
   std::unique_ptr<HmiLoop> hmi_loop_;
   std::unique_ptr<OperatorFifo> fifo_;
-  std::unique_ptr<recorder::AgentRecording> recording_;  // `recording:`, fed by the edge: outlives it
+  std::unique_ptr<recorder::AgentRecording>
+      recording_;                     // `recording:`, fed by the edge: outlives it
   std::unique_ptr<HmiDdsEdge> edge_;  // made on the DDS set-up thread (its threads' priority)
   std::vector<std::string> dds_warnings_;
 
@@ -65,13 +66,13 @@ class HmiAgent {
 
   // Loop thread: force feedback (FORCE_FEEDBACK.md), read by the summary after the loop stopped.
   PublishPacer port_pacer_{0.0};
-  Histogram ff_latency_ns_;              // robot sample -> HMI render, per new sample rendered
+  Histogram ff_latency_ns_;  // robot sample -> HMI render, per new sample rendered
   std::int64_t last_ff_stamp_ = 0;
-  double ff_max_abs_force_n_ = 0.0;      // rendered
+  double ff_max_abs_force_n_ = 0.0;  // rendered
   double ff_min_observed_energy_j_ = 0.0;
   std::uint64_t ff_dissipating_steps_ = 0;
-  double ff_max_abs_scaled_n_ = 0.0;     // gain x received estimate
-  double ff_tracking_sq_sum_ = 0.0;      // (rendered - scaled)^2 over fully ramped-in steps
+  double ff_max_abs_scaled_n_ = 0.0;  // gain x received estimate
+  double ff_tracking_sq_sum_ = 0.0;   // (rendered - scaled)^2 over fully ramped-in steps
   std::uint64_t ff_tracking_steps_ = 0;
   passivity::PortEnergies ff_port_{};
 

@@ -59,10 +59,11 @@ HmiDdsEdge::HmiDdsEdge(const dds::DdsConfig& dds, const link::LinkMonitorConfig&
     port_rx_tap_ = {*rec, topics::kPassivityPortRobot.name};
   }
   if (rec != nullptr) {
-    hello_tap_ = std::make_unique<recorder::SinkTap<satyrr::hello::ProtocolHelloPubSubType>>(*rec, topics::kHello.name);
+    hello_tap_ = std::make_unique<recorder::SinkTap<satyrr::hello::ProtocolHelloPubSubType>>(
+        *rec, topics::kHello.name);
   }
-  hello_ = std::make_unique<agent::HelloExchange>(p, peers::kRoleHmi, peers::kRoleRobot, id.session_id,
-                                                  id.start_realtime_ns, hello_tap_.get());
+  hello_ = std::make_unique<agent::HelloExchange>(
+      p, peers::kRoleHmi, peers::kRoleRobot, id.session_id, id.start_realtime_ns, hello_tap_.get());
   command_writer_ = p.writer<msg::TeleopCommandPubSubType>(topics::kTeleopCommand);
   link_writer_ = p.writer<msg::LinkStatsPubSubType>(topics::kLinkStats);
   operator_writer_ = p.writer<msg::OperatorControlPubSubType>(topics::kOperatorControl);
@@ -113,8 +114,9 @@ void HmiDdsEdge::on_robot_state(const dds::Received<msg::RobotState>& r) {
   state_rx_tap_.record(r.sample, r.rx_realtime_ns, r.source_realtime_ns);  // as taken
   const auto& m = r.sample;
   const auto& h = m.header();
-  const link::ArrivalVerdict v = link_.rx().on_arrival({h.session_id(), h.seq(), h.sample_stamp_realtime_ns(),
-                                                        h.send_stamp_realtime_ns(), r.rx_realtime_ns, r.rx_mono_ns, r.writer});
+  const link::ArrivalVerdict v =
+      link_.rx().on_arrival({h.session_id(), h.seq(), h.sample_stamp_realtime_ns(),
+                             h.send_stamp_realtime_ns(), r.rx_realtime_ns, r.rx_mono_ns, r.writer});
   if (!link::should_use(v)) return;
   if (v == link::ArrivalVerdict::kUseNewSession) ++rx_.robot_sessions_seen;
   ++rx_.robot_states;
@@ -134,12 +136,14 @@ void HmiDdsEdge::on_robot_state(const dds::Received<msg::RobotState>& r) {
   if (!our_echo) return;
   // t1 our send, t2 robot receive, t3 robot send, t4 our receive.
   link_.on_echo(e.session_id(), e.seq(),
-                {e.send_stamp_realtime_ns(), e.receive_stamp_realtime_ns(), h.send_stamp_realtime_ns(), r.rx_realtime_ns},
+                {e.send_stamp_realtime_ns(), e.receive_stamp_realtime_ns(),
+                 h.send_stamp_realtime_ns(), r.rx_realtime_ns},
                 r.rx_mono_ns);
 }
 
 void HmiDdsEdge::on_force_feedback(const dds::Received<msg::ForceFeedback>& r) {
-  ff_rx_tap_.record(r.sample, r.rx_realtime_ns, r.source_realtime_ns);  // recorded as received, then judged
+  ff_rx_tap_.record(r.sample, r.rx_realtime_ns,
+                    r.source_realtime_ns);  // recorded as received, then judged
   if (r.sample.header().session_id() != followed_robot_session_.load(std::memory_order_relaxed)) {
     rejected_feedback_.fetch_add(1, std::memory_order_relaxed);
     return;
@@ -157,7 +161,8 @@ void HmiDdsEdge::on_link_stats(const dds::Received<msg::LinkStats>& r) {
 // Loop thread.
 void HmiDdsEdge::read_inputs(std::int64_t now_mono_ns, HmiLoopInput& in) noexcept {
   in.robot_samples = state_slot_.read(in.robot);
-  if (in.robot_samples > 0) link_.rx().on_use(in.robot_samples, in.robot.receive_mono_ns, now_mono_ns);
+  if (in.robot_samples > 0)
+    link_.rx().on_use(in.robot_samples, in.robot.receive_mono_ns, now_mono_ns);
   ff_slot_.read(in.force_feedback);
   robot_port_slot_.read(in.robot_port);
 }
@@ -174,7 +179,8 @@ void HmiDdsEdge::publish_command(const HmiLoopOutput& out, std::int64_t now_real
   command_tap_.record(command_msg_, now_realtime_ns, now_realtime_ns);
 }
 
-void HmiDdsEdge::publish_hmi_state(const HmiLoopOutput& out, bool estop, std::int64_t now_realtime_ns) noexcept {
+void HmiDdsEdge::publish_hmi_state(const HmiLoopOutput& out, bool estop,
+                                   std::int64_t now_realtime_ns) noexcept {
   auto& m = hmi_state_msg_;
   to_msg(out, estop, m);
   auto& h = m.header();
@@ -188,8 +194,8 @@ void HmiDdsEdge::publish_hmi_state(const HmiLoopOutput& out, bool estop, std::in
 }
 
 // Status thread.
-void HmiDdsEdge::publish_operator_control(bool estop, std::uint32_t estop_reset_count, std::uint32_t enable_count,
-                                          bool session_ended) {
+void HmiDdsEdge::publish_operator_control(bool estop, std::uint32_t estop_reset_count,
+                                          std::uint32_t enable_count, bool session_ended) {
   operator_msg_.estop(estop);
   operator_msg_.estop_reset_count(estop_reset_count);
   operator_msg_.enable_count(enable_count);
@@ -201,14 +207,15 @@ void HmiDdsEdge::publish_operator_control(bool estop, std::uint32_t estop_reset_
 }
 
 void HmiDdsEdge::wait_operator_control_acknowledged(std::int64_t timeout_ns) {
-  operator_writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(
-      static_cast<std::int32_t>(timeout_ns / 1'000'000'000), static_cast<std::uint32_t>(timeout_ns % 1'000'000'000)));
+  operator_writer_->wait_for_acknowledgments(
+      eprosima::fastrtps::Duration_t(static_cast<std::int32_t>(timeout_ns / 1'000'000'000),
+                                     static_cast<std::uint32_t>(timeout_ns % 1'000'000'000)));
 }
 
 void HmiDdsEdge::publish_link_stats() {
   const auto& l = state_reader_->listener();
-  agent::publish_link_stats(link_, l.deadline_missed(), l.liveliness_lost(), session_id_, link_seq_, link_msg_,
-                            *link_writer_);
+  agent::publish_link_stats(link_, l.deadline_missed(), l.liveliness_lost(), session_id_, link_seq_,
+                            link_msg_, *link_writer_);
   const std::int64_t sent = link_msg_.header().send_stamp_realtime_ns();
   link_tap_.record(link_msg_, sent, sent);
 }

@@ -9,17 +9,17 @@
 //                  deserialise_failures
 //   hello topic (agent::HelloExchange): the HMI announces itself and reads the peers'.
 #include <satyrr_msgs/ForceFeedbackPubSubTypes.h>
-#include <satyrr_msgs/PassivityPortPubSubTypes.h>
 #include <satyrr_msgs/HmiStatePubSubTypes.h>
 #include <satyrr_msgs/LinkStatsPubSubTypes.h>
 #include <satyrr_msgs/OperatorControlPubSubTypes.h>
+#include <satyrr_msgs/PassivityPortPubSubTypes.h>
 #include <satyrr_msgs/RobotStatePubSubTypes.h>
 #include <satyrr_msgs/TeleopCommandPubSubTypes.h>
-#include <satyrr_msgs/wire.hpp>
 
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <satyrr_msgs/wire.hpp>
 
 #include "satyrr/agent/agent_identity.hpp"
 #include "satyrr/agent/hello_exchange.hpp"
@@ -55,8 +55,8 @@ class HmiDdsEdge {
  public:
   // With `recording` (the agent's own, or null) every sample this edge writes or takes goes
   // into it too (recorder::RecordTap, one per topic and thread); the caller starts it after.
-  HmiDdsEdge(const dds::DdsConfig& dds, const link::LinkMonitorConfig& link, const agent::AgentIdentity& id,
-             recorder::AgentRecording* recording = nullptr);
+  HmiDdsEdge(const dds::DdsConfig& dds, const link::LinkMonitorConfig& link,
+             const agent::AgentIdentity& id, recorder::AgentRecording* recording = nullptr);
   ~HmiDdsEdge();
   HmiDdsEdge(const HmiDdsEdge&) = delete;
   HmiDdsEdge& operator=(const HmiDdsEdge&) = delete;
@@ -65,17 +65,22 @@ class HmiDdsEdge {
   // into `in`; the link monitor's use side counts the RobotStates taken.
   void read_inputs(std::int64_t now_mono_ns, HmiLoopInput& in) noexcept;
   void publish_command(const HmiLoopOutput& out, std::int64_t now_realtime_ns) noexcept;
-  void publish_hmi_state(const HmiLoopOutput& out, bool estop, std::int64_t now_realtime_ns) noexcept;
+  void publish_hmi_state(const HmiLoopOutput& out, bool estop,
+                         std::int64_t now_realtime_ns) noexcept;
   // Loop thread, paced (force_feedback.passivity.port_rate_hz): the HMI's port of the
   // passivity network, with the ForceFeedback sample it rendered (latency, FORCE_FEEDBACK.md).
   void publish_port(const HmiLoopOutput& out, std::int64_t sample_realtime_ns) noexcept;
-  std::uint32_t commands_sent() const noexcept { return command_seq_.load(std::memory_order_relaxed); }
+  std::uint32_t commands_sent() const noexcept {
+    return command_seq_.load(std::memory_order_relaxed);
+  }
   // ForceFeedback / PassivityPort samples dropped: not of the robot session in use.
-  std::uint64_t rejected_feedback() const noexcept { return rejected_feedback_.load(std::memory_order_relaxed); }
+  std::uint64_t rejected_feedback() const noexcept {
+    return rejected_feedback_.load(std::memory_order_relaxed);
+  }
 
   // Status thread.
-  void publish_operator_control(bool estop, std::uint32_t estop_reset_count, std::uint32_t enable_count,
-                                bool session_ended);
+  void publish_operator_control(bool estop, std::uint32_t estop_reset_count,
+                                std::uint32_t enable_count, bool session_ended);
   // Waits (at most `timeout_ns`) until the reliable OperatorControl readers have acknowledged.
   void wait_operator_control_acknowledged(std::int64_t timeout_ns);
   void publish_link_stats();
@@ -86,7 +91,8 @@ class HmiDdsEdge {
   peers::PeerTable peers() const { return hello_->peers(); }
   // Undecodable samples per read topic (the counts at close() once closed).
   agent::TopicCounts deserialise_failures() const;
-  // Remote participants refused by DDS Security's authentication (the count at close() once closed).
+  // Remote participants refused by DDS Security's authentication (the count at close() once
+  // closed).
   std::uint64_t unauthenticated_participants() const {
     return dds_ ? dds_->unauthenticated_participants() : final_unauthenticated_;
   }
@@ -148,8 +154,9 @@ class HmiDdsEdge {
   recorder::RecordTap<satyrr::wire::TeleopCommandPubSubType> command_tap_;  // loop thread
   recorder::RecordTap<satyrr::wire::HmiStatePubSubType> hmi_state_tap_;     // loop thread
   recorder::RecordTap<satyrr::wire::LinkStatsPubSubType> link_tap_;         // status thread
-  recorder::RecordTap<satyrr::wire::OperatorControlPubSubType> operator_tap_;  // status (and main) thread
-  recorder::RecordTap<satyrr::wire::RobotStatePubSubType> state_rx_tap_;    // listeners:
+  recorder::RecordTap<satyrr::wire::OperatorControlPubSubType>
+      operator_tap_;  // status (and main) thread
+  recorder::RecordTap<satyrr::wire::RobotStatePubSubType> state_rx_tap_;  // listeners:
   recorder::RecordTap<satyrr::wire::LinkStatsPubSubType> link_rx_tap_;
   recorder::RecordTap<satyrr::wire::ForceFeedbackPubSubType> ff_rx_tap_;
   recorder::RecordTap<satyrr::wire::PassivityPortPubSubType> port_rx_tap_;

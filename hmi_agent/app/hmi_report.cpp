@@ -2,13 +2,12 @@
 #include <yaml-cpp/yaml.h>
 
 #include <bit>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 
 #include "hmi_agent.hpp"
-
-#include <cmath>
 #include "satyrr/agent/link_publishing.hpp"
 #include "satyrr/agent/security_gate.hpp"
 #include "satyrr/agent/status_line.hpp"
@@ -39,7 +38,8 @@ std::string HmiAgent::status_line() const {
   if (const std::uint32_t f = robot_faults_seen_.load(); f != 0 && link_up_.load()) {
     p.warnings.push_back("FLT " + std::to_string(std::popcount(f)));
   }
-  p.warnings.push_back(agent::security_warning(!cfg_.base.insecure_warning.empty(), edge_->unauthenticated_participants()));
+  p.warnings.push_back(agent::security_warning(!cfg_.base.insecure_warning.empty(),
+                                               edge_->unauthenticated_participants()));
   p.warnings.push_back(agent::compact_wire_warning(edge_->peers(), edge_->deserialise_failures()));
   return agent::compose_status_line(p);
 }
@@ -51,7 +51,8 @@ void HmiAgent::print_summary() const {
   out.SetDoublePrecision(6);
   out << YAML::BeginMap << YAML::Key << "hmi_agent" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "session_id" << YAML::Value << id_.session_id;
-  out << YAML::Key << "input" << YAML::Value << (cfg_.input == InputKind::kScripted ? "scripted" : "devices");
+  out << YAML::Key << "input" << YAML::Value
+      << (cfg_.input == InputKind::kScripted ? "scripted" : "devices");
   out << YAML::Key << "loop" << YAML::Value;
   agent::emit_loop_stats(out, st, cfg_.base.loop.rate_hz);
   out << YAML::Key << "commands" << YAML::Value << YAML::BeginMap;
@@ -71,33 +72,44 @@ void HmiAgent::print_summary() const {
   out << YAML::Key << "robot" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "sessions_seen" << YAML::Value << rx.robot_sessions_seen;
   out << YAML::Key << "session_id" << YAML::Value << rx.robot_session_id;
-  out << YAML::Key << "safety_state" << YAML::Value << msg_names::safety_state_name(robot_state_seen_.load());
-  out << YAML::Key << "safety_reason" << YAML::Value << msg_names::safety_reason_name(robot_reason_seen_.load());
+  out << YAML::Key << "safety_state" << YAML::Value
+      << msg_names::safety_state_name(robot_state_seen_.load());
+  out << YAML::Key << "safety_reason" << YAML::Value
+      << msg_names::safety_reason_name(robot_reason_seen_.load());
   out << YAML::Key << "position_m" << YAML::Value << robot_position_.load();
   out << YAML::Key << "device_fault_flags" << YAML::Value << robot_faults_seen_.load();
-  out << YAML::Key << "device_faults" << YAML::Value << msg_names::device_fault_names(robot_faults_seen_.load());
+  out << YAML::Key << "device_faults" << YAML::Value
+      << msg_names::device_fault_names(robot_faults_seen_.load());
   out << YAML::Key << "link_up_at_exit" << YAML::Value << link_up_.load();
   out << YAML::EndMap;
   if (device_) {
     const auto c = device_->counters();
     out << YAML::Key << "hmi_device" << YAML::Value << YAML::Flow << YAML::BeginMap;
-    out << YAML::Key << "received" << YAML::Value << c.received << YAML::Key << "lost" << YAML::Value << c.lost;
-    out << YAML::Key << "late" << YAML::Value << c.late << YAML::Key << "corrupted" << YAML::Value << c.corrupted;
-    out << YAML::Key << "rejected" << YAML::Value << c.rejected << YAML::Key << "epochs" << YAML::Value << c.epochs;
+    out << YAML::Key << "received" << YAML::Value << c.received << YAML::Key << "lost"
+        << YAML::Value << c.lost;
+    out << YAML::Key << "late" << YAML::Value << c.late << YAML::Key << "corrupted" << YAML::Value
+        << c.corrupted;
+    out << YAML::Key << "rejected" << YAML::Value << c.rejected << YAML::Key << "epochs"
+        << YAML::Value << c.epochs;
     out << YAML::Key << "sent" << YAML::Value << c.sent << YAML::EndMap;
   }
   // Force feedback (FORCE_FEEDBACK.md).
   out << YAML::Key << "force_feedback" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "rendered_samples" << YAML::Value << ff_latency_ns_.count();
   out << YAML::Key << "latency_ms" << YAML::Value << YAML::Flow << YAML::BeginMap;
-  out << YAML::Key << "p50" << YAML::Value << static_cast<double>(ff_latency_ns_.quantile(0.5)) * 1e-6;
-  out << YAML::Key << "p99" << YAML::Value << static_cast<double>(ff_latency_ns_.quantile(0.99)) * 1e-6;
-  out << YAML::Key << "max" << YAML::Value << static_cast<double>(ff_latency_ns_.max()) * 1e-6 << YAML::EndMap;
+  out << YAML::Key << "p50" << YAML::Value
+      << static_cast<double>(ff_latency_ns_.quantile(0.5)) * 1e-6;
+  out << YAML::Key << "p99" << YAML::Value
+      << static_cast<double>(ff_latency_ns_.quantile(0.99)) * 1e-6;
+  out << YAML::Key << "max" << YAML::Value << static_cast<double>(ff_latency_ns_.max()) * 1e-6
+      << YAML::EndMap;
   out << YAML::Key << "max_abs_force_n" << YAML::Value << ff_max_abs_force_n_;
   out << YAML::Key << "max_abs_scaled_estimate_n" << YAML::Value << ff_max_abs_scaled_n_;
   // RMS of rendered - gain x estimate over the steps with the feedback fully ramped in.
   out << YAML::Key << "tracking_rms_n" << YAML::Value
-      << (ff_tracking_steps_ > 0 ? std::sqrt(ff_tracking_sq_sum_ / static_cast<double>(ff_tracking_steps_)) : 0.0);
+      << (ff_tracking_steps_ > 0
+              ? std::sqrt(ff_tracking_sq_sum_ / static_cast<double>(ff_tracking_steps_))
+              : 0.0);
   out << YAML::Key << "tracking_steps" << YAML::Value << ff_tracking_steps_;
   out << YAML::Key << "passivity" << YAML::Value
       << (cfg_.setup.core.force_feedback.passivity_control ? "control" : "observe");

@@ -26,7 +26,8 @@ RobotStateSample to_robot_state_sample(const msg::RobotState& m, std::int64_t rx
 void to_msg(const HmiLoopOutput& o, msg::TeleopCommand& m) {
   const TeleopSetpoint& s = o.setpoint;
   m.mode(static_cast<msg::CommandMode>(s.mode));
-  m.source(o.scripted ? msg::INPUT_SOURCE_SCRIPTED : static_cast<msg::InputSource>(o.pipeline.source));
+  m.source(o.scripted ? msg::INPUT_SOURCE_SCRIPTED
+                      : static_cast<msg::InputSource>(o.pipeline.source));
   m.forward_velocity_mps(s.forward_velocity_mps);
   m.yaw_rate_radps(s.yaw_rate_radps);
   m.tilt_des_rad(s.tilt_des_rad);

@@ -5,9 +5,9 @@
 #include <satyrr_msgs/HmiState.h>
 #include <satyrr_msgs/RobotState.h>
 #include <satyrr_msgs/TeleopCommand.h>
-#include <satyrr_msgs/wire.hpp>
 
 #include <cstdint>
+#include <satyrr_msgs/wire.hpp>
 
 #include "satyrr/hmi/loop/hmi_loop.hpp"
 #include "satyrr/hmi/loop/robot_state_sample.hpp"

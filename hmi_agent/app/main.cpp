@@ -12,8 +12,9 @@ int main(int argc, char** argv) {
   return agent::guarded_main("hmi_agent", [&]() -> int {
     std::optional<int> early_exit;
     const auto options = agent::parse_agent_options(
-        argc, argv, "hmi_agent", "SATYRR HMI agent: operator interface and motion mappings over DDS",
-        "/etc/satyrr/hmi.yaml", early_exit);
+        argc, argv, "hmi_agent",
+        "SATYRR HMI agent: operator interface and motion mappings over DDS", "/etc/satyrr/hmi.yaml",
+        early_exit);
     if (early_exit) return *early_exit;
 
     hmi::HmiAgentConfig cfg;

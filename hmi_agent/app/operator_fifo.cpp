@@ -12,7 +12,8 @@ namespace satyrr::hmi {
 
 OperatorFifo::OperatorFifo(const std::string& path) : path_(path) {
   if (mkfifo(path.c_str(), 0660) != 0 && errno != EEXIST) {
-    throw std::runtime_error("cannot create the operator FIFO " + path + ": " + std::strerror(errno));
+    throw std::runtime_error("cannot create the operator FIFO " + path + ": " +
+                             std::strerror(errno));
   }
   struct stat st {};
   if (stat(path.c_str(), &st) != 0 || !S_ISFIFO(st.st_mode)) {
@@ -20,7 +21,8 @@ OperatorFifo::OperatorFifo(const std::string& path) : path_(path) {
   }
   // O_RDWR keeps a writer end open ourselves, so a writer that closes never gives EOF.
   fd_.reset(open(path.c_str(), O_RDWR | O_NONBLOCK | O_CLOEXEC));
-  if (!fd_.valid()) throw std::runtime_error("cannot open the operator FIFO " + path + ": " + std::strerror(errno));
+  if (!fd_.valid())
+    throw std::runtime_error("cannot open the operator FIFO " + path + ": " + std::strerror(errno));
 }
 
 std::vector<std::string> OperatorFifo::poll() {

@@ -2,7 +2,6 @@
 // "monitor" identity under DDS Security) serving a page with live charts over server-sent
 // events. Thin main: parse, build, serve until SIGINT/SIGTERM or --duration.
 #include <CLI/CLI.hpp>
-
 #include <cstdio>
 #include <thread>
 
@@ -17,16 +16,20 @@ int main(int argc, char** argv) {
   using namespace satyrr;
   agent::block_shutdown_signals();
   return agent::guarded_main("satyrr_monitor", [&]() -> int {
-    CLI::App app{"SATYRR live web monitor: reads the robot's and the HMI's topics, serves a page (read-only)"};
+    CLI::App app{
+        "SATYRR live web monitor: reads the robot's and the HMI's topics, serves a page "
+        "(read-only)"};
     std::string config_path = "/etc/satyrr/monitor.yaml";
     std::vector<std::string> overrides;
     int domain_id = -1;
     int port = 0;
     double duration_s = 0.0;
     app.add_option("-c,--config", config_path, "YAML config file")->capture_default_str();
-    app.add_option("--domain-id", domain_id, "DDS domain id (overrides dds.domain_id)")->check(CLI::Range(0, 232));
+    app.add_option("--domain-id", domain_id, "DDS domain id (overrides dds.domain_id)")
+        ->check(CLI::Range(0, 232));
     app.add_option("--port", port, "HTTP port (overrides http.port)")->check(CLI::Range(1, 65535));
-    app.add_option("--duration", duration_s, "seconds to run (0: until SIGINT/SIGTERM)")->check(CLI::NonNegativeNumber);
+    app.add_option("--duration", duration_s, "seconds to run (0: until SIGINT/SIGTERM)")
+        ->check(CLI::NonNegativeNumber);
     app.add_option("--set", overrides, "override a config key: key.path=value (YAML value)");
     try {
       app.parse(argc, argv);
@@ -44,23 +47,26 @@ int main(int argc, char** argv) {
     }
     if (domain_id >= 0) cfg.dds.domain_id = domain_id;
     if (port > 0) cfg.http.port = port;
-    if (!cfg.dds.security.enabled) std::fprintf(stderr, "satyrr_monitor: WARNING: no DDS Security (security.enabled: false)\n");
+    if (!cfg.dds.security.enabled)
+      std::fprintf(stderr, "satyrr_monitor: WARNING: no DDS Security (security.enabled: false)\n");
 
     const std::int64_t start = mono_now_ns();
     monitor::MonitorDdsEdge edge(cfg.dds);
     monitor::MonitorServer server(cfg.http, [&] { return edge.snapshot(mono_now_ns(), start); });
     if (!server.bind()) {
-      std::fprintf(stderr, "satyrr_monitor: cannot listen on %s:%d\n", cfg.http.address.c_str(), cfg.http.port);
+      std::fprintf(stderr, "satyrr_monitor: cannot listen on %s:%d\n", cfg.http.address.c_str(),
+                   cfg.http.port);
       return agent::kExitRuntimeError;
     }
-    std::printf("satyrr_monitor: DDS domain %d, serving %s (read-only: %zu readers, %zu writers)\n", cfg.dds.domain_id,
-                server.url().c_str(), edge.reader_count(), edge.writer_count());
+    std::printf("satyrr_monitor: DDS domain %d, serving %s (read-only: %zu readers, %zu writers)\n",
+                cfg.dds.domain_id, server.url().c_str(), edge.reader_count(), edge.writer_count());
     std::fflush(stdout);
     std::thread http([&] { server.serve(); });
     for (;;) {
       const int sig = agent::wait_for_shutdown_signal(200);
       if (sig != 0) break;
-      if (duration_s > 0.0 && static_cast<double>(mono_now_ns() - start) * 1e-9 >= duration_s) break;
+      if (duration_s > 0.0 && static_cast<double>(mono_now_ns() - start) * 1e-9 >= duration_s)
+        break;
     }
     server.stop();
     http.join();

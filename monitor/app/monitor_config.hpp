@@ -12,7 +12,7 @@ namespace satyrr::monitor {
 struct HttpConfig {
   std::string address = "127.0.0.1";  // IPv4 address to listen on (0.0.0.0: every interface)
   int port = 8080;
-  double push_rate_hz = 20.0;          // server-sent events per second and browser
+  double push_rate_hz = 20.0;  // server-sent events per second and browser
   std::string dygraphs_dir = "/usr/share/javascript/dygraphs";  // Debian's libjs-dygraphs
 };
 
@@ -22,6 +22,7 @@ struct MonitorConfig {
 };
 
 // ConfigError (file:line: key) on an unknown key or a bad value.
-MonitorConfig load_monitor_config(const std::string& path, const std::vector<std::string>& overrides);
+MonitorConfig load_monitor_config(const std::string& path,
+                                  const std::vector<std::string>& overrides);
 
 }  // namespace satyrr::monitor

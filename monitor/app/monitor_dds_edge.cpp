@@ -10,40 +10,56 @@ namespace {
 
 const char* mode_name(msg::CommandMode m) {
   switch (m) {
-    case msg::COMMAND_MODE_STOP: return "stop";
-    case msg::COMMAND_MODE_VELOCITY: return "velocity";
-    case msg::COMMAND_MODE_ACCELERATION: return "acceleration";
+    case msg::COMMAND_MODE_STOP:
+      return "stop";
+    case msg::COMMAND_MODE_VELOCITY:
+      return "velocity";
+    case msg::COMMAND_MODE_ACCELERATION:
+      return "acceleration";
   }
   return "unknown";
 }
 
 const char* source_name(msg::InputSource s) {
   switch (s) {
-    case msg::INPUT_SOURCE_SCRIPTED: return "scripted";
-    case msg::INPUT_SOURCE_TORSO: return "torso";
-    case msg::INPUT_SOURCE_FORCE_PLATE: return "force_plate";
-    case msg::INPUT_SOURCE_JOYSTICK: return "joystick";
+    case msg::INPUT_SOURCE_SCRIPTED:
+      return "scripted";
+    case msg::INPUT_SOURCE_TORSO:
+      return "torso";
+    case msg::INPUT_SOURCE_FORCE_PLATE:
+      return "force_plate";
+    case msg::INPUT_SOURCE_JOYSTICK:
+      return "joystick";
   }
   return "unknown";
 }
 
 const char* stop_name(msg::HmiStopReason r) {
   switch (r) {
-    case msg::HMI_STOP_NONE: return "none";
-    case msg::HMI_STOP_NOBODY_ON_PLATE: return "nobody_on_plate";
-    case msg::HMI_STOP_DEVICE_FAULT: return "device_fault";
-    case msg::HMI_STOP_KINEMATICS_FAULT: return "kinematics_fault";
-    case msg::HMI_STOP_JOYSTICK_DISCONNECTED: return "joystick_disconnected";
-    case msg::HMI_STOP_LINK_DOWN: return "link_down";
+    case msg::HMI_STOP_NONE:
+      return "none";
+    case msg::HMI_STOP_NOBODY_ON_PLATE:
+      return "nobody_on_plate";
+    case msg::HMI_STOP_DEVICE_FAULT:
+      return "device_fault";
+    case msg::HMI_STOP_KINEMATICS_FAULT:
+      return "kinematics_fault";
+    case msg::HMI_STOP_JOYSTICK_DISCONNECTED:
+      return "joystick_disconnected";
+    case msg::HMI_STOP_LINK_DOWN:
+      return "link_down";
   }
   return "unknown";
 }
 
 const char* method_name(msg::OneWayMethod m) {
   switch (m) {
-    case msg::ONE_WAY_METHOD_NONE: return "none";
-    case msg::ONE_WAY_METHOD_SYNCHRONISED_CLOCKS: return "sync";
-    case msg::ONE_WAY_METHOD_OFFSET_ESTIMATE: return "offset";
+    case msg::ONE_WAY_METHOD_NONE:
+      return "none";
+    case msg::ONE_WAY_METHOD_SYNCHRONISED_CLOCKS:
+      return "sync";
+    case msg::ONE_WAY_METHOD_OFFSET_ESTIMATE:
+      return "offset";
   }
   return "unknown";
 }
@@ -106,7 +122,8 @@ void MonitorDdsEdge::on_robot_state(const dds::Received<msg::RobotState>& r) {
   }
   v.device_fault_flags = m.device_fault_flags();
   for (unsigned bit = 0; bit < 32; ++bit) {
-    if ((v.device_fault_flags >> bit) & 1U) v.device_faults.push_back(msg_names::device_fault_bit_name(bit));
+    if ((v.device_fault_flags >> bit) & 1U)
+      v.device_faults.push_back(msg_names::device_fault_bit_name(bit));
   }
   v.loop_overruns = m.loop_overruns();
   v.cmd_received_count = m.cmd_received_count();
@@ -176,7 +193,8 @@ void MonitorDdsEdge::on_link_stats(const dds::Received<msg::LinkStats>& r) {
   a.last_mono_ns = r.rx_mono_ns;
 }
 
-MonitorSnapshot MonitorDdsEdge::snapshot(std::int64_t now_mono_ns, std::int64_t start_mono_ns) const {
+MonitorSnapshot MonitorDdsEdge::snapshot(std::int64_t now_mono_ns,
+                                         std::int64_t start_mono_ns) const {
   MonitorSnapshot s;
   {
     std::lock_guard<std::mutex> lock(mu_);
@@ -184,7 +202,8 @@ MonitorSnapshot MonitorDdsEdge::snapshot(std::int64_t now_mono_ns, std::int64_t 
     s.robot.stream = age(robot_rx_.samples, robot_rx_.last_mono_ns, now_mono_ns);
     s.command.stream = age(command_rx_.samples, command_rx_.last_mono_ns, now_mono_ns);
     s.hmi.stream = age(hmi_rx_.samples, hmi_rx_.last_mono_ns, now_mono_ns);
-    s.link_command.stream = age(link_command_rx_.samples, link_command_rx_.last_mono_ns, now_mono_ns);
+    s.link_command.stream =
+        age(link_command_rx_.samples, link_command_rx_.last_mono_ns, now_mono_ns);
     s.link_state.stream = age(link_state_rx_.samples, link_state_rx_.last_mono_ns, now_mono_ns);
   }
   s.t_s = static_cast<double>(now_mono_ns - start_mono_ns) * 1e-9;

@@ -8,11 +8,11 @@
 #include <satyrr_msgs/LinkStatsPubSubTypes.h>
 #include <satyrr_msgs/RobotStatePubSubTypes.h>
 #include <satyrr_msgs/TeleopCommandPubSubTypes.h>
-#include <satyrr_msgs/wire.hpp>
 
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <satyrr_msgs/wire.hpp>
 
 #include "satyrr/dds/dds_config.hpp"
 #include "satyrr/dds/participant.hpp"

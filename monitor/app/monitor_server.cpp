@@ -16,7 +16,9 @@ namespace {
 
 std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path + " (Debian package libjs-dygraphs; http.dygraphs_dir)");
+  if (!in)
+    throw std::runtime_error("cannot read " + path +
+                             " (Debian package libjs-dygraphs; http.dygraphs_dir)");
   std::ostringstream os;
   os << in.rdbuf();
   return os.str();
@@ -48,14 +50,15 @@ MonitorServer::MonitorServer(const HttpConfig& cfg, SnapshotFn snapshot)
     res.set_header("Cache-Control", "no-store");
     const auto period = std::chrono::duration<double>(1.0 / cfg_.push_rate_hz);
     auto next = std::chrono::steady_clock::now();
-    res.set_chunked_content_provider("text/event-stream", [this, period, next](std::size_t, httplib::DataSink& sink) mutable {
-      if (stopping_.load()) return false;
-      next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
-      std::this_thread::sleep_until(next);
-      if (stopping_.load()) return false;
-      const std::string ev = sse_event("snapshot", to_json(snapshot_()));
-      return sink.write(ev.data(), ev.size());
-    });
+    res.set_chunked_content_provider(
+        "text/event-stream", [this, period, next](std::size_t, httplib::DataSink& sink) mutable {
+          if (stopping_.load()) return false;
+          next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
+          std::this_thread::sleep_until(next);
+          if (stopping_.load()) return false;
+          const std::string ev = sse_event("snapshot", to_json(snapshot_()));
+          return sink.write(ev.data(), ev.size());
+        });
   });
 }
 
@@ -70,6 +73,8 @@ void MonitorServer::stop() {
   if (server_) server_->stop();
 }
 
-std::string MonitorServer::url() const { return "http://" + cfg_.address + ":" + std::to_string(cfg_.port) + "/"; }
+std::string MonitorServer::url() const {
+  return "http://" + cfg_.address + ":" + std::to_string(cfg_.port) + "/";
+}
 
 }  // namespace satyrr::monitor

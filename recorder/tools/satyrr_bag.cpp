@@ -4,7 +4,6 @@
 //   satyrr_bag replay BAG [options]     the recorded commands into a simulated robot (replay.hpp)
 // Exit: 0 done, 1 the bag could not be read / replay failed, 2 bad command line.
 #include <CLI/CLI.hpp>
-
 #include <iostream>
 
 #include "satyrr/recorder/bag_info.hpp"
@@ -17,13 +16,15 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::string bag_path;
   std::string csv_dir;
-  auto* info = app.add_subcommand("info", "topics, counts, rates, duration and sequence gaps of a bag");
+  auto* info =
+      app.add_subcommand("info", "topics, counts, rates, duration and sequence gaps of a bag");
   info->add_option("BAG", bag_path, "bag folder or .db3 file")->required();
   auto* exp = app.add_subcommand("export", "decode every topic into CSV files");
   exp->add_option("--csv", csv_dir, "output folder (created)")->required();
   exp->add_option("BAG", bag_path, "bag folder or .db3 file")->required();
   satyrr::recorder::ReplayOptions replay_opts;
-  auto* replay = app.add_subcommand("replay", "play the recorded command stream into a simulated robot");
+  auto* replay =
+      app.add_subcommand("replay", "play the recorded command stream into a simulated robot");
   satyrr::recorder::add_replay_options(*replay, replay_opts);
   try {
     app.parse(argc, argv);
@@ -53,7 +54,8 @@ int main(int argc, char** argv) {
     return 1;
   }
   for (const auto& t : topics) {
-    std::cout << t.file << ": " << t.rows << " rows" << (t.undecodable ? ", " + std::to_string(t.undecodable) + " undecodable" : "")
+    std::cout << t.file << ": " << t.rows << " rows"
+              << (t.undecodable ? ", " + std::to_string(t.undecodable) + " undecodable" : "")
               << "\n";
   }
   return 0;

@@ -7,7 +7,6 @@
 // Exit: 0 recorded and closed, 1 set-up error, 2 bad command line, 3 recording stopped
 // early (full disk or write error; the bag holds every batch committed before).
 #include <CLI/CLI.hpp>
-
 #include <chrono>
 #include <cinttypes>
 #include <cstdio>
@@ -22,7 +21,6 @@
 #include "satyrr/recorder/dds_recording.hpp"
 #include "satyrr/recorder/recorder.hpp"
 #include "satyrr/recorder/recorder_summary.hpp"
-
 
 int main(int argc, char** argv) {
   satyrr::agent::block_shutdown_signals();
@@ -40,13 +38,18 @@ int main(int argc, char** argv) {
   app.add_option("-o,--out", out, "the bag folder to create (must not exist)")->required();
   app.add_option("--profiles", profiles, "Fast DDS XML profiles file")->check(CLI::ExistingFile);
   app.add_option("--profile", profile, "participant profile");
-  app.add_option("-c,--config", config_file, "YAML file with a security: section (DDS Security identity)")
+  app.add_option("-c,--config", config_file,
+                 "YAML file with a security: section (DDS Security identity)")
       ->check(CLI::ExistingFile);
-  app.add_option("--set", overrides, "override a key of --config, e.g. security.dir=/etc/satyrr/recorder-security");
+  app.add_option("--set", overrides,
+                 "override a key of --config, e.g. security.dir=/etc/satyrr/recorder-security");
   app.add_option("--domain-id", domain_id, "DDS domain id")->check(CLI::Range(0, 232));
-  app.add_option("--duration", duration_s, "seconds to record (0: until SIGINT/SIGTERM)")->check(CLI::Range(0.0, 1e7));
-  app.add_option("--max-file-mb", max_file_mb, "start a new .db3 file once one is this big")->check(CLI::Range(0.01, 1e6));
-  app.add_option("--batch-period-s", batch_period_s, "commit a transaction this often")->check(CLI::Range(0.001, 10.0));
+  app.add_option("--duration", duration_s, "seconds to record (0: until SIGINT/SIGTERM)")
+      ->check(CLI::Range(0.0, 1e7));
+  app.add_option("--max-file-mb", max_file_mb, "start a new .db3 file once one is this big")
+      ->check(CLI::Range(0.01, 1e6));
+  app.add_option("--batch-period-s", batch_period_s, "commit a transaction this often")
+      ->check(CLI::Range(0.001, 10.0));
   app.add_option("--summary-file", summary_file, "also write the summary (YAML) here");
   try {
     app.parse(argc, argv);
@@ -62,15 +65,18 @@ int main(int argc, char** argv) {
     cfg.profiles_file = profiles;
     cfg.participant_profile = profile;
     cfg.domain_id = domain_id;
-    if (!config_file.empty()) cfg.security = satyrr::dds::load_security_config_file(config_file, overrides);
+    if (!config_file.empty())
+      cfg.security = satyrr::dds::load_security_config_file(config_file, overrides);
     if (config_file.empty() && !overrides.empty()) throw std::runtime_error("--set needs --config");
-    if (!cfg.security.enabled) std::cerr << "satyrr_record: no DDS Security (a secured domain records nothing)\n";
+    if (!cfg.security.enabled)
+      std::cerr << "satyrr_record: no DDS Security (a secured domain records nothing)\n";
     participant = std::make_unique<satyrr::dds::Participant>(cfg, "satyrr_record", 6);
     satyrr::recorder::RecorderConfig rc;
     rc.bag.dir = out;
     rc.bag.max_file_bytes = static_cast<std::uint64_t>(max_file_mb * 1024.0 * 1024.0);
     rc.batch_period_s = batch_period_s;
-    rec = std::make_unique<satyrr::recorder::Recorder>(rc, satyrr::recorder::project_bag_topics(*participant));
+    rec = std::make_unique<satyrr::recorder::Recorder>(
+        rc, satyrr::recorder::project_bag_topics(*participant));
     sub = std::make_unique<satyrr::recorder::DdsRecording>(*participant, *rec);
     rec->start();  // after every producer ring exists (samples arriving meanwhile wait in them)
   } catch (const std::exception& e) {
@@ -83,7 +89,8 @@ int main(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   while (true) {
     if (satyrr::agent::wait_for_shutdown_signal(100) != 0) break;
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (duration_s > 0.0 && elapsed >= duration_s) break;
   }
   participant.reset();  // no more samples: the readers go first

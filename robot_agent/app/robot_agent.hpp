@@ -3,8 +3,8 @@
 // monitor -> LatestSlots); the 833 Hz loop thread runs RobotLoop (read devices -> RobotCore:
 // safety, estimate, balance -> write motors -> tick) with the edge's newest inputs and
 // publishes RobotState at the end of each step, after the motors' cycle and the control
-// computation (on the loop thread: no publisher thread); a status thread publishes LinkStats, saves the
-// e-stop latch, reads the local e-stop, prints status. A run marker beside the latch file
+// computation (on the loop thread: no publisher thread); a status thread publishes LinkStats, saves
+// the e-stop latch, reads the local e-stop, prints status. A run marker beside the latch file
 // exists while the loop runs (persistence/run_marker.hpp): restart is not re-enable.
 #include <atomic>
 #include <cstddef>
@@ -12,18 +12,18 @@
 #include <vector>
 
 #include "robot_config.hpp"
-#include "satyrr/robot/core/robot_core.hpp"
 #include "robot_dds_edge.hpp"
 #include "robot_devices.hpp"
 #include "robot_telemetry.hpp"
 #include "satyrr/agent/agent_identity.hpp"
 #include "satyrr/agent/loop_thread.hpp"
 #include "satyrr/agent/options.hpp"
-#include "satyrr/recorder/agent_recording.hpp"
 #include "satyrr/common/latest_slot.hpp"
 #include "satyrr/common/passivity_port.hpp"
 #include "satyrr/common/publish_pacer.hpp"
 #include "satyrr/common/spsc_ring.hpp"
+#include "satyrr/recorder/agent_recording.hpp"
+#include "satyrr/robot/core/robot_core.hpp"
 #include "satyrr/robot/loop/robot_loop.hpp"
 #include "satyrr/robot/persistence/estop_latch_store.hpp"
 #include "satyrr/robot/persistence/run_marker.hpp"
@@ -43,12 +43,13 @@ class RobotAgent {
   void poll_local_estop();
   std::string status_line(const RobotTelemetry& t) const;
   struct ShutdownReport {
-    bool settled = false;        // ESTOPPED and damped before the motors were disabled
-    double duration_s = 0.0;     // shutdown request -> damped (or given up)
+    bool settled = false;              // ESTOPPED and damped before the motors were disabled
+    double duration_s = 0.0;           // shutdown request -> damped (or given up)
     std::size_t first_transition = 0;  // transition_log_ index of the shutdown's own
   };
   // `t`: the telemetry when the shutdown began (the run's outcome); `end`: after settle then cut.
-  void print_summary(const RobotTelemetry& t, const RobotTelemetry& end, const ShutdownReport& shutdown) const;
+  void print_summary(const RobotTelemetry& t, const RobotTelemetry& end,
+                     const ShutdownReport& shutdown) const;
 
   RobotAgentConfig cfg_;
   agent::AgentOptions options_;
@@ -60,7 +61,8 @@ class RobotAgent {
   bool marker_failed_ = false;  // status thread
   std::unique_ptr<RobotDevices> devices_;
   std::unique_ptr<RobotLoop<core::RobotCore>> robot_loop_;
-  std::unique_ptr<recorder::AgentRecording> recording_;  // `recording:`, fed by the edge: outlives it
+  std::unique_ptr<recorder::AgentRecording>
+      recording_;                       // `recording:`, fed by the edge: outlives it
   std::unique_ptr<RobotDdsEdge> edge_;  // made on the DDS set-up thread (its threads' priority)
   std::vector<std::string> dds_warnings_;
 

@@ -22,7 +22,7 @@ struct DevicesConfig {
   std::string local_estop_file;
   // Test-only fault injection into simulated devices (never on hardware): a motor that
   // stops answering on the virtual CAN bus, an IMU whose samples stop. < 0: never.
-  int inject_silent_motor = -1;       // robot::Motor index
+  int inject_silent_motor = -1;  // robot::Motor index
   double inject_silent_after_s = -1.0;
   double inject_imu_stop_after_s = -1.0;
   // A horizontal push on the simulated body's CoM (plant.hpp; force feedback tests): push_n
@@ -48,12 +48,14 @@ struct RobotAgentConfig {
   sim::SimConfig sim;
   DevicesConfig devices;
   robot_io::RobotIoConfig io;
-  robot_sim_io::SimBusConfig sim_bus;  // the virtual CAN bus and VN-100 stream (sim_can / sim_packets)
+  robot_sim_io::SimBusConfig
+      sim_bus;  // the virtual CAN bus and VN-100 stream (sim_can / sim_packets)
   safety::SafetyConfig safety;
   ForceFeedbackPublishConfig force_feedback;
 };
 
 // Throws config::ConfigError naming file, line and key.
-RobotAgentConfig load_robot_agent_config(const std::string& path, const std::vector<std::string>& overrides = {});
+RobotAgentConfig load_robot_agent_config(const std::string& path,
+                                         const std::vector<std::string>& overrides = {});
 
 }  // namespace satyrr::robot

@@ -14,8 +14,9 @@ OperatorSample to_operator_sample(const dds::Received<msg::OperatorControl>& r) 
   return to_operator_sample(r.sample, r.writer, r.rx_mono_ns);
 }
 
-RobotDdsEdge::RobotDdsEdge(const dds::DdsConfig& dds, const link::LinkMonitorConfig& link, std::uint64_t session_id,
-                           std::int64_t start_realtime_ns, recorder::AgentRecording* recording)
+RobotDdsEdge::RobotDdsEdge(const dds::DdsConfig& dds, const link::LinkMonitorConfig& link,
+                           std::uint64_t session_id, std::int64_t start_realtime_ns,
+                           recorder::AgentRecording* recording)
     : session_id_(session_id),
       authenticated_hmis_(dds.security.enabled),
       link_(link, link::LinkSide::kRobot, session_id) {
@@ -32,15 +33,15 @@ RobotDdsEdge::RobotDdsEdge(const dds::DdsConfig& dds, const link::LinkMonitorCon
     port_rx_tap_ = {*rec, topics::kPassivityPortHmi.name};
   }
   if (rec != nullptr) {
-    hello_tap_ = std::make_unique<recorder::SinkTap<satyrr::hello::ProtocolHelloPubSubType>>(*rec, topics::kHello.name);
+    hello_tap_ = std::make_unique<recorder::SinkTap<satyrr::hello::ProtocolHelloPubSubType>>(
+        *rec, topics::kHello.name);
   }
-  hello_ = std::make_unique<agent::HelloExchange>(*dds_, peers::kRoleRobot, peers::kRoleHmi, session_id,
-                                                  start_realtime_ns, hello_tap_.get());
+  hello_ = std::make_unique<agent::HelloExchange>(*dds_, peers::kRoleRobot, peers::kRoleHmi,
+                                                  session_id, start_realtime_ns, hello_tap_.get());
   state_writer_ = dds_->writer<msg::RobotStatePubSubType>(topics::kRobotState);
   link_writer_ = dds_->writer<msg::LinkStatsPubSubType>(topics::kLinkStats);
   ff_writer_ = dds_->writer<msg::ForceFeedbackPubSubType>(topics::kForceFeedback);
-  port_writer_ =
-      dds_->writer<msg::PassivityPortPubSubType>(topics::kPassivityPortRobot);
+  port_writer_ = dds_->writer<msg::PassivityPortPubSubType>(topics::kPassivityPortRobot);
   commands_ = std::make_unique<dds::ReaderEndpoint<msg::TeleopCommandPubSubType>>(
       *dds_, topics::kTeleopCommand, [this](const auto& r) { on_command(r); });
   operator_ = std::make_unique<dds::ReaderEndpoint<msg::OperatorControlPubSubType>>(
@@ -60,7 +61,8 @@ void RobotDdsEdge::on_passivity_port(const dds::Received<msg::PassivityPort>& r)
 }
 
 // Loop thread. The estimate as the body force along +x (robot_wire_convert).
-void RobotDdsEdge::publish_force_feedback(bool valid, double body_force_n, std::int64_t sample_realtime_ns) {
+void RobotDdsEdge::publish_force_feedback(bool valid, double body_force_n,
+                                          std::int64_t sample_realtime_ns) {
   fill_force_feedback(valid, body_force_n, ff_msg_);
   agent::stamp_header(ff_msg_.header(), session_id_, ff_seq_);
   ff_msg_.header().sample_stamp_realtime_ns(sample_realtime_ns);
@@ -93,20 +95,22 @@ void RobotDdsEdge::close() {
 // Every "who may" here is safety/authority_rule.hpp's, the rule the supervisor and the loop's
 // OperatorAuthority apply too.
 void RobotDdsEdge::on_command(const dds::Received<msg::TeleopCommand>& r) {
-  command_rx_tap_.record(r.sample, r.rx_realtime_ns, r.source_realtime_ns);  // as taken, rejected ones too
+  command_rx_tap_.record(r.sample, r.rx_realtime_ns,
+                         r.source_realtime_ns);  // as taken, rejected ones too
   const CommandSample s = to_command_sample(r);
   // The controlling session's id from another writer: rejected before the link monitor or
   // the slot see it, so it can neither displace the real HMI's sample nor advance the
   // session's highest seq (which would make the real commands "replayed").
   safety::ControlBinding control{};
   control_slot_.read(control);
-  if (safety::command_origin(control, s.session_id, s.writer) == safety::CommandOrigin::kForeignWriter) {
+  if (safety::command_origin(control, s.session_id, s.writer) ==
+      safety::CommandOrigin::kForeignWriter) {
     rejected_foreign_writer_.fetch_add(1, std::memory_order_relaxed);
     return;
   }
-  const link::ArrivalVerdict v = link_.rx().on_arrival({s.session_id, s.seq, s.sample_stamp_realtime_ns,
-                                                        s.send_stamp_realtime_ns, s.receive_stamp_realtime_ns,
-                                                        s.receive_mono_ns, s.writer});
+  const link::ArrivalVerdict v = link_.rx().on_arrival(
+      {s.session_id, s.seq, s.sample_stamp_realtime_ns, s.send_stamp_realtime_ns,
+       s.receive_stamp_realtime_ns, s.receive_mono_ns, s.writer});
   if (v == link::ArrivalVerdict::kUseNewSession) {
     rx_session_.store(s.session_id, std::memory_order_relaxed);
     rx_unique_.store(0, std::memory_order_relaxed);
@@ -140,11 +144,14 @@ void RobotDdsEdge::on_operator(const dds::Received<msg::OperatorControl>& r) {
   control_slot_.read(control);
   stream_slot_.read(stream);
   const safety::OperatorVerdict v = intake_.on_arrival(
-      {s.session_id, s.writer, s.estop, s.estop_reset_count, s.session_ended, s.receive_mono_ns}, control);
+      {s.session_id, s.writer, s.estop, s.estop_reset_count, s.session_ended, s.receive_mono_ns},
+      control);
   operator_rx_.fetch_add(1, std::memory_order_relaxed);
-  const bool from_control = safety::from_control_participant(control, stream, s.session_id, s.writer);
+  const bool from_control =
+      safety::from_control_participant(control, stream, s.session_id, s.writer);
   if (from_control) operator_slot_.write(s);
-  if (from_control && s.session_id != 0 && s.session_id == rx_session_.load(std::memory_order_relaxed)) {
+  if (from_control && s.session_id != 0 &&
+      s.session_id == rx_session_.load(std::memory_order_relaxed)) {
     checkin_slot_.write(OperatorCheckin{s.session_id, r.rx_mono_ns});
   }
   if (v.estop_assertion) assertion_slot_.write(s);
@@ -211,9 +218,11 @@ agent::TopicCounts RobotDdsEdge::deserialise_failures() const {
   return dds_ ? dds_->deserialise_failures() : final_failures_;
 }
 
-void RobotDdsEdge::publish_state(const RobotStepOutput& out, const RobotTelemetry& t, std::uint64_t loop_overruns) {
+void RobotDdsEdge::publish_state(const RobotStepOutput& out, const RobotTelemetry& t,
+                                 std::uint64_t loop_overruns) {
   auto& echo = state_msg_.echo();
-  echo.valid(command_present_ && last_command_.session_id == rx_session_.load(std::memory_order_relaxed));
+  echo.valid(command_present_ &&
+             last_command_.session_id == rx_session_.load(std::memory_order_relaxed));
   echo.session_id(last_command_.session_id);
   echo.seq(last_command_.seq);
   echo.send_stamp_realtime_ns(last_command_.send_stamp_realtime_ns);
@@ -236,15 +245,17 @@ void RobotDdsEdge::publish_state(const RobotStepOutput& out, const RobotTelemetr
 }
 
 void RobotDdsEdge::publish_link_stats() {
-  agent::publish_link_stats(link_, commands_->listener().deadline_missed(), commands_->listener().liveliness_lost(),
-                            session_id_, link_seq_, link_msg_, *link_writer_);
+  agent::publish_link_stats(link_, commands_->listener().deadline_missed(),
+                            commands_->listener().liveliness_lost(), session_id_, link_seq_,
+                            link_msg_, *link_writer_);
   const std::int64_t sent = link_msg_.header().send_stamp_realtime_ns();
   link_tap_.record(link_msg_, sent, sent);
 }
 
 CommandCounts RobotDdsEdge::command_counts() const {
   return {rx_session_.load(std::memory_order_relaxed), rx_unique_.load(std::memory_order_relaxed),
-          rx_first_seq_.load(std::memory_order_relaxed), rx_highest_seq_.load(std::memory_order_relaxed),
+          rx_first_seq_.load(std::memory_order_relaxed),
+          rx_highest_seq_.load(std::memory_order_relaxed),
           commands_used_.load(std::memory_order_relaxed)};
 }
 

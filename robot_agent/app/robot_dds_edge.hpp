@@ -22,17 +22,17 @@
 //     deserialise_failures() for the status line and the summary.
 //   hello topic (agent::HelloExchange): the robot announces itself and reads the peers'; the
 //     loop gets "only incompatible HMIs seen" (RobotLoopInputs::no_compatible_hmi).
-#include <satyrr_msgs/LinkStatsPubSubTypes.h>
 #include <satyrr_msgs/ForceFeedbackPubSubTypes.h>
+#include <satyrr_msgs/LinkStatsPubSubTypes.h>
 #include <satyrr_msgs/OperatorControlPubSubTypes.h>
 #include <satyrr_msgs/PassivityPortPubSubTypes.h>
 #include <satyrr_msgs/RobotStatePubSubTypes.h>
 #include <satyrr_msgs/TeleopCommandPubSubTypes.h>
-#include <satyrr_msgs/wire.hpp>
 
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <satyrr_msgs/wire.hpp>
 
 #include "robot_telemetry.hpp"
 #include "robot_wire_convert.hpp"
@@ -47,11 +47,11 @@
 #include "satyrr/recorder/agent_recording.hpp"
 #include "satyrr/recorder/record_tap.hpp"
 #include "satyrr/recorder/sink_tap.hpp"
-#include "satyrr/topics/topic_table.hpp"
 #include "satyrr/robot/loop/command_sample.hpp"
 #include "satyrr/robot/loop/robot_loop.hpp"
 #include "satyrr/robot/safety/control_binding.hpp"
 #include "satyrr/robot/safety/operator_intake.hpp"
+#include "satyrr/topics/topic_table.hpp"
 
 namespace satyrr::robot {
 
@@ -66,7 +66,7 @@ struct CommandCounts {
   std::uint32_t received_unique = 0;  // distinct commands of the session (late ones included)
   std::uint32_t first_seq = 0;
   std::uint32_t highest_seq = 0;
-  std::uint64_t used_by_loop = 0;     // distinct commands the loop stepped with
+  std::uint64_t used_by_loop = 0;  // distinct commands the loop stepped with
 };
 
 class RobotDdsEdge {
@@ -74,8 +74,9 @@ class RobotDdsEdge {
   // Setup only (throws like dds::Participant). With `recording` (the agent's own, or null)
   // every sample this edge writes or takes goes into it too (recorder::RecordTap, one per
   // topic and thread); the caller starts it after this.
-  RobotDdsEdge(const dds::DdsConfig& dds, const link::LinkMonitorConfig& link, std::uint64_t session_id,
-               std::int64_t start_realtime_ns, recorder::AgentRecording* recording = nullptr);
+  RobotDdsEdge(const dds::DdsConfig& dds, const link::LinkMonitorConfig& link,
+               std::uint64_t session_id, std::int64_t start_realtime_ns,
+               recorder::AgentRecording* recording = nullptr);
   ~RobotDdsEdge();
   RobotDdsEdge(const RobotDdsEdge&) = delete;
   RobotDdsEdge& operator=(const RobotDdsEdge&) = delete;
@@ -84,33 +85,44 @@ class RobotDdsEdge {
   // `now_mono_ns`), the newest operator sample and the link snapshot.
   void read_inputs(std::int64_t now_mono_ns, RobotLoopInputs& in) noexcept;
   // Loop thread, after each step: RobotState (best effort, keep-last 1: does not block).
-  void publish_state(const RobotStepOutput& out, const RobotTelemetry& t, std::uint64_t loop_overruns);
+  void publish_state(const RobotStepOutput& out, const RobotTelemetry& t,
+                     std::uint64_t loop_overruns);
   // Loop thread, paced (force_feedback.rate_hz): the disturbance estimate on ForceFeedback
   // (sample stamp: the step's device reading, `sample_realtime_ns`) and the robot's port of
   // the passivity network on PassivityPort. Best effort, keep-last 1: does not block.
   void publish_force_feedback(bool valid, double body_force_n, std::int64_t sample_realtime_ns);
-  void publish_port(const agent::PortSample& s, const passivity::PortEnergies& e, std::int64_t sample_realtime_ns);
+  void publish_port(const agent::PortSample& s, const passivity::PortEnergies& e,
+                    std::int64_t sample_realtime_ns);
   // Loop thread: the HMI's newest PassivityPort (false: none since the last call).
   bool read_hmi_port(agent::PeerPortReport& r) noexcept { return hmi_port_slot_.read(r) > 0; }
   // Loop thread, after each step: the supervisor's control binding for the listeners.
   void set_control(const safety::ControlBinding& control) noexcept;
 
   // Any thread: rejections at the edge (totals).
-  std::uint64_t rejected_foreign_writer() const { return rejected_foreign_writer_.load(std::memory_order_relaxed); }
-  std::uint64_t rejected_operator_control() const { return rejected_operator_.load(std::memory_order_relaxed); }
-  std::uint64_t rejected_link_stats() const { return rejected_link_stats_.load(std::memory_order_relaxed); }
+  std::uint64_t rejected_foreign_writer() const {
+    return rejected_foreign_writer_.load(std::memory_order_relaxed);
+  }
+  std::uint64_t rejected_operator_control() const {
+    return rejected_operator_.load(std::memory_order_relaxed);
+  }
+  std::uint64_t rejected_link_stats() const {
+    return rejected_link_stats_.load(std::memory_order_relaxed);
+  }
 
   // Status thread.
   void publish_link_stats();
   CommandCounts command_counts() const;
-  std::uint64_t operator_controls_received() const { return operator_rx_.load(std::memory_order_relaxed); }
+  std::uint64_t operator_controls_received() const {
+    return operator_rx_.load(std::memory_order_relaxed);
+  }
   const link::LinkMonitor& link() const { return link_; }
   // The HMI's newest LinkStats: its view of the state link (robot -> HMI).
   agent::PeerLinkView hmi_link() const noexcept { return hmi_link_.view(); }
   peers::PeerTable peers() const { return hello_->peers(); }
   // Undecodable samples per read topic (the counts at close() once closed).
   agent::TopicCounts deserialise_failures() const;
-  // Remote participants refused by DDS Security's authentication (the count at close() once closed).
+  // Remote participants refused by DDS Security's authentication (the count at close() once
+  // closed).
   std::uint64_t unauthenticated_participants() const {
     return dds_ ? dds_->unauthenticated_participants() : final_unauthenticated_;
   }
@@ -144,14 +156,14 @@ class RobotDdsEdge {
 
   // Listener threads -> loop.
   LatestSlot<CommandSample> command_slot_;
-  LatestSlot<OperatorSample> operator_slot_;    // the controlling participant's
-  LatestSlot<OperatorSample> assertion_slot_;   // e-stop assertions, anyone's
-  LatestSlot<OperatorSample> reset_slot_;       // explicit reset requests
-  LatestSlot<OperatorCheckin> checkin_slot_;    // the command stream's session's arrivals
+  LatestSlot<OperatorSample> operator_slot_;         // the controlling participant's
+  LatestSlot<OperatorSample> assertion_slot_;        // e-stop assertions, anyone's
+  LatestSlot<OperatorSample> reset_slot_;            // explicit reset requests
+  LatestSlot<OperatorCheckin> checkin_slot_;         // the command stream's session's arrivals
   LatestSlot<agent::PeerPortReport> hmi_port_slot_;  // the HMI's PassivityPort
   std::atomic<std::uint64_t> operator_rx_{0};
   LatestSlot<safety::ControlBinding> stream_slot_;  // the command stream the monitor follows
-  safety::OperatorIntake intake_;               // OperatorControl listener thread only
+  safety::OperatorIntake intake_;                   // OperatorControl listener thread only
   std::atomic<std::uint64_t> rejected_foreign_writer_{0};
   std::atomic<std::uint64_t> rejected_operator_{0};
   std::atomic<std::uint64_t> rejected_link_stats_{0};
@@ -187,8 +199,8 @@ class RobotDdsEdge {
   recorder::RecordTap<satyrr::wire::OperatorControlPubSubType> operator_rx_tap_;
   recorder::RecordTap<satyrr::wire::LinkStatsPubSubType> link_rx_tap_;
   recorder::RecordTap<satyrr::wire::PassivityPortPubSubType> port_rx_tap_;
-  recorder::RecordTap<satyrr::wire::ForceFeedbackPubSubType> ff_tap_;      // loop thread
-  recorder::RecordTap<satyrr::wire::PassivityPortPubSubType> port_tap_;    // loop thread
+  recorder::RecordTap<satyrr::wire::ForceFeedbackPubSubType> ff_tap_;    // loop thread
+  recorder::RecordTap<satyrr::wire::PassivityPortPubSubType> port_tap_;  // loop thread
 };
 
 }  // namespace satyrr::robot

@@ -1,13 +1,12 @@
 #include "robot_devices.hpp"
 
+#include <array>
 #include <cmath>
 
-#include <array>
-
+#include "satyrr/robot/sim_mujoco/make_plant.hpp"
 #include "satyrr/robot_io/mini_cheetah_motor_set.hpp"
 #include "satyrr/robot_io/socketcan_bus.hpp"
 #include "satyrr/robot_io/vn100_serial_imu.hpp"
-#include "satyrr/robot/sim_mujoco/make_plant.hpp"
 #include "satyrr/robot_sim_io/frame_level_sim_devices.hpp"
 
 namespace satyrr::robot {
@@ -19,7 +18,8 @@ class MotorSetRef final : public MotorSet {
   explicit MotorSetRef(MotorSet& m) : m_(m) {}
   void enable() override { m_.enable(); }
   void disable() noexcept override { m_.disable(); }
-  DeviceStatus cycle(const MotorSetCommand& c, std::int64_t now, MotorSetReading& r) noexcept override {
+  DeviceStatus cycle(const MotorSetCommand& c, std::int64_t now,
+                     MotorSetReading& r) noexcept override {
     return m_.cycle(c, now, r);
   }
 
@@ -60,27 +60,31 @@ RobotDevices::RobotDevices(const RobotAgentConfig& cfg, std::int64_t origin_mono
     frames_ = std::make_unique<robot_sim_io::FrameLevelSimDevices>(cfg.io, cfg.sim_bus, *sim_);
   }
   if (sim_motors) {
-    motors_ = std::make_unique<MotorSetRef>(mb == DeviceBackend::kSimCan ? frames_->motors() : sim_->motors());
+    motors_ = std::make_unique<MotorSetRef>(mb == DeviceBackend::kSimCan ? frames_->motors()
+                                                                         : sim_->motors());
   } else {
     const std::array<robot_io::CanFilter, 1> filters{{{cfg.io.motors.master_id, 0x7FF}}};
     bus_ = std::make_unique<robot_io::SocketCanBus>(cfg.io.motors.bus_name, filters);
     motors_ = std::make_unique<robot_io::MiniCheetahMotorSet>(*bus_, cfg.io.motors);
   }
   if (sim_imu) {
-    const std::int64_t stop_at = cfg.devices.inject_imu_stop_after_s >= 0.0
-                                     ? origin_mono_ns + static_cast<std::int64_t>(cfg.devices.inject_imu_stop_after_s * 1e9)
-                                     : 0;
-    imu_ = std::make_unique<ImuRef>(ib == DeviceBackend::kSimPackets ? frames_->imu() : sim_->imu(), stop_at);
+    const std::int64_t stop_at =
+        cfg.devices.inject_imu_stop_after_s >= 0.0
+            ? origin_mono_ns + static_cast<std::int64_t>(cfg.devices.inject_imu_stop_after_s * 1e9)
+            : 0;
+    imu_ = std::make_unique<ImuRef>(ib == DeviceBackend::kSimPackets ? frames_->imu() : sim_->imu(),
+                                    stop_at);
   } else {
     imu_ = std::make_unique<robot_io::Vn100SerialImu>(cfg.io.imu);
   }
   const bool mujoco = sim_ && cfg.sim.backend == sim::PlantBackend::kMujoco;
-  description_ = mb == DeviceBackend::kSimCan && ib == DeviceBackend::kSimPackets
-                     ? (mujoco ? "simulated MuJoCo plant behind Mini Cheetah CAN frames and VN-100 packets"
-                               : "simulated plant behind Mini Cheetah CAN frames and VN-100 packets")
-                 : sim_motors && sim_imu ? (mujoco ? "simulated MuJoCo plant" : "simulated plant")
-                 : !sim_motors && !sim_imu ? "Mini Cheetah motors over SocketCAN, VN-100 over serial"
-                                           : "mixed real and simulated devices";
+  description_ =
+      mb == DeviceBackend::kSimCan && ib == DeviceBackend::kSimPackets
+          ? (mujoco ? "simulated MuJoCo plant behind Mini Cheetah CAN frames and VN-100 packets"
+                    : "simulated plant behind Mini Cheetah CAN frames and VN-100 packets")
+      : sim_motors && sim_imu   ? (mujoco ? "simulated MuJoCo plant" : "simulated plant")
+      : !sim_motors && !sim_imu ? "Mini Cheetah motors over SocketCAN, VN-100 over serial"
+                                : "mixed real and simulated devices";
 }
 
 RobotDevices::~RobotDevices() = default;
@@ -100,13 +104,17 @@ void RobotDevices::tick(std::int64_t period_ns, std::int64_t now_mono_ns) noexce
     sim_->tick_ns(dt);
   }
   if (!silenced_ && inject_.inject_silent_motor >= 0 && inject_.inject_silent_after_s >= 0.0 &&
-      sim_->now_mono_ns() - origin_mono_ns_ >= static_cast<std::int64_t>(inject_.inject_silent_after_s * 1e9)) {
+      sim_->now_mono_ns() - origin_mono_ns_ >=
+          static_cast<std::int64_t>(inject_.inject_silent_after_s * 1e9)) {
     frames_->bus().set_silent(static_cast<Motor>(inject_.inject_silent_motor), true);
     silenced_ = true;
   }
   if (inject_.inject_push_after_s >= 0.0) {
-    const double t = static_cast<double>(sim_->now_mono_ns() - origin_mono_ns_) * 1e-9 - inject_.inject_push_after_s;
-    const double phase = inject_.inject_push_period_s > 0.0 && t >= 0.0 ? std::fmod(t, inject_.inject_push_period_s) : t;
+    const double t = static_cast<double>(sim_->now_mono_ns() - origin_mono_ns_) * 1e-9 -
+                     inject_.inject_push_after_s;
+    const double phase = inject_.inject_push_period_s > 0.0 && t >= 0.0
+                             ? std::fmod(t, inject_.inject_push_period_s)
+                             : t;
     const bool on = t >= 0.0 && phase < inject_.inject_push_duration_s;
     sim_->plant().set_external_body_force(on ? inject_.inject_push_n : 0.0);
   }

@@ -19,8 +19,12 @@
 namespace satyrr::robot {
 namespace {
 
-const char* state_name(std::uint32_t s) { return safety::to_string(static_cast<safety::SafetyState>(s)); }
-const char* reason_name(std::uint32_t r) { return safety::to_string(static_cast<safety::SafetyReason>(r)); }
+const char* state_name(std::uint32_t s) {
+  return safety::to_string(static_cast<safety::SafetyState>(s));
+}
+const char* reason_name(std::uint32_t r) {
+  return safety::to_string(static_cast<safety::SafetyReason>(r));
+}
 constexpr double kRadToDeg = 57.29577951308232;
 
 }  // namespace
@@ -37,20 +41,32 @@ std::string RobotAgent::status_line(const RobotTelemetry& t) const {
   p.detail = detail;
   p.hmi_to_robot = agent::brief_of(edge_->link().snapshot());
   p.robot_to_hmi = agent::peer_link_brief(edge_->hmi_link(), mono_now_ns());
-  if (t.device_faults != 0) p.warnings.push_back("FLT " + std::to_string(std::popcount(t.device_faults)));
+  if (t.device_faults != 0)
+    p.warnings.push_back("FLT " + std::to_string(std::popcount(t.device_faults)));
   // Why arming is refused (SAFETY.md): no compatible HMI (protocol peers), the e-stop latch
   // cannot be saved, the operator's check-in lost; the full reason is in the summary.
   switch (static_cast<safety::SafetyReason>(t.command_status)) {
-    case safety::SafetyReason::kNoCompatibleHmi: p.warnings.emplace_back("ARM-REFUSED"); break;
-    case safety::SafetyReason::kLatchSaveFailed: p.warnings.emplace_back("ARM-REFUSED latch-save"); break;
-    case safety::SafetyReason::kOperatorCheckinLost: p.warnings.emplace_back("ARM-REFUSED checkin"); break;
-    case safety::SafetyReason::kNotEnabled: p.warnings.emplace_back("WAIT-ENABLE"); break;
-    default: break;
+    case safety::SafetyReason::kNoCompatibleHmi:
+      p.warnings.emplace_back("ARM-REFUSED");
+      break;
+    case safety::SafetyReason::kLatchSaveFailed:
+      p.warnings.emplace_back("ARM-REFUSED latch-save");
+      break;
+    case safety::SafetyReason::kOperatorCheckinLost:
+      p.warnings.emplace_back("ARM-REFUSED checkin");
+      break;
+    case safety::SafetyReason::kNotEnabled:
+      p.warnings.emplace_back("WAIT-ENABLE");
+      break;
+    default:
+      break;
   }
-  const std::uint64_t rejected =
-      t.rejected_foreign_writer + t.rejected_implausible_seq + t.rejected_operator_control + t.rejected_link_stats;
-  if (rejected != 0) p.warnings.push_back("REJ " + std::to_string(rejected));  // per kind in the summary
-  p.warnings.push_back(agent::security_warning(!cfg_.base.insecure_warning.empty(), edge_->unauthenticated_participants()));
+  const std::uint64_t rejected = t.rejected_foreign_writer + t.rejected_implausible_seq +
+                                 t.rejected_operator_control + t.rejected_link_stats;
+  if (rejected != 0)
+    p.warnings.push_back("REJ " + std::to_string(rejected));  // per kind in the summary
+  p.warnings.push_back(agent::security_warning(!cfg_.base.insecure_warning.empty(),
+                                               edge_->unauthenticated_participants()));
   p.warnings.push_back(agent::compact_wire_warning(edge_->peers(), edge_->deserialise_failures()));
   return agent::compose_status_line(p);
 }
@@ -74,7 +90,8 @@ void RobotAgent::print_summary(const RobotTelemetry& t, const RobotTelemetry& en
   out << YAML::Key << "first_seq" << YAML::Value << c.first_seq;
   out << YAML::Key << "highest_seq" << YAML::Value << c.highest_seq;
   out << YAML::Key << "used_by_loop" << YAML::Value << c.used_by_loop;
-  out << YAML::Key << "operator_controls_received" << YAML::Value << edge_->operator_controls_received();
+  out << YAML::Key << "operator_controls_received" << YAML::Value
+      << edge_->operator_controls_received();
   out << YAML::EndMap;
   out << YAML::Key << "safety" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "state" << YAML::Value << state_name(t.safety_state);
@@ -88,7 +105,8 @@ void RobotAgent::print_summary(const RobotTelemetry& t, const RobotTelemetry& en
   out << YAML::Key << "rejected_operator_control" << YAML::Value << t.rejected_operator_control;
   out << YAML::Key << "rejected_link_stats" << YAML::Value << t.rejected_link_stats;
   out << YAML::Key << "device_fault_flags" << YAML::Value << t.device_faults;
-  out << YAML::Key << "device_faults" << YAML::Value << msg_names::device_fault_names(t.device_faults);
+  out << YAML::Key << "device_faults" << YAML::Value
+      << msg_names::device_fault_names(t.device_faults);
   out << YAML::Key << "estop_latched_hmi" << YAML::Value << t.latch.hmi;
   out << YAML::Key << "estop_latched_local" << YAML::Value << t.latch.local;
   out << YAML::Key << "transitions" << YAML::Value;
@@ -114,7 +132,8 @@ void RobotAgent::print_summary(const RobotTelemetry& t, const RobotTelemetry& en
   out << YAML::Key << "state" << YAML::Value << state_name(end.safety_state);
   out << YAML::Key << "reason" << YAML::Value << reason_name(end.safety_reason);
   out << YAML::Key << "motors_damped" << YAML::Value << end.motors_damped;
-  out << YAML::Key << "fell_before_damped" << YAML::Value << (end.fell_balancing && !t.fell_balancing);
+  out << YAML::Key << "fell_before_damped" << YAML::Value
+      << (end.fell_balancing && !t.fell_balancing);
   out << YAML::Key << "height_m" << YAML::Value << end.height_m;
   out << YAML::Key << "final_velocity_mps" << YAML::Value << end.velocity_mps;
   out << YAML::Key << "transitions" << YAML::Value;
@@ -123,7 +142,8 @@ void RobotAgent::print_summary(const RobotTelemetry& t, const RobotTelemetry& en
   out << YAML::Key << "balance" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "max_abs_pitch_deg" << YAML::Value << t.max_abs_pitch_rad * kRadToDeg;
   if (devices_->simulation() != nullptr) {
-    out << YAML::Key << "max_abs_true_pitch_deg" << YAML::Value << t.max_abs_true_pitch_rad * kRadToDeg;
+    out << YAML::Key << "max_abs_true_pitch_deg" << YAML::Value
+        << t.max_abs_true_pitch_rad * kRadToDeg;
   }
   out << YAML::Key << "fell" << YAML::Value << t.fell;
   out << YAML::Key << "final_velocity_mps" << YAML::Value << t.velocity_mps;

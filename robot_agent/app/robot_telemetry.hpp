@@ -27,10 +27,11 @@ struct RobotTelemetry {
   std::uint32_t device_faults = 0;
   std::uint64_t controller_session_id = 0;
   std::uint64_t rejected_foreign_commands = 0;
-  std::uint64_t rejected_foreign_writer = 0;    // edge + link monitor + supervisor
-  std::uint64_t rejected_implausible_seq = 0;   // link monitor
-  std::uint64_t rejected_operator_control = 0;  // forged session_ended (edge) + refused resets (loop)
-  std::uint64_t rejected_link_stats = 0;        // edge
+  std::uint64_t rejected_foreign_writer = 0;   // edge + link monitor + supervisor
+  std::uint64_t rejected_implausible_seq = 0;  // link monitor
+  std::uint64_t rejected_operator_control =
+      0;                                  // forged session_ended (edge) + refused resets (loop)
+  std::uint64_t rejected_link_stats = 0;  // edge
   safety::EstopLatch latch{};
   std::uint64_t latch_version = 0;
 };

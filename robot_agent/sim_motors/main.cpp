@@ -8,7 +8,6 @@
 // beyond P_MAX, a clamping build saturates it: mini_cheetah_codec.hpp).
 // Prints "ready" once bound, and per-motor counters on SIGTERM/SIGINT.
 #include <CLI/CLI.hpp>
-
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -44,14 +43,18 @@ int main(int argc, char** argv) {
   app.add_option("--period-s", period_s, "physics step")->check(CLI::PositiveNumber);
   app.add_option("--firmware-timeout-s", firmware_timeout_s, "firmware CAN timeout (0: none)");
   app.add_option("--silent-id", silent_id, "motor that stops answering (0: none)");
-  app.add_option("--silent-after", silent_after, "commands after which --silent-id stops answering");
+  app.add_option("--silent-after", silent_after,
+                 "commands after which --silent-id stops answering");
   app.add_option("--inertia", inertia, "joint inertia kg m^2")->check(CLI::PositiveNumber);
   app.add_option("--damping", damping, "joint viscous damping N m s");
-  app.add_option("--position-max-rad", ranges.position_max_rad, "firmware P_MAX")->check(CLI::PositiveNumber);
-  app.add_option("--position-beyond-max", beyond, "reply position beyond P_MAX: wrap (stock) or saturate")
+  app.add_option("--position-max-rad", ranges.position_max_rad, "firmware P_MAX")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--position-beyond-max", beyond,
+                 "reply position beyond P_MAX: wrap (stock) or saturate")
       ->check(CLI::IsMember({"wrap", "saturate"}));
   CLI11_PARSE(app, argc, argv);
-  ranges.position_beyond_max = beyond == "saturate" ? PositionBeyondRange::kSaturate : PositionBeyondRange::kWrap;
+  ranges.position_beyond_max =
+      beyond == "saturate" ? PositionBeyondRange::kSaturate : PositionBeyondRange::kWrap;
 
   std::signal(SIGTERM, on_signal);
   std::signal(SIGINT, on_signal);
@@ -95,11 +98,13 @@ int main(int argc, char** argv) {
     }
     for (const auto& m : motors) {
       const auto& st = m.stats();
-      std::printf("motor %u frames=%llu commands=%llu enters=%llu exits=%llu zeros=%llu timeouts=%llu motor_mode=%d\n",
-                  unsigned{m.can_id()}, static_cast<unsigned long long>(st.frames),
-                  static_cast<unsigned long long>(st.commands), static_cast<unsigned long long>(st.enters),
-                  static_cast<unsigned long long>(st.exits), static_cast<unsigned long long>(st.zeros),
-                  static_cast<unsigned long long>(st.timeouts), m.motor_mode() ? 1 : 0);
+      std::printf(
+          "motor %u frames=%llu commands=%llu enters=%llu exits=%llu zeros=%llu timeouts=%llu "
+          "motor_mode=%d\n",
+          unsigned{m.can_id()}, static_cast<unsigned long long>(st.frames),
+          static_cast<unsigned long long>(st.commands), static_cast<unsigned long long>(st.enters),
+          static_cast<unsigned long long>(st.exits), static_cast<unsigned long long>(st.zeros),
+          static_cast<unsigned long long>(st.timeouts), m.motor_mode() ? 1 : 0);
     }
     std::printf("dropped_replies=%llu\n", static_cast<unsigned long long>(dropped));
   } catch (const std::exception& e) {

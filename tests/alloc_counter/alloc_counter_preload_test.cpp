@@ -18,7 +18,8 @@ struct ProbeRun {
   YAML::Node report;
 };
 
-ProbeRun run_probe(const std::string& dir, const std::string& tag, const std::string& alloc_at, bool preload) {
+ProbeRun run_probe(const std::string& dir, const std::string& tag, const std::string& alloc_at,
+                   bool preload) {
   const std::string report = dir + "/" + tag + "-%p.yaml";
   std::vector<std::string> args;
   if (preload) {
@@ -36,7 +37,8 @@ ProbeRun run_probe(const std::string& dir, const std::string& tag, const std::st
   return r;
 }
 
-TEST(AllocCounterPreload, deliberate_allocation_in_a_loop_step_is_reported_and_main_thread_allocations_are_not) {
+TEST(AllocCounterPreload,
+     deliberate_allocation_in_a_loop_step_is_reported_and_main_thread_allocations_are_not) {
   const std::string dir = satyrr::testing::make_temp_dir("alloc-preload");
   // /usr/bin/env execs the probe in the same process: the report carries the child's pid.
   const ProbeRun r = run_probe(dir, "positive", "100", true);
@@ -49,8 +51,11 @@ TEST(AllocCounterPreload, deliberate_allocation_in_a_loop_step_is_reported_and_m
   EXPECT_EQ(r.report["step_bytes"].as<int>(), 48);
   ASSERT_EQ(r.report["events"].size(), 1U);
   EXPECT_EQ(r.report["events"][0]["step"].as<int>(), 101) << "cycle 100 is the thread's step 101";
-  EXPECT_EQ(r.report["events"][0]["caller"].as<std::string>().rfind(SATYRR_ALLOC_COUNTER_PROBE "+0x", 0), 0U)
-      << "the caller is the probe's code that allocated: " << r.report["events"][0]["caller"].as<std::string>();
+  EXPECT_EQ(
+      r.report["events"][0]["caller"].as<std::string>().rfind(SATYRR_ALLOC_COUNTER_PROBE "+0x", 0),
+      0U)
+      << "the caller is the probe's code that allocated: "
+      << r.report["events"][0]["caller"].as<std::string>();
   EXPECT_GT(r.report["unmarked_allocations"].as<int>(), 100) << "the main thread's churn";
 }
 

@@ -32,7 +32,8 @@ satyrr::RealtimeConfig no_realtime() {
   return rt;
 }
 
-TEST(AllocCounter, allocation_in_a_later_step_of_a_marked_thread_is_counted_with_its_step_and_size) {
+TEST(AllocCounter,
+     allocation_in_a_later_step_of_a_marked_thread_is_counted_with_its_step_and_size) {
   std::thread t([] {
     satyrr_loop_step_begin();  // first step: lazy initialisation is allowed
     allocate_once();
@@ -86,7 +87,8 @@ TEST(AllocCounter, allocations_of_unmarked_threads_are_not_counted_as_step_alloc
   EXPECT_GE(after.unmarked_allocations - before.unmarked_allocations, 200U);
 }
 
-TEST(AllocCounter, loop_thread_marks_every_cycle_and_a_deliberate_allocation_in_its_step_is_counted) {
+TEST(AllocCounter,
+     loop_thread_marks_every_cycle_and_a_deliberate_allocation_in_its_step_is_counted) {
   const SatyrrAllocCounts before = counts();
   std::atomic<std::uint64_t> last_cycle{0};
   satyrr::agent::LoopThread loop(1'000'000, no_realtime(), [&](std::uint64_t cycle, std::int64_t) {
@@ -105,13 +107,15 @@ TEST(AllocCounter, loop_thread_marks_every_cycle_and_a_deliberate_allocation_in_
 TEST(AllocCounter, loop_thread_with_an_allocation_free_step_counts_zero) {
   const SatyrrAllocCounts before = counts();
   std::uint64_t sum = 0;
-  satyrr::agent::LoopThread loop(1'000'000, no_realtime(), [&](std::uint64_t cycle, std::int64_t) { sum += cycle; });
+  satyrr::agent::LoopThread loop(1'000'000, no_realtime(),
+                                 [&](std::uint64_t cycle, std::int64_t) { sum += cycle; });
   loop.start();
   while (loop.cycles() < 50) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   loop.stop();
   const SatyrrAllocCounts after = counts();
   EXPECT_GE(after.marked_steps - before.marked_steps, 50U);
-  EXPECT_EQ(after.step_allocations - before.step_allocations, 0U) << "LoopThread's own cycle allocates";
+  EXPECT_EQ(after.step_allocations - before.step_allocations, 0U)
+      << "LoopThread's own cycle allocates";
 }
 
 }  // namespace

@@ -142,7 +142,8 @@ int run_checker(const std::string& args) {
 TEST_F(ArchitectureFixture, a_core_including_a_file_or_socket_header_is_reported) {
   // The shipped rules forbid file and socket headers in the cores (tests/architecture/
   // CMakeLists.txt): a core that opens files belongs in a persistence or io room.
-  write(root / "clean/src/c.cpp", "#include \"clean/c.hpp\"\n#include <fstream>\n#include <sys/socket.h>\n");
+  write(root / "clean/src/c.cpp",
+        "#include \"clean/c.hpp\"\n#include <fstream>\n#include <sys/socket.h>\n");
   rules.cores = {"clean"};
   rules.forbidden_includes = {"fstream", "sys/socket.h"};
   const auto v = arch::check_cores(graph, rules);

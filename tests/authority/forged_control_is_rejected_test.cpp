@@ -40,7 +40,10 @@ struct LivePair {
     args.insert(args.end(), hmi_extra.begin(), hmi_extra.end());
     hmi = sys.start_hmi(args);
     const auto armed = sys.observer().wait_robot(
-        [](const RobotStateRecord& r) { return r.state == kTeleop && r.controller_session_id != 0; }, 25.0);
+        [](const RobotStateRecord& r) {
+          return r.state == kTeleop && r.controller_session_id != 0;
+        },
+        25.0);
     if (armed.t_s < 0.0) return;
     hmi_session = armed.controller_session_id;
     std::this_thread::sleep_for(milliseconds(1000));  // settled in place
@@ -73,7 +76,8 @@ struct LivePair {
     ASSERT_FALSE(rs.empty()) << what << ": no RobotState";
     double max_v = 0.0, min_x = rs.front().position_m, max_x = min_x;
     for (const auto& r : rs) {
-      EXPECT_EQ(r.state, kTeleop) << what << ": left TELEOPERATED at t " << r.t_s << " (reason " << r.reason << ")";
+      EXPECT_EQ(r.state, kTeleop) << what << ": left TELEOPERATED at t " << r.t_s << " (reason "
+                                  << r.reason << ")";
       EXPECT_EQ(r.controller_session_id, hmi_session) << what << ": control moved at t " << r.t_s;
       if (r.state != kTeleop || r.controller_session_id != hmi_session) break;
       max_v = std::max(max_v, std::abs(r.velocity_mps));
@@ -95,10 +99,14 @@ struct LivePair {
     for (std::size_t i = 1; i < rs.size(); ++i)
       stall = std::max(stall, rs[i].loop_overruns - rs[i - 1].loop_overruns);
     if (stall < kHostStallOverruns) stall = 0;
-    std::printf("%s: %u loop overruns in %zu steps%s\n", what, overruns, rs.size(),
-                stall > 0 ? (", " + std::to_string(stall) + " of them at once (host stall, excused)").c_str() : "");
+    std::printf(
+        "%s: %u loop overruns in %zu steps%s\n", what, overruns, rs.size(),
+        stall > 0
+            ? (", " + std::to_string(stall) + " of them at once (host stall, excused)").c_str()
+            : "");
     if (attack) {
-      EXPECT_LE(overruns - stall, std::max<std::size_t>(2, rs.size() / 100)) << what << ": loop overruns";
+      EXPECT_LE(overruns - stall, std::max<std::size_t>(2, rs.size() / 100))
+          << what << ": loop overruns";
     }
   }
 
@@ -119,7 +127,9 @@ msg::TeleopCommand drive_command(std::uint64_t session, double v_mps) {
 // The HMI's newest seq as the robot echoes it.
 std::uint32_t hmi_seq(LivePair& p) { return p.last().echo_seq; }
 
-TEST(ForgedControl, when_another_participant_forges_commands_expect_the_robot_not_to_move_and_the_hmi_to_keep_control) {
+TEST(
+    ForgedControl,
+    when_another_participant_forges_commands_expect_the_robot_not_to_move_and_the_hmi_to_keep_control) {
   LivePair p(SATYRR_TEST_DOMAIN_ID, {"--set", "link.clocks_synchronised=false"},
              {"--set", "link.clocks_synchronised=false"});
   ASSERT_NE(p.hmi_session, 0U) << "the HMI never armed";
@@ -199,10 +209,12 @@ TEST(ForgedControl, when_another_participant_forges_commands_expect_the_robot_no
   const double after = attacker.now_s();
   std::this_thread::sleep_for(milliseconds(2000));
   p.expect_held_by_the_hmi_since(after, "after the attacks", false);
-  EXPECT_EQ(p.last().rejected_implausible_seq, 0U) << "the attacker's seqs never reached the plausibility check";
+  EXPECT_EQ(p.last().rejected_implausible_seq, 0U)
+      << "the attacker's seqs never reached the plausibility check";
 }
 
-TEST(ForgedControl, when_another_participant_floods_10_khz_expect_no_safe_stop_no_overrun_and_the_hmi_in_control) {
+TEST(ForgedControl,
+     when_another_participant_floods_10_khz_expect_no_safe_stop_no_overrun_and_the_hmi_in_control) {
   LivePair p(SATYRR_TEST_DOMAIN_ID + 1);
   ASSERT_NE(p.hmi_session, 0U) << "the HMI never armed";
   auto& attacker = p.sys.observer();
@@ -216,7 +228,8 @@ TEST(ForgedControl, when_another_participant_floods_10_khz_expect_no_safe_stop_n
   int sent = 0;
   const auto start = std::chrono::steady_clock::now();
   for (;;) {
-    const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double elapsed_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (elapsed_s >= 5.0) break;
     for (const int due = static_cast<int>(elapsed_s * 10'000.0); sent < due; ++sent) {
       c.header().seq(++seq);
@@ -225,7 +238,8 @@ TEST(ForgedControl, when_another_participant_floods_10_khz_expect_no_safe_stop_n
     std::this_thread::sleep_for(std::chrono::microseconds(200));
   }
   attacker.record_commands(true);
-  const double rate_hz = sent / std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double rate_hz =
+      sent / std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("flood: %d samples at %.0f Hz\n", sent, rate_hz);
   // Paced for 10 kHz; on this shared two-core machine the attacker reaches 5.5-6 kHz of it
   // (load ~8): at least five times the real stream's rate, or the test proves nothing.
@@ -243,7 +257,9 @@ TEST(ForgedControl, when_another_participant_floods_10_khz_expect_no_safe_stop_n
   p.expect_held_by_the_hmi_since(after, "after the flood", false);
 }
 
-TEST(ForgedControl, when_another_participant_forges_an_estop_reset_or_a_session_end_expect_latched_and_control_kept) {
+TEST(
+    ForgedControl,
+    when_another_participant_forges_an_estop_reset_or_a_session_end_expect_latched_and_control_kept) {
   LivePair p(SATYRR_TEST_DOMAIN_ID + 2);
   ASSERT_NE(p.hmi_session, 0U) << "the HMI never armed";
   auto& attacker = p.sys.observer();
@@ -283,7 +299,8 @@ TEST(ForgedControl, when_another_participant_forges_an_estop_reset_or_a_session_
   for (const auto& r : p.since(t_forge)) {
     EXPECT_EQ(r.state, kEstopped) << "the latch was cleared at t " << r.t_s;
   }
-  EXPECT_GE(p.last().rejected_operator_control, refused_before + 2U) << "the forged resets were not counted";
+  EXPECT_GE(p.last().rejected_operator_control, refused_before + 2U)
+      << "the forged resets were not counted";
   EXPECT_EQ(p.last().controller_session_id, p.hmi_session);
   // The latching session's own explicit reset still works.
   SystemFixture::say(p.sys.fifo("hmi"), "reset");
@@ -292,7 +309,9 @@ TEST(ForgedControl, when_another_participant_forges_an_estop_reset_or_a_session_
   EXPECT_GE(released.t_s, 0.0) << "the HMI's own reset did not release its e-stop";
 }
 
-TEST(ForgedControl, when_hmi_restarts_while_latched_expect_still_latched_and_reset_only_by_the_explicit_local_action) {
+TEST(
+    ForgedControl,
+    when_hmi_restarts_while_latched_expect_still_latched_and_reset_only_by_the_explicit_local_action) {
   SystemFixture sys(SATYRR_TEST_DOMAIN_ID + 3);
   const std::string estop_file = sys.dir() + "/estop";
   auto robot = sys.start_robot({"--set", "devices.local_estop_file=" + estop_file});
@@ -306,7 +325,13 @@ TEST(ForgedControl, when_hmi_restarts_while_latched_expect_still_latched_and_res
   std::this_thread::sleep_for(milliseconds(500));
   SystemFixture::say(sys.fifo("hmi1"), "reset");
   const double t_reset = sys.observer().now_s();
-  ASSERT_GE(sys.observer().wait_robot([&](const RobotStateRecord& r) { return r.t_s > t_reset && r.state != kEstopped; }, 5.0).t_s, 0.0)
+  ASSERT_GE(
+      sys.observer()
+          .wait_robot(
+              [&](const RobotStateRecord& r) { return r.t_s > t_reset && r.state != kEstopped; },
+              5.0)
+          .t_s,
+      0.0)
       << "the HMI's own reset did not release its e-stop";
   SystemFixture::say(sys.fifo("hmi1"), "estop");
   ASSERT_GE(sys.wait_state(kEstopped, 3.0).t_s, 0.0);
@@ -319,17 +344,23 @@ TEST(ForgedControl, when_hmi_restarts_while_latched_expect_still_latched_and_res
   args2.insert(args2.end(), {"--set", "operator.fifo=" + sys.fifo("hmi2")});
   auto hmi2 = sys.start_hmi(args2, "hmi2");
   const double t_restart = sys.observer().now_s();
-  ASSERT_GE(sys.observer().wait_hmi([&](const HmiStateRecord& h) { return h.t_s > t_restart && h.link_up; }, 20.0).t_s, 0.0)
+  ASSERT_GE(
+      sys.observer()
+          .wait_hmi([&](const HmiStateRecord& h) { return h.t_s > t_restart && h.link_up; }, 20.0)
+          .t_s,
+      0.0)
       << "the restarted HMI never saw the robot";
   std::this_thread::sleep_for(milliseconds(1500));
   SystemFixture::say(sys.fifo("hmi2"), "reset");
   std::this_thread::sleep_for(milliseconds(1500));
   for (const auto& r : sys.observer().robot_states()) {
     if (r.t_s > t_restart) {
-      EXPECT_EQ(r.state, kEstopped) << "the latch was cleared at t " << r.t_s << " (restart at " << t_restart << ")";
+      EXPECT_EQ(r.state, kEstopped)
+          << "the latch was cleared at t " << r.t_s << " (restart at " << t_restart << ")";
     }
   }
-  EXPECT_GE(sys.observer().robot_states().back().rejected_operator_control, 1U) << "the refused reset was not counted";
+  EXPECT_GE(sys.observer().robot_states().back().rejected_operator_control, 1U)
+      << "the refused reset was not counted";
   // The explicit action at the robot: the local reset.
   { std::ofstream(estop_file + ".reset") << "\n"; }
   const double t_local = sys.observer().now_s();
@@ -341,7 +372,8 @@ TEST(ForgedControl, when_hmi_restarts_while_latched_expect_still_latched_and_res
   robot->signal(SIGTERM);
   const auto rc = robot->wait(15);
   ASSERT_TRUE(rc.has_value());
-  EXPECT_TRUE(*rc == 0 || *rc == 3) << "robot_agent exit " << *rc;  // a damped WIP may fall (SAFETY.md)
+  EXPECT_TRUE(*rc == 0 || *rc == 3)
+      << "robot_agent exit " << *rc;  // a damped WIP may fall (SAFETY.md)
 }
 
 }  // namespace

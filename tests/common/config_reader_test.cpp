@@ -53,7 +53,8 @@ TEST(ConfigReader, unknown_nested_key_names_file_line_and_key) {
   EXPECT_EQ(e.file(), "test.yaml");
   EXPECT_EQ(e.line(), 3);
   EXPECT_EQ(e.key(), "loop.rate_hzz");
-  EXPECT_NE(std::string(e.what()).find("test.yaml:3: loop.rate_hzz: unknown key"), std::string::npos);
+  EXPECT_NE(std::string(e.what()).find("test.yaml:3: loop.rate_hzz: unknown key"),
+            std::string::npos);
 }
 
 TEST(ConfigReader, out_of_range_value_is_rejected_with_its_line) {
@@ -97,7 +98,8 @@ TEST(ConfigReader, command_line_overrides_replace_and_create_nested_keys) {
     std::fputs("loop:\n  rate_hz: 833\ndevices: {sim_time: lock_step}\n", f);
     std::fclose(f);
   }
-  auto s = ConfigSection::load_file(path, {"loop.rate_hz=500", "devices.inject.silent_after_s=3", "new_list=[1, 2]"});
+  auto s = ConfigSection::load_file(
+      path, {"loop.rate_hz=500", "devices.inject.silent_after_s=3", "new_list=[1, 2]"});
   EXPECT_DOUBLE_EQ(s.section("loop").number("rate_hz", 0.0), 500.0);
   EXPECT_DOUBLE_EQ(s.section("devices").section("inject").number("silent_after_s", 0.0), 3.0);
   EXPECT_EQ(s.numbers("new_list", {}).size(), 2U);
@@ -109,7 +111,8 @@ TEST(ConfigReader, validated_turns_a_cores_invalid_argument_into_an_error_at_the
   struct Checked {
     double v = 0.0;
     void validate() const {
-      if (v < 0.0) throw std::invalid_argument("thing.v: must be >= 0 (got " + std::to_string(v) + ")");
+      if (v < 0.0)
+        throw std::invalid_argument("thing.v: must be >= 0 (got " + std::to_string(v) + ")");
     }
   };
   auto root = ConfigSection::load_string("a: 1\nthing:\n  v: -2\n", "t.yaml");
@@ -129,7 +132,8 @@ TEST(ConfigReader, realtime_section_parses_and_a_code_built_config_is_validated)
   const satyrr::RealtimeConfig c = satyrr::parse_realtime_config(s);
   EXPECT_EQ(c.sched_fifo_priority, 80);
   ASSERT_EQ(c.cpu_affinity.size(), 1U);
-  EXPECT_THROW(satyrr::parse_realtime_config(ConfigSection::load_string("sched_fifo_priority: 150\n", "r.yaml")),
+  EXPECT_THROW(satyrr::parse_realtime_config(
+                   ConfigSection::load_string("sched_fifo_priority: 150\n", "r.yaml")),
                ConfigError);
   satyrr::RealtimeConfig bad;
   bad.sched_fifo_priority = 150;
@@ -167,7 +171,9 @@ ConfigError load_error(const std::string& path, const std::vector<std::string>& 
   return ConfigError("", 0, "", "");
 }
 
-bool contains(const ConfigError& e, const std::string& s) { return std::string(e.what()).find(s) != std::string::npos; }
+bool contains(const ConfigError& e, const std::string& s) {
+  return std::string(e.what()).find(s) != std::string::npos;
+}
 
 void parse_loop_int(ConfigSection& s) {
   auto loop = s.section("loop");
@@ -182,7 +188,8 @@ TEST(ConfigReader, duplicate_key_is_rejected_at_the_second_ones_line) {
   const auto e = error_of("loop:\n  rate_hz: 833\n  status: 1\n  rate_hz: 10\n", parse_loop);
   EXPECT_EQ(e.line(), 4);
   EXPECT_EQ(e.key(), "loop.rate_hz");
-  EXPECT_TRUE(contains(e, "test.yaml:4: loop.rate_hz: duplicate key (first given at line 2)")) << e.what();
+  EXPECT_TRUE(contains(e, "test.yaml:4: loop.rate_hz: duplicate key (first given at line 2)"))
+      << e.what();
   // At the top level, and inside a list of mappings.
   const auto top = error_of("a: 1\nloop: {rate_hz: 5}\na: 2\n", parse_loop);
   EXPECT_EQ(top.key(), "a");
@@ -248,7 +255,8 @@ TEST(ConfigReader, octal_looking_numbers_are_rejected_saying_why) {
     EXPECT_TRUE(contains(e, "leading zeros are not allowed")) << e.what();
     EXPECT_TRUE(contains(e, "octal")) << e.what();
   }
-  EXPECT_TRUE(contains(error_of("loop:\n  rate_hz: 0833\n", parse_loop), "leading zeros are not allowed"));
+  EXPECT_TRUE(
+      contains(error_of("loop:\n  rate_hz: 0833\n", parse_loop), "leading zeros are not allowed"));
   auto lists = ConfigSection::load_string("a: [1, 010]\nb: [0.5, 012.5]\n", "t.yaml");
   EXPECT_THROW(lists.integers("a", {}, 0, 100), ConfigError);
   EXPECT_THROW(lists.numbers("b", {}), ConfigError);
@@ -264,13 +272,16 @@ TEST(ConfigReader, octal_looking_numbers_are_rejected_saying_why) {
 TEST(ConfigReader, file_over_1_mib_is_rejected_and_one_just_under_is_read) {
   const std::string path = temp_path("big.yaml");
   const std::string head = "a: 1\n#";
-  write_text(path, head + std::string(satyrr::config::kMaxConfigFileBytes - head.size() - 1, 'x') + "\n");
+  write_text(path,
+             head + std::string(satyrr::config::kMaxConfigFileBytes - head.size() - 1, 'x') + "\n");
   EXPECT_EQ(ConfigSection::load_file(path).integer("a", 0, 0, 9), 1) << "exactly 1 MiB is accepted";
-  write_text(path, head + std::string(satyrr::config::kMaxConfigFileBytes - head.size(), 'x') + "\n");
+  write_text(path,
+             head + std::string(satyrr::config::kMaxConfigFileBytes - head.size(), 'x') + "\n");
   const auto e = load_error(path);
   EXPECT_EQ(e.file(), path);
   EXPECT_TRUE(contains(e, "1048577 bytes, over the limit of 1048576 bytes")) << e.what();
-  EXPECT_THROW(ConfigSection::load_string(std::string(satyrr::config::kMaxConfigFileBytes + 1, '#'), "s.yaml"),
+  EXPECT_THROW(ConfigSection::load_string(std::string(satyrr::config::kMaxConfigFileBytes + 1, '#'),
+                                          "s.yaml"),
                ConfigError);
 }
 
@@ -279,12 +290,14 @@ TEST(ConfigReader, non_regular_files_are_refused_before_reading) {
   EXPECT_TRUE(contains(dev, "/dev/zero: is a character device, not a regular file")) << dev.what();
   const std::string dir = temp_path("a_directory");
   ::mkdir(dir.c_str(), 0755);
-  EXPECT_TRUE(contains(load_error(dir), "is a directory, not a regular file")) << load_error(dir).what();
+  EXPECT_TRUE(contains(load_error(dir), "is a directory, not a regular file"))
+      << load_error(dir).what();
   // A FIFO with no writer: opening it for reading would block; it is refused at once.
   const std::string fifo = temp_path("a_fifo");
   ::unlink(fifo.c_str());
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  EXPECT_TRUE(contains(load_error(fifo), "is a FIFO, not a regular file")) << load_error(fifo).what();
+  EXPECT_TRUE(contains(load_error(fifo), "is a FIFO, not a regular file"))
+      << load_error(fifo).what();
   ::unlink(fifo.c_str());
 }
 
@@ -310,7 +323,8 @@ TEST(ConfigReader, deep_nesting_and_alias_bombs_are_refused) {
 }
 
 TEST(ConfigReader, dds_priority_must_be_zero_or_below_the_loop_priority) {
-  auto s = ConfigSection::load_string("sched_fifo_priority: 80\ndds_sched_fifo_priority: 70\n", "r.yaml");
+  auto s = ConfigSection::load_string("sched_fifo_priority: 80\ndds_sched_fifo_priority: 70\n",
+                                      "r.yaml");
   EXPECT_EQ(satyrr::parse_realtime_config(s).dds_sched_fifo_priority, 70);
   satyrr::RealtimeConfig c;
   c.sched_fifo_priority = 80;
@@ -330,10 +344,11 @@ TEST(ConfigReader, dds_priority_must_be_zero_or_below_the_loop_priority) {
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(),
-                 "realtime.dds_sched_fifo_priority: must be 0 or below sched_fifo_priority (0), so a DDS thread "
+                 "realtime.dds_sched_fifo_priority: must be 0 or below sched_fifo_priority (0), so "
+                 "a DDS thread "
                  "never preempts the loop (got 1)");
   }
-  EXPECT_THROW(satyrr::parse_realtime_config(
-                   ConfigSection::load_string("sched_fifo_priority: 80\ndds_sched_fifo_priority: 80\n", "r.yaml")),
+  EXPECT_THROW(satyrr::parse_realtime_config(ConfigSection::load_string(
+                   "sched_fifo_priority: 80\ndds_sched_fifo_priority: 80\n", "r.yaml")),
                ConfigError);
 }

@@ -2,6 +2,8 @@
 // DDS threads' scheduling, so a thread made there inherits it; Fast DDS's log thread is
 // started there, silently, and a later log entry (from any thread) starts no other thread.
 // Its own process: the log thread is a process-wide singleton.
+#include "satyrr/agent/dds_setup_thread.hpp"
+
 #include <gtest/gtest.h>
 #include <pthread.h>
 #include <sched.h>
@@ -10,7 +12,6 @@
 #include <unistd.h>
 
 #include <fastdds/dds/log/Log.hpp>
-
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -18,7 +19,6 @@
 #include <thread>
 #include <vector>
 
-#include "satyrr/agent/dds_setup_thread.hpp"
 #include "satyrr/common/realtime.hpp"
 
 namespace {
@@ -70,7 +70,8 @@ TEST(DdsSetupThread, a_thread_made_in_make_inherits_the_dds_priority_and_the_nam
     EXPECT_EQ(child_priority, 70);
   } else {  // no real-time rights here: refused, as a warning, and the thread stays normal
     ASSERT_EQ(warnings.size(), 1U);
-    EXPECT_NE(warnings[0].find("DDS threads SCHED_FIFO 70 refused"), std::string::npos) << warnings[0];
+    EXPECT_NE(warnings[0].find("DDS threads SCHED_FIFO 70 refused"), std::string::npos)
+        << warnings[0];
     EXPECT_EQ(child_policy, SCHED_OTHER);
   }
   // The caller's own scheduling is untouched.
@@ -122,15 +123,18 @@ TEST(DdsSetupThread, under_a_lower_hard_rttime_limit_the_limits_are_capped_with_
   int status = 0;
   ASSERT_EQ(waitpid(pid, &status, 0), pid);
   ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 0) << "10: could not lower the hard limit, 11: step limit, 12: no warning, 13: cap";
+  EXPECT_EQ(WEXITSTATUS(status), 0)
+      << "10: could not lower the hard limit, 11: step limit, 12: no warning, 13: cap";
 }
 
 TEST(DdsSetupThread, what_make_throws_reaches_the_caller) {
-  EXPECT_THROW(satyrr::agent::create_dds_entities(rt_config(), [] { throw std::runtime_error("no participant"); }),
+  EXPECT_THROW(satyrr::agent::create_dds_entities(
+                   rt_config(), [] { throw std::runtime_error("no participant"); }),
                std::runtime_error);
 }
 
-TEST(DdsSetupThread, fast_dds_log_thread_starts_there_silently_and_a_later_log_entry_starts_no_thread) {
+TEST(DdsSetupThread,
+     fast_dds_log_thread_starts_there_silently_and_a_later_log_entry_starts_no_thread) {
   using eprosima::fastdds::dds::Log;
   // Earlier tests of this process ran create_dds_entities: the log thread may exist; in a
   // fresh process (this test alone) it appears now.
@@ -138,10 +142,12 @@ TEST(DdsSetupThread, fast_dds_log_thread_starts_there_silently_and_a_later_log_e
   ::testing::internal::CaptureStdout();
   satyrr::agent::create_dds_entities(rt_config(), [] {});
   const int after = count(thread_names(), satyrr::agent::kDdsThreadName);
-  EXPECT_EQ(after, 1) << "one thread outlives the set-up thread: Fast DDS's log thread (" << before << " before)";
+  EXPECT_EQ(after, 1) << "one thread outlives the set-up thread: Fast DDS's log thread (" << before
+                      << " before)";
   // A later entry, logged from this (SCHED_OTHER) thread, is printed by that thread and
   // starts none of its own.
-  Log::QueueLog("satyrr test entry", Log::Context{__FILE__, __LINE__, __func__, "satyrr.test"}, Log::Kind::Error);
+  Log::QueueLog("satyrr test entry", Log::Context{__FILE__, __LINE__, __func__, "satyrr.test"},
+                Log::Kind::Error);
   Log::Flush();
   const std::string out = ::testing::internal::GetCapturedStdout();
   const auto names = thread_names();

@@ -85,7 +85,8 @@ void wait_frozen_at(int copy) {
 }
 }  // namespace
 
-TEST(LatestSlot, reader_of_a_writer_frozen_mid_write_gets_the_previous_complete_sample_in_one_copy) {
+TEST(LatestSlot,
+     reader_of_a_writer_frozen_mid_write_gets_the_previous_complete_sample_in_one_copy) {
   ProbedSlot slot;
   slot.write(sample(1));
   g_probe.reader_copies = 0;

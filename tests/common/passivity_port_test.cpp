@@ -97,7 +97,8 @@ TEST(PassivityPort, non_finite_inputs_zero_the_output_and_book_nothing) {
 
 // A delayed lossless channel (round trip 100 ms), HMI port controlled, with an operator that
 // yields to the force (moves along it): observed energy never below 0 at the HMI port.
-TEST(PassivityPort, across_a_delayed_channel_the_controlled_hmi_port_keeps_observed_energy_non_negative) {
+TEST(PassivityPort,
+     across_a_delayed_channel_the_controlled_hmi_port_keeps_observed_energy_non_negative) {
   sp::PassivityPort h(hmi()), r(robot(false));
   std::deque<double> to_hmi(50, 0.0);    // the robot's E_in reports, 50 ms at 1 kHz
   std::deque<double> to_robot(50, 0.0);  // the velocity command, 50 ms
@@ -115,7 +116,8 @@ TEST(PassivityPort, across_a_delayed_channel_the_controlled_hmi_port_keeps_obser
     to_robot.pop_front();
     EXPECT_GE(h.energies().observed_energy_j, -1e-9) << "t " << t;
   }
-  EXPECT_GT(h.energies().dissipated_j, 0.0) << "gain 3 with a yielding operator: the controller had to act";
+  EXPECT_GT(h.energies().dissipated_j, 0.0)
+      << "gain 3 with a yielding operator: the controller had to act";
 }
 
 TEST(PublishPacer, a_250Hz_stream_from_an_833Hz_loop_goes_out_250_times_a_second) {

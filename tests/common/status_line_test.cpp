@@ -1,8 +1,8 @@
 // The agents' status line fits 80 columns in typical and worst cases and keeps the safety
 // state, the reason when there is room, both link directions and every warning.
-#include <gtest/gtest.h>
-
 #include "satyrr/agent/status_line.hpp"
+
+#include <gtest/gtest.h>
 
 namespace satyrr::agent {
 namespace {
@@ -56,7 +56,8 @@ TEST(StatusLine, when_worst_case_expect_state_warnings_and_both_directions_kept_
   const std::string s = compose_status_line(p);
   EXPECT_LE(s.size(), kStatusLineColumns) << s;
   EXPECT_EQ(s.rfind("robot SAFE_STOP ", 0), 0u) << s;
-  for (const char* part : {"h>r 100%?", "r>h 100%?", "FLT 12", "INSECURE", "INCOMPAT hmi v2", "UNDEC 123"}) {
+  for (const char* part :
+       {"h>r 100%?", "r>h 100%?", "FLT 12", "INSECURE", "INCOMPAT hmi v2", "UNDEC 123"}) {
     EXPECT_NE(s.find(part), std::string::npos) << "lost " << part << ": " << s;
   }
   EXPECT_EQ(s.find("v -12.34"), std::string::npos) << "the detail goes first: " << s;

@@ -2,6 +2,9 @@
 // QoS profiles exist, its types are the generated ones, and no topic name is written as a
 // literal anywhere else in the tree (the edges, recorder, replay, monitor, trace, interop
 // client and tests all read the table; satyrr-pki reads the file).
+#include "satyrr/topics/topic_table.hpp"
+
+#include <gtest/gtest.h>
 #include <satyrr_hello/HelloPubSubTypes.h>
 #include <satyrr_msgs/ForceFeedbackPubSubTypes.h>
 #include <satyrr_msgs/HmiStatePubSubTypes.h>
@@ -10,18 +13,14 @@
 #include <satyrr_msgs/PassivityPortPubSubTypes.h>
 #include <satyrr_msgs/RobotStatePubSubTypes.h>
 #include <satyrr_msgs/TeleopCommandPubSubTypes.h>
-#include <satyrr_msgs/wire.hpp>
-
-#include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
+#include <satyrr_msgs/wire.hpp>
 #include <set>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include "satyrr/topics/topic_table.hpp"
 
 namespace fs = std::filesystem;
 namespace topics = satyrr::topics;
@@ -40,8 +39,10 @@ std::vector<std::string> literal_topic_names(const std::string& file, const std:
   std::vector<std::string> hits;
   for (const topics::Topic& t : topics::kAll) {
     const std::string quoted = std::string("\"") + t.name + "\"";
-    for (std::size_t at = text.find(quoted); at != std::string::npos; at = text.find(quoted, at + 1)) {
-      const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
+    for (std::size_t at = text.find(quoted); at != std::string::npos;
+         at = text.find(quoted, at + 1)) {
+      const auto line =
+          1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
       hits.push_back(file + ":" + std::to_string(line) + ": " + quoted);
     }
   }
@@ -49,9 +50,11 @@ std::vector<std::string> literal_topic_names(const std::string& file, const std:
 }
 
 bool is_code(const fs::path& p) {
-  static const std::set<std::string> kExt = {".cpp", ".hpp", ".c", ".h", ".py", ".sh", ".cmake", ".txt", ".xml", ".yaml", ".html", ".js"};
+  static const std::set<std::string> kExt = {".cpp",   ".hpp", ".c",   ".h",    ".py",   ".sh",
+                                             ".cmake", ".txt", ".xml", ".yaml", ".html", ".js"};
   const std::string name = p.filename().string();
-  return kExt.count(p.extension().string()) != 0 || name == "satyrr-pki" || name.rfind("satyrr-", 0) == 0;
+  return kExt.count(p.extension().string()) != 0 || name == "satyrr-pki" ||
+         name.rfind("satyrr-", 0) == 0;
 }
 
 }  // namespace
@@ -97,7 +100,8 @@ TEST(TopicTable, when_compared_with_the_generated_types_expect_each_row_to_name_
 
 TEST(TopicTable, when_a_file_writes_a_topic_name_literal_expect_the_scan_to_find_it) {
   // Positive control of the tree scan below.
-  const auto hits = literal_topic_names("fixture.cpp", "int x;\nauto* t = p.topic<T>(\"satyrr/robot_state\");\n");
+  const auto hits =
+      literal_topic_names("fixture.cpp", "int x;\nauto* t = p.topic<T>(\"satyrr/robot_state\");\n");
   ASSERT_EQ(hits.size(), 1U);
   EXPECT_EQ(hits[0], "fixture.cpp:2: \"satyrr/robot_state\"");
 }
@@ -106,19 +110,24 @@ TEST(TopicTable, when_the_tree_is_scanned_expect_no_topic_name_literal_outside_t
   const fs::path root(SATYRR_SOURCE_DIR);
   std::vector<std::string> hits;
   std::size_t files = 0;
-  for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator(); ++it) {
+  for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator();
+       ++it) {
     const std::string top = fs::relative(it->path(), root).begin()->string();
-    if (it->is_directory() && (top.rfind("build", 0) == 0 || top[0] == '.' || top == "docs" || top == "node_modules")) {
+    if (it->is_directory() &&
+        (top.rfind("build", 0) == 0 || top[0] == '.' || top == "docs" || top == "node_modules")) {
       it.disable_recursion_pending();
       continue;
     }
     if (!it->is_regular_file() || !is_code(it->path())) continue;
     ++files;
-    const auto found = literal_topic_names(fs::relative(it->path(), root).string(), slurp(it->path()));
+    const auto found =
+        literal_topic_names(fs::relative(it->path(), root).string(), slurp(it->path()));
     hits.insert(hits.end(), found.begin(), found.end());
   }
   EXPECT_GT(files, 500U) << "the scan must read the tree";
   std::string all;
   for (const auto& h : hits) all += h + "\n";
-  EXPECT_TRUE(hits.empty()) << "topic names are written only in idl/topics.tsv; use satyrr::topics:\n" << all;
+  EXPECT_TRUE(hits.empty())
+      << "topic names are written only in idl/topics.tsv; use satyrr::topics:\n"
+      << all;
 }

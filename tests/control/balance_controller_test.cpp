@@ -35,7 +35,8 @@ TEST(BalanceController, forward_lean_drives_both_wheels_forward_and_hips_hold_th
   EXPECT_NEAR(out.status.wheel_torque_nm[0], out.status.wheel_torque_nm[1], 1e-9);
   const sc::RobotModel m;
   const double th1 = sc::hip_angle_for_height_rad(m, m.nominal_height_m);
-  EXPECT_NEAR(out.status.hip_torque_nm[0], -m.body_mass_kg * m.gravity_mps2 * m.leg_link_length_m * std::sin(th1), 1e-9)
+  EXPECT_NEAR(out.status.hip_torque_nm[0],
+              -m.body_mass_kg * m.gravity_mps2 * m.leg_link_length_m * std::sin(th1), 1e-9)
       << "at the desired height only the gravity feedforward J_c^T F_g remains";
   EXPECT_EQ(out.command.motors[index(Motor::kWheelLeft)].kp_nm_per_rad, 0.0);
 }
@@ -44,7 +45,7 @@ TEST(BalanceController, yaw_error_turns_with_differential_wheel_torque) {
   sc::BalanceController ctl(sc::default_control_config(sc::RobotModel{}));
   sc::ControlInput in = upright_input(0.0);
   sc::ControlOutput out;
-  ctl.step(in, out);  // latch origin
+  ctl.step(in, out);                                               // latch origin
   in.motors.motors[index(Motor::kWheelRight)].position_rad = 0.2;  // yawed left
   ctl.step(in, out);
   EXPECT_GT(out.status.estimate.yaw_rad, 0.0);
@@ -65,7 +66,8 @@ TEST(BalanceController, torque_limits_hold_and_flag_saturation) {
   fast.motors.motors[index(Motor::kWheelRight)].velocity_radps = 29.9;
   ctl.step(fast, out);
   EXPECT_TRUE(out.status.speed_limited);
-  EXPECT_LT(out.status.wheel_torque_nm[0], 1.0) << "no torque that drives the wheel past its speed limit";
+  EXPECT_LT(out.status.wheel_torque_nm[0], 1.0)
+      << "no torque that drives the wheel past its speed limit";
 }
 
 TEST(BalanceController, beyond_fall_pitch_latches_fallen_and_damps_every_motor) {
@@ -107,7 +109,8 @@ TEST(StateEstimator, wheel_angle_relative_to_body_plus_pitch_gives_x_and_old_imu
   EXPECT_NEAR(est.update(in.motors, in.imu, in.now_mono_ns).x_m, 0.0, 1e-12);
   in.motors.motors[index(Motor::kWheelLeft)].position_rad = 0.9;
   in.motors.motors[index(Motor::kWheelRight)].position_rad = 0.9;
-  EXPECT_NEAR(est.update(in.motors, in.imu, in.now_mono_ns).x_m, 1.0 * cfg.model.wheel_radius_m, 1e-12);
+  EXPECT_NEAR(est.update(in.motors, in.imu, in.now_mono_ns).x_m, 1.0 * cfg.model.wheel_radius_m,
+              1e-12);
   in.imu.pitch_rate_radps = 1.0;
   const auto& e = est.update(in.motors, in.imu, in.now_mono_ns + 4'000'000);
   EXPECT_NEAR(e.imu_age_s, 0.004, 1e-12);

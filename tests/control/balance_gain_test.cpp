@@ -53,10 +53,13 @@ TEST(BalanceGain, default_lqr_has_paper_k_signs_and_reports_dare_residual) {
   EXPECT_LT(g.dare_residual, 1e-9);
   EXPECT_GT(g.dare_iterations, 0);
   EXPECT_LT(g.spectral_radius, 1.0);
-  for (int i = 0; i < 4; ++i) EXPECT_LT(g.k(i), 0.0) << "K(" << i << ") sign as the paper's K: " << g.k;
+  for (int i = 0; i < 4; ++i)
+    EXPECT_LT(g.k(i), 0.0) << "K(" << i << ") sign as the paper's K: " << g.k;
   RecordProperty("K", ::testing::PrintToString(g.k));
-  std::printf("default K = [%.1f, %.1f, %.1f, %.1f], DARE residual %.2e after %d doublings, max|eig| %.6f\n",
-              g.k(0), g.k(1), g.k(2), g.k(3), g.dare_residual, g.dare_iterations, g.spectral_radius);
+  std::printf(
+      "default K = [%.1f, %.1f, %.1f, %.1f], DARE residual %.2e after %d doublings, max|eig| "
+      "%.6f\n",
+      g.k(0), g.k(1), g.k(2), g.k(3), g.dare_residual, g.dare_iterations, g.spectral_radius);
 }
 
 TEST(BalanceGain, destabilising_fixed_k_is_rejected_at_setup) {

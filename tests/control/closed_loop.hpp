@@ -52,7 +52,8 @@ class ClosedLoop {
     return std::any_of(trace.begin(), trace.end(), [](const Sample& s) { return s.status.fallen; });
   }
   bool ever_wheel_saturated() const {
-    return std::any_of(trace.begin(), trace.end(), [](const Sample& s) { return s.status.wheel_torque_saturated; });
+    return std::any_of(trace.begin(), trace.end(),
+                       [](const Sample& s) { return s.status.wheel_torque_saturated; });
   }
   // Last time |f(sample)| > tol, or 0 when never.
   template <class F>
@@ -66,7 +67,8 @@ class ClosedLoop {
   double max_abs_wheel_torque_nm() const {
     double m = 0.0;
     for (const auto& s : trace) {
-      m = std::max({m, std::abs(s.status.wheel_torque_nm[0]), std::abs(s.status.wheel_torque_nm[1])});
+      m = std::max(
+          {m, std::abs(s.status.wheel_torque_nm[0]), std::abs(s.status.wheel_torque_nm[1])});
     }
     return m;
   }

@@ -16,7 +16,8 @@ TEST(ControlConfig, deployed_robot_model_yaml_parses_with_paper_values) {
   const sc::RobotModel m = sc::parse_robot_model(root.section("model"));
   const sc::ControlConfig c = sc::parse_control_config(root.section("control"), m);
   EXPECT_NEAR(m.body_mass_kg + 2 * m.wheel_mass_kg, 6.8, 1e-9) << "paper: robot weighs 6.8 kg";
-  EXPECT_NEAR(m.nominal_height_m + m.wheel_radius_m, 0.28, 1e-9) << "paper: hip 0.28 m above ground";
+  EXPECT_NEAR(m.nominal_height_m + m.wheel_radius_m, 0.28, 1e-9)
+      << "paper: hip 0.28 m above ground";
   EXPECT_NEAR(c.loop_period_s, 1.0 / 833.0, 1e-12);
   EXPECT_DOUBLE_EQ(c.height.kp_nm_per_rad, 100.0);
   EXPECT_DOUBLE_EQ(c.yaw.kd_nm_s_per_rad, 0.1);
@@ -24,8 +25,8 @@ TEST(ControlConfig, deployed_robot_model_yaml_parses_with_paper_values) {
 }
 
 TEST(ControlConfig, paper_k_is_accepted_as_fixed_gain) {
-  auto s = ConfigSection::load_string(
-      "lqr:\n  gain_source: fixed\n  k: [-180, -640, -120, -70]\n", "t.yaml");
+  auto s = ConfigSection::load_string("lqr:\n  gain_source: fixed\n  k: [-180, -640, -120, -70]\n",
+                                      "t.yaml");
   const sc::ControlConfig c = sc::parse_control_config(s, sc::RobotModel{});
   EXPECT_EQ(c.lqr.source, sc::GainSource::kFixed);
   EXPECT_DOUBLE_EQ(c.lqr.k[1], -640.0);
@@ -69,16 +70,19 @@ TEST(ControlConfig, default_config_validates_and_a_code_built_bad_one_names_fiel
   EXPECT_EQ(invalid_argument_of(c), "control.reference.top_speed_mps: must be > 0 (got -1)");
   c = d;
   c.reference.top_speed_mps = 1.75;
-  EXPECT_NE(invalid_argument_of(c).find("control.reference.top_speed_mps: must keep a 10 % margin"), std::string::npos);
+  EXPECT_NE(invalid_argument_of(c).find("control.reference.top_speed_mps: must keep a 10 % margin"),
+            std::string::npos);
   c = d;
   c.lqr.q_diag[1] = 0.0;
-  EXPECT_EQ(invalid_argument_of(c), "control.lqr.q_diag: the pitch weight (second entry) must be > 0");
+  EXPECT_EQ(invalid_argument_of(c),
+            "control.lqr.q_diag: the pitch weight (second entry) must be > 0");
   c = d;
   c.model.gear_ratio = 0.5;
   EXPECT_EQ(invalid_argument_of(c), "model.gear_ratio: must be in [1, 100] (got 0.5)");
   c = d;
   c.limits.hip_torque_nm = 30.0;
-  EXPECT_EQ(invalid_argument_of(c), "control.limits.hip_torque_nm: exceeds model.motor_peak_torque_nm");
+  EXPECT_EQ(invalid_argument_of(c),
+            "control.limits.hip_torque_nm: exceeds model.motor_peak_torque_nm");
 }
 
 TEST(ControlConfig, balance_controller_refuses_an_invalid_config_built_in_code) {

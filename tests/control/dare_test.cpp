@@ -56,5 +56,6 @@ TEST(Dare, rejects_bad_shapes_and_indefinite_r) {
   EXPECT_THROW(sc::solve_dare(Eigen::MatrixXd::Identity(2, 2), Eigen::MatrixXd::Ones(3, 1),
                               Eigen::MatrixXd::Identity(2, 2), scalar(1.0)),
                std::invalid_argument);
-  EXPECT_THROW(sc::solve_dare(scalar(1.0), scalar(1.0), scalar(1.0), scalar(-1.0)), std::invalid_argument);
+  EXPECT_THROW(sc::solve_dare(scalar(1.0), scalar(1.0), scalar(1.0), scalar(-1.0)),
+               std::invalid_argument);
 }

@@ -114,7 +114,8 @@ TEST(DisturbanceObserver, an_invalid_step_restarts_it_from_zero) {
   sc::DisturbanceInput bad;
   EXPECT_FALSE(b.obs.update(bad, kDt).valid);
   EXPECT_EQ(b.obs.estimate().body_force_n, 0.0);
-  EXPECT_NEAR(b.step(10.0).body_force_n, 0.0, 1e-9) << "the first valid step after a restart starts from zero";
+  EXPECT_NEAR(b.step(10.0).body_force_n, 0.0, 1e-9)
+      << "the first valid step after a restart starts from zero";
 }
 
 TEST(DisturbanceObserver, config_out_of_range_names_the_field_in_code_and_in_yaml) {
@@ -124,11 +125,13 @@ TEST(DisturbanceObserver, config_out_of_range_names_the_field_in_code_and_in_yam
     c.validate(kDt);
     FAIL() << "accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()), "control.disturbance.bandwidth_hz: must be in [0.5, 100] (got 0.1)");
+    EXPECT_EQ(std::string(e.what()),
+              "control.disturbance.bandwidth_hz: must be in [0.5, 100] (got 0.1)");
   }
   c.bandwidth_hz = 90.0;  // 2 pi 90 Hz x 1.2 ms = 0.68 > 0.5
   EXPECT_THROW(c.validate(1.0 / 833.0), std::invalid_argument);
-  auto s = satyrr::config::ConfigSection::load_string("disturbance:\n  bandwidth_hz: 200\n", "t.yaml");
+  auto s =
+      satyrr::config::ConfigSection::load_string("disturbance:\n  bandwidth_hz: 200\n", "t.yaml");
   EXPECT_THROW(sc::parse_control_config(s, sc::RobotModel{}), satyrr::config::ConfigError);
   auto u = satyrr::config::ConfigSection::load_string("disturbance:\n  gain: 2\n", "t.yaml");
   EXPECT_THROW(sc::parse_control_config(u, sc::RobotModel{}), satyrr::config::ConfigError);

@@ -6,12 +6,11 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "satyrr/robot/sim/analytic_plant.hpp"
-#include "satyrr/robot/sim/simulated_robot.hpp"
-
 #include "satyrr/common/config_reader.hpp"
 #include "satyrr/robot/control/robot_model_yaml.hpp"
+#include "satyrr/robot/sim/analytic_plant.hpp"
 #include "satyrr/robot/sim/sim_config_yaml.hpp"
+#include "satyrr/robot/sim/simulated_robot.hpp"
 
 namespace sc = satyrr::robot::control;
 namespace ss = satyrr::robot::sim;
@@ -44,7 +43,8 @@ TEST(Plant, when_motors_hold_gravity_torque_expect_legs_stay_at_height) {
     sim.plant().set_motor_torques({tau, tau, 0.0, 0.0});
     sim.tick(kPeriod);
   }
-  EXPECT_NEAR(sim.truth().height_m, m.nominal_height_m, 1e-4) << "J_c^T F_g balances the body weight";
+  EXPECT_NEAR(sim.truth().height_m, m.nominal_height_m, 1e-4)
+      << "J_c^T F_g balances the body weight";
   for (int i = 0; i < 416; ++i) {
     sim.plant().set_motor_torques({0.0, 0.0, 0.0, 0.0});
     sim.tick(kPeriod);
@@ -61,7 +61,8 @@ TEST(Plant, actuation_delay_holds_torque_back_and_limits_clamp_it) {
   plant.advance(1'000'000);
   EXPECT_EQ(plant.joint_states()[index(Motor::kWheelLeft)].torque_nm, 0.0) << "not yet: 2 ms delay";
   plant.advance(1'500'000);
-  EXPECT_DOUBLE_EQ(plant.joint_states()[index(Motor::kWheelLeft)].torque_nm, 24.0) << "clamped to the 24 N m peak";
+  EXPECT_DOUBLE_EQ(plant.joint_states()[index(Motor::kWheelLeft)].torque_nm, 24.0)
+      << "clamped to the 24 N m peak";
   EXPECT_DOUBLE_EQ(plant.peak_requested_torque_nm(), 50.0);
 }
 
@@ -99,8 +100,10 @@ TEST(SimDevices, imu_samples_at_200hz_with_its_own_stamp_and_seeded_noise) {
   for (int i = 0; i < 834; ++i) sim.tick(kPeriod);  // just over 1 s
   sim.imu().poll(sim.now_mono_ns(), s);
   EXPECT_EQ(s.sample_count - first, 200u) << "200 Hz";
-  EXPECT_EQ((s.sample_stamp_mono_ns - 5'000'000'000) % 5'000'000, 0) << "stamped at its 5 ms sample instant";
-  EXPECT_LE(sim.now_mono_ns() - s.sample_stamp_mono_ns, 5'000'000) << "sample-and-hold age below one IMU period";
+  EXPECT_EQ((s.sample_stamp_mono_ns - 5'000'000'000) % 5'000'000, 0)
+      << "stamped at its 5 ms sample instant";
+  EXPECT_LE(sim.now_mono_ns() - s.sample_stamp_mono_ns, 5'000'000)
+      << "sample-and-hold age below one IMU period";
   ss::SimulatedRobot again(config(), 5'000'000'000);
   for (int i = 0; i < 834; ++i) again.tick(kPeriod);
   satyrr::robot::ImuSample s2;
@@ -147,7 +150,8 @@ double contact_angle_rad(double r, double a, double c) {
 }
 double forward_fall_angle_rad(const ss::SimConfig& c, double h, double th1) {
   const double r = c.plant.wheel_radius_m, l = c.plant.leg_link_length_m, d = c.body_half_depth_m;
-  return std::min({contact_angle_rad(r, l * std::cos(th1), l * std::sin(th1)), contact_angle_rad(r, h, d),
+  return std::min({contact_angle_rad(r, l * std::cos(th1), l * std::sin(th1)),
+                   contact_angle_rad(r, h, d),
                    contact_angle_rad(r, h + c.body_top_above_hip_m, d)});
 }
 double backward_fall_angle_rad(const ss::SimConfig& c, double h) {
@@ -188,14 +192,15 @@ Fall fall_from(double pitch_rad, ss::SimulatedRobot& sim) {
 }
 }  // namespace
 
-TEST(Plant, when_falling_forward_expect_lying_on_the_knees_at_the_geometric_angle_with_impact_speed) {
+TEST(Plant,
+     when_falling_forward_expect_lying_on_the_knees_at_the_geometric_angle_with_impact_speed) {
   const ss::SimConfig c = config();
   ss::SimulatedRobot sim(c);
   const Fall f = fall_from(0.05, sim);
   const double want = forward_fall_angle_rad(c, f.end.height_m, f.end.hip_angle_rad[0]);
   std::printf("forward fall: rests at %.1f deg (geometry %.1f deg), impact %.2f m/s, %d contacts\n",
-              f.final_pitch_rad * 180 / M_PI, want * 180 / M_PI, sim.plant().peak_impact_speed_mps(),
-              sim.plant().ground_impacts());
+              f.final_pitch_rad * 180 / M_PI, want * 180 / M_PI,
+              sim.plant().peak_impact_speed_mps(), sim.plant().ground_impacts());
   EXPECT_NEAR(f.final_pitch_rad, want, 2.0 * M_PI / 180.0);
   EXPECT_LT(f.max_abs_pitch_rad, want + 5.0 * M_PI / 180.0) << "pitch bounded by the ground";
   EXPECT_LT(std::abs(f.final_pitch_rate_radps), 0.05) << "lying still";
@@ -211,7 +216,8 @@ TEST(Plant, when_falling_backward_expect_lying_on_the_torso_at_the_geometric_ang
   const Fall f = fall_from(-0.05, sim);
   const double want = backward_fall_angle_rad(c, f.end.height_m);
   std::printf("backward fall: rests at %.1f deg (geometry %.1f deg), impact %.2f m/s\n",
-              f.final_pitch_rad * 180 / M_PI, want * 180 / M_PI, sim.plant().peak_impact_speed_mps());
+              f.final_pitch_rad * 180 / M_PI, want * 180 / M_PI,
+              sim.plant().peak_impact_speed_mps());
   EXPECT_NEAR(f.final_pitch_rad, want, 2.0 * M_PI / 180.0);
   EXPECT_LT(f.max_abs_pitch_rad, -want + 5.0 * M_PI / 180.0);
   EXPECT_GT(sim.plant().peak_impact_speed_mps(), 1.0);

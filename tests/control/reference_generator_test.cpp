@@ -39,7 +39,8 @@ TEST(ReferenceGenerator, velocity_mode_respects_accel_and_jerk_limits_and_does_n
     integral_m += r.xd_mps * kDt;
     // The limits bind the profile (the body's speed); the wheel's runs L thd_ref behind it.
     EXPECT_LE(std::abs(r.body_xd_mps - prev_v), cfg.reference.accel_limit_mps2 * kDt + 1e-12);
-    EXPECT_LE(std::abs(r.xdd_mps2 - prev_a), 2.0 * cfg.reference.jerk_limit_mps3 * kDt) << "step " << i;
+    EXPECT_LE(std::abs(r.xdd_mps2 - prev_a), 2.0 * cfg.reference.jerk_limit_mps3 * kDt)
+        << "step " << i;
     EXPECT_EQ(r.xd_mps, r.body_xd_mps) << "driving: the wheel follows the profile";
     prev_v = r.body_xd_mps;
     prev_a = r.xdd_mps2;
@@ -79,7 +80,8 @@ TEST(ReferenceGenerator, invalid_or_nan_command_never_makes_the_reference_jump) 
   EXPECT_TRUE(std::isfinite(g.reference().x_m));
 }
 
-TEST(ReferenceGenerator, acceleration_mode_integrates_acc_eqn_until_cap_and_invalid_ramps_tilt_down) {
+TEST(ReferenceGenerator,
+     acceleration_mode_integrates_acc_eqn_until_cap_and_invalid_ramps_tilt_down) {
   const sc::ControlConfig cfg = config();
   sc::ReferenceGenerator g(cfg);
   sc::ReferenceCommand c;
@@ -87,8 +89,10 @@ TEST(ReferenceGenerator, acceleration_mode_integrates_acc_eqn_until_cap_and_inva
   c.setpoint.tilt_des_rad = 1.5 * M_PI / 180.0;
   c.valid = true;
   run(g, c, 833);
-  EXPECT_NEAR(g.reference().xdd_mps2, 9.81 * c.setpoint.tilt_des_rad, 1e-9) << "accEqn with constant tilt";
-  EXPECT_GT(g.reference().tilt_rad, c.setpoint.tilt_des_rad) << "with reaction torque the model needs a bit more lean";
+  EXPECT_NEAR(g.reference().xdd_mps2, 9.81 * c.setpoint.tilt_des_rad, 1e-9)
+      << "accEqn with constant tilt";
+  EXPECT_GT(g.reference().tilt_rad, c.setpoint.tilt_des_rad)
+      << "with reaction torque the model needs a bit more lean";
   run(g, c, 10 * 833);
   EXPECT_NEAR(g.reference().xd_mps, 1.4, 1e-9) << "integrated speed capped";
   EXPECT_TRUE(g.reference().speed_capped);
@@ -100,7 +104,8 @@ TEST(ReferenceGenerator, acceleration_mode_integrates_acc_eqn_until_cap_and_inva
   double prev = h.reference().tilt_rad;
   for (int i = 0; i < 833; ++i) {
     h.update(c, h.reference().x_m, 0.0, kDt);
-    EXPECT_LE(std::abs(h.reference().tilt_rad - prev), 2.0 * cfg.reference.tilt_rate_limit_radps * kDt);
+    EXPECT_LE(std::abs(h.reference().tilt_rad - prev),
+              2.0 * cfg.reference.tilt_rate_limit_radps * kDt);
     prev = h.reference().tilt_rad;
   }
   EXPECT_NEAR(h.reference().tilt_rad, 0.0, 1e-12);
@@ -121,7 +126,8 @@ struct StopFigures {
   double distance_m;
 };
 StopFigures expected_stop(double v0, double decel, double jerk) {
-  const double t = v0 >= decel * decel / jerk ? v0 / decel + decel / jerk : 2.0 * std::sqrt(v0 / jerk);
+  const double t =
+      v0 >= decel * decel / jerk ? v0 / decel + decel / jerk : 2.0 * std::sqrt(v0 / jerk);
   return {t, 0.5 * v0 * t};
 }
 
@@ -146,7 +152,8 @@ StopFigures run_stop(const sc::ReferenceCommand& stop, double& peak_decel, doubl
 }
 
 TEST(ReferenceGenerator, stop_follows_its_profile_not_the_velocity_mode_limits) {
-  for (const sc::StopProfile p : {sc::StopProfile{1.0, 2.0}, sc::StopProfile{2.0, 8.0}, sc::StopProfile{3.0, 4.0}}) {
+  for (const sc::StopProfile p :
+       {sc::StopProfile{1.0, 2.0}, sc::StopProfile{2.0, 8.0}, sc::StopProfile{3.0, 4.0}}) {
     sc::ReferenceCommand stop = velocity(1.0);  // the set-point is ignored while stopping
     stop.stop = true;
     stop.profile = p;
@@ -158,14 +165,19 @@ TEST(ReferenceGenerator, stop_follows_its_profile_not_the_velocity_mode_limits) 
       run(g, velocity(1.0), 4 * 833);
       for (int i = 0; i < 300; ++i) g.update(stop, g.reference().x_m, 0.0, kDt);
       const sc::Reference& r = g.reference();
-      EXPECT_NEAR(r.xd_mps, r.body_xd_mps - sc::wip_params(config().model).pendulum_length_m * r.tilt_rate_radps, 1e-12)
+      EXPECT_NEAR(
+          r.xd_mps,
+          r.body_xd_mps - sc::wip_params(config().model).pendulum_length_m * r.tilt_rate_radps,
+          1e-12)
           << "stopping: the wheel runs L thd behind the body";
     }
     // The lean-smoothing lag (0.03 s) delays the end by about its time constant.
     const double lag_s = config().reference.lean_smoothing_s;
     // (1 m/s for the lag's extra 0.03 m; its exponential tail to 1 mm/s takes up to ~2 tau.)
-    EXPECT_NEAR(got.time_s, want.time_s + lag_s, 0.02 * want.time_s + lag_s) << p.decel_mps2 << " m/s^2, " << p.jerk_mps3 << " m/s^3";
-    EXPECT_NEAR(got.distance_m, want.distance_m + 1.0 * lag_s, 0.02 * want.distance_m) << p.decel_mps2;
+    EXPECT_NEAR(got.time_s, want.time_s + lag_s, 0.02 * want.time_s + lag_s)
+        << p.decel_mps2 << " m/s^2, " << p.jerk_mps3 << " m/s^3";
+    EXPECT_NEAR(got.distance_m, want.distance_m + 1.0 * lag_s, 0.02 * want.distance_m)
+        << p.decel_mps2;
     EXPECT_LE(decel, p.decel_mps2 + 1e-9);
     EXPECT_LE(jerk, p.jerk_mps3 * 1.001);
   }
@@ -177,13 +189,15 @@ TEST(ReferenceGenerator, stop_without_profile_uses_velocity_mode_limits) {
   stop.stop = true;
   double decel = 0.0, jerk = 0.0;
   const StopFigures got = run_stop(stop, decel, jerk);
-  const StopFigures want = expected_stop(1.0, cfg.reference.accel_limit_mps2, cfg.reference.jerk_limit_mps3);
+  const StopFigures want =
+      expected_stop(1.0, cfg.reference.accel_limit_mps2, cfg.reference.jerk_limit_mps3);
   EXPECT_NEAR(got.time_s, want.time_s + cfg.reference.lean_smoothing_s,
               0.02 * want.time_s + cfg.reference.lean_smoothing_s);
   EXPECT_LE(decel, cfg.reference.accel_limit_mps2 + 1e-9);
 }
 
-TEST(ReferenceGenerator, speed_cap_of_zero_or_nan_holds_still_and_a_lowered_cap_follows_the_profile) {
+TEST(ReferenceGenerator,
+     speed_cap_of_zero_or_nan_holds_still_and_a_lowered_cap_follows_the_profile) {
   for (const double cap : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN()}) {
     sc::ReferenceGenerator g(config());
     sc::ReferenceCommand c = velocity(1.0);
@@ -212,7 +226,9 @@ TEST(ReferenceGenerator, speed_cap_of_zero_or_nan_holds_still_and_a_lowered_cap_
 // impulse, and the lean-acceleration feed-forward m_o L tilt_accel asked the wheels for
 // -1116 N (-24 N m each, saturated) for one cycle, which threw the axle speed from 0.72 to
 // 0.40 m/s and back up to 1.2 m/s.
-TEST(ReferenceGenerator, velocity_command_stepping_back_onto_the_accelerating_profile_keeps_the_lean_acceleration_bounded) {
+TEST(
+    ReferenceGenerator,
+    velocity_command_stepping_back_onto_the_accelerating_profile_keeps_the_lean_acceleration_bounded) {
   const sc::ControlConfig cfg = config();
   const double j = cfg.reference.jerk_limit_mps3;
   const double tau = cfg.reference.lean_smoothing_s;
@@ -228,7 +244,8 @@ TEST(ReferenceGenerator, velocity_command_stepping_back_onto_the_accelerating_pr
     for (int k = 1; k <= 20; ++k) {
       const double step_back_mps = 0.05 * k * lag_mps;
       sc::ReferenceGenerator g(cfg);
-      double target = 0.0, peak_tilt_accel = 0.0, prev_a = 0.0, peak_da = 0.0, peak_v = 0.0, target_max = 0.0;
+      double target = 0.0, peak_tilt_accel = 0.0, prev_a = 0.0, peak_da = 0.0, peak_v = 0.0,
+             target_max = 0.0;
       for (int i = 0; i < 5 * 833; ++i) {
         if (i < 833) target += ramp_mps2 * kDt;
         if (i == 833) target -= step_back_mps;
@@ -239,9 +256,11 @@ TEST(ReferenceGenerator, velocity_command_stepping_back_onto_the_accelerating_pr
         peak_v = std::max(peak_v, r.xd_mps);
         prev_a = r.xdd_mps2;
       }
-      const std::string what = std::to_string(ramp_mps2) + " m/s^2 ramp, stepped back " + std::to_string(step_back_mps) + " m/s";
+      const std::string what = std::to_string(ramp_mps2) + " m/s^2 ramp, stepped back " +
+                               std::to_string(step_back_mps) + " m/s";
       EXPECT_LE(peak_tilt_accel, bound) << what;
-      EXPECT_LE(peak_da, 2.0 * j * kDt) << what << ": the reference's jerk stays within twice the limit";
+      EXPECT_LE(peak_da, 2.0 * j * kDt)
+          << what << ": the reference's jerk stays within twice the limit";
       EXPECT_LE(peak_v, target_max) << what << ": never beyond a command that was in force";
       EXPECT_NEAR(g.reference().xd_mps, target, 1e-12) << what << ": settles on the command";
       EXPECT_DOUBLE_EQ(g.reference().xdd_mps2, 0.0) << what;

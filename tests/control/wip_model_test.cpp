@@ -16,15 +16,18 @@ void expect_linearisation_matches_finite_differences(const sc::WipParams& p) {
   for (int j = 0; j < 4; ++j) {
     sc::WipState dq = sc::WipState::Zero();
     dq(j) = h;
-    const sc::WipState col = (sc::wip_derivative(p, dq, 0.0) - sc::wip_derivative(p, -dq, 0.0)) / (2 * h);
+    const sc::WipState col =
+        (sc::wip_derivative(p, dq, 0.0) - sc::wip_derivative(p, -dq, 0.0)) / (2 * h);
     for (int i = 0; i < 4; ++i) {
       EXPECT_NEAR(lin.a(i, j), col(i), 1e-6 * (1.0 + std::abs(col(i))))
           << "A(" << i << "," << j << ") analytic vs central difference";
     }
   }
-  const sc::WipState colb =
-      (sc::wip_derivative(p, sc::WipState::Zero(), h) - sc::wip_derivative(p, sc::WipState::Zero(), -h)) / (2 * h);
-  for (int i = 0; i < 4; ++i) EXPECT_NEAR(lin.b(i), colb(i), 1e-6 * (1.0 + std::abs(colb(i)))) << "B(" << i << ")";
+  const sc::WipState colb = (sc::wip_derivative(p, sc::WipState::Zero(), h) -
+                             sc::wip_derivative(p, sc::WipState::Zero(), -h)) /
+                            (2 * h);
+  for (int i = 0; i < 4; ++i)
+    EXPECT_NEAR(lin.b(i), colb(i), 1e-6 * (1.0 + std::abs(colb(i)))) << "B(" << i << ")";
 }
 
 }  // namespace

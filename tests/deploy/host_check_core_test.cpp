@@ -39,11 +39,16 @@ constexpr const char* kPmcGrandmaster = R"(sending: GET TIME_STATUS_NP
 
 TEST(HostCheckKernel, preemption_model_comes_from_realtime_flag_then_uname) {
   EXPECT_EQ(preempt_model({"1\n", "#1 SMP PREEMPT_DYNAMIC", std::nullopt}), PreemptModel::kRt);
-  EXPECT_EQ(preempt_model({std::nullopt, "#1 SMP PREEMPT_RT Debian 6.1.0-rt", std::nullopt}), PreemptModel::kRt);
-  EXPECT_EQ(preempt_model({std::nullopt, "#1 SMP PREEMPT_DYNAMIC", "none voluntary (full)\n"}), PreemptModel::kFull);
-  EXPECT_EQ(preempt_model({std::nullopt, "#1 SMP PREEMPT_DYNAMIC", "none (voluntary) full"}), PreemptModel::kVoluntary);
-  EXPECT_EQ(preempt_model({std::nullopt, "#1 SMP PREEMPT_DYNAMIC", std::nullopt}), PreemptModel::kDynamicUnknown);
-  EXPECT_EQ(preempt_model({std::nullopt, "#1 SMP Debian 6.1.0", std::nullopt}), PreemptModel::kVoluntary);
+  EXPECT_EQ(preempt_model({std::nullopt, "#1 SMP PREEMPT_RT Debian 6.1.0-rt", std::nullopt}),
+            PreemptModel::kRt);
+  EXPECT_EQ(preempt_model({std::nullopt, "#1 SMP PREEMPT_DYNAMIC", "none voluntary (full)\n"}),
+            PreemptModel::kFull);
+  EXPECT_EQ(preempt_model({std::nullopt, "#1 SMP PREEMPT_DYNAMIC", "none (voluntary) full"}),
+            PreemptModel::kVoluntary);
+  EXPECT_EQ(preempt_model({std::nullopt, "#1 SMP PREEMPT_DYNAMIC", std::nullopt}),
+            PreemptModel::kDynamicUnknown);
+  EXPECT_EQ(preempt_model({std::nullopt, "#1 SMP Debian 6.1.0", std::nullopt}),
+            PreemptModel::kVoluntary);
   EXPECT_EQ(preempt_model({std::nullopt, std::nullopt, std::nullopt}), PreemptModel::kUnknown);
 }
 
@@ -54,7 +59,8 @@ TEST(HostCheckKernel, when_kernel_not_rt_expect_warn_or_fail_when_rt_required) {
   t.require_preempt_rt = true;
   EXPECT_EQ(check_preemption(dyn, t).level, Level::kFail);
   EXPECT_EQ(check_preemption({"1", "#1 SMP PREEMPT_RT", std::nullopt}, t).level, Level::kPass);
-  EXPECT_EQ(check_preemption({std::nullopt, "#1 SMP", std::nullopt}, Thresholds{}).level, Level::kFail)
+  EXPECT_EQ(check_preemption({std::nullopt, "#1 SMP", std::nullopt}, Thresholds{}).level,
+            Level::kFail)
       << "a kernel without preemption is never ready";
 }
 
@@ -67,7 +73,8 @@ TEST(HostCheckKernel, rt_throttling_isolated_cpus_and_governors) {
   t.require_isolated_cpus = true;
   EXPECT_EQ(check_isolated_cpus("\n", std::nullopt, t).level, Level::kFail);
   EXPECT_EQ(check_governors({}).level, Level::kPass);
-  EXPECT_EQ(check_governors({{"cpu0", "performance"}, {"cpu1", "performance\n"}}).level, Level::kPass);
+  EXPECT_EQ(check_governors({{"cpu0", "performance"}, {"cpu1", "performance\n"}}).level,
+            Level::kPass);
   const auto r = check_governors({{"cpu0", "performance"}, {"cpu1", "powersave"}});
   EXPECT_EQ(r.level, Level::kWarn);
   EXPECT_NE(r.detail.find("cpu1:powersave"), std::string::npos) << r.detail;
@@ -132,8 +139,10 @@ TEST(HostCheckClock, pmc_time_status_is_parsed_and_grandmaster_counts_as_synced)
 
 TEST(HostCheckClock, levels_follow_sync_state_and_offset) {
   Thresholds t;
-  EXPECT_EQ(check_clock_sync(parse_chrony_tracking(kChronySynced), "chronyc", t).level, Level::kPass);
-  EXPECT_EQ(check_clock_sync(parse_chrony_tracking(kChronyUnsynced), "chronyc", t).level, Level::kFail);
+  EXPECT_EQ(check_clock_sync(parse_chrony_tracking(kChronySynced), "chronyc", t).level,
+            Level::kPass);
+  EXPECT_EQ(check_clock_sync(parse_chrony_tracking(kChronyUnsynced), "chronyc", t).level,
+            Level::kFail);
   EXPECT_EQ(check_clock_sync(std::nullopt, "chronyc, pmc", t).level, Level::kFail);
   ClockSync far{"chrony", true, 250.0, ""};
   EXPECT_EQ(check_clock_sync(far, "", t).level, Level::kWarn);
@@ -144,9 +153,11 @@ TEST(HostCheckClock, levels_follow_sync_state_and_offset) {
 }
 
 TEST(HostCheckReport, ready_means_no_fail_and_report_has_a_result_line) {
-  std::vector<CheckResult> r{{"a", Level::kPass, "x"}, {"b", Level::kWarn, "y"}, {"c", Level::kSkip, "z"}};
+  std::vector<CheckResult> r{
+      {"a", Level::kPass, "x"}, {"b", Level::kWarn, "y"}, {"c", Level::kSkip, "z"}};
   EXPECT_TRUE(host_ready(r));
-  EXPECT_NE(format_report(r).find("RESULT: READY (0 FAIL, 1 WARN)"), std::string::npos) << format_report(r);
+  EXPECT_NE(format_report(r).find("RESULT: READY (0 FAIL, 1 WARN)"), std::string::npos)
+      << format_report(r);
   r.push_back({"d", Level::kFail, "w"});
   EXPECT_FALSE(host_ready(r));
   EXPECT_NE(format_report(r).find("FAIL  d"), std::string::npos) << format_report(r);

@@ -26,8 +26,10 @@ class FakeSystemd {
     sockaddr_un addr{};
     addr.sun_family = AF_UNIX;
     std::memcpy(addr.sun_path, name.data(), name.size());
-    if (name[0] == '@') addr.sun_path[0] = '\0';
-    else unlink(name.c_str());
+    if (name[0] == '@')
+      addr.sun_path[0] = '\0';
+    else
+      unlink(name.c_str());
     const auto len = static_cast<socklen_t>(offsetof(sockaddr_un, sun_path) + name.size());
     bound_ = bind(fd_, reinterpret_cast<const sockaddr*>(&addr), len) == 0;
     timeval tv{1, 0};

@@ -25,25 +25,32 @@ RunOutput run(PresetOptions o, std::uint64_t seed = 1, void (*tweak)(RunSpec&) =
 }
 
 std::string why(const RunOutput& r) {
-  return std::string(to_string(r.result.failure)) + " CT " + std::to_string(r.result.completion_time_s) + " sim " +
-         std::to_string(r.simulated_s) + " s";
+  return std::string(to_string(r.result.failure)) + " CT " +
+         std::to_string(r.result.completion_time_s) + " sim " + std::to_string(r.simulated_s) +
+         " s";
 }
 
-TEST(ExperimentChain, when_the_straight_line_is_driven_with_each_input_and_mapping_expect_completion_without_failure) {
+TEST(
+    ExperimentChain,
+    when_the_straight_line_is_driven_with_each_input_and_mapping_expect_completion_without_failure) {
   for (const char* input : {"hmi", "joystick"}) {
     for (const char* mapping : {"velocity", "acceleration"}) {
       const RunOutput r = run({"straight", input, mapping, "a", 1.0});
       EXPECT_TRUE(r.result.success) << input << " " << mapping << ": " << why(r);
-      EXPECT_GT(r.result.completion_time_s, 2.5) << input << " " << mapping << ": 4 m at <= 1.4 m/s from rest";
+      EXPECT_GT(r.result.completion_time_s, 2.5)
+          << input << " " << mapping << ": 4 m at <= 1.4 m/s from rest";
       EXPECT_LT(r.result.completion_time_s, 15.0) << input << " " << mapping;
       // The cap (1.4 m/s) holds the reference; the wheel overshoots it while the body
       // un-leans, and must stay below the motor's limit (30 rad/s x 0.06 m = 1.8 m/s).
-      EXPECT_LT(r.result.max_speed_mps, 1.8) << input << " " << mapping << ": below the motor speed limit";
+      EXPECT_LT(r.result.max_speed_mps, 1.8)
+          << input << " " << mapping << ": below the motor speed limit";
     }
   }
 }
 
-TEST(ExperimentChain, when_the_three_cone_weave_is_driven_with_the_joystick_expect_completion_with_every_cone_on_its_side) {
+TEST(
+    ExperimentChain,
+    when_the_three_cone_weave_is_driven_with_the_joystick_expect_completion_with_every_cone_on_its_side) {
   for (const char* mapping : {"velocity", "acceleration"}) {
     const RunOutput r = run({"cone", "joystick", mapping, "a", 1.0});
     ASSERT_TRUE(r.result.success) << mapping << ": " << why(r);
@@ -80,7 +87,8 @@ TEST(ExperimentChain, when_the_robot_is_pushed_over_while_driving_expect_fall) {
   EXPECT_EQ(r.result.failure, Failure::kFall) << why(r);
 }
 
-TEST(ExperimentChain, when_run_twice_with_the_same_seed_expect_the_same_ct_and_with_another_seed_a_different_one) {
+TEST(ExperimentChain,
+     when_run_twice_with_the_same_seed_expect_the_same_ct_and_with_another_seed_a_different_one) {
   const PresetOptions o{"cone", "hmi", "acceleration", "a", 1.0};
   const RunOutput a = run(o, 42), b = run(o, 42), c = run(o, 43);
   ASSERT_TRUE(a.result.success) << why(a);
@@ -93,7 +101,9 @@ TEST(ExperimentChain, when_run_twice_with_the_same_seed_expect_the_same_ct_and_w
 // The velocity mapping's start asks for a speed step: the wheel rolls back to lean the body
 // forward first. (The acceleration mapping's tilt reference ramps in slowly, to 1.5 deg at
 // most: its roll-back is below a millimetre; the report gives the figure of every run.)
-TEST(ExperimentChain, when_the_straight_line_starts_in_the_velocity_mapping_expect_the_robot_to_move_back_at_least_1_cm_first) {
+TEST(
+    ExperimentChain,
+    when_the_straight_line_starts_in_the_velocity_mapping_expect_the_robot_to_move_back_at_least_1_cm_first) {
   for (const char* input : {"hmi", "joystick"}) {
     const RunOutput r = run({"straight", input, "velocity", "a", 1.0});
     ASSERT_TRUE(r.result.success) << input << ": " << why(r);
@@ -101,14 +111,18 @@ TEST(ExperimentChain, when_the_straight_line_starts_in_the_velocity_mapping_expe
   }
 }
 
-TEST(ExperimentChain, when_an_extra_lean_offset_is_composed_in_expect_the_pilot_to_lean_by_it_and_the_robot_to_respond) {
+TEST(
+    ExperimentChain,
+    when_an_extra_lean_offset_is_composed_in_expect_the_pilot_to_lean_by_it_and_the_robot_to_respond) {
   // A constant forward offset while the pilot otherwise stands still before its start: the
   // robot is driven by the offset alone (velocity mapping: beyond the dead band it moves).
   RunSpec s = single_combination({"straight", "hmi", "velocity", "a", 1.0}, harness()).spec;
   s.keep_trace = true;
   s.pilot.start_delay_s = 1.5;  // the pilot's own plan starts late
   s.pilot.variability = 0.0;
-  s.lean_offset = [](double t, const std::array<double, 2>&) { return t > 3.0 && t < 4.0 ? 0.05 : 0.0; };
+  s.lean_offset = [](double t, const std::array<double, 2>&) {
+    return t > 3.0 && t < 4.0 ? 0.05 : 0.0;
+  };
   const RunOutput r = run_course(s);
   double lean_at_3_9 = 0.0, speed_at_4_2 = 0.0;
   for (const TraceRow& row : r.trace) {
@@ -119,7 +133,8 @@ TEST(ExperimentChain, when_an_extra_lean_offset_is_composed_in_expect_the_pilot_
   EXPECT_GT(speed_at_4_2, 0.1) << "the robot drives from the offset before the pilot's own start";
 }
 
-TEST(ExperimentChain, when_a_run_keeps_its_trace_expect_a_bag_with_the_wire_topics_and_a_csv_row_per_step) {
+TEST(ExperimentChain,
+     when_a_run_keeps_its_trace_expect_a_bag_with_the_wire_topics_and_a_csv_row_per_step) {
   RunSpec s = single_combination({"straight", "joystick", "velocity", "a", 1.0}, harness()).spec;
   s.keep_trace = true;
   const RunOutput r = run_course(s);

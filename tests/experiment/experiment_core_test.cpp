@@ -23,7 +23,8 @@ Course straight() { return load_course(SATYRR_EXPERIMENTS_DIR "/straight_line.ya
 
 // Drives the judge along y = f(x) at 1 m/s from t = go, 1 ms steps, until done or t_max.
 template <class F>
-JudgeState drive(const Course& c, F&& y_of_x, double speed = 1.0, double t_max = 40.0, double pitch = 0.0) {
+JudgeState drive(const Course& c, F&& y_of_x, double speed = 1.0, double t_max = 40.0,
+                 double pitch = 0.0) {
   RunJudge j(c, 3.0);
   for (double t = 0.0; t < t_max && !j.done(); t += 0.001) {
     const double x = t < 3.0 ? 0.0 : std::min(speed * (t - 3.0), c.finish_x_m + 0.5);
@@ -32,9 +33,13 @@ JudgeState drive(const Course& c, F&& y_of_x, double speed = 1.0, double t_max =
   return j.state();
 }
 
-double weave_y(double x) { return 0.45 * std::sin(3.14159265358979 * (x - 0.5)); }  // left of 1, right of 2, left of 3
+double weave_y(double x) {
+  return 0.45 * std::sin(3.14159265358979 * (x - 0.5));
+}  // left of 1, right of 2, left of 3
 
-TEST(RunJudge, when_the_line_is_crossed_at_1_mps_expect_ct_4_s_from_the_end_of_the_countdown_and_success_after_settling) {
+TEST(
+    RunJudge,
+    when_the_line_is_crossed_at_1_mps_expect_ct_4_s_from_the_end_of_the_countdown_and_success_after_settling) {
   RunJudge j(straight(), 3.0);
   double t = 0.0;
   for (; t < 20.0 && !j.done(); t += 0.001) j.step({t, t < 3.0 ? 0.0 : t - 3.0, 0.0, 0.0, false});
@@ -72,14 +77,21 @@ TEST(RunJudge, when_the_robot_falls_expect_fall_and_after_the_line_unstable) {
   j.step({0.0, 0.0, 0.0, 0.0, false});
   j.step({3.5, 0.5, 0.0, 0.0, true});
   EXPECT_EQ(j.state().failure, Failure::kFall);
-  EXPECT_EQ(drive(straight(), [](double) { return 0.0; }, 1.0, 40.0, 0.5).failure, Failure::kUnstableAfterLine);
+  EXPECT_EQ(drive(
+                straight(), [](double) { return 0.0; }, 1.0, 40.0, 0.5)
+                .failure,
+            Failure::kUnstableAfterLine);
 }
 
 TEST(RunJudge, when_the_line_is_not_reached_within_the_timeout_expect_timeout) {
-  EXPECT_EQ(drive(straight(), [](double) { return 0.0; }, 0.1).failure, Failure::kTimeout);
+  EXPECT_EQ(drive(
+                straight(), [](double) { return 0.0; }, 0.1)
+                .failure,
+            Failure::kTimeout);
 }
 
-TEST(PathPlanner, when_following_the_plan_kinematically_expect_every_cone_passed_on_its_side_without_contact) {
+TEST(PathPlanner,
+     when_following_the_plan_kinematically_expect_every_cone_passed_on_its_side_without_contact) {
   const Course c = weave();
   PathPlanner p(c, PlannerParams{});
   RunJudge j(c, 0.0);
@@ -109,7 +121,9 @@ TEST(PathPlanner, when_a_turn_lies_ahead_expect_the_speed_limited_by_the_lateral
   EXPECT_EQ(q.plan({4.1, 0.0, 0.0}).speed_mps, 0.0) << "a stop after the line";
 }
 
-TEST(PilotModel, when_the_robot_moves_expect_the_pilot_to_see_it_perception_delay_late_and_go_start_delay_late) {
+TEST(
+    PilotModel,
+    when_the_robot_moves_expect_the_pilot_to_see_it_perception_delay_late_and_go_start_delay_late) {
   PilotParams pp;
   pp.perception_delay_s = 0.2;
   pp.start_delay_s = 0.2;
@@ -142,13 +156,15 @@ TEST(PilotModel, when_limited_expect_lean_and_twist_clamped_and_the_extra_lean_o
   EXPECT_NEAR(lean, 0.03, 1e-12);
 }
 
-TEST(PilotModel, when_varied_with_a_seed_expect_the_same_draws_for_the_same_seed_and_others_for_another) {
+TEST(PilotModel,
+     when_varied_with_a_seed_expect_the_same_draws_for_the_same_seed_and_others_for_another) {
   const PilotParams p;
   EXPECT_EQ(vary_for_run(p, 5).perception_delay_s, vary_for_run(p, 5).perception_delay_s);
   EXPECT_NE(vary_for_run(p, 5).perception_delay_s, vary_for_run(p, 6).perception_delay_s);
 }
 
-TEST(TransportModel, when_sent_expect_delivery_after_the_delay_in_order_and_losses_at_the_configured_rate) {
+TEST(TransportModel,
+     when_sent_expect_delivery_after_the_delay_in_order_and_losses_at_the_configured_rate) {
   TransportParams tp;
   tp.delay_s = 0.002;
   tp.jitter_s = 0.0;
@@ -193,11 +209,14 @@ TEST(Results, when_summarised_expect_ct_statistics_over_successes_and_failures_b
   EXPECT_DOUBLE_EQ(s[0].ct_min_s, 6.0);
   EXPECT_DOUBLE_EQ(s[0].ct_max_s, 8.0);
   EXPECT_EQ(s[0].failures[static_cast<std::size_t>(Failure::kConeContact)], 1);
-  EXPECT_NE(results_markdown(s).find("fall 1, cone_contact 1"), std::string::npos) << results_markdown(s);
+  EXPECT_NE(results_markdown(s).find("fall 1, cone_contact 1"), std::string::npos)
+      << results_markdown(s);
   EXPECT_NE(results_csv(s).find("c,4,2,7.0000,6.0000,8.0000"), std::string::npos) << results_csv(s);
 }
 
-TEST(CourseConfig, when_a_course_file_has_an_unknown_key_or_a_cone_beyond_the_line_expect_an_error_naming_file_line_and_key) {
+TEST(
+    CourseConfig,
+    when_a_course_file_has_an_unknown_key_or_a_cone_beyond_the_line_expect_an_error_naming_file_line_and_key) {
   const std::string path = ::testing::TempDir() + "/bad_course.yaml";
   std::ofstream(path) << "name: x\nfinish_x_m: 4.0\nconez: []\n";
   try {
@@ -208,13 +227,15 @@ TEST(CourseConfig, when_a_course_file_has_an_unknown_key_or_a_cone_beyond_the_li
     EXPECT_EQ(e.line(), 3);
     EXPECT_NE(std::string(e.what()).find("conez"), std::string::npos) << e.what();
   }
-  std::ofstream(path, std::ios::trunc) << "name: x\nfinish_x_m: 4.0\ncones:\n  - {x_m: 5.0, y_m: 0.0}\n";
+  std::ofstream(path, std::ios::trunc)
+      << "name: x\nfinish_x_m: 4.0\ncones:\n  - {x_m: 5.0, y_m: 0.0}\n";
   EXPECT_THROW(load_course(path), config::ConfigError);
 }
 
 TEST(HarnessConfig, when_the_plant_rate_is_below_the_convergence_bound_expect_an_error) {
   const std::string path = ::testing::TempDir() + "/bad_harness.yaml";
-  std::ofstream(path) << "plant_integration_rate_hz: 500\npilots: {pilot_a_hmi: {}, pilot_a_joystick: {}, pilot_b_hmi: {}}\n";
+  std::ofstream(path) << "plant_integration_rate_hz: 500\npilots: {pilot_a_hmi: {}, "
+                         "pilot_a_joystick: {}, pilot_b_hmi: {}}\n";
   EXPECT_THROW(load_harness_config(path), config::ConfigError);
   const HarnessConfig h = load_harness_config(SATYRR_EXPERIMENTS_DIR "/harness.yaml");
   EXPECT_GE(h.plant_integration_rate_hz, 833.0);

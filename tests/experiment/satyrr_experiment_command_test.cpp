@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+
 #include "satyrr/topics/topic_table.hpp"
 
 namespace {
@@ -19,11 +20,13 @@ std::string slurp(const std::string& path) {
   return s.str();
 }
 
-TEST(SatyrrExperimentCommand, when_one_combination_runs_with_out_expect_report_tables_trace_bag_and_figures) {
+TEST(SatyrrExperimentCommand,
+     when_one_combination_runs_with_out_expect_report_tables_trace_bag_and_figures) {
   const std::string dir = ::testing::TempDir() + "/satyrr_experiment_command";
   std::filesystem::remove_all(dir);
   const std::string run = std::string(SATYRR_EXPERIMENT) +
-                          " --course cone --input joystick --mapping velocity --pilot a --runs 1 --max-attempts 2 --out " +
+                          " --course cone --input joystick --mapping velocity --pilot a --runs 1 "
+                          "--max-attempts 2 --out " +
                           dir + " > " + dir + ".log 2>&1";
   ASSERT_EQ(std::system(run.c_str()), 0) << slurp(dir + ".log");
   const std::string report = slurp(dir + "/report.md");
@@ -33,10 +36,12 @@ TEST(SatyrrExperimentCommand, when_one_combination_runs_with_out_expect_report_t
   EXPECT_TRUE(std::filesystem::exists(dir + "/runs/joystick-velocity-cone-run1.csv"));
   const std::string bag = dir + "/runs/joystick-velocity-cone-run1.bag";
   ASSERT_TRUE(std::filesystem::exists(bag)) << "the first successful run keeps a bag";
-  const std::string info = std::string(SATYRR_BAG) + " info " + bag + " > " + dir + "/info.txt 2>&1";
+  const std::string info =
+      std::string(SATYRR_BAG) + " info " + bag + " > " + dir + "/info.txt 2>&1";
   ASSERT_EQ(std::system(info.c_str()), 0) << slurp(dir + "/info.txt");
   EXPECT_NE(slurp(dir + "/info.txt").find(satyrr::topics::kRobotState.name), std::string::npos);
-  const std::string plot = std::string(SATYRR_PLOT) + " --experiment " + dir + " > " + dir + "/plot.txt 2>&1";
+  const std::string plot =
+      std::string(SATYRR_PLOT) + " --experiment " + dir + " > " + dir + "/plot.txt 2>&1";
   ASSERT_EQ(std::system(plot.c_str()), 0) << slurp(dir + "/plot.txt");
   for (const char* png : {"paths.png", "single_run.png", "ct.png"}) {
     EXPECT_GT(std::filesystem::file_size(dir + "/" + png), 1000U) << png;

@@ -52,12 +52,15 @@ FeedbackRun run(const NetnsPair& pair, bool control, int domain) {
   s.delay.delay_ms = 50.0;
   s.delay.jitter_ms = 10.0;
   s.run_s = 14.0;
-  s.robot_args = {"--set", "devices.inject.push_n=10", "--set", "devices.inject.push_after_s=5", "--set",
-                  "devices.inject.push_duration_s=0.5", "--set", "devices.inject.push_period_s=3"};
-  s.hmi_args = {"--set", "input=devices", "--set", "devices_file=" + dir + "/hmi_devices.yaml", "--set",
-                "pilot_file=" SATYRR_DEPLOY_CONFIG_DIR "/pilots/pilot_b.yaml", "--set", "goal.enabled=false"};
-  RunEnv env{SATYRR_ROBOT_AGENT, SATYRR_HMI_AGENT, SATYRR_FAULT_DELAYER, SATYRR_FAULT_CONFIG_DIR,
-             SATYRR_PROFILES_FILE, netem_available(pair)};
+  s.robot_args = {
+      "--set", "devices.inject.push_n=10",           "--set", "devices.inject.push_after_s=5",
+      "--set", "devices.inject.push_duration_s=0.5", "--set", "devices.inject.push_period_s=3"};
+  s.hmi_args = {"--set", "input=devices",
+                "--set", "devices_file=" + dir + "/hmi_devices.yaml",
+                "--set", "pilot_file=" SATYRR_DEPLOY_CONFIG_DIR "/pilots/pilot_b.yaml",
+                "--set", "goal.enabled=false"};
+  RunEnv env{SATYRR_ROBOT_AGENT,      SATYRR_HMI_AGENT,     SATYRR_FAULT_DELAYER,
+             SATYRR_FAULT_CONFIG_DIR, SATYRR_PROFILES_FILE, netem_available(pair)};
   FeedbackRun f;
   // 50 +- 10 ms can never make a command stale (0.1 s): a SAFE_STOP means the injection held
   // packets far longer than asked (the NFQUEUE delayer is a user-space program; measured here
@@ -71,10 +74,12 @@ FeedbackRun run(const NetnsPair& pair, bool control, int domain) {
       }
     }
     if (!stale) break;
-    std::printf("%s: attempt %d: the robot's command went stale (held beyond 0.1 s: the delay was not %.0f +- "
-                "%.0f ms)%s\n",
-                s.name.c_str(), attempt + 1, s.delay.delay_ms, s.delay.jitter_ms,
-                attempt == 0 ? ": running it once more" : "");
+    std::printf(
+        "%s: attempt %d: the robot's command went stale (held beyond 0.1 s: the delay was not %.0f "
+        "+- "
+        "%.0f ms)%s\n",
+        s.name.c_str(), attempt + 1, s.delay.delay_ms, s.delay.jitter_ms,
+        attempt == 0 ? ": running it once more" : "");
   }
   EXPECT_EQ(f.r.robot_status, 0) << f.r.robot_stderr;
   EXPECT_EQ(f.r.hmi_status, 0) << f.r.hmi_stderr;
@@ -90,24 +95,30 @@ FeedbackRun run(const NetnsPair& pair, bool control, int domain) {
   f.max_scaled_n = hf["max_abs_scaled_estimate_n"].as<double>();
   f.dissipating_steps = hf["dissipating_steps"].as<std::uint64_t>();
   f.fell = rb["fell"].as<bool>();
-  std::printf("%s (gain %.0f, delay 50+-10 ms both ways, %s): HMI port min observed energy %.4f J, dissipated %.4f J "
-              "in %llu steps, E_in %.4f J, E_out %.4f J, robot E_in %.4f J; rendered max %.2f N of gain x estimate "
-              "max %.2f N; fell %s; state-link one-way p50 %.1f ms\n",
-              s.name.c_str(), kGain, f.r.mechanism.c_str(), f.min_observed_j, f.dissipated_j,
-              static_cast<unsigned long long>(f.dissipating_steps), hf["energy_in_j"].as<double>(),
-              hf["energy_out_j"].as<double>(), hf["robot_energy_in_j"].as<double>(), f.max_force_n, f.max_scaled_n,
-              f.fell ? "yes" : "no", f.r.state.one_way_p50_ms);
+  std::printf(
+      "%s (gain %.0f, delay 50+-10 ms both ways, %s): HMI port min observed energy %.4f J, "
+      "dissipated %.4f J "
+      "in %llu steps, E_in %.4f J, E_out %.4f J, robot E_in %.4f J; rendered max %.2f N of gain x "
+      "estimate "
+      "max %.2f N; fell %s; state-link one-way p50 %.1f ms\n",
+      s.name.c_str(), kGain, f.r.mechanism.c_str(), f.min_observed_j, f.dissipated_j,
+      static_cast<unsigned long long>(f.dissipating_steps), hf["energy_in_j"].as<double>(),
+      hf["energy_out_j"].as<double>(), hf["robot_energy_in_j"].as<double>(), f.max_force_n,
+      f.max_scaled_n, f.fell ? "yes" : "no", f.r.state.one_way_p50_ms);
   return f;
 }
 
-TEST(FaultForceFeedback, under_50ms_delay_the_passivity_controller_keeps_observed_energy_non_negative_and_the_force_useful) {
+TEST(
+    FaultForceFeedback,
+    under_50ms_delay_the_passivity_controller_keeps_observed_energy_non_negative_and_the_force_useful) {
   if (geteuid() != 0) GTEST_SKIP() << "needs root (network namespaces, nftables, tc)";
   NetnsPair pair;
   const FeedbackRun observe = run(pair, false, 232);
   const FeedbackRun control = run(pair, true, 232);
   // Without the controller the delayed loop lets more energy out at the HMI port than came in
   // at the robot's: the observed energy goes negative.
-  EXPECT_LT(observe.min_observed_j, -0.01) << "gain 5 with a yielding pilot was expected to break passivity";
+  EXPECT_LT(observe.min_observed_j, -0.01)
+      << "gain 5 with a yielding pilot was expected to break passivity";
   EXPECT_EQ(observe.dissipated_j, 0.0) << "observe only";
   // With it: W >= 0 within the tolerance, bounded forces, balanced, and the feedback useful.
   EXPECT_GE(control.min_observed_j, -kToleranceJ);

@@ -20,7 +20,8 @@ TEST(DelaySchedule, when_jitter_is_asked_expect_holds_within_bounds_and_arrival_
     const auto d = s.on_packet(t);
     EXPECT_GE(d.release_ns, last);
     EXPECT_GE(d.release_ns - t, 16'000'000LL);
-    EXPECT_LE(d.release_ns - t, 24'000'000LL + 1'000'000LL) << "FIFO clamp adds at most one spacing";
+    EXPECT_LE(d.release_ns - t, 24'000'000LL + 1'000'000LL)
+        << "FIFO clamp adds at most one spacing";
     last = d.release_ns;
   }
 }
@@ -56,7 +57,8 @@ TEST(NftRules, when_loss_is_asked_expect_per_mille_numgen_rule) {
   EXPECT_EQ(loss_rule(1.0), "numgen random mod 1000 < 10 counter name \"rx_user_drop\" drop\n");
   EXPECT_THROW(loss_rule(0.0), std::invalid_argument);
   EXPECT_EQ(add_rules("ingress_user", loss_rule(30.0)),
-            "add rule inet satyrr_fault ingress_user numgen random mod 1000 < 300 counter name \"rx_user_drop\" drop\n");
+            "add rule inet satyrr_fault ingress_user numgen random mod 1000 < 300 counter name "
+            "\"rx_user_drop\" drop\n");
 }
 
 TEST(NftRules, when_counters_are_listed_expect_them_parsed) {
@@ -83,11 +85,12 @@ TEST(ScenarioTable, when_listed_expect_every_fault_of_the_issue) {
   const auto& t = scenario_table();
   EXPECT_GE(t.size(), 12u);
   auto has = [&](FaultKind k) {
-    for (const auto& s : t) if (s.kind == k) return true;
+    for (const auto& s : t)
+      if (s.kind == k) return true;
     return false;
   };
-  for (FaultKind k : {FaultKind::kLoss, FaultKind::kBlackout, FaultKind::kDelay, FaultKind::kReorder,
-                      FaultKind::kDuplicate, FaultKind::kBandwidth}) {
+  for (FaultKind k : {FaultKind::kLoss, FaultKind::kBlackout, FaultKind::kDelay,
+                      FaultKind::kReorder, FaultKind::kDuplicate, FaultKind::kBandwidth}) {
     EXPECT_TRUE(has(k));
   }
   for (const auto& s : t) EXPECT_NO_THROW(validate(s.delay)) << s.name;
@@ -117,7 +120,6 @@ TEST(ScenarioChecks, when_monitor_loss_is_off_by_more_than_tolerance_expect_fail
   EXPECT_TRUE(safety_na) << "a missing summary key must fail, not pass";
 }
 
-
 // The blackout of a baseline run: the harness asked for it at 3.80 s, the rules were in
 // place at 3.90 s, the robot safe-stopped at 3.85 s (commands stopped by ~3.75 + stale 0.1).
 ScenarioResult blackout_result(double stop_t_s) {
@@ -130,10 +132,13 @@ ScenarioResult blackout_result(double stop_t_s) {
   r.rearm_t_s = 7.80;
   r.hmi_stop_t_s = 11.0;
   r.robot_start_unix_s = 100.0;
-  r.robot_summary = YAML::Load("start_realtime_ns: 100000000000\nsafety:\n  state: TELEOPERATED\n  transitions:\n"
-                               "    - {t_s: 0.5, state: BALANCING}\n    - {t_s: 0.8, state: TELEOPERATED}\n"
-                               "    - {t_s: " + std::to_string(stop_t_s) + ", state: SAFE_STOP}\n"
-                               "    - {t_s: 7.9, state: TELEOPERATED}\n");
+  r.robot_summary = YAML::Load(
+      "start_realtime_ns: 100000000000\nsafety:\n  state: TELEOPERATED\n  transitions:\n"
+      "    - {t_s: 0.5, state: BALANCING}\n    - {t_s: 0.8, state: TELEOPERATED}\n"
+      "    - {t_s: " +
+      std::to_string(stop_t_s) +
+      ", state: SAFE_STOP}\n"
+      "    - {t_s: 7.9, state: TELEOPERATED}\n");
   return r;
 }
 
@@ -145,7 +150,8 @@ bool check_passed(const std::vector<Check>& checks, const std::string& name) {
   return false;
 }
 
-TEST(ScenarioChecks, when_safe_stop_falls_between_asking_for_the_blackout_and_its_rules_in_place_expect_pass) {
+TEST(ScenarioChecks,
+     when_safe_stop_falls_between_asking_for_the_blackout_and_its_rules_in_place_expect_pass) {
   const Scenario* blackout = nullptr;
   for (const auto& s : scenario_table()) {
     if (s.kind == FaultKind::kBlackout) blackout = &s;
@@ -154,14 +160,16 @@ TEST(ScenarioChecks, when_safe_stop_falls_between_asking_for_the_blackout_and_it
   const std::string name = "safe_stop within 0.5 s of the blackout";
   EXPECT_TRUE(check_passed(check_scenario(*blackout, blackout_result(3.85), nullptr), name));
   EXPECT_TRUE(check_passed(check_scenario(*blackout, blackout_result(4.39), nullptr), name));
-  EXPECT_FALSE(check_passed(check_scenario(*blackout, blackout_result(4.41), nullptr), name)) << "too late";
+  EXPECT_FALSE(check_passed(check_scenario(*blackout, blackout_result(4.41), nullptr), name))
+      << "too late";
   EXPECT_FALSE(check_passed(check_scenario(*blackout, blackout_result(3.79), nullptr), name))
       << "a safe stop before the harness asked for the blackout is not its effect";
 }
 
 }  // namespace
 
-TEST(ScenarioChecks, when_an_agent_loop_woke_50_ms_late_or_more_expect_a_host_stall_named_else_none) {
+TEST(ScenarioChecks,
+     when_an_agent_loop_woke_50_ms_late_or_more_expect_a_host_stall_named_else_none) {
   ScenarioResult r;
   EXPECT_EQ(host_stall(r), "") << "no summaries: no verdict";
   r.robot_summary = YAML::Load("loop: {lateness_us_max: 9437.4}");

@@ -7,12 +7,11 @@
 // the user-mode-linux guest; there SATYRR_REQUIRE_NETEM=1 turns "no netem" into a failure.
 #include <arpa/inet.h>
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <sched.h>
 #include <sys/socket.h>
 #include <unistd.h>
-
-#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <atomic>
@@ -55,7 +54,8 @@ std::int64_t realtime_ns() {
 int udp_socket_in(const std::string& ns) {
   const int self = open("/proc/self/ns/net", O_RDONLY | O_CLOEXEC);
   const int target = open(("/run/netns/" + ns).c_str(), O_RDONLY | O_CLOEXEC);
-  if (self < 0 || target < 0 || setns(target, CLONE_NEWNET) != 0) throw std::runtime_error("setns " + ns + " failed");
+  if (self < 0 || target < 0 || setns(target, CLONE_NEWNET) != 0)
+    throw std::runtime_error("setns " + ns + " failed");
   const int fd = socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
   const bool back = setns(self, CLONE_NEWNET) == 0;
   close(self);
@@ -82,7 +82,8 @@ ProbeResult probe(const NetnsPair& pair, int count = kProbes) {
   const int rx = udp_socket_in(pair.names().robot_ns);
   const int tx = udp_socket_in(pair.names().hmi_ns);
   const sockaddr_in to = address(kRobotAddress);
-  if (bind(rx, reinterpret_cast<const sockaddr*>(&to), sizeof to) != 0) throw std::runtime_error("bind failed");
+  if (bind(rx, reinterpret_cast<const sockaddr*>(&to), sizeof to) != 0)
+    throw std::runtime_error("bind failed");
   timeval tv{1, 0};  // the guest is slow: >= 1 s receive timeouts
   setsockopt(rx, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
   // The kernel's reception stamp (CLOCK_REALTIME) of each datagram: when the receiving
@@ -120,7 +121,9 @@ ProbeResult probe(const NetnsPair& pair, int count = kProbes) {
   auto next = std::chrono::steady_clock::now();
   for (int i = 0; i < count; ++i) {
     const std::int64_t now = realtime_ns();
-    if (sendto(tx, &now, sizeof now, 0, reinterpret_cast<const sockaddr*>(&to), sizeof to) == sizeof now) ++r.sent;
+    if (sendto(tx, &now, sizeof now, 0, reinterpret_cast<const sockaddr*>(&to), sizeof to) ==
+        sizeof now)
+      ++r.sent;
     next += kProbePeriod;
     std::this_thread::sleep_until(next);
   }
@@ -152,7 +155,8 @@ class FaultNetemPath : public ::testing::Test {
     }
     pair_ = std::make_unique<NetnsPair>();
     if (!netem_available(*pair_)) {
-      if (netem_required()) FAIL() << "SATYRR_REQUIRE_NETEM is set but `tc qdisc add ... netem` fails";
+      if (netem_required())
+        FAIL() << "SATYRR_REQUIRE_NETEM is set but `tc qdisc add ... netem` fails";
       GTEST_SKIP() << "this kernel has no sch_netem (run through tests/uml/run_netem_test.sh)";
     }
     // Neighbour (ARP) entries resolved before netem is on: a dropped ARP request would hold
@@ -190,8 +194,9 @@ TEST_F(FaultNetemPath, loss_scenario_drops_its_share_of_the_probe_stream_counted
   // Every probe went through the qdisc: its drops are the probes lost (plus at most a few
   // ARP frames it dropped too).
   const auto lost = static_cast<std::uint64_t>(kProbes - static_cast<int>(r.one_way_ms.size()));
-  std::cout << "netem loss: asked " << s.loss_percent << " %, probes lost " << lost_pct << " % (" << lost << "/" << kProbes
-            << "), qdisc sent " << q.sent << " dropped " << q.dropped << "\n";
+  std::cout << "netem loss: asked " << s.loss_percent << " %, probes lost " << lost_pct << " % ("
+            << lost << "/" << kProbes << "), qdisc sent " << q.sent << " dropped " << q.dropped
+            << "\n";
   EXPECT_GE(q.sent + q.dropped, static_cast<std::uint64_t>(kProbes));
   EXPECT_GE(q.dropped, lost);
   EXPECT_LE(q.dropped, lost + 5);
@@ -206,11 +211,13 @@ TEST_F(FaultNetemPath, delay_scenario_adds_its_delay_to_the_probe_stream) {
   ASSERT_EQ(r.sent, kProbes);
   EXPECT_EQ(static_cast<int>(r.one_way_ms.size()), kProbes) << "delay alone loses nothing";
   const double added = median(r.one_way_ms) - median(base.one_way_ms);
-  std::cout << "netem delay: asked " << s.delay.delay_ms << " +- " << s.delay.jitter_ms << " ms, median one-way "
-            << median(r.one_way_ms) << " ms (baseline " << median(base.one_way_ms) << " ms), added " << added << " ms\n";
+  std::cout << "netem delay: asked " << s.delay.delay_ms << " +- " << s.delay.jitter_ms
+            << " ms, median one-way " << median(r.one_way_ms) << " ms (baseline "
+            << median(base.one_way_ms) << " ms), added " << added << " ms\n";
   // The suite's own tolerance for an injected delay.
   EXPECT_NEAR(added, s.delay.delay_ms, delay_tolerance_ms(s.delay.delay_ms))
-      << "median one-way " << median(r.one_way_ms) << " ms, baseline " << median(base.one_way_ms) << " ms";
+      << "median one-way " << median(r.one_way_ms) << " ms, baseline " << median(base.one_way_ms)
+      << " ms";
   const QdiscCounts q = counts();
   EXPECT_GE(q.sent, static_cast<std::uint64_t>(kProbes));
   EXPECT_EQ(q.dropped, 0U);
@@ -218,12 +225,14 @@ TEST_F(FaultNetemPath, delay_scenario_adds_its_delay_to_the_probe_stream) {
 
 TEST(FaultNetemCommand, scenarios_map_to_the_netem_arguments_they_ask_for) {
   const auto loss = netem_argv(scenario("loss_30pct_both"), "sfh1");
-  EXPECT_EQ(loss, (std::vector<std::string>{"tc", "qdisc", "add", "dev", "sfh1", "root", "netem", "loss", "30.000000%"}));
+  EXPECT_EQ(loss, (std::vector<std::string>{"tc", "qdisc", "add", "dev", "sfh1", "root", "netem",
+                                            "loss", "30.000000%"}));
   const auto delay = netem_argv(scenario("delay_50ms_command"), "sfh1");
-  EXPECT_EQ(delay, (std::vector<std::string>{"tc", "qdisc", "add", "dev", "sfh1", "root", "netem", "delay", "50.000000ms",
-                                             "10.000000ms"}));
+  EXPECT_EQ(delay, (std::vector<std::string>{"tc", "qdisc", "add", "dev", "sfh1", "root", "netem",
+                                             "delay", "50.000000ms", "10.000000ms"}));
   const QdiscCounts c = parse_qdisc_counts(
-      "qdisc netem 8001: root refcnt 2 limit 1000 loss 30%\n Sent 40572 bytes 423 pkt (dropped 177, overlimits 0 requeues 0)\n");
+      "qdisc netem 8001: root refcnt 2 limit 1000 loss 30%\n Sent 40572 bytes 423 pkt (dropped "
+      "177, overlimits 0 requeues 0)\n");
   EXPECT_EQ(c.sent, 423U);
   EXPECT_EQ(c.dropped, 177U);
 }

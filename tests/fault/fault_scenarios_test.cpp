@@ -33,11 +33,14 @@ class FaultSuiteEnvironment : public ::testing::Environment {
       g_setup_error = e.what();
       return;
     }
-    g_mechanism = g_netem ? "mechanism: netem (sch_netem present) for loss/delay/reorder/duplication; nft drop-all "
-                            "for blackout; tbf for the bandwidth cap"
-                          : "mechanism: fallback (no sch_netem on this kernel): nftables numgen drops at the "
-                            "receiver's ingress, NFQUEUE fault_delayer (via iptables-nft) at the sender's egress, "
-                            "nft drop-all for the blackout, tbf for the bandwidth cap";
+    g_mechanism =
+        g_netem ? "mechanism: netem (sch_netem present) for loss/delay/reorder/duplication; nft "
+                  "drop-all "
+                  "for blackout; tbf for the bandwidth cap"
+                : "mechanism: fallback (no sch_netem on this kernel): nftables numgen drops at the "
+                  "receiver's ingress, NFQUEUE fault_delayer (via iptables-nft) at the sender's "
+                  "egress, "
+                  "nft drop-all for the blackout, tbf for the bandwidth cap";
   }
   void TearDown() override {
     if (!g_rows.empty()) std::cout << format_report(g_rows, g_mechanism) << std::flush;
@@ -50,11 +53,12 @@ const auto* const kEnv = ::testing::AddGlobalTestEnvironment(new FaultSuiteEnvir
 class FaultScenario : public ::testing::TestWithParam<std::size_t> {};
 
 TEST_P(FaultScenario, expected_outcome_and_measurements_agree_with_the_wire) {
-  if (geteuid() != 0) GTEST_SKIP() << "the network-fault suite needs root (network namespaces, nftables, tc)";
+  if (geteuid() != 0)
+    GTEST_SKIP() << "the network-fault suite needs root (network namespaces, nftables, tc)";
   ASSERT_TRUE(g_setup_error.empty()) << g_setup_error;
   const Scenario& s = scenario_table().at(GetParam());
-  RunEnv env{SATYRR_ROBOT_AGENT, SATYRR_HMI_AGENT, SATYRR_FAULT_DELAYER, SATYRR_FAULT_CONFIG_DIR,
-             SATYRR_PROFILES_FILE, g_netem};
+  RunEnv env{SATYRR_ROBOT_AGENT,      SATYRR_HMI_AGENT,     SATYRR_FAULT_DELAYER,
+             SATYRR_FAULT_CONFIG_DIR, SATYRR_PROFILES_FILE, g_netem};
   const ScenarioResult* baseline = nullptr;
   for (const auto& row : g_rows) {
     if (row.scenario.kind == FaultKind::kNone) baseline = &row.result;
@@ -69,7 +73,8 @@ TEST_P(FaultScenario, expected_outcome_and_measurements_agree_with_the_wire) {
     const int domain = 200 + static_cast<int>(GetParam()) + 16 * attempt;
     r = run_scenario(s, domain, env, *g_pair);
     checks = check_scenario(s, r, baseline);
-    const bool failed = std::any_of(checks.begin(), checks.end(), [](const Check& c) { return !c.passed; });
+    const bool failed =
+        std::any_of(checks.begin(), checks.end(), [](const Check& c) { return !c.passed; });
     const std::string stall = host_stall(r);
     if (!failed || stall.empty() || attempt == 1) break;
     stalled_attempts.push_back(stall);
@@ -78,8 +83,8 @@ TEST_P(FaultScenario, expected_outcome_and_measurements_agree_with_the_wire) {
               << std::flush;
   }
   if (!stalled_attempts.empty()) {
-    checks.insert(checks.begin(), Check{"earlier attempt ended in a host stall (not counted)", true, false,
-                                        stalled_attempts.front()});
+    checks.insert(checks.begin(), Check{"earlier attempt ended in a host stall (not counted)", true,
+                                        false, stalled_attempts.front()});
   }
   for (const auto& c : checks) {
     EXPECT_TRUE(c.passed) << s.name << ": " << c.name << ": " << c.detail;
@@ -93,7 +98,7 @@ std::string scenario_name(const ::testing::TestParamInfo<std::size_t>& info) {
   return scenario_table().at(info.param).name;
 }
 
-INSTANTIATE_TEST_SUITE_P(Table, FaultScenario, ::testing::Range<std::size_t>(0, scenario_table().size()),
-                         scenario_name);
+INSTANTIATE_TEST_SUITE_P(Table, FaultScenario,
+                         ::testing::Range<std::size_t>(0, scenario_table().size()), scenario_name);
 
 }  // namespace

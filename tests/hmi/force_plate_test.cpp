@@ -1,8 +1,9 @@
+#include "satyrr/hmi/force_plate.hpp"
+
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "satyrr/hmi/force_plate.hpp"
 #include "satyrr/hmi/hmi_config_yaml.hpp"
 
 using namespace satyrr::hmi;
@@ -62,14 +63,16 @@ TEST(ForcePlate, noisy_cells_give_the_cop_scatter_the_linearised_equations_predi
   ForcePlate plate(shipped());
   const double sigma_v = 0.002, fz = 736.0;
   const auto raw0 = plate.raw_for_wrench(plate.wrench_for_load({0.0, 0.0, fz}, 0.05, 0.0, 0.0));
-  // Prediction: c_x = -M_y / F_z, so var(c_x) ~= var(M_y)/F_z^2 + c_x^2 var(F_z)/F_z^2 - 2 c_x cov/F_z^2
-  // with cov(W) = A G^2 A^T sigma^2 (G = diag(gain)).
+  // Prediction: c_x = -M_y / F_z, so var(c_x) ~= var(M_y)/F_z^2 + c_x^2 var(F_z)/F_z^2 - 2 c_x
+  // cov/F_z^2 with cov(W) = A G^2 A^T sigma^2 (G = diag(gain)).
   const auto a = force_plate_geometry(plate.config());
   Eigen::Matrix<double, 6, 6> g = Eigen::Matrix<double, 6, 6>::Zero();
-  for (int i = 0; i < 6; ++i) g(i, i) = plate.config().cells[static_cast<std::size_t>(i)].gain_n_per_v;
+  for (int i = 0; i < 6; ++i)
+    g(i, i) = plate.config().cells[static_cast<std::size_t>(i)].gain_n_per_v;
   const Eigen::Matrix<double, 6, 6> cov = a * g * g * a.transpose() * sigma_v * sigma_v;
   const double cx = 0.05;
-  const double predicted = std::sqrt((cov(4, 4) + cx * cx * cov(2, 2) + 2.0 * cx * cov(2, 4)) / (fz * fz));
+  const double predicted =
+      std::sqrt((cov(4, 4) + cx * cx * cov(2, 2) + 2.0 * cx * cov(2, 4)) / (fz * fz));
   std::mt19937 rng(7);
   std::normal_distribution<double> n(0.0, sigma_v);
   double sum = 0.0, sum2 = 0.0;
@@ -83,12 +86,15 @@ TEST(ForcePlate, noisy_cells_give_the_cop_scatter_the_linearised_equations_predi
   }
   const double mean = sum / kN, sd = std::sqrt(sum2 / kN - mean * mean);
   EXPECT_NEAR(mean, cx, 3.0 * predicted / std::sqrt(kN) + 1e-5) << "noise must not bias the CoP";
-  EXPECT_NEAR(sd, predicted, 0.05 * predicted) << "CoP scatter " << sd << " vs predicted " << predicted;
+  EXPECT_NEAR(sd, predicted, 0.05 * predicted)
+      << "CoP scatter " << sd << " vs predicted " << predicted;
 }
 
 TEST(ForcePlate, occupancy_has_hysteresis) {
   ForcePlate plate(shipped());
-  auto load = [&](double fz) { return plate.update(plate.raw_for_wrench(plate.wrench_for_load({0, 0, fz}, 0, 0, 0))); };
+  auto load = [&](double fz) {
+    return plate.update(plate.raw_for_wrench(plate.wrench_for_load({0, 0, fz}, 0, 0, 0)));
+  };
   EXPECT_FALSE(load(200.0).occupied);
   EXPECT_TRUE(load(300.0).occupied);
   EXPECT_TRUE(load(200.0).occupied);
@@ -98,8 +104,8 @@ TEST(ForcePlate, occupancy_has_hysteresis) {
 TEST(ForcePlate, when_all_cells_vertical_expect_singular_geometry_refused_with_key) {
   std::string yaml = "force_plate:\n  cells:\n";
   for (int i = 0; i < 6; ++i)
-    yaml += "    - {position_m: [" + std::to_string(0.2 * std::cos(i)) + ", " + std::to_string(0.2 * std::sin(i)) +
-            ", 0.0], axis: [0, 0, 1], gain_n_per_v: 200}\n";
+    yaml += "    - {position_m: [" + std::to_string(0.2 * std::cos(i)) + ", " +
+            std::to_string(0.2 * std::sin(i)) + ", 0.0], axis: [0, 0, 1], gain_n_per_v: 200}\n";
   auto top = ConfigSection::load_string(yaml, "plate.yaml");
   try {
     parse_force_plate(top.section("force_plate"));

@@ -1,5 +1,7 @@
 // HmiLoop without DDS: the operator side's link, arming and input policy, stepped in lock-step
 // with the time the test gives.
+#include "satyrr/hmi/loop/hmi_loop.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -7,9 +9,8 @@
 #include <vector>
 
 #include "hmi_test_config.hpp"
-#include "satyrr/hmi/loop/hmi_loop.hpp"
-#include "satyrr/hmi_io/simulated_operator_device.hpp"
 #include "satyrr/hmi_io/sim_hmi_device.hpp"
+#include "satyrr/hmi_io/simulated_operator_device.hpp"
 
 namespace satyrr::hmi {
 namespace {
@@ -17,7 +18,7 @@ namespace {
 constexpr std::int64_t kStepNs = 1'000'000;
 constexpr std::int64_t kT0 = 5'000'000'000;  // the loop's first step (any monotonic time)
 constexpr std::int64_t kMs = 1'000'000;
-constexpr std::uint32_t kBalancing = 1;      // satyrr::wire::SafetyState values
+constexpr std::uint32_t kBalancing = 1;  // satyrr::wire::SafetyState values
 constexpr std::uint32_t kTeleoperated = 2;
 
 // The robot as the DDS edge hands it to the loop: a new RobotState every step while `fresh`.
@@ -65,8 +66,8 @@ HmiLoopConfig devices_config() {
 }
 
 std::unique_ptr<hmi_io::SimHmiDevice> standing_pilot(const HmiConfig& core) {
-  return std::make_unique<hmi_io::SimHmiDevice>(core, hmi_sim::PilotBodyParams{}, hmi_sim::PilotScript{}.then(0.0, 0.0),
-                                                1e-3);
+  return std::make_unique<hmi_io::SimHmiDevice>(core, hmi_sim::PilotBodyParams{},
+                                                hmi_sim::PilotScript{}.then(0.0, 0.0), 1e-3);
 }
 
 // An HMI device whose samples are all invalid; remembers the last view it was given.
@@ -85,7 +86,9 @@ class FaultyDevice final : public hmi::HmiDevice {
   OperatorView view;
 };
 
-TEST(HmiLoop, when_no_robot_state_arrives_for_the_link_timeout_expect_a_stop_setpoint_with_reason_link_down) {
+TEST(
+    HmiLoop,
+    when_no_robot_state_arrives_for_the_link_timeout_expect_a_stop_setpoint_with_reason_link_down) {
   HmiLoop loop(scripted_config(), nullptr, nullptr);
   Robot robot;
   robot.fresh = false;
@@ -120,7 +123,9 @@ TEST(HmiLoop, when_no_robot_state_arrives_for_the_link_timeout_expect_a_stop_set
   EXPECT_EQ(down.stop_reason, StopReason::kLinkDown);
 }
 
-TEST(HmiLoop, when_the_link_is_down_and_the_device_fails_expect_the_device_fault_as_stop_reason_and_no_driving_view) {
+TEST(
+    HmiLoop,
+    when_the_link_is_down_and_the_device_fails_expect_the_device_fault_as_stop_reason_and_no_driving_view) {
   FaultyDevice device;
   HmiLoop loop(devices_config(), &device, nullptr);
   Robot robot;
@@ -132,12 +137,15 @@ TEST(HmiLoop, when_the_link_is_down_and_the_device_fails_expect_the_device_fault
   robot.fresh = false;
   loop.step(kT0 + 600 * kMs, robot.at(kT0 + 600 * kMs));
   EXPECT_FALSE(loop.output().link_up);
-  EXPECT_FALSE(device.view.robot_driving) << "a robot behind a lost link is not driven, as far as the operator sees";
+  EXPECT_FALSE(device.view.robot_driving)
+      << "a robot behind a lost link is not driven, as far as the operator sees";
   EXPECT_EQ(loop.output().setpoint.mode, TeleopMode::kStop);
-  EXPECT_EQ(loop.output().stop_reason, StopReason::kDeviceFault) << "the input's own reason comes first";
+  EXPECT_EQ(loop.output().stop_reason, StopReason::kDeviceFault)
+      << "the input's own reason comes first";
 }
 
-TEST(HmiLoop, when_the_operator_presses_arm_expect_arm_request_held_for_arm_pulse_s_from_the_press) {
+TEST(HmiLoop,
+     when_the_operator_presses_arm_expect_arm_request_held_for_arm_pulse_s_from_the_press) {
   HmiLoopConfig c = scripted_config();
   c.op.arm_pulse_s = 0.2;
   HmiLoop loop(c, nullptr, nullptr);
@@ -150,7 +158,8 @@ TEST(HmiLoop, when_the_operator_presses_arm_expect_arm_request_held_for_arm_puls
   int held = 0;
   for (int k = 0; k < 1000; ++k) {
     const bool arm = tick(loop, robot, now).setpoint.arm_request;
-    EXPECT_EQ(arm, now < press + 200 * kMs) << "at " << (now - press) / kMs << " ms after the press";
+    EXPECT_EQ(arm, now < press + 200 * kMs)
+        << "at " << (now - press) / kMs << " ms after the press";
     held += arm ? 1 : 0;
   }
   EXPECT_EQ(held, 200) << "1 kHz steps with arm_request set";
@@ -158,7 +167,9 @@ TEST(HmiLoop, when_the_operator_presses_arm_expect_arm_request_held_for_arm_puls
   EXPECT_TRUE(tick(loop, robot, now).setpoint.arm_request);
 }
 
-TEST(HmiLoop, when_auto_arm_and_the_robot_waits_expect_a_press_after_0_3s_repeated_every_second_until_driven) {
+TEST(
+    HmiLoop,
+    when_auto_arm_and_the_robot_waits_expect_a_press_after_0_3s_repeated_every_second_until_driven) {
   HmiLoopConfig c = scripted_config();
   c.op.auto_arm = true;
   HmiLoop loop(c, nullptr, nullptr);
@@ -188,7 +199,9 @@ TEST(HmiLoop, when_auto_arm_and_the_robot_waits_expect_a_press_after_0_3s_repeat
   }
 }
 
-TEST(HmiLoop, when_scripted_expect_standing_still_until_the_robot_is_driven_then_the_profile_from_that_moment) {
+TEST(
+    HmiLoop,
+    when_scripted_expect_standing_still_until_the_robot_is_driven_then_the_profile_from_that_moment) {
   HmiLoop loop(scripted_config(), nullptr, nullptr);
   Robot robot;
   robot.waits_for_arm();
@@ -237,7 +250,8 @@ TEST(HmiLoop, when_the_link_is_down_expect_force_feedback_ignored_and_ramped_out
     robot.in.force_feedback.receive_stamp_mono_ns = now + kStepNs;
     tick(loop, robot, now);
   }
-  EXPECT_GT(loop.output().pipeline.feedback_ramp, 0.99) << "link up, robot driven: the feedback ramps in";
+  EXPECT_GT(loop.output().pipeline.feedback_ramp, 0.99)
+      << "link up, robot driven: the feedback ramps in";
   robot.fresh = false;
   for (int k = 0; k < 1000; ++k) {
     robot.in.force_feedback.receive_stamp_mono_ns = now + kStepNs;  // still arriving, still fresh
@@ -248,7 +262,8 @@ TEST(HmiLoop, when_the_link_is_down_expect_force_feedback_ignored_and_ramped_out
   EXPECT_GT(loop.output().pipeline.spring_ramp, 0.99) << "the local spring stays";
 }
 
-TEST(SimulatedOperatorDevice, when_the_robot_is_driven_short_of_the_mark_expect_the_pilot_to_lean_toward_it_else_stand) {
+TEST(SimulatedOperatorDevice,
+     when_the_robot_is_driven_short_of_the_mark_expect_the_pilot_to_lean_toward_it_else_stand) {
   HmiLoopConfig c = devices_config();
   hmi_sim::OperatorGoalConfig goal;
   goal.enabled = true;

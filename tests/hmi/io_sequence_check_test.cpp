@@ -11,8 +11,8 @@
 #include "satyrr/common/config_reader.hpp"
 #include "satyrr/hmi_io/hmi_setup.hpp"
 
-using satyrr::hmi_io::IoSeqVerdict;
 using satyrr::hmi_io::IoSequenceCheck;
+using satyrr::hmi_io::IoSeqVerdict;
 
 namespace {
 constexpr std::int64_t kMs = 1'000'000;
@@ -45,16 +45,19 @@ TEST(IoSequenceCheck, when_late_datagram_crosses_the_wrap_expect_late_and_its_ga
   EXPECT_EQ(c.on_seq(0u, 3 * kMs), IoSeqVerdict::kLate) << "a repeat of the newest";
 }
 
-TEST(IoSequenceCheck, when_a_single_0xffffffff_garbage_seq_arrives_expect_it_rejected_and_stream_continues) {
+TEST(IoSequenceCheck,
+     when_a_single_0xffffffff_garbage_seq_arrives_expect_it_rejected_and_stream_continues) {
   for (const std::uint32_t start : {100u, 0x90000000u}) {
     SCOPED_TRACE(start);
     IoSequenceCheck c(kSilenceS);
     std::int64_t t = 0;
-    for (std::uint32_t s = start; s < start + 10; ++s) ASSERT_EQ(c.on_seq(s, t += kMs), IoSeqVerdict::kNew);
+    for (std::uint32_t s = start; s < start + 10; ++s)
+      ASSERT_EQ(c.on_seq(s, t += kMs), IoSeqVerdict::kNew);
     // 0xFFFFFFFF is far behind 109 and far (> kMaxForwardJump) ahead of 0x90000009.
     EXPECT_EQ(c.on_seq(0xFFFFFFFFu, t += kMs), IoSeqVerdict::kRejected);
     for (std::uint32_t s = start + 10; s < start + 20; ++s) {
-      EXPECT_EQ(c.on_seq(s, t += kMs), IoSeqVerdict::kNew) << "the stream is not locked out at " << s;
+      EXPECT_EQ(c.on_seq(s, t += kMs), IoSeqVerdict::kNew)
+          << "the stream is not locked out at " << s;
     }
     EXPECT_EQ(c.newest(), start + 19);
     EXPECT_EQ(c.rejected(), 1u);
@@ -80,7 +83,8 @@ TEST(IoSequenceCheck, when_controller_reboots_after_the_silence_expect_new_epoch
   EXPECT_EQ(c.on_seq(4u, t += kMs), IoSeqVerdict::kNew);
 }
 
-TEST(IoSequenceCheck, when_controller_reboots_without_the_silence_expect_rejected_counted_until_the_silence_passed) {
+TEST(IoSequenceCheck,
+     when_controller_reboots_without_the_silence_expect_rejected_counted_until_the_silence_passed) {
   IoSequenceCheck c(kSilenceS);
   std::int64_t t = 0;
   for (std::uint32_t s = 1; s <= 5000; ++s) c.on_seq(s, t += kMs);
@@ -89,7 +93,8 @@ TEST(IoSequenceCheck, when_controller_reboots_without_the_silence_expect_rejecte
   t += 100 * kMs;
   std::uint32_t s = 1;
   for (; t - last_used <= 500 * kMs; ++s, t += kMs) {
-    ASSERT_EQ(c.on_seq(s, t), IoSeqVerdict::kRejected) << "seq " << s << " at " << (t - last_used) / kMs << " ms";
+    ASSERT_EQ(c.on_seq(s, t), IoSeqVerdict::kRejected)
+        << "seq " << s << " at " << (t - last_used) / kMs << " ms";
   }
   EXPECT_EQ(c.rejected(), 401u);  // 100 ms .. 500 ms after the last used one, one per ms
   EXPECT_EQ(c.epochs(), 0u);
@@ -123,10 +128,13 @@ TEST(IoControllerConfig, stream_epoch_silence_s_is_read_and_validated_against_th
     return path;
   };
   const std::string pilot = src + "pilots/pilot_b.yaml";
-  EXPECT_DOUBLE_EQ(satyrr::hmi_io::load_hmi_setup(devices_with(""), pilot).iocontroller.stream_epoch_silence_s, 0.5)
+  EXPECT_DOUBLE_EQ(
+      satyrr::hmi_io::load_hmi_setup(devices_with(""), pilot).iocontroller.stream_epoch_silence_s,
+      0.5)
       << "the default";
   EXPECT_DOUBLE_EQ(
-      satyrr::hmi_io::load_hmi_setup(devices_with("    stream_epoch_silence_s: 2.0\n"), pilot).iocontroller.stream_epoch_silence_s,
+      satyrr::hmi_io::load_hmi_setup(devices_with("    stream_epoch_silence_s: 2.0\n"), pilot)
+          .iocontroller.stream_epoch_silence_s,
       2.0);
   for (const char* bad : {"    stream_epoch_silence_s: 0\n", "    stream_epoch_silence_s: 0.015\n",
                           "    stream_epoch_silence_s: 100\n", "    stream_epoch_silence_s:\n"}) {
@@ -140,7 +148,9 @@ TEST(IoControllerConfig, stream_epoch_silence_s_is_read_and_validated_against_th
   }
 }
 
-TEST(IoSequenceCheck, when_a_short_lived_controller_reboots_just_behind_its_old_newest_expect_new_epoch_after_silence) {
+TEST(
+    IoSequenceCheck,
+    when_a_short_lived_controller_reboots_just_behind_its_old_newest_expect_new_epoch_after_silence) {
   IoSequenceCheck c(kSilenceS);
   EXPECT_EQ(c.on_seq(1u, 0), IoSeqVerdict::kNew);
   EXPECT_EQ(c.on_seq(2u, kMs), IoSeqVerdict::kNew);

@@ -1,9 +1,9 @@
+#include "satyrr/hmi_io/iocontroller_protocol.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <string>
-
-#include "satyrr/hmi_io/iocontroller_protocol.hpp"
 
 using namespace satyrr::hmi_io;
 
@@ -23,7 +23,8 @@ const char* kSensorGolden =
     "53 48 49 4f 01 01 01 03 01 00 00 00 00 ca 9a 3b 00 00 00 00 00 00 00 00 "
     "00 00 80 3f 00 00 00 3f 00 00 80 bf 00 00 00 40 00 00 80 3e 00 00 00 00 "
     "00 00 00 3f 00 00 40 3f 5a 2d 3e 8a";
-// seq 7, stamp 2e9 ns = 0x77359400, echo 1, forces -12.5 N (0xC1480000), 100 N (0x42C80000), drives on.
+// seq 7, stamp 2e9 ns = 0x77359400, echo 1, forces -12.5 N (0xC1480000), 100 N (0x42C80000), drives
+// on.
 const char* kCommandGolden =
     "53 48 49 4f 01 02 01 00 07 00 00 00 00 94 35 77 00 00 00 00 01 00 00 00 "
     "00 00 48 c1 00 00 c8 42 52 f4 52 78";
@@ -81,7 +82,8 @@ TEST(IoControllerProtocol, corrupted_truncated_foreign_and_future_datagrams_are_
     c[i] ^= 0x10;
     EXPECT_NE(decode_sensor(c, d), DecodeStatus::kOk) << "bit flip in byte " << i << " accepted";
   }
-  EXPECT_EQ(decode_sensor(std::span<const std::uint8_t>(b.data(), 59), d), DecodeStatus::kWrongSize);
+  EXPECT_EQ(decode_sensor(std::span<const std::uint8_t>(b.data(), 59), d),
+            DecodeStatus::kWrongSize);
   auto v2 = b;
   v2[4] = 2;
   EXPECT_EQ(decode_sensor(v2, d), DecodeStatus::kBadVersion);

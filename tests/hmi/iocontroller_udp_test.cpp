@@ -1,12 +1,11 @@
 // hmi_agent's I/O-controller client against the simulator process over real UDP on
 // 127.0.0.1, with one lost, one late and one corrupted sensor datagram injected.
-#include <gtest/gtest.h>
-
 #include <arpa/inet.h>
+#include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <signal.h>
-#include <sys/socket.h>
 #include <spawn.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
@@ -44,7 +43,9 @@ struct SimProcess {
     out = ::fdopen(p[0], "r");
     char line[64] = {};
     // One line only: a scanf format ending in whitespace would wait for the next line.
-    if (pid > 0 && out && std::fgets(line, sizeof line, out) && std::sscanf(line, "port %d", &port) != 1) port = 0;
+    if (pid > 0 && out && std::fgets(line, sizeof line, out) &&
+        std::sscanf(line, "port %d", &port) != 1)
+      port = 0;
   }
   std::string rest() {
     std::string s;
@@ -64,8 +65,9 @@ struct SimProcess {
 
 TEST(IoControllerUdp, client_and_simulator_exchange_frames_and_count_lost_late_corrupted) {
   SimProcess sim({"--devices", SATYRR_SOURCE_DIR "/deploy/config/hmi_devices.yaml", "--pilot",
-                  SATYRR_SOURCE_DIR "/deploy/config/pilots/pilot_b.yaml", "--port", "0", "--duration-s", "1.2",
-                  "--drop-seq", "200", "--late-seq", "300", "--corrupt-seq", "400"});
+                  SATYRR_SOURCE_DIR "/deploy/config/pilots/pilot_b.yaml", "--port", "0",
+                  "--duration-s", "1.2", "--drop-seq", "200", "--late-seq", "300", "--corrupt-seq",
+                  "400"});
   ASSERT_GT(sim.pid, 0);
   ASSERT_GT(sim.port, 0) << "simulator did not report its port";
   IoControllerConfig cfg;
@@ -136,7 +138,8 @@ struct FakeController {
 };
 }  // namespace
 
-TEST(IoControllerUdp, client_follows_a_wrapping_stream_rejects_garbage_and_accepts_a_reboot_after_the_silence) {
+TEST(IoControllerUdp,
+     client_follows_a_wrapping_stream_rejects_garbage_and_accepts_a_reboot_after_the_silence) {
   FakeController ctl;
   IoControllerConfig cfg;
   cfg.remote_port = ctl.port;

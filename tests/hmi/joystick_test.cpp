@@ -1,12 +1,12 @@
-#include <gtest/gtest.h>
+#include "satyrr/hmi_io/joystick.hpp"
 
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <vector>
 
 #include "satyrr/hmi/hmi_device.hpp"
-#include "satyrr/hmi_io/joystick.hpp"
 
 using namespace satyrr::hmi_io;
 using satyrr::hmi::DeviceStatus;
@@ -46,7 +46,8 @@ TEST(Joystick, when_device_disappears_expect_disconnected_which_commands_stop) {
   int fds[2];
   ASSERT_EQ(::pipe2(fds, O_NONBLOCK), 0);
   JoystickDevice dev(fds[0], JoystickAxes{});
-  ASSERT_EQ(::write(fds[1], kRecorded.data(), kRecorded.size()), static_cast<ssize_t>(kRecorded.size()));
+  ASSERT_EQ(::write(fds[1], kRecorded.data(), kRecorded.size()),
+            static_cast<ssize_t>(kRecorded.size()));
   auto s = dev.poll();
   EXPECT_TRUE(s.connected);
   EXPECT_DOUBLE_EQ(s.forward, 1.0);

@@ -1,9 +1,9 @@
+#include "satyrr/hmi/lean_calibration.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
-
-#include "satyrr/hmi/lean_calibration.hpp"
 
 using namespace satyrr::hmi;
 

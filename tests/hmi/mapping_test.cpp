@@ -7,10 +7,10 @@
 #include "satyrr/hmi/piecewise_mapping.hpp"
 #include "satyrr/hmi/tilt_derivative_filter.hpp"
 
+using satyrr::config::ConfigSection;
 using satyrr::hmi::TiltDerivativeFilter;
 using satyrr::hmi::TiltMap;
 using satyrr::hmi::TwoSlopeMap;
-using satyrr::config::ConfigSection;
 
 namespace {
 
@@ -19,7 +19,8 @@ TwoSlopeMap velocity_map(const std::string& yaml) {
   return satyrr::hmi::parse_two_slope_map(s, {"p_db_m", "p_swp_m", "p_max_m", "xdot_max_mps"});
 }
 
-const char* kPilotB = "p_db_m: 0.01\nalpha_1: 4.0\np_swp_m: 0.06\nalpha_2: 10.0\nxdot_max_mps: 1.0\n";
+const char* kPilotB =
+    "p_db_m: 0.01\nalpha_1: 4.0\np_swp_m: 0.06\nalpha_2: 10.0\nxdot_max_mps: 1.0\n";
 
 }  // namespace
 
@@ -65,7 +66,8 @@ TEST(VelocityMapping, is_odd_monotone_with_dead_band_and_saturation) {
 }
 
 TEST(VelocityMapping, alpha_2_is_derived_when_p_max_is_given) {
-  const auto m = velocity_map("p_db_m: 0.01\nalpha_1: 5.0\np_swp_m: 0.05\np_max_m: 0.13\nxdot_max_mps: 1.4\n");
+  const auto m =
+      velocity_map("p_db_m: 0.01\nalpha_1: 5.0\np_swp_m: 0.05\np_max_m: 0.13\nxdot_max_mps: 1.4\n");
   EXPECT_NEAR(m.slope_2, (1.4 - 0.2) / 0.08, 1e-12);
   EXPECT_NEAR(m(0.13 - 1e-9), 1.4, 1e-6);
 }

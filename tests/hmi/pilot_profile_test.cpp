@@ -1,10 +1,11 @@
+#include "satyrr/hmi/pilot_profile.hpp"
+
 #include <gtest/gtest.h>
 
 #include <stdexcept>
 #include <string>
 
 #include "satyrr/hmi/hmi_config_yaml.hpp"
-#include "satyrr/hmi/pilot_profile.hpp"
 
 using satyrr::config::ConfigError;
 using satyrr::config::ConfigSection;
@@ -53,8 +54,10 @@ std::string replace(std::string s, const std::string& from, const std::string& t
 }  // namespace
 
 TEST(PilotProfile, shipped_profiles_of_pilots_a_and_b_load) {
-  const auto a = satyrr::hmi::load_pilot_profile(SATYRR_SOURCE_DIR "/deploy/config/pilots/pilot_a.yaml");
-  const auto b = satyrr::hmi::load_pilot_profile(SATYRR_SOURCE_DIR "/deploy/config/pilots/pilot_b.yaml");
+  const auto a =
+      satyrr::hmi::load_pilot_profile(SATYRR_SOURCE_DIR "/deploy/config/pilots/pilot_a.yaml");
+  const auto b =
+      satyrr::hmi::load_pilot_profile(SATYRR_SOURCE_DIR "/deploy/config/pilots/pilot_b.yaml");
   EXPECT_EQ(a.mapping, MappingMode::kAcceleration);
   EXPECT_NEAR(a.tilt.output_max, 1.5 * 3.14159265358979 / 180.0, 1e-5);
   EXPECT_EQ(b.mapping, MappingMode::kVelocity);
@@ -82,7 +85,8 @@ TEST(PilotProfile, when_switch_point_inside_dead_band_expect_refusal) {
 }
 
 TEST(PilotProfile, when_tilt_max_contradicts_alpha_expect_refusal) {
-  const auto e = refusal(replace(kGood, "  alpha: 0.2\n", "  alpha: 0.2\n  theta_r_max_rad: 0.05\n"));
+  const auto e =
+      refusal(replace(kGood, "  alpha: 0.2\n", "  alpha: 0.2\n  theta_r_max_rad: 0.05\n"));
   EXPECT_EQ(e.key(), "acceleration_mapping.theta_r_max_rad");
   EXPECT_EQ(e.line(), 20);
 }
@@ -98,8 +102,10 @@ TEST(PilotProfile, top_speed_above_the_robots_is_refused_and_unknown_keys_too) {
 }
 
 // validate(): profiles built in code are refused for the parser's reasons, naming the field.
-TEST(PilotProfile, when_built_in_code_expect_shipped_profile_valid_and_bad_maps_named_with_field_and_value) {
-  const auto b = satyrr::hmi::load_pilot_profile(SATYRR_SOURCE_DIR "/deploy/config/pilots/pilot_b.yaml");
+TEST(PilotProfile,
+     when_built_in_code_expect_shipped_profile_valid_and_bad_maps_named_with_field_and_value) {
+  const auto b =
+      satyrr::hmi::load_pilot_profile(SATYRR_SOURCE_DIR "/deploy/config/pilots/pilot_b.yaml");
   EXPECT_NO_THROW(b.validate());
   const auto message = [](const satyrr::hmi::PilotProfile& p) -> std::string {
     try {
@@ -114,7 +120,8 @@ TEST(PilotProfile, when_built_in_code_expect_shipped_profile_valid_and_bad_maps_
   EXPECT_EQ(message(p), "pilot.velocity.slope_1: must be > 0 (got -1)");
   p = b;
   p.velocity.input_max += 0.05;  // no longer continuous at the saturation point
-  EXPECT_NE(message(p).find("pilot.velocity.input_max: contradicts slope_2"), std::string::npos) << message(p);
+  EXPECT_NE(message(p).find("pilot.velocity.input_max: contradicts slope_2"), std::string::npos)
+      << message(p);
   p = b;
   p.tilt.output_max = 0.6;
   EXPECT_EQ(message(p), "pilot.tilt.output_max: must be in (0, 0.5] (got 0.6)");

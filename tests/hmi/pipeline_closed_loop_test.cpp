@@ -17,7 +17,8 @@ struct Trace {
   std::vector<HmiStepOutput> out;
 };
 
-Trace run_script(const HmiConfig& cfg, const PilotScript& script, double duration_s, PilotBodyParams body = {}) {
+Trace run_script(const HmiConfig& cfg, const PilotScript& script, double duration_s,
+                 PilotBodyParams body = {}) {
   HmiPipeline p(cfg);
   SimulatedPilot pilot(cfg, body, script);
   Trace t;
@@ -36,7 +37,9 @@ Trace run_script(const HmiConfig& cfg, const PilotScript& script, double duratio
   return t;
 }
 
-const HmiStepOutput& at(const Trace& t, double s) { return t.out[static_cast<std::size_t>(s / kDt) - 1]; }
+const HmiStepOutput& at(const Trace& t, double s) {
+  return t.out[static_cast<std::size_t>(s / kDt) - 1];
+}
 }  // namespace
 
 TEST(PipelineClosedLoop, scripted_lean_gives_the_velocity_the_mapping_predicts_then_stops) {
@@ -46,9 +49,11 @@ TEST(PipelineClosedLoop, scripted_lean_gives_the_velocity_the_mapping_predicts_t
   // Lean 0.10 m: V(0.10) = 10 (0.10 - 0.06) + 0.2 = 0.6 m/s.
   const auto t = run_script(cfg, PilotScript::lean_hold_stop(0.10, 1.0, 3.0), 7.0, body);
   EXPECT_EQ(at(t, 0.9).setpoint.mode, satyrr::TeleopMode::kVelocity);
-  EXPECT_NEAR(at(t, 0.9).setpoint.forward_velocity_mps, 0.0, 1e-12) << "standing upright is inside the dead band";
+  EXPECT_NEAR(at(t, 0.9).setpoint.forward_velocity_mps, 0.0, 1e-12)
+      << "standing upright is inside the dead band";
   const auto& hold = at(t, 3.8);
-  EXPECT_NEAR(hold.torso_px_m, 0.10, 0.003) << "pilot should have reached its lean against the spring";
+  EXPECT_NEAR(hold.torso_px_m, 0.10, 0.003)
+      << "pilot should have reached its lean against the spring";
   EXPECT_NEAR(hold.setpoint.forward_velocity_mps, cfg.pilot.velocity(hold.torso_px_m), 1e-12);
   EXPECT_NEAR(hold.setpoint.forward_velocity_mps, 0.6, 0.03);
   EXPECT_FALSE(hold.nobody_on_plate);

@@ -32,7 +32,8 @@ void run(HmiPipeline& p, SimulatedPilot& pilot, int steps, F&& each, HmiStepInpu
 }
 }  // namespace
 
-TEST(TorsoKinematics, forward_solution_inverts_the_lengths_and_jacobian_matches_finite_differences) {
+TEST(TorsoKinematics,
+     forward_solution_inverts_the_lengths_and_jacobian_matches_finite_differences) {
   TorsoKinematics kin(shipped_hmi_config().torso);
   for (double px : {-0.12, 0.0, 0.08, 0.15}) {
     for (double g : {-0.3, 0.0, 0.2}) {
@@ -50,7 +51,8 @@ TEST(TorsoKinematics, forward_solution_inverts_the_lengths_and_jacobian_matches_
     }
   }
   Eigen::Vector2d q;
-  EXPECT_FALSE(kin.solve(Eigen::Vector2d(0.2, 0.6), q)) << "lengths outside the stroke must be refused";
+  EXPECT_FALSE(kin.solve(Eigen::Vector2d(0.2, 0.6), q))
+      << "lengths outside the stroke must be refused";
 }
 
 TEST(TorsoSpring, actuator_forces_never_exceed_100_n) {
@@ -59,7 +61,8 @@ TEST(TorsoSpring, actuator_forces_never_exceed_100_n) {
   TorsoForceRenderer r(cfg.pilot.spring, cfg.actuators);
   TorsoKinematics kin(cfg.torso);
   std::mt19937 rng(3);
-  std::uniform_real_distribution<double> px(-0.2, 0.2), g(-0.4, 0.4), v(-2.0, 2.0), ff(-300.0, 300.0);
+  std::uniform_real_distribution<double> px(-0.2, 0.2), g(-0.4, 0.4), v(-2.0, 2.0),
+      ff(-300.0, 300.0);
   int saturated = 0;
   for (int k = 0; k < 20000; ++k) {
     const Eigen::Vector2d q(px(rng), g(rng));
@@ -81,7 +84,8 @@ TEST(TorsoSpring, damped_spring_never_adds_energy_to_a_passive_torso) {
     // Bring the spring fully in at rest, then release the torso from start_px.
     run(p, pilot, 1200, [](int, const HmiStepOutput&) {});
     pilot.set_state({start_px, 0.1}, {0.0, 0.0});
-    const double k = cfg.pilot.spring.stiffness_px_npm, kg = cfg.pilot.spring.stiffness_gamma_nmprad;
+    const double k = cfg.pilot.spring.stiffness_px_npm,
+                 kg = cfg.pilot.spring.stiffness_gamma_nmprad;
     const double v0 = 0.5 * k * start_px * start_px + 0.5 * kg * 0.01;
     double delivered = 0.0, max_delivered = 0.0;
     Eigen::Vector2d q_prev = pilot.q();
@@ -90,9 +94,11 @@ TEST(TorsoSpring, damped_spring_never_adds_energy_to_a_passive_torso) {
       delivered += pilot.device_tau().dot(pilot.q() - q_prev);
       q_prev = pilot.q();
       max_delivered = std::max(max_delivered, delivered);
-      ASSERT_LE(pilot.kinetic_energy_j(), v0 * 1.001) << "kinetic energy above the stored spring energy";
+      ASSERT_LE(pilot.kinetic_energy_j(), v0 * 1.001)
+          << "kinetic energy above the stored spring energy";
     });
-    EXPECT_LE(max_delivered, v0 * 1.001) << "the device returned more energy than its spring stored";
+    EXPECT_LE(max_delivered, v0 * 1.001)
+        << "the device returned more energy than its spring stored";
     EXPECT_LT(pilot.kinetic_energy_j() + 0.5 * k * pilot.q()(0) * pilot.q()(0), 0.05 * v0)
         << "damping must dissipate the released energy (start " << start_px << " m)";
   }
@@ -138,7 +144,8 @@ TEST(ForceFeedbackHook, a_feedback_sample_changes_the_force_within_limits_and_st
   HmiStepInput in;
   in.feedback.driving = true;  // the robot is driven: the feedback may render
   HmiStepOutput base;
-  run(p, pilot, 1500, [&](int, const HmiStepOutput& o) { base = o; }, in);
+  run(
+      p, pilot, 1500, [&](int, const HmiStepOutput& o) { base = o; }, in);
   // Robot pushes the operator forward with 40 N (stamped fresh at every step).
   std::int64_t now = 1500 * kDtNs;
   HmiStepOutput out;
@@ -149,10 +156,13 @@ TEST(ForceFeedbackHook, a_feedback_sample_changes_the_force_within_limits_and_st
     in.now_mono_ns = now;
     in.force_feedback = {true, true, now, {40.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
     p.step(in, kDt, out);
-    max_abs = std::max(max_abs, std::max(std::fabs(out.actuator_force_n[0]), std::fabs(out.actuator_force_n[1])));
+    max_abs = std::max(
+        max_abs, std::max(std::fabs(out.actuator_force_n[0]), std::fabs(out.actuator_force_n[1])));
   }
-  const Eigen::Matrix2d jt = p.kinematics().jacobian({out.torso_px_m, out.torso_gamma_rad}).transpose();
-  const Eigen::Vector2d tau = jt * Eigen::Vector2d(out.actuator_force_n[0], out.actuator_force_n[1]);
+  const Eigen::Matrix2d jt =
+      p.kinematics().jacobian({out.torso_px_m, out.torso_gamma_rad}).transpose();
+  const Eigen::Vector2d tau =
+      jt * Eigen::Vector2d(out.actuator_force_n[0], out.actuator_force_n[1]);
   EXPECT_DOUBLE_EQ(out.feedback_ramp, 1.0);
   EXPECT_GT(tau(0), 30.0) << "feedback force F_x should be rendered (spring near rest)";
   EXPECT_LE(max_abs, 100.0);
@@ -161,7 +171,8 @@ TEST(ForceFeedbackHook, a_feedback_sample_changes_the_force_within_limits_and_st
   in.force_feedback.receive_stamp_mono_ns = now + kDtNs;
   in.now_mono_ns = now + kDtNs;
   p.step(in, kDt, out);
-  EXPECT_LE(std::max(std::fabs(out.actuator_force_n[0]), std::fabs(out.actuator_force_n[1])), 100.0);
+  EXPECT_LE(std::max(std::fabs(out.actuator_force_n[0]), std::fabs(out.actuator_force_n[1])),
+            100.0);
   // Stale: the sample's stamp stops advancing; after max_age the feedback ramps out.
   in.force_feedback.force_n[0] = 40.0;
   double prev_ramp = 1.0;
@@ -170,7 +181,8 @@ TEST(ForceFeedbackHook, a_feedback_sample_changes_the_force_within_limits_and_st
     in.raw = pilot.raw_sample(in.now_mono_ns, in.now_mono_ns);
     p.step(in, kDt, out);
     EXPECT_LE(out.feedback_ramp, prev_ramp);
-    EXPECT_GE(out.feedback_ramp, prev_ramp - kDt / cfg.force_feedback.ramp_out_s - 1e-12) << "stepped out";
+    EXPECT_GE(out.feedback_ramp, prev_ramp - kDt / cfg.force_feedback.ramp_out_s - 1e-12)
+        << "stepped out";
     prev_ramp = out.feedback_ramp;
   }
   EXPECT_EQ(out.feedback_ramp, 0.0);

@@ -5,16 +5,16 @@
 // must come with a new protocol version in the type names (idl/README.md).
 #include <gtest/gtest.h>
 #include <satyrr_msgs/ForceFeedbackPubSubTypes.h>
-#include <satyrr_msgs/PassivityPortPubSubTypes.h>
 #include <satyrr_msgs/HmiStatePubSubTypes.h>
 #include <satyrr_msgs/LinkStatsPubSubTypes.h>
 #include <satyrr_msgs/OperatorControlPubSubTypes.h>
+#include <satyrr_msgs/PassivityPortPubSubTypes.h>
 #include <satyrr_msgs/RobotStatePubSubTypes.h>
 #include <satyrr_msgs/TeleopCommandPubSubTypes.h>
-#include <satyrr_msgs/wire.hpp>
 
 #include <cstdint>
 #include <cstring>
+#include <satyrr_msgs/wire.hpp>
 #include <string>
 #include <vector>
 
@@ -27,8 +27,8 @@
 #include "OperatorControl.h"
 #include "RobotState.h"
 #include "TeleopCommand.h"
-#include "satyrr_cyclone_wire.hpp"
 #include "satyrr/interop/wire_samples.hpp"
+#include "satyrr_cyclone_wire.hpp"
 
 namespace {
 
@@ -97,7 +97,8 @@ TEST(WireLayout, when_both_generators_compile_idl_expect_the_same_type_names) {
   EXPECT_EQ(fastdds_name<msg::LinkStatsPubSubType>(), cy::LinkStats_desc.m_typename);
   EXPECT_EQ(fastdds_name<msg::ForceFeedbackPubSubType>(), cy::ForceFeedback_desc.m_typename);
   EXPECT_EQ(fastdds_name<msg::HmiStatePubSubType>(), cy::HmiState_desc.m_typename);
-  EXPECT_EQ(fastdds_name<msg::PassivityPortPubSubType>(), cy::PassivityPort_desc.m_typename);  // minor 1
+  EXPECT_EQ(fastdds_name<msg::PassivityPortPubSubType>(),
+            cy::PassivityPort_desc.m_typename);  // minor 1
   // The protocol major is part of every type name on the wire (idl/README.md).
   const std::string v = "satyrr::msg::v" + std::to_string(satyrr::kWireMajor) + "::";
   EXPECT_EQ(fastdds_name<msg::TeleopCommandPubSubType>(), v + "TeleopCommand");
@@ -106,9 +107,10 @@ TEST(WireLayout, when_both_generators_compile_idl_expect_the_same_type_names) {
 
 TEST(WireLayout, when_idlc_compiles_idl_expect_every_topic_type_plain_cdr) {
   // @final: XCDR1 suffices (an @appendable type would need XCDR2, which Fast DDS 2.9 lacks).
-  for (const dds_topic_descriptor_t* d : {&cy::TeleopCommand_desc, &cy::RobotState_desc,
-                                          &cy::OperatorControl_desc, &cy::LinkStats_desc,
-                                          &cy::ForceFeedback_desc, &cy::HmiState_desc, &cy::PassivityPort_desc}) {
+  for (const dds_topic_descriptor_t* d :
+       {&cy::TeleopCommand_desc, &cy::RobotState_desc, &cy::OperatorControl_desc,
+        &cy::LinkStats_desc, &cy::ForceFeedback_desc, &cy::HmiState_desc,
+        &cy::PassivityPort_desc}) {
     EXPECT_EQ(dds_stream_minimum_xcdr_version(d->m_ops), 1U) << d->m_typename;
   }
 }
@@ -116,15 +118,20 @@ TEST(WireLayout, when_idlc_compiles_idl_expect_every_topic_type_plain_cdr) {
 TEST(WireLayout, when_fast_dds_serialises_expect_the_pinned_plain_cdr_sizes) {
   // Fixed-size types: the size does not depend on the values.
   EXPECT_EQ(fastdds_bytes<msg::TeleopCommandPubSubType>(msg::TeleopCommand{}).size(), 81U);
-  EXPECT_EQ(fastdds_bytes<msg::RobotStatePubSubType>(msg::RobotState{}).size(), 232U);  // + rejection counters (issue 14)
-  EXPECT_EQ(fastdds_bytes<msg::OperatorControlPubSubType>(msg::OperatorControl{}).size(), 48U);  // + enable_count (issue 14)
-  EXPECT_EQ(fastdds_bytes<msg::LinkStatsPubSubType>(msg::LinkStats{}).size(), 312U);  // + foreign_writer, implausible_seq
+  EXPECT_EQ(fastdds_bytes<msg::RobotStatePubSubType>(msg::RobotState{}).size(),
+            232U);  // + rejection counters (issue 14)
+  EXPECT_EQ(fastdds_bytes<msg::OperatorControlPubSubType>(msg::OperatorControl{}).size(),
+            48U);  // + enable_count (issue 14)
+  EXPECT_EQ(fastdds_bytes<msg::LinkStatsPubSubType>(msg::LinkStats{}).size(),
+            312U);  // + foreign_writer, implausible_seq
   EXPECT_EQ(fastdds_bytes<msg::ForceFeedbackPubSubType>(msg::ForceFeedback{}).size(), 88U);
   EXPECT_EQ(fastdds_bytes<msg::HmiStatePubSubType>(msg::HmiState{}).size(), 190U);
-  EXPECT_EQ(fastdds_bytes<msg::PassivityPortPubSubType>(msg::PassivityPort{}).size(), 104U);  // minor 1 (issue 19)
+  EXPECT_EQ(fastdds_bytes<msg::PassivityPortPubSubType>(msg::PassivityPort{}).size(),
+            104U);  // minor 1 (issue 19)
 }
 
-TEST(WireLayout, when_cyclone_reads_a_fast_dds_teleop_command_expect_every_field_and_the_same_bytes_back) {
+TEST(WireLayout,
+     when_cyclone_reads_a_fast_dds_teleop_command_expect_every_field_and_the_same_bytes_back) {
   const msg::TeleopCommand m = satyrr::interop::sample_command();
   const auto cdr = fastdds_bytes<msg::TeleopCommandPubSubType>(m);
   const auto c = cyclone_read<cy::TeleopCommand>(cdr, cy::TeleopCommand_desc);
@@ -143,7 +150,8 @@ TEST(WireLayout, when_cyclone_reads_a_fast_dds_teleop_command_expect_every_field
   EXPECT_EQ(cyclone_bytes(c, cy::TeleopCommand_desc), cdr);
 }
 
-TEST(WireLayout, when_cyclone_reads_a_fast_dds_robot_state_expect_every_field_and_the_same_bytes_back) {
+TEST(WireLayout,
+     when_cyclone_reads_a_fast_dds_robot_state_expect_every_field_and_the_same_bytes_back) {
   const msg::RobotState m = satyrr::interop::sample_state();
   const auto cdr = fastdds_bytes<msg::RobotStatePubSubType>(m);
   const auto c = cyclone_read<cy::RobotState>(cdr, cy::RobotState_desc);

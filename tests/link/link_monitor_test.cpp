@@ -38,7 +38,8 @@ TEST(LinkMonitor, hmi_echo_gives_rtt_offset_and_offset_based_one_way) {
     a.receive_mono_ns = t1;
     hmi.rx().on_arrival(a);
     EXPECT_TRUE(hmi.on_echo(11, i, e, t1));
-    EXPECT_FALSE(hmi.on_echo(11, i, e, t1)) << "the same command echoed again is not a new round trip";
+    EXPECT_FALSE(hmi.on_echo(11, i, e, t1))
+        << "the same command echoed again is not a new round trip";
     EXPECT_FALSE(hmi.on_echo(12, i + 1000, e, t1)) << "echo of another session";
   }
   hmi.rx().refresh_arrival_summaries();
@@ -65,7 +66,7 @@ TEST(LinkMonitor, robot_negates_the_offset_the_hmi_reports) {
   Arrival a;
   a.session_id = 11;
   a.seq = 1;
-  a.send_stamp_realtime_ns = 1'000 * kMs;                        // HMI clock
+  a.send_stamp_realtime_ns = 1'000 * kMs;                           // HMI clock
   a.receive_stamp_realtime_ns = 1'000 * kMs + 2 * kMs + 400 * kUs;  // robot clock
   robot.rx().on_arrival(a);
   EXPECT_NEAR(robot.snapshot().rx.one_way.p50_ms, 0.4, 0.01);
@@ -156,7 +157,8 @@ TEST(LinkMonitorConfig, parses_and_rejects_bad_values) {
   auto parse = [](const std::string& y) {
     return parse_link_monitor_config(ConfigSection::load_string(y, "t.yaml").section("link"));
   };
-  const LinkMonitorConfig c = parse("link:\n  window_s: 4\n  clocks_synchronised: true\n  replay_window: 256\n");
+  const LinkMonitorConfig c =
+      parse("link:\n  window_s: 4\n  clocks_synchronised: true\n  replay_window: 256\n");
   EXPECT_DOUBLE_EQ(c.window_s, 4.0);
   EXPECT_TRUE(c.clocks_synchronised);
   EXPECT_EQ(c.replay_window, 256U);
@@ -167,7 +169,8 @@ TEST(LinkMonitorConfig, parses_and_rejects_bad_values) {
   EXPECT_THROW(parse("link:\n  windw_s: 1\n"), ConfigError);
 }
 
-TEST(LinkMonitorConfig, built_in_code_defaults_validate_and_bad_values_are_refused_by_the_monitors) {
+TEST(LinkMonitorConfig,
+     built_in_code_defaults_validate_and_bad_values_are_refused_by_the_monitors) {
   EXPECT_NO_THROW(LinkMonitorConfig{}.validate());
   LinkMonitorConfig c;
   c.replay_window = 100;

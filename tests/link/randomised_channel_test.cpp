@@ -24,7 +24,8 @@ struct Injected {
   std::uint64_t unique_delivered = 0;
 };
 
-Injected make_channel(std::uint64_t seed, std::uint32_t first, std::uint32_t n, std::uint32_t window) {
+Injected make_channel(std::uint64_t seed, std::uint32_t first, std::uint32_t n,
+                      std::uint32_t window) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::uniform_int_distribution<int> delay(1, 20);

@@ -26,7 +26,8 @@ EchoStamps exchange(std::int64_t t1, std::int64_t offset, std::int64_t fwd, std:
 }  // namespace
 
 TEST(RttEstimator, symmetric_exchange_gives_exact_rtt_and_offset) {
-  const RttSample s = rtt_sample_from(exchange(1'700'000'000LL * 1000 * kMs, -3 * kMs, 200 * kUs, 900 * kUs, 200 * kUs));
+  const RttSample s = rtt_sample_from(
+      exchange(1'700'000'000LL * 1000 * kMs, -3 * kMs, 200 * kUs, 900 * kUs, 200 * kUs));
   ASSERT_TRUE(s.valid);
   EXPECT_EQ(s.rtt_ns, 400 * kUs);  // hold time removed
   EXPECT_EQ(s.offset_ns, -3 * kMs);
@@ -35,7 +36,8 @@ TEST(RttEstimator, symmetric_exchange_gives_exact_rtt_and_offset) {
 TEST(RttEstimator, inconsistent_stamps_are_rejected) {
   RttEstimator est(2000 * kMs, 8, 16);
   EchoStamps e = exchange(10 * kMs, 0, 100 * kUs, 1 * kMs, 100 * kUs);
-  e.t3_peer_send_realtime_ns += 5 * kMs;  // peer claims it held the sample longer than the round trip
+  e.t3_peer_send_realtime_ns +=
+      5 * kMs;  // peer claims it held the sample longer than the round trip
   EXPECT_FALSE(est.on_echo(e, 1).valid);
   EXPECT_EQ(est.rejected(), 1U);
   EXPECT_FALSE(est.offset().valid);

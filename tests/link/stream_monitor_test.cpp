@@ -216,7 +216,8 @@ Arrival from(const satyrr::WriterId& w, Arrival a) {
 }
 }  // namespace
 
-TEST(StreamMonitorAuthority, when_another_writer_sends_the_followed_session_expect_counted_and_stream_unaffected) {
+TEST(StreamMonitorAuthority,
+     when_another_writer_sends_the_followed_session_expect_counted_and_stream_unaffected) {
   StreamMonitor m(sync_config());
   const auto hmi = writer(1, 3);
   const auto intruder = writer(2, 3);
@@ -237,7 +238,8 @@ TEST(StreamMonitorAuthority, when_another_writer_sends_the_followed_session_expe
   EXPECT_TRUE(m.current_writer() == hmi);
 }
 
-TEST(StreamMonitorAuthority, when_the_followed_session_goes_silent_expect_another_writer_of_it_never_adopted) {
+TEST(StreamMonitorAuthority,
+     when_the_followed_session_goes_silent_expect_another_writer_of_it_never_adopted) {
   StreamMonitor m(sync_config());
   EXPECT_EQ(m.on_arrival(from(writer(1, 3), sample(7, 1))), ArrivalVerdict::kUseNewSession);
   Arrival late = from(writer(2, 3), sample(7, 2000));  // 2 s later: the session was silent
@@ -246,7 +248,8 @@ TEST(StreamMonitorAuthority, when_the_followed_session_goes_silent_expect_anothe
   EXPECT_EQ(m.on_arrival(from(writer(1, 3), sample(7, 2001))), ArrivalVerdict::kUse);
 }
 
-TEST(StreamMonitorAuthority, when_seq_jumps_100000_within_1_ms_expect_implausible_and_the_stream_unaffected) {
+TEST(StreamMonitorAuthority,
+     when_seq_jumps_100000_within_1_ms_expect_implausible_and_the_stream_unaffected) {
   StreamMonitor m(sync_config());  // seq_rate_hz 1100, seq_margin 200
   EXPECT_EQ(m.on_arrival(sample(7, 1)), ArrivalVerdict::kUseNewSession);
   Arrival jump = sample(7, 2);
@@ -260,7 +263,8 @@ TEST(StreamMonitorAuthority, when_seq_jumps_100000_within_1_ms_expect_implausibl
   EXPECT_EQ(s.replayed, 0U);
 }
 
-TEST(StreamMonitorAuthority, when_the_jump_fits_the_rate_plus_margin_expect_used_and_one_more_rejected) {
+TEST(StreamMonitorAuthority,
+     when_the_jump_fits_the_rate_plus_margin_expect_used_and_one_more_rejected) {
   LinkMonitorConfig c = sync_config();
   c.seq_rate_hz = 1000.0;
   c.seq_margin = 100;
@@ -277,7 +281,8 @@ TEST(StreamMonitorAuthority, when_the_jump_fits_the_rate_plus_margin_expect_used
   EXPECT_EQ(m.on_arrival(ok), ArrivalVerdict::kUse);
 }
 
-TEST(StreamMonitorAuthority, when_the_real_stream_returns_after_a_5_s_blackout_expect_its_next_sample_used) {
+TEST(StreamMonitorAuthority,
+     when_the_real_stream_returns_after_a_5_s_blackout_expect_its_next_sample_used) {
   StreamMonitor m(sync_config());
   for (std::uint32_t seq = 1; seq <= 100; ++seq) m.on_arrival(sample(7, seq));
   // 5 s of blackout (the HMI kept counting): seq 5100 arrives 5 s after seq 100.

@@ -68,13 +68,14 @@ TEST(AgentThreads, every_thread_of_both_agents_has_the_designed_policy_priority_
   const int hmi_cpu = *process_cpus.begin();
   const std::string dir = satyrr::testing::make_temp_dir("threads");
   const std::string domain = std::to_string(SATYRR_TEST_DOMAIN_ID);
-  ChildProcess robot(SATYRR_ROBOT_AGENT,
-                     {"-c", SATYRR_CONFIG_DIR "/robot.yaml", "--domain-id", domain, "--duration", "12", "-q",
-                      "--state-dir", dir, "--set", "realtime.cpu_affinity=[" + std::to_string(robot_cpu) + "]"},
-                     dir + "/robot");
+  ChildProcess robot(
+      SATYRR_ROBOT_AGENT,
+      {"-c", SATYRR_CONFIG_DIR "/robot.yaml", "--domain-id", domain, "--duration", "12", "-q",
+       "--state-dir", dir, "--set", "realtime.cpu_affinity=[" + std::to_string(robot_cpu) + "]"},
+      dir + "/robot");
   ChildProcess hmi(SATYRR_HMI_AGENT,
-                   {"-c", SATYRR_CONFIG_DIR "/hmi.yaml", "--domain-id", domain, "--duration", "10", "-q", "--set",
-                    "realtime.cpu_affinity=[" + std::to_string(hmi_cpu) + "]"},
+                   {"-c", SATYRR_CONFIG_DIR "/hmi.yaml", "--domain-id", domain, "--duration", "10",
+                    "-q", "--set", "realtime.cpu_affinity=[" + std::to_string(hmi_cpu) + "]"},
                    dir + "/hmi");
   for (double at_s : {4.0, 8.0}) {
     std::this_thread::sleep_until(std::chrono::steady_clock::now() + std::chrono::seconds(4));

@@ -12,11 +12,13 @@ using satyrr::testing::ChildProcess;
 TEST(AgentsLoopback, when_both_agents_run_10s_expect_at_least_99_5_percent_of_commands_echoed) {
   const std::string dir = satyrr::testing::make_temp_dir("loopback");
   const std::string domain = std::to_string(SATYRR_TEST_DOMAIN_ID);
-  ChildProcess robot(SATYRR_ROBOT_AGENT, {"-c", SATYRR_CONFIG_DIR "/robot.yaml", "--domain-id", domain,
-                                          "--duration", "14", "-q", "--summary-file", dir + "/robot.yaml", "--state-dir", dir},
+  ChildProcess robot(SATYRR_ROBOT_AGENT,
+                     {"-c", SATYRR_CONFIG_DIR "/robot.yaml", "--domain-id", domain, "--duration",
+                      "14", "-q", "--summary-file", dir + "/robot.yaml", "--state-dir", dir},
                      dir + "/robot");
-  ChildProcess hmi(SATYRR_HMI_AGENT, {"-c", SATYRR_CONFIG_DIR "/hmi.yaml", "--domain-id", domain,
-                                      "--duration", "12", "-q", "--summary-file", dir + "/hmi.yaml"},
+  ChildProcess hmi(SATYRR_HMI_AGENT,
+                   {"-c", SATYRR_CONFIG_DIR "/hmi.yaml", "--domain-id", domain, "--duration", "12",
+                    "-q", "--summary-file", dir + "/hmi.yaml"},
                    dir + "/hmi");
   const auto hmi_rc = hmi.wait(30);
   const auto robot_rc = robot.wait(30);
@@ -36,7 +38,8 @@ TEST(AgentsLoopback, when_both_agents_run_10s_expect_at_least_99_5_percent_of_co
   // ~12 s at 1 kHz, minus discovery time.
   EXPECT_GE(span, 10000U) << "the link was up for less than 10 s of commands";
   EXPECT_GE(static_cast<double>(received) / static_cast<double>(span), 0.995)
-      << received << " of " << span << " commands (seq " << first << ".." << highest << ", " << sent << " sent)";
+      << received << " of " << span << " commands (seq " << first << ".." << highest << ", " << sent
+      << " sent)";
   EXPECT_EQ(r["commands"]["session_id"].as<std::uint64_t>(), h["session_id"].as<std::uint64_t>());
   // The 833 Hz loop consumes most of them (the rest are superseded in the latest-value slot).
   EXPECT_GT(r["commands"]["used_by_loop"].as<std::uint64_t>(), 6000U);

@@ -20,14 +20,16 @@ struct MarkCase {
   const char* mapping;
 };
 
-TEST(HmiSystem, when_the_simulated_pilot_drives_to_the_4m_mark_expect_arrival_within_0_3m_without_falling) {
+TEST(HmiSystem,
+     when_the_simulated_pilot_drives_to_the_4m_mark_expect_arrival_within_0_3m_without_falling) {
   int k = 0;
-  for (const MarkCase c : {MarkCase{"pilot_b.yaml", "velocity"}, MarkCase{"pilot_a.yaml", "acceleration"}}) {
+  for (const MarkCase c :
+       {MarkCase{"pilot_b.yaml", "velocity"}, MarkCase{"pilot_a.yaml", "acceleration"}}) {
     SCOPED_TRACE(c.mapping);
     SystemFixture sys(SATYRR_TEST_DOMAIN_ID + k++);
     auto robot = sys.start_robot();
-    auto hmi = sys.start_hmi({"--set", std::string("pilot_file=pilots/") + c.pilot, "--set", "goal.enabled=true",
-                              "--set", "goal.distance_m=4.0"});
+    auto hmi = sys.start_hmi({"--set", std::string("pilot_file=pilots/") + c.pilot, "--set",
+                              "goal.enabled=true", "--set", "goal.distance_m=4.0"});
     // Arrived: within 0.3 m of the mark and standing (|v| < 0.05 m/s) for 1.5 s.
     double still_since = -1.0;
     const auto arrived = sys.observer().wait_robot(
@@ -45,8 +47,10 @@ TEST(HmiSystem, when_the_simulated_pilot_drives_to_the_4m_mark_expect_arrival_wi
     ASSERT_EQ(hmi->wait(10), 0);
     robot->signal(SIGTERM);
     ASSERT_EQ(robot->wait(10), 0) << robot->stderr_text();
-    const YAML::Node b = YAML::LoadFile(sys.dir() + "/robot_summary.yaml")["robot_agent"]["balance"];
-    ASSERT_GE(arrived.t_s, 0.0) << "never stopped within 0.3 m of the mark; ended at " << b["distance_m"].as<double>();
+    const YAML::Node b =
+        YAML::LoadFile(sys.dir() + "/robot_summary.yaml")["robot_agent"]["balance"];
+    ASSERT_GE(arrived.t_s, 0.0) << "never stopped within 0.3 m of the mark; ended at "
+                                << b["distance_m"].as<double>();
     EXPECT_NEAR(b["distance_m"].as<double>(), 4.0, 0.3);
     EXPECT_FALSE(b["fell"].as<bool>());
     EXPECT_LT(b["max_abs_true_pitch_deg"].as<double>(), 15.0);
@@ -54,19 +58,23 @@ TEST(HmiSystem, when_the_simulated_pilot_drives_to_the_4m_mark_expect_arrival_wi
   }
 }
 
-TEST(HmiSystem, when_the_pilot_leans_expect_1khz_commands_equal_to_the_mapping_of_the_measured_lean) {
+TEST(HmiSystem,
+     when_the_pilot_leans_expect_1khz_commands_equal_to_the_mapping_of_the_measured_lean) {
   SystemFixture sys(SATYRR_TEST_DOMAIN_ID + 2);
   const std::string script = sys.dir() + "/lean.yaml";
   write_file(script, "keyframes:\n  - {t_s: 0.0, p_x_m: 0.0}\n  - {t_s: 1.5, p_x_m: 0.10}\n");
   auto robot = sys.start_robot();
-  auto hmi = sys.start_hmi({"--set", "pilot_file=pilots/pilot_b.yaml", "--set", "pilot_script=" + script, "--set",
-                            "goal.enabled=false", "--set", "operator.auto_arm=false"});
-  ASSERT_GE(sys.observer().wait_hmi([](const HmiStateRecord& h) { return h.link_up; }, 20.0).t_s, 0.0);
+  auto hmi =
+      sys.start_hmi({"--set", "pilot_file=pilots/pilot_b.yaml", "--set", "pilot_script=" + script,
+                     "--set", "goal.enabled=false", "--set", "operator.auto_arm=false"});
+  ASSERT_GE(sys.observer().wait_hmi([](const HmiStateRecord& h) { return h.link_up; }, 20.0).t_s,
+            0.0);
   std::this_thread::sleep_for(milliseconds(5000));
   hmi->signal(SIGTERM);
   ASSERT_EQ(hmi->wait(10), 0);
 
-  const auto setup = hmi_io::load_hmi_setup(SATYRR_CONFIG_DIR "/hmi_devices.yaml", SATYRR_CONFIG_DIR "/pilots/pilot_b.yaml");
+  const auto setup = hmi_io::load_hmi_setup(SATYRR_CONFIG_DIR "/hmi_devices.yaml",
+                                            SATYRR_CONFIG_DIR "/pilots/pilot_b.yaml");
   const auto& mapping = setup.core.pilot.velocity;
   const auto commands = sys.observer().commands();
   const auto states = sys.observer().hmi_states();
@@ -76,7 +84,8 @@ TEST(HmiSystem, when_the_pilot_leans_expect_1khz_commands_equal_to_the_mapping_o
   const double end = commands.back().t_s;
   std::size_t n = 0;
   for (const auto& c : commands) n += c.t_s > end - 3.0 ? 1 : 0;
-  EXPECT_GE(n, 2850U) << "commands in the last 3 s (1 kHz, less the loop's skipped periods on a busy machine)";
+  EXPECT_GE(n, 2850U)
+      << "commands in the last 3 s (1 kHz, less the loop's skipped periods on a busy machine)";
   // Values: each command equals the mapping of the lean the HMI measured (HmiState at 100 Hz,
   // sampled in the same step as a command).
   std::size_t compared = 0;
@@ -84,10 +93,12 @@ TEST(HmiSystem, when_the_pilot_leans_expect_1khz_commands_equal_to_the_mapping_o
     if (h.t_s < end - 3.0) continue;
     const CommandRecord* nearest = nullptr;
     for (const auto& c : commands) {
-      if (nearest == nullptr || std::abs(c.t_s - h.t_s) < std::abs(nearest->t_s - h.t_s)) nearest = &c;
+      if (nearest == nullptr || std::abs(c.t_s - h.t_s) < std::abs(nearest->t_s - h.t_s))
+        nearest = &c;
     }
     ASSERT_NE(nearest, nullptr);
-    EXPECT_NEAR(nearest->forward_velocity_mps, mapping(h.p_x_input_m), 0.02) << "p_x " << h.p_x_input_m;
+    EXPECT_NEAR(nearest->forward_velocity_mps, mapping(h.p_x_input_m), 0.02)
+        << "p_x " << h.p_x_input_m;
     ++compared;
   }
   EXPECT_GT(compared, 200U);
@@ -109,7 +120,8 @@ TEST(HmiSystem, when_a_third_party_publishes_force_feedback_expect_it_dropped_an
   devices.replace(at, std::string("renderer: none").size(), "renderer: direct");
   write_file(sys.dir() + "/hmi_devices_ff.yaml", devices);
   auto robot = sys.start_robot();
-  auto hmi = sys.start_hmi({"--set", "devices_file=" + sys.dir() + "/hmi_devices_ff.yaml", "--set", "goal.enabled=false"});
+  auto hmi = sys.start_hmi({"--set", "devices_file=" + sys.dir() + "/hmi_devices_ff.yaml", "--set",
+                            "goal.enabled=false"});
   ASSERT_GE(sys.wait_state(msg::SAFETY_STATE_TELEOPERATED, 20.0).t_s, 0.0);
   std::this_thread::sleep_for(milliseconds(1500));  // spring and the robot's own feedback ramped in
   const auto before = sys.observer().hmi_states().back();
@@ -129,7 +141,8 @@ TEST(HmiSystem, when_a_third_party_publishes_force_feedback_expect_it_dropped_an
   EXPECT_EQ(hmi->wait(10), 0);
   robot->signal(SIGTERM);
   robot->wait(10);
-  const YAML::Node ff = YAML::LoadFile(sys.dir() + "/hmi_summary.yaml")["hmi_agent"]["force_feedback"];
+  const YAML::Node ff =
+      YAML::LoadFile(sys.dir() + "/hmi_summary.yaml")["hmi_agent"]["force_feedback"];
   EXPECT_GT(ff["rejected_other_session"].as<std::uint64_t>(), 100U);
 }
 

@@ -13,14 +13,18 @@ namespace {
 
 using satyrr::testing::ChildProcess;
 
-TEST(LinkMonitorLoopback, when_5_percent_is_dropped_each_way_expect_monitors_to_report_it_within_half_a_point) {
+TEST(LinkMonitorLoopback,
+     when_5_percent_is_dropped_each_way_expect_monitors_to_report_it_within_half_a_point) {
   const std::string dir = satyrr::testing::make_temp_dir("linkloss");
   const std::string domain = std::to_string(SATYRR_TEST_DOMAIN_ID);
-  ChildProcess robot(SATYRR_ROBOT_AGENT, {"-c", SATYRR_TEST_CONFIG_DIR "/robot_drop5.yaml", "--domain-id", domain,
-                                          "--duration", "17", "-q", "--summary-file", dir + "/robot.yaml", "--state-dir", dir},
-                     dir + "/robot");
-  ChildProcess hmi(SATYRR_HMI_AGENT, {"-c", SATYRR_TEST_CONFIG_DIR "/hmi_drop5.yaml", "--domain-id", domain,
-                                      "--duration", "16", "-q", "--summary-file", dir + "/hmi.yaml"},
+  ChildProcess robot(
+      SATYRR_ROBOT_AGENT,
+      {"-c", SATYRR_TEST_CONFIG_DIR "/robot_drop5.yaml", "--domain-id", domain, "--duration", "17",
+       "-q", "--summary-file", dir + "/robot.yaml", "--state-dir", dir},
+      dir + "/robot");
+  ChildProcess hmi(SATYRR_HMI_AGENT,
+                   {"-c", SATYRR_TEST_CONFIG_DIR "/hmi_drop5.yaml", "--domain-id", domain,
+                    "--duration", "16", "-q", "--summary-file", dir + "/hmi.yaml"},
                    dir + "/hmi");
   ASSERT_EQ(hmi.wait(40), 0) << hmi.stderr_text();
   ASSERT_EQ(robot.wait(40), 0) << robot.stderr_text();

@@ -1,13 +1,13 @@
 // Whole-system safety scenarios: both agents as processes over real Fast DDS, the simulated
 // robot in lock-step behind CAN frames and VN-100 packets, observed by the test over DDS.
+#include <satyrr_msgs/RobotState.h>
+#include <yaml-cpp/yaml.h>
+
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <limits>
 #include <thread>
-
-#include <satyrr_msgs/RobotState.h>
-#include <yaml-cpp/yaml.h>
 
 #include "satyrr/msg_names/msg_names.hpp"
 #include "system_fixture.hpp"
@@ -21,7 +21,8 @@ using std::chrono::milliseconds;
 constexpr std::uint32_t kTeleop = msg::SAFETY_STATE_TELEOPERATED;
 constexpr std::uint32_t kSafeStop = msg::SAFETY_STATE_SAFE_STOP;
 
-TEST(SafetySystem, when_hmi_is_killed_at_1_mps_expect_safe_stop_standstill_balanced_and_rearm_needed) {
+TEST(SafetySystem,
+     when_hmi_is_killed_at_1_mps_expect_safe_stop_standstill_balanced_and_rearm_needed) {
   SystemFixture sys(SATYRR_TEST_DOMAIN_ID);
   auto robot = sys.start_robot();
   auto hmi = sys.start_hmi(SystemFixture::scripted_speed(1.0));
@@ -55,9 +56,10 @@ TEST(SafetySystem, when_hmi_is_killed_at_1_mps_expect_safe_stop_standstill_balan
   if (settle.t_s < 0.0) {
     std::string trace;
     for (const auto& r : sys.observer().robot_states()) {
-      if (r.t_s > kill_t && static_cast<int>((r.t_s - kill_t) * 4) != static_cast<int>((r.t_s - kill_t - 0.0012) * 4)) {
-        trace += " t+" + std::to_string(r.t_s - kill_t).substr(0, 4) + " v " + std::to_string(r.velocity_mps).substr(0, 6) +
-                 " s " + std::to_string(r.state);
+      if (r.t_s > kill_t && static_cast<int>((r.t_s - kill_t) * 4) !=
+                                static_cast<int>((r.t_s - kill_t - 0.0012) * 4)) {
+        trace += " t+" + std::to_string(r.t_s - kill_t).substr(0, 4) + " v " +
+                 std::to_string(r.velocity_mps).substr(0, 6) + " s " + std::to_string(r.state);
       }
     }
     FAIL() << "the robot did not come to < 0.05 m/s and stay there:" << trace;
@@ -69,7 +71,8 @@ TEST(SafetySystem, when_hmi_is_killed_at_1_mps_expect_safe_stop_standstill_balan
   auto hmi2 = sys.start_hmi(
       [&] {
         auto a = SystemFixture::scripted_speed(0.5);
-        a.insert(a.end(), {"--set", "operator.auto_arm=false", "--set", "operator.fifo=" + sys.fifo("hmi2")});
+        a.insert(a.end(), {"--set", "operator.auto_arm=false", "--set",
+                           "operator.fifo=" + sys.fifo("hmi2")});
         return a;
       }(),
       "hmi2");
@@ -83,7 +86,10 @@ TEST(SafetySystem, when_hmi_is_killed_at_1_mps_expect_safe_stop_standstill_balan
   }
   SystemFixture::say(sys.fifo("hmi2"), "arm");
   const auto rearmed = sys.observer().wait_robot(
-      [&](const RobotStateRecord& r) { return r.t_s > before_arm && r.state == kTeleop && r.velocity_mps > 0.3; }, 10.0);
+      [&](const RobotStateRecord& r) {
+        return r.t_s > before_arm && r.state == kTeleop && r.velocity_mps > 0.3;
+      },
+      10.0);
   EXPECT_GE(rearmed.t_s, 0.0) << "the restarted HMI could not drive after arming";
   hmi2->signal(SIGTERM);
   EXPECT_EQ(hmi2->wait(10), 0);
@@ -94,43 +100,55 @@ TEST(SafetySystem, when_hmi_is_killed_at_1_mps_expect_safe_stop_standstill_balan
 // Restart is not re-enable (issue 14): a robot agent killed while driving (SIGKILL leaves
 // its run marker) starts again ESTOPPED (unclean exit, local latch) and is not driven until
 // the local reset, even though the HMI keeps streaming and arming.
-TEST(SafetySystem, when_robot_agent_is_killed_and_restarts_expect_link_down_then_the_new_session_estopped_until_a_local_reset) {
+TEST(
+    SafetySystem,
+    when_robot_agent_is_killed_and_restarts_expect_link_down_then_the_new_session_estopped_until_a_local_reset) {
   SystemFixture sys(SATYRR_TEST_DOMAIN_ID + 1);
   const std::string estop_file = sys.dir() + "/estop";
   const std::vector<std::string> local = {"--set", "devices.local_estop_file=" + estop_file};
   auto robot = sys.start_robot(local, "robot1");
   auto hmi = sys.start_hmi(SystemFixture::scripted_speed(0.3));
-  ASSERT_GE(sys.observer().wait_hmi([](const HmiStateRecord& h) { return h.link_up; }, 20.0).t_s, 0.0);
+  ASSERT_GE(sys.observer().wait_hmi([](const HmiStateRecord& h) { return h.link_up; }, 20.0).t_s,
+            0.0);
   const auto first = sys.wait_state(kTeleop, 10.0);
   ASSERT_GE(first.t_s, 0.0);
   robot->signal(SIGKILL);
   robot->wait(5);
   const double kill_t = sys.observer().now_s();
-  ASSERT_TRUE(std::filesystem::exists(sys.dir() + "/estop_latch.running")) << "no run marker left by the killed agent";
-  const auto down = sys.observer().wait_hmi([&](const HmiStateRecord& h) { return h.t_s > kill_t && !h.link_up; }, 5.0);
+  ASSERT_TRUE(std::filesystem::exists(sys.dir() + "/estop_latch.running"))
+      << "no run marker left by the killed agent";
+  const auto down = sys.observer().wait_hmi(
+      [&](const HmiStateRecord& h) { return h.t_s > kill_t && !h.link_up; }, 5.0);
   ASSERT_GE(down.t_s, 0.0) << "the HMI never reported the link down";
   auto robot2 = sys.start_robot(local, "robot2");
-  const auto up = sys.observer().wait_hmi([&](const HmiStateRecord& h) { return h.t_s > down.t_s && h.link_up; }, 20.0);
+  const auto up = sys.observer().wait_hmi(
+      [&](const HmiStateRecord& h) { return h.t_s > down.t_s && h.link_up; }, 20.0);
   ASSERT_GE(up.t_s, 0.0) << "the HMI never saw the new robot";
   const auto estopped = sys.observer().wait_robot(
-      [&](const RobotStateRecord& r) { return r.t_s > kill_t && r.session_id != first.session_id; }, 10.0);
+      [&](const RobotStateRecord& r) { return r.t_s > kill_t && r.session_id != first.session_id; },
+      10.0);
   ASSERT_GE(estopped.t_s, 0.0) << "no RobotState of the new robot session";
   EXPECT_EQ(estopped.state, msg::SAFETY_STATE_ESTOPPED);
-  EXPECT_EQ(estopped.reason, msg::SAFETY_REASON_UNCLEAN_EXIT) << msg_names::safety_reason_name(estopped.reason);
+  EXPECT_EQ(estopped.reason, msg::SAFETY_REASON_UNCLEAN_EXIT)
+      << msg_names::safety_reason_name(estopped.reason);
   // The HMI (auto_arm) keeps pressing arm: nothing moves for 3 s.
   std::this_thread::sleep_for(milliseconds(3000));
   for (const auto& r : sys.observer().robot_states()) {
     if (r.session_id == estopped.session_id) {
-      EXPECT_EQ(r.state, msg::SAFETY_STATE_ESTOPPED) << "restarted robot left ESTOPPED without a reset";
+      EXPECT_EQ(r.state, msg::SAFETY_STATE_ESTOPPED)
+          << "restarted robot left ESTOPPED without a reset";
       EXPECT_LT(std::abs(r.velocity_mps), 0.05);
     }
   }
   const double reset_t = sys.observer().now_s();
   { std::ofstream(estop_file + ".reset") << "\n"; }
   const auto second = sys.observer().wait_robot(
-      [&](const RobotStateRecord& r) { return r.t_s > reset_t && r.session_id == estopped.session_id && r.state == kTeleop; },
+      [&](const RobotStateRecord& r) {
+        return r.t_s > reset_t && r.session_id == estopped.session_id && r.state == kTeleop;
+      },
       15.0);
-  EXPECT_GE(second.t_s, 0.0) << "after the local reset the new robot session was not driven by the same HMI";
+  EXPECT_GE(second.t_s, 0.0)
+      << "after the local reset the new robot session was not driven by the same HMI";
   ASSERT_FALSE(hmi->wait(0).has_value()) << "the HMI died";
   hmi->signal(SIGTERM);
   ASSERT_EQ(hmi->wait(10), 0);
@@ -138,7 +156,8 @@ TEST(SafetySystem, when_robot_agent_is_killed_and_restarts_expect_link_down_then
   EXPECT_GE(summary["sessions_seen"].as<int>(), 2);
   robot2->signal(SIGTERM);
   robot2->wait(10);
-  EXPECT_FALSE(std::filesystem::exists(sys.dir() + "/estop_latch.running")) << "a clean exit left its run marker";
+  EXPECT_FALSE(std::filesystem::exists(sys.dir() + "/estop_latch.running"))
+      << "a clean exit left its run marker";
 }
 
 TEST(SafetySystem, when_estop_from_hmi_or_local_expect_latched_stop_and_reset_only_by_its_owner) {
@@ -148,19 +167,32 @@ TEST(SafetySystem, when_estop_from_hmi_or_local_expect_latched_stop_and_reset_on
   auto args = SystemFixture::scripted_speed(0.5);
   args.insert(args.end(), {"--set", "operator.fifo=" + sys.fifo("hmi")});
   auto hmi = sys.start_hmi(args);
-  ASSERT_GE(sys.observer().wait_robot([](const RobotStateRecord& r) { return r.state == kTeleop && r.velocity_mps > 0.4; }, 20.0).t_s, 0.0);
+  ASSERT_GE(
+      sys.observer()
+          .wait_robot(
+              [](const RobotStateRecord& r) { return r.state == kTeleop && r.velocity_mps > 0.4; },
+              20.0)
+          .t_s,
+      0.0);
 
   SystemFixture::say(sys.fifo("hmi"), "estop");
   const auto stopped = sys.wait_state(msg::SAFETY_STATE_ESTOPPED, 3.0);
   ASSERT_GE(stopped.t_s, 0.0) << "HMI e-stop did not stop the robot";
   const auto damped = sys.observer().wait_robot(
-      [&](const RobotStateRecord& r) { return r.t_s > stopped.t_s && r.motors_damped && std::abs(r.velocity_mps) < 0.1; }, 5.0);
+      [&](const RobotStateRecord& r) {
+        return r.t_s > stopped.t_s && r.motors_damped && std::abs(r.velocity_mps) < 0.1;
+      },
+      5.0);
   EXPECT_GE(damped.t_s, 0.0) << "no controlled stop then damping";
   std::this_thread::sleep_for(milliseconds(1000));
-  EXPECT_EQ(sys.observer().robot_states().back().state, msg::SAFETY_STATE_ESTOPPED) << "the e-stop did not latch";
+  EXPECT_EQ(sys.observer().robot_states().back().state, msg::SAFETY_STATE_ESTOPPED)
+      << "the e-stop did not latch";
   SystemFixture::say(sys.fifo("hmi"), "reset");
   const auto released = sys.observer().wait_robot(
-      [&](const RobotStateRecord& r) { return r.t_s > stopped.t_s + 1.0 && r.state != msg::SAFETY_STATE_ESTOPPED; }, 5.0);
+      [&](const RobotStateRecord& r) {
+        return r.t_s > stopped.t_s + 1.0 && r.state != msg::SAFETY_STATE_ESTOPPED;
+      },
+      5.0);
   ASSERT_GE(released.t_s, 0.0) << "the HMI reset did not release the HMI e-stop";
 
   // Local e-stop: the HMI's reset cannot clear it, nor a local reset while the cause persists.
@@ -176,7 +208,10 @@ TEST(SafetySystem, when_estop_from_hmi_or_local_expect_latched_stop_and_reset_on
   std::this_thread::sleep_for(milliseconds(500));
   { std::ofstream(estop_file + ".reset") << "\n"; }
   const auto cleared = sys.observer().wait_robot(
-      [&](const RobotStateRecord& r) { return r.t_s > local.t_s + 2.0 && r.state != msg::SAFETY_STATE_ESTOPPED; }, 5.0);
+      [&](const RobotStateRecord& r) {
+        return r.t_s > local.t_s + 2.0 && r.state != msg::SAFETY_STATE_ESTOPPED;
+      },
+      5.0);
   EXPECT_GE(cleared.t_s, 0.0) << "the local reset did not release the local e-stop";
   hmi->signal(SIGTERM);
   hmi->wait(10);
@@ -192,19 +227,25 @@ TEST(SafetySystem, when_a_second_hmi_joins_expect_it_rejected_until_the_first_se
   auto robot = sys.start_robot();
   auto hmi1 = sys.start_hmi(SystemFixture::scripted_speed(0.3), "hmi1");
   const auto first = sys.observer().wait_robot(
-      [](const RobotStateRecord& r) { return r.state == kTeleop && r.controller_session_id != 0; }, 20.0);
+      [](const RobotStateRecord& r) { return r.state == kTeleop && r.controller_session_id != 0; },
+      20.0);
   ASSERT_GE(first.t_s, 0.0);
   auto hmi2 = sys.start_hmi(SystemFixture::scripted_speed(0.0), "hmi2");
   const auto rejected = sys.observer().wait_robot(
-      [&](const RobotStateRecord& r) { return r.t_s > first.t_s && r.rejected_foreign_commands > 100; }, 10.0);
+      [&](const RobotStateRecord& r) {
+        return r.t_s > first.t_s && r.rejected_foreign_commands > 100;
+      },
+      10.0);
   ASSERT_GE(rejected.t_s, 0.0) << "the second HMI's commands were not rejected and counted";
-  EXPECT_EQ(rejected.controller_session_id, first.controller_session_id) << "control moved to the second HMI";
+  EXPECT_EQ(rejected.controller_session_id, first.controller_session_id)
+      << "control moved to the second HMI";
   EXPECT_EQ(rejected.state, kTeleop);
   hmi1->signal(SIGTERM);  // the first session ends on purpose
   ASSERT_EQ(hmi1->wait(10), 0);
   const auto handed = sys.observer().wait_robot(
       [&](const RobotStateRecord& r) {
-        return r.controller_session_id != 0 && r.controller_session_id != first.controller_session_id && r.state == kTeleop;
+        return r.controller_session_id != 0 &&
+               r.controller_session_id != first.controller_session_id && r.state == kTeleop;
       },
       10.0);
   EXPECT_GE(handed.t_s, 0.0) << "the second HMI never got control after the first ended";
@@ -229,11 +270,20 @@ constexpr std::uint32_t kAnyMotorNoReply = 0x1111u << msg::DEVICE_FAULT_MOTOR_SH
 TEST(SafetySystem, when_a_motor_goes_silent_or_the_imu_stalls_expect_faulted_damped_and_no_crash) {
   const std::vector<DeviceFaultCase> cases = {
       // A silent left wheel once read as "IMU stale" (the layout overlapped): not any more.
-      {"silent wheel motor", {"--set", "devices.inject.silent_motor=wheel_left", "--set", "devices.inject.silent_after_s=4"},
-       msg::SAFETY_STATE_FAULTED, msg::DEVICE_FAULT_MOTOR_NO_REPLY << (msg::DEVICE_FAULT_MOTOR_SHIFT + 2 * msg::DEVICE_FAULT_MOTOR_CODE_BITS),
-       "wheel_left no reply", msg::DEVICE_FAULT_IMU_STALE | msg::DEVICE_FAULT_FALLEN},
-      {"stale IMU", {"--set", "devices.inject.imu_stop_after_s=4"}, msg::SAFETY_STATE_FAULTED, msg::DEVICE_FAULT_IMU_STALE,
-       "IMU stale", kAnyMotorNoReply},
+      {"silent wheel motor",
+       {"--set", "devices.inject.silent_motor=wheel_left", "--set",
+        "devices.inject.silent_after_s=4"},
+       msg::SAFETY_STATE_FAULTED,
+       msg::DEVICE_FAULT_MOTOR_NO_REPLY
+           << (msg::DEVICE_FAULT_MOTOR_SHIFT + 2 * msg::DEVICE_FAULT_MOTOR_CODE_BITS),
+       "wheel_left no reply",
+       msg::DEVICE_FAULT_IMU_STALE | msg::DEVICE_FAULT_FALLEN},
+      {"stale IMU",
+       {"--set", "devices.inject.imu_stop_after_s=4"},
+       msg::SAFETY_STATE_FAULTED,
+       msg::DEVICE_FAULT_IMU_STALE,
+       "IMU stale",
+       kAnyMotorNoReply},
   };
   int k = 0;
   for (const auto& c : cases) {
@@ -243,11 +293,15 @@ TEST(SafetySystem, when_a_motor_goes_silent_or_the_imu_stalls_expect_faulted_dam
     auto hmi = sys.start_hmi(SystemFixture::scripted_speed(0.3));
     const auto fault = sys.wait_state(c.expected_state, 20.0);
     ASSERT_GE(fault.t_s, 0.0) << "no fault state";
-    const auto damped = sys.observer().wait_robot([&](const RobotStateRecord& r) { return r.t_s >= fault.t_s && r.motors_damped; }, 2.0);
+    const auto damped = sys.observer().wait_robot(
+        [&](const RobotStateRecord& r) { return r.t_s >= fault.t_s && r.motors_damped; }, 2.0);
     EXPECT_GE(damped.t_s, 0.0) << "motors not damped in the fault state";
     // RobotState names the fault as itself only (idl/RobotState.idl's layout, no overlaps).
     const auto flagged = sys.observer().wait_robot(
-        [&](const RobotStateRecord& r) { return r.t_s >= fault.t_s && (r.device_fault_flags & c.expected_flag) != 0; }, 2.0);
+        [&](const RobotStateRecord& r) {
+          return r.t_s >= fault.t_s && (r.device_fault_flags & c.expected_flag) != 0;
+        },
+        2.0);
     EXPECT_GE(flagged.t_s, 0.0) << "fault bit 0x" << std::hex << c.expected_flag << " never set";
     if (flagged.t_s >= 0.0) {
       const std::string names = msg_names::device_fault_names(flagged.device_fault_flags);
@@ -272,7 +326,10 @@ TEST(SafetySystem, when_commands_carry_nan_inf_or_absurd_values_expect_safe_stop
   ASSERT_GE(sys.wait_state(msg::SAFETY_STATE_BALANCING, 20.0).t_s, 0.0);
   const double inf = std::numeric_limits<double>::infinity();
   const std::vector<std::pair<const char*, double>> bad = {
-      {"NaN", std::numeric_limits<double>::quiet_NaN()}, {"+Inf", inf}, {"-Inf", -inf}, {"absurd", 1e9}};
+      {"NaN", std::numeric_limits<double>::quiet_NaN()},
+      {"+Inf", inf},
+      {"-Inf", -inf},
+      {"absurd", 1e9}};
   std::uint64_t session = 0xABC0;
   for (const auto& [name, value] : bad) {
     SCOPED_TRACE(name);
@@ -280,7 +337,9 @@ TEST(SafetySystem, when_commands_carry_nan_inf_or_absurd_values_expect_safe_stop
     cmd.header().session_id(++session);
     cmd.mode(msg::COMMAND_MODE_VELOCITY);
     std::uint32_t seq = 0;
-    auto send = [&](double v, bool arm, int n) { sys.observer().publish_commands(cmd, seq, v, arm, n); };
+    auto send = [&](double v, bool arm, int n) {
+      sys.observer().publish_commands(cmd, seq, v, arm, n);
+    };
     // Until the robot echoes this session (discovery, then adoption), then a rising arm edge.
     const double t0 = sys.observer().now_s();
     while (sys.observer().now_s() - t0 < 8.0) {
@@ -292,15 +351,23 @@ TEST(SafetySystem, when_commands_carry_nan_inf_or_absurd_values_expect_safe_stop
     const double arm_t = sys.observer().now_s();
     send(0.0, true, 200);
     send(0.0, false, 100);
-    ASSERT_GE(sys.observer().wait_robot([&](const RobotStateRecord& r) { return r.t_s > arm_t && r.state == kTeleop; }, 1.0).t_s, 0.0)
-        << "the test's own HMI could not arm; robot state " << sys.observer().robot_states().back().state << " reason "
-        << sys.observer().robot_states().back().reason << " echo " << sys.observer().robot_states().back().echo_session_id;
+    ASSERT_GE(
+        sys.observer()
+            .wait_robot(
+                [&](const RobotStateRecord& r) { return r.t_s > arm_t && r.state == kTeleop; }, 1.0)
+            .t_s,
+        0.0)
+        << "the test's own HMI could not arm; robot state "
+        << sys.observer().robot_states().back().state << " reason "
+        << sys.observer().robot_states().back().reason << " echo "
+        << sys.observer().robot_states().back().echo_session_id;
     const double bad_t = sys.observer().now_s();
     send(value, false, 100);
     const auto stop = sys.observer().wait_robot(
         [&](const RobotStateRecord& r) { return r.t_s > bad_t && r.state == kSafeStop; }, 1.0);
     EXPECT_GE(stop.t_s, 0.0) << "no safe-stop on a " << name << " command";
-    EXPECT_TRUE(stop.reason == 6 || stop.reason == 7) << "reason " << stop.reason << " (6 non-finite, 7 out of range)";
+    EXPECT_TRUE(stop.reason == 6 || stop.reason == 7)
+        << "reason " << stop.reason << " (6 non-finite, 7 out of range)";
     EXPECT_FALSE(robot->wait(0).has_value()) << "robot_agent died";
   }
   EXPECT_LT(sys.max_abs_pitch_since(0.0), 10 * kDeg);

@@ -32,11 +32,20 @@ struct AgentRun {
 };
 
 // The agent under `limit_kib` of address space (0: no limit).
-AgentRun run_agent(const std::string& agent, const std::string& config, long limit_kib, const std::string& log) {
-  std::vector<std::string> args{"-c", "ulimit -v \"$1\" && shift && exec \"$@\"", "sh",
+AgentRun run_agent(const std::string& agent, const std::string& config, long limit_kib,
+                   const std::string& log) {
+  std::vector<std::string> args{"-c",
+                                "ulimit -v \"$1\" && shift && exec \"$@\"",
+                                "sh",
                                 limit_kib > 0 ? std::to_string(limit_kib) : "unlimited",
-                                agent, "-c", config, "--domain-id", std::to_string(SATYRR_TEST_DOMAIN_ID),
-                                "--duration", "1", "-q"};
+                                agent,
+                                "-c",
+                                config,
+                                "--domain-id",
+                                std::to_string(SATYRR_TEST_DOMAIN_ID),
+                                "--duration",
+                                "1",
+                                "-q"};
   ChildProcess p("/bin/sh", args, log);
   const auto rc = p.wait(60);
   return {rc.value_or(-1), p.stderr_text()};
@@ -79,10 +88,12 @@ TEST(SetupFailure, when_set_up_runs_out_of_memory_expect_exit_1_with_a_message_n
     }
     const long limit = hi + 32 * 1024;  // 32 MiB above what the small config needs
     SCOPED_TRACE("limit " + std::to_string(limit / 1024) + " MiB");
-    ASSERT_EQ(run_agent(agent, small, limit, dir + "/small_limited").rc, 2) << "the limit allows set-up itself";
+    ASSERT_EQ(run_agent(agent, small, limit, dir + "/small_limited").rc, 2)
+        << "the limit allows set-up itself";
 
     const AgentRun oom = run_agent(agent, big, limit, dir + "/big_limited");
     EXPECT_EQ(oom.rc, 1) << "exit status 134 is std::terminate's abort; stderr: " << oom.err;
-    EXPECT_NE(oom.err.find("out of memory during set-up (std::bad_alloc)"), std::string::npos) << oom.err;
+    EXPECT_NE(oom.err.find("out of memory during set-up (std::bad_alloc)"), std::string::npos)
+        << oom.err;
   }
 }

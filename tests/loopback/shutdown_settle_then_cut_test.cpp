@@ -1,9 +1,8 @@
 // SIGTERM (systemctl stop) of a driving robot_agent: a controlled stop, then lowered, then
 // damped (settle then cut, unlatched), then exit 0 within systemd's TimeoutStopSec, and no
 // fall before the motors were damped.
-#include <satyrr_msgs/wire.hpp>
-
 #include <chrono>
+#include <satyrr_msgs/wire.hpp>
 #include <thread>
 
 #include "satyrr/testing/process.hpp"
@@ -18,7 +17,8 @@ constexpr auto kEstopped = static_cast<std::uint32_t>(msg::SAFETY_STATE_ESTOPPED
 constexpr double kTimeoutStopSec = 10.0;  // deploy/systemd/satyrr-robot-agent.service.in
 constexpr double kFallPitchRad = 0.6;     // control.fall.pitch_limit_rad (robot_model.yaml)
 
-TEST(Shutdown, when_sigterm_while_driving_at_1_mps_expect_controlled_stop_lowered_damped_then_exit_0) {
+TEST(Shutdown,
+     when_sigterm_while_driving_at_1_mps_expect_controlled_stop_lowered_damped_then_exit_0) {
   SystemFixture sys(SATYRR_TEST_DOMAIN_ID);
   auto robot = sys.start_robot();
   auto hmi = sys.start_hmi(SystemFixture::scripted_speed(1.0));
@@ -30,7 +30,8 @@ TEST(Shutdown, when_sigterm_while_driving_at_1_mps_expect_controlled_stop_lowere
   const double term_t = sys.observer().now_s();
   robot->signal(SIGTERM);  // the operator keeps commanding 1 m/s
   const auto rc = robot->wait(kTimeoutStopSec);
-  const double took_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double took_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ASSERT_TRUE(rc.has_value()) << "robot_agent did not exit within TimeoutStopSec";
   EXPECT_EQ(*rc, 0) << robot->stderr_text();
   std::printf("SIGTERM at 1 m/s: exit %d after %.2f s\n", *rc, took_s);
@@ -47,8 +48,9 @@ TEST(Shutdown, when_sigterm_while_driving_at_1_mps_expect_controlled_stop_lowere
     }
     if (damped_t < 0) max_pitch_balancing = std::max(max_pitch_balancing, std::abs(r.pitch_rad));
   }
-  std::printf("  ESTOPPED after %.2f s, damped after %.2f s at %.3f m/s, max |pitch| before %.1f deg\n",
-              estop_t - term_t, damped_t - term_t, v_at_damp, max_pitch_balancing / kDeg);
+  std::printf(
+      "  ESTOPPED after %.2f s, damped after %.2f s at %.3f m/s, max |pitch| before %.1f deg\n",
+      estop_t - term_t, damped_t - term_t, v_at_damp, max_pitch_balancing / kDeg);
   ASSERT_GE(estop_t, 0.0) << "no controlled stop was published";
   ASSERT_GE(damped_t, estop_t) << "the motors were not damped before the exit";
   EXPECT_GT(damped_t - estop_t, 0.5) << "damped before a stop and a lowering could have happened";
@@ -58,7 +60,8 @@ TEST(Shutdown, when_sigterm_while_driving_at_1_mps_expect_controlled_stop_lowere
   const std::string summary = read_file(sys.dir() + "/robot_summary.yaml");
   EXPECT_NE(summary.find("settled: true"), std::string::npos) << summary;
   EXPECT_NE(summary.find("fell_before_damped: false"), std::string::npos) << summary;
-  EXPECT_NE(summary.find("state: TELEOPERATED"), std::string::npos) << "the run's outcome is reported as it was";
+  EXPECT_NE(summary.find("state: TELEOPERATED"), std::string::npos)
+      << "the run's outcome is reported as it was";
   hmi->signal(SIGTERM);
   hmi->wait(10);
 }

@@ -3,11 +3,11 @@
 // the simulated robot in lock-step, plus the test's own DDS observer of RobotState/HmiState.
 #include <gtest/gtest.h>
 #include <satyrr_msgs/Common.h>
-#include <satyrr_msgs/wire.hpp>
 
 #include <csignal>
 #include <fstream>
 #include <memory>
+#include <satyrr_msgs/wire.hpp>
 #include <string>
 #include <vector>
 
@@ -21,18 +21,34 @@ inline constexpr double kDeg = 3.14159265358979 / 180.0;
 class SystemFixture {
  public:
   explicit SystemFixture(int domain_id)
-      : dir_(make_temp_dir("system")), domain_(std::to_string(domain_id)), observer_(domain_id, SATYRR_PROFILES_FILE) {}
+      : dir_(make_temp_dir("system")),
+        domain_(std::to_string(domain_id)),
+        observer_(domain_id, SATYRR_PROFILES_FILE) {}
 
-  std::unique_ptr<ChildProcess> start_robot(const std::vector<std::string>& extra = {}, const std::string& tag = "robot") {
-    std::vector<std::string> args = {"-c", SATYRR_CONFIG_DIR "/robot.yaml", "--domain-id", domain_, "-q",
-                                     "--state-dir", dir_, "--summary-file", dir_ + "/" + tag + "_summary.yaml"};
+  std::unique_ptr<ChildProcess> start_robot(const std::vector<std::string>& extra = {},
+                                            const std::string& tag = "robot") {
+    std::vector<std::string> args = {"-c",
+                                     SATYRR_CONFIG_DIR "/robot.yaml",
+                                     "--domain-id",
+                                     domain_,
+                                     "-q",
+                                     "--state-dir",
+                                     dir_,
+                                     "--summary-file",
+                                     dir_ + "/" + tag + "_summary.yaml"};
     args.insert(args.end(), extra.begin(), extra.end());
     return std::make_unique<ChildProcess>(SATYRR_ROBOT_AGENT, args, dir_ + "/" + tag);
   }
   // The scripted operator driving at `speed_mps` once armed.
-  std::unique_ptr<ChildProcess> start_hmi(const std::vector<std::string>& extra = {}, const std::string& tag = "hmi") {
-    std::vector<std::string> args = {"-c", SATYRR_CONFIG_DIR "/hmi.yaml", "--domain-id", domain_, "-q",
-                                     "--summary-file", dir_ + "/" + tag + "_summary.yaml"};
+  std::unique_ptr<ChildProcess> start_hmi(const std::vector<std::string>& extra = {},
+                                          const std::string& tag = "hmi") {
+    std::vector<std::string> args = {"-c",
+                                     SATYRR_CONFIG_DIR "/hmi.yaml",
+                                     "--domain-id",
+                                     domain_,
+                                     "-q",
+                                     "--summary-file",
+                                     dir_ + "/" + tag + "_summary.yaml"};
     args.insert(args.end(), extra.begin(), extra.end());
     return std::make_unique<ChildProcess>(SATYRR_HMI_AGENT, args, dir_ + "/" + tag);
   }
@@ -52,7 +68,8 @@ class SystemFixture {
   // Waits for a robot state (satyrr::wire::SafetyState) from now on.
   RobotStateRecord wait_state(std::uint32_t state, double timeout_s) {
     const double from = observer_.now_s();
-    return observer_.wait_robot([&](const RobotStateRecord& r) { return r.t_s >= from && r.state == state; }, timeout_s);
+    return observer_.wait_robot(
+        [&](const RobotStateRecord& r) { return r.t_s >= from && r.state == state; }, timeout_s);
   }
   double max_abs_pitch_since(double t_s) const {
     double m = 0.0;

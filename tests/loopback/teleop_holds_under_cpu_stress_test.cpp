@@ -38,17 +38,21 @@ void expect_realtime(const ChildProcess& p, const char* agent) {
   EXPECT_GE(fifo, 2) << "loop and DDS threads";
 }
 
-TEST(TeleopUnderStress, when_stress_ng_loads_both_cores_for_30s_expect_no_safe_stop_no_degraded_no_loss_fresh_commands) {
+TEST(
+    TeleopUnderStress,
+    when_stress_ng_loads_both_cores_for_30s_expect_no_safe_stop_no_degraded_no_loss_fresh_commands) {
   ASSERT_EQ(access(kStressNg, X_OK), 0) << kStressNg << " missing: run deploy/install-deps.sh";
   const std::string dir = satyrr::testing::make_temp_dir("stress");
   const std::string domain = std::to_string(SATYRR_TEST_DOMAIN_ID);
   ChildProcess stress(kStressNg, {"--cpu", "2", "--timeout", "45s", "--quiet"}, dir + "/stress");
   std::this_thread::sleep_for(std::chrono::seconds(1));  // the load is on before the agents start
-  ChildProcess robot(SATYRR_ROBOT_AGENT, {"-c", SATYRR_CONFIG_DIR "/robot.yaml", "--domain-id", domain, "--duration",
-                                          "32", "-q", "--summary-file", dir + "/robot.yaml", "--state-dir", dir},
+  ChildProcess robot(SATYRR_ROBOT_AGENT,
+                     {"-c", SATYRR_CONFIG_DIR "/robot.yaml", "--domain-id", domain, "--duration",
+                      "32", "-q", "--summary-file", dir + "/robot.yaml", "--state-dir", dir},
                      dir + "/robot");
-  ChildProcess hmi(SATYRR_HMI_AGENT, {"-c", SATYRR_CONFIG_DIR "/hmi.yaml", "--domain-id", domain, "--duration", "34",
-                                      "-q", "--summary-file", dir + "/hmi.yaml"},
+  ChildProcess hmi(SATYRR_HMI_AGENT,
+                   {"-c", SATYRR_CONFIG_DIR "/hmi.yaml", "--domain-id", domain, "--duration", "34",
+                    "-q", "--summary-file", dir + "/hmi.yaml"},
                    dir + "/hmi");
   // The robot stops first, so its summary covers teleoperation only (no "session ended"
   // SAFE_STOP, no ageing last command after the HMI is gone).
@@ -70,8 +74,10 @@ TEST(TeleopUnderStress, when_stress_ng_loads_both_cores_for_30s_expect_no_safe_s
   bool teleoperated = false;
   for (const auto& tr : r["safety"]["transitions"]) {
     const auto state = tr["state"].as<std::string>();
-    EXPECT_NE(state, "SAFE_STOP") << "at " << tr["t_s"].as<double>() << " s: " << tr["reason"].as<std::string>();
-    EXPECT_NE(state, "DEGRADED") << "at " << tr["t_s"].as<double>() << " s: " << tr["reason"].as<std::string>();
+    EXPECT_NE(state, "SAFE_STOP") << "at " << tr["t_s"].as<double>()
+                                  << " s: " << tr["reason"].as<std::string>();
+    EXPECT_NE(state, "DEGRADED") << "at " << tr["t_s"].as<double>()
+                                 << " s: " << tr["reason"].as<std::string>();
     teleoperated = teleoperated || state == "TELEOPERATED";
   }
   EXPECT_TRUE(teleoperated) << "the robot was never teleoperated";
@@ -89,14 +95,17 @@ TEST(TeleopUnderStress, when_stress_ng_loads_both_cores_for_30s_expect_no_safe_s
   const YAML::Node age = r["link"]["age_at_use_total"];
   const YAML::Node one_way = r["link"]["one_way_total"];
   ASSERT_TRUE(age["valid"].as<bool>());
-  std::cout << "command age at use: p50 " << age["p50_ms"].as<double>() << " ms, p99 " << age["p99_ms"].as<double>()
-            << " ms, p99.9 " << age["p999_ms"].as<double>() << " ms, max " << age["max_ms"].as<double>()
-            << " ms (count " << age["count"].as<std::uint64_t>() << "); command one-way p99.9 "
-            << one_way["p999_ms"].as<double>() << " ms, max " << one_way["max_ms"].as<double>() << " ms; robot loop "
+  std::cout << "command age at use: p50 " << age["p50_ms"].as<double>() << " ms, p99 "
+            << age["p99_ms"].as<double>() << " ms, p99.9 " << age["p999_ms"].as<double>()
+            << " ms, max " << age["max_ms"].as<double>() << " ms (count "
+            << age["count"].as<std::uint64_t>() << "); command one-way p99.9 "
+            << one_way["p999_ms"].as<double>() << " ms, max " << one_way["max_ms"].as<double>()
+            << " ms; robot loop "
             << "lateness p99 " << r["loop"]["lateness_us_p99"].as<double>() << " us, overruns "
             << r["loop"]["overruns"].as<std::uint64_t>() << "\n";
   ::testing::Test::RecordProperty("command_age_max_ms", std::to_string(age["max_ms"].as<double>()));
-  ::testing::Test::RecordProperty("command_age_p999_ms", std::to_string(age["p999_ms"].as<double>()));
+  ::testing::Test::RecordProperty("command_age_p999_ms",
+                                  std::to_string(age["p999_ms"].as<double>()));
   EXPECT_LT(age["p999_ms"].as<double>(), 20.0);
   EXPECT_LT(age["max_ms"].as<double>(), kCommandStaleMs);
 }

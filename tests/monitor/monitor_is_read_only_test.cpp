@@ -2,6 +2,7 @@
 // Positive control: the same count sees a writer that a plain participant creates.
 #include <gtest/gtest.h>
 #include <satyrr_msgs/TeleopCommandPubSubTypes.h>
+
 #include <satyrr_msgs/wire.hpp>
 
 #include "monitor_dds_edge.hpp"

@@ -12,12 +12,12 @@
 // CMakeLists.txt.
 #include <gtest/gtest.h>
 #include <satyrr_msgs/Common.h>
-#include <satyrr_msgs/wire.hpp>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <chrono>
 #include <cmath>
+#include <satyrr_msgs/wire.hpp>
 #include <set>
 #include <sstream>
 #include <string>
@@ -69,7 +69,9 @@ std::vector<Reading> readings(const std::string& out) {
     }
     if (!n.IsMap() || !n["frames"]) continue;
     Reading r;
-    const auto s = [&](const char* k) { return n[k] && !n[k].IsNull() ? n[k].as<std::string>() : std::string(); };
+    const auto s = [&](const char* k) {
+      return n[k] && !n[k].IsNull() ? n[k].as<std::string>() : std::string();
+    };
     r.t_s = n["t_s"].as<double>();
     r.frames = n["frames"].as<int>();
     r.state = s("state");
@@ -84,23 +86,27 @@ std::vector<Reading> readings(const std::string& out) {
   return v;
 }
 
-TEST(MonitorPageInBrowser, when_robot_arms_and_drives_expect_shown_safety_state_and_velocity_to_change) {
+TEST(MonitorPageInBrowser,
+     when_robot_arms_and_drives_expect_shown_safety_state_and_velocity_to_change) {
   const std::string chromium = chromium_path();
   ASSERT_FALSE(chromium.empty()) << "chromium not installed (deploy/install-deps.sh installs it)";
 
   SystemFixture fx(SATYRR_TEST_DOMAIN_ID);
   auto robot = fx.start_robot();
-  ChildProcess monitor(SATYRR_MONITOR, {"-c", SATYRR_CONFIG_DIR "/monitor.yaml", "--domain-id",
-                                        std::to_string(SATYRR_TEST_DOMAIN_ID), "--port", std::to_string(kPort)},
+  ChildProcess monitor(SATYRR_MONITOR,
+                       {"-c", SATYRR_CONFIG_DIR "/monitor.yaml", "--domain-id",
+                        std::to_string(SATYRR_TEST_DOMAIN_ID), "--port", std::to_string(kPort)},
                        fx.dir() + "/monitor");
-  ASSERT_GE(fx.wait_state(satyrr::wire::SAFETY_STATE_BALANCING, 20.0).t_s, 0.0) << "the robot never balanced";
+  ASSERT_GE(fx.wait_state(satyrr::wire::SAFETY_STATE_BALANCING, 20.0).t_s, 0.0)
+      << "the robot never balanced";
 
   const std::string screenshot = std::string(SATYRR_ARTEFACT_DIR) + "/monitor_page_driving.png";
   ::unlink(screenshot.c_str());
   ChildProcess probe("/usr/bin/python3",
-                     {SATYRR_CDP_PROBE, "--chromium", chromium, "--url", "http://127.0.0.1:" + std::to_string(kPort) + "/",
-                      "--profile", fx.dir() + "/chromium_profile", "--duration", "150", "--screenshot", screenshot,
-                      "--until-state", "TELEOPERATED", "--until-velocity", "0.35"},
+                     {SATYRR_CDP_PROBE, "--chromium", chromium, "--url",
+                      "http://127.0.0.1:" + std::to_string(kPort) + "/", "--profile",
+                      fx.dir() + "/chromium_profile", "--duration", "150", "--screenshot",
+                      screenshot, "--until-state", "TELEOPERATED", "--until-velocity", "0.35"},
                      fx.dir() + "/probe");
 
   // Before any HMI: the page live (20 updates rendered), balancing, standing still.
@@ -114,7 +120,8 @@ TEST(MonitorPageInBrowser, when_robot_arms_and_drives_expect_shown_safety_state_
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
   }
-  ASSERT_GE(before.frames, 20) << "the page rendered no 20 updates: " << probe.stdout_text() << probe.stderr_text();
+  ASSERT_GE(before.frames, 20) << "the page rendered no 20 updates: " << probe.stdout_text()
+                               << probe.stderr_text();
   EXPECT_EQ(before.state, "BALANCING");
   const double v_before = number_or_nan(before.velocity);
   EXPECT_LT(std::abs(v_before), 0.05) << "velocity shown: '" << before.velocity << "'";
@@ -136,16 +143,18 @@ TEST(MonitorPageInBrowser, when_robot_arms_and_drives_expect_shown_safety_state_
   EXPECT_GT(v_after - v_before, 0.2);
   EXPECT_GT(after.frames, before.frames);
   // Both link directions: the robot's view of the command link, the HMI's of the state link.
-  EXPECT_GT(number_or_nan(after.lc_received), 100.0) << "robot's LinkStats (HMI -> robot) not shown";
+  EXPECT_GT(number_or_nan(after.lc_received), 100.0)
+      << "robot's LinkStats (HMI -> robot) not shown";
   EXPECT_GT(number_or_nan(after.ls_received), 100.0) << "HMI's LinkStats (robot -> HMI) not shown";
   EXPECT_NE(after.command_mode.find("velocity"), std::string::npos) << after.command_mode;
   // The velocity chart's y axis: labels drawn, none repeated ("0.5 / 0.5 / 0.51" before).
   ASSERT_GE(after.velocity_axis.size(), 2U) << probe.stdout_text();
   const std::set<std::string> distinct(after.velocity_axis.begin(), after.velocity_axis.end());
-  EXPECT_EQ(distinct.size(), after.velocity_axis.size()) << "repeated y-axis labels: " << probe.stdout_text();
+  EXPECT_EQ(distinct.size(), after.velocity_axis.size())
+      << "repeated y-axis labels: " << probe.stdout_text();
   EXPECT_EQ(access(screenshot.c_str(), R_OK), 0) << "no screenshot at " << screenshot;
-  std::printf("monitor_page_in_browser_test: screenshot %s (page up after %.1f s of probing)\n", screenshot.c_str(),
-              all.front().t_s);
+  std::printf("monitor_page_in_browser_test: screenshot %s (page up after %.1f s of probing)\n",
+              screenshot.c_str(), all.front().t_s);
 
   hmi->signal(SIGTERM);
   EXPECT_TRUE(hmi->wait(20).has_value());

@@ -1,11 +1,11 @@
 // The monitor's snapshot JSON: every section and field the page reads, ids as hex strings,
 // names escaped, non-finite numbers as null.
+#include "satyrr/monitor/snapshot_json.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
-
-#include "satyrr/monitor/snapshot_json.hpp"
 
 namespace satyrr::monitor {
 namespace {
@@ -43,14 +43,27 @@ TEST(SnapshotJson, when_typical_snapshot_expect_every_section_and_value_the_page
   EXPECT_EQ(j.front(), '{');
   EXPECT_EQ(j.back(), '}');
   EXPECT_EQ(j.find('\n'), std::string::npos) << "one SSE data line";
-  for (const char* part : {"\"t_s\":12.5", "\"robot\":{\"stream\":{\"received\":true,\"samples\":250,\"age_s\":0.004}",
-                           "\"safety_state\":\"TELEOPERATED\"", "\"safety_reason\":\"armed\"", "\"velocity_mps\":0.75",
-                           "\"velocity_des_mps\":0.8", "\"wheel_torque_nm\":[-1.25,2.5]",
-                           "\"device_faults\":[\"IMU stale\",\"CAN bus-off\"]", "\"device_fault_flags\":3",
-                           "\"command\":{", "\"mode\":\"velocity\"", "\"source\":\"torso\"", "\"hmi\":{",
-                           "\"p_x_input_m\":0.021", "\"link_command\":{", "\"loss_percent_window\":1.5",
-                           "\"one_way\":{\"valid\":true,\"p50_ms\":0.21,\"p99_ms\":0.45,\"max_ms\":1.2}",
-                           "\"one_way_method\":\"sync\"", "\"link_state\":{", "\"secure\":true"}) {
+  for (const char* part :
+       {"\"t_s\":12.5",
+        "\"robot\":{\"stream\":{\"received\":true,\"samples\":250,\"age_s\":0.004}",
+        "\"safety_state\":\"TELEOPERATED\"",
+        "\"safety_reason\":\"armed\"",
+        "\"velocity_mps\":0.75",
+        "\"velocity_des_mps\":0.8",
+        "\"wheel_torque_nm\":[-1.25,2.5]",
+        "\"device_faults\":[\"IMU stale\",\"CAN bus-off\"]",
+        "\"device_fault_flags\":3",
+        "\"command\":{",
+        "\"mode\":\"velocity\"",
+        "\"source\":\"torso\"",
+        "\"hmi\":{",
+        "\"p_x_input_m\":0.021",
+        "\"link_command\":{",
+        "\"loss_percent_window\":1.5",
+        "\"one_way\":{\"valid\":true,\"p50_ms\":0.21,\"p99_ms\":0.45,\"max_ms\":1.2}",
+        "\"one_way_method\":\"sync\"",
+        "\"link_state\":{",
+        "\"secure\":true"}) {
     EXPECT_NE(j.find(part), std::string::npos) << "missing " << part << " in " << j;
   }
 }
@@ -75,7 +88,9 @@ TEST(SnapshotJson, when_values_are_not_finite_expect_null) {
 
 TEST(SnapshotJson, when_never_received_expect_received_false_and_empty_fault_list) {
   const std::string j = to_json(MonitorSnapshot{});
-  EXPECT_NE(j.find("\"robot\":{\"stream\":{\"received\":false,\"samples\":0,\"age_s\":0}"), std::string::npos) << j;
+  EXPECT_NE(j.find("\"robot\":{\"stream\":{\"received\":false,\"samples\":0,\"age_s\":0}"),
+            std::string::npos)
+      << j;
   EXPECT_NE(j.find("\"device_faults\":[]"), std::string::npos) << j;
 }
 

@@ -1,7 +1,7 @@
 // Server-sent events framing: event field, one data field per line, blank line dispatches.
-#include <gtest/gtest.h>
-
 #include "satyrr/monitor/sse.hpp"
+
+#include <gtest/gtest.h>
 
 namespace satyrr::monitor {
 namespace {
@@ -10,7 +10,9 @@ TEST(SseEvent, when_one_line_of_data_expect_event_data_and_blank_line) {
   EXPECT_EQ(sse_event("snapshot", "{\"a\":1}"), "event: snapshot\ndata: {\"a\":1}\n\n");
 }
 
-TEST(SseEvent, when_no_event_name_expect_data_only) { EXPECT_EQ(sse_event("", "x"), "data: x\n\n"); }
+TEST(SseEvent, when_no_event_name_expect_data_only) {
+  EXPECT_EQ(sse_event("", "x"), "data: x\n\n");
+}
 
 TEST(SseEvent, when_data_has_lf_crlf_and_cr_line_ends_expect_one_data_field_per_line) {
   EXPECT_EQ(sse_event("e", "a\nb\r\nc\rd"), "event: e\ndata: a\ndata: b\ndata: c\ndata: d\n\n");

@@ -1,3 +1,5 @@
+#include "satyrr/robot/persistence/estop_latch_store.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -5,7 +7,6 @@
 #include <fstream>
 #include <sstream>
 
-#include "satyrr/robot/persistence/estop_latch_store.hpp"
 #include "satyrr/robot/safety/safety_supervisor.hpp"
 
 namespace satyrr::robot::persistence {
@@ -21,8 +22,9 @@ using safety::SafetySupervisor;
 class LatchStoreTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::path(::testing::TempDir()) /
-           ("latch_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    dir_ =
+        std::filesystem::path(::testing::TempDir()) /
+        ("latch_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
     path_ = (dir_ / "estop_latch").string();
@@ -51,8 +53,8 @@ TEST_F(LatchStoreTest, when_no_file_expect_missing_and_not_latched) {
 
 TEST_F(LatchStoreTest, when_saved_expect_same_latch_loaded_for_every_combination) {
   FileEstopLatchStore store(path_);
-  for (const EstopLatch l : {EstopLatch{false, false}, EstopLatch{true, false}, EstopLatch{false, true},
-                             EstopLatch{true, true}}) {
+  for (const EstopLatch l : {EstopLatch{false, false}, EstopLatch{true, false},
+                             EstopLatch{false, true}, EstopLatch{true, true}}) {
     std::string err;
     ASSERT_TRUE(store.save(l, &err)) << err;
     const auto r = FileEstopLatchStore(path_).load();
@@ -68,7 +70,8 @@ TEST_F(LatchStoreTest, when_file_corrupt_expect_corrupt_and_latched_by_both) {
   const std::string good = read_raw();
   std::string flipped = good;
   flipped[good.find("hmi 0") + 4] = '1';  // value changed, checksum not
-  const std::string cases[] = {"", "garbage\n", good.substr(0, good.size() / 2), flipped, good + "x"};
+  const std::string cases[] = {"", "garbage\n", good.substr(0, good.size() / 2), flipped,
+                               good + "x"};
   for (const auto& text : cases) {
     write_raw(text);
     const auto r = store.load();
@@ -168,4 +171,4 @@ TEST(EstopLatchSaver, when_version_unchanged_expect_no_save_and_failed_save_retr
 }
 
 }  // namespace
-}  // namespace satyrr::robot::safety
+}  // namespace satyrr::robot::persistence

@@ -31,15 +31,33 @@ std::uint64_t rows_with_equal_stamps(const std::string& bag, const std::string& 
   return n;
 }
 
-TEST(AgentRecording, when_both_agents_record_expect_each_bag_to_hold_what_its_agent_published_and_received) {
+TEST(AgentRecording,
+     when_both_agents_record_expect_each_bag_to_hold_what_its_agent_published_and_received) {
   const std::string dir = satyrr::testing::make_temp_dir("agent_recording");
   const std::string bags = dir + "/bags";
   const std::string d = std::to_string(SATYRR_TEST_DOMAIN_ID);
-  const std::vector<std::string> rec = {"--set", "recording.enabled=true", "--set", "recording.dir=" + bags};
-  std::vector<std::string> ra = {"-c", SATYRR_CONFIG_DIR "/robot.yaml", "--domain-id", d, "--duration", "10", "-q",
-                                 "--state-dir", dir, "--summary-file", dir + "/robot_summary.yaml"};
-  std::vector<std::string> ha = {"-c", SATYRR_CONFIG_DIR "/hmi.yaml", "--domain-id", d, "--duration", "8", "-q",
-                                 "--summary-file", dir + "/hmi_summary.yaml"};
+  const std::vector<std::string> rec = {"--set", "recording.enabled=true", "--set",
+                                        "recording.dir=" + bags};
+  std::vector<std::string> ra = {"-c",
+                                 SATYRR_CONFIG_DIR "/robot.yaml",
+                                 "--domain-id",
+                                 d,
+                                 "--duration",
+                                 "10",
+                                 "-q",
+                                 "--state-dir",
+                                 dir,
+                                 "--summary-file",
+                                 dir + "/robot_summary.yaml"};
+  std::vector<std::string> ha = {"-c",
+                                 SATYRR_CONFIG_DIR "/hmi.yaml",
+                                 "--domain-id",
+                                 d,
+                                 "--duration",
+                                 "8",
+                                 "-q",
+                                 "--summary-file",
+                                 dir + "/hmi_summary.yaml"};
   ra.insert(ra.end(), rec.begin(), rec.end());
   ha.insert(ha.end(), rec.begin(), rec.end());
   ChildProcess robot(SATYRR_ROBOT_AGENT, ra, dir + "/robot");
@@ -49,8 +67,10 @@ TEST(AgentRecording, when_both_agents_record_expect_each_bag_to_hold_what_its_ag
   ASSERT_TRUE(hr && rr);
   ASSERT_EQ(*hr, 0) << hmi.stderr_text();
   ASSERT_EQ(*rr, 0) << robot.stderr_text();
-  EXPECT_NE(robot.stderr_text().find("robot_agent: recording closed:"), std::string::npos) << robot.stderr_text();
-  EXPECT_NE(hmi.stderr_text().find("hmi_agent: recording closed:"), std::string::npos) << hmi.stderr_text();
+  EXPECT_NE(robot.stderr_text().find("robot_agent: recording closed:"), std::string::npos)
+      << robot.stderr_text();
+  EXPECT_NE(hmi.stderr_text().find("hmi_agent: recording closed:"), std::string::npos)
+      << hmi.stderr_text();
 
   AgentBag robot_bag, hmi_bag;
   int found = 0;
@@ -66,7 +86,9 @@ TEST(AgentRecording, when_both_agents_record_expect_each_bag_to_hold_what_its_ag
       const std::string topic = t.first.as<std::string>();
       EXPECT_EQ(rows.at(topic), t.second["received"].as<std::uint64_t>()) << name << " " << topic;
       EXPECT_EQ(rows.at(topic), t.second["written"].as<std::uint64_t>()) << name << " " << topic;
-      EXPECT_EQ(t.second["dropped_ring"].as<std::uint64_t>() + t.second["dropped_write"].as<std::uint64_t>(), 0U)
+      EXPECT_EQ(t.second["dropped_ring"].as<std::uint64_t>() +
+                    t.second["dropped_write"].as<std::uint64_t>(),
+                0U)
           << name << " " << topic;
     }
     satyrr::recorder::BagReader r;
@@ -83,38 +105,52 @@ TEST(AgentRecording, when_both_agents_record_expect_each_bag_to_hold_what_its_ag
   const YAML::Node hs = YAML::LoadFile(dir + "/hmi_summary.yaml")["hmi_agent"];
   // The robot's bag: the commands it took (one session, clean loopback: each once), the
   // operator controls it took, and its own RobotState stream (written from its loop).
-  EXPECT_EQ(robot_bag.rows.at(satyrr::topics::kTeleopCommand.name), rs["commands"]["received_unique"].as<std::uint64_t>());
-  EXPECT_EQ(robot_bag.rows.at(satyrr::topics::kOperatorControl.name), rs["commands"]["operator_controls_received"].as<std::uint64_t>());
+  EXPECT_EQ(robot_bag.rows.at(satyrr::topics::kTeleopCommand.name),
+            rs["commands"]["received_unique"].as<std::uint64_t>());
+  EXPECT_EQ(robot_bag.rows.at(satyrr::topics::kOperatorControl.name),
+            rs["commands"]["operator_controls_received"].as<std::uint64_t>());
   EXPECT_GT(robot_bag.rows.at(satyrr::topics::kRobotState.name), 6000U);
-  EXPECT_EQ(rows_with_equal_stamps(robot_bag.path, satyrr::topics::kRobotState.name), robot_bag.rows.at(satyrr::topics::kRobotState.name))
+  EXPECT_EQ(rows_with_equal_stamps(robot_bag.path, satyrr::topics::kRobotState.name),
+            robot_bag.rows.at(satyrr::topics::kRobotState.name))
       << "own samples: write time as both stamps";
-  EXPECT_GT(robot_bag.rows.at(satyrr::topics::kLinkStats.name), 10U) << "its own and the HMI's LinkStats";
+  EXPECT_GT(robot_bag.rows.at(satyrr::topics::kLinkStats.name), 10U)
+      << "its own and the HMI's LinkStats";
   EXPECT_EQ(robot_bag.rows.at(satyrr::topics::kHello.name), 2U) << "its own hello and the HMI's";
-  EXPECT_EQ(robot_bag.rows.at(satyrr::topics::kHmiState.name), 0U) << "the robot neither writes nor reads HmiState";
+  EXPECT_EQ(robot_bag.rows.at(satyrr::topics::kHmiState.name), 0U)
+      << "the robot neither writes nor reads HmiState";
 
   // The HMI's bag: every command it sent (from its loop), its HmiState and OperatorControl
   // streams, and the RobotStates it took.
-  EXPECT_EQ(hmi_bag.rows.at(satyrr::topics::kTeleopCommand.name), hs["commands"]["sent"].as<std::uint64_t>());
-  EXPECT_EQ(hmi_bag.rows.at(satyrr::topics::kOperatorControl.name), hs["operator_control"]["sent"].as<std::uint64_t>());
+  EXPECT_EQ(hmi_bag.rows.at(satyrr::topics::kTeleopCommand.name),
+            hs["commands"]["sent"].as<std::uint64_t>());
+  EXPECT_EQ(hmi_bag.rows.at(satyrr::topics::kOperatorControl.name),
+            hs["operator_control"]["sent"].as<std::uint64_t>());
   EXPECT_GT(hmi_bag.rows.at(satyrr::topics::kHmiState.name), 500U);
-  EXPECT_EQ(hmi_bag.rows.at(satyrr::topics::kRobotState.name), hs["robot_states_received"].as<std::uint64_t>());
+  EXPECT_EQ(hmi_bag.rows.at(satyrr::topics::kRobotState.name),
+            hs["robot_states_received"].as<std::uint64_t>());
   EXPECT_EQ(hmi_bag.rows.at(satyrr::topics::kHello.name), 2U);
-  EXPECT_EQ(rows_with_equal_stamps(hmi_bag.path, satyrr::topics::kTeleopCommand.name), hmi_bag.rows.at(satyrr::topics::kTeleopCommand.name));
-  EXPECT_LT(rows_with_equal_stamps(hmi_bag.path, satyrr::topics::kRobotState.name), hmi_bag.rows.at(satyrr::topics::kRobotState.name) / 10)
+  EXPECT_EQ(rows_with_equal_stamps(hmi_bag.path, satyrr::topics::kTeleopCommand.name),
+            hmi_bag.rows.at(satyrr::topics::kTeleopCommand.name));
+  EXPECT_LT(rows_with_equal_stamps(hmi_bag.path, satyrr::topics::kRobotState.name),
+            hmi_bag.rows.at(satyrr::topics::kRobotState.name) / 10)
       << "received samples: reception and source stamps differ";
 
   // LinkStats both ways in both bags: the agent's own (write time as both stamps) and its peer's.
   for (const AgentBag* b : {&robot_bag, &hmi_bag}) {
     const std::uint64_t own = rows_with_equal_stamps(b->path, satyrr::topics::kLinkStats.name);
     EXPECT_GT(own, 10U) << b->path << ": its own LinkStats";
-    EXPECT_GT(b->rows.at(satyrr::topics::kLinkStats.name) - own, 10U) << b->path << ": its peer's LinkStats";
+    EXPECT_GT(b->rows.at(satyrr::topics::kLinkStats.name) - own, 10U)
+        << b->path << ": its peer's LinkStats";
   }
 
   // Across the two: the robot took no more commands than the HMI sent, the HMI no more
   // RobotStates than the robot wrote; on a clean loopback nearly all of them.
-  EXPECT_LE(robot_bag.rows.at(satyrr::topics::kTeleopCommand.name), hmi_bag.rows.at(satyrr::topics::kTeleopCommand.name));
-  EXPECT_GT(robot_bag.rows.at(satyrr::topics::kTeleopCommand.name), hmi_bag.rows.at(satyrr::topics::kTeleopCommand.name) * 9 / 10);
-  EXPECT_LE(hmi_bag.rows.at(satyrr::topics::kRobotState.name), robot_bag.rows.at(satyrr::topics::kRobotState.name));
+  EXPECT_LE(robot_bag.rows.at(satyrr::topics::kTeleopCommand.name),
+            hmi_bag.rows.at(satyrr::topics::kTeleopCommand.name));
+  EXPECT_GT(robot_bag.rows.at(satyrr::topics::kTeleopCommand.name),
+            hmi_bag.rows.at(satyrr::topics::kTeleopCommand.name) * 9 / 10);
+  EXPECT_LE(hmi_bag.rows.at(satyrr::topics::kRobotState.name),
+            robot_bag.rows.at(satyrr::topics::kRobotState.name));
   EXPECT_GT(hmi_bag.rows.at(satyrr::topics::kRobotState.name), 5000U);
 }
 

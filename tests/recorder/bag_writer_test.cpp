@@ -1,5 +1,7 @@
 // BagWriter / BagReader / Recorder without DDS: the rosbag2 sqlite3 layout, file modes,
 // rotation listed in metadata.yaml, and the writer thread's counts.
+#include "satyrr/recorder/bag_writer.hpp"
+
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 #include <sys/stat.h>
@@ -9,7 +11,6 @@
 #include <thread>
 
 #include "satyrr/recorder/bag_reader.hpp"
-#include "satyrr/recorder/bag_writer.hpp"
 #include "satyrr/recorder/recorder.hpp"
 #include "satyrr/testing/process.hpp"
 
@@ -64,8 +65,11 @@ TEST(BagWriter, when_a_bag_is_written_expect_the_rosbag2_sqlite3_schema_4_layout
             "1|t/a|m/A|cdr\n2|t/b|m/B|cdr\n");
   EXPECT_EQ(query_text(f, "SELECT topic_type, encoding FROM message_definitions ORDER BY id"),
             "m/A|ros2idl\nm/B|ros2idl\n");
-  EXPECT_EQ(query_text(f, "SELECT topic_id, timestamp, length(data), source_timestamp FROM messages ORDER BY id"),
-            "1|10|8|5\n2|20|8|15\n");
+  EXPECT_EQ(
+      query_text(
+          f,
+          "SELECT topic_id, timestamp, length(data), source_timestamp FROM messages ORDER BY id"),
+      "1|10|8|5\n2|20|8|15\n");
   EXPECT_EQ(query_text(f, "SELECT name FROM sqlite_master WHERE type='index'"), "timestamp_idx\n");
   EXPECT_EQ(query_text(f, "PRAGMA integrity_check"), "ok\n");
   EXPECT_EQ(query_text(f, "SELECT metadata_version FROM metadata"), "8\n");
@@ -73,7 +77,9 @@ TEST(BagWriter, when_a_bag_is_written_expect_the_rosbag2_sqlite3_schema_4_layout
   EXPECT_EQ(mode_of(dir), 0700U);
   EXPECT_EQ(mode_of(dir + "/metadata.yaml"), 0600U);
   const std::string meta = satyrr::testing::read_file(dir + "/metadata.yaml");
-  EXPECT_NE(meta.find("rosbag2_bagfile_information:\n  version: 8\n  storage_identifier: sqlite3"), std::string::npos) << meta;
+  EXPECT_NE(meta.find("rosbag2_bagfile_information:\n  version: 8\n  storage_identifier: sqlite3"),
+            std::string::npos)
+      << meta;
   EXPECT_NE(meta.find("message_count: 2"), std::string::npos) << meta;
   EXPECT_NE(meta.find("- \"run1_0.db3\""), std::string::npos) << meta;
 }
@@ -95,7 +101,8 @@ TEST(BagWriter, when_a_file_exceeds_its_size_expect_rotation_listed_and_every_me
   blob[0] = 0;
   blob[1] = 1;
   for (int i = 0; i < 2000; ++i) {
-    ASSERT_EQ(w.write(static_cast<std::size_t>(i % 2), i, i, blob.data(), blob.size()), BagStatus::kOk);
+    ASSERT_EQ(w.write(static_cast<std::size_t>(i % 2), i, i, blob.data(), blob.size()),
+              BagStatus::kOk);
     if (i % 50 == 49) {
       ASSERT_EQ(w.commit(), BagStatus::kOk) << w.last_error();
     }
@@ -157,8 +164,10 @@ TEST(Recorder, when_producers_push_from_two_threads_expect_every_sample_committe
     EXPECT_EQ(t.received, t.written + t.dropped_ring + t.dropped_write) << t.topic;
     EXPECT_EQ(t.dropped_write, 0U);
   }
-  EXPECT_EQ(query_text(dir + "/bag_0.db3", "SELECT topic_id, count(*) FROM messages GROUP BY topic_id ORDER BY topic_id"),
-            "1|3000\n2|3000\n");
+  EXPECT_EQ(
+      query_text(dir + "/bag_0.db3",
+                 "SELECT topic_id, count(*) FROM messages GROUP BY topic_id ORDER BY topic_id"),
+      "1|3000\n2|3000\n");
 }
 
 }  // namespace

@@ -18,7 +18,8 @@ class CdrTestEncoder {
   explicit CdrTestEncoder(const IdlSchema& s) : schema_(s) {}
 
   // bytes: the payload with its CDR_LE encapsulation header; expected: one text per column.
-  void encode(const std::string& type, std::vector<std::uint8_t>& bytes, std::vector<std::string>& expected) {
+  void encode(const std::string& type, std::vector<std::uint8_t>& bytes,
+              std::vector<std::string>& expected) {
     bytes_ = {0x00, 0x01, 0x00, 0x00};
     expected_.clear();
     k_ = 0;
@@ -50,21 +51,45 @@ class CdrTestEncoder {
     const std::uint64_t k = ++k_;
     char d[40];
     switch (f.kind) {
-      case IdlKind::boolean: put<std::uint8_t>(k % 2, std::to_string(k % 2)); break;
+      case IdlKind::boolean:
+        put<std::uint8_t>(k % 2, std::to_string(k % 2));
+        break;
       case IdlKind::octet:
-      case IdlKind::uint8: put<std::uint8_t>(static_cast<std::uint8_t>(k), std::to_string(static_cast<std::uint8_t>(k))); break;
-      case IdlKind::int8: put<std::int8_t>(static_cast<std::int8_t>(-static_cast<int>(k % 100)), std::to_string(-static_cast<int>(k % 100))); break;
-      case IdlKind::int16: put<std::int16_t>(static_cast<std::int16_t>(-static_cast<int>(k)), std::to_string(-static_cast<int>(k))); break;
-      case IdlKind::uint16: put<std::uint16_t>(static_cast<std::uint16_t>(k), std::to_string(k)); break;
-      case IdlKind::int32: put<std::int32_t>(-static_cast<std::int32_t>(k) * 1000, std::to_string(-static_cast<std::int32_t>(k) * 1000)); break;
-      case IdlKind::uint32: put<std::uint32_t>(static_cast<std::uint32_t>(k) * 100000u, std::to_string(k * 100000u)); break;
+      case IdlKind::uint8:
+        put<std::uint8_t>(static_cast<std::uint8_t>(k),
+                          std::to_string(static_cast<std::uint8_t>(k)));
+        break;
+      case IdlKind::int8:
+        put<std::int8_t>(static_cast<std::int8_t>(-static_cast<int>(k % 100)),
+                         std::to_string(-static_cast<int>(k % 100)));
+        break;
+      case IdlKind::int16:
+        put<std::int16_t>(static_cast<std::int16_t>(-static_cast<int>(k)),
+                          std::to_string(-static_cast<int>(k)));
+        break;
+      case IdlKind::uint16:
+        put<std::uint16_t>(static_cast<std::uint16_t>(k), std::to_string(k));
+        break;
+      case IdlKind::int32:
+        put<std::int32_t>(-static_cast<std::int32_t>(k) * 1000,
+                          std::to_string(-static_cast<std::int32_t>(k) * 1000));
+        break;
+      case IdlKind::uint32:
+        put<std::uint32_t>(static_cast<std::uint32_t>(k) * 100000u, std::to_string(k * 100000u));
+        break;
       case IdlKind::enumeration: {
-        const auto m = static_cast<std::uint32_t>(k % schema_.find_enum(f.type_name)->values.size());
+        const auto m =
+            static_cast<std::uint32_t>(k % schema_.find_enum(f.type_name)->values.size());
         put<std::uint32_t>(m, std::to_string(m));
         break;
       }
-      case IdlKind::int64: put<std::int64_t>(-static_cast<std::int64_t>(k) * 1'000'000'007LL, std::to_string(-static_cast<std::int64_t>(k) * 1'000'000'007LL)); break;
-      case IdlKind::uint64: put<std::uint64_t>(k * 0x0123456789ULL, std::to_string(k * 0x0123456789ULL)); break;
+      case IdlKind::int64:
+        put<std::int64_t>(-static_cast<std::int64_t>(k) * 1'000'000'007LL,
+                          std::to_string(-static_cast<std::int64_t>(k) * 1'000'000'007LL));
+        break;
+      case IdlKind::uint64:
+        put<std::uint64_t>(k * 0x0123456789ULL, std::to_string(k * 0x0123456789ULL));
+        break;
       case IdlKind::float32: {
         const float v = static_cast<float>(k) + 0.25f;
         std::snprintf(d, sizeof d, "%.17g", static_cast<double>(v));
@@ -90,7 +115,10 @@ class CdrTestEncoder {
         expected_.push_back(s);
         break;
       }
-      case IdlKind::structure: --k_; encode_struct(*schema_.find_struct(f.type_name)); break;
+      case IdlKind::structure:
+        --k_;
+        encode_struct(*schema_.find_struct(f.type_name));
+        break;
     }
   }
 

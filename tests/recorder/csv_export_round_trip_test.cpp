@@ -12,12 +12,12 @@
 #include <satyrr_msgs/PassivityPortPubSubTypes.h>
 #include <satyrr_msgs/RobotStatePubSubTypes.h>
 #include <satyrr_msgs/TeleopCommandPubSubTypes.h>
-#include <satyrr_msgs/wire.hpp>
 
 #include <algorithm>
 #include <fstream>
 #include <functional>
 #include <map>
+#include <satyrr_msgs/wire.hpp>
 #include <sstream>
 
 #include "cdr_test_encoder.hpp"
@@ -46,16 +46,24 @@ std::vector<std::uint8_t> generated_round_trip(const std::vector<std::uint8_t>& 
   return std::vector<std::uint8_t>(out.data, out.data + out.length);
 }
 
-const std::map<std::string, std::function<std::vector<std::uint8_t>(const std::vector<std::uint8_t>&)>> kGenerated = {
-    {satyrr::topics::kTeleopCommand.name, generated_round_trip<satyrr::wire::TeleopCommandPubSubType>},
-    {satyrr::topics::kRobotState.name, generated_round_trip<satyrr::wire::RobotStatePubSubType>},
-    {satyrr::topics::kHmiState.name, generated_round_trip<satyrr::wire::HmiStatePubSubType>},
-    {satyrr::topics::kLinkStats.name, generated_round_trip<satyrr::wire::LinkStatsPubSubType>},
-    {satyrr::topics::kForceFeedback.name, generated_round_trip<satyrr::wire::ForceFeedbackPubSubType>},
-    {satyrr::topics::kPassivityPortRobot.name, generated_round_trip<satyrr::wire::PassivityPortPubSubType>},
-    {satyrr::topics::kPassivityPortHmi.name, generated_round_trip<satyrr::wire::PassivityPortPubSubType>},
-    {satyrr::topics::kOperatorControl.name, generated_round_trip<satyrr::wire::OperatorControlPubSubType>},
-    {satyrr::topics::kHello.name, generated_round_trip<satyrr::hello::ProtocolHelloPubSubType>},
+const std::map<std::string,
+               std::function<std::vector<std::uint8_t>(const std::vector<std::uint8_t>&)>>
+    kGenerated = {
+        {satyrr::topics::kTeleopCommand.name,
+         generated_round_trip<satyrr::wire::TeleopCommandPubSubType>},
+        {satyrr::topics::kRobotState.name,
+         generated_round_trip<satyrr::wire::RobotStatePubSubType>},
+        {satyrr::topics::kHmiState.name, generated_round_trip<satyrr::wire::HmiStatePubSubType>},
+        {satyrr::topics::kLinkStats.name, generated_round_trip<satyrr::wire::LinkStatsPubSubType>},
+        {satyrr::topics::kForceFeedback.name,
+         generated_round_trip<satyrr::wire::ForceFeedbackPubSubType>},
+        {satyrr::topics::kPassivityPortRobot.name,
+         generated_round_trip<satyrr::wire::PassivityPortPubSubType>},
+        {satyrr::topics::kPassivityPortHmi.name,
+         generated_round_trip<satyrr::wire::PassivityPortPubSubType>},
+        {satyrr::topics::kOperatorControl.name,
+         generated_round_trip<satyrr::wire::OperatorControlPubSubType>},
+        {satyrr::topics::kHello.name, generated_round_trip<satyrr::hello::ProtocolHelloPubSubType>},
 };
 
 std::vector<std::string> split_csv_line(const std::string& line) {
@@ -87,7 +95,8 @@ TEST(CsvExport, when_every_project_type_is_stored_and_exported_expect_every_fiel
   const std::string dir = satyrr::testing::make_temp_dir("csv_round_trip");
   std::vector<BagTopic> topics;
   for (const auto& t : project_topics()) topics.push_back({t.name, t.type, "", t.idl_definition});
-  ASSERT_EQ(topics.size(), kGenerated.size()) << "a project topic without its generated type in this test";
+  ASSERT_EQ(topics.size(), kGenerated.size())
+      << "a project topic without its generated type in this test";
 
   std::vector<std::vector<std::uint8_t>> samples;
   std::vector<std::vector<std::string>> expected;
@@ -112,8 +121,8 @@ TEST(CsvExport, when_every_project_type_is_stored_and_exported_expect_every_fiel
   std::string error;
   ASSERT_TRUE(w.open({dir + "/bag", 1u << 20}, topics, error)) << error;
   for (std::size_t i = 0; i < topics.size(); ++i) {
-    ASSERT_EQ(w.write(i, 1000 + static_cast<std::int64_t>(i), 500 + static_cast<std::int64_t>(i), samples[i].data(),
-                      samples[i].size()),
+    ASSERT_EQ(w.write(i, 1000 + static_cast<std::int64_t>(i), 500 + static_cast<std::int64_t>(i),
+                      samples[i].data(), samples[i].size()),
               BagStatus::kOk);
   }
   ASSERT_EQ(w.close(), BagStatus::kOk) << w.last_error();
@@ -148,9 +157,10 @@ TEST(CsvExport, when_robot_state_is_exported_expect_units_in_the_column_names) {
   IdlSchema schema;
   schema.add_ros2idl(rs->idl_definition);
   const auto cols = cdr_columns(schema, rs->type);
-  for (const char* c : {"header.seq", "header.send_stamp_realtime_ns", "velocity_mps", "velocity_des_mps", "pitch_rad",
-                        "yaw_rate_radps", "wheel_torque_nm[0]", "wheel_torque_nm[1]", "hip_torque_nm[1]",
-                        "echo.receive_stamp_realtime_ns", "safety_state"}) {
+  for (const char* c :
+       {"header.seq", "header.send_stamp_realtime_ns", "velocity_mps", "velocity_des_mps",
+        "pitch_rad", "yaw_rate_radps", "wheel_torque_nm[0]", "wheel_torque_nm[1]",
+        "hip_torque_nm[1]", "echo.receive_stamp_realtime_ns", "safety_state"}) {
     EXPECT_NE(std::find(cols.begin(), cols.end(), c), cols.end()) << c;
   }
 }

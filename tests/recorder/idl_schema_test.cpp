@@ -1,8 +1,9 @@
 // The run-time IDL parser and CDR decoder (recorder/schema) on the IDL subset of idl/.
+#include "satyrr/recorder/idl_schema.hpp"
+
 #include <gtest/gtest.h>
 
 #include "satyrr/recorder/cdr_decoder.hpp"
-#include "satyrr/recorder/idl_schema.hpp"
 
 namespace {
 

@@ -3,18 +3,19 @@
 // wire and lands in the bag with its stamps; record() allocates nothing in a loop step (the
 // allocation counter of tests/support is linked in, so its malloc/new interpose ours); an
 // off tap records nothing; a full ring drops and counts.
+#include "satyrr/recorder/record_tap.hpp"
+
 #include <fastdds/rtps/common/SerializedPayload.h>
 #include <gtest/gtest.h>
 #include <satyrr_msgs/RobotStatePubSubTypes.h>
-#include <satyrr_msgs/wire.hpp>
 
 #include <cstring>
+#include <satyrr_msgs/wire.hpp>
 #include <thread>
 #include <vector>
 
 #include "satyrr/recorder/bag_reader.hpp"
 #include "satyrr/recorder/project_topics.hpp"
-#include "satyrr/recorder/record_tap.hpp"
 #include "satyrr/recorder/recorder.hpp"
 #include "satyrr/testing/alloc_counter.h"
 #include "satyrr/testing/process.hpp"
@@ -27,7 +28,8 @@ namespace w = satyrr::wire;
 
 std::vector<BagTopic> bag_topics() {
   std::vector<BagTopic> out;
-  for (const auto& t : project_topics()) out.push_back({t.name, t.type, "- history: 1\n", t.idl_definition});
+  for (const auto& t : project_topics())
+    out.push_back({t.name, t.type, "- history: 1\n", t.idl_definition});
   return out;
 }
 
@@ -63,7 +65,8 @@ std::uint64_t step_allocations() {
   return c.step_allocations;
 }
 
-TEST(RecordTap, samples_recorded_in_loop_steps_allocate_nothing_and_are_the_wire_bytes_with_their_stamps) {
+TEST(RecordTap,
+     samples_recorded_in_loop_steps_allocate_nothing_and_are_the_wire_bytes_with_their_stamps) {
   const std::string dir = satyrr::testing::make_temp_dir("record_tap");
   constexpr std::uint32_t kSamples = 600;
   std::uint64_t allocations = 0;
@@ -84,7 +87,8 @@ TEST(RecordTap, samples_recorded_in_loop_steps_allocate_nothing_and_are_the_wire
         const bool pushed = tap.record(msgs[i], 11 + i, 10 + i);
         satyrr_loop_step_end();
         ASSERT_TRUE(pushed) << i;
-        if (i % 200 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(60));  // the writer drains
+        if (i % 200 == 0)
+          std::this_thread::sleep_for(std::chrono::milliseconds(60));  // the writer drains
       }
       allocations = step_allocations() - before;
       // Positive control: the counter sees an allocation in a step of this thread.
@@ -141,7 +145,8 @@ TEST(RecordTap, a_full_ring_drops_and_counts_the_samples_it_cannot_take) {
   RecordTap<w::RobotStatePubSubType> tap(rec, satyrr::topics::kRobotState.name);
   // Not started: nobody drains the ring.
   std::uint32_t pushed = 0;
-  for (std::uint32_t i = 1; i <= kRecordRingCapacity + 5; ++i) pushed += tap.record(state_sample(i), i, i) ? 1 : 0;
+  for (std::uint32_t i = 1; i <= kRecordRingCapacity + 5; ++i)
+    pushed += tap.record(state_sample(i), i, i) ? 1 : 0;
   EXPECT_EQ(pushed, kRecordRingCapacity);
   for (const auto& c : rec.counts()) {
     if (c.topic != satyrr::topics::kRobotState.name) continue;

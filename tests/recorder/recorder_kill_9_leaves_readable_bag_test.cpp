@@ -10,7 +10,8 @@ namespace {
 
 using namespace satyrr::recorder::testing;
 
-TEST(Recording, when_the_recorder_is_killed_with_sigkill_expect_a_readable_bag_up_to_the_last_batch) {
+TEST(Recording,
+     when_the_recorder_is_killed_with_sigkill_expect_a_readable_bag_up_to_the_last_batch) {
   const std::string dir = satyrr::testing::make_temp_dir("recording_kill9");
   const std::string bag = dir + "/run";
   const int domain = SATYRR_TEST_DOMAIN_ID;

@@ -1,8 +1,8 @@
 // The agents' `recording:` section: default off, relative dir resolved against the config's
 // folder, refusals naming file, line and key.
-#include <gtest/gtest.h>
-
 #include "satyrr/agent/recording_config.hpp"
+
+#include <gtest/gtest.h>
 
 namespace {
 
@@ -30,7 +30,8 @@ TEST(RecordingConfig, when_the_section_is_absent_expect_recording_off) {
 }
 
 TEST(RecordingConfig, when_dir_is_relative_expect_it_resolved_against_the_config_folder) {
-  const auto c = parse("recording:\n  enabled: true\n  dir: bags\n  max_file_mb: 8\n  batch_period_s: 0.05\n");
+  const auto c =
+      parse("recording:\n  enabled: true\n  dir: bags\n  max_file_mb: 8\n  batch_period_s: 0.05\n");
   EXPECT_TRUE(c.enabled);
   EXPECT_EQ(c.dir, "/etc/satyrr/bags");
   EXPECT_DOUBLE_EQ(c.max_file_mb, 8.0);
@@ -42,11 +43,13 @@ TEST(RecordingConfig, when_enabled_without_dir_expect_an_error_naming_the_key) {
 }
 
 TEST(RecordingConfig, when_a_key_is_unknown_or_out_of_range_expect_file_line_and_key) {
-  EXPECT_NE(error_of("recording:\n  enabled: false\n  dirr: x\n").find("robot.yaml:3: recording.dirr: unknown key"),
+  EXPECT_NE(error_of("recording:\n  enabled: false\n  dirr: x\n")
+                .find("robot.yaml:3: recording.dirr: unknown key"),
             std::string::npos)
       << error_of("recording:\n  enabled: false\n  dirr: x\n");
-  EXPECT_NE(error_of("recording:\n  batch_period_s: 20\n").find("robot.yaml:2: recording.batch_period_s"),
-            std::string::npos)
+  EXPECT_NE(
+      error_of("recording:\n  batch_period_s: 20\n").find("robot.yaml:2: recording.batch_period_s"),
+      std::string::npos)
       << error_of("recording:\n  batch_period_s: 20\n");
 }
 

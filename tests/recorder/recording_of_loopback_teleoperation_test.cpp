@@ -12,7 +12,8 @@ namespace {
 using namespace satyrr::recorder;
 using namespace satyrr::recorder::testing;
 
-TEST(Recording, when_10s_of_loopback_teleoperation_are_recorded_expect_rows_equal_received_and_no_gaps) {
+TEST(Recording,
+     when_10s_of_loopback_teleoperation_are_recorded_expect_rows_equal_received_and_no_gaps) {
   const std::string dir = satyrr::testing::make_temp_dir("recording");
   const std::string bag = dir + "/run";
   const int domain = SATYRR_TEST_DOMAIN_ID;
@@ -34,7 +35,8 @@ TEST(Recording, when_10s_of_loopback_teleoperation_are_recorded_expect_rows_equa
   for (const auto& t : s["topics"]) {
     const std::string name = t.first.as<std::string>();
     const auto received = t.second["received"].as<std::uint64_t>();
-    EXPECT_EQ(rows.at(name), received) << name << ": rows in the bag vs the recorder's received count";
+    EXPECT_EQ(rows.at(name), received)
+        << name << ": rows in the bag vs the recorder's received count";
     EXPECT_EQ(t.second["written"].as<std::uint64_t>(), received) << name;
     EXPECT_EQ(t.second["dropped_ring"].as<std::uint64_t>(), 0U) << name;
     EXPECT_EQ(t.second["dropped_write"].as<std::uint64_t>(), 0U) << name;
@@ -65,10 +67,12 @@ TEST(Recording, when_10s_of_loopback_teleoperation_are_recorded_expect_rows_equa
   EXPECT_EQ(rc, 0) << text;
   EXPECT_NE(text.find("satyrr/teleop_command:"), std::string::npos) << text;
   EXPECT_NE(text.find("seq_gaps: 0"), std::string::npos) << text;
-  const std::string exported = run_tool(SATYRR_BAG, {"export", "--csv", dir + "/csv", bag}, dir + "/export", &rc);
+  const std::string exported =
+      run_tool(SATYRR_BAG, {"export", "--csv", dir + "/csv", bag}, dir + "/export", &rc);
   EXPECT_EQ(rc, 0) << exported;
   const std::string csv = satyrr::testing::read_file(dir + "/csv/satyrr_teleop_command.csv");
-  EXPECT_EQ(static_cast<std::uint64_t>(std::count(csv.begin(), csv.end(), '\n')), rows.at(satyrr::topics::kTeleopCommand.name) + 1);
+  EXPECT_EQ(static_cast<std::uint64_t>(std::count(csv.begin(), csv.end(), '\n')),
+            rows.at(satyrr::topics::kTeleopCommand.name) + 1);
 }
 
 }  // namespace

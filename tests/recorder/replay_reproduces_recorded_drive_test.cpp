@@ -9,7 +9,9 @@ namespace {
 
 using namespace satyrr::recorder::testing;
 
-TEST(Replay, when_a_recorded_4m_drive_is_replayed_into_a_fresh_simulated_robot_expect_the_distance_within_2_percent) {
+TEST(
+    Replay,
+    when_a_recorded_4m_drive_is_replayed_into_a_fresh_simulated_robot_expect_the_distance_within_2_percent) {
   const std::string dir = satyrr::testing::make_temp_dir("replay");
   const std::string bag = dir + "/drive";
   const int domain = SATYRR_TEST_DOMAIN_ID;
@@ -26,11 +28,11 @@ TEST(Replay, when_a_recorded_4m_drive_is_replayed_into_a_fresh_simulated_robot_e
   }
   auto robot = start_robot(dir, domain + 1, 30, "replayed_robot");
   int rc = 0;
-  const std::string out =
-      run_tool(SATYRR_BAG,
-               {"replay", bag, "--profiles", SATYRR_PROFILES_FILE, "--domain-id", std::to_string(domain + 1),
-                "--summary-file", dir + "/replay.yaml", "--tail-s", "3"},
-               dir + "/replay", &rc, 60);
+  const std::string out = run_tool(
+      SATYRR_BAG,
+      {"replay", bag, "--profiles", SATYRR_PROFILES_FILE, "--domain-id", std::to_string(domain + 1),
+       "--summary-file", dir + "/replay.yaml", "--tail-s", "3"},
+      dir + "/replay", &rc, 60);
   ASSERT_EQ(rc, 0) << out;
   const YAML::Node s = YAML::LoadFile(dir + "/replay.yaml")["satyrr_bag_replay"];
   const double recorded = s["recorded_distance_m"].as<double>();
@@ -41,9 +43,10 @@ TEST(Replay, when_a_recorded_4m_drive_is_replayed_into_a_fresh_simulated_robot_e
   robot->signal(SIGTERM);
   robot->wait(20);
 
-  const std::string refused =
-      run_tool(SATYRR_BAG, {"replay", bag, "--profiles", SATYRR_PROFILES_FILE, "--profile", "satyrr_two_host_hmi"},
-               dir + "/refused", &rc, 30);
+  const std::string refused = run_tool(
+      SATYRR_BAG,
+      {"replay", bag, "--profiles", SATYRR_PROFILES_FILE, "--profile", "satyrr_two_host_hmi"},
+      dir + "/refused", &rc, 30);
   EXPECT_EQ(rc, 2) << refused;
   EXPECT_NE(refused.find("loopback profile"), std::string::npos) << refused;
 }

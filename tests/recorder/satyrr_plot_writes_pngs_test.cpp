@@ -5,9 +5,9 @@
 #include <satyrr_msgs/LinkStatsPubSubTypes.h>
 #include <satyrr_msgs/RobotStatePubSubTypes.h>
 #include <satyrr_msgs/TeleopCommandPubSubTypes.h>
-#include <satyrr_msgs/wire.hpp>
 
 #include <cmath>
+#include <satyrr_msgs/wire.hpp>
 
 #include "satyrr/recorder/bag_writer.hpp"
 #include "satyrr/recorder/project_topics.hpp"
@@ -72,14 +72,15 @@ TEST(SatyrrPlot, when_given_a_small_bag_expect_every_documented_png_written) {
   }
   ASSERT_EQ(bag.close(), BagStatus::kOk);
 
-  satyrr::testing::ChildProcess plot("/usr/bin/python3",
-                                     {SATYRR_PLOT, dir + "/bag", "--out", dir + "/plots", "--satyrr-bag", SATYRR_BAG},
-                                     dir + "/plot");
+  satyrr::testing::ChildProcess plot(
+      "/usr/bin/python3",
+      {SATYRR_PLOT, dir + "/bag", "--out", dir + "/plots", "--satyrr-bag", SATYRR_BAG},
+      dir + "/plot");
   const auto rc = plot.wait(120);
   ASSERT_TRUE(rc.has_value());
   ASSERT_EQ(*rc, 0) << plot.stderr_text();
-  for (const char* png : {"velocity.png", "pitch.png", "yaw_rate.png", "torques.png", "safety_state.png", "link.png",
-                          "pilot.png"}) {
+  for (const char* png : {"velocity.png", "pitch.png", "yaw_rate.png", "torques.png",
+                          "safety_state.png", "link.png", "pilot.png"}) {
     const std::string data = satyrr::testing::read_file(dir + "/plots/" + png);
     ASSERT_GT(data.size(), 1000U) << png;
     EXPECT_EQ(data.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << png;

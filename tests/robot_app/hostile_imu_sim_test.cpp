@@ -29,16 +29,24 @@ enum class Hostility { kNone, kNanPitch, kHugeRate, kFrozenTime };
 // The plant's IMU, hostile from `from_ns` on (new samples keep coming, so packets keep coming).
 class HostileImu final : public Imu {
  public:
-  HostileImu(Imu& plant_imu, Hostility h, std::int64_t from_ns) : imu_(plant_imu), h_(h), from_ns_(from_ns) {}
+  HostileImu(Imu& plant_imu, Hostility h, std::int64_t from_ns)
+      : imu_(plant_imu), h_(h), from_ns_(from_ns) {}
   DeviceStatus poll(std::int64_t now, ImuSample& s) noexcept override {
     const DeviceStatus st = imu_.poll(now, s);
     if (h_ == Hostility::kNone || s.sample_stamp_mono_ns < from_ns_) return st;
     if (frozen_stamp_ns_ < 0) frozen_stamp_ns_ = s.sample_stamp_mono_ns;
     switch (h_) {
-      case Hostility::kNanPitch: s.pitch_rad = std::numeric_limits<double>::quiet_NaN(); break;
-      case Hostility::kHugeRate: s.pitch_rate_radps = 1.0e6; break;
-      case Hostility::kFrozenTime: s.sample_stamp_mono_ns = frozen_stamp_ns_; break;
-      case Hostility::kNone: break;
+      case Hostility::kNanPitch:
+        s.pitch_rad = std::numeric_limits<double>::quiet_NaN();
+        break;
+      case Hostility::kHugeRate:
+        s.pitch_rate_radps = 1.0e6;
+        break;
+      case Hostility::kFrozenTime:
+        s.sample_stamp_mono_ns = frozen_stamp_ns_;
+        break;
+      case Hostility::kNone:
+        break;
     }
     return st;
   }
@@ -53,10 +61,14 @@ class HostileImu final : public Imu {
 class HostileImuDevices final : public LoopDevices {
  public:
   HostileImuDevices(const RobotAgentConfig& c, Hostility h, std::int64_t from_ns)
-      : sim_(c.sim, 0), hostile_(sim_.imu(), h, from_ns), vn100_(hostile_, c.io.imu, c.sim_bus.imu, 7) {}
+      : sim_(c.sim, 0),
+        hostile_(sim_.imu(), h, from_ns),
+        vn100_(hostile_, c.io.imu, c.sim_bus.imu, 7) {}
   MotorSet& motors() override { return sim_.motors(); }
   Imu& imu() override { return vn100_; }
-  std::int64_t device_now_mono_ns(std::int64_t) const noexcept override { return sim_.now_mono_ns(); }
+  std::int64_t device_now_mono_ns(std::int64_t) const noexcept override {
+    return sim_.now_mono_ns();
+  }
   void tick(std::int64_t period_ns, std::int64_t) noexcept override { sim_.tick_ns(period_ns); }
   const sim::SimulatedRobot& sim() const { return sim_; }
   const robot_sim_io::SimVn100Imu& vn100() const { return vn100_; }
@@ -72,7 +84,7 @@ struct Outcome {
   SafetyState state_after = SafetyState::kIdle;
   SafetyReason reason_after = SafetyReason::kNone;
   std::uint32_t flags_after = 0;
-  double fault_after_s = -1.0;     // from the hostile start to FAULTED
+  double fault_after_s = -1.0;  // from the hostile start to FAULTED
   bool controller_saw_non_finite = false;
   robot_io::Vn100SampleCheckStats check;
 };
@@ -81,8 +93,8 @@ Outcome run(Hostility h) {
   const RobotAgentConfig c = load_robot_agent_config(SATYRR_ROBOT_YAML);
   constexpr std::int64_t kHostileFromNs = 2'000'000'000;
   HostileImuDevices dev(c, h, kHostileFromNs);
-  RobotLoop<core::RobotCore> loop(dev, loop_period_from_rate(c.base.loop.rate_hz), c.control, c.safety,
-                            safety::EstopLatch{}, false);
+  RobotLoop<core::RobotCore> loop(dev, loop_period_from_rate(c.base.loop.rate_hz), c.control,
+                                  c.safety, safety::EstopLatch{}, false);
   dev.motors().enable();
   Outcome o;
   const auto steps = static_cast<int>(2.5 * c.base.loop.rate_hz);
@@ -90,12 +102,14 @@ Outcome run(Hostility h) {
     const std::int64_t now = dev.sim().now_mono_ns();
     loop.step(now, now);
     const auto& out = loop.output();
-    if (!std::isfinite(out.control.estimate.pitch_rad) || !std::isfinite(out.control.estimate.pitch_rate_radps) ||
+    if (!std::isfinite(out.control.estimate.pitch_rad) ||
+        !std::isfinite(out.control.estimate.pitch_rate_radps) ||
         std::abs(out.control.estimate.pitch_rate_radps) > 1e3) {
       o.controller_saw_non_finite = true;
     }
     if (now < kHostileFromNs) o.state_before = out.safety.state;
-    if (now >= kHostileFromNs && o.fault_after_s < 0.0 && out.safety.state == SafetyState::kFaulted) {
+    if (now >= kHostileFromNs && o.fault_after_s < 0.0 &&
+        out.safety.state == SafetyState::kFaulted) {
       o.fault_after_s = static_cast<double>(now - kHostileFromNs) * 1e-9;
     }
   }
@@ -103,11 +117,13 @@ Outcome run(Hostility h) {
   o.reason_after = loop.output().safety.reason;
   o.flags_after = loop.output().safety.fault_flags;
   o.check = dev.vn100().sample_check_stats();
-  std::printf("[ figure   ] hostility %d: FAULTED %.4f s after it began; packets refused: %llu non-finite, "
-              "%llu out of range, %llu frozen clock; accepted %llu\n",
-              static_cast<int>(h), o.fault_after_s, static_cast<unsigned long long>(o.check.non_finite),
-              static_cast<unsigned long long>(o.check.out_of_range), static_cast<unsigned long long>(o.check.frozen_time),
-              static_cast<unsigned long long>(o.check.accepted));
+  std::printf(
+      "[ figure   ] hostility %d: FAULTED %.4f s after it began; packets refused: %llu non-finite, "
+      "%llu out of range, %llu frozen clock; accepted %llu\n",
+      static_cast<int>(h), o.fault_after_s, static_cast<unsigned long long>(o.check.non_finite),
+      static_cast<unsigned long long>(o.check.out_of_range),
+      static_cast<unsigned long long>(o.check.frozen_time),
+      static_cast<unsigned long long>(o.check.accepted));
   return o;
 }
 
@@ -121,7 +137,8 @@ TEST(HostileImuSim, when_imu_is_sane_expect_balancing_throughout_as_the_control)
   EXPECT_GT(o.check.accepted, 400U);
 }
 
-TEST(HostileImuSim, when_crc_valid_packets_carry_nan_pitch_expect_imu_fault_and_controller_never_sees_nan) {
+TEST(HostileImuSim,
+     when_crc_valid_packets_carry_nan_pitch_expect_imu_fault_and_controller_never_sees_nan) {
   const RobotAgentConfig c = load_robot_agent_config(SATYRR_ROBOT_YAML);
   const Outcome o = run(Hostility::kNanPitch);
   EXPECT_EQ(o.state_before, SafetyState::kBalancing);
@@ -145,7 +162,8 @@ TEST(HostileImuSim, when_crc_valid_packets_carry_an_absurd_rate_expect_imu_fault
   EXPECT_LT(o.fault_after_s, c.safety.imu_stale_s + 0.02);
 }
 
-TEST(HostileImuSim, when_time_startup_freezes_expect_imu_fault_the_stale_time_after_the_clock_froze) {
+TEST(HostileImuSim,
+     when_time_startup_freezes_expect_imu_fault_the_stale_time_after_the_clock_froze) {
   const RobotAgentConfig c = load_robot_agent_config(SATYRR_ROBOT_YAML);
   const Outcome o = run(Hostility::kFrozenTime);
   EXPECT_EQ(o.state_after, SafetyState::kFaulted);
@@ -158,8 +176,10 @@ TEST(HostileImuSim, when_time_startup_freezes_expect_imu_fault_the_stale_time_af
   // moment the clock froze, not N - 1 packets later.
   EXPECT_GT(o.fault_after_s, c.safety.imu_stale_s - 0.01);
   EXPECT_LT(o.fault_after_s, c.safety.imu_stale_s + 0.02);
-  const double read_time_stamping_s = (c.io.imu.frozen_time_after_samples - 1) / c.sim.imu_rate_hz + c.safety.imu_stale_s;
-  EXPECT_LT(o.fault_after_s, read_time_stamping_s - 0.01) << "earlier than when each read refreshed the age";
+  const double read_time_stamping_s =
+      (c.io.imu.frozen_time_after_samples - 1) / c.sim.imu_rate_hz + c.safety.imu_stale_s;
+  EXPECT_LT(o.fault_after_s, read_time_stamping_s - 0.01)
+      << "earlier than when each read refreshed the age";
 }
 
 }  // namespace satyrr::robot::testing

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "robot_config.hpp"
-#include "satyrr/robot/core/robot_core.hpp"
 #include "robot_devices.hpp"
+#include "satyrr/robot/core/robot_core.hpp"
 #include "satyrr/robot/loop/robot_loop.hpp"
 
 namespace satyrr::robot::testing {
@@ -41,7 +41,8 @@ class RobotCoreSim {
       }
     });
     max_abs_pitch_rad_ = std::max(max_abs_pitch_rad_, std::abs(truth().pitch_rad));
-    if (loop_.output().safety.motor_mode == safety::MotorMode::kBalancing && loop_.output().control.fallen)
+    if (loop_.output().safety.motor_mode == safety::MotorMode::kBalancing &&
+        loop_.output().control.fallen)
       fell_balancing_ = true;
     loop_.inputs().local_reset = false;  // a reset request lasts one step
   }
@@ -50,7 +51,9 @@ class RobotCoreSim {
     for (int i = 0; i < n; ++i) step(command);
   }
 
-  std::int64_t now_ns() const { return kOrigin + static_cast<std::int64_t>(loop_.steps()) * loop_.period().period_ns; }
+  std::int64_t now_ns() const {
+    return kOrigin + static_cast<std::int64_t>(loop_.steps()) * loop_.period().period_ns;
+  }
   sim::PlantState truth() const { return devices_.simulation()->truth(); }
   safety::SafetyState state() const { return loop_.output().safety.state; }
   const RobotStepOutput& out() const { return loop_.output(); }
@@ -74,7 +77,8 @@ class RobotCoreSim {
   bool fell_balancing_ = false;
 };
 
-inline CommandSample velocity_command(std::uint64_t session, std::uint32_t seq, double v_mps, bool arm = false) {
+inline CommandSample velocity_command(std::uint64_t session, std::uint32_t seq, double v_mps,
+                                      bool arm = false) {
   CommandSample c;
   c.session_id = session;
   c.seq = seq;

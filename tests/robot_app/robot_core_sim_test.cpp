@@ -35,7 +35,8 @@ TEST(RobotCoreSim, when_started_without_commands_expect_balancing_in_place) {
 
 // Restart is not re-enable: the robot waits damped in IDLE for the operator's enable, without
 // a fault from the controller's discarded (never applied) torques, then balances on it.
-TEST(RobotCoreSim, when_balance_start_waits_for_the_operators_enable_expect_idle_damped_no_fault_then_balancing) {
+TEST(RobotCoreSim,
+     when_balance_start_waits_for_the_operators_enable_expect_idle_damped_no_fault_then_balancing) {
   RobotCoreSim sim(SATYRR_ROBOT_YAML, {"safety.balance_start=operator_enable"});
   sim.run(3.0, nullptr);
   EXPECT_EQ(sim.state(), SafetyState::kIdle) << safety::to_string(sim.out().safety.reason);
@@ -145,7 +146,8 @@ struct MeasuredStop {
   double rebound_mps = 0.0;
 };
 template <class Trigger>
-MeasuredStop measure_stop(RobotCoreSim& sim, SafetyState stop_state, Trigger trigger, double& v_at_entry) {
+MeasuredStop measure_stop(RobotCoreSim& sim, SafetyState stop_state, Trigger trigger,
+                          double& v_at_entry) {
   std::uint32_t seq = 0;
   arm(sim, 7, seq);
   for (int i = 0; i < 833 * 4; ++i) {
@@ -159,7 +161,8 @@ MeasuredStop measure_stop(RobotCoreSim& sim, SafetyState stop_state, Trigger tri
   std::int64_t entry_ns = -1, still_ns = -1;
   double entry_x = 0.0;
   MeasuredStop m;
-  for (int i = 0; i < 833 * 4 && sim.out().safety.motor_mode == safety::MotorMode::kBalancing; ++i) {
+  for (int i = 0; i < 833 * 4 && sim.out().safety.motor_mode == safety::MotorMode::kBalancing;
+       ++i) {
     trigger(sim, last, static_cast<double>(sim.now_ns() - trigger_ns) * 1e-9);
     if (entry_ns < 0 && sim.state() == stop_state) {
       entry_ns = sim.now_ns();
@@ -186,17 +189,20 @@ TEST(RobotCoreSim, when_commands_stop_at_1_mps_expect_safe_stop_time_and_distanc
       [](RobotCoreSim& s, const CommandSample& last, double age_s) { s.step(&last, age_s); }, v0);
   const StopFigures& got = m.figures;
   const StopFigures want = ideal_stop(v0, cfg.safe_stop_decel_mps2, cfg.safe_stop_jerk_mps3, 0.05);
-  std::printf("SAFE_STOP from %.3f m/s (%.1f m/s^2, %.1f m/s^3): %.3f s, %.3f m, rebound %.3f m/s; profile %.3f s, "
-              "%.3f m\n",
-              v0, cfg.safe_stop_decel_mps2, cfg.safe_stop_jerk_mps3, got.time_s, got.distance_m, m.rebound_mps,
-              want.time_s, want.distance_m);
+  std::printf(
+      "SAFE_STOP from %.3f m/s (%.1f m/s^2, %.1f m/s^3): %.3f s, %.3f m, rebound %.3f m/s; profile "
+      "%.3f s, "
+      "%.3f m\n",
+      v0, cfg.safe_stop_decel_mps2, cfg.safe_stop_jerk_mps3, got.time_s, got.distance_m,
+      m.rebound_mps, want.time_s, want.distance_m);
   EXPECT_LT(m.rebound_mps, 0.1) << "stopped, not swaying on";
   EXPECT_NEAR(got.time_s, want.time_s, 0.1 * want.time_s);
   EXPECT_NEAR(got.distance_m, want.distance_m, 0.1 * want.distance_m);
   EXPECT_LT(sim.max_abs_pitch_rad(), 15 * kDeg);
 }
 
-TEST(RobotCoreSim, when_estopped_at_1_mps_expect_controlled_stop_time_and_distance_of_the_estop_profile) {
+TEST(RobotCoreSim,
+     when_estopped_at_1_mps_expect_controlled_stop_time_and_distance_of_the_estop_profile) {
   RobotCoreSim sim;
   const auto& cfg = sim.config().safety;
   double v0 = 0.0;
@@ -212,10 +218,12 @@ TEST(RobotCoreSim, when_estopped_at_1_mps_expect_controlled_stop_time_and_distan
       v0);
   const StopFigures& got = m.figures;
   const StopFigures want = ideal_stop(v0, cfg.estop_decel_mps2, cfg.estop_jerk_mps3, 0.05);
-  std::printf("E-stop from %.3f m/s (%.1f m/s^2, %.1f m/s^3): %.3f s, %.3f m, rebound %.3f m/s; profile %.3f s, "
-              "%.3f m\n",
-              v0, cfg.estop_decel_mps2, cfg.estop_jerk_mps3, got.time_s, got.distance_m, m.rebound_mps, want.time_s,
-              want.distance_m);
+  std::printf(
+      "E-stop from %.3f m/s (%.1f m/s^2, %.1f m/s^3): %.3f s, %.3f m, rebound %.3f m/s; profile "
+      "%.3f s, "
+      "%.3f m\n",
+      v0, cfg.estop_decel_mps2, cfg.estop_jerk_mps3, got.time_s, got.distance_m, m.rebound_mps,
+      want.time_s, want.distance_m);
   EXPECT_LT(m.rebound_mps, 0.1) << "stopped, not swaying on";
   EXPECT_NEAR(got.time_s, want.time_s, 0.1 * want.time_s);
   EXPECT_NEAR(got.distance_m, want.distance_m, 0.1 * want.distance_m);
@@ -245,8 +253,8 @@ TEST(RobotCoreSim, when_link_degrades_at_1_mps_expect_speed_brought_down_to_the_
     ASSERT_EQ(sim.state(), SafetyState::kDegraded) << safety::to_string(sim.out().safety.reason);
     if (i > 833 * 3 / 2) max_after_s = std::max(max_after_s, body_speed_mps(sim));
   }
-  std::printf("DEGRADED: speed %.3f m/s (body max %.3f after 1.5 s), cap %.2f m/s, at x %.2f m\n", sim.truth().xd_mps,
-              max_after_s, cap, sim.truth().x_m);
+  std::printf("DEGRADED: speed %.3f m/s (body max %.3f after 1.5 s), cap %.2f m/s, at x %.2f m\n",
+              sim.truth().xd_mps, max_after_s, cap, sim.truth().x_m);
   EXPECT_LE(max_after_s, cap * 1.03) << "the cap, within the balancing sway";
   EXPECT_NEAR(sim.truth().xd_mps, cap, 0.02);
 }
@@ -254,7 +262,7 @@ TEST(RobotCoreSim, when_link_degrades_at_1_mps_expect_speed_brought_down_to_the_
 // E-stop at 1 m/s, the operator still commanding 1 m/s; runs until the plant lay still on
 // the ground for 1 s (or 12 s). Phases seen: balancing while stopping, lowered at damping.
 struct EstopOutcome {
-  double damped_after_s = -1.0;   // e-stop -> motors damped
+  double damped_after_s = -1.0;  // e-stop -> motors damped
   double speed_at_damp_mps = 0.0;
   double height_at_damp_m = 0.0;
   double lowering_seen_after_s = -1.0;
@@ -291,22 +299,28 @@ EstopOutcome estop_at_1_mps(const std::vector<std::string>& overrides) {
   return o;
 }
 
-TEST(RobotCoreSim, when_estopped_at_1_mps_expect_stop_lower_then_damp_and_a_softer_ground_impact_than_immediate_damping) {
+TEST(
+    RobotCoreSim,
+    when_estopped_at_1_mps_expect_stop_lower_then_damp_and_a_softer_ground_impact_than_immediate_damping) {
   const EstopOutcome settle = estop_at_1_mps({});
   // The same start, cut at once (estop_max_stop_s 0: what an e-stop did before).
   const EstopOutcome cut = estop_at_1_mps({"safety.estop_max_stop_s=0"});
-  std::printf("e-stop at 1 m/s, settle then cut: lowering after %.2f s, damped after %.2f s at %.3f m/s, "
-              "height %.3f m; ground impact %.2f m/s\n",
-              settle.lowering_seen_after_s, settle.damped_after_s, settle.speed_at_damp_mps, settle.height_at_damp_m,
-              settle.impact_speed_mps);
-  std::printf("e-stop at 1 m/s, immediate damp: damped after %.3f s at %.3f m/s, height %.3f m; ground impact %.2f m/s "
-              "(ratio %.2f)\n",
-              cut.damped_after_s, cut.speed_at_damp_mps, cut.height_at_damp_m, cut.impact_speed_mps,
-              settle.impact_speed_mps / cut.impact_speed_mps);
+  std::printf(
+      "e-stop at 1 m/s, settle then cut: lowering after %.2f s, damped after %.2f s at %.3f m/s, "
+      "height %.3f m; ground impact %.2f m/s\n",
+      settle.lowering_seen_after_s, settle.damped_after_s, settle.speed_at_damp_mps,
+      settle.height_at_damp_m, settle.impact_speed_mps);
+  std::printf(
+      "e-stop at 1 m/s, immediate damp: damped after %.3f s at %.3f m/s, height %.3f m; ground "
+      "impact %.2f m/s "
+      "(ratio %.2f)\n",
+      cut.damped_after_s, cut.speed_at_damp_mps, cut.height_at_damp_m, cut.impact_speed_mps,
+      settle.impact_speed_mps / cut.impact_speed_mps);
   ASSERT_GT(settle.lowering_seen_after_s, 0.0) << "never lowered";
   ASSERT_GT(settle.damped_after_s, settle.lowering_seen_after_s) << "damped only after lowering";
   EXPECT_LT(std::abs(settle.speed_at_damp_mps), 0.05) << "stopped before the cut";
-  EXPECT_LT(settle.height_at_damp_m, 0.12) << "lowered to the settle height (control.height.min_height_m 0.10)";
+  EXPECT_LT(settle.height_at_damp_m, 0.12)
+      << "lowered to the settle height (control.height.min_height_m 0.10)";
   EXPECT_FALSE(settle.fell_balancing) << "no fall before damping";
   EXPECT_LT(cut.damped_after_s, 0.01);
   ASSERT_GT(cut.impact_speed_mps, 0.0);

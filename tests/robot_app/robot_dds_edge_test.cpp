@@ -63,7 +63,8 @@ TEST(RobotDdsEdge, when_received_command_converted_expect_header_reception_stamp
   EXPECT_EQ(s.setpoint.tilt_des_rad, 0.02);
 }
 
-TEST(RobotDdsEdge, when_operator_control_converted_expect_session_estop_reset_count_end_and_enable_count) {
+TEST(RobotDdsEdge,
+     when_operator_control_converted_expect_session_estop_reset_count_end_and_enable_count) {
   msg::OperatorControl m;
   m.header().session_id(77);
   m.estop(true);

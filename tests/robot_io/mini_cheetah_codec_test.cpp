@@ -138,7 +138,7 @@ TEST(MiniCheetahReply, when_mid_scale_codes_expect_values_just_below_zero) {
   MotorReply r;
   ASSERT_TRUE(decode_reply(frame(0, {0x01, 0x7F, 0xFF, 0x7F, 0xF7, 0xFF}), kClassic, r));
   EXPECT_EQ(r.motor_id, 1);
-  EXPECT_NEAR(r.position_rad, 32767.0 * 25.0 / 65535.0 - 12.5, 1e-12);  // -1.9074e-4
+  EXPECT_NEAR(r.position_rad, 32767.0 * 25.0 / 65535.0 - 12.5, 1e-12);   // -1.9074e-4
   EXPECT_NEAR(r.velocity_radps, 2047.0 * 130.0 / 4095.0 - 65.0, 1e-12);  // -0.015873
   EXPECT_NEAR(r.torque_nm, 2047.0 * 36.0 / 4095.0 - 18.0, 1e-12);        // -0.0043956
   EXPECT_NEAR(r.position_rad, -1.9074e-4, 1e-8);
@@ -194,10 +194,12 @@ TEST(MiniCheetahReply, when_encoded_beyond_range_by_a_saturating_build_expect_cl
   // p=20 -> 0xFFFF, v=-70 -> 0x000, t=30 -> 0xFFF.  [07][FF FF][00][0|F][FF]
   MotorRanges saturating;
   saturating.position_beyond_max = PositionBeyondRange::kSaturate;
-  EXPECT_EQ(hex(encode_reply(0, MotorReply{7, 20.0, -70.0, 30.0}, saturating)), "07 FF FF 00 0F FF");
+  EXPECT_EQ(hex(encode_reply(0, MotorReply{7, 20.0, -70.0, 30.0}, saturating)),
+            "07 FF FF 00 0F FF");
 }
 
-TEST(MiniCheetahReply, when_encoded_beyond_range_by_the_stock_wrapping_build_expect_position_wrapped) {
+TEST(MiniCheetahReply,
+     when_encoded_beyond_range_by_the_stock_wrapping_build_expect_position_wrapped) {
   // p=20: 32.5*65535/25 = 85195.5 -> 85195, low 16 bits 19659 = 0x4CCB; v and t clamped as
   // by the saturating build (position_beyond_max is about the position).  [07][4C CB][00][0|F][FF]
   EXPECT_EQ(hex(encode_reply(0, MotorReply{7, 20.0, -70.0, 30.0}, kClassic)), "07 4C CB 00 0F FF");

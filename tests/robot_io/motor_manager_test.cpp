@@ -32,7 +32,8 @@ struct Rig {
   MotorSetReading reading;
   DeviceStatus run(int cycles) {
     DeviceStatus s = DeviceStatus::kOk;
-    for (int k = 0; k < cycles; ++k) s = motors.cycle(MotorSetCommand{}, 1'000'000 * (k + 1), reading);
+    for (int k = 0; k < cycles; ++k)
+      s = motors.cycle(MotorSetCommand{}, 1'000'000 * (k + 1), reading);
     return s;
   }
 };

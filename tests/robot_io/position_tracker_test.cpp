@@ -38,7 +38,8 @@ struct Drive {
   std::int64_t t_ns = 0;
   double max_error_rad = 0.0;
 
-  explicit Drive(PositionBeyondRange mode, double start_rad = 0.0) : r(ranges(mode)), truth_rad(start_rad) {}
+  explicit Drive(PositionBeyondRange mode, double start_rad = 0.0)
+      : r(ranges(mode)), truth_rad(start_rad) {}
   // One reply period at `v`; the reply is fed unless `missed`. Returns the tracked position.
   double step(double v, bool missed = false) {
     truth_rad += v * static_cast<double>(kReplyNs) * 1e-9;
@@ -53,7 +54,8 @@ struct Drive {
 
 }  // namespace
 
-TEST(MiniCheetahReplyPosition, when_wrapping_build_passes_p_max_expect_low_16_bits_of_the_unclamped_code) {
+TEST(MiniCheetahReplyPosition,
+     when_wrapping_build_passes_p_max_expect_low_16_bits_of_the_unclamped_code) {
   const MotorRanges r = ranges(PositionBeyondRange::kWrap);
   const double lsb = position_lsb_rad(r);
   const double period = position_wrap_period_rad(r);
@@ -88,7 +90,8 @@ TEST(PositionTracker, when_wrapping_reply_crosses_the_boundary_forward_expect_co
   EXPECT_FALSE(d.s.mismatch);
 }
 
-TEST(PositionTracker, when_wrapping_reply_crosses_the_boundary_backward_and_back_expect_continuous_position) {
+TEST(PositionTracker,
+     when_wrapping_reply_crosses_the_boundary_backward_and_back_expect_continuous_position) {
   Drive d(PositionBeyondRange::kWrap);
   for (int i = 0; i < 2000; ++i) d.step(-20.0);  // -48 rad: below -P_MAX twice
   EXPECT_NEAR(d.s.position_rad, d.truth_rad, position_lsb_rad(d.r));
@@ -126,20 +129,24 @@ TEST(PositionTracker, when_replies_are_missed_across_the_boundary_expect_the_tur
   EXPECT_NEAR(e.s.position_rad, e.truth_rad, position_lsb_rad(e.r));
 }
 
-TEST(PositionTracker, when_saturating_reply_sits_at_the_rail_expect_velocity_integrated_then_reanchored) {
+TEST(PositionTracker,
+     when_saturating_reply_sits_at_the_rail_expect_velocity_integrated_then_reanchored) {
   Drive d(PositionBeyondRange::kSaturate);
   for (int i = 0; i < 2500; ++i) d.step(15.013);  // 45 rad: at the rail from 12.5 rad on
   EXPECT_GT(d.s.rail_replies, 1700U);
   const double error_at_rail = std::abs(d.s.position_rad - d.truth_rad);
-  EXPECT_LT(error_at_rail, 0.005 * (d.truth_rad - 12.5)) << "within 0.5 % of the distance beyond the rail";
+  EXPECT_LT(error_at_rail, 0.005 * (d.truth_rad - 12.5))
+      << "within 0.5 % of the distance beyond the rail";
   EXPECT_GE(d.s.position_rad, 12.5) << "never inside the range while at the rail";
   for (int i = 0; i < 2500; ++i) d.step(-15.013);  // back inside
   EXPECT_EQ(d.s.rail_exits, 1U);
-  EXPECT_LT(std::abs(d.s.last_reanchor_step_rad), 0.005 * 2 * (45.0 - 12.5)) << "the integration's drift";
+  EXPECT_LT(std::abs(d.s.last_reanchor_step_rad), 0.005 * 2 * (45.0 - 12.5))
+      << "the integration's drift";
   EXPECT_NEAR(d.s.position_rad, d.truth_rad, position_lsb_rad(d.r)) << "re-anchored to the encoder";
   EXPECT_FALSE(d.s.mismatch);
-  std::printf("saturating: %.4f rad off after 32.5 rad at the rail (%.3f %%), re-anchor step %.4f rad\n",
-              error_at_rail, 100.0 * error_at_rail / 32.5, d.s.last_reanchor_step_rad);
+  std::printf(
+      "saturating: %.4f rad off after 32.5 rad at the rail (%.3f %%), re-anchor step %.4f rad\n",
+      error_at_rail, 100.0 * error_at_rail / 32.5, d.s.last_reanchor_step_rad);
 }
 
 TEST(PositionTracker, when_saturating_reply_enters_and_leaves_the_negative_rail_expect_the_same) {

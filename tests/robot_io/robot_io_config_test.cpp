@@ -50,16 +50,22 @@ TEST(RobotIoConfig, when_rate_exceeds_can_budget_expect_clear_refusal) {
 }
 
 TEST(RobotIoConfig, when_unknown_key_or_bad_baud_expect_error) {
-  EXPECT_THROW(parse_robot_io_config(ConfigSection::load_string("imu: {baud: 1000}\nmotors: {channels: [{}, {}, {}, {}]}\n", "t.yaml")),
+  EXPECT_THROW(parse_robot_io_config(ConfigSection::load_string(
+                   "imu: {baud: 1000}\nmotors: {channels: [{}, {}, {}, {}]}\n", "t.yaml")),
                ConfigError);
-  EXPECT_THROW(parse_robot_io_config(ConfigSection::load_string("can: {interfcae: can1}\n", "t.yaml")), ConfigError);
+  EXPECT_THROW(
+      parse_robot_io_config(ConfigSection::load_string("can: {interfcae: can1}\n", "t.yaml")),
+      ConfigError);
 }
 
 TEST(RobotIoConfig, when_backends_named_expect_each_device_gets_its_own) {
-  const std::string channels = "  channels: [{name: hip_left}, {name: hip_right}, {name: wheel_left}, {name: wheel_right}]\n";
+  const std::string channels =
+      "  channels: [{name: hip_left}, {name: hip_right}, {name: wheel_left}, {name: "
+      "wheel_right}]\n";
   auto parse = [&](const std::string& motors, const std::string& imu) {
     return parse_robot_io_config(ConfigSection::load_string(
-        "motors:\n  backend: " + motors + "\n" + channels + "imu: {backend: " + imu + "}\n", "t.yaml"));
+        "motors:\n  backend: " + motors + "\n" + channels + "imu: {backend: " + imu + "}\n",
+        "t.yaml"));
   };
   const auto a = parse("sim_can", "sim_packets");
   EXPECT_EQ(a.motors_backend, DeviceBackend::kSimCan);
@@ -73,15 +79,18 @@ TEST(RobotIoConfig, when_backends_named_expect_each_device_gets_its_own) {
   const auto d = parse("sim", "sim");
   EXPECT_EQ(d.motors_backend, DeviceBackend::kSimPlant) << "sim: the former name of sim_plant";
   EXPECT_EQ(d.imu.backend, DeviceBackend::kSimPlant);
-  EXPECT_THROW(parse("sim_packets", "real"), ConfigError) << "sim_packets is an IMU backend, not a motor one";
-  EXPECT_THROW(parse("real", "sim_can"), ConfigError) << "sim_can is a motor backend, not an IMU one";
+  EXPECT_THROW(parse("sim_packets", "real"), ConfigError)
+      << "sim_packets is an IMU backend, not a motor one";
+  EXPECT_THROW(parse("real", "sim_can"), ConfigError)
+      << "sim_can is a motor backend, not an IMU one";
 }
 
 TEST(RobotIoConfig, when_imu_plausibility_bounds_given_expect_read_and_validated) {
   const std::string channels = "motors: {channels: [{}, {}, {}, {}]}\n";
-  const auto c = parse_robot_io_config(ConfigSection::load_string(
-      channels + "imu: {max_angle_rad: 1.5, max_rate_radps: 20, max_accel_mps2: 80, frozen_time_after_samples: 2}\n",
-      "t.yaml"));
+  const auto c = parse_robot_io_config(
+      ConfigSection::load_string(channels + "imu: {max_angle_rad: 1.5, max_rate_radps: 20, "
+                                            "max_accel_mps2: 80, frozen_time_after_samples: 2}\n",
+                                 "t.yaml"));
   EXPECT_DOUBLE_EQ(c.imu.max_angle_rad, 1.5);
   EXPECT_DOUBLE_EQ(c.imu.max_rate_radps, 20.0);
   EXPECT_DOUBLE_EQ(c.imu.max_accel_mps2, 80.0);
@@ -89,11 +98,13 @@ TEST(RobotIoConfig, when_imu_plausibility_bounds_given_expect_read_and_validated
   const auto deployed = parse_robot_io_config(ConfigSection::load_file(SATYRR_ROBOT_IO_YAML));
   EXPECT_DOUBLE_EQ(deployed.imu.max_angle_rad, 3.141592653589793);
   EXPECT_EQ(deployed.imu.frozen_time_after_samples, 4);
-  for (const char* bad : {"max_angle_rad: 0", "max_angle_rad: 3.2", "max_rate_radps: -1", "max_accel_mps2: .nan",
-                          "frozen_time_after_samples: 0", "frozen_time_after_samples: 1.5"}) {
+  for (const char* bad :
+       {"max_angle_rad: 0", "max_angle_rad: 3.2", "max_rate_radps: -1", "max_accel_mps2: .nan",
+        "frozen_time_after_samples: 0", "frozen_time_after_samples: 1.5"}) {
     SCOPED_TRACE(bad);
     try {
-      parse_robot_io_config(ConfigSection::load_string(channels + "imu: {" + bad + "}\n", "t.yaml"));
+      parse_robot_io_config(
+          ConfigSection::load_string(channels + "imu: {" + bad + "}\n", "t.yaml"));
       ADD_FAILURE() << "accepted";
     } catch (const ConfigError& e) {
       const std::string key = std::string(bad).substr(0, std::string(bad).find(':'));
@@ -102,7 +113,8 @@ TEST(RobotIoConfig, when_imu_plausibility_bounds_given_expect_read_and_validated
   }
 }
 
-TEST(RobotIoConfig, when_position_beyond_max_given_per_motor_expect_each_motor_its_own_and_bad_names_refused) {
+TEST(RobotIoConfig,
+     when_position_beyond_max_given_per_motor_expect_each_motor_its_own_and_bad_names_refused) {
   const std::string yaml = R"(motors:
   channels:
     - {name: hip_left}
@@ -111,7 +123,8 @@ TEST(RobotIoConfig, when_position_beyond_max_given_per_motor_expect_each_motor_i
     - {name: wheel_right, ranges: {position_beyond_max: wrap}}
 )";
   const auto c = parse_robot_io_config(ConfigSection::load_string(yaml, "t.yaml"));
-  EXPECT_EQ(c.motors.motors[0].ranges.position_beyond_max, PositionBeyondRange::kWrap) << "the stock firmware's";
+  EXPECT_EQ(c.motors.motors[0].ranges.position_beyond_max, PositionBeyondRange::kWrap)
+      << "the stock firmware's";
   EXPECT_EQ(c.motors.motors[1].ranges.position_beyond_max, PositionBeyondRange::kWrap);
   EXPECT_EQ(c.motors.motors[2].ranges.position_beyond_max, PositionBeyondRange::kSaturate);
   EXPECT_EQ(c.motors.motors[3].ranges.position_beyond_max, PositionBeyondRange::kWrap);
@@ -138,15 +151,18 @@ TEST(RobotIoConfig, when_position_beyond_max_given_per_motor_expect_each_motor_i
   }
 }
 
-TEST(RobotIoConfig, when_imu_time_offset_window_given_expect_read_and_validated_against_fault_after_s) {
+TEST(RobotIoConfig,
+     when_imu_time_offset_window_given_expect_read_and_validated_against_fault_after_s) {
   const std::string channels = "motors: {channels: [{}, {}, {}, {}]}\n";
-  const auto c =
-      parse_robot_io_config(ConfigSection::load_string(channels + "imu: {time_offset_window_s: 5}\n", "t.yaml"));
+  const auto c = parse_robot_io_config(
+      ConfigSection::load_string(channels + "imu: {time_offset_window_s: 5}\n", "t.yaml"));
   EXPECT_DOUBLE_EQ(c.imu.time_offset_window_s, 5.0);
-  for (const char* bad : {"time_offset_window_s: 0", "time_offset_window_s: 61", "time_offset_window_s: 0.2, fault_after_s: 0.5"}) {
+  for (const char* bad : {"time_offset_window_s: 0", "time_offset_window_s: 61",
+                          "time_offset_window_s: 0.2, fault_after_s: 0.5"}) {
     SCOPED_TRACE(bad);
     try {
-      parse_robot_io_config(ConfigSection::load_string(channels + "imu: {" + bad + "}\n", "t.yaml"));
+      parse_robot_io_config(
+          ConfigSection::load_string(channels + "imu: {" + bad + "}\n", "t.yaml"));
       ADD_FAILURE() << "accepted";
     } catch (const ConfigError& e) {
       EXPECT_EQ(e.key(), "imu.time_offset_window_s") << e.what();

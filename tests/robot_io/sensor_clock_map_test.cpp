@@ -18,9 +18,9 @@ using satyrr::robot::ImuSample;
 
 namespace {
 
-constexpr std::int64_t kPeriodNs = 5'000'000;          // 200 Hz
+constexpr std::int64_t kPeriodNs = 5'000'000;            // 200 Hz
 constexpr std::int64_t kSensorToHostNs = 7'000'000'000;  // host time = sensor time + this
-constexpr std::int64_t kDelayNs = 500'000;             // the usual transport delay
+constexpr std::int64_t kDelayNs = 500'000;               // the usual transport delay
 
 Vn100Packet packet(std::uint64_t t_ns, float pitch_deg = 1.0f) {
   Vn100Packet p;
@@ -46,17 +46,23 @@ struct Rig {
       b.resize(encode_vn100_packet(p, b.data(), b.size()));
       bytes.insert(bytes.end(), b.begin(), b.end());
     }
-    parser.feed(bytes.data(), bytes.size(),
-                [&](const Vn100Packet& q) { accept_vn100_packet(q, config, read_ns, check, clock, latest); });
+    parser.feed(bytes.data(), bytes.size(), [&](const Vn100Packet& q) {
+      accept_vn100_packet(q, config, read_ns, check, clock, latest);
+    });
   }
 };
 
-std::uint64_t sensor_time(int k) { return static_cast<std::uint64_t>(1'000'000'000 + k * kPeriodNs); }
-std::int64_t host_time(int k) { return static_cast<std::int64_t>(sensor_time(k)) + kSensorToHostNs; }
+std::uint64_t sensor_time(int k) {
+  return static_cast<std::uint64_t>(1'000'000'000 + k * kPeriodNs);
+}
+std::int64_t host_time(int k) {
+  return static_cast<std::int64_t>(sensor_time(k)) + kSensorToHostNs;
+}
 
 }  // namespace
 
-TEST(SensorClockMap, when_reads_come_with_varying_delay_expect_samples_placed_at_most_the_minimum_delay_late) {
+TEST(SensorClockMap,
+     when_reads_come_with_varying_delay_expect_samples_placed_at_most_the_minimum_delay_late) {
   SensorClockMap map(2.0);
   std::mt19937 rng(3);
   std::uniform_int_distribution<std::int64_t> delay(300'000, 1'500'000);
@@ -76,7 +82,8 @@ TEST(SensorClockMap, when_reads_come_with_varying_delay_expect_samples_placed_at
   EXPECT_EQ(map.restarts(), 0U);
 }
 
-TEST(SensorClockMap, when_serial_read_stalls_then_a_burst_of_old_samples_arrives_expect_their_true_old_age) {
+TEST(SensorClockMap,
+     when_serial_read_stalls_then_a_burst_of_old_samples_arrives_expect_their_true_old_age) {
   Rig r;
   // 1 s of normal reads, each packet 0.5 ms after its sample.
   int k = 0;
@@ -85,24 +92,29 @@ TEST(SensorClockMap, when_serial_read_stalls_then_a_burst_of_old_samples_arrives
   // The read stalls: samples k .. k+11 (55 ms) stay in the pipe and arrive in one burst
   // 40 ms after the newest of them was measured.
   std::vector<Vn100Packet> burst;
-  for (int j = 0; j < 12; ++j) burst.push_back(packet(sensor_time(k + j), 2.0f + static_cast<float>(j)));
+  for (int j = 0; j < 12; ++j)
+    burst.push_back(packet(sensor_time(k + j), 2.0f + static_cast<float>(j)));
   const int newest = k + 11;
   const std::int64_t read_ns = host_time(newest) + 40'000'000;
   r.read(burst, read_ns);
   EXPECT_EQ(r.latest.sample_count, 212U);
   const double age_s = static_cast<double>(read_ns - r.latest.sample_stamp_mono_ns) * 1e-9;
-  EXPECT_NEAR(age_s, 0.040 - 0.0005, 1e-6) << "the newest sample of the burst is 40 ms old, not fresh";
+  EXPECT_NEAR(age_s, 0.040 - 0.0005, 1e-6)
+      << "the newest sample of the burst is 40 ms old, not fresh";
   EXPECT_EQ(r.latest.sample_stamp_mono_ns, host_time(newest) + kDelayNs);
-  EXPECT_EQ(imu_status(r.latest, read_ns, r.config), DeviceStatus::kDegraded) << "older than stale_after_s (20 ms)";
+  EXPECT_EQ(imu_status(r.latest, read_ns, r.config), DeviceStatus::kDegraded)
+      << "older than stale_after_s (20 ms)";
   // Read-time stamping would have called it fresh: age 0 at its read.
-  std::printf("burst after a stalled read: newest sample %.1f ms old at its read (read-time stamp: 0 ms)\n",
-              age_s * 1e3);
+  std::printf(
+      "burst after a stalled read: newest sample %.1f ms old at its read (read-time stamp: 0 ms)\n",
+      age_s * 1e3);
   // Normal reads again: fresh samples.
   r.read({packet(sensor_time(newest + 1))}, host_time(newest + 1) + kDelayNs);
   EXPECT_EQ(imu_status(r.latest, host_time(newest + 1) + kDelayNs, r.config), DeviceStatus::kOk);
 }
 
-TEST(SensorClockMap, when_the_first_reads_are_delayed_expect_the_offset_to_drop_to_the_undelayed_one) {
+TEST(SensorClockMap,
+     when_the_first_reads_are_delayed_expect_the_offset_to_drop_to_the_undelayed_one) {
   SensorClockMap map(2.0);
   map.to_host_ns(sensor_time(0), host_time(0) + 30'000'000);  // a stale buffer at start-up
   EXPECT_EQ(map.offset_ns(), kSensorToHostNs + 30'000'000);
@@ -131,7 +143,8 @@ TEST(SensorClockMap, when_the_sensor_clock_drifts_100_ppm_expect_the_window_to_f
   std::int64_t worst_ns = 0;
   for (int k = 0; k < 12000; ++k) {
     const std::int64_t host = host_time(0) + static_cast<std::int64_t>(k) * kPeriodNs;
-    const auto sensor = static_cast<std::uint64_t>(1'000'000'000 + static_cast<double>(k) * kPeriodNs * 0.9999);
+    const auto sensor =
+        static_cast<std::uint64_t>(1'000'000'000 + static_cast<double>(k) * kPeriodNs * 0.9999);
     const std::int64_t stamp = map.to_host_ns(sensor, host + kDelayNs);
     worst_ns = std::max(worst_ns, std::abs(stamp - (host + kDelayNs)));
   }

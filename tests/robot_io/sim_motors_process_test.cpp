@@ -33,7 +33,8 @@ struct SimProcess {
     if (pid == 0) {
       ::dup2(fds[1], 1);
       ::close(fds[0]);
-      std::vector<std::string> args{exe, "--interface", "vcan0", "--period-s", "0.001", "--firmware-timeout-s", "0"};
+      std::vector<std::string> args{exe,     "--interface",          "vcan0", "--period-s",
+                                    "0.001", "--firmware-timeout-s", "0"};
       args.insert(args.end(), extra.begin(), extra.end());
       std::vector<char*> argv;
       for (auto& a : args) argv.push_back(a.data());
@@ -46,7 +47,8 @@ struct SimProcess {
   }
   bool wait_ready() {
     char line[256];
-    return out != nullptr && std::fgets(line, sizeof line, out) != nullptr && std::string(line) == "ready\n";
+    return out != nullptr && std::fgets(line, sizeof line, out) != nullptr &&
+           std::string(line) == "ready\n";
   }
   // SIGTERM, then collect the counters it prints; returns its exit status.
   int stop() {
@@ -82,10 +84,13 @@ MotorManagerConfig config() {
 // hundred frames, so the test drains it every cycle), waiting up to wait_ns for more.
 void collect(SocketCanBus& monitor, std::vector<CanFrame>& frames, std::int64_t wait_ns) {
   CanFrame f;
-  while (monitor.receive(f, satyrr::mono_now_ns() + wait_ns) == CanIoStatus::kOk) frames.push_back(f);
+  while (monitor.receive(f, satyrr::mono_now_ns() + wait_ns) == CanIoStatus::kOk)
+    frames.push_back(f);
 }
 
-bool is_reply_from(const CanFrame& f, std::uint8_t id) { return f.id == 0 && f.dlc == 6 && f.data[0] == id; }
+bool is_reply_from(const CanFrame& f, std::uint8_t id) {
+  return f.id == 0 && f.dlc == 6 && f.data[0] == id;
+}
 bool is_special_to(const CanFrame& f, std::uint32_t id, SpecialFrame k) {
   SpecialFrame got{};
   return f.id == id && is_special(f, got) && got == k;
@@ -108,8 +113,10 @@ TEST(SimMotorsOverVcan, when_enable_run_shutdown_expect_frame_sequence_and_count
   std::vector<CanFrame> frames;
   for (int k = 0; k < kCycles; ++k) {
     collect(*monitor, frames, 0);
-    ASSERT_EQ(motors.cycle(cmd, satyrr::mono_now_ns(), reading), DeviceStatus::kOk) << "cycle " << k;
-    for (std::size_t i = 0; i < 4; ++i) ASSERT_TRUE(reading.motors[i].fresh) << "cycle " << k << " motor " << i;
+    ASSERT_EQ(motors.cycle(cmd, satyrr::mono_now_ns(), reading), DeviceStatus::kOk)
+        << "cycle " << k;
+    for (std::size_t i = 0; i < 4; ++i)
+      ASSERT_TRUE(reading.motors[i].fresh) << "cycle " << k << " motor " << i;
   }
   motors.disable();
   collect(*monitor, frames, 1'000'000'000);
@@ -118,7 +125,8 @@ TEST(SimMotorsOverVcan, when_enable_run_shutdown_expect_frame_sequence_and_count
   // enable: enter motor mode, reply, motor by motor
   ASSERT_GE(frames.size(), 8U);
   for (std::uint8_t i = 0; i < 4; ++i) {
-    EXPECT_TRUE(is_special_to(frames[2 * i], i + 1U, SpecialFrame::kEnterMotorMode)) << "frame " << 2 * i;
+    EXPECT_TRUE(is_special_to(frames[2 * i], i + 1U, SpecialFrame::kEnterMotorMode))
+        << "frame " << 2 * i;
     EXPECT_TRUE(is_reply_from(frames[2 * i + 1], i + 1)) << "frame " << 2 * i + 1;
   }
   // run: commands go out 1,2,3,4 every cycle; one reply per command
@@ -137,7 +145,8 @@ TEST(SimMotorsOverVcan, when_enable_run_shutdown_expect_frame_sequence_and_count
   EXPECT_EQ(replies, 4U * kCycles);
   // shutdown: a zero command to each motor, then exit motor mode, each answered
   for (std::uint8_t i = 0; i < 4; ++i) {
-    EXPECT_EQ(frames[run_end + 2 * i], encode_command(i + 1U, {}, MotorRanges{})) << "zero command " << int{i};
+    EXPECT_EQ(frames[run_end + 2 * i], encode_command(i + 1U, {}, MotorRanges{}))
+        << "zero command " << int{i};
     EXPECT_TRUE(is_reply_from(frames[run_end + 2 * i + 1], i + 1));
     EXPECT_TRUE(is_special_to(frames[run_end + 8 + 2 * i], i + 1U, SpecialFrame::kExitMotorMode));
     EXPECT_TRUE(is_reply_from(frames[run_end + 8 + 2 * i + 1], i + 1));
@@ -152,7 +161,8 @@ TEST(SimMotorsOverVcan, when_enable_run_shutdown_expect_frame_sequence_and_count
   EXPECT_LT(reading.motors[3].velocity_radps, 0.0);
   // the process saw it all: 1 enter, 40 + 1 commands, 1 exit per motor, left motor mode
   for (int id = 1; id <= 4; ++id) {
-    const std::string expect = "motor " + std::to_string(id) + " frames=43 commands=41 enters=1 exits=1 zeros=0";
+    const std::string expect =
+        "motor " + std::to_string(id) + " frames=43 commands=41 enters=1 exits=1 zeros=0";
     EXPECT_NE(sim.log.find(expect), std::string::npos) << sim.log;
   }
   EXPECT_EQ(sim.log.find("motor_mode=1"), std::string::npos) << sim.log;
@@ -165,7 +175,8 @@ TEST(SimMotorsOverVcan, when_motor_process_stops_answering_expect_fault_within_t
   MiniCheetahMotorSet motors(*bus, config());
   motors.enable();
   MotorSetReading reading;
-  for (int k = 0; k < 5; ++k) ASSERT_EQ(motors.cycle({}, satyrr::mono_now_ns(), reading), DeviceStatus::kOk);
+  for (int k = 0; k < 5; ++k)
+    ASSERT_EQ(motors.cycle({}, satyrr::mono_now_ns(), reading), DeviceStatus::kOk);
   // hip_right (id 2) is silent from its 6th command on
   EXPECT_EQ(motors.cycle({}, satyrr::mono_now_ns(), reading), DeviceStatus::kDegraded);
   EXPECT_EQ(motors.cycle({}, satyrr::mono_now_ns(), reading), DeviceStatus::kDegraded);

@@ -116,9 +116,12 @@ TEST(SocketCan, when_interface_missing_expect_error_naming_it_and_errno_text) {
 
 TEST(SocketCanError, when_error_frame_decoded_expect_fault_bits) {
   std::uint8_t data[8] = {0, CAN_ERR_CRTL_RX_PASSIVE, 0, 0, 0, 0, 0, 0};
-  EXPECT_EQ(bus_faults_from_error_frame(CAN_ERR_FLAG | CAN_ERR_CRTL, data, 8), satyrr::robot::kBusFaultErrorPassive);
-  EXPECT_EQ(bus_faults_from_error_frame(CAN_ERR_FLAG | CAN_ERR_BUSOFF, data, 8), satyrr::robot::kBusFaultBusOff);
-  EXPECT_EQ(bus_faults_from_error_frame(CAN_ERR_FLAG | CAN_ERR_TX_TIMEOUT, data, 8), satyrr::robot::kBusFaultTxFailed);
+  EXPECT_EQ(bus_faults_from_error_frame(CAN_ERR_FLAG | CAN_ERR_CRTL, data, 8),
+            satyrr::robot::kBusFaultErrorPassive);
+  EXPECT_EQ(bus_faults_from_error_frame(CAN_ERR_FLAG | CAN_ERR_BUSOFF, data, 8),
+            satyrr::robot::kBusFaultBusOff);
+  EXPECT_EQ(bus_faults_from_error_frame(CAN_ERR_FLAG | CAN_ERR_TX_TIMEOUT, data, 8),
+            satyrr::robot::kBusFaultTxFailed);
   data[1] = CAN_ERR_CRTL_RX_WARNING;
   EXPECT_EQ(bus_faults_from_error_frame(CAN_ERR_FLAG | CAN_ERR_CRTL, data, 8), 0U);
 }

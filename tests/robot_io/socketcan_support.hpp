@@ -28,9 +28,9 @@ inline std::unique_ptr<SocketCanBus> open_test_bus(std::span<const CanFilter> fi
 }  // namespace satyrr::robot_io::fakes
 
 // Use at the top of a test body.
-#define SATYRR_OPEN_BUS_OR_SKIP(var, ...)                                              \
-  auto var = ::satyrr::robot_io::fakes::open_test_bus(__VA_ARGS__);                    \
-  if (!var) {                                                                          \
-    if (std::getenv("SATYRR_REQUIRE_SOCKETCAN") != nullptr) return;                    \
+#define SATYRR_OPEN_BUS_OR_SKIP(var, ...)                                                \
+  auto var = ::satyrr::robot_io::fakes::open_test_bus(__VA_ARGS__);                      \
+  if (!var) {                                                                            \
+    if (std::getenv("SATYRR_REQUIRE_SOCKETCAN") != nullptr) return;                      \
     GTEST_SKIP() << "no SocketCAN / vcan0 on this kernel (run through the UML wrapper)"; \
   }

@@ -12,7 +12,8 @@ using namespace satyrr::robot_io;
 namespace {
 
 std::vector<std::uint8_t> packet_bytes(float pitch_deg, float rate_y, std::uint64_t t_ns,
-                                       std::uint16_t fields = kVn100TimeStartup | kVn100YawPitchRoll |
+                                       std::uint16_t fields = kVn100TimeStartup |
+                                                              kVn100YawPitchRoll |
                                                               kVn100AngularRate) {
   Vn100Packet p;
   p.fields = fields;
@@ -47,14 +48,15 @@ TEST(Vn100Packet, when_encoded_expect_header_layout_and_crc_over_all_but_sync) {
   EXPECT_EQ(b[1], 0x01);
   EXPECT_EQ(b[2], 0x29);  // bits 0, 3, 5
   EXPECT_EQ(b[3], 0x00);
-  EXPECT_EQ(b[4], 42);    // time startup, little-endian
+  EXPECT_EQ(b[4], 42);  // time startup, little-endian
   EXPECT_EQ(crc16_xmodem(b.data() + 1, b.size() - 1), 0);
 }
 
 TEST(Vn100Parser, when_packets_split_in_one_byte_reads_expect_all_decoded) {
   Collector c;
   for (int i = 0; i < 5; ++i) {
-    for (std::uint8_t byte : packet_bytes(static_cast<float>(i), 0.5f, static_cast<std::uint64_t>(i) * 5'000'000)) {
+    for (std::uint8_t byte :
+         packet_bytes(static_cast<float>(i), 0.5f, static_cast<std::uint64_t>(i) * 5'000'000)) {
       c.feed({byte});
     }
   }
@@ -101,7 +103,8 @@ TEST(Vn100Parser, when_garbage_and_unknown_groups_precede_packet_expect_packet_f
   EXPECT_GE(c.parser.stats().skipped_bytes, 3U);
 }
 
-TEST(Vn100Parser, when_two_million_random_bytes_interleaved_with_packets_expect_no_crash_and_recovery) {
+TEST(Vn100Parser,
+     when_two_million_random_bytes_interleaved_with_packets_expect_no_crash_and_recovery) {
   Collector c;
   std::mt19937 rng(12345);
   std::uniform_int_distribution<int> byte(0, 255);

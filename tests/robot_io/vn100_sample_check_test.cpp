@@ -70,7 +70,8 @@ TEST(Vn100SampleCheck, when_accel_field_present_expect_it_round_trips_through_th
   EXPECT_FLOAT_EQ(out.accel_mps2[2], -9.81f);
 }
 
-TEST(Vn100SampleCheck, when_a_crc_valid_packet_carries_nan_or_inf_expect_refused_and_last_sample_kept) {
+TEST(Vn100SampleCheck,
+     when_a_crc_valid_packet_carries_nan_or_inf_expect_refused_and_last_sample_kept) {
   Rig r;
   ASSERT_TRUE(r.feed(good_packet(1'000'000), 100));
   const ImuSample before = r.latest;
@@ -98,7 +99,7 @@ TEST(Vn100SampleCheck, when_a_crc_valid_packet_carries_nan_or_inf_expect_refused
 
 TEST(Vn100SampleCheck, when_values_exceed_the_configured_physical_bounds_expect_refused) {
   ImuConfig c;
-  c.max_angle_rad = 1.0;    // 57.3 deg
+  c.max_angle_rad = 1.0;  // 57.3 deg
   c.max_rate_radps = 10.0;
   c.max_accel_mps2 = 50.0;
   Rig r(c);
@@ -139,7 +140,8 @@ TEST(Vn100SampleCheck, when_values_exceed_the_configured_physical_bounds_expect_
   EXPECT_TRUE(d.feed(q));
 }
 
-TEST(Vn100SampleCheck, when_time_startup_stops_advancing_for_n_samples_expect_refused_until_it_advances) {
+TEST(Vn100SampleCheck,
+     when_time_startup_stops_advancing_for_n_samples_expect_refused_until_it_advances) {
   ImuConfig c;
   c.frozen_time_after_samples = 3;
   Rig r(c);

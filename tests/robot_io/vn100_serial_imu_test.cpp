@@ -3,10 +3,9 @@
 #include "satyrr/robot_io/vn100_serial_imu.hpp"
 
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <termios.h>
 #include <unistd.h>
-
-#include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
@@ -29,7 +28,9 @@ struct Pty {
   ~Pty() {
     if (master >= 0) ::close(master);
   }
-  void write_bytes(const std::uint8_t* p, std::size_t n) const { ASSERT_EQ(::write(master, p, n), static_cast<ssize_t>(n)); }
+  void write_bytes(const std::uint8_t* p, std::size_t n) const {
+    ASSERT_EQ(::write(master, p, n), static_cast<ssize_t>(n));
+  }
 };
 
 std::vector<std::uint8_t> packet(float pitch_deg, float rate_y, std::uint64_t time_startup_ns = 0) {
@@ -66,7 +67,8 @@ TEST(Vn100SerialImu, when_opened_expect_raw_8n1_at_configured_baud) {
   Pty pty;
   ASSERT_FALSE(pty.slave.empty());
   Vn100SerialImu imu(config(pty.slave));
-  const int probe = ::open(pty.slave.c_str(), O_RDWR | O_NOCTTY);  // sees the settings the backend left
+  const int probe =
+      ::open(pty.slave.c_str(), O_RDWR | O_NOCTTY);  // sees the settings the backend left
   ASSERT_GE(probe, 0);
   termios t{};
   ASSERT_EQ(::tcgetattr(probe, &t), 0);
@@ -134,7 +136,8 @@ TEST(Vn100SerialImu, when_writer_stalls_expect_degraded_then_fault_then_recovery
   EXPECT_EQ(imu.parser_stats().crc_failures, 0U);
 }
 
-TEST(Vn100SerialImu, when_sensor_sends_crc_valid_nan_packets_expect_no_sample_then_degraded_then_fault) {
+TEST(Vn100SerialImu,
+     when_sensor_sends_crc_valid_nan_packets_expect_no_sample_then_degraded_then_fault) {
   Pty pty;
   Vn100SerialImu imu(config(pty.slave));
   ImuSample s;
@@ -149,8 +152,9 @@ TEST(Vn100SerialImu, when_sensor_sends_crc_valid_nan_packets_expect_no_sample_th
     pty.write_bytes(nan.data(), nan.size());
     ::usleep(3000);
     const DeviceStatus st = imu.poll(now, s);
-    EXPECT_EQ(st, now < 20'000'000 ? DeviceStatus::kOk : now < 100'000'000 ? DeviceStatus::kDegraded
-                                                                            : DeviceStatus::kFault)
+    EXPECT_EQ(st, now < 20'000'000    ? DeviceStatus::kOk
+                  : now < 100'000'000 ? DeviceStatus::kDegraded
+                                      : DeviceStatus::kFault)
         << now;
   }
   EXPECT_EQ(s.sample_count, 1U);
@@ -166,7 +170,8 @@ TEST(Vn100SerialImu, when_sensor_sends_crc_valid_nan_packets_expect_no_sample_th
   EXPECT_EQ(imu.poll(210'000'000, s), DeviceStatus::kOk);
 }
 
-TEST(Vn100SerialImu, when_reads_stall_and_a_burst_of_old_packets_arrives_expect_the_sample_age_from_time_startup) {
+TEST(Vn100SerialImu,
+     when_reads_stall_and_a_burst_of_old_packets_arrives_expect_the_sample_age_from_time_startup) {
   Pty pty;
   Vn100SerialImu imu(config(pty.slave));
   ImuSample s;

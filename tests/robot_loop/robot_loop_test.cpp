@@ -101,9 +101,11 @@ struct LoopRig {
 TEST(RobotLoop, when_stepped_expect_devices_read_then_inputs_then_core_then_tick) {
   LoopRig r;
   for (int k = 0; k < 2; ++k) {
-    r.loop.step(1000, 2000, [&](RobotLoopInputs&) noexcept { r.devices.events.push_back("inputs"); });
+    r.loop.step(1000, 2000,
+                [&](RobotLoopInputs&) noexcept { r.devices.events.push_back("inputs"); });
   }
-  const Events expected{"cycle", "poll", "inputs", "core", "tick", "cycle", "poll", "inputs", "core", "tick"};
+  const Events expected{"cycle", "poll", "inputs", "core", "tick",
+                        "cycle", "poll", "inputs", "core", "tick"};
   EXPECT_EQ(r.devices.events, expected);
 }
 
@@ -116,7 +118,8 @@ TEST(RobotLoop, when_core_computes_a_command_expect_motors_receive_it_in_the_nex
   for (std::size_t k = 1; k < sent.size(); ++k) {
     EXPECT_EQ(sent[k].motors[0].torque_ff_nm, 100.0 + static_cast<double>(k - 1)) << "step " << k;
   }
-  EXPECT_EQ(r.loop.output().motors.motors[0].torque_ff_nm, 103.0) << "the last step's command waits for the next cycle";
+  EXPECT_EQ(r.loop.output().motors.motors[0].torque_ff_nm, 103.0)
+      << "the last step's command waits for the next cycle";
 }
 
 TEST(RobotLoop, when_stepped_expect_core_sees_this_steps_readings_and_device_status) {
@@ -137,7 +140,8 @@ TEST(RobotLoop, when_stepped_expect_given_time_device_clock_period_dt_and_tick_t
   const RobotStepInput& in = r.seen(0);
   EXPECT_EQ(in.now_mono_ns, 10'000);
   EXPECT_EQ(in.device_now_mono_ns, 10'000 + FakeDevices::kDeviceOffsetNs);
-  EXPECT_EQ(r.devices.fake_motors().cycle_now.at(0), 10'000 + FakeDevices::kDeviceOffsetNs) << "devices on their clock";
+  EXPECT_EQ(r.devices.fake_motors().cycle_now.at(0), 10'000 + FakeDevices::kDeviceOffsetNs)
+      << "devices on their clock";
   EXPECT_EQ(in.imu.sample_stamp_mono_ns, 10'000 + FakeDevices::kDeviceOffsetNs);
   EXPECT_EQ(in.dt_s, kPeriod.dt_s);
   ASSERT_EQ(r.devices.ticks.size(), 1U);
@@ -186,7 +190,8 @@ TEST(RobotLoopLink, when_fewer_than_50_commands_seen_expect_loss_invalid_and_fro
   EXPECT_TRUE(link_input(snapshot(40, 10)).loss_valid);
   EXPECT_TRUE(link_input(snapshot(50, 0)).loss_valid);
   EXPECT_EQ(link_input(snapshot(40, 10)).loss_percent_window, 12.5);
-  EXPECT_EQ(link_input(snapshot(1, 0)).loss_percent_window, 12.5) << "the value passes, its validity is separate";
+  EXPECT_EQ(link_input(snapshot(1, 0)).loss_percent_window, 12.5)
+      << "the value passes, its validity is separate";
 }
 
 TEST(RobotLoopLink, when_one_way_latency_known_expect_its_p99_and_validity) {
@@ -242,18 +247,22 @@ TEST(RobotLoopEstop, when_the_edge_counts_a_new_assertion_or_reset_expect_one_re
   in.estop_assertion.receive_mono_ns = now;
   EXPECT_TRUE(m.update(in, last, now).hmi_estop);
   latch.hmi = true;  // the supervisor latched it
-  EXPECT_FALSE(m.update(in, last, now += 1'000'000).hmi_estop) << "the same count is no new assertion";
+  EXPECT_FALSE(m.update(in, last, now += 1'000'000).hmi_estop)
+      << "the same count is no new assertion";
   in.reset_requests = 1;
   in.reset_request.session_id = 0xA;  // the latching session
   EXPECT_TRUE(m.update(in, last, now += 1'000'000).hmi_reset);
-  EXPECT_FALSE(m.update(in, last, now += 1'000'000).hmi_reset) << "the same count is no new request";
+  EXPECT_FALSE(m.update(in, last, now += 1'000'000).hmi_reset)
+      << "the same count is no new request";
   in.reset_requests = 2;
   in.reset_request.session_id = 0xB;  // another session, the owner alive
   EXPECT_FALSE(m.update(in, last, now += 1'000'000).hmi_reset);
   EXPECT_EQ(m.authority().refused_resets(), 1U);
 }
 
-TEST(RobotLoopEstop, when_the_controller_says_its_session_ended_expect_ended_session_id_until_a_sample_says_otherwise) {
+TEST(
+    RobotLoopEstop,
+    when_the_controller_says_its_session_ended_expect_ended_session_id_until_a_sample_says_otherwise) {
   EstopMapping m;
   RobotLoopInputs in;
   safety::SafetyOutput last;
@@ -268,7 +277,9 @@ TEST(RobotLoopEstop, when_the_controller_says_its_session_ended_expect_ended_ses
   EXPECT_EQ(m.update(in, last, 4).ended_session_id, 0U);
 }
 
-TEST(RobotLoopOperator, when_enable_count_changes_within_a_session_expect_one_enable_and_a_first_sample_never_enables) {
+TEST(
+    RobotLoopOperator,
+    when_enable_count_changes_within_a_session_expect_one_enable_and_a_first_sample_never_enables) {
   OperatorMapping m;
   RobotLoopInputs in;
   EXPECT_FALSE(m.update(in).enable);
@@ -314,7 +325,8 @@ TEST(RobotLoopPeriod, when_from_seconds_expect_dt_exact_and_rounded_ns) {
   EXPECT_EQ(p.period_ns, 1'200'480);
 }
 
-TEST(RobotLoopLockStep, when_run_on_simulated_robot_expect_plant_time_advances_by_the_period_each_step) {
+TEST(RobotLoopLockStep,
+     when_run_on_simulated_robot_expect_plant_time_advances_by_the_period_each_step) {
   constexpr std::int64_t kOrigin = 5'000'000'000;
   sim::SimulatedRobot sim(sim::default_sim_config(control::RobotModel{}), kOrigin);
   Events events;
@@ -324,7 +336,8 @@ TEST(RobotLoopLockStep, when_run_on_simulated_robot_expect_plant_time_advances_b
     // Real-time clocks that jump about: lock-step ignores them.
     const std::int64_t wall = 1'000 + 37 * k * k;
     loop.step(wall, wall);
-    EXPECT_EQ(loop.core().seen.back().device_now_mono_ns, kOrigin + k * loop.period().period_ns) << "step " << k;
+    EXPECT_EQ(loop.core().seen.back().device_now_mono_ns, kOrigin + k * loop.period().period_ns)
+        << "step " << k;
     EXPECT_EQ(loop.core().seen.back().now_mono_ns, wall);
   }
   EXPECT_EQ(sim.now_mono_ns(), kOrigin + 100 * loop.period().period_ns);

@@ -1,9 +1,9 @@
 // Control authority without DDS Security (issue 14): the session bound to the writer that
 // armed it (supervisor), OperatorControl sorted per writer (OperatorIntake, the edge), and who
 // may reset an HMI e-stop latch (OperatorAuthority, the loop). Lock-step, time given.
+#include "safety_fixture.hpp"
 #include "satyrr/robot/safety/operator_authority.hpp"
 #include "satyrr/robot/safety/operator_intake.hpp"
-#include "safety_fixture.hpp"
 
 namespace satyrr::robot::safety::test {
 namespace {
@@ -37,7 +37,9 @@ TEST_F(BindingTest, when_armed_expect_control_bound_to_the_arming_writer) {
   EXPECT_EQ(command_origin(ControlBinding{}, kSessionB, kIntruder), CommandOrigin::kFree);
 }
 
-TEST_F(BindingTest, when_the_controlling_session_comes_from_another_writer_expect_rejected_counted_never_driving) {
+TEST_F(
+    BindingTest,
+    when_the_controlling_session_comes_from_another_writer_expect_rejected_counted_never_driving) {
   in.command.setpoint.forward_velocity_mps = 0.3;
   run_for(0.1);
   ASSERT_TRUE(out.commands_drive);
@@ -65,7 +67,8 @@ TEST_F(BindingTest, when_the_same_foreign_sample_is_seen_on_several_steps_expect
   EXPECT_EQ(out.counters.rejected_foreign_writer, 1U);
 }
 
-TEST_F(BindingTest, when_the_bound_writer_keeps_streaming_among_foreign_writer_samples_expect_it_keeps_control) {
+TEST_F(BindingTest,
+       when_the_bound_writer_keeps_streaming_among_foreign_writer_samples_expect_it_keeps_control) {
   in.command.setpoint.forward_velocity_mps = 0.3;
   for (int i = 0; i < 400; ++i) {
     in.command.writer = i % 2 == 0 ? kHmiCommands : kIntruder;
@@ -76,7 +79,8 @@ TEST_F(BindingTest, when_the_bound_writer_keeps_streaming_among_foreign_writer_s
   EXPECT_EQ(out.counters.rejected_foreign_writer, 200U);
 }
 
-TEST_F(BindingTest, when_control_is_released_expect_the_binding_cleared_and_a_new_arm_binds_its_own_writer) {
+TEST_F(BindingTest,
+       when_control_is_released_expect_the_binding_cleared_and_a_new_arm_binds_its_own_writer) {
   in.estop.ended_session_id = kSessionA;
   tick();
   in.estop.ended_session_id = 0;
@@ -92,33 +96,41 @@ TEST_F(BindingTest, when_control_is_released_expect_the_binding_cleared_and_a_ne
 // OperatorIntake (the edge).
 
 ControlBinding controlled_by_a() { return {kSessionA, kHmiCommands}; }
-OperatorArrival op(std::uint64_t session, const WriterId& w, bool estop, std::uint32_t resets, bool ended = false,
-                   std::int64_t rx = 0) {
+OperatorArrival op(std::uint64_t session, const WriterId& w, bool estop, std::uint32_t resets,
+                   bool ended = false, std::int64_t rx = 0) {
   return {session, w, estop, resets, ended, rx};
 }
 
 TEST(OperatorIntake, when_the_controlling_participant_writes_expect_its_flags_accepted) {
   OperatorIntake intake;
-  const OperatorVerdict v = intake.on_arrival(op(kSessionA, kHmiOperator, false, 0, true), controlled_by_a());
+  const OperatorVerdict v =
+      intake.on_arrival(op(kSessionA, kHmiOperator, false, 0, true), controlled_by_a());
   EXPECT_TRUE(v.controller) << "same participant as the command writer, same session";
   EXPECT_FALSE(v.rejected);
 }
 
-TEST(OperatorIntake, when_another_participant_forges_the_controlling_session_end_expect_rejected_and_counted) {
+TEST(OperatorIntake,
+     when_another_participant_forges_the_controlling_session_end_expect_rejected_and_counted) {
   OperatorIntake intake;
-  const OperatorVerdict v = intake.on_arrival(op(kSessionA, kIntruderOperator, false, 0, true), controlled_by_a());
+  const OperatorVerdict v =
+      intake.on_arrival(op(kSessionA, kIntruderOperator, false, 0, true), controlled_by_a());
   EXPECT_FALSE(v.controller);
   EXPECT_TRUE(v.rejected);
   EXPECT_EQ(intake.rejected(), 1U);
   // Another session's end is none of the controller's business: not counted.
-  EXPECT_FALSE(intake.on_arrival(op(kSessionB, kIntruderOperator, false, 0, true), controlled_by_a()).rejected);
+  EXPECT_FALSE(
+      intake.on_arrival(op(kSessionB, kIntruderOperator, false, 0, true), controlled_by_a())
+          .rejected);
 }
 
 TEST(OperatorIntake, when_anyone_asserts_the_estop_expect_an_assertion) {
   OperatorIntake intake;
-  EXPECT_TRUE(intake.on_arrival(op(kSessionB, kIntruderOperator, true, 0), controlled_by_a()).estop_assertion);
-  EXPECT_TRUE(intake.on_arrival(op(kSessionA, kHmiOperator, true, 0), controlled_by_a()).estop_assertion);
-  EXPECT_FALSE(intake.on_arrival(op(kSessionA, kHmiOperator, false, 0), controlled_by_a()).estop_assertion);
+  EXPECT_TRUE(intake.on_arrival(op(kSessionB, kIntruderOperator, true, 0), controlled_by_a())
+                  .estop_assertion);
+  EXPECT_TRUE(
+      intake.on_arrival(op(kSessionA, kHmiOperator, true, 0), controlled_by_a()).estop_assertion);
+  EXPECT_FALSE(
+      intake.on_arrival(op(kSessionA, kHmiOperator, false, 0), controlled_by_a()).estop_assertion);
 }
 
 TEST(OperatorIntake, when_a_writer_first_appears_with_any_reset_count_expect_no_reset_request) {
@@ -140,26 +152,33 @@ TEST(OperatorIntake, when_two_writers_interleave_expect_each_reset_count_tracked
   EXPECT_TRUE(intake.on_arrival(op(kSessionA, kHmiOperator, false, 2), {}).reset_request);
 }
 
-TEST(OperatorIntake, when_more_writers_than_the_table_holds_expect_the_least_recent_forgotten_never_a_reset_invented) {
+TEST(
+    OperatorIntake,
+    when_more_writers_than_the_table_holds_expect_the_least_recent_forgotten_never_a_reset_invented) {
   OperatorIntake intake;
   for (std::uint8_t i = 0; i < OperatorIntake::kWriters + 1; ++i) {
-    EXPECT_FALSE(intake.on_arrival(op(100 + i, writer(10 + i, 4), false, 5, false, i), {}).reset_request);
+    EXPECT_FALSE(
+        intake.on_arrival(op(100 + i, writer(10 + i, 4), false, 5, false, i), {}).reset_request);
   }
   // The first writer was forgotten: its changed count is a baseline again.
   EXPECT_FALSE(intake.on_arrival(op(100, writer(10, 4), false, 6, false, 50), {}).reset_request);
   // The last one is remembered.
   const std::uint8_t last = OperatorIntake::kWriters;
-  EXPECT_TRUE(intake.on_arrival(op(100 + last, writer(10 + last, 4), false, 6, false, 51), {}).reset_request);
+  EXPECT_TRUE(intake.on_arrival(op(100 + last, writer(10 + last, 4), false, 6, false, 51), {})
+                  .reset_request);
 }
 
-TEST(LinkStatsAuthority, when_controlled_expect_only_the_controlling_participant_else_the_followed_stream) {
+TEST(LinkStatsAuthority,
+     when_controlled_expect_only_the_controlling_participant_else_the_followed_stream) {
   const ControlBinding stream{kSessionA, kHmiCommands};
   EXPECT_TRUE(link_stats_accepted(controlled_by_a(), stream, kSessionA, writer(1, 9)));
   EXPECT_FALSE(link_stats_accepted(controlled_by_a(), stream, kSessionA, writer(2, 9)));
   EXPECT_FALSE(link_stats_accepted(controlled_by_a(), stream, kSessionB, writer(1, 9)));
-  EXPECT_TRUE(link_stats_accepted({}, stream, kSessionA, writer(1, 9))) << "nobody controls: the followed stream";
+  EXPECT_TRUE(link_stats_accepted({}, stream, kSessionA, writer(1, 9)))
+      << "nobody controls: the followed stream";
   EXPECT_FALSE(link_stats_accepted({}, stream, kSessionA, writer(2, 9)));
-  EXPECT_FALSE(link_stats_accepted({}, {}, kSessionA, writer(1, 9))) << "no stream followed yet: nobody";
+  EXPECT_FALSE(link_stats_accepted({}, {}, kSessionA, writer(1, 9)))
+      << "no stream followed yet: nobody";
 }
 
 // OperatorAuthority (the loop).
@@ -167,7 +186,8 @@ TEST(LinkStatsAuthority, when_controlled_expect_only_the_controlling_participant
 class AuthorityTest : public ::testing::Test {
  protected:
   static constexpr std::int64_t kS = 1'000'000'000;
-  OperatorNote note(std::uint64_t session, const WriterId& w, bool estop = false, bool ended = false) {
+  OperatorNote note(std::uint64_t session, const WriterId& w, bool estop = false,
+                    bool ended = false) {
     return {session, w, estop, ended, now};
   }
   void assert_estop(const OperatorNote& n) {
@@ -184,8 +204,10 @@ class AuthorityTest : public ::testing::Test {
     in.now_mono_ns = now;
     e = EstopInput{};
     a.update(in, e);
-    if (e.hmi_estop) in.latch.hmi = true;
-    else if (e.hmi_reset) in.latch.hmi = false;
+    if (e.hmi_estop)
+      in.latch.hmi = true;
+    else if (e.hmi_reset)
+      in.latch.hmi = false;
   }
   std::int64_t now = 10 * kS;
   OperatorAuthority a;
@@ -207,10 +229,12 @@ TEST_F(AuthorityTest, when_the_latching_session_resets_explicitly_expect_the_res
   EXPECT_EQ(a.refused_resets(), 0U);
 }
 
-TEST_F(AuthorityTest, when_another_participant_forges_a_reset_of_the_live_latch_expect_refused_and_counted) {
+TEST_F(AuthorityTest,
+       when_another_participant_forges_a_reset_of_the_live_latch_expect_refused_and_counted) {
   assert_estop(note(kSessionA, kHmiOperator, true));
   step();
-  request_reset(note(kSessionA, kIntruderOperator));  // the latching session's id, another participant
+  request_reset(
+      note(kSessionA, kIntruderOperator));  // the latching session's id, another participant
   step();
   EXPECT_FALSE(e.hmi_reset);
   request_reset(note(kSessionB, kIntruderOperator));  // its own session
@@ -220,7 +244,8 @@ TEST_F(AuthorityTest, when_another_participant_forges_a_reset_of_the_live_latch_
   EXPECT_EQ(a.refused_resets(), 2U);
 }
 
-TEST_F(AuthorityTest, when_the_latching_hmi_is_gone_and_a_restarted_one_resets_expect_refused_without_security) {
+TEST_F(AuthorityTest,
+       when_the_latching_hmi_is_gone_and_a_restarted_one_resets_expect_refused_without_security) {
   assert_estop(note(kSessionA, kHmiOperator, true));
   step();
   step(2 * kS);  // the latching HMI fell silent (crashed)
@@ -232,7 +257,8 @@ TEST_F(AuthorityTest, when_the_latching_hmi_is_gone_and_a_restarted_one_resets_e
   EXPECT_EQ(a.refused_resets(), 1U);
 }
 
-TEST_F(AuthorityTest, when_the_latching_hmi_is_gone_and_hmis_are_authenticated_expect_an_explicit_reset_passed) {
+TEST_F(AuthorityTest,
+       when_the_latching_hmi_is_gone_and_hmis_are_authenticated_expect_an_explicit_reset_passed) {
   in.authenticated_hmis = true;
   assert_estop(note(kSessionA, kHmiOperator, true));
   step();
@@ -245,7 +271,8 @@ TEST_F(AuthorityTest, when_the_latching_hmi_is_gone_and_hmis_are_authenticated_e
   EXPECT_TRUE(e.hmi_reset);
 }
 
-TEST_F(AuthorityTest, when_the_owner_keeps_asserting_expect_it_alive_and_its_session_end_makes_it_gone) {
+TEST_F(AuthorityTest,
+       when_the_owner_keeps_asserting_expect_it_alive_and_its_session_end_makes_it_gone) {
   assert_estop(note(kSessionA, kHmiOperator, true));
   step();
   for (int i = 0; i < 5; ++i) {
@@ -282,7 +309,8 @@ TEST_F(AuthorityTest, when_the_latch_was_restored_without_an_owner_expect_no_ass
   EXPECT_TRUE(e.hmi_reset) << "the local reset clears it";
 }
 
-TEST_F(AuthorityTest, when_a_former_controllers_last_sample_says_estop_expect_no_cause_once_it_lost_control) {
+TEST_F(AuthorityTest,
+       when_a_former_controllers_last_sample_says_estop_expect_no_cause_once_it_lost_control) {
   in.control = {kSessionA, kHmiCommands};
   in.controller_present = true;
   in.controller = note(kSessionA, kHmiOperator, true);
@@ -325,7 +353,8 @@ TEST_F(AuthorityTest, when_nothing_is_latched_expect_a_reset_request_ignored_and
 
 // The supervisor with the authority in front of it: a restarted HMI's first sample (whatever
 // its reset count) never clears the latch; the local reset still does.
-TEST_F(SupervisorTest, when_hmi_restarts_while_latched_expect_latched_until_the_local_reset_at_the_robot) {
+TEST_F(SupervisorTest,
+       when_hmi_restarts_while_latched_expect_latched_until_the_local_reset_at_the_robot) {
   OperatorAuthority authority;
   OperatorAuthorityInput ai;
   OperatorIntake intake;
@@ -353,7 +382,8 @@ TEST_F(SupervisorTest, when_hmi_restarts_while_latched_expect_latched_until_the_
     tick();
   };
   tick();
-  feed({kSessionA, kHmiOperator, false, 3, false, in.now_mono_ns});  // an HMI that reset 3 times before
+  feed({kSessionA, kHmiOperator, false, 3, false,
+        in.now_mono_ns});  // an HMI that reset 3 times before
   feed({kSessionA, kHmiOperator, true, 3, false, in.now_mono_ns});
   step_with_authority();
   ASSERT_EQ(out.state, SafetyState::kEstopped);

@@ -25,7 +25,9 @@ constexpr double kStepS = static_cast<double>(kStepNs) * 1e-9;
 
 // --- e-stop check-in -------------------------------------------------------------------
 
-TEST_F(SupervisorTest, when_the_controlling_session_stops_checking_in_expect_safe_stop_within_the_timeout_then_a_fresh_arm) {
+TEST_F(
+    SupervisorTest,
+    when_the_controlling_session_stops_checking_in_expect_safe_stop_within_the_timeout_then_a_fresh_arm) {
   to_teleoperated();
   const std::int64_t last_checkin = in.op.checkin_rx_mono_ns;
   checking_in = false;  // commands keep flowing: only the OperatorControl heartbeat stops
@@ -34,7 +36,8 @@ TEST_F(SupervisorTest, when_the_controlling_session_stops_checking_in_expect_saf
   EXPECT_EQ(out.reason, SafetyReason::kOperatorCheckinLost);
   const double after_s = static_cast<double>(in.now_mono_ns - last_checkin) * 1e-9;
   EXPECT_GT(after_s, cfg.operator_checkin_timeout_s);
-  EXPECT_LE(after_s, cfg.operator_checkin_timeout_s + kStepS + 1e-9) << "later than the timeout plus one step";
+  EXPECT_LE(after_s, cfg.operator_checkin_timeout_s + kStepS + 1e-9)
+      << "later than the timeout plus one step";
   EXPECT_TRUE(out.ramp_to_zero);
   EXPECT_EQ(out.motor_mode, MotorMode::kBalancing) << "a controlled stop, still balancing";
 
@@ -46,7 +49,8 @@ TEST_F(SupervisorTest, when_the_controlling_session_stops_checking_in_expect_saf
   EXPECT_EQ(out.state, SafetyState::kTeleoperated);
 }
 
-TEST_F(SupervisorTest, when_the_arming_session_has_not_checked_in_expect_arming_refused_with_checkin_status) {
+TEST_F(SupervisorTest,
+       when_the_arming_session_has_not_checked_in_expect_arming_refused_with_checkin_status) {
   tick();
   ASSERT_EQ(out.state, SafetyState::kBalancing);
   checking_in = false;
@@ -86,12 +90,14 @@ TEST_F(SupervisorTest, when_checkins_come_at_the_slowest_allowed_10_hz_expect_te
   EXPECT_EQ(out.state, SafetyState::kTeleoperated) << to_string(out.reason);
 }
 
-TEST(SafetyCheckinConfig, when_checkin_timeout_given_expect_it_used_and_out_of_range_refused_naming_the_key) {
+TEST(SafetyCheckinConfig,
+     when_checkin_timeout_given_expect_it_used_and_out_of_range_refused_naming_the_key) {
   auto parse = [](const std::string& yaml) {
     auto root = config::ConfigSection::load_string(yaml, "robot.yaml");
     return parse_safety_config(root.section("safety"));
   };
-  EXPECT_DOUBLE_EQ(parse("safety:\n  operator_checkin_timeout_s: 1.5\n").operator_checkin_timeout_s, 1.5);
+  EXPECT_DOUBLE_EQ(parse("safety:\n  operator_checkin_timeout_s: 1.5\n").operator_checkin_timeout_s,
+                   1.5);
   EXPECT_DOUBLE_EQ(parse("loop: {}\n").operator_checkin_timeout_s, 0.5);
   for (const char* bad : {"0.1", "6", "-1"}) {
     try {
@@ -110,7 +116,8 @@ TEST(SafetyCheckinConfig, when_checkin_timeout_given_expect_it_used_and_out_of_r
 
 // --- balancing only on the operator's enable --------------------------------------------
 
-TEST_F(SupervisorTest, when_balance_start_is_operator_enable_expect_idle_until_the_enable_then_balancing) {
+TEST_F(SupervisorTest,
+       when_balance_start_is_operator_enable_expect_idle_until_the_enable_then_balancing) {
   cfg.balance_start = BalanceStart::kOperatorEnable;
   make();
   start_stream(kSessionA);
@@ -128,7 +135,9 @@ TEST_F(SupervisorTest, when_balance_start_is_operator_enable_expect_idle_until_t
   EXPECT_EQ(out.counters.refused_enables, 0U);
 }
 
-TEST_F(SupervisorTest, when_enable_comes_while_the_controller_is_not_ready_expect_refused_counted_and_not_remembered) {
+TEST_F(
+    SupervisorTest,
+    when_enable_comes_while_the_controller_is_not_ready_expect_refused_counted_and_not_remembered) {
   cfg.balance_start = BalanceStart::kOperatorEnable;
   make();
   in.controller.ready = false;
@@ -159,7 +168,8 @@ TEST_F(SupervisorTest, when_an_estop_reset_leaves_the_motors_damped_expect_a_new
   EXPECT_EQ(out.state, SafetyState::kBalancing);
 }
 
-TEST(SafetyBalanceStartConfig, when_balance_start_absent_expect_operator_enable_and_automatic_only_when_said) {
+TEST(SafetyBalanceStartConfig,
+     when_balance_start_absent_expect_operator_enable_and_automatic_only_when_said) {
   auto parse = [](const std::string& yaml) {
     auto root = config::ConfigSection::load_string(yaml, "robot.yaml");
     return parse_safety_config(root.section("safety"));
@@ -173,7 +183,8 @@ TEST(SafetyBalanceStartConfig, when_balance_start_absent_expect_operator_enable_
 
 // --- a latch that cannot be saved refuses arming ------------------------------------------
 
-TEST_F(SupervisorTest, when_the_latch_save_failed_expect_arming_refused_with_its_reason_and_balancing_kept) {
+TEST_F(SupervisorTest,
+       when_the_latch_save_failed_expect_arming_refused_with_its_reason_and_balancing_kept) {
   tick();
   ASSERT_EQ(out.state, SafetyState::kBalancing);
   in.store.latch_save_failed = true;
@@ -198,7 +209,8 @@ TEST_F(SupervisorTest, when_the_latch_save_fails_while_driving_expect_driving_co
   EXPECT_TRUE(out.commands_drive);
 }
 
-TEST_F(SupervisorTest, when_the_latch_store_is_not_required_expect_a_failed_save_not_to_refuse_arming) {
+TEST_F(SupervisorTest,
+       when_the_latch_store_is_not_required_expect_a_failed_save_not_to_refuse_arming) {
   cfg.latch_store_required = false;
   make();
   tick();
@@ -224,32 +236,39 @@ TEST(SupervisorStartRule, when_the_latch_file_is_missing_and_required_expect_loc
   EXPECT_EQ(s.reason, SafetyReason::kLatchStoreMissing);
   EXPECT_TRUE(s.rewrite_store);
   const SupervisorStart sim = supervisor_start(loaded(LatchLoadStatus::kMissing), false, false);
-  EXPECT_FALSE(sim.latch.latched()) << "simulation profile (latch_store_required: false): first start unlatched";
+  EXPECT_FALSE(sim.latch.latched())
+      << "simulation profile (latch_store_required: false): first start unlatched";
 }
 
 TEST(SupervisorStartRule, when_the_latch_file_is_corrupt_expect_both_latched_whatever_the_policy) {
   for (const bool required : {true, false}) {
-    const SupervisorStart s = supervisor_start(loaded(LatchLoadStatus::kCorrupt, EstopLatch{true, true}), required, true);
+    const SupervisorStart s =
+        supervisor_start(loaded(LatchLoadStatus::kCorrupt, EstopLatch{true, true}), required, true);
     EXPECT_EQ(s.latch, (EstopLatch{true, true}));
     EXPECT_EQ(s.reason, SafetyReason::kLatchStoreCorrupt);
     EXPECT_TRUE(s.rewrite_store);
   }
 }
 
-TEST(SupervisorStartRule, when_the_last_run_exited_uncleanly_expect_a_local_latch_added_to_what_was_stored) {
-  const SupervisorStart s = supervisor_start(loaded(LatchLoadStatus::kOk, EstopLatch{true, false}), true, true);
+TEST(SupervisorStartRule,
+     when_the_last_run_exited_uncleanly_expect_a_local_latch_added_to_what_was_stored) {
+  const SupervisorStart s =
+      supervisor_start(loaded(LatchLoadStatus::kOk, EstopLatch{true, false}), true, true);
   EXPECT_EQ(s.latch, (EstopLatch{true, true}));
   EXPECT_EQ(s.reason, SafetyReason::kUncleanExit);
   EXPECT_TRUE(s.rewrite_store);
-  const SupervisorStart clean = supervisor_start(loaded(LatchLoadStatus::kOk, EstopLatch{true, false}), true, false);
+  const SupervisorStart clean =
+      supervisor_start(loaded(LatchLoadStatus::kOk, EstopLatch{true, false}), true, false);
   EXPECT_EQ(clean.latch, (EstopLatch{true, false}));
   EXPECT_EQ(clean.reason, SafetyReason::kEstopRestored);
   EXPECT_FALSE(clean.rewrite_store);
   EXPECT_FALSE(supervisor_start(loaded(LatchLoadStatus::kOk), true, false).latch.latched());
 }
 
-TEST_F(SupervisorTest, when_started_after_an_unclean_exit_expect_estopped_damped_until_the_local_reset) {
-  sup = std::make_unique<SafetySupervisor>(cfg, supervisor_start(loaded(LatchLoadStatus::kOk), true, true));
+TEST_F(SupervisorTest,
+       when_started_after_an_unclean_exit_expect_estopped_damped_until_the_local_reset) {
+  sup = std::make_unique<SafetySupervisor>(
+      cfg, supervisor_start(loaded(LatchLoadStatus::kOk), true, true));
   tick();
   EXPECT_EQ(out.state, SafetyState::kEstopped);
   EXPECT_EQ(out.reason, SafetyReason::kUncleanExit);
@@ -287,7 +306,8 @@ class FlakyStore final : public EstopLatchStore {
   EstopLatch saved{};
 };
 
-TEST(EstopLatchSaverRetry, when_the_probe_fails_expect_failed_until_a_poll_saves_even_without_a_latch_change) {
+TEST(EstopLatchSaverRetry,
+     when_the_probe_fails_expect_failed_until_a_poll_saves_even_without_a_latch_change) {
   FlakyStore store;
   EstopLatchSaver saver(store);
   std::string err;
@@ -310,8 +330,9 @@ TEST(EstopLatchSaverRetry, when_the_probe_fails_expect_failed_until_a_poll_saves
 class StoreFilesTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::path(::testing::TempDir()) /
-           ("checkin_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    dir_ =
+        std::filesystem::path(::testing::TempDir()) /
+        ("checkin_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
     latch_ = (dir_ / "estop_latch").string();
@@ -332,7 +353,8 @@ TEST_F(StoreFilesTest, when_a_directory_blocks_the_latch_file_expect_load_latche
   EXPECT_FALSE(err.empty());
 }
 
-TEST_F(StoreFilesTest, when_a_directory_blocks_the_temporary_file_expect_save_to_fail_and_the_old_latch_kept) {
+TEST_F(StoreFilesTest,
+       when_a_directory_blocks_the_temporary_file_expect_save_to_fail_and_the_old_latch_kept) {
   FileEstopLatchStore store(latch_);
   ASSERT_TRUE(store.save(EstopLatch{true, false}, nullptr));
   std::filesystem::create_directories(latch_ + ".tmp");

@@ -18,20 +18,28 @@ struct BadValue {
 };
 
 const BadValue kBadValues[] = {
-    {"velocity NaN", &TeleopSetpoint::forward_velocity_mps, std::numeric_limits<double>::quiet_NaN(), SafetyReason::kCommandNonFinite},
+    {"velocity NaN", &TeleopSetpoint::forward_velocity_mps,
+     std::numeric_limits<double>::quiet_NaN(), SafetyReason::kCommandNonFinite},
     {"velocity +Inf", &TeleopSetpoint::forward_velocity_mps, kInf, SafetyReason::kCommandNonFinite},
-    {"velocity -Inf", &TeleopSetpoint::forward_velocity_mps, -kInf, SafetyReason::kCommandNonFinite},
-    {"yaw NaN", &TeleopSetpoint::yaw_rate_radps, std::numeric_limits<double>::quiet_NaN(), SafetyReason::kCommandNonFinite},
-    {"tilt accel -Inf", &TeleopSetpoint::tilt_des_accel_radps2, -kInf, SafetyReason::kCommandNonFinite},
+    {"velocity -Inf", &TeleopSetpoint::forward_velocity_mps, -kInf,
+     SafetyReason::kCommandNonFinite},
+    {"yaw NaN", &TeleopSetpoint::yaw_rate_radps, std::numeric_limits<double>::quiet_NaN(),
+     SafetyReason::kCommandNonFinite},
+    {"tilt accel -Inf", &TeleopSetpoint::tilt_des_accel_radps2, -kInf,
+     SafetyReason::kCommandNonFinite},
     {"velocity 1e9", &TeleopSetpoint::forward_velocity_mps, 1e9, SafetyReason::kCommandOutOfRange},
-    {"velocity -2.01", &TeleopSetpoint::forward_velocity_mps, -2.01, SafetyReason::kCommandOutOfRange},
+    {"velocity -2.01", &TeleopSetpoint::forward_velocity_mps, -2.01,
+     SafetyReason::kCommandOutOfRange},
     {"yaw 4.01", &TeleopSetpoint::yaw_rate_radps, 4.01, SafetyReason::kCommandOutOfRange},
     {"tilt 0.36", &TeleopSetpoint::tilt_des_rad, 0.36, SafetyReason::kCommandOutOfRange},
-    {"tilt rate -5.1", &TeleopSetpoint::tilt_des_rate_radps, -5.1, SafetyReason::kCommandOutOfRange},
-    {"tilt accel 101", &TeleopSetpoint::tilt_des_accel_radps2, 101.0, SafetyReason::kCommandOutOfRange},
+    {"tilt rate -5.1", &TeleopSetpoint::tilt_des_rate_radps, -5.1,
+     SafetyReason::kCommandOutOfRange},
+    {"tilt accel 101", &TeleopSetpoint::tilt_des_accel_radps2, 101.0,
+     SafetyReason::kCommandOutOfRange},
 };
 
-TEST_F(SupervisorTest, when_command_value_non_finite_or_absurd_while_driving_expect_safe_stop_with_reason) {
+TEST_F(SupervisorTest,
+       when_command_value_non_finite_or_absurd_while_driving_expect_safe_stop_with_reason) {
   for (const auto& b : kBadValues) {
     SetUp();
     to_teleoperated();

@@ -132,17 +132,20 @@ std::string invalid_argument_of(const SafetyConfig& c) {
   return "(valid)";
 }
 
-TEST(SafetyConfig, when_built_in_code_expect_defaults_valid_and_bad_values_named_with_field_and_value) {
+TEST(SafetyConfig,
+     when_built_in_code_expect_defaults_valid_and_bad_values_named_with_field_and_value) {
   EXPECT_EQ(invalid_argument_of(SafetyConfig{}), "(valid)");
   SafetyConfig c;
   c.arm.hold_s = 0.01;
   EXPECT_EQ(invalid_argument_of(c), "safety.arm.hold_s: must be in [0.05, 10] (got 0.01)");
   c = SafetyConfig{};
   c.recover_loss_percent = 30.0;
-  EXPECT_EQ(invalid_argument_of(c), "safety.recover_loss_percent: must be below degrade_loss_percent (hysteresis)");
+  EXPECT_EQ(invalid_argument_of(c),
+            "safety.recover_loss_percent: must be below degrade_loss_percent (hysteresis)");
   c = SafetyConfig{};
   c.latch_file.clear();
-  EXPECT_EQ(invalid_argument_of(c), "safety.latch_file: must not be empty (the e-stop latch must persist)");
+  EXPECT_EQ(invalid_argument_of(c),
+            "safety.latch_file: must not be empty (the e-stop latch must persist)");
 }
 
 TEST(SafetyConfig, when_supervisor_given_an_invalid_config_built_in_code_expect_refusal) {

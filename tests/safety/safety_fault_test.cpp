@@ -17,7 +17,8 @@ TEST_F(SupervisorTest, when_a_motor_is_silent_expect_faulted_motor_silent) {
   in.devices.motor_silent_mask = 1u << 2;
   tick();
   expect_faulted(out, SafetyReason::kMotorSilent);
-  EXPECT_EQ(out.fault_flags, 0u) << "a silent motor is its own no-reply bit (device_fault_flags), not the supervisor's";
+  EXPECT_EQ(out.fault_flags, 0u)
+      << "a silent motor is its own no-reply bit (device_fault_flags), not the supervisor's";
 }
 
 TEST_F(SupervisorTest, when_imu_age_at_threshold_expect_ok_just_above_faulted) {

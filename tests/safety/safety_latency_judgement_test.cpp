@@ -38,7 +38,8 @@ struct Configs {
 
 Configs robot_configs(const std::string& file) {
   auto top = config::ConfigSection::load_file(file);
-  return {link::parse_link_monitor_config(top.section("link")), parse_safety_config(top.section("safety"))};
+  return {link::parse_link_monitor_config(top.section("link")),
+          parse_safety_config(top.section("safety"))};
 }
 
 // One-way latency (ns) of the command sent at t_send_s; the stream is sent every 1 ms.
@@ -73,13 +74,15 @@ Outcome run(const Configs& c, double duration_s, const LatencyOf& latency) {
     const std::int64_t tx = (seq - 1) * kCommandPeriodNs;
     arrivals.push_back({tx + latency(static_cast<double>(tx) * 1e-9, seq), seq, tx});
   }
-  std::stable_sort(arrivals.begin(), arrivals.end(), [](const Pending& a, const Pending& b) { return a.rx_ns < b.rx_ns; });
+  std::stable_sort(arrivals.begin(), arrivals.end(),
+                   [](const Pending& a, const Pending& b) { return a.rx_ns < b.rx_ns; });
 
   std::size_t next = 0;
   std::int64_t last_rx_ns = -1;
   std::uint32_t last_seq = 0;
   double last_tx_s = 0.0;
-  for (std::int64_t now = kStepNs; now < static_cast<std::int64_t>(duration_s * 1e9); now += kStepNs) {
+  for (std::int64_t now = kStepNs; now < static_cast<std::int64_t>(duration_s * 1e9);
+       now += kStepNs) {
     for (; next < arrivals.size() && arrivals[next].rx_ns <= now; ++next) {
       const Pending& p = arrivals[next];
       link::Arrival a;
@@ -122,7 +125,9 @@ constexpr double kFaultAtS = 3.0;
 
 // From kFaultAtS on, every 50th command (2 %: the p99 lies among them) takes `slow_ns`.
 LatencyOf two_percent_slow(std::int64_t slow_ns) {
-  return [slow_ns](double t, std::uint32_t seq) { return t >= kFaultAtS && seq % 50 == 0 ? slow_ns : kBaseNs; };
+  return [slow_ns](double t, std::uint32_t seq) {
+    return t >= kFaultAtS && seq % 50 == 0 ? slow_ns : kBaseNs;
+  };
 }
 
 // The receiver stalls for d_s at each of `starts`: what was sent meanwhile arrives at once
@@ -157,12 +162,13 @@ TEST_F(LatencyJudgement, when_p99_just_above_threshold_sustained_expect_degraded
   // 2 % slow from the onset: the window p99 crosses once 1 % of the window is slow, i.e.
   // half a window later (+ one publish period); the hold starts there.
   EXPECT_GE(o.first_degraded_s, kFaultAtS + c.safety.degrade_latency_hold_s);
-  EXPECT_LE(o.first_degraded_s,
-            kFaultAtS + 0.5 * c.link.window_s + c.link.publish_period_s + c.safety.degrade_latency_hold_s + 0.1);
+  EXPECT_LE(o.first_degraded_s, kFaultAtS + 0.5 * c.link.window_s + c.link.publish_period_s +
+                                    c.safety.degrade_latency_hold_s + 0.1);
   EXPECT_LT(o.first_safe_stop_s, 0.0);
 }
 
-TEST_F(LatencyJudgement, when_a_small_fraction_is_very_late_expect_teleoperated_the_statistic_is_p99_not_max) {
+TEST_F(LatencyJudgement,
+       when_a_small_fraction_is_very_late_expect_teleoperated_the_statistic_is_p99_not_max) {
   // 0.5 % of the commands 200 ms late: the max, not the p99.
   const Outcome o = run(c, 10.0, [](double t, std::uint32_t seq) {
     return t >= kFaultAtS && seq % 200 == 0 ? 200 * kMs : kBaseNs;
@@ -171,13 +177,15 @@ TEST_F(LatencyJudgement, when_a_small_fraction_is_very_late_expect_teleoperated_
   EXPECT_LT(o.first_degraded_s, 0.0) << "degraded at " << o.first_degraded_s << " s";
 }
 
-TEST_F(LatencyJudgement, when_the_receiver_stalls_once_just_below_command_stale_expect_teleoperated) {
+TEST_F(LatencyJudgement,
+       when_the_receiver_stalls_once_just_below_command_stale_expect_teleoperated) {
   // 95 ms: the longest stall that does not safe-stop (newest command older than 0.1 s).
   const double d = c.safety.command_stale_s - 0.005;
   const Outcome o = run(c, 10.0, stalls({4.0}, d));
   EXPECT_TRUE(o.reached_teleoperated);
   EXPECT_LT(o.first_safe_stop_s, 0.0) << "the stall itself safe-stopped: the test proves nothing";
-  EXPECT_LT(o.first_degraded_s, 0.0) << "one stall degraded the link at " << o.first_degraded_s << " s";
+  EXPECT_LT(o.first_degraded_s, 0.0)
+      << "one stall degraded the link at " << o.first_degraded_s << " s";
 }
 
 TEST_F(LatencyJudgement, when_the_receiver_stalls_every_half_second_expect_degraded) {
@@ -185,11 +193,13 @@ TEST_F(LatencyJudgement, when_the_receiver_stalls_every_half_second_expect_degra
   for (double s = kFaultAtS; s < 10.0; s += 0.5) starts.push_back(s);
   const Outcome o = run(c, 10.0, stalls(starts, 0.09));
   ASSERT_TRUE(o.reached_teleoperated);
-  EXPECT_GT(o.first_degraded_s, kFaultAtS + c.safety.degrade_latency_hold_s - 0.01) << "repeated stalls are a slow link";
+  EXPECT_GT(o.first_degraded_s, kFaultAtS + c.safety.degrade_latency_hold_s - 0.01)
+      << "repeated stalls are a slow link";
   EXPECT_LT(o.first_degraded_s, kFaultAtS + c.safety.degrade_latency_hold_s + 0.5);
 }
 
-TEST_F(LatencyJudgement, when_the_first_commands_after_discovery_are_late_expect_armed_teleoperated_not_degraded) {
+TEST_F(LatencyJudgement,
+       when_the_first_commands_after_discovery_are_late_expect_armed_teleoperated_not_degraded) {
   // The robot is busy setting up for 150 ms: what was sent meanwhile arrives at once; it
   // arms at 0.6 s with those late samples still in its window.
   const Outcome o = run(c, 6.0, stalls({0.0}, 0.15));
@@ -198,9 +208,11 @@ TEST_F(LatencyJudgement, when_the_first_commands_after_discovery_are_late_expect
 }
 
 // The rule of SAFETY.md ("Latency judgement") in every robot config that ships or tests.
-TEST(LatencyJudgementConfig, every_robot_config_holds_latency_longer_than_a_single_stall_lifts_the_window_p99) {
-  for (const std::string file : {SATYRR_ROBOT_CONFIG, SATYRR_ROBOT_SIM_CONFIG, SATYRR_ROBOT_PACKAGED_CONFIG,
-                                 SATYRR_ROBOT_FAULT_CONFIG, SATYRR_SAFETY_EXAMPLE_YAML}) {
+TEST(LatencyJudgementConfig,
+     every_robot_config_holds_latency_longer_than_a_single_stall_lifts_the_window_p99) {
+  for (const std::string file :
+       {SATYRR_ROBOT_CONFIG, SATYRR_ROBOT_SIM_CONFIG, SATYRR_ROBOT_PACKAGED_CONFIG,
+        SATYRR_ROBOT_FAULT_CONFIG, SATYRR_SAFETY_EXAMPLE_YAML}) {
     SCOPED_TRACE(file);
     const Configs c = robot_configs(file);  // the example has no link section: its defaults
     EXPECT_GT(c.safety.degrade_latency_hold_s,

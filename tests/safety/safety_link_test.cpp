@@ -35,7 +35,9 @@ TEST_F(SupervisorTest, when_p99_latency_at_threshold_expect_teleoperated_just_ab
   EXPECT_EQ(out.reason, SafetyReason::kLatencyHigh);
 }
 
-TEST_F(SupervisorTest, when_p99_latency_above_threshold_for_less_than_the_hold_expect_teleoperated_and_the_hold_restarts) {
+TEST_F(
+    SupervisorTest,
+    when_p99_latency_above_threshold_for_less_than_the_hold_expect_teleoperated_and_the_hold_restarts) {
   to_teleoperated();
   in.link.latency_p99_ms = 200.0;
   run_for(cfg.degrade_latency_hold_s - 0.05);

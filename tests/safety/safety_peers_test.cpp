@@ -5,7 +5,8 @@
 namespace satyrr::robot::safety::test {
 namespace {
 
-TEST_F(SupervisorTest, when_only_incompatible_hmis_seen_expect_arm_edge_refused_with_no_compatible_hmi) {
+TEST_F(SupervisorTest,
+       when_only_incompatible_hmis_seen_expect_arm_edge_refused_with_no_compatible_hmi) {
   in.peers.no_compatible_hmi = true;
   tick();
   ASSERT_EQ(out.state, SafetyState::kBalancing);
@@ -20,7 +21,8 @@ TEST_F(SupervisorTest, when_only_incompatible_hmis_seen_expect_arm_edge_refused_
   EXPECT_EQ(out.state, SafetyState::kBalancing);
 }
 
-TEST_F(SupervisorTest, when_no_command_and_only_incompatible_hmis_seen_expect_status_no_compatible_hmi) {
+TEST_F(SupervisorTest,
+       when_no_command_and_only_incompatible_hmis_seen_expect_status_no_compatible_hmi) {
   in.peers.no_compatible_hmi = true;
   run_for(0.1);
   EXPECT_EQ(out.state, SafetyState::kBalancing);

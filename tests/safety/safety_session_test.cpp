@@ -32,7 +32,8 @@ TEST_F(SupervisorTest, when_second_session_arms_while_first_holds_control_expect
   EXPECT_EQ(out.controller_session_id, kSessionA);
 }
 
-TEST_F(SupervisorTest, when_first_session_silent_just_below_timeout_expect_control_kept_above_released) {
+TEST_F(SupervisorTest,
+       when_first_session_silent_just_below_timeout_expect_control_kept_above_released) {
   to_teleoperated(kSessionA);
   const std::int64_t last_rx_ns = in.now_mono_ns - 500'000;
   stop_stream();

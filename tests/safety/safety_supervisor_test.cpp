@@ -144,7 +144,8 @@ TEST_F(SupervisorTest, when_hold_trigger_released_midway_expect_hold_restarts) {
   EXPECT_EQ(out.state, SafetyState::kBalancing);
 }
 
-TEST_F(SupervisorTest, when_command_age_just_below_deadline_expect_teleoperated_just_above_safe_stop) {
+TEST_F(SupervisorTest,
+       when_command_age_just_below_deadline_expect_teleoperated_just_above_safe_stop) {
   to_teleoperated();
   stop_stream();
   const std::int64_t last_rx_ns = in.now_mono_ns - 500'000;  // the last command's arrival

@@ -27,10 +27,12 @@ int line_of(const std::string& file, const std::string& needle) {
   return 0;
 }
 
-TEST(OperatorRulesConfig, when_real_motors_and_balance_start_automatic_expect_refusal_naming_file_line_and_key) {
+TEST(OperatorRulesConfig,
+     when_real_motors_and_balance_start_automatic_expect_refusal_naming_file_line_and_key) {
   const std::string file = SATYRR_CONFIG_DIR "/robot.yaml";
   try {
-    satyrr::robot::load_robot_agent_config(file, {"io.motors.backend=real", "security.allow_insecure=true"});
+    satyrr::robot::load_robot_agent_config(
+        file, {"io.motors.backend=real", "security.allow_insecure=true"});
     FAIL() << "automatic balancing accepted with real motors";
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.key(), "safety.balance_start");
@@ -39,7 +41,8 @@ TEST(OperatorRulesConfig, when_real_motors_and_balance_start_automatic_expect_re
     EXPECT_NE(std::string(e.what()).find("operator's enable"), std::string::npos) << e.what();
   }
   const auto ok = satyrr::robot::load_robot_agent_config(
-      file, {"io.motors.backend=real", "security.allow_insecure=true", "safety.balance_start=operator_enable"});
+      file, {"io.motors.backend=real", "security.allow_insecure=true",
+             "safety.balance_start=operator_enable"});
   EXPECT_EQ(ok.safety.balance_start, satyrr::robot::safety::BalanceStart::kOperatorEnable);
   // Simulated motors may balance by themselves.
   EXPECT_EQ(satyrr::robot::load_robot_agent_config(file).safety.balance_start,
@@ -66,7 +69,8 @@ TEST(OperatorRulesConfig, when_real_devices_and_sim_plant_mujoco_expect_refusal_
             satyrr::robot::sim::PlantBackend::kAnalytic);
 }
 
-TEST(OperatorRulesConfig, when_the_packaged_robot_config_is_loaded_expect_enable_required_and_latch_store_required) {
+TEST(OperatorRulesConfig,
+     when_the_packaged_robot_config_is_loaded_expect_enable_required_and_latch_store_required) {
   const std::string file = SATYRR_PACKAGED_ETC "/robot.yaml";
   std::ifstream f(file);
   std::stringstream ss;
@@ -97,9 +101,12 @@ class HmiBackendTest : public ::testing::Test {
   std::string devices_;
 };
 
-TEST_F(HmiBackendTest, when_the_io_controller_is_the_backend_and_auto_arm_is_on_expect_refusal_naming_file_line_and_key) {
+TEST_F(
+    HmiBackendTest,
+    when_the_io_controller_is_the_backend_and_auto_arm_is_on_expect_refusal_naming_file_line_and_key) {
   const std::string file = SATYRR_CONFIG_DIR "/hmi.yaml";
-  const std::vector<std::string> real = {"devices_file=" + devices_, "goal.enabled=false", "security.allow_insecure=true"};
+  const std::vector<std::string> real = {"devices_file=" + devices_, "goal.enabled=false",
+                                         "security.allow_insecure=true"};
   try {
     satyrr::hmi::load_hmi_agent_config(file, real);
     FAIL() << "auto_arm accepted with the I/O controller";
@@ -116,7 +123,8 @@ TEST_F(HmiBackendTest, when_the_io_controller_is_the_backend_and_auto_arm_is_on_
   EXPECT_TRUE(satyrr::hmi::load_hmi_agent_config(file).op.auto_arm);
 }
 
-TEST(OperatorRulesConfig, when_the_checkin_period_is_outside_10_to_100_hz_expect_refusal_naming_the_key) {
+TEST(OperatorRulesConfig,
+     when_the_checkin_period_is_outside_10_to_100_hz_expect_refusal_naming_the_key) {
   const std::string file = SATYRR_CONFIG_DIR "/hmi.yaml";
   EXPECT_DOUBLE_EQ(satyrr::hmi::load_hmi_agent_config(file).op.checkin_period_s, 0.05);
   for (const char* bad : {"0.5", "0.2", "0.001", "0"}) {

@@ -14,23 +14,21 @@
 //    (the monitor) can do neither: its TeleopCommand and OperatorControl writers are refused.
 //    An HMI identity's explicit reset does clear the orphaned latch (positive control).
 #include <gtest/gtest.h>
-#include <satyrr_msgs/wire.hpp>
+#include <satyrr_msgs/OperatorControl.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <memory>
+#include <satyrr_msgs/wire.hpp>
 #include <string>
 #include <thread>
 #include <vector>
-
-#include <satyrr_msgs/OperatorControl.h>
-
-#include <csignal>
-#include <fstream>
 
 #include "satyrr/testing/dds_observer.hpp"
 #include "satyrr/testing/process.hpp"
@@ -44,11 +42,14 @@ namespace msg = satyrr::wire;
 
 // Runs satyrr-pki with `args`; fails the test on a non-zero status.
 void pki(const std::string& log_dir, const std::vector<std::string>& args) {
-  ChildProcess p("/bin/bash", [&] {
-    std::vector<std::string> a = {SATYRR_PKI};
-    a.insert(a.end(), args.begin(), args.end());
-    return a;
-  }(), log_dir + "/pki");
+  ChildProcess p(
+      "/bin/bash",
+      [&] {
+        std::vector<std::string> a = {SATYRR_PKI};
+        a.insert(a.end(), args.begin(), args.end());
+        return a;
+      }(),
+      log_dir + "/pki");
   const auto rc = p.wait(60);
   ASSERT_TRUE(rc.has_value()) << "satyrr-pki did not finish";
   ASSERT_EQ(*rc, 0) << p.stderr_text();
@@ -87,17 +88,31 @@ class SecureAgents : public ::testing::Test {
   }
   std::unique_ptr<ChildProcess> robot(int domain, const std::string& tag, double duration_s,
                                       const std::vector<std::string>& extra) {
-    std::vector<std::string> a = {"-c", SATYRR_CONFIG_DIR "/robot.yaml", "--domain-id", std::to_string(domain), "-q",
-                                  "--duration", std::to_string(duration_s), "--state-dir", dir_ + "/" + tag,
-                                  "--summary-file", dir_ + "/" + tag + "_robot.yaml"};
+    std::vector<std::string> a = {"-c",
+                                  SATYRR_CONFIG_DIR "/robot.yaml",
+                                  "--domain-id",
+                                  std::to_string(domain),
+                                  "-q",
+                                  "--duration",
+                                  std::to_string(duration_s),
+                                  "--state-dir",
+                                  dir_ + "/" + tag,
+                                  "--summary-file",
+                                  dir_ + "/" + tag + "_robot.yaml"};
     a.insert(a.end(), extra.begin(), extra.end());
     std::filesystem::create_directories(dir_ + "/" + tag);
     return std::make_unique<ChildProcess>(SATYRR_ROBOT_AGENT, a, dir_ + "/" + tag + "_robot");
   }
   std::unique_ptr<ChildProcess> hmi(int domain, const std::string& tag, double duration_s,
                                     const std::vector<std::string>& extra) {
-    std::vector<std::string> a = {"-c", SATYRR_CONFIG_DIR "/hmi.yaml", "--domain-id", std::to_string(domain), "-q",
-                                  "--duration", std::to_string(duration_s), "--summary-file",
+    std::vector<std::string> a = {"-c",
+                                  SATYRR_CONFIG_DIR "/hmi.yaml",
+                                  "--domain-id",
+                                  std::to_string(domain),
+                                  "-q",
+                                  "--duration",
+                                  std::to_string(duration_s),
+                                  "--summary-file",
                                   dir_ + "/" + tag + "_hmi.yaml"};
     a.insert(a.end(), extra.begin(), extra.end());
     return std::make_unique<ChildProcess>(SATYRR_HMI_AGENT, a, dir_ + "/" + tag + "_hmi");
@@ -139,21 +154,30 @@ bool reached(const YAML::Node& robot, const std::string& state) {
   return false;
 }
 
-TEST_F(SecureAgents, when_both_agents_have_certificates_expect_they_teleoperate_and_a_monitor_only_reads) {
+TEST_F(SecureAgents,
+       when_both_agents_have_certificates_expect_they_teleoperate_and_a_monitor_only_reads) {
   const int domain = SATYRR_TEST_DOMAIN_ID;
-  auto make_monitor = [&] { return std::make_unique<DdsObserver>(domain, SATYRR_PROFILES_FILE, bundle(dir_ + "/monitor"), 6); };
+  auto make_monitor = [&] {
+    return std::make_unique<DdsObserver>(domain, SATYRR_PROFILES_FILE, bundle(dir_ + "/monitor"),
+                                         6);
+  };
   auto monitor_ptr = make_monitor();
-  EXPECT_TRUE(monitor_ptr->command_writer_refused()) << "the monitor identity was allowed a TeleopCommand writer";
+  EXPECT_TRUE(monitor_ptr->command_writer_refused())
+      << "the monitor identity was allowed a TeleopCommand writer";
   auto r = robot(domain, "teleop", 24, secure("robot"));
   auto h = hmi(domain, "teleop", 20, secure("hmi"));
-  const auto teleoperated = [](const RobotStateRecord& s) { return s.state == msg::SAFETY_STATE_TELEOPERATED; };
+  const auto teleoperated = [](const RobotStateRecord& s) {
+    return s.state == msg::SAFETY_STATE_TELEOPERATED;
+  };
   RobotStateRecord teleop = monitor_ptr->wait_robot(teleoperated, 10.0);
   if (teleop.t_s < 0.0 && monitor_ptr->robot_states().empty()) {
     // Seen once in five runs (Fast DDS 2.9.1): the monitor's authentication handshake with
     // the robot never completed and no error was logged. What this test asks of the monitor
     // identity is what its permissions allow, so a fresh participant tries once more; the
     // agents' own pairing is asserted below without a second chance.
-    std::fprintf(stderr, "secure_agents_test: the monitor read nothing in 10 s (handshake not completed); a fresh monitor\n");
+    std::fprintf(stderr,
+                 "secure_agents_test: the monitor read nothing in 10 s (handshake not completed); "
+                 "a fresh monitor\n");
     monitor_ptr = make_monitor();
     EXPECT_TRUE(monitor_ptr->command_writer_refused());
     teleop = monitor_ptr->wait_robot(teleoperated, 8.0);
@@ -179,7 +203,8 @@ TEST_F(SecureAgents, when_both_agents_have_certificates_expect_they_teleoperate_
   EXPECT_EQ(monitor.command_writer_matches(), 0);
 }
 
-TEST_F(SecureAgents, when_a_participant_without_security_commands_expect_nothing_reaches_the_robot) {
+TEST_F(SecureAgents,
+       when_a_participant_without_security_commands_expect_nothing_reaches_the_robot) {
   const int domain = SATYRR_TEST_DOMAIN_ID + 1;
   // The attack works against a robot without DDS Security (so the check below can fail).
   {
@@ -189,7 +214,8 @@ TEST_F(SecureAgents, when_a_participant_without_security_commands_expect_nothing
     attack(attacker, 10.0);
     expect_exit_0(*r, "robot_agent");
     const YAML::Node rs = summary("plain_control", "robot");
-    ASSERT_TRUE(reached(rs, "TELEOPERATED")) << "the attack did not arm a robot without DDS Security";
+    ASSERT_TRUE(reached(rs, "TELEOPERATED"))
+        << "the attack did not arm a robot without DDS Security";
     EXPECT_GT(rs["commands"]["received_unique"].as<std::uint64_t>(), 1000U);
     EXPECT_FALSE(attacker.robot_states().empty());
   }
@@ -197,7 +223,8 @@ TEST_F(SecureAgents, when_a_participant_without_security_commands_expect_nothing
   auto r = robot(domain, "plain_attack", 16, secure("robot"));
   std::this_thread::sleep_for(std::chrono::seconds(3));
   attack(attacker, 10.0);
-  EXPECT_EQ(attacker.command_writer_matches(), 0) << "the robot's command reader matched an unauthenticated writer";
+  EXPECT_EQ(attacker.command_writer_matches(), 0)
+      << "the robot's command reader matched an unauthenticated writer";
   EXPECT_EQ(attacker.robot_state_reader_matches(), 0);
   EXPECT_TRUE(attacker.robot_states().empty()) << "an unauthenticated reader got RobotState";
   expect_exit_0(*r, "robot_agent");
@@ -225,23 +252,33 @@ TEST_F(SecureAgents, when_a_participant_has_a_certificate_of_another_ca_expect_i
   EXPECT_LT(std::abs(rs["balance"]["distance_m"].as<double>()), 0.05);
   // The handshake was tried and failed (not merely never discovered). Which side sees the
   // failure depends on which one verifies first (the GUID order), so: either side.
-  EXPECT_GE(rs["security"]["unauthenticated_participants"].as<std::uint64_t>() + attacker.unauthenticated_participants(),
+  EXPECT_GE(rs["security"]["unauthenticated_participants"].as<std::uint64_t>() +
+                attacker.unauthenticated_participants(),
             1U)
       << "neither side counted a failed authentication";
 }
 
-TEST_F(SecureAgents, when_the_hmi_is_gone_expect_an_attacker_without_an_hmi_identity_neither_drives_nor_resets) {
+TEST_F(SecureAgents,
+       when_the_hmi_is_gone_expect_an_attacker_without_an_hmi_identity_neither_drives_nor_resets) {
   const int domain = SATYRR_SECURE_AUTHORITY_DOMAIN_ID;
   const std::string tag = "authority";
-  auto make_monitor = [&] { return std::make_unique<DdsObserver>(domain, SATYRR_PROFILES_FILE, bundle(dir_ + "/monitor"), 6); };
+  auto make_monitor = [&] {
+    return std::make_unique<DdsObserver>(domain, SATYRR_PROFILES_FILE, bundle(dir_ + "/monitor"),
+                                         6);
+  };
   auto monitor_ptr = make_monitor();
   auto r = robot(domain, tag, 120, secure("robot"));
-  const auto fifo = [&](const std::string& name) { return dir_ + "/" + tag + "_" + name + ".fifo"; };
-  const auto say = [&](const std::string& name, const char* word) { std::ofstream(fifo(name)) << word << "\n"; };
+  const auto fifo = [&](const std::string& name) {
+    return dir_ + "/" + tag + "_" + name + ".fifo";
+  };
+  const auto say = [&](const std::string& name, const char* word) {
+    std::ofstream(fifo(name)) << word << "\n";
+  };
   const auto start_hmi = [&](const std::string& name) {
     auto extra = secure("hmi");
-    extra.insert(extra.end(), {"--set", "input=scripted", "--set", "script.points=[{t_s: 0, forward_velocity_mps: 0.0}]",
-                               "--set", "operator.fifo=" + fifo(name)});
+    extra.insert(extra.end(), {"--set", "input=scripted", "--set",
+                               "script.points=[{t_s: 0, forward_velocity_mps: 0.0}]", "--set",
+                               "operator.fifo=" + fifo(name)});
     return hmi(domain, tag + "_" + name, 120, extra);
   };
   const auto teleop_by = [&](std::uint64_t not_session) {
@@ -277,7 +314,14 @@ TEST_F(SecureAgents, when_the_hmi_is_gone_expect_an_attacker_without_an_hmi_iden
   const auto second = monitor.wait_robot(teleop_by(first.controller_session_id), 40.0);
   ASSERT_GE(second.t_s, 0.0) << "the second HMI never armed";
   say("hmi2", "estop");
-  ASSERT_GE(monitor.wait_robot([&](const RobotStateRecord& s) { return s.t_s > second.t_s && s.state == msg::SAFETY_STATE_ESTOPPED; }, 5.0).t_s, 0.0);
+  ASSERT_GE(monitor
+                .wait_robot(
+                    [&](const RobotStateRecord& s) {
+                      return s.t_s > second.t_s && s.state == msg::SAFETY_STATE_ESTOPPED;
+                    },
+                    5.0)
+                .t_s,
+            0.0);
   h2->signal(SIGKILL);
   h2->wait(5);
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // the latching session is gone
@@ -290,10 +334,12 @@ TEST_F(SecureAgents, when_the_hmi_is_gone_expect_an_attacker_without_an_hmi_iden
     monitor.publish_operator_control(oc);
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
   }
-  EXPECT_TRUE(monitor.operator_control_writer_refused()) << "the monitor identity was allowed an OperatorControl writer";
+  EXPECT_TRUE(monitor.operator_control_writer_refused())
+      << "the monitor identity was allowed an OperatorControl writer";
   for (const auto& s : monitor.robot_states()) {
     if (s.t_s > t_forge) {
-      EXPECT_EQ(s.state, msg::SAFETY_STATE_ESTOPPED) << "the orphaned latch was cleared at t " << s.t_s;
+      EXPECT_EQ(s.state, msg::SAFETY_STATE_ESTOPPED)
+          << "the orphaned latch was cleared at t " << s.t_s;
     }
   }
   // 3. Positive control: an HMI identity's explicit reset clears the orphaned latch (its first
@@ -301,17 +347,26 @@ TEST_F(SecureAgents, when_the_hmi_is_gone_expect_an_attacker_without_an_hmi_iden
   auto h3 = start_hmi("hmi3");
   std::this_thread::sleep_for(std::chrono::milliseconds(8000));  // authenticated and heard
   const auto before_reset = monitor.robot_states().back();
-  EXPECT_EQ(before_reset.state, msg::SAFETY_STATE_ESTOPPED) << "a new HMI's first samples cleared the latch";
+  EXPECT_EQ(before_reset.state, msg::SAFETY_STATE_ESTOPPED)
+      << "a new HMI's first samples cleared the latch";
   const double t_reset = monitor.now_s();
   say("hmi3", "reset");
-  EXPECT_GE(monitor.wait_robot([&](const RobotStateRecord& s) { return s.t_s > t_reset && s.state != msg::SAFETY_STATE_ESTOPPED; }, 5.0).t_s, 0.0)
+  EXPECT_GE(monitor
+                .wait_robot(
+                    [&](const RobotStateRecord& s) {
+                      return s.t_s > t_reset && s.state != msg::SAFETY_STATE_ESTOPPED;
+                    },
+                    5.0)
+                .t_s,
+            0.0)
       << "an authenticated HMI's explicit reset did not clear the orphaned latch";
   h3->signal(SIGTERM);
   h3->wait(10);
   r->signal(SIGTERM);
   const auto rc = r->wait(15);
   ASSERT_TRUE(rc.has_value());
-  EXPECT_TRUE(*rc == 0 || *rc == 3) << "robot_agent exit " << *rc;  // a damped WIP may fall (SAFETY.md)
+  EXPECT_TRUE(*rc == 0 || *rc == 3)
+      << "robot_agent exit " << *rc;  // a damped WIP may fall (SAFETY.md)
 }
 
 }  // namespace

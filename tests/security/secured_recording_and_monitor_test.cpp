@@ -63,7 +63,8 @@ std::string http_get(const std::string& path) {
   a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
   std::string out;
   if (::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0) {
-    const std::string req = "GET " + path + " HTTP/1.0\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n";
+    const std::string req =
+        "GET " + path + " HTTP/1.0\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n";
     if (::send(fd, req.data(), req.size(), 0) == static_cast<ssize_t>(req.size())) {
       char buf[4096];
       ssize_t n;
@@ -83,7 +84,8 @@ struct RobotShown {
 RobotShown robot_in_snapshot(const std::string& json) {
   RobotShown r;
   std::smatch m;
-  static const std::regex samples("\"robot\":\\{\"stream\":\\{\"received\":(true|false),\"samples\":([0-9]+)");
+  static const std::regex samples(
+      "\"robot\":\\{\"stream\":\\{\"received\":(true|false),\"samples\":([0-9]+)");
   static const std::regex state("\"robot\":\\{.*?\"safety_state\":\"([A-Z_]+)\"");
   if (std::regex_search(json, m, samples)) r.samples = std::stoull(m[2].str());
   if (std::regex_search(json, m, state)) r.state = m[1].str();
@@ -120,17 +122,29 @@ class SecuredObservability : public ::testing::Test {
   static std::vector<std::string> secure(const std::string& role) {
     return {"--set", "security.enabled=true", "--set", "security.dir=" + dir_ + "/" + role};
   }
-  static std::unique_ptr<ChildProcess> robot(int domain, const std::string& tag, double duration_s) {
+  static std::unique_ptr<ChildProcess> robot(int domain, const std::string& tag,
+                                             double duration_s) {
     std::filesystem::create_directories(dir_ + "/" + tag);
-    std::vector<std::string> a = {"-c", SATYRR_CONFIG_DIR "/robot.yaml", "--domain-id", std::to_string(domain), "-q",
-                                  "--duration", std::to_string(duration_s), "--state-dir", dir_ + "/" + tag,
-                                  "--summary-file", dir_ + "/" + tag + "_robot.yaml"};
+    std::vector<std::string> a = {"-c",
+                                  SATYRR_CONFIG_DIR "/robot.yaml",
+                                  "--domain-id",
+                                  std::to_string(domain),
+                                  "-q",
+                                  "--duration",
+                                  std::to_string(duration_s),
+                                  "--state-dir",
+                                  dir_ + "/" + tag,
+                                  "--summary-file",
+                                  dir_ + "/" + tag + "_robot.yaml"};
     for (const auto& s : secure("robot")) a.push_back(s);
     return std::make_unique<ChildProcess>(SATYRR_ROBOT_AGENT, a, dir_ + "/" + tag + "_robot");
   }
-  static std::unique_ptr<ChildProcess> recorder(const std::string& bag, const std::string& tag, bool secured) {
-    std::vector<std::string> a = {"--out", bag, "--profiles", SATYRR_PROFILES_FILE, "--domain-id",
-                                  std::to_string(kDomain), "--summary-file", dir_ + "/" + tag + "_summary.yaml"};
+  static std::unique_ptr<ChildProcess> recorder(const std::string& bag, const std::string& tag,
+                                                bool secured) {
+    std::vector<std::string> a = {"--out",          bag,
+                                  "--profiles",     SATYRR_PROFILES_FILE,
+                                  "--domain-id",    std::to_string(kDomain),
+                                  "--summary-file", dir_ + "/" + tag + "_summary.yaml"};
     if (secured) {
       a.insert(a.end(), {"-c", SATYRR_CONFIG_DIR "/recorder.yaml"});
       for (const auto& s : secure("recorder")) a.push_back(s);
@@ -141,19 +155,31 @@ class SecuredObservability : public ::testing::Test {
 };
 std::string SecuredObservability::dir_;
 
-TEST_F(SecuredObservability, recorder_monitor_and_replay_with_their_own_identities_see_and_drive_a_secured_session) {
+TEST_F(SecuredObservability,
+       recorder_monitor_and_replay_with_their_own_identities_see_and_drive_a_secured_session) {
   const std::string bag = dir_ + "/secured_bag";
   const std::string plain_bag = dir_ + "/plain_bag";
   auto rec = recorder(bag, "record", true);
   auto plain = recorder(plain_bag, "plain_record", false);
-  std::vector<std::string> ma = {"-c", SATYRR_CONFIG_DIR "/monitor.yaml", "--domain-id", std::to_string(kDomain),
-                                 "--port", std::to_string(kPort)};
+  std::vector<std::string> ma = {"-c",          SATYRR_CONFIG_DIR "/monitor.yaml",
+                                 "--domain-id", std::to_string(kDomain),
+                                 "--port",      std::to_string(kPort)};
   for (const auto& s : secure("monitor")) ma.push_back(s);
   ChildProcess monitor(SATYRR_MONITOR, ma, dir_ + "/monitor");
   auto r = robot(kDomain, "recorded", 20);
-  std::vector<std::string> ha = {"-c", SATYRR_CONFIG_DIR "/hmi.yaml", "--domain-id", std::to_string(kDomain), "-q",
-                                 "--duration", "17", "--summary-file", dir_ + "/recorded_hmi.yaml", "--set",
-                                 "recording.enabled=true", "--set", "recording.dir=" + dir_ + "/hmi_bags"};
+  std::vector<std::string> ha = {"-c",
+                                 SATYRR_CONFIG_DIR "/hmi.yaml",
+                                 "--domain-id",
+                                 std::to_string(kDomain),
+                                 "-q",
+                                 "--duration",
+                                 "17",
+                                 "--summary-file",
+                                 dir_ + "/recorded_hmi.yaml",
+                                 "--set",
+                                 "recording.enabled=true",
+                                 "--set",
+                                 "recording.dir=" + dir_ + "/hmi_bags"};
   for (const auto& s : secure("hmi")) ha.push_back(s);
   ChildProcess hmi(SATYRR_HMI_AGENT, ha, dir_ + "/recorded_hmi");
 
@@ -184,7 +210,8 @@ TEST_F(SecuredObservability, recorder_monitor_and_replay_with_their_own_identiti
   ASSERT_EQ(*rec_rc, 0) << rec->stderr_text();
   ASSERT_EQ(*plain_rc, 0) << plain->stderr_text();
   EXPECT_EQ(*mon_rc, 0) << monitor.stderr_text();
-  EXPECT_EQ(monitor.stderr_text().find("WARNING: no DDS Security"), std::string::npos) << monitor.stderr_text();
+  EXPECT_EQ(monitor.stderr_text().find("WARNING: no DDS Security"), std::string::npos)
+      << monitor.stderr_text();
 
   // The secured recording: rows on both agents' streams, equal to its own counts, none dropped.
   const auto rows = rows_per_topic(bag);
@@ -192,7 +219,9 @@ TEST_F(SecuredObservability, recorder_monitor_and_replay_with_their_own_identiti
   for (const auto& t : s["topics"]) {
     const std::string topic = t.first.as<std::string>();
     EXPECT_EQ(rows.at(topic), t.second["received"].as<std::uint64_t>()) << topic;
-    EXPECT_EQ(t.second["dropped_ring"].as<std::uint64_t>() + t.second["dropped_write"].as<std::uint64_t>(), 0U)
+    EXPECT_EQ(t.second["dropped_ring"].as<std::uint64_t>() +
+                  t.second["dropped_write"].as<std::uint64_t>(),
+              0U)
         << topic;
   }
   EXPECT_GT(rows.at(satyrr::topics::kTeleopCommand.name), 5000U);
@@ -206,22 +235,35 @@ TEST_F(SecuredObservability, recorder_monitor_and_replay_with_their_own_identiti
   // The HMI's own bag: every command it sent, from the first.
   const YAML::Node hs = YAML::LoadFile(dir_ + "/recorded_hmi.yaml")["hmi_agent"];
   std::string hmi_bag;
-  for (const auto& e : std::filesystem::directory_iterator(dir_ + "/hmi_bags")) hmi_bag = e.path().string();
+  for (const auto& e : std::filesystem::directory_iterator(dir_ + "/hmi_bags"))
+    hmi_bag = e.path().string();
   ASSERT_FALSE(hmi_bag.empty()) << "the HMI left no bag";
   const auto hmi_rows = rows_per_topic(hmi_bag);
   const std::uint64_t sent = hs["commands"]["sent"].as<std::uint64_t>();
   EXPECT_EQ(hmi_rows.at(satyrr::topics::kTeleopCommand.name), sent);
   EXPECT_GT(hmi_rows.at(satyrr::topics::kRobotState.name), 5000U);
-  std::printf("secured session: the HMI sent %llu commands, its own bag holds %llu, satyrr_record got %llu\n",
-              static_cast<unsigned long long>(sent),
-              static_cast<unsigned long long>(hmi_rows.at(satyrr::topics::kTeleopCommand.name)),
-              static_cast<unsigned long long>(rows.at(satyrr::topics::kTeleopCommand.name)));
+  std::printf(
+      "secured session: the HMI sent %llu commands, its own bag holds %llu, satyrr_record got "
+      "%llu\n",
+      static_cast<unsigned long long>(sent),
+      static_cast<unsigned long long>(hmi_rows.at(satyrr::topics::kTeleopCommand.name)),
+      static_cast<unsigned long long>(rows.at(satyrr::topics::kTeleopCommand.name)));
 
-  // Replay with its own identity into a fresh secured robot: an operator session it arms and drives.
+  // Replay with its own identity into a fresh secured robot: an operator session it arms and
+  // drives.
   auto fresh = robot(kReplayDomain, "replayed", 35);
-  std::vector<std::string> pa = {"replay", hmi_bag, "--profiles", SATYRR_PROFILES_FILE, "--domain-id",
-                                 std::to_string(kReplayDomain), "--summary-file", dir_ + "/replay.yaml", "--tail-s", "3",
-                                 "-c", SATYRR_CONFIG_DIR "/replay.yaml"};
+  std::vector<std::string> pa = {"replay",
+                                 hmi_bag,
+                                 "--profiles",
+                                 SATYRR_PROFILES_FILE,
+                                 "--domain-id",
+                                 std::to_string(kReplayDomain),
+                                 "--summary-file",
+                                 dir_ + "/replay.yaml",
+                                 "--tail-s",
+                                 "3",
+                                 "-c",
+                                 SATYRR_CONFIG_DIR "/replay.yaml"};
   for (const auto& x : secure("replay")) pa.push_back(x);
   ChildProcess replay(SATYRR_BAG, pa, dir_ + "/replay");
   const auto prc = replay.wait(80);

@@ -1,5 +1,7 @@
 // Issue 14, secure by default on real hardware: the config gate of both agents (through their
 // real config loaders), the `security:` section's checks, and the certificate-date verdicts.
+#include "satyrr/agent/security_gate.hpp"
+
 #include <gtest/gtest.h>
 
 #include <string>
@@ -7,7 +9,6 @@
 
 #include "hmi_agent_config.hpp"
 #include "robot_config.hpp"
-#include "satyrr/agent/security_gate.hpp"
 #include "satyrr/common/config_reader.hpp"
 #include "satyrr/dds/certificate_validity.hpp"
 
@@ -42,7 +43,8 @@ TEST(SecurityGate, when_the_robot_has_real_motors_and_no_security_expect_refusal
 }
 
 TEST(SecurityGate, when_the_robot_has_a_real_imu_and_no_security_expect_refusal) {
-  EXPECT_NE(load_robot_error({"io.imu.backend=real"}).find("real devices (IMU)"), std::string::npos);
+  EXPECT_NE(load_robot_error({"io.imu.backend=real"}).find("real devices (IMU)"),
+            std::string::npos);
 }
 
 TEST(SecurityGate, when_either_agent_uses_a_two_host_profile_without_security_expect_refusal) {
@@ -51,23 +53,27 @@ TEST(SecurityGate, when_either_agent_uses_a_two_host_profile_without_security_ex
   const std::string h = load_hmi_error({"dds.participant_profile=satyrr_two_host_hmi"});
   EXPECT_NE(h.find("'satyrr_two_host_hmi' reaches other computers"), std::string::npos) << h;
   // A discovery-server client, or a profile of the user's own, counts as a network profile.
-  EXPECT_NE(load_robot_error({"dds.participant_profile=satyrr_ds_client_robot"}).find("security.enabled"),
-            std::string::npos);
+  EXPECT_NE(
+      load_robot_error({"dds.participant_profile=satyrr_ds_client_robot"}).find("security.enabled"),
+      std::string::npos);
 }
 
 TEST(SecurityGate, when_allow_insecure_is_set_expect_acceptance_with_the_warning) {
   const auto c = satyrr::robot::load_robot_agent_config(
-      SATYRR_CONFIG_DIR "/robot.yaml",
-      {"io.motors.backend=real", "security.allow_insecure=true", "safety.balance_start=operator_enable"});
+      SATYRR_CONFIG_DIR "/robot.yaml", {"io.motors.backend=real", "security.allow_insecure=true",
+                                        "safety.balance_start=operator_enable"});
   EXPECT_FALSE(c.base.dds.security.enabled);
-  EXPECT_NE(c.base.insecure_warning.find("WITHOUT DDS Security"), std::string::npos) << c.base.insecure_warning;
+  EXPECT_NE(c.base.insecure_warning.find("WITHOUT DDS Security"), std::string::npos)
+      << c.base.insecure_warning;
   EXPECT_EQ(satyrr::agent::format_security_status(c.base, 0), "INSECURE (no DDS Security)");
   const auto h = satyrr::hmi::load_hmi_agent_config(
-      SATYRR_CONFIG_DIR "/hmi.yaml", {"dds.participant_profile=satyrr_two_host_hmi", "security.allow_insecure=true"});
+      SATYRR_CONFIG_DIR "/hmi.yaml",
+      {"dds.participant_profile=satyrr_two_host_hmi", "security.allow_insecure=true"});
   EXPECT_NE(h.base.insecure_warning.find("reaches other computers"), std::string::npos);
 }
 
-TEST(SecurityGate, when_one_machine_with_simulated_devices_expect_no_security_needed_and_no_warning) {
+TEST(SecurityGate,
+     when_one_machine_with_simulated_devices_expect_no_security_needed_and_no_warning) {
   const auto c = satyrr::robot::load_robot_agent_config(SATYRR_CONFIG_DIR "/robot.yaml");
   EXPECT_FALSE(c.base.dds.security.enabled);
   EXPECT_TRUE(c.base.insecure_warning.empty());
@@ -77,8 +83,11 @@ TEST(SecurityGate, when_one_machine_with_simulated_devices_expect_no_security_ne
 }
 
 TEST(SecurityGate, when_security_is_enabled_but_a_file_is_missing_expect_the_key_named) {
-  const std::string e = load_robot_error({"security.enabled=true", "security.dir=/nonexistent/satyrr"});
-  EXPECT_NE(e.find("security.identity_ca: no such file: /nonexistent/satyrr/identity_ca.pem"), std::string::npos) << e;
+  const std::string e =
+      load_robot_error({"security.enabled=true", "security.dir=/nonexistent/satyrr"});
+  EXPECT_NE(e.find("security.identity_ca: no such file: /nonexistent/satyrr/identity_ca.pem"),
+            std::string::npos)
+      << e;
 }
 
 TEST(SecurityGate, when_enabled_and_allow_insecure_are_both_set_expect_refusal) {
@@ -102,29 +111,37 @@ TEST(SecurityGate, when_enabled_expect_the_builtin_plugins_with_absolute_file_ur
   EXPECT_EQ(value("dds.sec.auth.plugin"), "builtin.PKI-DH");
   EXPECT_EQ(value("dds.sec.access.plugin"), "builtin.Access-Permissions");
   EXPECT_EQ(value("dds.sec.crypto.plugin"), "builtin.AES-GCM-GMAC");
-  EXPECT_EQ(value("dds.sec.auth.builtin.PKI-DH.identity_ca"), "file:///etc/satyrr/security/identity_ca.pem");
-  EXPECT_EQ(value("dds.sec.auth.builtin.PKI-DH.identity_crl"), "file:///etc/satyrr/security/crl.pem");
+  EXPECT_EQ(value("dds.sec.auth.builtin.PKI-DH.identity_ca"),
+            "file:///etc/satyrr/security/identity_ca.pem");
+  EXPECT_EQ(value("dds.sec.auth.builtin.PKI-DH.identity_crl"),
+            "file:///etc/satyrr/security/crl.pem");
   s.identity_crl.clear();
-  EXPECT_EQ([&] {
-    for (const auto& [k, v] : satyrr::dds::security_properties(s)) {
-      if (k == "dds.sec.auth.builtin.PKI-DH.identity_crl") return v;
-    }
-    return std::string("(absent)");
-  }(), "(absent)");
+  EXPECT_EQ(
+      [&] {
+        for (const auto& [k, v] : satyrr::dds::security_properties(s)) {
+          if (k == "dds.sec.auth.builtin.PKI-DH.identity_crl") return v;
+        }
+        return std::string("(absent)");
+      }(),
+      "(absent)");
 }
 
-TEST(CertificateValidity, when_the_clock_is_before_not_before_expect_not_yet_valid_named_with_both_dates) {
-  const satyrr::dds::CertificateValidity c{"/etc/satyrr/security/identity.pem", 1'800'000'000, 1'900'000'000};
+TEST(CertificateValidity,
+     when_the_clock_is_before_not_before_expect_not_yet_valid_named_with_both_dates) {
+  const satyrr::dds::CertificateValidity c{"/etc/satyrr/security/identity.pem", 1'800'000'000,
+                                           1'900'000'000};
   const auto v = satyrr::dds::check_validity({c}, 0);  // a board without RTC: 1970
   EXPECT_EQ(v.verdict, satyrr::dds::ValidityVerdict::kNotYetValid);
-  EXPECT_NE(v.message.find("/etc/satyrr/security/identity.pem is not yet valid"), std::string::npos) << v.message;
+  EXPECT_NE(v.message.find("/etc/satyrr/security/identity.pem is not yet valid"), std::string::npos)
+      << v.message;
   EXPECT_NE(v.message.find("2027-01-15T08:00:00Z"), std::string::npos) << v.message;
   EXPECT_NE(v.message.find("1970-01-01T00:00:00Z"), std::string::npos) << v.message;
 }
 
 TEST(CertificateValidity, when_past_not_after_expect_expired_and_inside_expect_valid) {
   const satyrr::dds::CertificateValidity c{"id.pem", 1'800'000'000, 1'900'000'000};
-  EXPECT_EQ(satyrr::dds::check_validity({c}, 1'900'000'001).verdict, satyrr::dds::ValidityVerdict::kExpired);
+  EXPECT_EQ(satyrr::dds::check_validity({c}, 1'900'000'001).verdict,
+            satyrr::dds::ValidityVerdict::kExpired);
   const auto ok = satyrr::dds::check_validity({c}, 1'850'000'000);
   EXPECT_EQ(ok.verdict, satyrr::dds::ValidityVerdict::kValid);
   EXPECT_TRUE(ok.message.empty());

@@ -34,11 +34,11 @@ DeployedConfigs mismatched(double scale) {
 }
 
 struct PushResult {
-  double worst_error_in_push_n = 0.0;   // max |F_hat - F| from 100 ms after onset to the end
-  double first_within_s = -1.0;         // first time after onset |F_hat - F| <= 15 % of F
-  double worst_after_n = 0.0;           // max |F_hat| from 200 ms after the push to 1.5 s after
+  double worst_error_in_push_n = 0.0;  // max |F_hat - F| from 100 ms after onset to the end
+  double first_within_s = -1.0;        // first time after onset |F_hat - F| <= 15 % of F
+  double worst_after_n = 0.0;          // max |F_hat| from 200 ms after the push to 1.5 s after
   double at_100ms_n = 0.0;
-  double mean_in_push_n = 0.0;          // mean F_hat from 100 ms after onset to the end
+  double mean_in_push_n = 0.0;  // mean F_hat from 100 ms after onset to the end
   bool fallen = false;
 };
 
@@ -64,7 +64,8 @@ PushResult push(double force_n, double mass_scale) {
   loop.robot().plant().set_external_body_force(0.0);
   for (double t = dt; t <= 1.5; t += dt) {
     loop.step(velocity(0.0));
-    if (t >= 0.2) r.worst_after_n = std::max(r.worst_after_n, std::abs(loop.status().disturbance.body_force_n));
+    if (t >= 0.2)
+      r.worst_after_n = std::max(r.worst_after_n, std::abs(loop.status().disturbance.body_force_n));
   }
   r.fallen = loop.fallen();
   return r;
@@ -77,7 +78,8 @@ PushResult push(double force_n, double mass_scale) {
 // model by +-10 % (mass, inertia, friction, delay) is reported too: the push is held by
 // the lean (m_o g L sin th = F L), so a 10 % mass error is a 10 % error of the estimate;
 // there the mean over the push is asserted within +-15 %.
-TEST(DisturbanceObserverSim, when_10N_pushes_the_body_com_for_0p5s_expect_estimate_within_15pct_in_100ms_then_zero) {
+TEST(DisturbanceObserverSim,
+     when_10N_pushes_the_body_com_for_0p5s_expect_estimate_within_15pct_in_100ms_then_zero) {
   for (double f : {10.0, -10.0}) {
     for (double scale : {0.9, 1.0, 1.1}) {
       const PushResult r = push(f, scale);
@@ -88,20 +90,27 @@ TEST(DisturbanceObserverSim, when_10N_pushes_the_body_com_for_0p5s_expect_estima
         EXPECT_LE(r.worst_error_in_push_n, 0.15 * std::abs(f))
             << "push " << f << " N: an estimate outside +-15 % between 100 ms and 500 ms";
       }
-      EXPECT_NEAR(r.mean_in_push_n, f, 0.15 * std::abs(f)) << "push " << f << " N, plant x" << scale;
-      EXPECT_LT(r.worst_after_n, 1.5) << "push " << f << " N, plant x" << scale << ": back to zero after the push";
-      std::printf("push %+.0f N, plant x%.1f: within 15 %% after %.0f ms, at 100 ms %.2f N, mean 0.1-0.5 s %.2f N, "
-                  "worst error 0.1-0.5 s %.2f N, worst |F| 0.2-1.5 s after %.2f N\n",
-                  f, scale, r.first_within_s * 1e3, r.at_100ms_n, r.mean_in_push_n, r.worst_error_in_push_n,
-                  r.worst_after_n);
+      EXPECT_NEAR(r.mean_in_push_n, f, 0.15 * std::abs(f))
+          << "push " << f << " N, plant x" << scale;
+      EXPECT_LT(r.worst_after_n, 1.5)
+          << "push " << f << " N, plant x" << scale << ": back to zero after the push";
+      std::printf(
+          "push %+.0f N, plant x%.1f: within 15 %% after %.0f ms, at 100 ms %.2f N, mean 0.1-0.5 s "
+          "%.2f N, "
+          "worst error 0.1-0.5 s %.2f N, worst |F| 0.2-1.5 s after %.2f N\n",
+          f, scale, r.first_within_s * 1e3, r.at_100ms_n, r.mean_in_push_n, r.worst_error_in_push_n,
+          r.worst_after_n);
     }
   }
 }
 
-TEST(DisturbanceObserverSim, when_at_rest_and_starting_to_1mps_with_plant_off_by_10pct_expect_estimate_below_3N) {
+TEST(DisturbanceObserverSim,
+     when_at_rest_and_starting_to_1mps_with_plant_off_by_10pct_expect_estimate_below_3N) {
   for (double scale : {0.9, 1.0, 1.1}) {
     FrameLevelLoop loop(mismatched(scale), realistic_bus());
-    loop.run(1.0, velocity(0.0));  // the start-up transient (the observer starts at the first IMU sample)
+    loop.run(
+        1.0,
+        velocity(0.0));  // the start-up transient (the observer starts at the first IMU sample)
     double rest = 0.0;
     const int n_rest = static_cast<int>(std::lround(2.0 / loop.period_s()));
     for (int i = 0; i < n_rest; ++i) {
@@ -120,8 +129,9 @@ TEST(DisturbanceObserverSim, when_at_rest_and_starting_to_1mps_with_plant_off_by
     EXPECT_GT(max_xd, 0.95) << "the robot reached 1 m/s";
     EXPECT_LT(rest, 3.0) << "at rest, plant x" << scale;
     EXPECT_LT(start, 3.0) << "1 m/s start, plant x" << scale;
-    std::printf("plant x%.1f (mass, inertia, wheel friction, actuation delay): max |F_hat| at rest %.2f N, "
-                "during the 1 m/s start %.2f N (top speed %.2f m/s)\n",
-                scale, rest, start, max_xd);
+    std::printf(
+        "plant x%.1f (mass, inertia, wheel friction, actuation delay): max |F_hat| at rest %.2f N, "
+        "during the 1 m/s start %.2f N (top speed %.2f m/s)\n",
+        scale, rest, start, max_xd);
   }
 }

@@ -36,9 +36,10 @@ struct DeployedConfigs {
 inline DeployedConfigs deployed_configs(bool wide_wheel_range = true) {
   auto root = config::ConfigSection::load_file(SATYRR_ROBOT_MODEL_YAML);
   const sc::RobotModel model = sc::parse_robot_model(root.section("model"));
-  DeployedConfigs c{sc::parse_control_config(root.section("control"), model),
-                    ss::parse_sim_config(root.section("sim"), model),
-                    rio::parse_robot_io_config(config::ConfigSection::load_file(SATYRR_ROBOT_IO_YAML))};
+  DeployedConfigs c{
+      sc::parse_control_config(root.section("control"), model),
+      ss::parse_sim_config(root.section("sim"), model),
+      rio::parse_robot_io_config(config::ConfigSection::load_file(SATYRR_ROBOT_IO_YAML))};
   if (wide_wheel_range) {
     for (auto m : {robot::Motor::kWheelLeft, robot::Motor::kWheelRight}) {
       c.io.motors.motors[robot::index(m)].ranges.position_max_rad = 95.5;
@@ -65,7 +66,9 @@ class FrameCheckedDevices final : public robot::LoopDevices {
   std::int64_t device_now_mono_ns(std::int64_t now_mono_ns) const noexcept override {
     return dev_.device_now_mono_ns(now_mono_ns);
   }
-  void tick(std::int64_t period_ns, std::int64_t now_mono_ns) noexcept override { dev_.tick(period_ns, now_mono_ns); }
+  void tick(std::int64_t period_ns, std::int64_t now_mono_ns) noexcept override {
+    dev_.tick(period_ns, now_mono_ns);
+  }
   std::uint64_t frame_count_violations() const { return motors_.violations; }
 
  private:

@@ -1,11 +1,12 @@
 // Simulated VN-100 at the packet level (label unit): real packets through the real parser,
 // the mounting round trip, chunked streams, garbage and corrupted packets.
+#include "satyrr/robot_sim_io/sim_vn100_imu.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "satyrr/robot_io/vn100_imu_sample.hpp"
-#include "satyrr/robot_sim_io/sim_vn100_imu.hpp"
 
 using namespace satyrr;
 using robot_sim_io::SimImuStreamConfig;
@@ -47,7 +48,8 @@ robot_io::ImuConfig mounted_backwards() {
 
 }  // namespace
 
-TEST(SimVn100Imu, when_mounting_inverted_into_packets_expect_parser_path_returns_the_source_sample) {
+TEST(SimVn100Imu,
+     when_mounting_inverted_into_packets_expect_parser_path_returns_the_source_sample) {
   ScriptedImu source;
   SimImuStreamConfig stream;
   stream.max_chunks = 7;
@@ -76,11 +78,14 @@ TEST(SimVn100Imu, when_source_has_no_new_sample_expect_no_packet_and_status_ages
   EXPECT_EQ(out.sample_count, 10U);
   // Source stops: after fault_after_s the parsed path reports kFault like the serial backend.
   robot::ImuSample frozen = out;
-  EXPECT_EQ(robot_io::imu_status(frozen, out.sample_stamp_mono_ns + 200'000'000, robot_io::ImuConfig{}),
-            robot::DeviceStatus::kFault);
+  EXPECT_EQ(
+      robot_io::imu_status(frozen, out.sample_stamp_mono_ns + 200'000'000, robot_io::ImuConfig{}),
+      robot::DeviceStatus::kFault);
 }
 
-TEST(SimVn100Imu, when_packets_corrupted_and_garbage_injected_expect_crc_failures_counted_and_samples_delivered) {
+TEST(
+    SimVn100Imu,
+    when_packets_corrupted_and_garbage_injected_expect_crc_failures_counted_and_samples_delivered) {
   ScriptedImu source;
   SimImuStreamConfig stream;
   stream.max_chunks = 5;
@@ -100,9 +105,14 @@ TEST(SimVn100Imu, when_packets_corrupted_and_garbage_injected_expect_crc_failure
   EXPECT_LE(st.samples_delivered, st.packets_encoded - st.packets_corrupted);
   EXPECT_EQ(out.sample_count, st.samples_delivered);
   EXPECT_GT(ps.skipped_bytes, 0U);
-  std::printf("stream: %llu packets, %llu corrupted, %llu garbage bytes -> %llu samples, %llu CRC failures, "
-              "%llu bad headers\n",
-              static_cast<unsigned long long>(st.packets_encoded), static_cast<unsigned long long>(st.packets_corrupted),
-              static_cast<unsigned long long>(st.garbage_bytes), static_cast<unsigned long long>(st.samples_delivered),
-              static_cast<unsigned long long>(ps.crc_failures), static_cast<unsigned long long>(ps.bad_headers));
+  std::printf(
+      "stream: %llu packets, %llu corrupted, %llu garbage bytes -> %llu samples, %llu CRC "
+      "failures, "
+      "%llu bad headers\n",
+      static_cast<unsigned long long>(st.packets_encoded),
+      static_cast<unsigned long long>(st.packets_corrupted),
+      static_cast<unsigned long long>(st.garbage_bytes),
+      static_cast<unsigned long long>(st.samples_delivered),
+      static_cast<unsigned long long>(ps.crc_failures),
+      static_cast<unsigned long long>(ps.bad_headers));
 }

@@ -19,7 +19,8 @@ class ManualClock final : public sio::SimClock {
 };
 
 struct BusRig {
-  explicit BusRig(sio::SimBusConfig cfg = {}) : io(deployed_configs().io), bus(joints, clock, io.motors, cfg) {}
+  explicit BusRig(sio::SimBusConfig cfg = {})
+      : io(deployed_configs().io), bus(joints, clock, io.motors, cfg) {}
   rio::RobotIoConfig io;
   rio::IndependentJoints joints;
   ManualClock clock;
@@ -31,15 +32,19 @@ struct BusRig {
 
 }  // namespace
 
-TEST(VirtualCanBus, when_reply_not_due_by_deadline_expect_timeout_at_once_then_reply_after_two_latencies) {
+TEST(VirtualCanBus,
+     when_reply_not_due_by_deadline_expect_timeout_at_once_then_reply_after_two_latencies) {
   sio::SimBusConfig cfg;
   cfg.latency_s = 0.0003;
   BusRig rig(cfg);
-  ASSERT_EQ(rig.bus.send(rig.to(Motor::kHipRight, rio::SpecialFrame::kEnterMotorMode)), CanIoStatus::kOk);
+  ASSERT_EQ(rig.bus.send(rig.to(Motor::kHipRight, rio::SpecialFrame::kEnterMotorMode)),
+            CanIoStatus::kOk);
   CanFrame in;
   const std::int64_t t0 = rig.clock.now;
-  EXPECT_EQ(rig.bus.receive(in, t0 + 599'999), CanIoStatus::kTimeout) << "round trip is 600 us of simulated time";
-  EXPECT_TRUE(rig.bus.firmware(Motor::kHipRight).motor_mode()) << "the command itself arrived after 300 us";
+  EXPECT_EQ(rig.bus.receive(in, t0 + 599'999), CanIoStatus::kTimeout)
+      << "round trip is 600 us of simulated time";
+  EXPECT_TRUE(rig.bus.firmware(Motor::kHipRight).motor_mode())
+      << "the command itself arrived after 300 us";
   ASSERT_EQ(rig.bus.receive(in, t0 + 600'000), CanIoStatus::kOk);
   EXPECT_EQ(in.stamp_mono_ns, t0 + 600'000);
   EXPECT_EQ(in.id, rig.io.motors.master_id);
@@ -68,7 +73,8 @@ TEST(VirtualCanBus, when_frames_dropped_expect_counted_per_direction_and_reprodu
     EXPECT_EQ(s.commands_sent - s.commands_dropped, s.replies_sent);
     EXPECT_EQ(s.replies_sent - s.replies_dropped, s.replies_delivered);
     EXPECT_NEAR(static_cast<double>(s.commands_dropped), 300.0, 60.0);
-    EXPECT_NEAR(static_cast<double>(s.replies_dropped), 0.3 * static_cast<double>(s.replies_sent), 60.0);
+    EXPECT_NEAR(static_cast<double>(s.replies_dropped), 0.3 * static_cast<double>(s.replies_sent),
+                60.0);
     return s.replies_delivered;
   };
   EXPECT_EQ(run(), run()) << "same seed, same drops";
@@ -129,23 +135,28 @@ TEST(FrameLevelDevices, when_manager_stops_sending_expect_firmware_timeout_zeroe
   auto torques = robot.plant().joint_states();
   for (std::size_t i = 0; i < 4; ++i) {
     // Through the codec (12-bit torque over +-18 N m) and both direction mappings.
-    EXPECT_NEAR(torques[i].torque_nm, 1.5, 0.01) << "motor " << i << " applies its command while commanded";
+    EXPECT_NEAR(torques[i].torque_nm, 1.5, 0.01)
+        << "motor " << i << " applies its command while commanded";
   }
   // The motor manager goes quiet; the plant keeps running.
   while (robot.now_mono_ns() - last_cycle_ns < 40'000'000) dev.tick(dt);
   torques = robot.plant().joint_states();
-  for (std::size_t i = 0; i < 4; ++i) EXPECT_NE(torques[i].torque_nm, 0.0) << "motor " << i << " before the timeout";
+  for (std::size_t i = 0; i < 4; ++i)
+    EXPECT_NE(torques[i].torque_nm, 0.0) << "motor " << i << " before the timeout";
   while (robot.now_mono_ns() - last_cycle_ns < 55'000'000) dev.tick(dt);
   torques = robot.plant().joint_states();
   for (std::size_t i = 0; i < 4; ++i) {
-    EXPECT_EQ(torques[i].torque_nm, 0.0) << "motor " << i << ": the firmware timeout must make the joint limp";
+    EXPECT_EQ(torques[i].torque_nm, 0.0)
+        << "motor " << i << ": the firmware timeout must make the joint limp";
     EXPECT_TRUE(dev.bus().firmware(static_cast<Motor>(i)).timed_out());
   }
 }
 
-TEST(FrameLevelDevices, when_channel_mapped_expect_joint_side_reading_equals_plant_within_codec_quantisation) {
+TEST(FrameLevelDevices,
+     when_channel_mapped_expect_joint_side_reading_equals_plant_within_codec_quantisation) {
   DeployedConfigs c = deployed_configs();
-  c.io.motors.motors[0].offset_rad = 0.3;  // hip_left: +1 with offset; hip_right: -1 (robot_io.yaml)
+  c.io.motors.motors[0].offset_rad =
+      0.3;  // hip_left: +1 with offset; hip_right: -1 (robot_io.yaml)
   c.sim.initial_pitch_rad = 0.05;
   ss::SimulatedRobot robot(c.sim);
   sio::FrameLevelSimDevices dev(c.io, sio::SimBusConfig{}, robot);
@@ -160,13 +171,14 @@ TEST(FrameLevelDevices, when_channel_mapped_expect_joint_side_reading_equals_pla
   const auto truth = robot.plant().joint_states();
   for (std::size_t i = 0; i < 4; ++i) {
     const auto& rg = c.io.motors.motors[i].ranges;
-    const double p_step = 2 * rg.position_max_rad / 65535.0;    // 16 bit
-    const double v_step = 2 * rg.velocity_max_radps / 4095.0;   // 12 bit
+    const double p_step = 2 * rg.position_max_rad / 65535.0;   // 16 bit
+    const double v_step = 2 * rg.velocity_max_radps / 4095.0;  // 12 bit
     EXPECT_NEAR(r.motors[i].position_rad, truth[i].position_rad, p_step) << "motor " << i;
     EXPECT_NEAR(r.motors[i].velocity_radps, truth[i].velocity_radps, v_step) << "motor " << i;
     EXPECT_TRUE(r.motors[i].fresh);
   }
-  EXPECT_GT(std::abs(truth[2].velocity_radps), 0.05) << "the wheels must be moving for the check to mean anything";
+  EXPECT_GT(std::abs(truth[2].velocity_radps), 0.05)
+      << "the wheels must be moving for the check to mean anything";
 }
 
 TEST(FrameLevelDevices, when_round_trip_exceeds_reply_deadline_expect_setup_refusal) {

@@ -4,10 +4,10 @@
 #include <gtest/gtest.h>
 #include <satyrr_hello/HelloPubSubTypes.h>
 #include <satyrr_msgs/TeleopCommandPubSubTypes.h>
-#include <satyrr_msgs/wire.hpp>
 
 #include <atomic>
 #include <cstring>
+#include <satyrr_msgs/wire.hpp>
 #include <stdexcept>
 
 namespace satyrr::dds {
@@ -114,7 +114,8 @@ TEST(CountingPubSubType, keeps_the_generated_type_name_so_it_matches_the_same_pe
   CountingPubSubType<msg::TeleopCommandPubSubType> counting(&failures);
   msg::TeleopCommandPubSubType plain;
   EXPECT_STREQ(counting.getName(), plain.getName());
-  EXPECT_EQ(std::string(counting.getName()), "satyrr::msg::v" + std::to_string(kWireMajor) + "::TeleopCommand");
+  EXPECT_EQ(std::string(counting.getName()),
+            "satyrr::msg::v" + std::to_string(kWireMajor) + "::TeleopCommand");
 }
 
 }  // namespace

@@ -8,7 +8,8 @@ namespace {
 
 constexpr std::uint64_t kOwn = 0x1111;
 
-PeerHello hello(std::uint64_t session, std::string_view role, std::uint32_t major, std::uint32_t minor = 0) {
+PeerHello hello(std::uint64_t session, std::string_view role, std::uint32_t major,
+                std::uint32_t minor = 0) {
   return PeerHello{session, std::string(role), major, minor, "0.1.0"};
 }
 
@@ -40,7 +41,8 @@ TEST(PeerTable, when_no_peer_said_hello_expect_no_gate_and_nothing_to_report) {
   EXPECT_EQ(format_incompatible(t), "");
 }
 
-TEST(PeerTable, when_a_compatible_hmi_joins_an_incompatible_one_expect_gate_open_and_only_the_other_named) {
+TEST(PeerTable,
+     when_a_compatible_hmi_joins_an_incompatible_one_expect_gate_open_and_only_the_other_named) {
   PeerTable t(1, kOwn);
   t.on_hello(hello(0xA, kRoleHmi, 2));
   t.on_hello(hello(0xB, kRoleHmi, 1));
@@ -82,7 +84,8 @@ TEST(PeerTable, when_own_hello_or_session_zero_arrives_expect_ignored) {
 
 TEST(PeerTable, when_more_peers_than_capacity_expect_the_rest_counted_as_dropped) {
   PeerTable t(1, kOwn);
-  for (std::uint64_t s = 1; s <= PeerTable::kMaxPeers + 3; ++s) t.on_hello(hello(0x100 + s, kRoleHmi, 2));
+  for (std::uint64_t s = 1; s <= PeerTable::kMaxPeers + 3; ++s)
+    t.on_hello(hello(0x100 + s, kRoleHmi, 2));
   EXPECT_EQ(t.count(), PeerTable::kMaxPeers);
   EXPECT_EQ(t.dropped(), 3U);
 }

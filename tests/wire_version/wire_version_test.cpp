@@ -30,14 +30,17 @@ struct PairRun {
 
 // The robot runs 8 s, the HMI (started just after it) 10 s: at the robot's exit the HMI is
 // still there, at the HMI's exit the robot has gone. Default configs (simulated pilot, auto arm).
-PairRun run_pair(const std::string& robot_program, const std::string& hmi_program, const std::string& tag) {
+PairRun run_pair(const std::string& robot_program, const std::string& hmi_program,
+                 const std::string& tag) {
   const std::string dir = satyrr::testing::make_temp_dir("wire_version_" + tag);
   const std::string domain = std::to_string(SATYRR_TEST_DOMAIN_ID);
-  ChildProcess robot(robot_program, {"-c", SATYRR_CONFIG_DIR "/robot.yaml", "--domain-id", domain, "--duration", "8",
-                                     "--summary-file", dir + "/robot.yaml", "--state-dir", dir},
+  ChildProcess robot(robot_program,
+                     {"-c", SATYRR_CONFIG_DIR "/robot.yaml", "--domain-id", domain, "--duration",
+                      "8", "--summary-file", dir + "/robot.yaml", "--state-dir", dir},
                      dir + "/robot");
-  ChildProcess hmi(hmi_program, {"-c", SATYRR_CONFIG_DIR "/hmi.yaml", "--domain-id", domain, "--duration", "10",
-                                 "--summary-file", dir + "/hmi.yaml"},
+  ChildProcess hmi(hmi_program,
+                   {"-c", SATYRR_CONFIG_DIR "/hmi.yaml", "--domain-id", domain, "--duration", "10",
+                    "--summary-file", dir + "/hmi.yaml"},
                    dir + "/hmi");
   const auto hmi_rc = hmi.wait(30);
   const auto robot_rc = robot.wait(30);
@@ -89,7 +92,8 @@ void expect_mismatch_refused(const PairRun& r, unsigned robot_major, unsigned hm
   EXPECT_EQ(r.robot["commands"]["received_unique"].as<std::uint64_t>(), 0U);
   EXPECT_EQ(r.robot["commands"]["used_by_loop"].as<std::uint64_t>(), 0U);
   EXPECT_EQ(r.robot["commands"]["session_id"].as<std::uint64_t>(), 0U);
-  EXPECT_GT(r.hmi["commands"]["sent"].as<std::uint64_t>(), 5000U) << "the HMI did send its commands";
+  EXPECT_GT(r.hmi["commands"]["sent"].as<std::uint64_t>(), 5000U)
+      << "the HMI did send its commands";
   EXPECT_EQ(r.hmi["robot_states_received"].as<std::uint64_t>(), 0U);
   EXPECT_EQ(r.hmi["commands"]["robot_received_unique"].as<std::uint64_t>(), 0U);
   EXPECT_EQ(total_deserialise_failures(r.robot), 0U) << "nothing was misread";
@@ -98,7 +102,8 @@ void expect_mismatch_refused(const PairRun& r, unsigned robot_major, unsigned hm
   const YAML::Node hmi_seen = peer(r.robot, "hmi");
   ASSERT_TRUE(hmi_seen);
   EXPECT_EQ(hmi_seen["protocol_major"].as<unsigned>(), hmi_major);
-  EXPECT_EQ(hmi_seen["protocol"].as<std::string>(), "v" + std::to_string(hmi_major) + "." + std::to_string(SATYRR_WIRE_MINOR));
+  EXPECT_EQ(hmi_seen["protocol"].as<std::string>(),
+            "v" + std::to_string(hmi_major) + "." + std::to_string(SATYRR_WIRE_MINOR));
   EXPECT_EQ(hmi_seen["session_id"].as<std::uint64_t>(), r.hmi["session_id"].as<std::uint64_t>());
   EXPECT_FALSE(hmi_seen["compatible"].as<bool>());
   EXPECT_TRUE(hmi_seen["alive"].as<bool>()) << "the HMI outlives the robot";
@@ -106,7 +111,8 @@ void expect_mismatch_refused(const PairRun& r, unsigned robot_major, unsigned hm
   const YAML::Node robot_seen = peer(r.hmi, "robot");
   ASSERT_TRUE(robot_seen);
   EXPECT_EQ(robot_seen["protocol_major"].as<unsigned>(), robot_major);
-  EXPECT_EQ(robot_seen["session_id"].as<std::uint64_t>(), r.robot["session_id"].as<std::uint64_t>());
+  EXPECT_EQ(robot_seen["session_id"].as<std::uint64_t>(),
+            r.robot["session_id"].as<std::uint64_t>());
   EXPECT_FALSE(robot_seen["compatible"].as<bool>());
   EXPECT_FALSE(robot_seen["alive"].as<bool>()) << "the robot left first";
   // ... and on their status lines.
@@ -121,25 +127,29 @@ void expect_mismatch_refused(const PairRun& r, unsigned robot_major, unsigned hm
   EXPECT_EQ(r.robot["safety"]["command_status"].as<std::string>(), "no compatible HMI");
 }
 
-TEST(WireVersion, when_an_older_hmi_meets_a_newer_robot_expect_no_commands_both_named_and_no_arming) {
+TEST(WireVersion,
+     when_an_older_hmi_meets_a_newer_robot_expect_no_commands_both_named_and_no_arming) {
   const PairRun r = run_pair(SATYRR_ROBOT_AGENT_NEW, SATYRR_HMI_AGENT, "old_hmi_new_robot");
   expect_mismatch_refused(r, kNew, kOld);
 }
 
-TEST(WireVersion, when_a_newer_hmi_meets_an_older_robot_expect_no_commands_both_named_and_no_arming) {
+TEST(WireVersion,
+     when_a_newer_hmi_meets_an_older_robot_expect_no_commands_both_named_and_no_arming) {
   const PairRun r = run_pair(SATYRR_ROBOT_AGENT, SATYRR_HMI_AGENT_NEW, "new_hmi_old_robot");
   expect_mismatch_refused(r, kOld, kNew);
 }
 
 // Positive control: the bumped flavours together exchange commands, see each other as
 // compatible and arm, so the refusals above come from the version, not from the flavour.
-TEST(WireVersion, when_both_agents_speak_the_newer_major_expect_commands_compatible_peers_and_arming) {
+TEST(WireVersion,
+     when_both_agents_speak_the_newer_major_expect_commands_compatible_peers_and_arming) {
   const PairRun r = run_pair(SATYRR_ROBOT_AGENT_NEW, SATYRR_HMI_AGENT_NEW, "new_pair");
   ASSERT_TRUE(r.robot && r.hmi) << "an agent failed";
   EXPECT_EQ(r.robot["protocol"]["major"].as<unsigned>(), kNew);
   EXPECT_EQ(r.hmi["protocol"]["major"].as<unsigned>(), kNew);
   EXPECT_GT(r.robot["commands"]["received_unique"].as<std::uint64_t>(), 3000U);
-  EXPECT_EQ(r.robot["commands"]["session_id"].as<std::uint64_t>(), r.hmi["session_id"].as<std::uint64_t>());
+  EXPECT_EQ(r.robot["commands"]["session_id"].as<std::uint64_t>(),
+            r.hmi["session_id"].as<std::uint64_t>());
   EXPECT_GT(r.hmi["robot_states_received"].as<std::uint64_t>(), 3000U);
   EXPECT_TRUE(robot_ever_driven(r.robot)) << YAML::Dump(r.robot["safety"]);
   const YAML::Node hmi_seen = peer(r.robot, "hmi");

@@ -11,7 +11,8 @@
 
 namespace satyrr::agent {
 
-std::vector<std::string> create_dds_entities(const RealtimeConfig& rt, const std::function<void()>& make) {
+std::vector<std::string> create_dds_entities(const RealtimeConfig& rt,
+                                             const std::function<void()>& make) {
   std::vector<std::string> warnings;
   std::exception_ptr error;
   const bool fifo = rt.dds_sched_fifo_priority > 0;

@@ -2,12 +2,11 @@
 
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <satyrr_msgs/wire.hpp>
+#include <stdexcept>
 
 #include "satyrr/common/clock.hpp"
 #include "satyrr/dds/sample_listener.hpp"
 #include "satyrr/topics/topic_table.hpp"
-
-#include <stdexcept>
 
 namespace satyrr::agent {
 namespace fdds = eprosima::fastdds::dds;
@@ -21,15 +20,18 @@ class HelloExchange::Listener : public fdds::DataReaderListener {
     while (reader->take_next_sample(&msg_, &info_) == ReturnCode_t::RETCODE_OK) {
       if (!info_.valid_data) continue;
       // Recorded as taken (this agent's own hello comes back to it: recorded once, as written).
-      if (owner_.sink_ != nullptr && eprosima::fastrtps::rtps::iHandle2GUID(info_.publication_handle).guidPrefix !=
-                                         owner_.own_prefix_) {
-        owner_.sink_->record(msg_, dds::to_ns(info_.reception_timestamp), dds::to_ns(info_.source_timestamp));
+      if (owner_.sink_ != nullptr &&
+          eprosima::fastrtps::rtps::iHandle2GUID(info_.publication_handle).guidPrefix !=
+              owner_.own_prefix_) {
+        owner_.sink_->record(msg_, dds::to_ns(info_.reception_timestamp),
+                             dds::to_ns(info_.source_timestamp));
       }
       owner_.on_hello(msg_, info_.publication_handle);
     }
   }
   // A hello writer unmatched: its agent stopped (or was lost to the liveliness timeout).
-  void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& status) override {
+  void on_subscription_matched(fdds::DataReader*,
+                               const fdds::SubscriptionMatchedStatus& status) override {
     if (status.current_count_change < 0) owner_.on_writer_gone(status.last_publication_handle);
   }
 
@@ -39,8 +41,9 @@ class HelloExchange::Listener : public fdds::DataReaderListener {
   fdds::SampleInfo info_;
 };
 
-HelloExchange::HelloExchange(dds::Participant& p, std::string_view role, std::string_view watch_role,
-                             std::uint64_t session_id, std::int64_t start_realtime_ns,
+HelloExchange::HelloExchange(dds::Participant& p, std::string_view role,
+                             std::string_view watch_role, std::uint64_t session_id,
+                             std::int64_t start_realtime_ns,
                              SampleSink<satyrr::hello::ProtocolHello>* sink)
     : watch_role_(watch_role),
       table_(kWireMajor, session_id),
@@ -62,7 +65,8 @@ HelloExchange::HelloExchange(dds::Participant& p, std::string_view role, std::st
   auto* topic = p.topic<satyrr::hello::ProtocolHelloPubSubType>(row);
   reader_ = p.reader(topic, row.reader_qos, listener_.get());
   writer_ = p.writer(topic, row.writer_qos);
-  if (!writer_->write(&own)) throw std::runtime_error(std::string("could not publish this agent's hello on ") + row.name);
+  if (!writer_->write(&own))
+    throw std::runtime_error(std::string("could not publish this agent's hello on ") + row.name);
 }
 
 // The participant (owned by the caller) goes first and takes the reader with it; the
@@ -87,7 +91,8 @@ void HelloExchange::on_hello(const satyrr::hello::ProtocolHello& m,
       known = true;
     }
   }
-  if (!known && writers_.size() < peers::PeerTable::kMaxPeers) writers_.emplace_back(writer, hello.session_id);
+  if (!known && writers_.size() < peers::PeerTable::kMaxPeers)
+    writers_.emplace_back(writer, hello.session_id);
   only_incompatible_.store(table_.only_incompatible(watch_role_), std::memory_order_relaxed);
 }
 

@@ -19,9 +19,12 @@ void fill(const link::LatencySummary& s, satyrr::wire::LatencySummary& out) {
 
 satyrr::wire::OneWayMethod to_msg(link::OneWayMethod m) {
   switch (m) {
-    case link::OneWayMethod::kSynchronisedClocks: return satyrr::wire::ONE_WAY_METHOD_SYNCHRONISED_CLOCKS;
-    case link::OneWayMethod::kOffsetEstimate: return satyrr::wire::ONE_WAY_METHOD_OFFSET_ESTIMATE;
-    default: return satyrr::wire::ONE_WAY_METHOD_NONE;
+    case link::OneWayMethod::kSynchronisedClocks:
+      return satyrr::wire::ONE_WAY_METHOD_SYNCHRONISED_CLOCKS;
+    case link::OneWayMethod::kOffsetEstimate:
+      return satyrr::wire::ONE_WAY_METHOD_OFFSET_ESTIMATE;
+    default:
+      return satyrr::wire::ONE_WAY_METHOD_NONE;
   }
 }
 
@@ -31,9 +34,12 @@ link::LatencySummary from_msg(const satyrr::wire::LatencySummary& m) {
 
 link::OneWayMethod from_msg(satyrr::wire::OneWayMethod m) {
   switch (m) {
-    case satyrr::wire::ONE_WAY_METHOD_SYNCHRONISED_CLOCKS: return link::OneWayMethod::kSynchronisedClocks;
-    case satyrr::wire::ONE_WAY_METHOD_OFFSET_ESTIMATE: return link::OneWayMethod::kOffsetEstimate;
-    default: return link::OneWayMethod::kNone;
+    case satyrr::wire::ONE_WAY_METHOD_SYNCHRONISED_CLOCKS:
+      return link::OneWayMethod::kSynchronisedClocks;
+    case satyrr::wire::ONE_WAY_METHOD_OFFSET_ESTIMATE:
+      return link::OneWayMethod::kOffsetEstimate;
+    default:
+      return link::OneWayMethod::kNone;
   }
 }
 
@@ -51,7 +57,8 @@ void emit(YAML::Emitter& out, const char* key, const link::LatencySummary& s) {
 }  // namespace
 
 void fill_link_stats(const link::LinkSnapshot& s, satyrr::wire::LinkStats& out) {
-  out.side(s.side == link::LinkSide::kHmi ? satyrr::wire::LINK_SIDE_HMI : satyrr::wire::LINK_SIDE_ROBOT);
+  out.side(s.side == link::LinkSide::kHmi ? satyrr::wire::LINK_SIDE_HMI
+                                          : satyrr::wire::LINK_SIDE_ROBOT);
   auto& rx = out.rx();
   rx.session_id(s.rx.session_id);
   rx.received(s.rx.received);
@@ -102,7 +109,8 @@ link::LinkSnapshot link_snapshot_of(const satyrr::wire::LinkStats& m) {
   return s;
 }
 
-void PeerLinkTracker::on_link_stats(const satyrr::wire::LinkStats& m, std::int64_t rx_mono_ns) noexcept {
+void PeerLinkTracker::on_link_stats(const satyrr::wire::LinkStats& m,
+                                    std::int64_t rx_mono_ns) noexcept {
   last_.snapshot = link_snapshot_of(m);
   last_.rx_mono_ns = rx_mono_ns;
   ++last_.samples;
@@ -200,9 +208,9 @@ void stamp_header(satyrr::wire::StreamHeader& h, std::uint64_t session_id, std::
   h.send_stamp_realtime_ns(now);
 }
 
-void publish_link_stats(link::LinkMonitor& monitor, std::uint32_t deadline_missed, std::uint32_t liveliness_lost,
-                        std::uint64_t session_id, std::uint32_t& seq, satyrr::wire::LinkStats& msg,
-                        eprosima::fastdds::dds::DataWriter& writer) {
+void publish_link_stats(link::LinkMonitor& monitor, std::uint32_t deadline_missed,
+                        std::uint32_t liveliness_lost, std::uint64_t session_id, std::uint32_t& seq,
+                        satyrr::wire::LinkStats& msg, eprosima::fastdds::dds::DataWriter& writer) {
   monitor.note_deadline_missed(deadline_missed);
   monitor.note_liveliness_lost(liveliness_lost);
   fill_link_stats(monitor.snapshot(), msg);

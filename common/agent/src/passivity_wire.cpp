@@ -2,7 +2,8 @@
 
 namespace satyrr::agent {
 
-void fill_passivity_port(satyrr::wire::PassivityPortSide side, const PortSample& s, const passivity::PortEnergies& e,
+void fill_passivity_port(satyrr::wire::PassivityPortSide side, const PortSample& s,
+                         const passivity::PortEnergies& e,
                          satyrr::wire::PassivityPort& m) noexcept {
   m.side(side);
   m.valid(s.valid);
@@ -16,7 +17,8 @@ void fill_passivity_port(satyrr::wire::PassivityPortSide side, const PortSample&
   m.feedback_scaled_n(s.feedback_scaled_n);
 }
 
-PeerPortReport to_peer_report(const satyrr::wire::PassivityPort& m, std::int64_t rx_mono_ns) noexcept {
+PeerPortReport to_peer_report(const satyrr::wire::PassivityPort& m,
+                              std::int64_t rx_mono_ns) noexcept {
   PeerPortReport r;
   r.session_id = m.header().session_id();
   r.energy_in_j = m.energy_in_j();

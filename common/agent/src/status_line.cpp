@@ -9,7 +9,8 @@ std::string link_part(const char* tag, const LinkBrief& b, bool with_latency) {
   std::string s = tag;
   if (!b.known) return s.append(" -");
   char buf[48];
-  std::snprintf(buf, sizeof buf, b.loss_percent_window < 9.95 ? " %.1f%%" : " %.0f%%", b.loss_percent_window);
+  std::snprintf(buf, sizeof buf, b.loss_percent_window < 9.95 ? " %.1f%%" : " %.0f%%",
+                b.loss_percent_window);
   s += buf;
   if (with_latency) {
     if (b.one_way_valid) {
@@ -23,7 +24,8 @@ std::string link_part(const char* tag, const LinkBrief& b, bool with_latency) {
   return s;
 }
 
-std::string assemble(const StatusLineParts& p, const std::string& reason, bool detail, bool latency) {
+std::string assemble(const StatusLineParts& p, const std::string& reason, bool detail,
+                     bool latency) {
   // Appends only: GCC 12 at -O3 warns -Wrestrict on `"literal" + std::string&&` (PR 105651).
   std::string s = p.who;
   s.append(" ").append(p.state);
@@ -72,14 +74,18 @@ std::string compose_status_line(const StatusLineParts& p, std::size_t columns) {
 
 std::string security_warning(bool insecure, std::uint64_t unauthenticated_participants) {
   if (insecure) return "INSECURE";
-  if (unauthenticated_participants > 0) return std::string("AUTH-REF ").append(std::to_string(unauthenticated_participants));
+  if (unauthenticated_participants > 0)
+    return std::string("AUTH-REF ").append(std::to_string(unauthenticated_participants));
   return "";
 }
 
-std::string wire_warning(const std::vector<std::string>& incompatible_peers, std::uint64_t undecodable_samples) {
+std::string wire_warning(const std::vector<std::string>& incompatible_peers,
+                         std::uint64_t undecodable_samples) {
   std::string s;
-  for (const auto& p : incompatible_peers) s.append(s.empty() ? "INCOMPAT " : " INCOMPAT ").append(p);
-  if (undecodable_samples > 0) s.append(s.empty() ? "" : " ").append("UNDEC ").append(std::to_string(undecodable_samples));
+  for (const auto& p : incompatible_peers)
+    s.append(s.empty() ? "INCOMPAT " : " INCOMPAT ").append(p);
+  if (undecodable_samples > 0)
+    s.append(s.empty() ? "" : " ").append("UNDEC ").append(std::to_string(undecodable_samples));
   return s;
 }
 

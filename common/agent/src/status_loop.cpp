@@ -47,7 +47,9 @@ void run_status_loop(const LoopConfig& loop, const AgentOptions& options, const 
     notifier.status(line);
     status.update(line, now);
     if (sig != 0) break;
-    if (options.duration_s > 0.0 && static_cast<double>(now - start_mono_ns) * 1e-9 >= options.duration_s) break;
+    if (options.duration_s > 0.0 &&
+        static_cast<double>(now - start_mono_ns) * 1e-9 >= options.duration_s)
+      break;
   }
   notifier.stopping();
   status.finish();

@@ -33,7 +33,8 @@ SystemdNotifier SystemdNotifier::from_environment() {
   // Only AF_UNIX addresses ("/path" or "@abstract") are supported; anything else disables.
   if (!path.empty() && path[0] != '/' && path[0] != '@') path.clear();
   return SystemdNotifier(
-      std::move(path), parse_watchdog_usec(std::getenv("WATCHDOG_USEC"), std::getenv("WATCHDOG_PID"), getpid()));
+      std::move(path),
+      parse_watchdog_usec(std::getenv("WATCHDOG_USEC"), std::getenv("WATCHDOG_PID"), getpid()));
 }
 
 SystemdNotifier::SystemdNotifier(std::string socket_path, std::int64_t watchdog_interval_us)
@@ -63,8 +64,8 @@ bool SystemdNotifier::notify(std::string_view message) {
   std::memcpy(addr.sun_path, socket_path_.data(), socket_path_.size());
   if (socket_path_[0] == '@') addr.sun_path[0] = '\0';  // abstract namespace
   const auto len = static_cast<socklen_t>(offsetof(sockaddr_un, sun_path) + socket_path_.size());
-  const ssize_t sent =
-      sendto(fd_.get(), message.data(), message.size(), MSG_NOSIGNAL, reinterpret_cast<const sockaddr*>(&addr), len);
+  const ssize_t sent = sendto(fd_.get(), message.data(), message.size(), MSG_NOSIGNAL,
+                              reinterpret_cast<const sockaddr*>(&addr), len);
   return sent == static_cast<ssize_t>(message.size());
 }
 

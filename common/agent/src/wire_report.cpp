@@ -1,10 +1,9 @@
 #include "satyrr/agent/wire_report.hpp"
 
-#include "satyrr/agent/status_line.hpp"
-
 #include <satyrr_msgs/wire.hpp>
 
 #include "satyrr/agent/hello_exchange.hpp"
+#include "satyrr/agent/status_line.hpp"
 
 namespace satyrr::agent {
 
@@ -21,7 +20,8 @@ void emit_wire_report(YAML::Emitter& out, const peers::PeerTable& t, const Topic
     out << YAML::Flow << YAML::BeginMap;
     out << YAML::Key << "role" << YAML::Value << p.hello.role;
     out << YAML::Key << "session_id" << YAML::Value << p.hello.session_id;
-    out << YAML::Key << "protocol" << YAML::Value << peers::protocol_name(p.hello.protocol_major, p.hello.protocol_minor);
+    out << YAML::Key << "protocol" << YAML::Value
+        << peers::protocol_name(p.hello.protocol_major, p.hello.protocol_minor);
     out << YAML::Key << "protocol_major" << YAML::Value << p.hello.protocol_major;
     out << YAML::Key << "protocol_minor" << YAML::Value << p.hello.protocol_minor;
     out << YAML::Key << "software_version" << YAML::Value << p.hello.software_version;
@@ -36,7 +36,8 @@ void emit_wire_report(YAML::Emitter& out, const peers::PeerTable& t, const Topic
   out << YAML::EndMap;
 }
 
-std::string format_wire_status(const peers::PeerTable& t, const TopicCounts& failures, bool always_count) {
+std::string format_wire_status(const peers::PeerTable& t, const TopicCounts& failures,
+                               bool always_count) {
   std::string s = peers::format_incompatible(t);
   auto add = [&s](const std::string& part) {
     if (!s.empty()) s += "  ";

@@ -1,6 +1,4 @@
 // Reading a config file from disk, refusing what is not a small regular file.
-#include "config_input_checks.hpp"
-
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -8,6 +6,7 @@
 #include <cerrno>
 #include <cstring>
 
+#include "config_input_checks.hpp"
 #include "satyrr/common/config_reader.hpp"
 
 namespace satyrr::config::detail {
@@ -36,26 +35,30 @@ struct FdCloser {
 // device (/dev/zero), a FIFO or a directory is refused before anything is read, and a file
 // that grows while it is read is cut off at the limit and refused.
 std::string read_config_file(const std::string& path) {
-  struct stat st{};
+  struct stat st {};
   if (::stat(path.c_str(), &st) != 0) {
     throw ConfigError(path, 0, "", std::string("cannot open: ") + std::strerror(errno));
   }
   if (!S_ISREG(st.st_mode)) {
-    throw ConfigError(path, 0, "", std::string("is ") + file_kind(st.st_mode) + ", not a regular file; refused");
+    throw ConfigError(path, 0, "",
+                      std::string("is ") + file_kind(st.st_mode) + ", not a regular file; refused");
   }
   // O_NONBLOCK: should the path have been replaced by a FIFO since the stat, open must not
   // wait for a writer (fstat below refuses it).
   FdCloser f{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)};
   if (f.fd < 0) throw ConfigError(path, 0, "", std::string("cannot open: ") + std::strerror(errno));
   if (::fstat(f.fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-    throw ConfigError(path, 0, "", std::string("is ") + file_kind(st.st_mode) + ", not a regular file; refused");
+    throw ConfigError(path, 0, "",
+                      std::string("is ") + file_kind(st.st_mode) + ", not a regular file; refused");
   }
   const auto too_big = [&](std::uint64_t bytes) {
     return ConfigError(path, 0, "",
                        "file is " + std::to_string(bytes) + " bytes, over the limit of " +
-                           std::to_string(kMaxConfigFileBytes) + " bytes (1 MiB) for a config file");
+                           std::to_string(kMaxConfigFileBytes) +
+                           " bytes (1 MiB) for a config file");
   };
-  if (static_cast<std::uint64_t>(st.st_size) > kMaxConfigFileBytes) throw too_big(static_cast<std::uint64_t>(st.st_size));
+  if (static_cast<std::uint64_t>(st.st_size) > kMaxConfigFileBytes)
+    throw too_big(static_cast<std::uint64_t>(st.st_size));
   std::string text(static_cast<std::size_t>(st.st_size), '\0');
   std::size_t have = 0;
   char extra = 0;

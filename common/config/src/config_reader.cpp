@@ -23,13 +23,15 @@ std::string format_error(const std::string& file, int line, const std::string& k
   return os.str();
 }
 
-constexpr const char* kEmptyValue = "empty value: give a value, or remove the key to use its default";
+constexpr const char* kEmptyValue =
+    "empty value: give a value, or remove the key to use its default";
 
 // Optional sign, then '0' followed by a digit: 010 is 10 to one reader and octal 8 to
 // another (YAML 1.1, strtol base 0), so neither is guessed at.
 bool has_leading_zero(const std::string& s) {
   const std::size_t at = (!s.empty() && (s[0] == '+' || s[0] == '-')) ? 1 : 0;
-  return s.size() > at + 1 && s[at] == '0' && std::isdigit(static_cast<unsigned char>(s[at + 1])) != 0;
+  return s.size() > at + 1 && s[at] == '0' &&
+         std::isdigit(static_cast<unsigned char>(s[at + 1])) != 0;
 }
 
 std::string leading_zero_message(const std::string& s) {
@@ -86,7 +88,8 @@ ConfigSection ConfigSection::load_file(const std::string& path) {
   return load_string(read_config_file(path), path);
 }
 
-ConfigSection ConfigSection::load_file(const std::string& path, const std::vector<std::string>& overrides) {
+ConfigSection ConfigSection::load_file(const std::string& path,
+                                       const std::vector<std::string>& overrides) {
   ConfigSection root = load_file(path);
   for (const auto& o : overrides) {
     const auto eq = o.find('=');
@@ -107,11 +110,13 @@ ConfigSection ConfigSection::load_file(const std::string& path, const std::vecto
     std::size_t start = 0;
     for (;;) {
       const auto dot = key.find('.', start);
-      const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+      const std::string part =
+          key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
       if (part.empty()) throw ConfigError("--set " + o, 0, key, "empty key in the path");
       YAML::Node parent = chain.back();
       if (!parent.IsMap() && !parent.IsNull()) {
-        throw ConfigError("--set " + o, 0, key, "'" + part + "' is under a value that is not a mapping");
+        throw ConfigError("--set " + o, 0, key,
+                          "'" + part + "' is under a value that is not a mapping");
       }
       if (dot == std::string::npos) {
         parent[part] = value;

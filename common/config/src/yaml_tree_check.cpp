@@ -18,8 +18,9 @@ constexpr std::size_t kMaxNodesVisited = 1'000'000;
 void check_tree(const YAML::Node& n, const std::string& file, const std::string& path, int depth,
                 std::size_t& visited) {
   if (++visited > kMaxNodesVisited) {
-    throw ConfigError(file, n.Mark().is_null() ? 0 : n.Mark().line + 1, path,
-                      "more than " + std::to_string(kMaxNodesVisited) + " values (aliases?); refused");
+    throw ConfigError(
+        file, n.Mark().is_null() ? 0 : n.Mark().line + 1, path,
+        "more than " + std::to_string(kMaxNodesVisited) + " values (aliases?); refused");
   }
   if (depth > kMaxDepth) {
     throw ConfigError(file, n.Mark().is_null() ? 0 : n.Mark().line + 1, path,
@@ -31,7 +32,8 @@ void check_tree(const YAML::Node& n, const std::string& file, const std::string&
       const int line = kv.first.Mark().is_null() ? 0 : kv.first.Mark().line + 1;
       const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("?");
       const std::string full = path.empty() ? key : path + "." + key;
-      if (!kv.first.IsScalar()) throw ConfigError(file, line, full, "a key must be a plain word, not a list or mapping");
+      if (!kv.first.IsScalar())
+        throw ConfigError(file, line, full, "a key must be a plain word, not a list or mapping");
       const auto [it, inserted] = first_line.emplace(key, line);
       if (!inserted) {
         throw ConfigError(file, line, full,

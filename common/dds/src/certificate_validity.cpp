@@ -22,7 +22,9 @@ std::int64_t to_unix(const ASN1_TIME* t, const std::string& file) {
 }
 
 std::int64_t unix_now_s() {
-  return std::chrono::duration_cast<std::chrono::seconds>(std::chrono::system_clock::now().time_since_epoch()).count();
+  return std::chrono::duration_cast<std::chrono::seconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
 }
 
 }  // namespace
@@ -37,10 +39,13 @@ std::string utc_text(std::int64_t unix_s) {
 }
 
 CertificateValidity read_certificate_validity(const std::string& pem_file) {
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(pem_file.c_str(), "r"), &std::fclose);
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(pem_file.c_str(), "r"),
+                                                    &std::fclose);
   if (!f) throw std::runtime_error("DDS Security: cannot open certificate " + pem_file);
-  std::unique_ptr<X509, void (*)(X509*)> cert(PEM_read_X509(f.get(), nullptr, nullptr, nullptr), &X509_free);
-  if (!cert) throw std::runtime_error("DDS Security: " + pem_file + " is not a PEM X.509 certificate");
+  std::unique_ptr<X509, void (*)(X509*)> cert(PEM_read_X509(f.get(), nullptr, nullptr, nullptr),
+                                              &X509_free);
+  if (!cert)
+    throw std::runtime_error("DDS Security: " + pem_file + " is not a PEM X.509 certificate");
   CertificateValidity v;
   v.file = pem_file;
   v.not_before_s = to_unix(X509_get0_notBefore(cert.get()), pem_file);
@@ -51,15 +56,17 @@ CertificateValidity read_certificate_validity(const std::string& pem_file) {
 ValidityCheck check_validity(const std::vector<CertificateValidity>& certs, std::int64_t now_s) {
   for (const auto& c : certs) {
     if (now_s > c.not_after_s) {
-      return {ValidityVerdict::kExpired, "certificate " + c.file + " expired at " + utc_text(c.not_after_s) +
-                                             " (this clock: " + utc_text(now_s) + "); issue a new one (satyrr-pki rotate)"};
+      return {ValidityVerdict::kExpired,
+              "certificate " + c.file + " expired at " + utc_text(c.not_after_s) +
+                  " (this clock: " + utc_text(now_s) + "); issue a new one (satyrr-pki rotate)"};
     }
   }
   for (const auto& c : certs) {
     if (now_s < c.not_before_s) {
       return {ValidityVerdict::kNotYetValid,
-              "certificate " + c.file + " is not yet valid: valid from " + utc_text(c.not_before_s) +
-                  " but this clock says " + utc_text(now_s) + " (clock not set? chrony not synchronised?)"};
+              "certificate " + c.file + " is not yet valid: valid from " +
+                  utc_text(c.not_before_s) + " but this clock says " + utc_text(now_s) +
+                  " (clock not set? chrony not synchronised?)"};
     }
   }
   return {};
@@ -75,18 +82,22 @@ void wait_for_valid_certificates(const SecurityConfig& c, const char* who) {
   for (;;) {
     const ValidityCheck v = check_validity(certs, unix_now_s());
     if (v.verdict == ValidityVerdict::kValid) {
-      if (told) std::fprintf(stderr, "%s: DDS Security: the clock is set now; certificates valid\n", who);
+      if (told)
+        std::fprintf(stderr, "%s: DDS Security: the clock is set now; certificates valid\n", who);
       return;
     }
-    if (v.verdict == ValidityVerdict::kExpired) throw std::runtime_error("DDS Security: " + v.message);
-    const double waited_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (v.verdict == ValidityVerdict::kExpired)
+      throw std::runtime_error("DDS Security: " + v.message);
+    const double waited_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (waited_s >= c.clock_wait_s) {
       throw std::runtime_error("DDS Security: " + v.message + "; gave up after waiting " +
-                               std::to_string(static_cast<int>(c.clock_wait_s)) + " s (security.clock_wait_s)");
+                               std::to_string(static_cast<int>(c.clock_wait_s)) +
+                               " s (security.clock_wait_s)");
     }
     if (!told) {
-      std::fprintf(stderr, "%s: DDS Security: %s; waiting up to %.0f s for the clock\n", who, v.message.c_str(),
-                   c.clock_wait_s);
+      std::fprintf(stderr, "%s: DDS Security: %s; waiting up to %.0f s for the clock\n", who,
+                   v.message.c_str(), c.clock_wait_s);
       told = true;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(500));

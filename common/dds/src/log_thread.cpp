@@ -1,7 +1,6 @@
 #include "satyrr/dds/log_thread.hpp"
 
 #include <fastdds/dds/log/Log.hpp>
-
 #include <regex>
 
 namespace satyrr::dds {
@@ -15,7 +14,8 @@ void start_log_thread() {
   // and nothing else in SATYRR sets it).
   Log::SetCategoryFilter(std::regex(std::string("^(?!") + kStartCategory + "$)"));
   // The first entry starts the thread (Log::QueueLog); Flush() waits until it consumed it.
-  Log::QueueLog("start", Log::Context{__FILE__, __LINE__, __func__, kStartCategory}, Log::Kind::Info);
+  Log::QueueLog("start", Log::Context{__FILE__, __LINE__, __func__, kStartCategory},
+                Log::Kind::Info);
   Log::Flush();
 }
 

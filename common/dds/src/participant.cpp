@@ -1,18 +1,18 @@
 #include "satyrr/dds/participant.hpp"
 
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
-#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/test_UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 
-#include "satyrr/dds/certificate_validity.hpp"
-
 #include <algorithm>
 #include <cmath>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
+
+#include "satyrr/dds/certificate_validity.hpp"
 
 namespace satyrr::dds {
 namespace fdds = eprosima::fastdds::dds;
@@ -84,14 +84,16 @@ void apply_overrides(const DdsConfig& cfg, int participant_id, fdds::DomainParti
   }
   if (!cfg.interface_address.empty()) {
     for (auto& t : qos.transport().user_transports) {
-      if (auto udp = std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(t)) {
+      if (auto udp =
+              std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(t)) {
         udp->interfaceWhiteList = {cfg.interface_address};
       }
     }
   }
   if (cfg.test_drop_data_percent > 0.0) {
     auto t = std::make_shared<eprosima::fastdds::rtps::test_UDPv4TransportDescriptor>();
-    t->dropDataMessagesPercentage = static_cast<std::uint8_t>(std::lround(cfg.test_drop_data_percent));
+    t->dropDataMessagesPercentage =
+        static_cast<std::uint8_t>(std::lround(cfg.test_drop_data_percent));
     qos.transport().user_transports = {t};
     qos.transport().use_builtin_transports = false;
   }
@@ -104,8 +106,10 @@ Participant::Participant(const DdsConfig& cfg, const std::string& name, int part
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   load_profiles_once(cfg.profiles_file);
   fdds::DomainParticipantQos qos;
-  if (factory->get_participant_qos_from_profile(cfg.participant_profile, qos) != ReturnCode_t::RETCODE_OK) {
-    throw std::runtime_error("no participant profile '" + cfg.participant_profile + "' in " + cfg.profiles_file);
+  if (factory->get_participant_qos_from_profile(cfg.participant_profile, qos) !=
+      ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error("no participant profile '" + cfg.participant_profile + "' in " +
+                             cfg.profiles_file);
   }
   qos.name(name);
   apply_overrides(cfg, participant_id, qos);
@@ -118,15 +122,19 @@ Participant::Participant(const DdsConfig& cfg, const std::string& name, int part
       qos.properties().properties().emplace_back(key, value);
     }
   }
-  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(cfg.domain_id), qos, &auth_,
-                                             fdds::StatusMask::none());
+  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(cfg.domain_id), qos,
+                                             &auth_, fdds::StatusMask::none());
   if (participant_ == nullptr) {
     std::string why = "could not create the DDS participant '" + name + "' on domain " +
-                      std::to_string(cfg.domain_id) + " from profile '" + cfg.participant_profile + "'";
+                      std::to_string(cfg.domain_id) + " from profile '" + cfg.participant_profile +
+                      "'";
     if (secure_) {
-      why += " with DDS Security: Fast DDS refused the security files (its error above names the step: "
-             "certificate, private key, CRL, governance or permissions signature, subject name); files: " +
-             cfg.security.identity_certificate + ", " + cfg.security.permissions;
+      why +=
+          " with DDS Security: Fast DDS refused the security files (its error above names the "
+          "step: "
+          "certificate, private key, CRL, governance or permissions signature, subject name); "
+          "files: " +
+          cfg.security.identity_certificate + ", " + cfg.security.permissions;
     }
     throw std::runtime_error(why);
   }
@@ -187,8 +195,9 @@ std::vector<std::pair<std::string, std::uint64_t>> Participant::deserialise_fail
 
 void Participant::check_type(const topics::Topic& row, const std::string& generated_type) {
   if (!row.has_type(generated_type)) {
-    throw std::logic_error(std::string("topic ") + row.name + ": the topic table (idl/topics.tsv) names type " +
-                           row.type + ", the code uses " + generated_type);
+    throw std::logic_error(std::string("topic ") + row.name +
+                           ": the topic table (idl/topics.tsv) names type " + row.type +
+                           ", the code uses " + generated_type);
   }
 }
 
@@ -196,7 +205,8 @@ fdds::Topic* Participant::topic(const std::string& name, fdds::TypeSupport type)
   // One topic per name: a topic both read and written is created once.
   if (auto* existing = find_topic(name)) {
     if (existing->get_type_name() != type.get_type_name()) {
-      throw std::runtime_error("DDS topic " + name + " exists with type " + existing->get_type_name());
+      throw std::runtime_error("DDS topic " + name + " exists with type " +
+                               existing->get_type_name());
     }
     return existing;
   }
@@ -211,19 +221,23 @@ fdds::Topic* Participant::topic(const std::string& name, fdds::TypeSupport type)
 fdds::DataWriter* Participant::writer(fdds::Topic* t, const std::string& profile) {
   auto* w = publisher_->create_datawriter_with_profile(t, profile);
   if (w == nullptr) {
-    throw std::runtime_error("could not create a DataWriter with profile '" + profile + "' from " + profiles_file_);
+    throw std::runtime_error("could not create a DataWriter with profile '" + profile + "' from " +
+                             profiles_file_);
   }
   return w;
 }
 
 fdds::DataReader* Participant::reader(fdds::Topic* t, const std::string& profile,
                                       fdds::DataReaderListener* listener) {
-  auto* r = subscriber_->create_datareader_with_profile(t, profile, listener, fdds::StatusMask::all());
+  auto* r =
+      subscriber_->create_datareader_with_profile(t, profile, listener, fdds::StatusMask::all());
   if (r == nullptr) {
-    throw std::runtime_error("could not create a DataReader with profile '" + profile + "' from " + profiles_file_);
+    throw std::runtime_error("could not create a DataReader with profile '" + profile + "' from " +
+                             profiles_file_);
   }
   const std::string name = t->get_name();
-  if (std::find(read_topics_.begin(), read_topics_.end(), name) == read_topics_.end()) read_topics_.push_back(name);
+  if (std::find(read_topics_.begin(), read_topics_.end(), name) == read_topics_.end())
+    read_topics_.push_back(name);
   return r;
 }
 

@@ -34,7 +34,8 @@ SecurityConfig parse_security_config(config::ConfigSection s, const std::string&
   c.enabled = s.boolean("enabled", c.enabled);
   c.allow_insecure = s.boolean("allow_insecure", c.allow_insecure);
   if (c.enabled && c.allow_insecure) {
-    s.fail("allow_insecure", "contradicts enabled: true (allow_insecure is for running without DDS Security)");
+    s.fail("allow_insecure",
+           "contradicts enabled: true (allow_insecure is for running without DDS Security)");
   }
   // The bundle folder that satyrr-pki export writes; each file defaults to its name there.
   const std::string dir = resolve(config_dir, s.string("dir", "security"));
@@ -50,10 +51,12 @@ SecurityConfig parse_security_config(config::ConfigSection s, const std::string&
   return c;
 }
 
-SecurityConfig load_security_config_file(const std::string& path, const std::vector<std::string>& overrides) {
+SecurityConfig load_security_config_file(const std::string& path,
+                                         const std::vector<std::string>& overrides) {
   config::ConfigSection root = config::ConfigSection::load_file(path, overrides);
   const auto parent = std::filesystem::path(root.file()).parent_path();
-  SecurityConfig c = parse_security_config(root.section("security"), parent.empty() ? "." : parent.string());
+  SecurityConfig c =
+      parse_security_config(root.section("security"), parent.empty() ? "." : parent.string());
   root.finish();
   return c;
 }
@@ -72,7 +75,8 @@ std::vector<std::pair<std::string, std::string>> security_properties(const Secur
       {"dds.sec.access.builtin.Access-Permissions.permissions", uri(c.permissions)},
       {"dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC"},
   };
-  if (!c.identity_crl.empty()) p.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_crl", uri(c.identity_crl));
+  if (!c.identity_crl.empty())
+    p.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_crl", uri(c.identity_crl));
   return p;
 }
 

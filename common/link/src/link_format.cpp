@@ -25,9 +25,12 @@ std::string long_latency(const char* name, const LatencySummary& l) {
 
 const char* method_tag(OneWayMethod m) {
   switch (m) {
-    case OneWayMethod::kSynchronisedClocks: return "sync";
-    case OneWayMethod::kOffsetEstimate: return "offset";
-    case OneWayMethod::kNone: break;
+    case OneWayMethod::kSynchronisedClocks:
+      return "sync";
+    case OneWayMethod::kOffsetEstimate:
+      return "offset";
+    case OneWayMethod::kNone:
+      break;
   }
   return "none";
 }
@@ -38,9 +41,12 @@ const char* to_string(LinkSide side) { return side == LinkSide::kHmi ? "hmi" : "
 
 const char* to_string(OneWayMethod method) {
   switch (method) {
-    case OneWayMethod::kSynchronisedClocks: return "synchronised clocks";
-    case OneWayMethod::kOffsetEstimate: return "offset estimate";
-    case OneWayMethod::kNone: break;
+    case OneWayMethod::kSynchronisedClocks:
+      return "synchronised clocks";
+    case OneWayMethod::kOffsetEstimate:
+      return "offset estimate";
+    case OneWayMethod::kNone:
+      break;
   }
   return "none";
 }
@@ -53,12 +59,15 @@ std::string format_status(const LinkSnapshot& s) {
       to_string(s.side), r.received, r.lost, r.loss_percent_window, r.loss_percent_total,
       r.max_loss_run, r.reordered, r.duplicates, r.superseded, r.foreign_session, r.replayed);
   if (r.foreign_writer != 0 || r.implausible_seq != 0) {
-    line += printf_string(" fwriter %" PRIu64 " jump %" PRIu64, r.foreign_writer, r.implausible_seq);
+    line +=
+        printf_string(" fwriter %" PRIu64 " jump %" PRIu64, r.foreign_writer, r.implausible_seq);
   }
-  line += " | " + short_latency((std::string("1way(") + method_tag(s.one_way_method) + ")").c_str(), r.one_way);
+  line += " | " + short_latency((std::string("1way(") + method_tag(s.one_way_method) + ")").c_str(),
+                                r.one_way);
   line += " | " + short_latency("age", r.age_at_use);
   line += " | " + short_latency("rtt", s.rtt);
-  line += s.clock_offset_valid ? printf_string(" | off %+.3f ms", s.clock_offset_ms) : std::string(" | off -");
+  line += s.clock_offset_valid ? printf_string(" | off %+.3f ms", s.clock_offset_ms)
+                               : std::string(" | off -");
   line += printf_string(" | dl %u ll %u", s.deadline_missed, s.liveliness_lost);
   return line;
 }
@@ -69,24 +78,31 @@ std::string format_summary(const LinkReport& rep) {
   std::string out = printf_string("link summary (%s side), session %016" PRIx64 ", %" PRIu64
                                   " session change(s)\n",
                                   to_string(s.side), r.session_id, rep.session_changes);
-  out += printf_string("  received %" PRIu64 "  lost %" PRIu64 " (%.3f%% total, %.3f%% last window)"
+  out += printf_string("  received %" PRIu64 "  lost %" PRIu64
+                       " (%.3f%% total, %.3f%% last window)"
                        "  max loss run %u\n",
-                       r.received, r.lost, r.loss_percent_total, r.loss_percent_window, r.max_loss_run);
+                       r.received, r.lost, r.loss_percent_total, r.loss_percent_window,
+                       r.max_loss_run);
   out += printf_string("  reordered %" PRIu64 "  duplicates %" PRIu64 "  foreign session %" PRIu64
-                       "  replayed %" PRIu64 "  foreign writer %" PRIu64 "  implausible seq %" PRIu64 "\n",
+                       "  replayed %" PRIu64 "  foreign writer %" PRIu64
+                       "  implausible seq %" PRIu64 "\n",
                        r.reordered, r.duplicates, r.foreign_session, r.replayed, r.foreign_writer,
                        r.implausible_seq);
-  out += printf_string("  loop uses %" PRIu64 "  superseded %" PRIu64 "  repeated uses %" PRIu64 "\n",
-                       rep.uses, r.superseded, rep.repeated_uses);
+  out +=
+      printf_string("  loop uses %" PRIu64 "  superseded %" PRIu64 "  repeated uses %" PRIu64 "\n",
+                    rep.uses, r.superseded, rep.repeated_uses);
   out += printf_string("  one-way method: %s", to_string(s.one_way_method));
-  out += s.clock_offset_valid ? printf_string(", clock offset (peer - own) %+.3f ms\n", s.clock_offset_ms)
-                              : std::string(", clock offset unknown\n");
+  out += s.clock_offset_valid
+             ? printf_string(", clock offset (peer - own) %+.3f ms\n", s.clock_offset_ms)
+             : std::string(", clock offset unknown\n");
   out += long_latency("one-way (total)", rep.one_way_total);
   out += long_latency("one-way (window)", r.one_way);
   out += long_latency("age at use (tot)", rep.age_at_use_total);
   out += long_latency("rtt (total)", rep.rtt_total);
-  out += printf_string("  echoes used %" PRIu64 "  rejected %" PRIu64 "\n", rep.echoes, rep.echoes_rejected);
-  out += printf_string("  dds deadline missed %u  liveliness lost %u\n", s.deadline_missed, s.liveliness_lost);
+  out += printf_string("  echoes used %" PRIu64 "  rejected %" PRIu64 "\n", rep.echoes,
+                       rep.echoes_rejected);
+  out += printf_string("  dds deadline missed %u  liveliness lost %u\n", s.deadline_missed,
+                       s.liveliness_lost);
   return out;
 }
 

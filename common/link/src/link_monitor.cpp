@@ -11,7 +11,8 @@ const LinkMonitorConfig& validated(const LinkMonitorConfig& c) {
 }
 }  // namespace
 
-LinkMonitor::LinkMonitor(const LinkMonitorConfig& config, LinkSide side, std::uint64_t own_session_id)
+LinkMonitor::LinkMonitor(const LinkMonitorConfig& config, LinkSide side,
+                         std::uint64_t own_session_id)
     : config_(validated(config)),
       side_(side),
       own_session_id_(own_session_id),
@@ -21,7 +22,8 @@ LinkMonitor::LinkMonitor(const LinkMonitorConfig& config, LinkSide side, std::ui
 bool LinkMonitor::on_echo(std::uint64_t echo_session_id, std::uint32_t echo_seq,
                           const EchoStamps& stamps, std::int64_t receive_mono_ns) noexcept {
   if (own_session_id_ != 0 && echo_session_id != own_session_id_) return false;
-  if (echo_seen_ && echo_session_id == last_echo_session_ && echo_seq == last_echo_seq_) return false;
+  if (echo_seen_ && echo_session_id == last_echo_session_ && echo_seq == last_echo_seq_)
+    return false;
   echo_seen_ = true;
   last_echo_session_ = echo_session_id;
   last_echo_seq_ = echo_seq;

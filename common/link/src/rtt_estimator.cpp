@@ -18,7 +18,8 @@ RttSample rtt_sample_from(const EchoStamps& e) noexcept {
 
 RttEstimator::RttEstimator(std::int64_t window_ns, int sub_windows, int offset_filter_samples)
     : rtt_(window_ns, sub_windows) {
-  if (offset_filter_samples < 1) throw std::invalid_argument("RttEstimator: offset_filter_samples < 1");
+  if (offset_filter_samples < 1)
+    throw std::invalid_argument("RttEstimator: offset_filter_samples < 1");
   ring_.resize(static_cast<std::size_t>(offset_filter_samples));
 }
 

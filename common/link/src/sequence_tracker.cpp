@@ -78,8 +78,7 @@ SeqEvent SequenceTracker::on_seq(std::uint32_t seq) noexcept {
     ++duplicates_;
     return SeqEvent::kDuplicate;
   }
-  if (d == std::numeric_limits<std::int32_t>::min() ||
-      static_cast<std::uint32_t>(-d) >= window_) {
+  if (d == std::numeric_limits<std::int32_t>::min() || static_cast<std::uint32_t>(-d) >= window_) {
     ++replayed_;
     return SeqEvent::kReplayed;
   }
@@ -120,7 +119,8 @@ std::uint32_t SequenceTracker::max_loss_run() const noexcept {
     }
     best = std::max(best, cur);
   }
-  return static_cast<std::uint32_t>(std::min<std::uint64_t>(best, std::numeric_limits<std::uint32_t>::max()));
+  return static_cast<std::uint32_t>(
+      std::min<std::uint64_t>(best, std::numeric_limits<std::uint32_t>::max()));
 }
 
 }  // namespace satyrr::link

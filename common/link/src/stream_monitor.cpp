@@ -55,8 +55,10 @@ bool StreamMonitor::plausible(const Arrival& a) const noexcept {
   if (!tracker_.started()) return true;
   const auto d = static_cast<std::int32_t>(a.seq - tracker_.highest());
   if (d <= 0) return true;
-  const double since_s = static_cast<double>(std::max<std::int64_t>(a.receive_mono_ns - highest_mono_ns_, 0)) * 1e-9;
-  return static_cast<double>(d) <= static_cast<double>(config_.seq_margin) + config_.seq_rate_hz * since_s;
+  const double since_s =
+      static_cast<double>(std::max<std::int64_t>(a.receive_mono_ns - highest_mono_ns_, 0)) * 1e-9;
+  return static_cast<double>(d) <=
+         static_cast<double>(config_.seq_margin) + config_.seq_rate_hz * since_s;
 }
 
 ArrivalVerdict StreamMonitor::on_arrival(const Arrival& a) noexcept {
@@ -65,8 +67,10 @@ ArrivalVerdict StreamMonitor::on_arrival(const Arrival& a) noexcept {
     verdict = ArrivalVerdict::kForeignSession;
   } else if (a.session_id == session_) {
     if (!writer_.valid()) writer_ = a.writer;
-    if (a.writer.valid() && a.writer != writer_) verdict = ArrivalVerdict::kForeignWriter;
-    else if (!plausible(a)) verdict = ArrivalVerdict::kImplausibleSeq;
+    if (a.writer.valid() && a.writer != writer_)
+      verdict = ArrivalVerdict::kForeignWriter;
+    else if (!plausible(a))
+      verdict = ArrivalVerdict::kImplausibleSeq;
   } else {
     const bool silent = session_ == 0 ||
                         (config_.session_silence_s > 0.0 &&
@@ -143,7 +147,8 @@ void StreamMonitor::publish_arrival(std::int64_t mono_ns) noexcept {
   s.session_changes = session_changes_;
   s.one_way_method = method_;
   loss_window_.advance(mono_ns);
-  s.loss_percent_window = loss_percent(loss_window_.sum(kLaneReceived), loss_window_.sum(kLaneLost));
+  s.loss_percent_window =
+      loss_percent(loss_window_.sum(kLaneReceived), loss_window_.sum(kLaneLost));
   s.loss_percent_total =
       loss_percent(static_cast<std::int64_t>(s.received), static_cast<std::int64_t>(s.lost));
   s.last_arrival_mono_ns = mono_ns;
@@ -184,7 +189,8 @@ void StreamMonitor::publish_use(std::int64_t mono_ns) noexcept {
 ArrivalStats StreamMonitor::arrival_stats() const noexcept {
   ArrivalStats s{};
   if (arrival_out_.read(s) == 0) {
-    s.one_way_method = config_.clocks_synchronised ? OneWayMethod::kSynchronisedClocks : OneWayMethod::kNone;
+    s.one_way_method =
+        config_.clocks_synchronised ? OneWayMethod::kSynchronisedClocks : OneWayMethod::kNone;
   }
   return s;
 }
@@ -195,7 +201,9 @@ UseStats StreamMonitor::use_stats() const noexcept {
   return s;
 }
 
-StreamStats StreamMonitor::snapshot() const noexcept { return stream_stats_from(arrival_stats(), use_stats()); }
+StreamStats StreamMonitor::snapshot() const noexcept {
+  return stream_stats_from(arrival_stats(), use_stats());
+}
 
 StreamStats stream_stats_from(const ArrivalStats& a, const UseStats& u) noexcept {
   StreamStats s;

@@ -7,7 +7,8 @@
 
 namespace satyrr {
 
-DeadlineAdvance next_deadline(std::int64_t deadline_ns, std::int64_t now_ns, std::int64_t period_ns) {
+DeadlineAdvance next_deadline(std::int64_t deadline_ns, std::int64_t now_ns,
+                              std::int64_t period_ns) {
   std::int64_t next = deadline_ns + period_ns;
   std::int64_t skipped = 0;
   if (now_ns >= next) {

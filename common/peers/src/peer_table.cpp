@@ -9,7 +9,8 @@ bool PeerTable::on_hello(const PeerHello& h) {
     Peer& p = peers_[i];
     if (p.hello.session_id != h.session_id) continue;
     const bool changed = !p.alive || p.compatible != compatible || p.hello.role != h.role ||
-                         p.hello.protocol_major != h.protocol_major || p.hello.protocol_minor != h.protocol_minor ||
+                         p.hello.protocol_major != h.protocol_major ||
+                         p.hello.protocol_minor != h.protocol_minor ||
                          p.hello.software_version != h.software_version;
     p.hello = h;
     p.compatible = compatible;

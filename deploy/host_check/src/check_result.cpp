@@ -7,10 +7,14 @@ namespace satyrr::host_check {
 
 const char* level_name(Level level) {
   switch (level) {
-    case Level::kPass: return "PASS";
-    case Level::kWarn: return "WARN";
-    case Level::kFail: return "FAIL";
-    case Level::kSkip: return "SKIP";
+    case Level::kPass:
+      return "PASS";
+    case Level::kWarn:
+      return "WARN";
+    case Level::kFail:
+      return "FAIL";
+    case Level::kSkip:
+      return "SKIP";
   }
   return "?";
 }

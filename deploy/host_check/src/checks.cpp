@@ -45,15 +45,17 @@ CheckResult check_preemption(const KernelFacts& k, const Thresholds& t) {
     case PreemptModel::kRt:
       return {r.name, Level::kPass, "PREEMPT_RT " + v};
     case PreemptModel::kFull:
-      return {r.name, not_rt, "PREEMPT (full) but not PREEMPT_RT " + v + ": install linux-image-rt-amd64"};
+      return {r.name, not_rt,
+              "PREEMPT (full) but not PREEMPT_RT " + v + ": install linux-image-rt-amd64"};
     case PreemptModel::kDynamicUnknown:
       return {r.name, not_rt,
               "PREEMPT_DYNAMIC, active mode unknown (boot with preempt=full at least) " + v +
                   ": install linux-image-rt-amd64"};
     case PreemptModel::kVoluntary:
     case PreemptModel::kNone:
-      return {r.name, Level::kFail,
-              "no kernel preemption " + v + ": millisecond latencies; install linux-image-rt-amd64"};
+      return {
+          r.name, Level::kFail,
+          "no kernel preemption " + v + ": millisecond latencies; install linux-image-rt-amd64"};
     case PreemptModel::kUnknown:
       break;
   }
@@ -68,7 +70,8 @@ CheckResult check_rt_throttling(const std::optional<std::string>& runtime_us,
   if (rt == "-1") return {name, Level::kPass, "off (sched_rt_runtime_us = -1)"};
   return {name, Level::kWarn,
           "on: SCHED_FIFO threads get " + rt + " of every " + trim(period_us.value_or("?")) +
-              " us; a busy real-time loop is stalled at the limit (sysctl kernel.sched_rt_runtime_us=-1)"};
+              " us; a busy real-time loop is stalled at the limit (sysctl "
+              "kernel.sched_rt_runtime_us=-1)"};
 }
 
 CheckResult check_isolated_cpus(const std::optional<std::string>& isolated,
@@ -87,23 +90,27 @@ CheckResult check_isolated_cpus(const std::optional<std::string>& isolated,
 
 CheckResult check_governors(const std::vector<CpuGovernor>& governors) {
   const std::string name = "cpu governor";
-  if (governors.empty()) return {name, Level::kPass, "no cpufreq scaling (fixed frequency or a VM)"};
+  if (governors.empty())
+    return {name, Level::kPass, "no cpufreq scaling (fixed frequency or a VM)"};
   std::string others;
   for (const auto& g : governors) {
     if (trim(g.governor) != "performance") others += " " + g.cpu + ":" + trim(g.governor);
   }
-  if (others.empty()) return {name, Level::kPass, "performance on all " + std::to_string(governors.size()) + " cpus"};
-  return {name, Level::kWarn, "not performance:" + others + " (cpupower frequency-set -g performance)"};
+  if (others.empty())
+    return {name, Level::kPass, "performance on all " + std::to_string(governors.size()) + " cpus"};
+  return {name, Level::kWarn,
+          "not performance:" + others + " (cpupower frequency-set -g performance)"};
 }
 
 CheckResult check_sched_fifo(const std::optional<Probe>& probe, int priority) {
   const std::string name = "sched_fifo";
   if (!probe) return {name, Level::kSkip, "not tried"};
   const std::string limit = probe->limit.empty() ? "" : " (" + probe->limit + ")";
-  if (probe->error == 0) return {name, Level::kPass, "priority " + std::to_string(priority) + " allowed" + limit};
+  if (probe->error == 0)
+    return {name, Level::kPass, "priority " + std::to_string(priority) + " allowed" + limit};
   return {name, Level::kFail,
-          "priority " + std::to_string(priority) + " refused: " + std::strerror(probe->error) + limit +
-              "; the systemd units set LimitRTPRIO=99"};
+          "priority " + std::to_string(priority) + " refused: " + std::strerror(probe->error) +
+              limit + "; the systemd units set LimitRTPRIO=99"};
 }
 
 CheckResult check_mlockall(const std::optional<Probe>& probe) {
@@ -112,12 +119,15 @@ CheckResult check_mlockall(const std::optional<Probe>& probe) {
   const std::string limit = probe->limit.empty() ? "" : " (" + probe->limit + ")";
   if (probe->error == 0) return {name, Level::kPass, "MCL_CURRENT|MCL_FUTURE allowed" + limit};
   return {name, Level::kFail,
-          std::string("refused: ") + std::strerror(probe->error) + limit + "; the systemd units set LimitMEMLOCK=infinity"};
+          std::string("refused: ") + std::strerror(probe->error) + limit +
+              "; the systemd units set LimitMEMLOCK=infinity"};
 }
 
-CheckResult check_jitter(const std::optional<JitterStats>& s, const std::string& how, const Thresholds& t) {
+CheckResult check_jitter(const std::optional<JitterStats>& s, const std::string& how,
+                         const Thresholds& t) {
   const std::string name = "timer jitter";
-  if (!s || s->samples == 0) return {name, Level::kSkip, "not measured" + (how.empty() ? "" : " (" + how + ")")};
+  if (!s || s->samples == 0)
+    return {name, Level::kSkip, "not measured" + (how.empty() ? "" : " (" + how + ")")};
   std::string d = fmt("p50 %.1f us, p99 %.1f us, max %.1f us", s->p50_us, s->p99_us, s->max_us);
   d += fmt(" over %.0f wake-ups at %.0f Hz", static_cast<double>(s->samples), 1e6 / s->period_us);
   d += s->sched_fifo ? " (SCHED_FIFO" : " (SCHED_OTHER: SCHED_FIFO was refused";
@@ -126,13 +136,15 @@ CheckResult check_jitter(const std::optional<JitterStats>& s, const std::string&
   if (s->p99_us > t.jitter_p99_warn_us || s->max_us > t.jitter_max_warn_us) level = Level::kWarn;
   if (s->p99_us > t.jitter_p99_fail_us || s->max_us > t.jitter_max_fail_us) level = Level::kFail;
   if (level != Level::kPass) {
-    d += fmt("; limits p99 %.0f/%.0f us, max %.0f", t.jitter_p99_warn_us, t.jitter_p99_fail_us, t.jitter_max_warn_us);
+    d += fmt("; limits p99 %.0f/%.0f us, max %.0f", t.jitter_p99_warn_us, t.jitter_p99_fail_us,
+             t.jitter_max_warn_us);
     d += fmt("/%.0f us (warn/fail)", t.jitter_max_fail_us);
   }
   return {name, level, d};
 }
 
-CheckResult check_clock_sync(const std::optional<ClockSync>& sync, const std::string& tried, const Thresholds& t) {
+CheckResult check_clock_sync(const std::optional<ClockSync>& sync, const std::string& tried,
+                             const Thresholds& t) {
   const std::string name = "clock sync";
   if (!sync) {
     return {name, t.require_clock_sync ? Level::kFail : Level::kWarn,
@@ -140,10 +152,13 @@ CheckResult check_clock_sync(const std::optional<ClockSync>& sync, const std::st
                 "): one-way latency between the two computers needs chrony or linuxptp"};
   }
   const std::string d = sync->source + fmt(": offset %+.1f us, ", sync->offset_us) + sync->detail;
-  if (!sync->synchronised) return {name, t.require_clock_sync ? Level::kFail : Level::kWarn, "not synchronised, " + d};
+  if (!sync->synchronised)
+    return {name, t.require_clock_sync ? Level::kFail : Level::kWarn, "not synchronised, " + d};
   const double off = std::fabs(sync->offset_us);
-  if (off > t.clock_offset_fail_us) return {name, Level::kFail, d + fmt(" (limit %.0f us)", t.clock_offset_fail_us)};
-  if (off > t.clock_offset_warn_us) return {name, Level::kWarn, d + fmt(" (warn above %.0f us)", t.clock_offset_warn_us)};
+  if (off > t.clock_offset_fail_us)
+    return {name, Level::kFail, d + fmt(" (limit %.0f us)", t.clock_offset_fail_us)};
+  if (off > t.clock_offset_warn_us)
+    return {name, Level::kWarn, d + fmt(" (warn above %.0f us)", t.clock_offset_warn_us)};
   return {name, Level::kPass, d};
 }
 

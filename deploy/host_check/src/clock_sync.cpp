@@ -60,7 +60,8 @@ std::optional<ClockSync> parse_chrony_tracking(const std::string& text) {
   const auto ref = chrony_field(text, "Reference ID").value_or("?");
   c.synchronised = *leap != "Not synchronised" && ref.rfind("00000000", 0) != 0;
   c.detail = "reference " + ref + ", stratum " + chrony_field(text, "Stratum").value_or("?") +
-             ", RMS offset " + chrony_field(text, "RMS offset").value_or("?") + ", leap status " + *leap;
+             ", RMS offset " + chrony_field(text, "RMS offset").value_or("?") + ", leap status " +
+             *leap;
   return c;
 }
 
@@ -86,7 +87,8 @@ std::optional<ClockSync> parse_pmc_time_status(const std::string& text) {
   const bool is_grandmaster = !self.empty() && self == gm;
   c.synchronised = *gm_present == "true" || is_grandmaster;
   c.detail = is_grandmaster ? "this host is the PTP grandmaster " + gm : "grandmaster " + gm;
-  c.detail += ", gmPresent " + *gm_present + " (hardware clock; phc2sys must steer the system clock)";
+  c.detail +=
+      ", gmPresent " + *gm_present + " (hardware clock; phc2sys must steer the system clock)";
   return c;
 }
 

@@ -23,7 +23,9 @@ namespace {
 std::string limit_text(const char* name, int resource) {
   rlimit lim{};
   if (getrlimit(resource, &lim) != 0) return "";
-  auto text = [](rlim_t v) { return v == RLIM_INFINITY ? std::string("unlimited") : std::to_string(v); };
+  auto text = [](rlim_t v) {
+    return v == RLIM_INFINITY ? std::string("unlimited") : std::to_string(v);
+  };
   const char* root = geteuid() == 0 ? ", root: the limit does not bind" : "";
   return std::string(name) + " " + text(lim.rlim_cur) + "/" + text(lim.rlim_max) + root;
 }
@@ -62,7 +64,8 @@ std::vector<CpuGovernor> HostReader::governors() const {
     std::string governor;
     if (in >> governor) found.push_back({std::stoi(cpu.substr(3)), {cpu, governor}});
   }
-  std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::sort(found.begin(), found.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<CpuGovernor> out;
   for (auto& f : found) out.push_back(std::move(f.second));
   return out;

@@ -29,7 +29,8 @@ Probe probe_mlockall();
 // (SCHED_FIFO at `priority` when allowed, on `cpu` when >= 0, timer slack 1 ns, memory
 // locked) and returns the wake-up lateness statistics.
 JitterStats measure_jitter(double duration_s, double rate_hz, int priority, int cpu);
-// stdout+stderr of a shell command with a timeout; nullopt when it could not run or exited non-zero.
+// stdout+stderr of a shell command with a timeout; nullopt when it could not run or exited
+// non-zero.
 std::optional<std::string> run_command(const std::string& command, int timeout_s);
 
 }  // namespace satyrr::host_check

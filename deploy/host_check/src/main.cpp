@@ -1,7 +1,6 @@
 // satyrr_host_check: is this computer ready for the real-time loop? Prints one PASS / WARN /
 // FAIL line per check and exits 0 when ready (no FAIL), 1 when not, 2 on a bad command line.
 #include <CLI/CLI.hpp>
-
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -35,12 +34,14 @@ CheckResult clock_check(const Options& o) {
   if (o.clock == "none") return {"clock sync", Level::kSkip, "not checked (--clock none)"};
   if (o.clock == "auto" || o.clock == "chrony") {
     if (!(o.clock == "auto" && !o.pmc_file.empty() && o.chrony_file.empty())) {
-      if (auto text = source(o.chrony_file, "chronyc -n tracking")) sync = parse_chrony_tracking(*text);
+      if (auto text = source(o.chrony_file, "chronyc -n tracking"))
+        sync = parse_chrony_tracking(*text);
     }
   }
   if (!sync && (o.clock == "auto" || o.clock == "ptp")) {
     if (!(o.clock == "auto" && !o.chrony_file.empty() && o.pmc_file.empty())) {
-      if (auto text = source(o.pmc_file, "pmc -u -b 0 'GET TIME_STATUS_NP'")) sync = parse_pmc_time_status(*text);
+      if (auto text = source(o.pmc_file, "pmc -u -b 0 'GET TIME_STATUS_NP'"))
+        sync = parse_pmc_time_status(*text);
     }
   }
   return check_clock_sync(sync, tried, o.t);
@@ -68,7 +69,8 @@ std::vector<CheckResult> run_checks(const Options& o) {
       std::printf("measuring timer jitter for %.1f s at %.0f Hz ...\n", o.duration_s, o.rate_hz);
       std::fflush(stdout);
       const std::string how = o.cpu >= 0 ? "cpu " + std::to_string(o.cpu) : "";
-      results.push_back(check_jitter(measure_jitter(o.duration_s, o.rate_hz, o.priority, o.cpu), how, o.t));
+      results.push_back(
+          check_jitter(measure_jitter(o.duration_s, o.rate_hz, o.priority, o.cpu), how, o.t));
     } else {
       results.push_back(check_jitter(std::nullopt, "--duration 0", o.t));
     }
@@ -80,27 +82,37 @@ std::vector<CheckResult> run_checks(const Options& o) {
 
 int main(int argc, char** argv) {
   Options o;
-  CLI::App app{"satyrr_host_check: is this computer ready for SATYRR's real-time loop?\n"
-               "Exit status: 0 ready (no FAIL), 1 not ready, 2 bad command line."};
+  CLI::App app{
+      "satyrr_host_check: is this computer ready for SATYRR's real-time loop?\n"
+      "Exit status: 0 ready (no FAIL), 1 not ready, 2 bad command line."};
   app.add_option("--root", o.root, "read /proc and /sys below this folder (a fake machine)");
-  app.add_option("--duration", o.duration_s, "timer jitter measurement, s (0: skip)")->check(CLI::Range(0.0, 600.0));
-  app.add_option("--rate-hz", o.rate_hz, "timer jitter loop rate")->check(CLI::Range(10.0, 20000.0));
-  app.add_option("--priority", o.priority, "SCHED_FIFO priority to try and to measure at")->check(CLI::Range(1, 99));
-  app.add_option("--cpu", o.cpu, "pin the jitter loop to this CPU (the loop's isolated CPU)")->check(CLI::Range(0, 1023));
+  app.add_option("--duration", o.duration_s, "timer jitter measurement, s (0: skip)")
+      ->check(CLI::Range(0.0, 600.0));
+  app.add_option("--rate-hz", o.rate_hz, "timer jitter loop rate")
+      ->check(CLI::Range(10.0, 20000.0));
+  app.add_option("--priority", o.priority, "SCHED_FIFO priority to try and to measure at")
+      ->check(CLI::Range(1, 99));
+  app.add_option("--cpu", o.cpu, "pin the jitter loop to this CPU (the loop's isolated CPU)")
+      ->check(CLI::Range(0, 1023));
   app.add_flag("--no-probes", o.no_probes, "skip SCHED_FIFO, mlockall and jitter (fake machines)");
-  app.add_option("--clock", o.clock, "clock sync source")->check(CLI::IsMember({"auto", "chrony", "ptp", "none"}));
-  app.add_option("--chrony-tracking-file", o.chrony_file, "read `chronyc -n tracking` output from a file");
-  app.add_option("--pmc-file", o.pmc_file, "read `pmc -u -b 0 'GET TIME_STATUS_NP'` output from a file");
+  app.add_option("--clock", o.clock, "clock sync source")
+      ->check(CLI::IsMember({"auto", "chrony", "ptp", "none"}));
+  app.add_option("--chrony-tracking-file", o.chrony_file,
+                 "read `chronyc -n tracking` output from a file");
+  app.add_option("--pmc-file", o.pmc_file,
+                 "read `pmc -u -b 0 'GET TIME_STATUS_NP'` output from a file");
   app.add_option("--jitter-p99-warn-us", o.t.jitter_p99_warn_us)->capture_default_str();
   app.add_option("--jitter-p99-fail-us", o.t.jitter_p99_fail_us)->capture_default_str();
   app.add_option("--jitter-max-warn-us", o.t.jitter_max_warn_us)->capture_default_str();
   app.add_option("--jitter-max-fail-us", o.t.jitter_max_fail_us)->capture_default_str();
   app.add_option("--clock-offset-warn-us", o.t.clock_offset_warn_us)->capture_default_str();
   app.add_option("--clock-offset-fail-us", o.t.clock_offset_fail_us)->capture_default_str();
-  app.add_flag("--require-preempt-rt", o.t.require_preempt_rt, "a kernel without PREEMPT_RT is FAIL");
+  app.add_flag("--require-preempt-rt", o.t.require_preempt_rt,
+               "a kernel without PREEMPT_RT is FAIL");
   app.add_flag("--require-isolated-cpus", o.t.require_isolated_cpus, "no isolated CPU is FAIL");
   bool clock_optional = false;
-  app.add_flag("--clock-sync-optional", clock_optional, "no synchronised clock is WARN, not FAIL (one computer)");
+  app.add_flag("--clock-sync-optional", clock_optional,
+               "no synchronised clock is WARN, not FAIL (one computer)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -109,7 +121,8 @@ int main(int argc, char** argv) {
   }
   o.t.require_clock_sync = !clock_optional;
   const auto results = run_checks(o);
-  std::printf("satyrr_host_check: %s\n%s", o.root.empty() ? "this computer" : ("machine under " + o.root).c_str(),
+  std::printf("satyrr_host_check: %s\n%s",
+              o.root.empty() ? "this computer" : ("machine under " + o.root).c_str(),
               format_report(results).c_str());
   return host_ready(results) ? 0 : 1;
 }

@@ -15,9 +15,9 @@
 #include "chain_link.hpp"
 #include "chain_time.hpp"
 #include "robot_config.hpp"
-#include "satyrr/robot/core/robot_core.hpp"
 #include "robot_devices.hpp"
 #include "satyrr/experiment/experiment_run.hpp"
+#include "satyrr/robot/core/robot_core.hpp"
 #include "satyrr/robot/loop/robot_loop.hpp"
 #include "wire_codec.hpp"
 

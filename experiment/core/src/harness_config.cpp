@@ -13,8 +13,10 @@ void HarnessConfig::validate() const {
   pilot_a_hmi.validate();
   pilot_a_joystick.validate();
   pilot_b_hmi.validate();
-  f.range("paper_oscillation.actuation_delay_s", paper_oscillation_actuation_delay_s, Range::closed(0.0, 0.03));
-  f.range("paper_oscillation.wheel_coulomb_friction_nm", paper_oscillation_wheel_coulomb_nm, Range::closed(0.0, 5.0));
+  f.range("paper_oscillation.actuation_delay_s", paper_oscillation_actuation_delay_s,
+          Range::closed(0.0, 0.03));
+  f.range("paper_oscillation.wheel_coulomb_friction_nm", paper_oscillation_wheel_coulomb_nm,
+          Range::closed(0.0, 5.0));
 }
 
 }  // namespace satyrr::experiment

@@ -5,7 +5,8 @@
 
 namespace satyrr::experiment {
 
-PathPlanner::PathPlanner(const Course& course, const PlannerParams& params) noexcept : course_(course), p_(params) {
+PathPlanner::PathPlanner(const Course& course, const PlannerParams& params) noexcept
+    : course_(course), p_(params) {
   auto add = [&](double x, double y) {
     const auto i = static_cast<std::size_t>(n_);
     px_[i] = x;
@@ -62,7 +63,10 @@ PlanOutput PathPlanner::plan(const PlannerPose& pose) const noexcept {
     const auto a = static_cast<std::size_t>(i - 1), b = static_cast<std::size_t>(i);
     const double dx = px_[b] - px_[a], dy = py_[b] - py_[a];
     const double len2 = dx * dx + dy * dy;
-    const double u = len2 > 0.0 ? std::clamp(((pose.x_m - px_[a]) * dx + (pose.y_m - py_[a]) * dy) / len2, 0.0, 1.0) : 0.0;
+    const double u =
+        len2 > 0.0
+            ? std::clamp(((pose.x_m - px_[a]) * dx + (pose.y_m - py_[a]) * dy) / len2, 0.0, 1.0)
+            : 0.0;
     const double d = std::hypot(pose.x_m - px_[a] - u * dx, pose.y_m - py_[a] - u * dy);
     if (d < best_d) {
       best_d = d;
@@ -71,12 +75,14 @@ PlanOutput PathPlanner::plan(const PlannerPose& pose) const noexcept {
   }
   double tx = 0.0, ty = 0.0;
   at(best_s + p_.lookahead_m, tx, ty);
-  const double alpha = std::remainder(std::atan2(ty - pose.y_m, tx - pose.x_m) - pose.yaw_rad, 2.0 * 3.14159265358979);
+  const double alpha = std::remainder(std::atan2(ty - pose.y_m, tx - pose.x_m) - pose.yaw_rad,
+                                      2.0 * 3.14159265358979);
   const double dist = std::max(std::hypot(tx - pose.x_m, ty - pose.y_m), 1e-3);
   o.curvature_per_m = 2.0 * std::sin(alpha) / dist;
   const double k_ahead = std::max(turn_ahead_per_m(best_s), std::abs(o.curvature_per_m));
   o.speed_mps = p_.cruise_speed_mps;
-  if (k_ahead > 1e-6) o.speed_mps = std::min(o.speed_mps, std::sqrt(p_.lateral_accel_mps2 / k_ahead));
+  if (k_ahead > 1e-6)
+    o.speed_mps = std::min(o.speed_mps, std::sqrt(p_.lateral_accel_mps2 / k_ahead));
   o.yaw_rate_radps = o.speed_mps * o.curvature_per_m;
   return o;
 }

@@ -46,7 +46,8 @@ PilotParams vary_for_run(const PilotParams& p, std::uint64_t seed) {
   return r;
 }
 
-PilotModel::PilotModel(const Course& course, const PilotParams& params, double go_s, std::uint64_t seed)
+PilotModel::PilotModel(const Course& course, const PilotParams& params, double go_s,
+                       std::uint64_t seed)
     : p_(params), planner_(course, params.planner), go_s_(go_s), rng_(seed) {
   p_.validate();
 }
@@ -57,7 +58,8 @@ const PilotWish& PilotModel::step(const SeenRobot& truth) noexcept {
   size_ = std::min(size_ + 1, kHistory);
   // The newest sample at least perception_delay_s old (else the oldest kept).
   std::size_t back = 0;
-  while (back + 1 < size_ && truth.t_s - history_[(head_ + kHistory - 1 - back) % kHistory].t_s < p_.perception_delay_s) {
+  while (back + 1 < size_ && truth.t_s - history_[(head_ + kHistory - 1 - back) % kHistory].t_s <
+                                 p_.perception_delay_s) {
     ++back;
   }
   SeenRobot seen = history_[(head_ + kHistory - 1 - back) % kHistory];
@@ -90,8 +92,10 @@ const PilotWish& PilotModel::step(const SeenRobot& truth) noexcept {
 }
 
 void PilotModel::limit_and_perturb(double& lean_m, double& twist_rad) noexcept {
-  lean_m = std::clamp(lean_m + p_.lean_noise_m * unit_(rng_) + lean_offset_m_, -p_.max_lean_m, p_.max_lean_m);
-  twist_rad = std::clamp(twist_rad + p_.twist_noise_rad * unit_(rng_), -p_.max_twist_rad, p_.max_twist_rad);
+  lean_m = std::clamp(lean_m + p_.lean_noise_m * unit_(rng_) + lean_offset_m_, -p_.max_lean_m,
+                      p_.max_lean_m);
+  twist_rad =
+      std::clamp(twist_rad + p_.twist_noise_rad * unit_(rng_), -p_.max_twist_rad, p_.max_twist_rad);
 }
 
 }  // namespace satyrr::experiment

@@ -6,13 +6,20 @@ namespace satyrr::experiment {
 
 const char* to_string(Failure f) noexcept {
   switch (f) {
-    case Failure::kNone: return "none";
-    case Failure::kFall: return "fall";
-    case Failure::kConeContact: return "cone_contact";
-    case Failure::kRegionExit: return "region_exit";
-    case Failure::kWrongSide: return "wrong_side";
-    case Failure::kTimeout: return "timeout";
-    case Failure::kUnstableAfterLine: return "unstable_after_line";
+    case Failure::kNone:
+      return "none";
+    case Failure::kFall:
+      return "fall";
+    case Failure::kConeContact:
+      return "cone_contact";
+    case Failure::kRegionExit:
+      return "region_exit";
+    case Failure::kWrongSide:
+      return "wrong_side";
+    case Failure::kTimeout:
+      return "timeout";
+    case Failure::kUnstableAfterLine:
+      return "unstable_after_line";
   }
   return "?";
 }
@@ -33,7 +40,8 @@ const JudgeState& RunJudge::step(const JudgeInput& in) noexcept {
   if (!settling) {
     for (int i = 0; i < course_.cone_count; ++i) {
       const Cone& c = course_.cones[static_cast<std::size_t>(i)];
-      const double clearance = std::hypot(in.x_m - c.x_m, in.y_m - c.y_m) - (course_.cone_radius_m + course_.footprint_radius_m);
+      const double clearance = std::hypot(in.x_m - c.x_m, in.y_m - c.y_m) -
+                               (course_.cone_radius_m + course_.footprint_radius_m);
       s_.min_cone_clearance_m = std::min(s_.min_cone_clearance_m, clearance);
       if (clearance < 0.0) {
         fail(Failure::kConeContact, in.t_s);
@@ -41,8 +49,8 @@ const JudgeState& RunJudge::step(const JudgeInput& in) noexcept {
       }
     }
   }
-  if (in.x_m < course_.region_x_min_m || in.x_m > course_.region_x_max_m || in.y_m < course_.region_y_min_m ||
-      in.y_m > course_.region_y_max_m) {
+  if (in.x_m < course_.region_x_min_m || in.x_m > course_.region_x_max_m ||
+      in.y_m < course_.region_y_min_m || in.y_m > course_.region_y_max_m) {
     fail(Failure::kRegionExit, in.t_s);
     return s_;
   }
@@ -76,9 +84,11 @@ const JudgeState& RunJudge::step(const JudgeInput& in) noexcept {
       }
       break;
     case RunPhase::kSettling:
-      if (in.t_s - go_s_ - s_.completion_time_s >= course_.settle_after_line_s) s_.phase = RunPhase::kDone;
+      if (in.t_s - go_s_ - s_.completion_time_s >= course_.settle_after_line_s)
+        s_.phase = RunPhase::kDone;
       break;
-    case RunPhase::kDone: break;
+    case RunPhase::kDone:
+      break;
   }
   last_ = in;
   have_last_ = true;

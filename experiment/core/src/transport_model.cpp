@@ -14,7 +14,8 @@ void TransportParams::validate() const {
   f.range("loss_probability", loss_probability, Range::closed(0.0, 0.9));
 }
 
-TransportModel::TransportModel(const TransportParams& params, std::uint64_t seed) : p_(params), rng_(seed) {
+TransportModel::TransportModel(const TransportParams& params, std::uint64_t seed)
+    : p_(params), rng_(seed) {
   p_.validate();
 }
 

@@ -32,7 +32,9 @@ double force_plate_condition_number(const ForcePlateConfig& c) {
 }
 
 ForcePlate::ForcePlate(const ForcePlateConfig& config)
-    : config_(config), a_(force_plate_geometry(config)), condition_(force_plate_condition_number(config)) {
+    : config_(config),
+      a_(force_plate_geometry(config)),
+      condition_(force_plate_condition_number(config)) {
   if (!(condition_ <= config_.max_condition_number)) {
     std::ostringstream o;
     o << "force plate geometry is ill-conditioned: condition number " << condition_ << " > "
@@ -52,7 +54,8 @@ CellArray ForcePlate::cell_forces_from_raw(const CellArray& raw_v) const noexcep
 }
 
 Wrench ForcePlate::wrench_from_cell_forces(const CellArray& force_n) const noexcept {
-  const Eigen::Matrix<double, 6, 1> w = a_ * Eigen::Map<const Eigen::Matrix<double, 6, 1>>(force_n.data());
+  const Eigen::Matrix<double, 6, 1> w =
+      a_ * Eigen::Map<const Eigen::Matrix<double, 6, 1>>(force_n.data());
   return {w.head<3>(), w.tail<3>()};
 }
 
@@ -114,10 +117,12 @@ void ForcePlateConfig::validate() const {
     const FieldCheck c = f.at("cells[" + std::to_string(i) + "]");
     const LoadCell& cell = cells[i];
     for (int k = 0; k < 3; ++k) {
-      c.range("position_m[" + std::to_string(k) + "]", cell.position_m(k), Range::closed(-2.0, 2.0));
+      c.range("position_m[" + std::to_string(k) + "]", cell.position_m(k),
+              Range::closed(-2.0, 2.0));
       c.range("axis[" + std::to_string(k) + "]", cell.axis(k), Range::closed(-1.0, 1.0));
     }
-    c.require(std::fabs(cell.axis.norm() - 1.0) <= 0.01, "axis", "must be a unit vector (norm within 1 %)");
+    c.require(std::fabs(cell.axis.norm() - 1.0) <= 0.01, "axis",
+              "must be a unit vector (norm within 1 %)");
     c.range("gain_n_per_v", cell.gain_n_per_v, Range{0.0, 1e6, false, true});
     c.range("offset_v", cell.offset_v, Range::closed(-100.0, 100.0));
     c.range("tare_n", cell.tare_n, Range::closed(-1000.0, 1000.0));

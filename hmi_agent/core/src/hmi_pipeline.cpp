@@ -31,7 +31,8 @@ void HmiPipeline::step(const HmiStepInput& in, double dt_s, HmiStepOutput& out) 
   out.sample_stamp_realtime_ns = in.raw.sample_stamp_realtime_ns;
 
   const double age_s = static_cast<double>(in.now_mono_ns - in.raw.sample_stamp_mono_ns) * 1e-9;
-  out.device_fault = !in.raw.valid || age_s > config_.max_sample_age_s || age_s < -config_.max_sample_age_s;
+  out.device_fault =
+      !in.raw.valid || age_s > config_.max_sample_age_s || age_s < -config_.max_sample_age_s;
 
   // Force plate.
   if (!out.device_fault) {
@@ -69,15 +70,20 @@ void HmiPipeline::step(const HmiStepInput& in, double dt_s, HmiStepOutput& out) 
     case InputSource::kTorso:
       out.p_x_input_m = q_(0);
       out.gamma_input_rad = q_(1);
-      if (out.device_fault) out.stop_reason = StopReason::kDeviceFault;
-      else if (!kinematics_ok) out.stop_reason = StopReason::kKinematicsFault;
-      else if (out.nobody_on_plate) out.stop_reason = StopReason::kNobodyOnPlate;
+      if (out.device_fault)
+        out.stop_reason = StopReason::kDeviceFault;
+      else if (!kinematics_ok)
+        out.stop_reason = StopReason::kKinematicsFault;
+      else if (out.nobody_on_plate)
+        out.stop_reason = StopReason::kNobodyOnPlate;
       break;
     case InputSource::kForcePlate:
       out.p_x_input_m = out.cop_x_m - config_.plate.home_cop_x_m;
       out.gamma_input_rad = kinematics_ok ? q_(1) : 0.0;
-      if (out.device_fault) out.stop_reason = StopReason::kDeviceFault;
-      else if (out.nobody_on_plate) out.stop_reason = StopReason::kNobodyOnPlate;
+      if (out.device_fault)
+        out.stop_reason = StopReason::kDeviceFault;
+      else if (out.nobody_on_plate)
+        out.stop_reason = StopReason::kNobodyOnPlate;
       break;
     case InputSource::kJoystick:
       out.p_x_input_m = in.joystick.forward * pilot.velocity.input_max;
@@ -110,7 +116,8 @@ void HmiPipeline::step(const HmiStepInput& in, double dt_s, HmiStepOutput& out) 
 
   // Actuator forces: the spring stays on while the HMI's own devices are healthy, whatever
   // the robot link does; the feedback hook is gated by its own freshness.
-  Eigen::Vector2d tau_ff = ff_gate_.step(*ff_renderer_, in.force_feedback, q_, in.feedback, in.now_mono_ns, dt_s);
+  Eigen::Vector2d tau_ff =
+      ff_gate_.step(*ff_renderer_, in.force_feedback, q_, in.feedback, in.now_mono_ns, dt_s);
   // The HMI port of the passivity network: effort = the feedback force on p_x, flow = the
   // velocity the operator commands: the velocity command in the velocity mapping, the robot's
   // reported velocity in the acceleration mapping (there the robot integrates the command), 0
@@ -126,7 +133,8 @@ void HmiPipeline::step(const HmiStepInput& in, double dt_s, HmiStepOutput& out) 
   out.passivity_scale = ps.scale;
   out.port = port_.energies();
   out.port_flow_mps = flow;
-  out.feedback_sample_stamp_realtime_ns = in.force_feedback.present ? in.force_feedback.sample_stamp_realtime_ns : 0;
+  out.feedback_sample_stamp_realtime_ns =
+      in.force_feedback.present ? in.force_feedback.sample_stamp_realtime_ns : 0;
   const bool healthy = !out.device_fault && kinematics_ok;
   const TorsoForces f = forces_.step(q_, qdot_, jac, tau_ff, in.actuators_enable && healthy, dt_s);
   out.actuator_force_n = {f.actuator_force_n(0), f.actuator_force_n(1)};

@@ -18,7 +18,8 @@ double quantile(std::vector<double> v, double q) {
 }  // namespace
 
 LeanCalibration compute_lean_calibration(std::span<const double> theta_h_rad, double percentile) {
-  if (!(percentile > 0.5 && percentile <= 1.0)) throw std::invalid_argument("calibration percentile must be in (0.5, 1]");
+  if (!(percentile > 0.5 && percentile <= 1.0))
+    throw std::invalid_argument("calibration percentile must be in (0.5, 1]");
   std::vector<double> fwd, back;
   for (double t : theta_h_rad) {
     if (!std::isfinite(t)) continue;
@@ -26,9 +27,10 @@ LeanCalibration compute_lean_calibration(std::span<const double> theta_h_rad, do
     if (t <= -kMinLeanRad) back.push_back(-t);
   }
   if (fwd.size() < kMinSamples || back.size() < kMinSamples)
-    throw std::invalid_argument("calibration: lean forward and back (>= 0.02 rad) for longer; got " +
-                                std::to_string(fwd.size()) + " forward and " + std::to_string(back.size()) +
-                                " backward samples, need " + std::to_string(kMinSamples) + " each");
+    throw std::invalid_argument(
+        "calibration: lean forward and back (>= 0.02 rad) for longer; got " +
+        std::to_string(fwd.size()) + " forward and " + std::to_string(back.size()) +
+        " backward samples, need " + std::to_string(kMinSamples) + " each");
   LeanCalibration c;
   c.forward_max_rad = quantile(fwd, percentile);
   c.backward_max_rad = quantile(back, percentile);
@@ -40,9 +42,9 @@ LeanCalibration compute_lean_calibration(std::span<const double> theta_h_rad, do
 std::string format_calibration_yaml(const LeanCalibration& c, double pivot_height_m) {
   std::ostringstream o;
   o.precision(4);
-  o << std::fixed << "calibration:\n  theta_h_max_rad: " << c.theta_h_max_rad << "   # forward " << c.forward_max_rad
-    << ", backward " << c.backward_max_rad << ", " << c.samples << " samples\n  pivot_height_m: " << pivot_height_m
-    << "\n";
+  o << std::fixed << "calibration:\n  theta_h_max_rad: " << c.theta_h_max_rad << "   # forward "
+    << c.forward_max_rad << ", backward " << c.backward_max_rad << ", " << c.samples
+    << " samples\n  pivot_height_m: " << pivot_height_m << "\n";
   return o.str();
 }
 

@@ -73,7 +73,8 @@ void TiltMap::validate(const std::string& path) const {
   f.range("output_max", output_max, Range{0.0, 0.5, false, true});
   const double derived = slope * (input_max - dead_band);
   f.require(map_values_agree(output_max, derived), "output_max",
-            "contradicts slope: continuity at input_max needs output_max = slope * (input_max - dead_band) = " +
+            "contradicts slope: continuity at input_max needs output_max = slope * (input_max - "
+            "dead_band) = " +
                 map_value_text(derived));
 }
 

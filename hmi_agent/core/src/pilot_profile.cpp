@@ -9,7 +9,8 @@ void PilotProfile::validate() const {
   f.range("theta_h_max_rad", theta_h_max_rad, Range{0.0, 0.6, false, true});
   f.range("pivot_height_m", pivot_height_m, Range::closed(0.5, 2.0));
   velocity.validate(f.name_of("velocity"));
-  f.require(velocity.output_max <= 1.4, "velocity.output_max", "exceeds the robot's top speed, 1.4 m/s");
+  f.require(velocity.output_max <= 1.4, "velocity.output_max",
+            "exceeds the robot's top speed, 1.4 m/s");
   yaw.validate(f.name_of("yaw"));
   tilt.validate(f.name_of("tilt"));
   // w*dt <= 0.5 at 1 kHz keeps the semi-implicit integration of the filter well damped.
@@ -21,7 +22,8 @@ void PilotProfile::validate() const {
   sp.range("damping_gamma_nmsprad", spring.damping_gamma_nmsprad, Range::non_negative());
   sp.range("rest_px_m", spring.rest_px_m, Range::closed(-0.2, 0.2));
   sp.range("rest_gamma_rad", spring.rest_gamma_rad, Range::closed(-0.5, 0.5));
-  sp.range("velocity_filter_cutoff_hz", spring.velocity_filter_cutoff_hz, Range{0.0, 200.0, false, true});
+  sp.range("velocity_filter_cutoff_hz", spring.velocity_filter_cutoff_hz,
+           Range{0.0, 200.0, false, true});
 }
 
 }  // namespace satyrr::hmi

@@ -18,8 +18,9 @@ TorsoForceRenderer::TorsoForceRenderer(const SpringParams& spring, const Actuato
     : spring_(spring), limits_(limits), ramp_(limits.ramp_in_s, limits.ramp_out_s) {}
 
 TorsoForces TorsoForceRenderer::step(const Eigen::Vector2d& q, const Eigen::Vector2d& qdot,
-                                     const Eigen::Matrix2d& jacobian, const Eigen::Vector2d& tau_feedback,
-                                     bool enable, double dt_s) noexcept {
+                                     const Eigen::Matrix2d& jacobian,
+                                     const Eigen::Vector2d& tau_feedback, bool enable,
+                                     double dt_s) noexcept {
   TorsoForces out;
   out.ramp = ramp_.step(enable, dt_s);
   const Eigen::Vector2d k(spring_.stiffness_px_npm, spring_.stiffness_gamma_nmprad);
@@ -40,7 +41,8 @@ TorsoForces TorsoForceRenderer::step(const Eigen::Vector2d& q, const Eigen::Vect
   out.saturation_scale = peak > limits_.max_force_n ? limits_.max_force_n / peak : 1.0;
   f *= out.saturation_scale;
   if (f.allFinite()) last_direction_ = f;
-  out.actuator_force_n = (out.ramp * f).cwiseMax(-limits_.max_force_n).cwiseMin(limits_.max_force_n);
+  out.actuator_force_n =
+      (out.ramp * f).cwiseMax(-limits_.max_force_n).cwiseMin(limits_.max_force_n);
   return out;
 }
 

@@ -16,7 +16,8 @@ constexpr double kToleranceM = 1e-10;
 TorsoKinematics::TorsoKinematics(const TorsoGeometry& g) : g_(g) {
   const Eigen::Vector2d rest = lengths(Eigen::Vector2d::Zero());
   for (int i = 0; i < 2; ++i)
-    if (rest(i) < g_.min_length_m[static_cast<std::size_t>(i)] || rest(i) > g_.max_length_m[static_cast<std::size_t>(i)])
+    if (rest(i) < g_.min_length_m[static_cast<std::size_t>(i)] ||
+        rest(i) > g_.max_length_m[static_cast<std::size_t>(i)])
       throw std::invalid_argument("torso rest pose puts an actuator outside its stroke");
   const Eigen::Matrix2d j = jacobian(Eigen::Vector2d::Zero());
   const Eigen::JacobiSVD<Eigen::Matrix2d> svd(j);
@@ -32,7 +33,8 @@ Eigen::Vector2d TorsoKinematics::lengths(const Eigen::Vector2d& q) const noexcep
   Eigen::Vector2d l;
   const double w = g_.harness_half_width_m, c = std::cos(q(1)), s = std::sin(q(1));
   for (int i = 0; i < 2; ++i) {
-    const Eigen::Vector3d a = torso_point(q) + Eigen::Vector3d(-kSide[i] * w * s, kSide[i] * w * c, 0.0);
+    const Eigen::Vector3d a =
+        torso_point(q) + Eigen::Vector3d(-kSide[i] * w * s, kSide[i] * w * c, 0.0);
     l(i) = (a - g_.base_m[static_cast<std::size_t>(i)]).norm();
   }
   return l;
@@ -42,7 +44,8 @@ Eigen::Matrix2d TorsoKinematics::jacobian(const Eigen::Vector2d& q) const noexce
   Eigen::Matrix2d j;
   const double w = g_.harness_half_width_m, c = std::cos(q(1)), s = std::sin(q(1));
   for (int i = 0; i < 2; ++i) {
-    const Eigen::Vector3d a = torso_point(q) + Eigen::Vector3d(-kSide[i] * w * s, kSide[i] * w * c, 0.0);
+    const Eigen::Vector3d a =
+        torso_point(q) + Eigen::Vector3d(-kSide[i] * w * s, kSide[i] * w * c, 0.0);
     const Eigen::Vector3d d = a - g_.base_m[static_cast<std::size_t>(i)];
     const Eigen::Vector3d e = d / d.norm();
     j(i, 0) = e.x();
@@ -51,10 +54,12 @@ Eigen::Matrix2d TorsoKinematics::jacobian(const Eigen::Vector2d& q) const noexce
   return j;
 }
 
-bool TorsoKinematics::solve(const Eigen::Vector2d& lengths_m, Eigen::Vector2d& q_inout) const noexcept {
+bool TorsoKinematics::solve(const Eigen::Vector2d& lengths_m,
+                            Eigen::Vector2d& q_inout) const noexcept {
   for (int i = 0; i < 2; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    if (!std::isfinite(lengths_m(i)) || lengths_m(i) < g_.min_length_m[k] || lengths_m(i) > g_.max_length_m[k])
+    if (!std::isfinite(lengths_m(i)) || lengths_m(i) < g_.min_length_m[k] ||
+        lengths_m(i) > g_.max_length_m[k])
       return false;
   }
   Eigen::Vector2d q = q_inout;

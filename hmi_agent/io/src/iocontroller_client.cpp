@@ -34,7 +34,8 @@ IoControllerClient::IoControllerClient(const IoControllerConfig& c)
   local.sin_port = htons(c.local_port);
   if (::bind(fd_.get(), reinterpret_cast<sockaddr*>(&local), sizeof local) != 0) {
     const int e = errno;
-    throw std::system_error(e, std::generic_category(), "iocontroller: bind UDP port " + std::to_string(c.local_port));
+    throw std::system_error(e, std::generic_category(),
+                            "iocontroller: bind UDP port " + std::to_string(c.local_port));
   }
   socklen_t len = sizeof local;
   ::getsockname(fd_.get(), reinterpret_cast<sockaddr*>(&local), &len);
@@ -45,12 +46,14 @@ IoControllerClient::IoControllerClient(const IoControllerConfig& c)
   if (::inet_pton(AF_INET, c.remote_host.c_str(), &remote.sin_addr) != 1 ||
       ::connect(fd_.get(), reinterpret_cast<sockaddr*>(&remote), sizeof remote) != 0) {
     const int e = errno;
-    throw std::system_error(e, std::generic_category(),
-                            "iocontroller: connect to " + c.remote_host + ":" + std::to_string(c.remote_port));
+    throw std::system_error(
+        e, std::generic_category(),
+        "iocontroller: connect to " + c.remote_host + ":" + std::to_string(c.remote_port));
   }
 }
 
-hmi::DeviceStatus IoControllerClient::read(satyrr::hmi::HmiRawSample& sample, std::int64_t now_mono_ns) noexcept {
+hmi::DeviceStatus IoControllerClient::read(satyrr::hmi::HmiRawSample& sample,
+                                           std::int64_t now_mono_ns) noexcept {
   std::array<std::uint8_t, 128> buf;
   bool fresh = false;
   for (;;) {
@@ -61,7 +64,8 @@ hmi::DeviceStatus IoControllerClient::read(satyrr::hmi::HmiRawSample& sample, st
       return hmi::DeviceStatus::kIoError;
     }
     SensorFrame f;
-    if (decode_sensor(std::span<const std::uint8_t>(buf.data(), static_cast<std::size_t>(n)), f) != DecodeStatus::kOk) {
+    if (decode_sensor(std::span<const std::uint8_t>(buf.data(), static_cast<std::size_t>(n)), f) !=
+        DecodeStatus::kOk) {
       ++counters_.corrupted;
       continue;
     }
@@ -78,7 +82,8 @@ hmi::DeviceStatus IoControllerClient::read(satyrr::hmi::HmiRawSample& sample, st
   counters_.rejected = seq_.rejected();
   counters_.epochs = seq_.epochs();
   if (!fresh) {
-    if (!have_last_ || static_cast<double>(now_mono_ns - last_rx_mono_ns_) * 1e-9 > config_.max_age_s) {
+    if (!have_last_ ||
+        static_cast<double>(now_mono_ns - last_rx_mono_ns_) * 1e-9 > config_.max_age_s) {
       sample.valid = false;
       return hmi::DeviceStatus::kStale;
     }
@@ -88,12 +93,14 @@ hmi::DeviceStatus IoControllerClient::read(satyrr::hmi::HmiRawSample& sample, st
   sample.actuator_length_m = {last_.actuator_length_m[0], last_.actuator_length_m[1]};
   sample.sample_stamp_mono_ns = now_mono_ns;
   sample.sample_stamp_realtime_ns = satyrr::realtime_now_ns();
-  const bool ok = (last_.status & kStatusCellsOk) && (last_.status & kStatusActuatorsOk) && !(last_.status & kStatusDriveFault);
+  const bool ok = (last_.status & kStatusCellsOk) && (last_.status & kStatusActuatorsOk) &&
+                  !(last_.status & kStatusDriveFault);
   sample.valid = ok;
   return ok ? hmi::DeviceStatus::kOk : hmi::DeviceStatus::kFault;
 }
 
-hmi::DeviceStatus IoControllerClient::write(const std::array<double, 2>& force_n, bool enable, std::int64_t now_mono_ns) noexcept {
+hmi::DeviceStatus IoControllerClient::write(const std::array<double, 2>& force_n, bool enable,
+                                            std::int64_t now_mono_ns) noexcept {
   CommandFrame c;
   c.flags = enable ? kCommandEnableDrives : 0;
   c.seq = ++command_seq_;

@@ -27,13 +27,15 @@ void put_header(std::uint8_t* p, std::uint8_t type, std::uint8_t b6, std::uint8_
   p[7] = b7;
 }
 
-DecodeStatus check_header(std::span<const std::uint8_t> in, std::size_t size, std::uint8_t type) noexcept {
+DecodeStatus check_header(std::span<const std::uint8_t> in, std::size_t size,
+                          std::uint8_t type) noexcept {
   if (in.size() >= 5 && std::memcmp(in.data(), kIoMagic.data(), 4) == 0 && in[4] != kIoVersion)
     return DecodeStatus::kBadVersion;
   if (in.size() != size) return DecodeStatus::kWrongSize;
   if (std::memcmp(in.data(), kIoMagic.data(), 4) != 0) return DecodeStatus::kBadMagic;
   if (in[5] != type) return DecodeStatus::kBadType;
-  if (crc32_ieee(in.first(size - 4)) != get<std::uint32_t>(in.data() + size - 4)) return DecodeStatus::kBadCrc;
+  if (crc32_ieee(in.first(size - 4)) != get<std::uint32_t>(in.data() + size - 4))
+    return DecodeStatus::kBadCrc;
   return DecodeStatus::kOk;
 }
 
@@ -74,7 +76,8 @@ DecodeStatus decode_sensor(std::span<const std::uint8_t> in, SensorFrame& f) noe
   return DecodeStatus::kOk;
 }
 
-void encode_command(const CommandFrame& f, std::array<std::uint8_t, kCommandFrameSize>& out) noexcept {
+void encode_command(const CommandFrame& f,
+                    std::array<std::uint8_t, kCommandFrameSize>& out) noexcept {
   std::uint8_t* p = out.data();
   put_header(p, kTypeCommand, f.flags, 0);
   put(p + 8, f.seq);
@@ -99,13 +102,20 @@ DecodeStatus decode_command(std::span<const std::uint8_t> in, CommandFrame& f) n
 
 const char* to_string(DecodeStatus s) noexcept {
   switch (s) {
-    case DecodeStatus::kOk: return "ok";
-    case DecodeStatus::kWrongSize: return "wrong size";
-    case DecodeStatus::kBadMagic: return "bad magic";
-    case DecodeStatus::kBadVersion: return "unsupported version";
-    case DecodeStatus::kBadType: return "wrong type";
-    case DecodeStatus::kBadCrc: return "CRC mismatch";
-    case DecodeStatus::kBadUnit: return "unknown unit";
+    case DecodeStatus::kOk:
+      return "ok";
+    case DecodeStatus::kWrongSize:
+      return "wrong size";
+    case DecodeStatus::kBadMagic:
+      return "bad magic";
+    case DecodeStatus::kBadVersion:
+      return "unsupported version";
+    case DecodeStatus::kBadType:
+      return "wrong type";
+    case DecodeStatus::kBadCrc:
+      return "CRC mismatch";
+    case DecodeStatus::kBadUnit:
+      return "unknown unit";
   }
   return "?";
 }

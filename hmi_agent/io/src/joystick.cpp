@@ -42,7 +42,8 @@ int JoystickParser::feed(std::span<const std::uint8_t> bytes) noexcept {
   return events;
 }
 
-satyrr::hmi::JoystickState joystick_state(const JoystickParser& p, const JoystickAxes& a, bool connected) noexcept {
+satyrr::hmi::JoystickState joystick_state(const JoystickParser& p, const JoystickAxes& a,
+                                          bool connected) noexcept {
   satyrr::hmi::JoystickState s;
   s.connected = connected && p.initialised();
   s.forward = (a.invert_px ? -1.0 : 1.0) * p.axis(a.axis_px);
@@ -52,7 +53,8 @@ satyrr::hmi::JoystickState joystick_state(const JoystickParser& p, const Joystic
 
 JoystickDevice::JoystickDevice(const std::string& path, const JoystickAxes& axes)
     : fd_(::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)), axes_(axes) {
-  if (!fd_.valid()) throw std::system_error(errno, std::generic_category(), "joystick: cannot open " + path);
+  if (!fd_.valid())
+    throw std::system_error(errno, std::generic_category(), "joystick: cannot open " + path);
 }
 
 JoystickDevice::JoystickDevice(int fd, const JoystickAxes& axes) : fd_(fd), axes_(axes) {}

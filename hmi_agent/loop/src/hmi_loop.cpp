@@ -10,17 +10,20 @@ HmiLoop::HmiLoop(const HmiLoopConfig& config, HmiDevice* device, JoystickInput* 
       joystick_(joystick),
       arm_pulse_ns_(static_cast<std::int64_t>(config.op.arm_pulse_s * 1e9)) {
   if (config_.input == InputKind::kDevices) {
-    if (device_ == nullptr) throw std::invalid_argument("HmiLoop: devices input without an HMI device");
+    if (device_ == nullptr)
+      throw std::invalid_argument("HmiLoop: devices input without an HMI device");
     if (config_.core.pilot.source == InputSource::kJoystick && joystick_ == nullptr) {
-      throw std::invalid_argument("HmiLoop: the pilot's source is the joystick, but there is no joystick");
+      throw std::invalid_argument(
+          "HmiLoop: the pilot's source is the joystick, but there is no joystick");
     }
     pipeline_ = std::make_unique<HmiPipeline>(config_.core);
   }
 }
 
 const HmiLoopOutput& HmiLoop::step(std::int64_t now, const HmiLoopInput& in) noexcept {
-  out_.link_up = in.robot_samples > 0 &&
-                 static_cast<double>(now - in.robot.receive_mono_ns) * 1e-9 < config_.op.link_timeout_s;
+  out_.link_up =
+      in.robot_samples > 0 &&
+      static_cast<double>(now - in.robot.receive_mono_ns) * 1e-9 < config_.op.link_timeout_s;
   compute_setpoint(now, in);
   if (!out_.link_up) {
     // Link down: stop commanding motion (the robot safe-stops on its own as well).
@@ -42,10 +45,12 @@ void HmiLoop::compute_setpoint(std::int64_t now, const HmiLoopInput& in) noexcep
       script_started_ = true;
       script_start_mono_ns_ = now;
     }
-    const ScriptOutput o = driven && script_started_
-                               ? evaluate(config_.script, static_cast<double>(now - script_start_mono_ns_) * 1e-9)
-                               : ScriptOutput{};
-    out_.setpoint = TeleopSetpoint{TeleopMode::kVelocity, o.forward_velocity_mps, o.yaw_rate_radps, 0.0, 0.0, 0.0, false};
+    const ScriptOutput o =
+        driven && script_started_
+            ? evaluate(config_.script, static_cast<double>(now - script_start_mono_ns_) * 1e-9)
+            : ScriptOutput{};
+    out_.setpoint = TeleopSetpoint{
+        TeleopMode::kVelocity, o.forward_velocity_mps, o.yaw_rate_radps, 0.0, 0.0, 0.0, false};
     out_.scripted = true;
     out_.sample_stamp_realtime_ns = in.now_realtime_ns;
     out_.stop_reason = StopReason::kNone;
@@ -81,7 +86,8 @@ void HmiLoop::update_arming(std::int64_t now, const HmiLoopInput& in) noexcept {
     next_auto_arm_mono_ns_ = now + kAutoArmDelayNs;
     last_robot_state_ = in.robot.safety_state;
   }
-  if (config_.op.auto_arm && out_.link_up && in.robot.waits_for_arm && now >= next_auto_arm_mono_ns_) {
+  if (config_.op.auto_arm && out_.link_up && in.robot.waits_for_arm &&
+      now >= next_auto_arm_mono_ns_) {
     arm_from_mono_ns_ = now;
     arm_until_mono_ns_ = now + arm_pulse_ns_;
     next_auto_arm_mono_ns_ = now + kAutoArmRepeatNs;

@@ -8,7 +8,8 @@ ScriptOutput evaluate(const ScriptedProfile& p, double t_s) {
   if (p.points.empty()) return {};
   const double end = p.points.back().t_s;
   if (p.repeat && end > 0.0 && t_s > end) t_s = std::fmod(t_s, end);
-  if (t_s <= p.points.front().t_s) return {p.points.front().forward_velocity_mps, p.points.front().yaw_rate_radps};
+  if (t_s <= p.points.front().t_s)
+    return {p.points.front().forward_velocity_mps, p.points.front().yaw_rate_radps};
   for (std::size_t i = 1; i < p.points.size(); ++i) {
     const ScriptPoint& a = p.points[i - 1];
     const ScriptPoint& b = p.points[i];

@@ -27,7 +27,8 @@ using namespace satyrr;
 
 int main(int argc, char** argv) {
   CLI::App app{"SATYRR HMI I/O-controller simulator (UDP protocol v1)"};
-  std::string devices = "deploy/config/hmi_devices.yaml", pilot_path = "deploy/config/pilots/pilot_b.yaml", script_path;
+  std::string devices = "deploy/config/hmi_devices.yaml",
+              pilot_path = "deploy/config/pilots/pilot_b.yaml", script_path;
   int port = 47100, peer_port = 0;
   std::string peer_host = "127.0.0.1";
   double rate_hz = 1000.0, duration_s = 0.0;
@@ -37,7 +38,8 @@ int main(int argc, char** argv) {
   app.add_option("--script", script_path, "pilot script YAML (default: stand upright)");
   app.add_option("--port", port, "UDP port to listen on (0: any)");
   app.add_option("--peer-host", peer_host);
-  app.add_option("--peer-port", peer_port, "send sensor frames here (0: to the latest command's source)");
+  app.add_option("--peer-port", peer_port,
+                 "send sensor frames here (0: to the latest command's source)");
   app.add_option("--rate-hz", rate_hz)->check(CLI::Range(1.0, 5000.0));
   app.add_option("--duration-s", duration_s, "stop after this long (0: run until killed)");
   app.add_option("--drop-seq", drop, "sensor seqs not to send");
@@ -48,8 +50,9 @@ int main(int argc, char** argv) {
   try {
     auto top = config::ConfigSection::load_file(devices);
     const hmi::HmiConfig cfg = hmi::parse_hmi_config(top, hmi::load_pilot_profile(pilot_path));
-    const auto script = script_path.empty() ? hmi_sim::PilotScript{}.then(0.0, 0.0)
-                                            : hmi_sim::load_pilot_script(script_path, cfg.pilot.pivot_height_m);
+    const auto script = script_path.empty()
+                            ? hmi_sim::PilotScript{}.then(0.0, 0.0)
+                            : hmi_sim::load_pilot_script(script_path, cfg.pilot.pivot_height_m);
     hmi_sim::SimulatedPilot pilot(cfg, {}, script);
 
     const UniqueFd socket_fd(::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK, 0));
@@ -75,7 +78,9 @@ int main(int argc, char** argv) {
       ::inet_pton(AF_INET, peer_host.c_str(), &peer.sin_addr);
       have_peer = true;
     }
-    const auto has = [](const std::vector<std::uint32_t>& v, std::uint32_t s) { return std::find(v.begin(), v.end(), s) != v.end(); };
+    const auto has = [](const std::vector<std::uint32_t>& v, std::uint32_t s) {
+      return std::find(v.begin(), v.end(), s) != v.end();
+    };
     const std::int64_t period_ns = static_cast<std::int64_t>(1e9 / rate_hz);
     const std::int64_t t0 = mono_now_ns();
     std::int64_t deadline = t0;
@@ -88,10 +93,12 @@ int main(int argc, char** argv) {
       for (;;) {
         sockaddr_in src{};
         socklen_t sl = sizeof src;
-        const ssize_t n = ::recvfrom(fd, buf.data(), buf.size(), 0, reinterpret_cast<sockaddr*>(&src), &sl);
+        const ssize_t n =
+            ::recvfrom(fd, buf.data(), buf.size(), 0, reinterpret_cast<sockaddr*>(&src), &sl);
         if (n < 0) break;
         hmi_io::CommandFrame c;
-        if (hmi_io::decode_command({buf.data(), static_cast<std::size_t>(n)}, c) != hmi_io::DecodeStatus::kOk) {
+        if (hmi_io::decode_command({buf.data(), static_cast<std::size_t>(n)}, c) !=
+            hmi_io::DecodeStatus::kOk) {
           ++bad_commands;
           continue;
         }
@@ -99,7 +106,8 @@ int main(int argc, char** argv) {
         if (c.seq > echo) {
           echo = c.seq;
           const bool on = c.flags & hmi_io::kCommandEnableDrives;
-          force = {on ? std::clamp(c.force_n[0], -100.0f, 100.0f) : 0.0f, on ? std::clamp(c.force_n[1], -100.0f, 100.0f) : 0.0f};
+          force = {on ? std::clamp(c.force_n[0], -100.0f, 100.0f) : 0.0f,
+                   on ? std::clamp(c.force_n[1], -100.0f, 100.0f) : 0.0f};
         }
         if (peer_port == 0) {
           peer = src;
@@ -115,7 +123,8 @@ int main(int argc, char** argv) {
       f.sample_stamp_ns = mono_now_ns();
       f.echo_command_seq = echo;
       for (std::size_t i = 0; i < 6; ++i) f.load_cell[i] = static_cast<float>(raw.load_cell_v[i]);
-      f.actuator_length_m = {static_cast<float>(raw.actuator_length_m[0]), static_cast<float>(raw.actuator_length_m[1])};
+      f.actuator_length_m = {static_cast<float>(raw.actuator_length_m[0]),
+                             static_cast<float>(raw.actuator_length_m[1])};
       std::array<std::uint8_t, hmi_io::kSensorFrameSize> out;
       hmi_io::encode_sensor(f, out);
       if (has(corrupt, seq)) out[30] ^= 0x01;
@@ -126,7 +135,8 @@ int main(int argc, char** argv) {
         } else {
           ::sendto(fd, out.data(), out.size(), 0, reinterpret_cast<sockaddr*>(&peer), sizeof peer);
           if (holding) {
-            ::sendto(fd, held.data(), held.size(), 0, reinterpret_cast<sockaddr*>(&peer), sizeof peer);
+            ::sendto(fd, held.data(), held.size(), 0, reinterpret_cast<sockaddr*>(&peer),
+                     sizeof peer);
             holding = false;
           }
         }
@@ -135,8 +145,8 @@ int main(int argc, char** argv) {
       const timespec ts = to_timespec(deadline);
       ::clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr);
     }
-    std::printf("sent %u commands %u bad_commands %u last_force %.3f %.3f\n", seq, commands, bad_commands,
-                static_cast<double>(force[0]), static_cast<double>(force[1]));
+    std::printf("sent %u commands %u bad_commands %u last_force %.3f %.3f\n", seq, commands,
+                bad_commands, static_cast<double>(force[0]), static_cast<double>(force[1]));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "iocontroller_sim: %s\n", e.what());
     return 1;

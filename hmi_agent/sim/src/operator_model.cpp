@@ -26,10 +26,12 @@ double invert(const Map& map, double output) {
 double invert_two_slope(const TwoSlopeMap& map, double output) { return invert(map, output); }
 double invert_tilt(const TiltMap& map, double output) { return invert(map, output); }
 
-double operator_lean_target_m(const OperatorGoalConfig& goal, const PilotProfile& pilot, const OperatorView& view) {
+double operator_lean_target_m(const OperatorGoalConfig& goal, const PilotProfile& pilot,
+                              const OperatorView& view) {
   if (!goal.enabled || !view.robot_valid || !view.robot_driving) return 0.0;
   const double left_m = goal.distance_m - view.position_m;
-  double v_des = std::clamp(goal.approach_gain_per_s * left_m, -goal.cruise_speed_mps, goal.cruise_speed_mps);
+  double v_des =
+      std::clamp(goal.approach_gain_per_s * left_m, -goal.cruise_speed_mps, goal.cruise_speed_mps);
   if (std::abs(left_m) < goal.arrive_tolerance_m) v_des = 0.0;
   if (pilot.mapping == MappingMode::kVelocity) {
     if (v_des == 0.0) return 0.0;

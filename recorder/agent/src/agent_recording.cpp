@@ -22,8 +22,9 @@ std::string bag_name(const std::string& agent, std::uint64_t session) {
   tm utc{};
   gmtime_r(&now, &utc);
   char b[96];
-  std::snprintf(b, sizeof b, "%s-%04d%02d%02dT%02d%02d%02dZ-%016llx", agent.c_str(), utc.tm_year + 1900, utc.tm_mon + 1,
-                utc.tm_mday, utc.tm_hour, utc.tm_min, utc.tm_sec, static_cast<unsigned long long>(session));
+  std::snprintf(b, sizeof b, "%s-%04d%02d%02dT%02d%02d%02dZ-%016llx", agent.c_str(),
+                utc.tm_year + 1900, utc.tm_mon + 1, utc.tm_mday, utc.tm_hour, utc.tm_min,
+                utc.tm_sec, static_cast<unsigned long long>(session));
   return b;
 }
 
@@ -74,7 +75,8 @@ std::string AgentRecording::stop() {
     dropped += c.dropped_ring + c.dropped_write;
   }
   std::string line = "recording " + std::string(recorder_state_name(recorder_->state())) + ": " +
-                     std::to_string(written) + " samples in " + bag_dir_ + ", " + std::to_string(dropped) + " dropped";
+                     std::to_string(written) + " samples in " + bag_dir_ + ", " +
+                     std::to_string(dropped) + " dropped";
   if (!recorder_->stop_message().empty()) line += " (" + recorder_->stop_message() + ")";
   // The Recorder stays (closed: a late push is counted, never a use after free); the next
   // stop() returns the same line.

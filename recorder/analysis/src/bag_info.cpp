@@ -58,7 +58,8 @@ bool bag_info(const BagReader& bag, BagInfo& out, std::string& error) {
         if (ti.count == 0) ti.first_ns = m.recv_stamp_ns;
         ti.last_ns = m.recv_stamp_ns;
         ++ti.count;
-        if (out.message_count == 0 || m.recv_stamp_ns < out.start_ns) out.start_ns = m.recv_stamp_ns;
+        if (out.message_count == 0 || m.recv_stamp_ns < out.start_ns)
+          out.start_ns = m.recv_stamp_ns;
         if (m.recv_stamp_ns > out.end_ns) out.end_ns = m.recv_stamp_ns;
         ++out.message_count;
         TopicDecoder& d = dec[m.topic];
@@ -102,17 +103,19 @@ std::string format_bag_info(const BagInfo& info) {
   const double duration_s = static_cast<double>(info.end_ns - info.start_ns) * 1e-9;
   o << "files:";
   for (const auto& f : info.files) o << " " << f;
-  std::snprintf(b, sizeof b, "\nduration_s: %.3f\nstart_realtime_ns: %" PRId64 "\nmessages: %" PRIu64 "\ntopics:\n",
+  std::snprintf(b, sizeof b,
+                "\nduration_s: %.3f\nstart_realtime_ns: %" PRId64 "\nmessages: %" PRIu64
+                "\ntopics:\n",
                 info.message_count ? duration_s : 0.0, info.start_ns, info.message_count);
   o << b;
   for (const auto& t : info.topics) {
-    std::snprintf(b, sizeof b, "  %s:\n    type: %s\n    count: %" PRIu64 "\n    rate_hz: %.1f\n", t.name.c_str(),
-                  t.type.c_str(), t.count, t.rate_hz);
+    std::snprintf(b, sizeof b, "  %s:\n    type: %s\n    count: %" PRIu64 "\n    rate_hz: %.1f\n",
+                  t.name.c_str(), t.type.c_str(), t.count, t.rate_hz);
     o << b;
     if (t.has_seq) {
       std::snprintf(b, sizeof b,
-                    "    sessions: %" PRIu64 "\n    seq_gaps: %" PRIu64 "\n    seq_gap_runs: %" PRIu64
-                    "\n    out_of_order: %" PRIu64 "\n",
+                    "    sessions: %" PRIu64 "\n    seq_gaps: %" PRIu64
+                    "\n    seq_gap_runs: %" PRIu64 "\n    out_of_order: %" PRIu64 "\n",
                     t.sessions, t.seq_gaps, t.seq_gap_runs, t.out_of_order);
       o << b;
     } else {

@@ -35,7 +35,8 @@ struct TopicOut {
 
 }  // namespace
 
-bool export_csv(const BagReader& bag, const std::string& dir, std::vector<CsvExportTopic>& out, std::string& error) {
+bool export_csv(const BagReader& bag, const std::string& dir, std::vector<CsvExportTopic>& out,
+                std::string& error) {
   out.clear();
   if (::mkdir(dir.c_str(), 0700) != 0 && errno != EEXIST) {
     error = dir + ": " + std::strerror(errno);

@@ -53,7 +53,8 @@ std::string format_metadata_yaml(const BagMetadata& m) {
   for (const auto& f : m.files) {
     o << "    - path: " << quoted(f.relative_path) << "\n"
       << "      starting_time:\n        nanoseconds_since_epoch: " << f.start_ns << "\n"
-      << "      duration:\n        nanoseconds: " << (f.end_ns > f.start_ns ? f.end_ns - f.start_ns : 0) << "\n"
+      << "      duration:\n        nanoseconds: "
+      << (f.end_ns > f.start_ns ? f.end_ns - f.start_ns : 0) << "\n"
       << "      message_count: " << f.message_count << "\n";
   }
   if (m.custom_data.empty()) {

@@ -48,7 +48,8 @@ sqlite3* open_bag_file_readonly(const std::string& file, std::string& error) {
   sqlite3* db = nullptr;
   // Read-only first: it reads the WAL of a recorder that was killed as long as its -shm exists.
   if (sqlite3_open_v2(file.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK &&
-      sqlite3_exec(db, "SELECT count(*) FROM sqlite_master", nullptr, nullptr, nullptr) == SQLITE_OK) {
+      sqlite3_exec(db, "SELECT count(*) FROM sqlite_master", nullptr, nullptr, nullptr) ==
+          SQLITE_OK) {
     return db;
   }
   sqlite3_close_v2(db);
@@ -94,8 +95,9 @@ bool BagReader::read_file_header(const std::string& file, std::string& error) {
   Db db(open_bag_file_readonly(file, error));
   if (!db) return false;
   sqlite3_stmt* raw = nullptr;
-  if (sqlite3_prepare_v2(db.get(), "SELECT id, name, type, offered_qos_profiles FROM topics ORDER BY id", -1, &raw,
-                         nullptr) != SQLITE_OK) {
+  if (sqlite3_prepare_v2(db.get(),
+                         "SELECT id, name, type, offered_qos_profiles FROM topics ORDER BY id", -1,
+                         &raw, nullptr) != SQLITE_OK) {
     error = file + ": " + sqlite3_errmsg(db.get()) + " (not a rosbag2 sqlite3 file)";
     return false;
   }
@@ -113,8 +115,10 @@ bool BagReader::read_file_header(const std::string& file, std::string& error) {
     error = file + ": " + sqlite3_errmsg(db.get());
     return false;
   }
-  if (sqlite3_prepare_v2(db.get(), "SELECT topic_type, encoding, encoded_message_definition FROM message_definitions",
-                         -1, &raw, nullptr) == SQLITE_OK) {
+  if (sqlite3_prepare_v2(
+          db.get(),
+          "SELECT topic_type, encoding, encoded_message_definition FROM message_definitions", -1,
+          &raw, nullptr) == SQLITE_OK) {
     Stmt defs(raw);
     while (sqlite3_step(raw) == SQLITE_ROW) {
       if (text_col(raw, 1) == "ros2idl") definitions_[text_col(raw, 0)] = text_col(raw, 2);
@@ -128,12 +132,14 @@ std::string BagReader::definition(const std::string& type) const {
   return it == definitions_.end() ? std::string() : it->second;
 }
 
-bool BagReader::for_each(const std::function<bool(const BagMessage&)>& f, std::string& error) const {
+bool BagReader::for_each(const std::function<bool(const BagMessage&)>& f,
+                         std::string& error) const {
   for (const auto& file : files_) {
     Db db(open_bag_file_readonly(file, error));
     if (!db) return false;
     const bool source = has_column(db.get(), "messages", "source_timestamp");
-    const std::string sql = std::string("SELECT topic_id, timestamp, data, ") + (source ? "source_timestamp" : "0") +
+    const std::string sql = std::string("SELECT topic_id, timestamp, data, ") +
+                            (source ? "source_timestamp" : "0") +
                             " FROM messages ORDER BY timestamp, id";
     sqlite3_stmt* raw = nullptr;
     if (sqlite3_prepare_v2(db.get(), sql.c_str(), -1, &raw, nullptr) != SQLITE_OK) {

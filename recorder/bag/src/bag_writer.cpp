@@ -12,9 +12,12 @@ namespace satyrr::recorder {
 
 const char* bag_status_name(BagStatus s) {
   switch (s) {
-    case BagStatus::kOk: return "ok";
-    case BagStatus::kDiskFull: return "disk full";
-    case BagStatus::kIoError: return "write error";
+    case BagStatus::kOk:
+      return "ok";
+    case BagStatus::kDiskFull:
+      return "disk full";
+    case BagStatus::kIoError:
+      return "write error";
   }
   return "?";
 }
@@ -23,12 +26,16 @@ namespace {
 
 const char* const kSchemaSql =
     "CREATE TABLE schema(schema_version INTEGER PRIMARY KEY, ros_distro TEXT NOT NULL);"
-    "CREATE TABLE metadata(id INTEGER PRIMARY KEY, metadata_version INTEGER NOT NULL, metadata TEXT NOT NULL);"
+    "CREATE TABLE metadata(id INTEGER PRIMARY KEY, metadata_version INTEGER NOT NULL, metadata "
+    "TEXT NOT NULL);"
     "CREATE TABLE topics(id INTEGER PRIMARY KEY, name TEXT NOT NULL, type TEXT NOT NULL,"
-    " serialization_format TEXT NOT NULL, offered_qos_profiles TEXT NOT NULL, type_description_hash TEXT NOT NULL);"
-    "CREATE TABLE message_definitions(id INTEGER PRIMARY KEY, topic_type TEXT NOT NULL, encoding TEXT NOT NULL,"
+    " serialization_format TEXT NOT NULL, offered_qos_profiles TEXT NOT NULL, "
+    "type_description_hash TEXT NOT NULL);"
+    "CREATE TABLE message_definitions(id INTEGER PRIMARY KEY, topic_type TEXT NOT NULL, encoding "
+    "TEXT NOT NULL,"
     " encoded_message_definition TEXT NOT NULL, type_description_hash TEXT NOT NULL);"
-    "CREATE TABLE messages(id INTEGER PRIMARY KEY, topic_id INTEGER NOT NULL, timestamp INTEGER NOT NULL,"
+    "CREATE TABLE messages(id INTEGER PRIMARY KEY, topic_id INTEGER NOT NULL, timestamp INTEGER "
+    "NOT NULL,"
     " data BLOB NOT NULL, source_timestamp INTEGER NOT NULL DEFAULT 0);"
     "CREATE INDEX timestamp_idx ON messages (timestamp ASC);";
 
@@ -51,7 +58,8 @@ std::string BagWriter::file_path(std::size_t index) const {
   return cfg_.dir + "/" + name_ + "_" + std::to_string(index) + ".db3";
 }
 
-bool BagWriter::open(const BagWriterConfig& cfg, const std::vector<BagTopic>& topics, std::string& error) {
+bool BagWriter::open(const BagWriterConfig& cfg, const std::vector<BagTopic>& topics,
+                     std::string& error) {
   cfg_ = cfg;
   topics_ = topics;
   name_ = base_name(cfg.dir);
@@ -93,7 +101,8 @@ bool BagWriter::open_file(std::string& error) {
   }
   sqlite3_stmt* st = nullptr;
   bool ok = sqlite3_exec(db_, "BEGIN", nullptr, nullptr, nullptr) == SQLITE_OK;
-  ok = ok && sqlite3_prepare_v2(db_, "INSERT INTO schema(schema_version, ros_distro) VALUES (?, ?)", -1, &st, nullptr) == SQLITE_OK;
+  ok = ok && sqlite3_prepare_v2(db_, "INSERT INTO schema(schema_version, ros_distro) VALUES (?, ?)",
+                                -1, &st, nullptr) == SQLITE_OK;
   if (ok) {
     sqlite3_bind_int(st, 1, kRosbag2SqliteSchemaVersion);
     sqlite3_bind_text(st, 2, kRosDistro, -1, SQLITE_STATIC);
@@ -101,10 +110,11 @@ bool BagWriter::open_file(std::string& error) {
   }
   sqlite3_finalize(st);
   st = nullptr;
-  ok = ok && sqlite3_prepare_v2(db_,
-                                "INSERT INTO topics(id, name, type, serialization_format, offered_qos_profiles,"
-                                " type_description_hash) VALUES (?, ?, ?, 'cdr', ?, '')",
-                                -1, &st, nullptr) == SQLITE_OK;
+  ok = ok && sqlite3_prepare_v2(
+                 db_,
+                 "INSERT INTO topics(id, name, type, serialization_format, offered_qos_profiles,"
+                 " type_description_hash) VALUES (?, ?, ?, 'cdr', ?, '')",
+                 -1, &st, nullptr) == SQLITE_OK;
   for (std::size_t i = 0; ok && i < topics_.size(); ++i) {
     sqlite3_bind_int64(st, 1, static_cast<sqlite3_int64>(i + 1));
     sqlite3_bind_text(st, 2, topics_[i].name.c_str(), -1, SQLITE_TRANSIENT);
@@ -115,10 +125,11 @@ bool BagWriter::open_file(std::string& error) {
   }
   sqlite3_finalize(st);
   st = nullptr;
-  ok = ok && sqlite3_prepare_v2(db_,
-                                "INSERT INTO message_definitions(topic_type, encoding, encoded_message_definition,"
-                                " type_description_hash) VALUES (?, 'ros2idl', ?, '')",
-                                -1, &st, nullptr) == SQLITE_OK;
+  ok = ok && sqlite3_prepare_v2(
+                 db_,
+                 "INSERT INTO message_definitions(topic_type, encoding, encoded_message_definition,"
+                 " type_description_hash) VALUES (?, 'ros2idl', ?, '')",
+                 -1, &st, nullptr) == SQLITE_OK;
   std::map<std::string, bool> seen;
   for (std::size_t i = 0; ok && i < topics_.size(); ++i) {
     if (seen[topics_[i].type]) continue;
@@ -130,9 +141,11 @@ bool BagWriter::open_file(std::string& error) {
   }
   sqlite3_finalize(st);
   ok = ok && sqlite3_exec(db_, "COMMIT", nullptr, nullptr, nullptr) == SQLITE_OK;
-  ok = ok && sqlite3_prepare_v2(db_,
-                                "INSERT INTO messages(topic_id, timestamp, data, source_timestamp) VALUES (?, ?, ?, ?)",
-                                -1, &insert_, nullptr) == SQLITE_OK;
+  ok = ok &&
+       sqlite3_prepare_v2(
+           db_,
+           "INSERT INTO messages(topic_id, timestamp, data, source_timestamp) VALUES (?, ?, ?, ?)",
+           -1, &insert_, nullptr) == SQLITE_OK;
   if (!ok) {
     error = path + ": " + sqlite3_errmsg(db_);
     close_file();
@@ -162,8 +175,9 @@ BagStatus BagWriter::fail(int rc, const char* what) {
   return primary == SQLITE_FULL ? BagStatus::kDiskFull : BagStatus::kIoError;
 }
 
-BagStatus BagWriter::write(std::size_t topic_index, std::int64_t recv_stamp_ns, std::int64_t source_stamp_ns,
-                           const std::uint8_t* data, std::size_t size) {
+BagStatus BagWriter::write(std::size_t topic_index, std::int64_t recv_stamp_ns,
+                           std::int64_t source_stamp_ns, const std::uint8_t* data,
+                           std::size_t size) {
   if (db_ == nullptr || topic_index >= topics_.size()) return BagStatus::kIoError;
   if (!in_batch_) {
     const int rc = sqlite3_exec(db_, "BEGIN", nullptr, nullptr, nullptr);
@@ -227,8 +241,8 @@ BagStatus BagWriter::close() {
   if (db_ != nullptr) {
     // rosbag2 keeps the bag's metadata in the file too (metadata table, the YAML text).
     sqlite3_stmt* st = nullptr;
-    if (sqlite3_prepare_v2(db_, "INSERT INTO metadata(metadata_version, metadata) VALUES (?, ?)", -1, &st, nullptr) ==
-        SQLITE_OK) {
+    if (sqlite3_prepare_v2(db_, "INSERT INTO metadata(metadata_version, metadata) VALUES (?, ?)",
+                           -1, &st, nullptr) == SQLITE_OK) {
       const std::string yaml = format_metadata_yaml(meta_);
       sqlite3_bind_int(st, 1, kRosbag2MetadataVersion);
       sqlite3_bind_text(st, 2, yaml.c_str(), -1, SQLITE_TRANSIENT);

@@ -11,18 +11,26 @@ namespace satyrr::recorder {
 
 const char* recorder_state_name(RecorderState s) {
   switch (s) {
-    case RecorderState::recording: return "recording";
-    case RecorderState::stopped_disk_full: return "stopped (disk full)";
-    case RecorderState::stopped_write_error: return "stopped (write error)";
-    case RecorderState::closed: return "closed";
+    case RecorderState::recording:
+      return "recording";
+    case RecorderState::stopped_disk_full:
+      return "stopped (disk full)";
+    case RecorderState::stopped_write_error:
+      return "stopped (write error)";
+    case RecorderState::closed:
+      return "closed";
   }
   return "?";
 }
 
 Recorder::Recorder(const RecorderConfig& cfg, const std::vector<BagTopic>& topics)
-    : cfg_(cfg), topics_(topics), counters_(new TopicCounters[topics.size()]), uncommitted_(topics.size(), 0) {
+    : cfg_(cfg),
+      topics_(topics),
+      counters_(new TopicCounters[topics.size()]),
+      uncommitted_(topics.size(), 0) {
   if (!(cfg.batch_period_s > 0.0 && cfg.batch_period_s <= 10.0)) {
-    throw std::runtime_error("recorder: batch_period_s must be in (0, 10] (got " + std::to_string(cfg.batch_period_s) + ")");
+    throw std::runtime_error("recorder: batch_period_s must be in (0, 10] (got " +
+                             std::to_string(cfg.batch_period_s) + ")");
   }
   std::string error;
   if (!writer_.open(cfg.bag, topics, error)) throw std::runtime_error("recorder: " + error);
@@ -31,7 +39,8 @@ Recorder::Recorder(const RecorderConfig& cfg, const std::vector<BagTopic>& topic
 Recorder::~Recorder() { stop(); }
 
 RecordRing& Recorder::add_producer() {
-  if (thread_.joinable() || closed_) throw std::logic_error("recorder: add_producer() after start()");
+  if (thread_.joinable() || closed_)
+    throw std::logic_error("recorder: add_producer() after start()");
   rings_.push_back(std::make_unique<RecordRing>());
   return *rings_.back();
 }
@@ -77,10 +86,12 @@ void Recorder::on_failure(BagStatus s) {
   }
   {
     std::lock_guard<std::mutex> lock(message_mutex_);
-    message_ = std::string("recording stopped: ") + bag_status_name(s) + " (" + writer_.last_error() + "); bag " +
-               cfg_.bag.dir + " holds every batch committed before";
+    message_ = std::string("recording stopped: ") + bag_status_name(s) + " (" +
+               writer_.last_error() + "); bag " + cfg_.bag.dir +
+               " holds every batch committed before";
   }
-  state_.store(s == BagStatus::kDiskFull ? RecorderState::stopped_disk_full : RecorderState::stopped_write_error,
+  state_.store(s == BagStatus::kDiskFull ? RecorderState::stopped_disk_full
+                                         : RecorderState::stopped_write_error,
                std::memory_order_release);
   std::fprintf(stderr, "satyrr recorder: %s\n", stop_message().c_str());
 }
@@ -93,7 +104,8 @@ void Recorder::drain(bool* wrote_any) {
         counters_[s.topic].dropped_write.fetch_add(1, std::memory_order_relaxed);
         continue;
       }
-      const BagStatus st = writer_.write(s.topic, s.recv_stamp_ns, s.source_stamp_ns, s.data, s.size);
+      const BagStatus st =
+          writer_.write(s.topic, s.recv_stamp_ns, s.source_stamp_ns, s.data, s.size);
       if (st != BagStatus::kOk) {
         counters_[s.topic].dropped_write.fetch_add(1, std::memory_order_relaxed);
         on_failure(st);
@@ -107,7 +119,8 @@ void Recorder::drain(bool* wrote_any) {
 
 void Recorder::run() {
   using clock = std::chrono::steady_clock;
-  const auto period = std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(cfg_.batch_period_s));
+  const auto period = std::chrono::duration_cast<clock::duration>(
+      std::chrono::duration<double>(cfg_.batch_period_s));
   auto next_commit = clock::now() + period;
   bool pending = false;
   const auto commit = [&] {
@@ -159,7 +172,8 @@ std::vector<RecorderTopicCounts> Recorder::counts() const {
   std::vector<RecorderTopicCounts> out;
   for (std::size_t i = 0; i < topics_.size(); ++i) {
     const TopicCounters& c = counters_[i];
-    out.push_back({topics_[i].name, c.received.load(), c.written.load(), c.dropped_ring.load(), c.dropped_write.load()});
+    out.push_back({topics_[i].name, c.received.load(), c.written.load(), c.dropped_ring.load(),
+                   c.dropped_write.load()});
   }
   return out;
 }

@@ -2,7 +2,6 @@
 
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
-
 #include <sstream>
 #include <stdexcept>
 
@@ -15,7 +14,8 @@ namespace fdds = eprosima::fastdds::dds;
 
 namespace {
 
-void duration_yaml(std::ostringstream& o, const char* key, const eprosima::fastrtps::Duration_t& d) {
+void duration_yaml(std::ostringstream& o, const char* key,
+                   const eprosima::fastrtps::Duration_t& d) {
   o << "  " << key << ":\n    sec: " << d.seconds << "\n    nsec: " << d.nanosec << "\n";
 }
 
@@ -40,13 +40,16 @@ std::string qos_yaml(const fdds::DataWriterQos& q) {
 
 std::vector<BagTopic> project_bag_topics(dds::Participant& p) {
   fdds::Publisher* pub = p.raw()->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
-  if (pub == nullptr) throw std::runtime_error("recorder: cannot create a publisher to read the writers' QoS profiles");
+  if (pub == nullptr)
+    throw std::runtime_error(
+        "recorder: cannot create a publisher to read the writers' QoS profiles");
   std::vector<BagTopic> out;
   for (const auto& t : project_topics()) {
     fdds::DataWriterQos q;
     if (pub->get_datawriter_qos_from_profile(t.writer_profile, q) != ReturnCode_t::RETCODE_OK) {
       p.raw()->delete_publisher(pub);
-      throw std::runtime_error("recorder: no data_writer profile '" + t.writer_profile + "' in the DDS profiles");
+      throw std::runtime_error("recorder: no data_writer profile '" + t.writer_profile +
+                               "' in the DDS profiles");
     }
     out.push_back({t.name, t.type, qos_yaml(q), t.idl_definition});
   }
@@ -71,7 +74,8 @@ struct DdsRecording::Listener : fdds::DataReaderListener {
     }
     busy.clear(std::memory_order_release);
   }
-  void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& s) override {
+  void on_subscription_matched(fdds::DataReader*,
+                               const fdds::SubscriptionMatchedStatus& s) override {
     matched.store(s.current_count, std::memory_order_relaxed);
   }
 
@@ -87,13 +91,14 @@ struct DdsRecording::Listener : fdds::DataReaderListener {
 DdsRecording::DdsRecording(dds::Participant& p, Recorder& rec) {
   const auto& topics = project_topics();
   for (std::size_t i = 0; i < topics.size(); ++i) {
-    listeners_.push_back(std::make_unique<Listener>(rec, rec.add_producer(), static_cast<std::uint16_t>(i)));
+    listeners_.push_back(
+        std::make_unique<Listener>(rec, rec.add_producer(), static_cast<std::uint16_t>(i)));
   }
   std::vector<fdds::DataReader*> readers;
   try {
     for (std::size_t i = 0; i < topics.size(); ++i) {
-      readers.push_back(
-          p.reader(p.topic(topics[i].name, topics[i].raw_type()), topics[i].recorder_profile, listeners_[i].get()));
+      readers.push_back(p.reader(p.topic(topics[i].name, topics[i].raw_type()),
+                                 topics[i].recorder_profile, listeners_[i].get()));
     }
   } catch (...) {
     // The listeners die with this half-made object: detach them from the readers made so far.

@@ -2,14 +2,14 @@
 
 #include <satyrr_hello/HelloPubSubTypes.h>
 #include <satyrr_msgs/ForceFeedbackPubSubTypes.h>
-#include <satyrr_msgs/PassivityPortPubSubTypes.h>
 #include <satyrr_msgs/HmiStatePubSubTypes.h>
 #include <satyrr_msgs/LinkStatsPubSubTypes.h>
 #include <satyrr_msgs/OperatorControlPubSubTypes.h>
+#include <satyrr_msgs/PassivityPortPubSubTypes.h>
 #include <satyrr_msgs/RobotStatePubSubTypes.h>
 #include <satyrr_msgs/TeleopCommandPubSubTypes.h>
-#include <satyrr_msgs/wire.hpp>
 
+#include <satyrr_msgs/wire.hpp>
 #include <stdexcept>
 
 #include "satyrr/recorder/idl_schema.hpp"
@@ -51,7 +51,8 @@ ProjectTopic make(const topics::Topic& row) {
   t.type = resource_from_scoped(generated.getName());
   t.writer_profile = row.writer_qos;
   t.recorder_profile = row.recorder_qos;
-  // The wire types' files are named after their type (and use Common.idl); the hello's is Hello.idl.
+  // The wire types' files are named after their type (and use Common.idl); the hello's is
+  // Hello.idl.
   t.idl_definition = row.module == topics::Module::kWire ? ros2idl(t.type, {row.type, "Common"})
                                                          : ros2idl(t.type, {"Hello"});
   t.raw_type = [] { return eprosima::fastdds::dds::TypeSupport(new RawPubSubType<PubSubType>()); };
@@ -63,8 +64,9 @@ ProjectTopic make(const topics::Topic& row) {
     throw std::logic_error("recorder: the embedded IDL does not define " + t.type);
   }
   if (t.max_serialized_bytes > kMaxSampleBytes) {
-    throw std::logic_error("recorder: " + t.type + " may be " + std::to_string(t.max_serialized_bytes) +
-                           " bytes, over a record slot (" + std::to_string(kMaxSampleBytes) + ")");
+    throw std::logic_error("recorder: " + t.type + " may be " +
+                           std::to_string(t.max_serialized_bytes) + " bytes, over a record slot (" +
+                           std::to_string(kMaxSampleBytes) + ")");
   }
   return t;
 }
@@ -85,7 +87,8 @@ const std::vector<ProjectTopic>& project_topics() {
     v.push_back(make<w::OperatorControlPubSubType>(topics::kOperatorControl));
     v.push_back(make<satyrr::hello::ProtocolHelloPubSubType>(topics::kHello));
     // Every topic of the table, each once (the recorder records the whole project).
-    if (v.size() != topics::kAll.size()) throw std::logic_error("recorder: not every topic of the table is recorded");
+    if (v.size() != topics::kAll.size())
+      throw std::logic_error("recorder: not every topic of the table is recorded");
     return v;
   }();
   return topics;

@@ -15,8 +15,8 @@
 
 #include "satyrr/agent/process.hpp"
 #include "satyrr/dds/participant.hpp"
-#include "satyrr/dds/security_config.hpp"
 #include "satyrr/dds/reader_endpoint.hpp"
+#include "satyrr/dds/security_config.hpp"
 #include "satyrr/recorder/bag_reader.hpp"
 #include "satyrr/recorder/idl_schema.hpp"
 #include "satyrr/recorder/replay_plan.hpp"
@@ -37,14 +37,15 @@ std::int64_t realtime_ns() {
 timespec mono_plus(const timespec& base, double offset_s) {
   const auto ns = static_cast<std::int64_t>(base.tv_sec) * 1'000'000'000LL + base.tv_nsec +
                   static_cast<std::int64_t>(offset_s * 1e9);
-  return timespec{static_cast<time_t>(ns / 1'000'000'000LL), static_cast<long>(ns % 1'000'000'000LL)};
+  return timespec{static_cast<time_t>(ns / 1'000'000'000LL),
+                  static_cast<long>(ns % 1'000'000'000LL)};
 }
 
 // Decodes one topic's samples with the generated type of this build (the bag's type name
 // must be this build's: a bag of another wire major is refused by name).
 template <typename PubSubType>
-bool load(const BagReader& bag, const std::string& topic, std::vector<Timed<typename PubSubType::type>>& out,
-          std::string& error) {
+bool load(const BagReader& bag, const std::string& topic,
+          std::vector<Timed<typename PubSubType::type>>& out, std::string& error) {
   PubSubType t;
   std::size_t index = bag.topics().size();
   for (std::size_t i = 0; i < bag.topics().size(); ++i) {
@@ -52,7 +53,8 @@ bool load(const BagReader& bag, const std::string& topic, std::vector<Timed<type
   }
   if (index == bag.topics().size()) return true;  // not recorded: empty
   if (scoped_from_resource(bag.topics()[index].type) != t.getName()) {
-    error = topic + " was recorded as " + bag.topics()[index].type + ", this build speaks " + t.getName();
+    error = topic + " was recorded as " + bag.topics()[index].type + ", this build speaks " +
+            t.getName();
     return false;
   }
   return bag.for_each(
@@ -79,23 +81,32 @@ struct LatestState {
 
 void add_replay_options(CLI::App& app, ReplayOptions& o) {
   app.add_option("BAG", o.bag, "bag folder or .db3 file")->required();
-  app.add_option("--profiles", o.profiles_file, "Fast DDS XML profiles file")->check(CLI::ExistingFile);
-  app.add_option("--profile", o.profile, "participant profile: satyrr_loopback* only (this host's simulated robot)");
-  app.add_option("--domain-id", o.domain_id, "DDS domain id")->check(CLI::Range(0, 232));
-  app.add_option("--session", o.session_id, "the recorded HMI session to replay (default: the first)");
-  app.add_option("--wait-s", o.wait_s, "wait this long for a robot ready to arm")->check(CLI::Range(0.1, 3600.0));
-  app.add_option("--tail-s", o.tail_s, "observe the robot this long after the last command")->check(CLI::Range(0.0, 600.0));
-  app.add_option("--summary-file", o.summary_file, "also write the summary (YAML) here");
-  app.add_option("-c,--config", o.config_file, "YAML file with a security: section (DDS Security identity)")
+  app.add_option("--profiles", o.profiles_file, "Fast DDS XML profiles file")
       ->check(CLI::ExistingFile);
-  app.add_option("--set", o.overrides, "override a key of --config, e.g. security.dir=/etc/satyrr/replay-security");
+  app.add_option("--profile", o.profile,
+                 "participant profile: satyrr_loopback* only (this host's simulated robot)");
+  app.add_option("--domain-id", o.domain_id, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--session", o.session_id,
+                 "the recorded HMI session to replay (default: the first)");
+  app.add_option("--wait-s", o.wait_s, "wait this long for a robot ready to arm")
+      ->check(CLI::Range(0.1, 3600.0));
+  app.add_option("--tail-s", o.tail_s, "observe the robot this long after the last command")
+      ->check(CLI::Range(0.0, 600.0));
+  app.add_option("--summary-file", o.summary_file, "also write the summary (YAML) here");
+  app.add_option("-c,--config", o.config_file,
+                 "YAML file with a security: section (DDS Security identity)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--set", o.overrides,
+                 "override a key of --config, e.g. security.dir=/etc/satyrr/replay-security");
 }
 
 int replay_main(const ReplayOptions& o) {
   if (o.profile.rfind("satyrr_loopback", 0) != 0) {
     std::cerr << "satyrr_bag replay: refused on profile " << o.profile
-              << ": replay drives a simulated robot only, and neither the hello topic nor RobotState says "
-                 "which backend a robot runs, so it runs on a loopback profile (satyrr_loopback*, this host) only\n";
+              << ": replay drives a simulated robot only, and neither the hello topic nor "
+                 "RobotState says "
+                 "which backend a robot runs, so it runs on a loopback profile (satyrr_loopback*, "
+                 "this host) only\n";
     return 2;
   }
   BagReader bag;
@@ -104,10 +115,12 @@ int replay_main(const ReplayOptions& o) {
   std::vector<Timed<msg::OperatorControl>> ops;
   std::vector<Timed<msg::RobotState>> states;
   ReplayPlan plan;
-  if (!bag.open(o.bag, error) || !load<msg::TeleopCommandPubSubType>(bag, topics::kTeleopCommand.name, commands, error) ||
+  if (!bag.open(o.bag, error) ||
+      !load<msg::TeleopCommandPubSubType>(bag, topics::kTeleopCommand.name, commands, error) ||
       !load<msg::OperatorControlPubSubType>(bag, topics::kOperatorControl.name, ops, error) ||
       !load<msg::RobotStatePubSubType>(bag, topics::kRobotState.name, states, error) ||
-      !make_replay_plan(commands, ops, states, o.session_id ? std::optional<std::uint64_t>(o.session_id) : std::nullopt,
+      !make_replay_plan(commands, ops, states,
+                        o.session_id ? std::optional<std::uint64_t>(o.session_id) : std::nullopt,
                         plan, error)) {
     std::cerr << "satyrr_bag replay: " << o.bag << ": " << error << "\n";
     return 1;
@@ -125,8 +138,10 @@ int replay_main(const ReplayOptions& o) {
     cfg.profiles_file = o.profiles_file;
     cfg.participant_profile = o.profile;
     cfg.domain_id = o.domain_id;
-    if (!o.config_file.empty()) cfg.security = dds::load_security_config_file(o.config_file, o.overrides);
-    if (o.config_file.empty() && !o.overrides.empty()) throw std::runtime_error("--set needs --config");
+    if (!o.config_file.empty())
+      cfg.security = dds::load_security_config_file(o.config_file, o.overrides);
+    if (o.config_file.empty() && !o.overrides.empty())
+      throw std::runtime_error("--set needs --config");
     p = std::make_unique<dds::Participant>(cfg, "satyrr_bag_replay", 7);
     cmd_writer = p->writer<msg::TeleopCommandPubSubType>(topics::kTeleopCommand);
     op_writer = p->writer<msg::OperatorControlPubSubType>(topics::kOperatorControl);
@@ -146,13 +161,16 @@ int replay_main(const ReplayOptions& o) {
     return latest.seen && latest.state.safety_state() == msg::SAFETY_STATE_BALANCING &&
            latest.state.controller_session_id() == 0;
   };
-  std::cerr << "satyrr_bag replay: " << plan.commands.size() << " commands of session " << plan.recorded_session_id
-            << " (" << plan.duration_s << " s); waiting for a simulated robot ready to arm\n";
+  std::cerr << "satyrr_bag replay: " << plan.commands.size() << " commands of session "
+            << plan.recorded_session_id << " (" << plan.duration_s
+            << " s); waiting for a simulated robot ready to arm\n";
   double start_m = 0.0;
-  const auto wait_until = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.wait_s);
+  const auto wait_until =
+      std::chrono::steady_clock::now() + std::chrono::duration<double>(o.wait_s);
   while (!robot_ready(&start_m)) {
     if (std::chrono::steady_clock::now() > wait_until) {
-      std::cerr << "satyrr_bag replay: no robot ready to arm (BALANCING, no controller) within " << o.wait_s << " s\n";
+      std::cerr << "satyrr_bag replay: no robot ready to arm (BALANCING, no controller) within "
+                << o.wait_s << " s\n";
       return 1;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
@@ -165,12 +183,14 @@ int replay_main(const ReplayOptions& o) {
     restamp(oc.header(), session, ++op_seq, realtime_ns());
     op_writer->write(&oc);
   };
-  if (plan.operator_controls.empty() || plan.operator_offsets_s.front() > 0.0) send_op(msg::OperatorControl{});
+  if (plan.operator_controls.empty() || plan.operator_offsets_s.front() > 0.0)
+    send_op(msg::OperatorControl{});
   timespec base{};
   clock_gettime(CLOCK_MONOTONIC, &base);
   std::size_t next_op = 0;
   for (std::size_t i = 0; i < plan.commands.size(); ++i) {
-    while (next_op < plan.operator_controls.size() && plan.operator_offsets_s[next_op] <= plan.command_offsets_s[i]) {
+    while (next_op < plan.operator_controls.size() &&
+           plan.operator_offsets_s[next_op] <= plan.command_offsets_s[i]) {
       send_op(plan.operator_controls[next_op++]);
     }
     const timespec at = mono_plus(base, plan.command_offsets_s[i]);
@@ -191,9 +211,11 @@ int replay_main(const ReplayOptions& o) {
   state_reader.reset();
 
   std::ostringstream s;
-  s << "satyrr_bag_replay:\n  bag: \"" << o.bag << "\"\n  recorded_session_id: " << plan.recorded_session_id
-    << "\n  session_id: " << session << "\n  commands_sent: " << cmd_seq << "\n  operator_controls_sent: " << op_seq
-    << "\n  duration_s: " << plan.duration_s << "\n  recorded_distance_m: " << plan.recorded_distance_m
+  s << "satyrr_bag_replay:\n  bag: \"" << o.bag
+    << "\"\n  recorded_session_id: " << plan.recorded_session_id << "\n  session_id: " << session
+    << "\n  commands_sent: " << cmd_seq << "\n  operator_controls_sent: " << op_seq
+    << "\n  duration_s: " << plan.duration_s
+    << "\n  recorded_distance_m: " << plan.recorded_distance_m
     << "\n  replayed_distance_m: " << (end_m - start_m) << "\n";
   std::cout << s.str();
   if (!o.summary_file.empty()) std::ofstream(o.summary_file) << s.str();

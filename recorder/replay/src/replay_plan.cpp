@@ -12,8 +12,8 @@ bool ready(wire::SafetyState s) { return s != wire::SAFETY_STATE_IDLE; }
 
 bool make_replay_plan(const std::vector<Timed<wire::TeleopCommand>>& commands,
                       const std::vector<Timed<wire::OperatorControl>>& operator_controls,
-                      const std::vector<Timed<wire::RobotState>>& states, std::optional<std::uint64_t> session,
-                      ReplayPlan& plan, std::string& error) {
+                      const std::vector<Timed<wire::RobotState>>& states,
+                      std::optional<std::uint64_t> session, ReplayPlan& plan, std::string& error) {
   plan = {};
   if (commands.empty()) {
     error = "the bag holds no TeleopCommand";
@@ -28,10 +28,14 @@ bool make_replay_plan(const std::vector<Timed<wire::TeleopCommand>>& commands,
     error = "the bag holds no TeleopCommand of session " + std::to_string(plan.recorded_session_id);
     return false;
   }
-  std::stable_sort(cmds.begin(), cmds.end(), [](const auto* a, const auto* b) { return a->t_ns < b->t_ns; });
-  const auto first_ready = std::find_if(states.begin(), states.end(), [](const auto& s) { return ready(s.sample.safety_state()); });
+  std::stable_sort(cmds.begin(), cmds.end(),
+                   [](const auto* a, const auto* b) { return a->t_ns < b->t_ns; });
+  const auto first_ready = std::find_if(
+      states.begin(), states.end(), [](const auto& s) { return ready(s.sample.safety_state()); });
   if (first_ready == states.end()) {
-    error = "the bag holds no RobotState of a robot ready to arm (BALANCING or later): nothing to align the replay to";
+    error =
+        "the bag holds no RobotState of a robot ready to arm (BALANCING or later): nothing to "
+        "align the replay to";
     return false;
   }
   const std::int64_t t0 = first_ready->t_ns;
@@ -61,7 +65,8 @@ bool make_replay_plan(const std::vector<Timed<wire::TeleopCommand>>& commands,
   return true;
 }
 
-void restamp(wire::StreamHeader& h, std::uint64_t session_id, std::uint32_t seq, std::int64_t now_realtime_ns) {
+void restamp(wire::StreamHeader& h, std::uint64_t session_id, std::uint32_t seq,
+             std::int64_t now_realtime_ns) {
   h.session_id(session_id);
   h.seq(seq);
   h.sample_stamp_realtime_ns(now_realtime_ns);

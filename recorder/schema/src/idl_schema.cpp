@@ -73,7 +73,8 @@ std::vector<Token> tokenize(const std::string& s) {
 
 class Parser {
  public:
-  Parser(std::vector<Token> t, std::map<std::string, IdlStruct>& structs, std::map<std::string, IdlEnum>& enums)
+  Parser(std::vector<Token> t, std::map<std::string, IdlStruct>& structs,
+         std::map<std::string, IdlEnum>& enums)
       : t_(std::move(t)), structs_(structs), enums_(enums) {}
 
   void definitions(bool in_module) {
@@ -171,11 +172,11 @@ class Parser {
   }
   void type_spec(IdlField& f) {
     static const std::map<std::string, IdlKind> prims = {
-        {"boolean", IdlKind::boolean}, {"octet", IdlKind::octet},     {"char", IdlKind::int8},
-        {"int8", IdlKind::int8},       {"uint8", IdlKind::uint8},     {"int16", IdlKind::int16},
-        {"short", IdlKind::int16},     {"uint16", IdlKind::uint16},   {"int32", IdlKind::int32},
-        {"long", IdlKind::int32},      {"uint32", IdlKind::uint32},   {"int64", IdlKind::int64},
-        {"uint64", IdlKind::uint64},   {"float", IdlKind::float32},   {"double", IdlKind::float64}};
+        {"boolean", IdlKind::boolean}, {"octet", IdlKind::octet},   {"char", IdlKind::int8},
+        {"int8", IdlKind::int8},       {"uint8", IdlKind::uint8},   {"int16", IdlKind::int16},
+        {"short", IdlKind::int16},     {"uint16", IdlKind::uint16}, {"int32", IdlKind::int32},
+        {"long", IdlKind::int32},      {"uint32", IdlKind::uint32}, {"int64", IdlKind::int64},
+        {"uint64", IdlKind::uint64},   {"float", IdlKind::float32}, {"double", IdlKind::float64}};
     std::string t = next();
     if (t == "unsigned") {
       const std::string u = next();
@@ -310,12 +311,14 @@ void IdlSchema::add_ros2idl(const std::string& text) {
 }
 
 const IdlStruct* IdlSchema::find_struct(const std::string& name) const {
-  const auto it = structs_.find(name.find('/') != std::string::npos ? scoped_from_resource(name) : name);
+  const auto it =
+      structs_.find(name.find('/') != std::string::npos ? scoped_from_resource(name) : name);
   return it == structs_.end() ? nullptr : &it->second;
 }
 
 const IdlEnum* IdlSchema::find_enum(const std::string& name) const {
-  const auto it = enums_.find(name.find('/') != std::string::npos ? scoped_from_resource(name) : name);
+  const auto it =
+      enums_.find(name.find('/') != std::string::npos ? scoped_from_resource(name) : name);
   return it == enums_.end() ? nullptr : &it->second;
 }
 

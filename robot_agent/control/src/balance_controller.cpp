@@ -66,9 +66,10 @@ void BalanceController::step(const ControlInput& in, ControlOutput& out) noexcep
   st.estimate = est;
   const double dt = in.dt_s > 0.0 && std::isfinite(in.dt_s) ? in.dt_s : cfg_.loop_period_s;
   // Height reference: slewed toward the commanded height within the schedule's range.
-  const double h_cmd = std::isnan(in.command.height_m) ? cfg_.height.height_des_m
-                                                        : std::clamp(in.command.height_m, cfg_.height.min_height_m,
-                                                                     cfg_.height.height_des_m);
+  const double h_cmd =
+      std::isnan(in.command.height_m)
+          ? cfg_.height.height_des_m
+          : std::clamp(in.command.height_m, cfg_.height.min_height_m, cfg_.height.height_des_m);
   const double h_step = cfg_.height.max_rate_mps * dt;
   height_ref_m_ += std::clamp(h_cmd - height_ref_m_, -h_step, h_step);
   st.height_des_m = height_ref_m_;
@@ -103,8 +104,8 @@ void BalanceController::step(const ControlInput& in, ControlOutput& out) noexcep
   }
 
   // Balance: u = u_ff - K (q - q_ref).
-  const Eigen::Vector4d err(est.x_m - ref.x_m, est.pitch_rad - ref.tilt_rad, est.xd_mps - ref.xd_mps,
-                            est.pitch_rate_radps - ref.tilt_rate_radps);
+  const Eigen::Vector4d err(est.x_m - ref.x_m, est.pitch_rad - ref.tilt_rad,
+                            est.xd_mps - ref.xd_mps, est.pitch_rate_radps - ref.tilt_rate_radps);
   // Gain and feedforward model at the measured height (the gain schedule's range).
   const double h = std::clamp(est.height_m, cfg_.height.min_height_m, cfg_.height.height_des_m);
   const WipParams wip = wip_params(cfg_.model, h);
@@ -118,23 +119,29 @@ void BalanceController::step(const ControlInput& in, ControlOutput& out) noexcep
     st.wheel_torque_saturated = true;
   }
   // Yaw takes what the balance part leaves.
-  const double tau_yaw_req = yaw_pd_torque_nm(cfg_.yaw, ref.yaw_rad - est.yaw_rad, ref.yaw_rate_radps - est.yaw_rate_radps);
+  const double tau_yaw_req = yaw_pd_torque_nm(cfg_.yaw, ref.yaw_rad - est.yaw_rad,
+                                              ref.yaw_rate_radps - est.yaw_rate_radps);
   const double yaw_room = std::max(0.0, limit - std::abs(half));
   const double tau_yaw = std::clamp(tau_yaw_req, -yaw_room, yaw_room);
   st.yaw_torque_limited = tau_yaw != tau_yaw_req;
 
   const double speed_l = in.motors.motors[index(Motor::kWheelLeft)].velocity_radps;
   const double speed_r = in.motors.motors[index(Motor::kWheelRight)].velocity_radps;
-  const double tau_l = limit_torque(half - tau_yaw, limit, speed_l, st.wheel_torque_saturated, st.speed_limited);
-  const double tau_r = limit_torque(half + tau_yaw, limit, speed_r, st.wheel_torque_saturated, st.speed_limited);
+  const double tau_l =
+      limit_torque(half - tau_yaw, limit, speed_l, st.wheel_torque_saturated, st.speed_limited);
+  const double tau_r =
+      limit_torque(half + tau_yaw, limit, speed_r, st.wheel_torque_saturated, st.speed_limited);
 
   const double hip_angle_des_rad = hip_angle_for_height_rad(cfg_.model, height_ref_m_);
   std::array<double, 2> hip{};
   for (std::size_t leg = 0; leg < 2; ++leg) {
     const double tau = height_pd_torque_nm(cfg_.model, cfg_.height, est.hip_angle_rad[leg],
                                            est.hip_rate_radps[leg], hip_angle_des_rad);
-    const double speed = in.motors.motors[leg == 0 ? index(Motor::kHipLeft) : index(Motor::kHipRight)].velocity_radps;
-    hip[leg] = limit_torque(tau, cfg_.limits.hip_torque_nm, speed, st.hip_torque_saturated, st.speed_limited);
+    const double speed =
+        in.motors.motors[leg == 0 ? index(Motor::kHipLeft) : index(Motor::kHipRight)]
+            .velocity_radps;
+    hip[leg] = limit_torque(tau, cfg_.limits.hip_torque_nm, speed, st.hip_torque_saturated,
+                            st.speed_limited);
   }
 
   for (auto& m : out.command.motors) m = MotorCommand{};

@@ -37,8 +37,8 @@ BalanceGain design_balance_gain(const ControlConfig& config, double height_m) {
   g.spectral_radius = closed_loop_spectral_radius(g.plant, g.k);
   if (!(g.spectral_radius < 1.0)) {
     throw std::runtime_error("balance gain K does not stabilise the controller's model at height " +
-                             std::to_string(height_m) + " m: max |eig| = " + std::to_string(g.spectral_radius) +
-                             " (model or K inconsistent)");
+                             std::to_string(height_m) + " m: max |eig| = " +
+                             std::to_string(g.spectral_radius) + " (model or K inconsistent)");
   }
   return g;
 }
@@ -65,13 +65,15 @@ BalanceGainSchedule design_balance_gain_schedule(const ControlConfig& config) {
     s.max_spectral_radius = std::max(s.max_spectral_radius, g.spectral_radius);
   }
   for (int i = 0; i + 1 < s.points; ++i) {
-    const double mid = 0.5 * (s.height_m[static_cast<std::size_t>(i)] + s.height_m[static_cast<std::size_t>(i) + 1]);
+    const double mid = 0.5 * (s.height_m[static_cast<std::size_t>(i)] +
+                              s.height_m[static_cast<std::size_t>(i) + 1]);
     const LinearWip lin = linearise_wip(wip_params(config.model, mid));
-    const double rho = closed_loop_spectral_radius(zoh_discretise(lin.a, lin.b, config.loop_period_s), s.at(mid));
+    const double rho =
+        closed_loop_spectral_radius(zoh_discretise(lin.a, lin.b, config.loop_period_s), s.at(mid));
     s.max_spectral_radius = std::max(s.max_spectral_radius, rho);
     if (!(rho < 1.0)) {
-      throw std::runtime_error("scheduled balance gain does not stabilise the model at height " + std::to_string(mid) +
-                               " m: max |eig| = " + std::to_string(rho));
+      throw std::runtime_error("scheduled balance gain does not stabilise the model at height " +
+                               std::to_string(mid) + " m: max |eig| = " + std::to_string(rho));
     }
   }
   return s;

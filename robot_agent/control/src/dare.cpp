@@ -17,7 +17,8 @@ void check_shapes(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const Eige
     throw std::invalid_argument("solve_dare: need A n x n, B n x m, Q n x n, R m x m");
   }
   Eigen::LLT<Eigen::MatrixXd> llt(r);
-  if (llt.info() != Eigen::Success) throw std::invalid_argument("solve_dare: R must be positive definite");
+  if (llt.info() != Eigen::Success)
+    throw std::invalid_argument("solve_dare: R must be positive definite");
 }
 
 Eigen::MatrixXd gain(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const Eigen::MatrixXd& r,
@@ -31,8 +32,7 @@ Eigen::MatrixXd gain(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const E
 double dare_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const Eigen::MatrixXd& q,
                      const Eigen::MatrixXd& r, const Eigen::MatrixXd& p) {
   const Eigen::MatrixXd k = gain(a, b, r, p);
-  const Eigen::MatrixXd res =
-      a.transpose() * p * a - p - a.transpose() * p * b * k + q;
+  const Eigen::MatrixXd res = a.transpose() * p * a - p - a.transpose() * p * b * k + q;
   return res.norm() / std::max(1.0, p.norm());
 }
 
@@ -47,8 +47,8 @@ DareResult solve_dare(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const 
   DareResult out;
   for (int it = 1; it <= options.max_iterations; ++it) {
     const Eigen::PartialPivLU<Eigen::MatrixXd> w(id + gk * hk);
-    const Eigen::MatrixXd w_inv_a = w.solve(ak);         // W^-1 A
-    const Eigen::MatrixXd w_inv_g = w.solve(gk);         // W^-1 G
+    const Eigen::MatrixXd w_inv_a = w.solve(ak);  // W^-1 A
+    const Eigen::MatrixXd w_inv_g = w.solve(gk);  // W^-1 G
     const Eigen::MatrixXd h_next = hk + ak.transpose() * hk * w_inv_a;
     gk = gk + ak * w_inv_g * ak.transpose();
     ak = ak * w_inv_a;

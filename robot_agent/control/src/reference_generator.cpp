@@ -45,11 +45,14 @@ void ReferenceGenerator::reset(double x_m, double yaw_rad) noexcept {
 }
 
 ReferenceGenerator::Limits ReferenceGenerator::limits_of(const StopProfile& p) const noexcept {
-  const auto pick = [](double v, double fallback) { return std::isfinite(v) && v > 0.0 ? v : fallback; };
+  const auto pick = [](double v, double fallback) {
+    return std::isfinite(v) && v > 0.0 ? v : fallback;
+  };
   return {pick(p.decel_mps2, cfg_.accel_limit_mps2), pick(p.jerk_mps3, cfg_.jerk_limit_mps3)};
 }
 
-void ReferenceGenerator::velocity_slew(double target_mps, Limits lim, double dt_s, bool body_profile) noexcept {
+void ReferenceGenerator::velocity_slew(double target_mps, Limits lim, double dt_s,
+                                       bool body_profile) noexcept {
   const double g = wip_.gravity_mps2;
   const double j = lim.jerk_mps3;
   if (!slewing_) {  // from rest or acceleration mode: the profile starts where the reference is
@@ -110,8 +113,8 @@ void ReferenceGenerator::velocity_slew(double target_mps, Limits lim, double dt_
   ref_.tilt_accel_radps2 = tau > 0.0 ? (1.0 + kappa_) * snap / g : 0.0;
 }
 
-void ReferenceGenerator::acceleration_step(const TeleopSetpoint& c, bool usable, double cap, Limits cap_lim,
-                                           double dt_s) noexcept {
+void ReferenceGenerator::acceleration_step(const TeleopSetpoint& c, bool usable, double cap,
+                                           Limits cap_lim, double dt_s) noexcept {
   if (std::abs(ref_.xd_mps) > cap + 1e-9) {  // the cap was lowered: come down smoothly
     velocity_slew(sign(ref_.xd_mps) * cap, cap_lim, dt_s, true);
     ref_.speed_capped = true;
@@ -161,7 +164,8 @@ const Reference& ReferenceGenerator::update(const ReferenceCommand& c, double x_
   if (!(dt_s > 0.0) || !std::isfinite(dt_s)) return ref_;
   const bool usable = c.valid && finite(c.setpoint);
   // NaN and caps <= 0 hold the reference at 0; +inf adds no cap.
-  const double cap = std::isnan(c.speed_cap_mps) ? 0.0 : std::clamp(c.speed_cap_mps, 0.0, cfg_.top_speed_mps);
+  const double cap =
+      std::isnan(c.speed_cap_mps) ? 0.0 : std::clamp(c.speed_cap_mps, 0.0, cfg_.top_speed_mps);
   ref_.speed_cap_mps = cap;
   ref_.speed_capped = false;
   if (usable) mode_ = c.setpoint.mode;
@@ -189,19 +193,21 @@ const Reference& ReferenceGenerator::update(const ReferenceCommand& c, double x_
   // and lean, not in position: a robot that overshot at the start would otherwise be held
   // back for the whole ramp and then creep forward to x_des); once stopped, the stop window
   // holds it in place.
-  const double window_m = !stopping ? cfg_.max_position_error_m
+  const double window_m = !stopping            ? cfg_.max_position_error_m
                           : ref_.xd_mps != 0.0 ? 0.0
-                                              : cfg_.stop_max_position_error_m;
+                                               : cfg_.stop_max_position_error_m;
   ref_.x_m = std::clamp(ref_.x_m, x_est_m - window_m, x_est_m + window_m);
 
   if (stopping) {
     yaw_rate_target_radps_ = 0.0;
   } else if (usable) {
-    yaw_rate_target_radps_ = std::clamp(c.setpoint.yaw_rate_radps, -cfg_.max_yaw_rate_radps, cfg_.max_yaw_rate_radps);
+    yaw_rate_target_radps_ =
+        std::clamp(c.setpoint.yaw_rate_radps, -cfg_.max_yaw_rate_radps, cfg_.max_yaw_rate_radps);
   }
   slew(ref_.yaw_rate_radps, yaw_rate_target_radps_, cfg_.yaw_accel_limit_radps2 * dt_s);
   ref_.yaw_rad += ref_.yaw_rate_radps * dt_s;
-  ref_.yaw_rad = std::clamp(ref_.yaw_rad, yaw_est_rad - max_yaw_error_rad_, yaw_est_rad + max_yaw_error_rad_);
+  ref_.yaw_rad =
+      std::clamp(ref_.yaw_rad, yaw_est_rad - max_yaw_error_rad_, yaw_est_rad + max_yaw_error_rad_);
   return ref_;
 }
 

@@ -20,9 +20,11 @@ const StateEstimate& StateEstimator::update(const MotorSetReading& motors, const
 
   if (imu.valid) {
     est_.valid = true;
-    est_.imu_age_s = std::max(0.0, static_cast<double>(now_mono_ns - imu.sample_stamp_mono_ns) * 1e-9);
+    est_.imu_age_s =
+        std::max(0.0, static_cast<double>(now_mono_ns - imu.sample_stamp_mono_ns) * 1e-9);
     est_.imu_stale = est_.imu_age_s > cfg_.imu_max_age_s;
-    const double extrapolate_s = cfg_.extrapolate_pitch ? std::min(est_.imu_age_s, cfg_.imu_max_age_s) : 0.0;
+    const double extrapolate_s =
+        cfg_.extrapolate_pitch ? std::min(est_.imu_age_s, cfg_.imu_max_age_s) : 0.0;
     est_.pitch_rate_radps = imu.pitch_rate_radps;
     est_.pitch_rad = imu.pitch_rad + imu.pitch_rate_radps * extrapolate_s;
   } else {

@@ -24,8 +24,8 @@ Eigen::Vector2d wip_accelerations(const WipParams& p, const WipState& q, double 
   return wip_accelerations(p, q, u_n, body_force_n, Eigen::Vector2d::Zero());
 }
 
-Eigen::Vector2d wip_accelerations(const WipParams& p, const WipState& q, double u_n, double body_force_n,
-                                  const Eigen::Vector2d& generalised_force) {
+Eigen::Vector2d wip_accelerations(const WipParams& p, const WipState& q, double u_n,
+                                  double body_force_n, const Eigen::Vector2d& generalised_force) {
   const double th = q(1);
   const double thd = q(3);
   const double s = std::sin(th);

@@ -41,16 +41,24 @@ std::uint32_t reply_position_code(double x, const MotorRanges& r) {
 }  // namespace
 
 CanFrame encode_command(std::uint32_t can_id, const robot::MotorCommand& c, const MotorRanges& r) {
-  const std::uint32_t p = float_to_uint(c.position_rad, -r.position_max_rad, r.position_max_rad, 16);
-  const std::uint32_t v = float_to_uint(c.velocity_radps, -r.velocity_max_radps, r.velocity_max_radps, 12);
+  const std::uint32_t p =
+      float_to_uint(c.position_rad, -r.position_max_rad, r.position_max_rad, 16);
+  const std::uint32_t v =
+      float_to_uint(c.velocity_radps, -r.velocity_max_radps, r.velocity_max_radps, 12);
   const std::uint32_t kp = float_to_uint(c.kp_nm_per_rad, 0.0, r.kp_max_nm_per_rad, 12);
   const std::uint32_t kd = float_to_uint(c.kd_nm_s_per_rad, 0.0, r.kd_max_nm_s_per_rad, 12);
   const std::uint32_t t = float_to_uint(c.torque_ff_nm, -r.torque_max_nm, r.torque_max_nm, 12);
   CanFrame f;
   f.id = can_id;
   f.dlc = 8;
-  f.data = {byte(p >> 8), byte(p), byte(v >> 4), byte(((v & 0xFU) << 4) | (kp >> 8)),
-            byte(kp), byte(kd >> 4), byte(((kd & 0xFU) << 4) | (t >> 8)), byte(t)};
+  f.data = {byte(p >> 8),
+            byte(p),
+            byte(v >> 4),
+            byte(((v & 0xFU) << 4) | (kp >> 8)),
+            byte(kp),
+            byte(kd >> 4),
+            byte(((kd & 0xFU) << 4) | (t >> 8)),
+            byte(t)};
   return f;
 }
 
@@ -90,12 +98,20 @@ bool is_special(const CanFrame& f, SpecialFrame& kind) {
 
 CanFrame encode_reply(std::uint32_t master_id, const MotorReply& m, const MotorRanges& r) {
   const std::uint32_t p = reply_position_code(m.position_rad, r);
-  const std::uint32_t v = float_to_uint(m.velocity_radps, -r.velocity_max_radps, r.velocity_max_radps, 12);
+  const std::uint32_t v =
+      float_to_uint(m.velocity_radps, -r.velocity_max_radps, r.velocity_max_radps, 12);
   const std::uint32_t t = float_to_uint(m.torque_nm, -r.torque_max_nm, r.torque_max_nm, 12);
   CanFrame f;
   f.id = master_id;
   f.dlc = 6;
-  f.data = {m.motor_id, byte(p >> 8), byte(p), byte(v >> 4), byte(((v & 0xFU) << 4) | (t >> 8)), byte(t), 0, 0};
+  f.data = {m.motor_id,
+            byte(p >> 8),
+            byte(p),
+            byte(v >> 4),
+            byte(((v & 0xFU) << 4) | (t >> 8)),
+            byte(t),
+            0,
+            0};
   return f;
 }
 

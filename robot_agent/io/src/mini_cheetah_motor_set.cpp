@@ -24,8 +24,10 @@ MiniCheetahMotorSet::MiniCheetahMotorSet(CanBus& bus, const MotorManagerConfig& 
   if (config_.fault_after_missed < 1 || config_.fault_after_missed > 3) {
     throw std::invalid_argument("motor manager: fault_after_missed must be 1..3");
   }
-  if (!(config_.reply_deadline_s > 0.0) || config_.reply_deadline_s * config_.cycle_rate_hz >= 1.0) {
-    throw std::invalid_argument("motor manager: reply_deadline_s must be > 0 and shorter than one cycle");
+  if (!(config_.reply_deadline_s > 0.0) ||
+      config_.reply_deadline_s * config_.cycle_rate_hz >= 1.0) {
+    throw std::invalid_argument(
+        "motor manager: reply_deadline_s must be > 0 and shorter than one cycle");
   }
   for (std::size_t i = 0; i < kMotorCount; ++i) {
     const auto& m = config_.motors[i];
@@ -35,14 +37,15 @@ MiniCheetahMotorSet::MiniCheetahMotorSet(CanBus& bus, const MotorManagerConfig& 
     }
     for (std::size_t j = 0; j < i; ++j) {
       if (config_.motors[j].can_id == m.can_id) {
-        throw std::invalid_argument("motors " + config_.motors[j].name + " and " + m.name + " share CAN id " +
-                                    hex_id(m.can_id));
+        throw std::invalid_argument("motors " + config_.motors[j].name + " and " + m.name +
+                                    " share CAN id " + hex_id(m.can_id));
       }
     }
-    if (m.can_id > 0xFF) throw std::invalid_argument("motor " + m.name + ": reply byte 0 holds ids up to 0xFF only");
+    if (m.can_id > 0xFF)
+      throw std::invalid_argument("motor " + m.name + ": reply byte 0 holds ids up to 0xFF only");
   }
-  check_can_budget(kMotorCount, config_.cycle_rate_hz, config_.bitrate_bps, config_.max_bus_utilisation,
-                   config_.bus_name);
+  check_can_budget(kMotorCount, config_.cycle_rate_hz, config_.bitrate_bps,
+                   config_.max_bus_utilisation, config_.bus_name);
 }
 
 int MiniCheetahMotorSet::motor_of(const CanFrame& reply) const noexcept {
@@ -57,7 +60,8 @@ void MiniCheetahMotorSet::store(std::size_t i, const MotorReply& r, std::int64_t
                                 robot::MotorReading& out) noexcept {
   const auto& m = config_.motors[i];
   auto& tracker = trackers_[i];
-  const double position_rad = track_position(tracker, m.ranges, r.position_rad, r.velocity_radps, stamp);
+  const double position_rad =
+      track_position(tracker, m.ranges, r.position_rad, r.velocity_radps, stamp);
   if (tracker.mismatch) latched_faults_[i] |= robot::kMotorFaultBadReply;
   out.position_rad = m.direction * position_rad + m.offset_rad;
   out.velocity_radps = m.direction * r.velocity_radps;
@@ -99,8 +103,8 @@ void MiniCheetahMotorSet::enable() {
     }
     if (!ok) {
       disable();
-      throw std::runtime_error("motor " + m.name + " (CAN id " + hex_id(m.can_id) + " on " + config_.bus_name +
-                               ") did not answer enter-motor-mode after " +
+      throw std::runtime_error("motor " + m.name + " (CAN id " + hex_id(m.can_id) + " on " +
+                               config_.bus_name + ") did not answer enter-motor-mode after " +
                                std::to_string(config_.enable_attempts) + " attempts");
     }
     if (config_.zero_on_enable) {
@@ -111,7 +115,8 @@ void MiniCheetahMotorSet::enable() {
       }
       if (!exchange(i, encode_special(m.can_id, SpecialFrame::kSetZero), timeout, reply)) {
         disable();
-        throw std::runtime_error("motor " + m.name + " (CAN id " + hex_id(m.can_id) + ") did not answer set-zero");
+        throw std::runtime_error("motor " + m.name + " (CAN id " + hex_id(m.can_id) +
+                                 ") did not answer set-zero");
       }
     }
     stats_[i].consecutive_missed = 0;
@@ -126,11 +131,14 @@ void MiniCheetahMotorSet::disable() noexcept {
   const std::int64_t timeout = to_ns_i(config_.enable_reply_timeout_s);
   MotorReply reply;
   for (std::size_t i = 0; i < kMotorCount; ++i) {
-    exchange(i, encode_command(config_.motors[i].can_id, robot::MotorCommand{}, config_.motors[i].ranges), timeout,
-             reply);
+    exchange(
+        i,
+        encode_command(config_.motors[i].can_id, robot::MotorCommand{}, config_.motors[i].ranges),
+        timeout, reply);
   }
   for (std::size_t i = 0; i < kMotorCount; ++i) {
-    exchange(i, encode_special(config_.motors[i].can_id, SpecialFrame::kExitMotorMode), timeout, reply);
+    exchange(i, encode_special(config_.motors[i].can_id, SpecialFrame::kExitMotorMode), timeout,
+             reply);
   }
   enabled_ = false;
 }
@@ -147,11 +155,13 @@ void MiniCheetahMotorSet::drain(std::int64_t now_mono_ns) noexcept {
   }
 }
 
-DeviceStatus MiniCheetahMotorSet::cycle(const robot::MotorSetCommand& command, std::int64_t now_mono_ns,
+DeviceStatus MiniCheetahMotorSet::cycle(const robot::MotorSetCommand& command,
+                                        std::int64_t now_mono_ns,
                                         robot::MotorSetReading& reading) noexcept {
   for (auto& m : reading.motors) m.fresh = false;
   if (!enabled_) {
-    for (std::size_t i = 0; i < kMotorCount; ++i) reading.motor_faults[i] = robot::kMotorFaultNotEnabled;
+    for (std::size_t i = 0; i < kMotorCount; ++i)
+      reading.motor_faults[i] = robot::kMotorFaultNotEnabled;
     reading.bus_faults = bus_.bus_faults();
     return DeviceStatus::kFault;
   }
@@ -159,9 +169,11 @@ DeviceStatus MiniCheetahMotorSet::cycle(const robot::MotorSetCommand& command, s
   for (std::size_t i = 0; i < kMotorCount; ++i) {
     const auto& m = config_.motors[i];
     const auto& c = command.motors[i];
-    const robot::MotorCommand motor{m.direction * (c.position_rad - m.offset_rad), m.direction * c.velocity_radps,
-                                    c.kp_nm_per_rad, c.kd_nm_s_per_rad, m.direction * c.torque_ff_nm};
-    if (bus_.send(encode_command(m.can_id, motor, m.ranges)) == CanIoStatus::kOk) ++stats_[i].commands_sent;
+    const robot::MotorCommand motor{m.direction * (c.position_rad - m.offset_rad),
+                                    m.direction * c.velocity_radps, c.kp_nm_per_rad,
+                                    c.kd_nm_s_per_rad, m.direction * c.torque_ff_nm};
+    if (bus_.send(encode_command(m.can_id, motor, m.ranges)) == CanIoStatus::kOk)
+      ++stats_[i].commands_sent;
   }
   std::array<bool, kMotorCount> got{};
   std::size_t remaining = kMotorCount;
@@ -206,8 +218,10 @@ DeviceStatus MiniCheetahMotorSet::cycle(const robot::MotorSetCommand& command, s
     if (latched_faults_[i] != robot::kMotorFaultNone) status = DeviceStatus::kFault;
   }
   reading.bus_faults = bus_.bus_faults();
-  if (reading.bus_faults & (robot::kBusFaultBusOff | robot::kBusFaultTxFailed)) status = DeviceStatus::kFault;
-  if ((reading.bus_faults & robot::kBusFaultErrorPassive) && status == DeviceStatus::kOk) status = DeviceStatus::kDegraded;
+  if (reading.bus_faults & (robot::kBusFaultBusOff | robot::kBusFaultTxFailed))
+    status = DeviceStatus::kFault;
+  if ((reading.bus_faults & robot::kBusFaultErrorPassive) && status == DeviceStatus::kOk)
+    status = DeviceStatus::kDegraded;
   return status;
 }
 

@@ -9,8 +9,8 @@ namespace {
 constexpr int kWrapMismatchReplies = 3;
 constexpr double kWrapMismatchMinCodes = 2.0;
 
-void track_wrapping(PositionTrackerState& s, const MotorRanges& r, double reported_rad, double predicted_rad,
-                    double moved_rad, bool at_rail) noexcept {
+void track_wrapping(PositionTrackerState& s, const MotorRanges& r, double reported_rad,
+                    double predicted_rad, double moved_rad, bool at_rail) noexcept {
   const double period = position_wrap_period_rad(r);
   const auto k = static_cast<std::int64_t>(std::llround((predicted_rad - reported_rad) / period));
   const std::int64_t crossed = k - s.turns;
@@ -24,15 +24,16 @@ void track_wrapping(PositionTrackerState& s, const MotorRanges& r, double report
   if (s.rail_run >= kWrapMismatchReplies) s.mismatch = true;
 }
 
-void track_saturating(PositionTrackerState& s, const MotorRanges& r, double reported_rad, double predicted_rad,
-                      bool at_rail) noexcept {
+void track_saturating(PositionTrackerState& s, const MotorRanges& r, double reported_rad,
+                      double predicted_rad, bool at_rail) noexcept {
   // A saturating build's reply is the prediction clamped to the range, give or take the
   // integration's drift; a jump across half the range is a wrap.
   const double expected = std::clamp(predicted_rad, -r.position_max_rad, r.position_max_rad);
   if (std::abs(reported_rad - expected) > r.position_max_rad) s.mismatch = true;
   if (at_rail) {
     // Beyond the range: integrate, never inside it.
-    s.position_rad = reported_rad > 0.0 ? std::max(predicted_rad, reported_rad) : std::min(predicted_rad, reported_rad);
+    s.position_rad = reported_rad > 0.0 ? std::max(predicted_rad, reported_rad)
+                                        : std::min(predicted_rad, reported_rad);
     ++s.rail_replies;
     return;
   }
@@ -44,8 +45,8 @@ void track_saturating(PositionTrackerState& s, const MotorRanges& r, double repo
 }
 }  // namespace
 
-double track_position(PositionTrackerState& s, const MotorRanges& r, double reported_rad, double velocity_radps,
-                      std::int64_t stamp_ns) noexcept {
+double track_position(PositionTrackerState& s, const MotorRanges& r, double reported_rad,
+                      double velocity_radps, std::int64_t stamp_ns) noexcept {
   const double lsb = position_lsb_rad(r);
   const double rail = r.position_max_rad - 0.5 * lsb;
   const bool at_rail = reported_rad >= rail || reported_rad <= -rail;
@@ -62,7 +63,8 @@ double track_position(PositionTrackerState& s, const MotorRanges& r, double repo
     s.at_rail = at_rail;
     return s.position_rad;
   }
-  const double dt_s = stamp_ns > s.stamp_ns ? static_cast<double>(stamp_ns - s.stamp_ns) * 1e-9 : 0.0;
+  const double dt_s =
+      stamp_ns > s.stamp_ns ? static_cast<double>(stamp_ns - s.stamp_ns) * 1e-9 : 0.0;
   const double moved_rad = 0.5 * (s.velocity_radps + v_mid) * dt_s;
   const double predicted = s.position_rad + moved_rad;
 

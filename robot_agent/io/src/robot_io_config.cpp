@@ -31,9 +31,10 @@ double sign(ConfigSection& s, const std::string& key) {
 MotorRanges parse_motor_ranges(ConfigSection s) {
   MotorRanges r;
   r.position_max_rad = s.number("position_max_rad", r.position_max_rad, Range::positive());
-  r.position_beyond_max = s.choice("position_beyond_max", "wrap", {"wrap", "saturate"}) == "saturate"
-                              ? PositionBeyondRange::kSaturate
-                              : PositionBeyondRange::kWrap;
+  r.position_beyond_max =
+      s.choice("position_beyond_max", "wrap", {"wrap", "saturate"}) == "saturate"
+          ? PositionBeyondRange::kSaturate
+          : PositionBeyondRange::kWrap;
   r.velocity_max_radps = s.number("velocity_max_radps", r.velocity_max_radps, Range::positive());
   r.kp_max_nm_per_rad = s.number("kp_max_nm_per_rad", r.kp_max_nm_per_rad, Range::positive());
   r.kd_max_nm_s_per_rad = s.number("kd_max_nm_s_per_rad", r.kd_max_nm_s_per_rad, Range::positive());
@@ -61,21 +62,27 @@ RobotIoConfig parse_robot_io_config(ConfigSection s) {
   m.enable_attempts = static_cast<int>(motors.integer("enable_attempts", 3, 1, 20));
   m.zero_on_enable = motors.boolean("zero_on_enable", false);
   m.zero_max_speed_radps = motors.number("zero_max_speed_radps", 0.05, Range::positive());
-  if (m.reply_deadline_s * m.cycle_rate_hz >= 1.0) motors.fail("reply_deadline_s", "must be shorter than one cycle");
+  if (m.reply_deadline_s * m.cycle_rate_hz >= 1.0)
+    motors.fail("reply_deadline_s", "must be shorter than one cycle");
   const char* names[] = {"hip_left", "hip_right", "wheel_left", "wheel_right"};
   auto channels = motors.sections("channels");
   if (channels.size() != robot::kMotorCount) {
-    motors.fail("channels", "needs exactly 4 entries: hip_left, hip_right, wheel_left, wheel_right (in that order)");
+    motors.fail(
+        "channels",
+        "needs exactly 4 entries: hip_left, hip_right, wheel_left, wheel_right (in that order)");
   }
   for (std::size_t i = 0; i < robot::kMotorCount; ++i) {
     auto& ch = channels[i];
     auto& out = m.motors[i];
     out.name = ch.string("name", names[i]);
-    if (out.name != names[i]) ch.fail("name", std::string("entry ") + std::to_string(i) + " must be " + names[i]);
-    out.can_id = static_cast<std::uint32_t>(ch.integer("can_id", static_cast<std::int64_t>(i + 1), 1, 0xFF));
+    if (out.name != names[i])
+      ch.fail("name", std::string("entry ") + std::to_string(i) + " must be " + names[i]);
+    out.can_id =
+        static_cast<std::uint32_t>(ch.integer("can_id", static_cast<std::int64_t>(i + 1), 1, 0xFF));
     if (out.can_id == m.master_id) ch.fail("can_id", "equals can.master_id");
     for (std::size_t j = 0; j < i; ++j) {
-      if (m.motors[j].can_id == out.can_id) ch.fail("can_id", "already used by " + m.motors[j].name);
+      if (m.motors[j].can_id == out.can_id)
+        ch.fail("can_id", "already used by " + m.motors[j].name);
     }
     out.direction = sign(ch, "direction");
     out.offset_rad = ch.number("offset_rad", 0.0, Range::closed(-6.3, 6.3));
@@ -83,7 +90,8 @@ RobotIoConfig parse_robot_io_config(ConfigSection s) {
     ch.finish();
   }
   try {
-    check_can_budget(robot::kMotorCount, m.cycle_rate_hz, m.bitrate_bps, m.max_bus_utilisation, m.bus_name);
+    check_can_budget(robot::kMotorCount, m.cycle_rate_hz, m.bitrate_bps, m.max_bus_utilisation,
+                     m.bus_name);
   } catch (const std::invalid_argument& e) {
     motors.fail("cycle_rate_hz", e.what());
   }
@@ -94,26 +102,40 @@ RobotIoConfig parse_robot_io_config(ConfigSection s) {
   c.imu.port = imu.string("port", c.imu.port);
   c.imu.baud = static_cast<int>(imu.integer("baud", 921600, 9600, 921600));
   switch (c.imu.baud) {
-    case 9600: case 19200: case 38400: case 57600: case 115200: case 128000: case 230400: case 460800: case 921600:
+    case 9600:
+    case 19200:
+    case 38400:
+    case 57600:
+    case 115200:
+    case 128000:
+    case 230400:
+    case 460800:
+    case 921600:
       break;
     default:
       imu.fail("baud", "not a VN-100 baud rate (9600 ... 921600)");
   }
   c.imu.stale_after_s = imu.number("stale_after_s", c.imu.stale_after_s, Range::positive());
   c.imu.fault_after_s = imu.number("fault_after_s", c.imu.fault_after_s, Range::positive());
-  if (c.imu.fault_after_s <= c.imu.stale_after_s) imu.fail("fault_after_s", "must exceed stale_after_s");
+  if (c.imu.fault_after_s <= c.imu.stale_after_s)
+    imu.fail("fault_after_s", "must exceed stale_after_s");
   c.imu.pitch_sign = sign(imu, "pitch_sign");
   const std::string axis = imu.choice("pitch_rate_axis", "y", {"x", "y", "z"});
   c.imu.pitch_rate_axis = axis == "x" ? 0 : axis == "y" ? 1 : 2;
   c.imu.pitch_rate_sign = sign(imu, "pitch_rate_sign");
-  c.imu.max_angle_rad = imu.number("max_angle_rad", c.imu.max_angle_rad, Range{0.0, std::numbers::pi, false, true});
-  c.imu.max_rate_radps = imu.number("max_rate_radps", c.imu.max_rate_radps, Range{0.0, 100.0, false, true});
-  c.imu.max_accel_mps2 = imu.number("max_accel_mps2", c.imu.max_accel_mps2, Range{0.0, 1000.0, false, true});
-  c.imu.frozen_time_after_samples =
-      static_cast<int>(imu.integer("frozen_time_after_samples", c.imu.frozen_time_after_samples, 1, 1000));
-  c.imu.time_offset_window_s = imu.number("time_offset_window_s", c.imu.time_offset_window_s, Range::closed(0.1, 60.0));
+  c.imu.max_angle_rad =
+      imu.number("max_angle_rad", c.imu.max_angle_rad, Range{0.0, std::numbers::pi, false, true});
+  c.imu.max_rate_radps =
+      imu.number("max_rate_radps", c.imu.max_rate_radps, Range{0.0, 100.0, false, true});
+  c.imu.max_accel_mps2 =
+      imu.number("max_accel_mps2", c.imu.max_accel_mps2, Range{0.0, 1000.0, false, true});
+  c.imu.frozen_time_after_samples = static_cast<int>(
+      imu.integer("frozen_time_after_samples", c.imu.frozen_time_after_samples, 1, 1000));
+  c.imu.time_offset_window_s =
+      imu.number("time_offset_window_s", c.imu.time_offset_window_s, Range::closed(0.1, 60.0));
   if (c.imu.time_offset_window_s <= c.imu.fault_after_s) {
-    imu.fail("time_offset_window_s", "must exceed fault_after_s (a stalled read must not outlast the window)");
+    imu.fail("time_offset_window_s",
+             "must exceed fault_after_s (a stalled read must not outlast the window)");
   }
   imu.finish();
   s.finish();

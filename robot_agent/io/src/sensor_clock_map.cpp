@@ -5,7 +5,8 @@
 namespace satyrr::robot_io {
 
 SensorClockMap::SensorClockMap(double window_s) noexcept
-    : block_ns_(static_cast<std::uint64_t>(std::max(1.0, window_s * 1e9 / static_cast<double>(kBlocks)))) {}
+    : block_ns_(static_cast<std::uint64_t>(
+          std::max(1.0, window_s * 1e9 / static_cast<double>(kBlocks)))) {}
 
 void SensorClockMap::restart(std::uint64_t sensor_ns) noexcept {
   block_used_.fill(false);
@@ -13,7 +14,8 @@ void SensorClockMap::restart(std::uint64_t sensor_ns) noexcept {
   block_start_ns_ = sensor_ns;
 }
 
-std::int64_t SensorClockMap::to_host_ns(std::uint64_t sensor_ns, std::int64_t read_mono_ns) noexcept {
+std::int64_t SensorClockMap::to_host_ns(std::uint64_t sensor_ns,
+                                        std::int64_t read_mono_ns) noexcept {
   if (!started_) {
     restart(sensor_ns);
     started_ = true;

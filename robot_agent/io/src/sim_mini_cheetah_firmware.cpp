@@ -4,8 +4,8 @@
 
 namespace satyrr::robot_io {
 
-bool SimMiniCheetahFirmware::on_frame(const CanFrame& frame, std::int64_t now_mono_ns, const JointState& joint,
-                                      CanFrame& reply) {
+bool SimMiniCheetahFirmware::on_frame(const CanFrame& frame, std::int64_t now_mono_ns,
+                                      const JointState& joint, CanFrame& reply) {
   if (frame.id != can_id_) return false;
   ++stats_.frames;
   last_frame_ns_ = now_mono_ns;

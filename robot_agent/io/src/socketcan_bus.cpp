@@ -23,7 +23,8 @@ namespace {
 }
 }  // namespace
 
-std::uint32_t bus_faults_from_error_frame(std::uint32_t can_id, const std::uint8_t* data, std::uint8_t dlc) {
+std::uint32_t bus_faults_from_error_frame(std::uint32_t can_id, const std::uint8_t* data,
+                                          std::uint8_t dlc) {
   std::uint32_t faults = 0;
   if (can_id & CAN_ERR_BUSOFF) faults |= robot::kBusFaultBusOff;
   if (can_id & CAN_ERR_TX_TIMEOUT) faults |= robot::kBusFaultTxFailed;
@@ -43,24 +44,28 @@ SocketCanBus::SocketCanBus(const std::string& interface, std::span<const CanFilt
   if (!fd_.valid()) {
     const int err = errno;
     if (err == EAFNOSUPPORT) {
-      throw SocketCanUnavailable("SocketCAN " + interface + ": socket(PF_CAN): " + std::strerror(err) +
-                                 " (kernel without CAN support)");
+      throw SocketCanUnavailable("SocketCAN " + interface + ": socket(PF_CAN): " +
+                                 std::strerror(err) + " (kernel without CAN support)");
     }
     fail(interface, "socket(PF_CAN, SOCK_RAW, CAN_RAW)", err);
   }
   ifreq ifr{};
   std::strncpy(ifr.ifr_name, interface.c_str(), IFNAMSIZ - 1);
-  if (::ioctl(fd_.get(), SIOCGIFINDEX, &ifr) < 0) fail(interface, "no such interface (SIOCGIFINDEX)", errno);
+  if (::ioctl(fd_.get(), SIOCGIFINDEX, &ifr) < 0)
+    fail(interface, "no such interface (SIOCGIFINDEX)", errno);
 
   if (!filters.empty()) {
     std::vector<can_filter> kf;
-    for (const auto& f : filters) kf.push_back(can_filter{f.id & CAN_SFF_MASK, (f.mask & CAN_SFF_MASK) | CAN_EFF_FLAG | CAN_RTR_FLAG});
+    for (const auto& f : filters)
+      kf.push_back(
+          can_filter{f.id & CAN_SFF_MASK, (f.mask & CAN_SFF_MASK) | CAN_EFF_FLAG | CAN_RTR_FLAG});
     if (::setsockopt(fd_.get(), SOL_CAN_RAW, CAN_RAW_FILTER, kf.data(),
                      static_cast<socklen_t>(kf.size() * sizeof(can_filter))) < 0) {
       fail(interface, "setsockopt(CAN_RAW_FILTER)", errno);
     }
   }
-  const can_err_mask_t err_mask = CAN_ERR_TX_TIMEOUT | CAN_ERR_CRTL | CAN_ERR_BUSOFF | CAN_ERR_RESTARTED;
+  const can_err_mask_t err_mask =
+      CAN_ERR_TX_TIMEOUT | CAN_ERR_CRTL | CAN_ERR_BUSOFF | CAN_ERR_RESTARTED;
   if (::setsockopt(fd_.get(), SOL_CAN_RAW, CAN_RAW_ERR_FILTER, &err_mask, sizeof err_mask) < 0) {
     fail(interface, "setsockopt(CAN_RAW_ERR_FILTER)", errno);
   }
@@ -71,7 +76,8 @@ SocketCanBus::SocketCanBus(const std::string& interface, std::span<const CanFilt
   sockaddr_can addr{};
   addr.can_family = AF_CAN;
   addr.can_ifindex = ifr.ifr_ifindex;
-  if (::bind(fd_.get(), reinterpret_cast<sockaddr*>(&addr), sizeof addr) < 0) fail(interface, "bind", errno);
+  if (::bind(fd_.get(), reinterpret_cast<sockaddr*>(&addr), sizeof addr) < 0)
+    fail(interface, "bind", errno);
 }
 
 CanIoStatus SocketCanBus::send(const CanFrame& frame) noexcept {
@@ -99,7 +105,9 @@ CanIoStatus SocketCanBus::read_one(CanFrame& frame, bool& was_error) noexcept {
   msg.msg_control = control;
   msg.msg_controllen = sizeof control;
   const ssize_t n = ::recvmsg(fd_.get(), &msg, MSG_DONTWAIT);
-  if (n < 0) return (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR) ? CanIoStatus::kTimeout : CanIoStatus::kError;
+  if (n < 0)
+    return (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR) ? CanIoStatus::kTimeout
+                                                                       : CanIoStatus::kError;
   if (n != static_cast<ssize_t>(sizeof kf)) return CanIoStatus::kError;
   std::int64_t kernel_rt_ns = 0;
   for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c != nullptr; c = CMSG_NXTHDR(&msg, c)) {

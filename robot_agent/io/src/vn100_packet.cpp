@@ -7,7 +7,8 @@
 namespace satyrr::robot_io {
 
 namespace {
-constexpr std::array<std::uint8_t, 15> kCommonSizes{8, 8, 8, 12, 16, 12, 24, 12, 12, 24, 20, 28, 2, 4, 8};
+constexpr std::array<std::uint8_t, 15> kCommonSizes{8,  8,  8,  12, 16, 12, 24, 12,
+                                                    12, 24, 20, 28, 2,  4,  8};
 
 void put_le(std::uint8_t* p, const void* value, std::size_t n) {
   // x86-64 and ARM64 robot computers are little-endian, as is the VN-100 payload.
@@ -29,7 +30,8 @@ std::size_t vn100_common_payload_size(std::uint16_t mask) {
   return n;
 }
 
-std::size_t encode_vn100_packet(const Vn100Packet& packet, std::uint8_t* out, std::size_t capacity) {
+std::size_t encode_vn100_packet(const Vn100Packet& packet, std::uint8_t* out,
+                                std::size_t capacity) {
   const std::size_t payload = vn100_common_payload_size(packet.fields);
   const std::size_t total = 4 + payload + 2;
   if (payload == 0 || total > capacity) return 0;

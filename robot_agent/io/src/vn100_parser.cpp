@@ -4,7 +4,8 @@
 
 namespace satyrr::robot_io {
 
-bool decode_vn100_payload(std::uint16_t mask, const std::uint8_t* payload, std::size_t n, Vn100Packet& out) {
+bool decode_vn100_payload(std::uint16_t mask, const std::uint8_t* payload, std::size_t n,
+                          Vn100Packet& out) {
   if (vn100_common_payload_size(mask) != n || n == 0) return false;
   out = Vn100Packet{};
   out.fields = mask;

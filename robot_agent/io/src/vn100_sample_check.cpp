@@ -50,20 +50,32 @@ Vn100Verdict Vn100SampleCheck::judge(const Vn100Packet& p) noexcept {
 Vn100Verdict Vn100SampleCheck::check(const Vn100Packet& p) noexcept {
   const Vn100Verdict v = judge(p);
   switch (v) {
-    case Vn100Verdict::kAccepted: ++stats_.accepted; break;
-    case Vn100Verdict::kNonFinite: ++stats_.non_finite; break;
-    case Vn100Verdict::kOutOfRange: ++stats_.out_of_range; break;
-    case Vn100Verdict::kFrozenTime: ++stats_.frozen_time; break;
+    case Vn100Verdict::kAccepted:
+      ++stats_.accepted;
+      break;
+    case Vn100Verdict::kNonFinite:
+      ++stats_.non_finite;
+      break;
+    case Vn100Verdict::kOutOfRange:
+      ++stats_.out_of_range;
+      break;
+    case Vn100Verdict::kFrozenTime:
+      ++stats_.frozen_time;
+      break;
   }
   return v;
 }
 
 const char* to_string(Vn100Verdict v) noexcept {
   switch (v) {
-    case Vn100Verdict::kAccepted: return "accepted";
-    case Vn100Verdict::kNonFinite: return "non-finite value";
-    case Vn100Verdict::kOutOfRange: return "value out of range";
-    case Vn100Verdict::kFrozenTime: return "TimeStartup not advancing";
+    case Vn100Verdict::kAccepted:
+      return "accepted";
+    case Vn100Verdict::kNonFinite:
+      return "non-finite value";
+    case Vn100Verdict::kOutOfRange:
+      return "value out of range";
+    case Vn100Verdict::kFrozenTime:
+      return "TimeStartup not advancing";
   }
   return "?";
 }

@@ -28,7 +28,8 @@ safety::OperatorNote note_of(const OperatorSample& s) noexcept {
 }
 }  // namespace
 
-const safety::EstopInput& EstopMapping::update(const RobotLoopInputs& in, const safety::SafetyOutput& last,
+const safety::EstopInput& EstopMapping::update(const RobotLoopInputs& in,
+                                               const safety::SafetyOutput& last,
                                                std::int64_t now_mono_ns) noexcept {
   safety::OperatorAuthorityInput a;
   a.now_mono_ns = now_mono_ns;

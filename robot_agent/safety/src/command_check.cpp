@@ -20,7 +20,8 @@ SafetyReason check_command_values(const CommandInput& in, const CommandLimits& l
 bool command_near_zero(const CommandInput& in, const ArmConfig& a) noexcept {
   const TeleopSetpoint& c = in.setpoint;
   switch (c.mode) {
-    case TeleopMode::kStop: return true;
+    case TeleopMode::kStop:
+      return true;
     case TeleopMode::kVelocity:
       return std::fabs(c.forward_velocity_mps) < a.max_forward_velocity_mps &&
              std::fabs(c.yaw_rate_radps) < a.max_yaw_rate_radps;

@@ -31,19 +31,23 @@ void OperatorAuthority::update(const OperatorAuthorityInput& in, EstopInput& e) 
     owner_ended_ = owner_ended_ || n.session_ended;
   };
   if (new_assertion) heard(in.assertion);
-  const bool controller = in.controller_present &&
-                          from_controller(in.control, in.controller.session_id, in.controller.writer);
+  const bool controller =
+      in.controller_present &&
+      from_controller(in.control, in.controller.session_id, in.controller.writer);
   if (in.controller_present) heard(in.controller);
 
   e.hmi_estop = new_assertion || (controller && in.controller.estop);
   e.hmi_reset = false;
   if (new_reset && in.latch.hmi) {
     const bool by_owner = is_owner(in.reset);
-    if (hmi_reset_allowed(by_owner, owner_gone(in.now_mono_ns), in.authenticated_hmis)) e.hmi_reset = true;
-    else ++refused_resets_;
+    if (hmi_reset_allowed(by_owner, owner_gone(in.now_mono_ns), in.authenticated_hmis))
+      e.hmi_reset = true;
+    else
+      ++refused_resets_;
   }
   // At the robot: the local reset also resets an HMI latch nobody can reset any more.
-  if (in.local_reset && !prev_local_reset_ && in.latch.hmi && local_reset_clears_hmi_latch(owner_gone(in.now_mono_ns)))
+  if (in.local_reset && !prev_local_reset_ && in.latch.hmi &&
+      local_reset_clears_hmi_latch(owner_gone(in.now_mono_ns)))
     e.hmi_reset = true;
   prev_local_reset_ = in.local_reset;
   e.ended_session_id = controller && in.controller.session_ended ? in.controller.session_id : 0;

@@ -21,7 +21,8 @@ OperatorIntake::Entry& OperatorIntake::entry_for(const WriterId& writer, bool& f
   return *oldest;
 }
 
-OperatorVerdict OperatorIntake::on_arrival(const OperatorArrival& a, const ControlBinding& control) noexcept {
+OperatorVerdict OperatorIntake::on_arrival(const OperatorArrival& a,
+                                           const ControlBinding& control) noexcept {
   OperatorVerdict v;
   v.controller = from_controller(control, a.session_id, a.writer);
   v.estop_assertion = a.estop;
@@ -29,7 +30,8 @@ OperatorVerdict OperatorIntake::on_arrival(const OperatorArrival& a, const Contr
   Entry& e = entry_for(a.writer, found);
   v.reset_request = found && e.session_id == a.session_id && e.reset_count != a.estop_reset_count;
   e = Entry{true, a.writer, a.session_id, a.estop_reset_count, a.rx_mono_ns};
-  v.rejected = a.session_ended && !v.controller && control.bound() && a.session_id == control.session_id;
+  v.rejected =
+      a.session_ended && !v.controller && control.bound() && a.session_id == control.session_id;
   if (v.rejected) ++rejected_;
   return v;
 }

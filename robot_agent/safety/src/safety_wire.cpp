@@ -2,9 +2,9 @@
 // SafetyReason as RobotState carries them, and the device_fault_flags layout.
 #include <satyrr_msgs/Common.h>
 #include <satyrr_msgs/RobotState.h>
-#include <satyrr_msgs/wire.hpp>
 
 #include <cstdint>
+#include <satyrr_msgs/wire.hpp>
 
 #include "satyrr/robot/motor_set.hpp"
 #include "satyrr/robot/safety/device_fault_flags.hpp"
@@ -35,7 +35,8 @@ static_assert(same_value(SafetyReason::kControllerLost, msg::SAFETY_REASON_CONTR
 static_assert(same_value(SafetyReason::kArmed, msg::SAFETY_REASON_ARMED));
 static_assert(same_value(SafetyReason::kCommandStale, msg::SAFETY_REASON_COMMAND_STALE));
 static_assert(same_value(SafetyReason::kCommandNonFinite, msg::SAFETY_REASON_COMMAND_NON_FINITE));
-static_assert(same_value(SafetyReason::kCommandOutOfRange, msg::SAFETY_REASON_COMMAND_OUT_OF_RANGE));
+static_assert(same_value(SafetyReason::kCommandOutOfRange,
+                         msg::SAFETY_REASON_COMMAND_OUT_OF_RANGE));
 static_assert(same_value(SafetyReason::kSessionEnded, msg::SAFETY_REASON_SESSION_ENDED));
 static_assert(same_value(SafetyReason::kSessionTimedOut, msg::SAFETY_REASON_SESSION_TIMED_OUT));
 static_assert(same_value(SafetyReason::kForeignSession, msg::SAFETY_REASON_FOREIGN_SESSION));
@@ -58,7 +59,8 @@ static_assert(same_value(SafetyReason::kFaultCleared, msg::SAFETY_REASON_FAULT_C
 static_assert(same_value(SafetyReason::kNoCommand, msg::SAFETY_REASON_NO_COMMAND));
 static_assert(same_value(SafetyReason::kNotArmed, msg::SAFETY_REASON_NOT_ARMED));
 static_assert(same_value(SafetyReason::kNoCompatibleHmi, msg::SAFETY_REASON_NO_COMPATIBLE_HMI));
-static_assert(same_value(SafetyReason::kOperatorCheckinLost, msg::SAFETY_REASON_OPERATOR_CHECKIN_LOST));
+static_assert(same_value(SafetyReason::kOperatorCheckinLost,
+                         msg::SAFETY_REASON_OPERATOR_CHECKIN_LOST));
 static_assert(same_value(SafetyReason::kLatchStoreMissing, msg::SAFETY_REASON_LATCH_STORE_MISSING));
 static_assert(same_value(SafetyReason::kLatchSaveFailed, msg::SAFETY_REASON_LATCH_SAVE_FAILED));
 static_assert(same_value(SafetyReason::kUncleanExit, msg::SAFETY_REASON_UNCLEAN_EXIT));

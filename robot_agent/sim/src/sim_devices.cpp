@@ -6,7 +6,8 @@ namespace satyrr::robot::sim {
 
 SimMotorSet::SimMotorSet(Plant& plant) : plant_(plant) {
   const SimConfig& c = plant.config();
-  wheel_step_rad_ = 2.0 * M_PI / (c.encoder_counts_per_rev * (c.encoder_on_rotor ? c.plant.gear_ratio : 1.0));
+  wheel_step_rad_ =
+      2.0 * M_PI / (c.encoder_counts_per_rev * (c.encoder_on_rotor ? c.plant.gear_ratio : 1.0));
 }
 
 void SimMotorSet::disable() noexcept {

@@ -9,15 +9,17 @@ namespace {
 const SimBusConfig& checked(const SimBusConfig& bus, const robot_io::RobotIoConfig& io) {
   bus.validate();
   if (2.0 * bus.latency_s >= io.motors.reply_deadline_s) {
-    throw std::invalid_argument("simulated CAN bus: round trip 2 x latency_s = " + std::to_string(2.0 * bus.latency_s) +
-                                " s misses motors.reply_deadline_s = " + std::to_string(io.motors.reply_deadline_s) +
-                                " s on every cycle");
+    throw std::invalid_argument(
+        "simulated CAN bus: round trip 2 x latency_s = " + std::to_string(2.0 * bus.latency_s) +
+        " s misses motors.reply_deadline_s = " + std::to_string(io.motors.reply_deadline_s) +
+        " s on every cycle");
   }
   return bus;
 }
 }  // namespace
 
-FrameLevelSimDevices::FrameLevelSimDevices(const robot_io::RobotIoConfig& io, const SimBusConfig& bus,
+FrameLevelSimDevices::FrameLevelSimDevices(const robot_io::RobotIoConfig& io,
+                                           const SimBusConfig& bus,
                                            robot::sim::SimulatedRobot& robot)
     : robot_(robot),
       joints_(robot, io.motors.motors),

@@ -2,8 +2,9 @@
 
 namespace satyrr::robot_sim_io {
 
-PlantJoints::PlantJoints(robot::sim::SimulatedRobot& robot,
-                         const std::array<robot_io::MotorChannelConfig, robot::kMotorCount>& channels)
+PlantJoints::PlantJoints(
+    robot::sim::SimulatedRobot& robot,
+    const std::array<robot_io::MotorChannelConfig, robot::kMotorCount>& channels)
     : robot_(robot) {
   for (std::size_t i = 0; i < robot::kMotorCount; ++i) {
     direction_[i] = channels[i].direction;
@@ -11,7 +12,8 @@ PlantJoints::PlantJoints(robot::sim::SimulatedRobot& robot,
   }
 }
 
-void PlantJoints::apply_torques(const std::array<double, robot::kMotorCount>& torque_nm, double dt_s) {
+void PlantJoints::apply_torques(const std::array<double, robot::kMotorCount>& torque_nm,
+                                double dt_s) {
   std::array<double, robot::kMotorCount> joint_nm{};
   for (std::size_t i = 0; i < robot::kMotorCount; ++i) joint_nm[i] = direction_[i] * torque_nm[i];
   robot_.plant().set_motor_torques(joint_nm);

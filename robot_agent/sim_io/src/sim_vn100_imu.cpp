@@ -13,7 +13,8 @@ using robot_io::Vn100Packet;
 Vn100Packet vn100_packet_for(const robot::ImuSample& s, const robot_io::ImuConfig& m) {
   constexpr double kToDeg = 180.0 / std::numbers::pi;
   Vn100Packet p;
-  p.fields = robot_io::kVn100TimeStartup | robot_io::kVn100YawPitchRoll | robot_io::kVn100AngularRate;
+  p.fields =
+      robot_io::kVn100TimeStartup | robot_io::kVn100YawPitchRoll | robot_io::kVn100AngularRate;
   p.time_startup_ns = static_cast<std::uint64_t>(std::max<std::int64_t>(s.sample_stamp_mono_ns, 0));
   p.yaw_pitch_roll_deg = {0.0F, static_cast<float>(m.pitch_sign * s.pitch_rad * kToDeg),
                           static_cast<float>(s.roll_rad * kToDeg)};
@@ -23,12 +24,17 @@ Vn100Packet vn100_packet_for(const robot::ImuSample& s, const robot_io::ImuConfi
   return p;
 }
 
-SimVn100Imu::SimVn100Imu(robot::Imu& source, const robot_io::ImuConfig& mounting, const SimImuStreamConfig& stream,
-                         std::uint64_t seed)
-    : source_(source), mounting_(mounting), stream_(stream), rng_(seed ^ 0x5EED1A0ULL), check_(mounting),
+SimVn100Imu::SimVn100Imu(robot::Imu& source, const robot_io::ImuConfig& mounting,
+                         const SimImuStreamConfig& stream, std::uint64_t seed)
+    : source_(source),
+      mounting_(mounting),
+      stream_(stream),
+      rng_(seed ^ 0x5EED1A0ULL),
+      check_(mounting),
       clock_(mounting.time_offset_window_s) {
   if (stream_.garbage_max_bytes < 1 || stream_.garbage_max_bytes > 64 || stream_.max_chunks < 1) {
-    throw std::invalid_argument("simulated VN-100: garbage_max_bytes must be 1..64 and max_chunks >= 1");
+    throw std::invalid_argument(
+        "simulated VN-100: garbage_max_bytes must be 1..64 and max_chunks >= 1");
   }
 }
 
@@ -45,8 +51,8 @@ std::size_t SimVn100Imu::build_stream(const robot::ImuSample& s) noexcept {
     stats_.garbage_bytes += static_cast<std::uint64_t>(g);
   }
   const std::size_t packet_at = n;
-  const std::size_t len =
-      robot_io::encode_vn100_packet(vn100_packet_for(s, mounting_), bytes_.data() + n, bytes_.size() - n);
+  const std::size_t len = robot_io::encode_vn100_packet(vn100_packet_for(s, mounting_),
+                                                        bytes_.data() + n, bytes_.size() - n);
   if (len == 0) return 0;
   ++stats_.packets_encoded;
   n += len;
@@ -66,16 +72,18 @@ robot::DeviceStatus SimVn100Imu::poll(std::int64_t now_mono_ns, robot::ImuSample
     const std::size_t n = build_stream(source_sample_);
     const int chunks = std::min(uniform_int(1, stream_.max_chunks), static_cast<int>(n));
     auto on_packet = [&](const Vn100Packet& p) {
-      if (robot_io::accept_vn100_packet(p, mounting_, now_mono_ns, check_, clock_, latest)) ++stats_.samples_delivered;
+      if (robot_io::accept_vn100_packet(p, mounting_, now_mono_ns, check_, clock_, latest))
+        ++stats_.samples_delivered;
     };
     std::size_t at = 0;
     for (int c = 0; c < chunks && at < n; ++c) {
       // The last chunk takes the rest; the others a random share of what is left.
       const std::size_t left = n - at;
       const int chunks_left = chunks - c;
-      const std::size_t take =
-          chunks_left == 1 ? left
-                           : static_cast<std::size_t>(uniform_int(1, static_cast<int>(left) - (chunks_left - 1)));
+      const std::size_t take = chunks_left == 1
+                                   ? left
+                                   : static_cast<std::size_t>(uniform_int(
+                                         1, static_cast<int>(left) - (chunks_left - 1)));
       parser_.feed(bytes_.data() + at, take, on_packet);
       at += take;
       ++stats_.chunks;

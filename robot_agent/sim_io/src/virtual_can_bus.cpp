@@ -12,18 +12,20 @@ using robot_io::SimMiniCheetahFirmware;
 
 namespace {
 
-SimMiniCheetahFirmware firmware_for(const robot_io::MotorManagerConfig& m, std::size_t i, double timeout_s) {
+SimMiniCheetahFirmware firmware_for(const robot_io::MotorManagerConfig& m, std::size_t i,
+                                    double timeout_s) {
   const auto& ch = m.motors[i];
   if (ch.can_id == 0 || ch.can_id > 0xFF) {
     throw std::invalid_argument("virtual CAN bus: motor " + ch.name + " needs a CAN id 1..255");
   }
-  return SimMiniCheetahFirmware(static_cast<std::uint8_t>(ch.can_id), m.master_id, ch.ranges, timeout_s);
+  return SimMiniCheetahFirmware(static_cast<std::uint8_t>(ch.can_id), m.master_id, ch.ranges,
+                                timeout_s);
 }
 
-std::array<SimMiniCheetahFirmware, robot::kMotorCount> make_firmware(const robot_io::MotorManagerConfig& m,
-                                                                     double timeout_s) {
-  return {firmware_for(m, 0, timeout_s), firmware_for(m, 1, timeout_s), firmware_for(m, 2, timeout_s),
-          firmware_for(m, 3, timeout_s)};
+std::array<SimMiniCheetahFirmware, robot::kMotorCount> make_firmware(
+    const robot_io::MotorManagerConfig& m, double timeout_s) {
+  return {firmware_for(m, 0, timeout_s), firmware_for(m, 1, timeout_s),
+          firmware_for(m, 2, timeout_s), firmware_for(m, 3, timeout_s)};
 }
 
 }  // namespace
@@ -41,7 +43,8 @@ VirtualCanBus::VirtualCanBus(robot_io::JointPhysics& joints, const SimClock& clo
     throw std::invalid_argument("virtual CAN bus: drop_probability must be in [0, 1), got " +
                                 std::to_string(config.drop_probability));
   }
-  if (!(config.latency_s >= 0.0)) throw std::invalid_argument("virtual CAN bus: latency_s must be >= 0");
+  if (!(config.latency_s >= 0.0))
+    throw std::invalid_argument("virtual CAN bus: latency_s must be >= 0");
 }
 
 bool VirtualCanBus::dropped() noexcept {
@@ -68,7 +71,8 @@ int VirtualCanBus::earliest() const noexcept {
     }
     const InFlight& b = queue_[static_cast<std::size_t>(best)];
     const InFlight& e = queue_[k];
-    if (e.due_ns < b.due_ns || (e.due_ns == b.due_ns && e.order < b.order)) best = static_cast<int>(k);
+    if (e.due_ns < b.due_ns || (e.due_ns == b.due_ns && e.order < b.order))
+      best = static_cast<int>(k);
   }
   return best;
 }
@@ -128,7 +132,8 @@ void VirtualCanBus::deliver_to_firmware(const InFlight& e) noexcept {
 void VirtualCanBus::apply_torques(std::int64_t now_mono_ns) noexcept {
   const robot_io::JointStates joints = joints_.read();
   std::array<double, robot::kMotorCount> tau{};
-  for (std::size_t i = 0; i < robot::kMotorCount; ++i) tau[i] = firmware_[i].torque_nm(joints[i], now_mono_ns);
+  for (std::size_t i = 0; i < robot::kMotorCount; ++i)
+    tau[i] = firmware_[i].torque_nm(joints[i], now_mono_ns);
   joints_.apply_torques(tau, 0.0);
 }
 
@@ -163,7 +168,8 @@ void VirtualCanBus::service(std::int64_t now_mono_ns) noexcept {
       const InFlight& e = queue_[j];
       if (e.to_master || e.due_ns > now_mono_ns) continue;
       const InFlight* b = best < 0 ? nullptr : &queue_[static_cast<std::size_t>(best)];
-      if (!b || e.due_ns < b->due_ns || (e.due_ns == b->due_ns && e.order < b->order)) best = static_cast<int>(j);
+      if (!b || e.due_ns < b->due_ns || (e.due_ns == b->due_ns && e.order < b->order))
+        best = static_cast<int>(j);
     }
     if (best < 0) break;
     const auto b = static_cast<std::size_t>(best);

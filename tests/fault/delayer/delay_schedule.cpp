@@ -7,9 +7,11 @@
 namespace satyrr::fault {
 
 void validate(const DelayParams& p) {
-  const double v[] = {p.delay_ms, p.jitter_ms, p.reorder_percent, p.reorder_extra_ms, p.duplicate_percent};
+  const double v[] = {p.delay_ms, p.jitter_ms, p.reorder_percent, p.reorder_extra_ms,
+                      p.duplicate_percent};
   for (double x : v) {
-    if (!std::isfinite(x) || x < 0.0) throw std::invalid_argument("delay parameters must be finite and >= 0");
+    if (!std::isfinite(x) || x < 0.0)
+      throw std::invalid_argument("delay parameters must be finite and >= 0");
   }
   if (p.reorder_percent > 100.0 || p.duplicate_percent > 100.0) {
     throw std::invalid_argument("percentages must be <= 100");
@@ -20,7 +22,8 @@ void validate(const DelayParams& p) {
   }
 }
 
-DelaySchedule::DelaySchedule(const DelayParams& params, std::uint64_t seed) : p_(params), rng_(seed) {
+DelaySchedule::DelaySchedule(const DelayParams& params, std::uint64_t seed)
+    : p_(params), rng_(seed) {
   validate(p_);
 }
 

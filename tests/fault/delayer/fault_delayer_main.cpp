@@ -6,8 +6,8 @@
 //   fault_delayer --queue Q --delay-ms 20 --jitter-ms 4 --mark MARK --stats-file F --ready-file R
 // SIGTERM/SIGINT: release what is still held, write the stats (YAML) and exit 0.
 #include <arpa/inet.h>
-#include <linux/netfilter.h>
 #include <libnetfilter_queue/libnetfilter_queue.h>
+#include <linux/netfilter.h>
 #include <netinet/ip.h>
 #include <poll.h>
 #include <sched.h>
@@ -92,7 +92,8 @@ void send_copy(State& st, const std::vector<unsigned char>& pkt) {
   sockaddr_in dst{};
   dst.sin_family = AF_INET;
   dst.sin_addr.s_addr = ip.daddr;
-  const ssize_t n = sendto(st.raw_fd.get(), pkt.data(), pkt.size(), 0, reinterpret_cast<sockaddr*>(&dst), sizeof dst);
+  const ssize_t n = sendto(st.raw_fd.get(), pkt.data(), pkt.size(), 0,
+                           reinterpret_cast<sockaddr*>(&dst), sizeof dst);
   if (n == static_cast<ssize_t>(pkt.size())) {
     ++st.stats.duplicated;
   } else {
@@ -107,7 +108,8 @@ void release_due(State& st, std::int64_t now, bool all) {
     if (nfq_set_verdict(st.qh, h.id, NF_ACCEPT, 0, nullptr) < 0) ++st.stats.verdict_errors;
     ++st.stats.released;
     if (st.any_released && h.index < st.highest_released_index) ++st.stats.overtaken;
-    if (!st.any_released || h.index > st.highest_released_index) st.highest_released_index = h.index;
+    if (!st.any_released || h.index > st.highest_released_index)
+      st.highest_released_index = h.index;
     st.any_released = true;
     st.stats.hold_ms.push_back(static_cast<double>(now_ns() - h.arrival_ns) * 1e-6);
     if (!h.copy.empty()) send_copy(st, h.copy);
@@ -127,21 +129,24 @@ void write_stats(const std::string& path, const Stats& s, const satyrr::fault::D
   for (double x : s.hold_ms) mean += x;
   if (!s.hold_ms.empty()) mean /= static_cast<double>(s.hold_ms.size());
   f << "fault_delayer:\n"
-    << "  asked: {delay_ms: " << p.delay_ms << ", jitter_ms: " << p.jitter_ms << ", reorder_percent: "
-    << p.reorder_percent << ", reorder_extra_ms: " << p.reorder_extra_ms << ", duplicate_percent: "
-    << p.duplicate_percent << "}\n"
-    << "  queued: " << s.queued << "\n  released: " << s.released << "\n  held_back: " << s.held_back
-    << "\n  overtaken: " << s.overtaken << "\n  duplicated: " << s.duplicated
-    << "\n  duplicate_send_errors: " << s.duplicate_send_errors << "\n  verdict_errors: " << s.verdict_errors
-    << "\n  enobufs: " << s.enobufs << "\n  hold_ms: {mean: " << mean << ", p50: " << quantile(s.hold_ms, 0.5)
+    << "  asked: {delay_ms: " << p.delay_ms << ", jitter_ms: " << p.jitter_ms
+    << ", reorder_percent: " << p.reorder_percent << ", reorder_extra_ms: " << p.reorder_extra_ms
+    << ", duplicate_percent: " << p.duplicate_percent << "}\n"
+    << "  queued: " << s.queued << "\n  released: " << s.released
+    << "\n  held_back: " << s.held_back << "\n  overtaken: " << s.overtaken
+    << "\n  duplicated: " << s.duplicated
+    << "\n  duplicate_send_errors: " << s.duplicate_send_errors
+    << "\n  verdict_errors: " << s.verdict_errors << "\n  enobufs: " << s.enobufs
+    << "\n  hold_ms: {mean: " << mean << ", p50: " << quantile(s.hold_ms, 0.5)
     << ", p99: " << quantile(s.hold_ms, 0.99) << ", max: " << quantile(s.hold_ms, 1.0) << "}\n";
 }
 
 int usage() {
-  std::fprintf(stderr,
-               "usage: fault_delayer --queue N [--delay-ms D] [--jitter-ms J] [--reorder-percent P "
-               "--reorder-extra-ms E] [--duplicate-percent P --mark M] [--seed S] [--fifo-priority P] "
-               "--stats-file F [--ready-file F]\n");
+  std::fprintf(
+      stderr,
+      "usage: fault_delayer --queue N [--delay-ms D] [--jitter-ms J] [--reorder-percent P "
+      "--reorder-extra-ms E] [--duplicate-percent P --mark M] [--seed S] [--fifo-priority P] "
+      "--stats-file F [--ready-file F]\n");
   return 2;
 }
 
@@ -156,18 +161,30 @@ int main(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string k = argv[i];
     const char* v = argv[i + 1];
-    if (k == "--queue") queue = std::atoi(v);
-    else if (k == "--delay-ms") p.delay_ms = std::atof(v);
-    else if (k == "--jitter-ms") p.jitter_ms = std::atof(v);
-    else if (k == "--reorder-percent") p.reorder_percent = std::atof(v);
-    else if (k == "--reorder-extra-ms") p.reorder_extra_ms = std::atof(v);
-    else if (k == "--duplicate-percent") p.duplicate_percent = std::atof(v);
-    else if (k == "--mark") mark = static_cast<unsigned>(std::strtoul(v, nullptr, 0));
-    else if (k == "--seed") seed = std::strtoull(v, nullptr, 0);
-    else if (k == "--fifo-priority") fifo_priority = std::atoi(v);
-    else if (k == "--stats-file") stats_file = v;
-    else if (k == "--ready-file") ready_file = v;
-    else return usage();
+    if (k == "--queue")
+      queue = std::atoi(v);
+    else if (k == "--delay-ms")
+      p.delay_ms = std::atof(v);
+    else if (k == "--jitter-ms")
+      p.jitter_ms = std::atof(v);
+    else if (k == "--reorder-percent")
+      p.reorder_percent = std::atof(v);
+    else if (k == "--reorder-extra-ms")
+      p.reorder_extra_ms = std::atof(v);
+    else if (k == "--duplicate-percent")
+      p.duplicate_percent = std::atof(v);
+    else if (k == "--mark")
+      mark = static_cast<unsigned>(std::strtoul(v, nullptr, 0));
+    else if (k == "--seed")
+      seed = std::strtoull(v, nullptr, 0);
+    else if (k == "--fifo-priority")
+      fifo_priority = std::atoi(v);
+    else if (k == "--stats-file")
+      stats_file = v;
+    else if (k == "--ready-file")
+      ready_file = v;
+    else
+      return usage();
   }
   if (queue < 0 || stats_file.empty() || (argc % 2) != 1) return usage();
   try {
@@ -177,7 +194,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (p.duplicate_percent > 0.0 && mark == 0) {
-    std::fprintf(stderr, "fault_delayer: duplication needs --mark (the queue rule must skip marked copies)\n");
+    std::fprintf(
+        stderr,
+        "fault_delayer: duplication needs --mark (the queue rule must skip marked copies)\n");
     return 2;
   }
   satyrr::fault::DelaySchedule schedule(p, seed);
@@ -189,13 +208,21 @@ int main(int argc, char** argv) {
   if (fifo_priority > 0) {
     sched_param sp{};
     sp.sched_priority = fifo_priority;
-    if (sched_setscheduler(0, SCHED_FIFO, &sp) != 0) std::fprintf(stderr, "fault_delayer: warning: no SCHED_FIFO\n");
+    if (sched_setscheduler(0, SCHED_FIFO, &sp) != 0)
+      std::fprintf(stderr, "fault_delayer: warning: no SCHED_FIFO\n");
   }
   nfq_handle* h = nfq_open();
-  if (h == nullptr) { std::perror("fault_delayer: nfq_open"); return 1; }
+  if (h == nullptr) {
+    std::perror("fault_delayer: nfq_open");
+    return 1;
+  }
   st.qh = nfq_create_queue(h, static_cast<std::uint16_t>(queue), &on_packet, &st);
-  if (st.qh == nullptr) { std::perror("fault_delayer: nfq_create_queue"); return 1; }
-  if (nfq_set_mode(st.qh, p.duplicate_percent > 0.0 ? NFQNL_COPY_PACKET : NFQNL_COPY_META, 0xffff) < 0) {
+  if (st.qh == nullptr) {
+    std::perror("fault_delayer: nfq_create_queue");
+    return 1;
+  }
+  if (nfq_set_mode(st.qh, p.duplicate_percent > 0.0 ? NFQNL_COPY_PACKET : NFQNL_COPY_META, 0xffff) <
+      0) {
     std::perror("fault_delayer: nfq_set_mode");
     return 1;
   }
@@ -203,7 +230,8 @@ int main(int argc, char** argv) {
   nfnl_rcvbufsiz(nfq_nfnlh(h), 8u << 20);
   if (p.duplicate_percent > 0.0) {
     st.raw_fd.reset(socket(AF_INET, SOCK_RAW, IPPROTO_RAW));
-    if (!st.raw_fd.valid() || setsockopt(st.raw_fd.get(), SOL_SOCKET, SO_MARK, &mark, sizeof mark) != 0) {
+    if (!st.raw_fd.valid() ||
+        setsockopt(st.raw_fd.get(), SOL_SOCKET, SO_MARK, &mark, sizeof mark) != 0) {
       std::perror("fault_delayer: raw socket with SO_MARK");
       return 1;
     }
@@ -229,7 +257,10 @@ int main(int argc, char** argv) {
           nfq_handle_packet(h, buf.data(), static_cast<int>(n));
           continue;
         }
-        if (n < 0 && errno == ENOBUFS) { ++st.stats.enobufs; continue; }
+        if (n < 0 && errno == ENOBUFS) {
+          ++st.stats.enobufs;
+          continue;
+        }
         break;
       }
     }

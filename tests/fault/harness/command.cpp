@@ -17,7 +17,8 @@ namespace satyrr::fault {
 CommandResult run_command(const std::vector<std::string>& argv, const std::string& stdin_text) {
   int out[2];
   int in[2];
-  if (pipe2(out, O_CLOEXEC) != 0 || pipe2(in, O_CLOEXEC) != 0) throw std::runtime_error("pipe failed");
+  if (pipe2(out, O_CLOEXEC) != 0 || pipe2(in, O_CLOEXEC) != 0)
+    throw std::runtime_error("pipe failed");
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
   posix_spawn_file_actions_adddup2(&fa, in[0], STDIN_FILENO);
@@ -47,13 +48,17 @@ CommandResult run_command(const std::vector<std::string>& argv, const std::strin
   char buf[4096];
   for (;;) {
     const ssize_t n = read(out[0], buf, sizeof buf);
-    if (n > 0) { r.output.append(buf, static_cast<std::size_t>(n)); continue; }
+    if (n > 0) {
+      r.output.append(buf, static_cast<std::size_t>(n));
+      continue;
+    }
     if (n < 0 && errno == EINTR) continue;
     break;
   }
   close(out[0]);
   int st = 0;
-  while (waitpid(pid, &st, 0) < 0 && errno == EINTR) {}
+  while (waitpid(pid, &st, 0) < 0 && errno == EINTR) {
+  }
   r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
   return r;
 }
@@ -63,7 +68,8 @@ std::string run_checked(const std::vector<std::string>& argv, const std::string&
   if (r.status != 0) {
     std::string cmd;
     for (const auto& a : argv) cmd += (cmd.empty() ? "" : " ") + a;
-    throw std::runtime_error("`" + cmd + "` failed (status " + std::to_string(r.status) + "): " + r.output);
+    throw std::runtime_error("`" + cmd + "` failed (status " + std::to_string(r.status) +
+                             "): " + r.output);
   }
   return r.output;
 }

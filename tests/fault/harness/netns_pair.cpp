@@ -4,15 +4,15 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <chrono>
-#include <thread>
 #include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include "command.hpp"
 
@@ -53,12 +53,12 @@ void on_fatal_signal(int sig) {
   raise(sig);
 }
 
-
 }  // namespace
 
 NetnsNames netns_names_for(pid_t owner) {
   const std::string id = std::to_string(owner);
-  return {std::string(kNetnsPrefix) + id + "-hmi", std::string(kNetnsPrefix) + id + "-robot", "sfh" + id, "sfr" + id};
+  return {std::string(kNetnsPrefix) + id + "-hmi", std::string(kNetnsPrefix) + id + "-robot",
+          "sfh" + id, "sfr" + id};
 }
 
 std::optional<pid_t> netns_owner(const std::string& name) {
@@ -111,21 +111,28 @@ NetnsPair::NetnsPair() : names_(netns_names_for(getpid())) {
   try {
     run_checked({"ip", "netns", "add", names_.hmi_ns});
     run_checked({"ip", "netns", "add", names_.robot_ns});
-    run_checked({"ip", "link", "add", names_.hmi_if, "netns", names_.hmi_ns, "type", "veth", "peer", "name",
-                 names_.robot_if, "netns", names_.robot_ns});
-    run_checked(in_netns(names_.hmi_ns, {"ip", "addr", "add", std::string(kHmiAddress) + "/24", "dev", names_.hmi_if}));
-    run_checked(in_netns(names_.robot_ns, {"ip", "addr", "add", std::string(kRobotAddress) + "/24", "dev", names_.robot_if}));
-    for (const auto* ns : {&names_.hmi_ns, &names_.robot_ns}) run_checked(in_netns(*ns, {"ip", "link", "set", "lo", "up"}));
+    run_checked({"ip", "link", "add", names_.hmi_if, "netns", names_.hmi_ns, "type", "veth", "peer",
+                 "name", names_.robot_if, "netns", names_.robot_ns});
+    run_checked(in_netns(names_.hmi_ns, {"ip", "addr", "add", std::string(kHmiAddress) + "/24",
+                                         "dev", names_.hmi_if}));
+    run_checked(in_netns(names_.robot_ns, {"ip", "addr", "add", std::string(kRobotAddress) + "/24",
+                                           "dev", names_.robot_if}));
+    for (const auto* ns : {&names_.hmi_ns, &names_.robot_ns})
+      run_checked(in_netns(*ns, {"ip", "link", "set", "lo", "up"}));
     run_checked(in_netns(names_.hmi_ns, {"ip", "link", "set", names_.hmi_if, "up"}));
     run_checked(in_netns(names_.robot_ns, {"ip", "link", "set", names_.robot_if, "up"}));
     // Fast DDS lists the interfaces once at start: an agent started before the veth is
     // operational never uses it (seen here: the first run after creation never discovered).
     const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(5);
     for (;;) {
-      const std::string h = run_command(in_netns(names_.hmi_ns, {"ip", "-o", "link", "show", names_.hmi_if})).output;
-      const std::string r = run_command(in_netns(names_.robot_ns, {"ip", "-o", "link", "show", names_.robot_if})).output;
+      const std::string h =
+          run_command(in_netns(names_.hmi_ns, {"ip", "-o", "link", "show", names_.hmi_if})).output;
+      const std::string r =
+          run_command(in_netns(names_.robot_ns, {"ip", "-o", "link", "show", names_.robot_if}))
+              .output;
       if (h.find("LOWER_UP") != std::string::npos && r.find("LOWER_UP") != std::string::npos) break;
-      if (std::chrono::steady_clock::now() > until) throw std::runtime_error("veth pair never came up: " + h + r);
+      if (std::chrono::steady_clock::now() > until)
+        throw std::runtime_error("veth pair never came up: " + h + r);
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
   } catch (...) {

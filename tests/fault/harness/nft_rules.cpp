@@ -15,34 +15,59 @@ DdsPorts dds_ports(int domain_id) {
 std::string base_ruleset(const std::string& veth, int own_user_port, int peer_user_port) {
   std::ostringstream o;
   o << "table inet " << kNftTable << " {\n";
-  for (const char* c : {"tx_user", "tx_meta", "tx_dup", "rx_user", "rx_user_drop", "rx_meta", "rx_meta_drop"}) {
+  for (const char* c :
+       {"tx_user", "tx_meta", "tx_dup", "rx_user", "rx_user_drop", "rx_meta", "rx_meta_drop"}) {
     o << "  counter " << c << " {}\n";
   }
-  o << "  chain egress_user {\n    meta mark " << kDuplicateMark << " counter name \"tx_dup\" accept\n  }\n"
+  o << "  chain egress_user {\n    meta mark " << kDuplicateMark
+    << " counter name \"tx_dup\" accept\n  }\n"
     << "  chain ingress_user {\n  }\n"
     << "  chain ingress_meta {\n  }\n"
     << "  chain egress {\n    type filter hook output priority -10; policy accept;\n"
-    << "    oifname \"" << veth << "\" udp dport " << peer_user_port << " counter name \"tx_user\" jump egress_user\n"
-    << "    oifname \"" << veth << "\" udp dport != " << peer_user_port << " counter name \"tx_meta\"\n  }\n"
+    << "    oifname \"" << veth << "\" udp dport " << peer_user_port
+    << " counter name \"tx_user\" jump egress_user\n"
+    << "    oifname \"" << veth << "\" udp dport != " << peer_user_port
+    << " counter name \"tx_meta\"\n  }\n"
     << "  chain ingress {\n    type filter hook input priority -10; policy accept;\n"
-    << "    iifname \"" << veth << "\" udp dport " << own_user_port << " counter name \"rx_user\" jump ingress_user\n"
-    << "    iifname \"" << veth << "\" udp dport != " << own_user_port << " counter name \"rx_meta\" jump ingress_meta\n  }\n"
+    << "    iifname \"" << veth << "\" udp dport " << own_user_port
+    << " counter name \"rx_user\" jump ingress_user\n"
+    << "    iifname \"" << veth << "\" udp dport != " << own_user_port
+    << " counter name \"rx_meta\" jump ingress_meta\n  }\n"
     << "}\n";
   return o.str();
 }
 
 std::string loss_rule(double percent) {
-  if (!(percent > 0.0 && percent <= 100.0)) throw std::invalid_argument("loss percent must be in (0, 100]");
+  if (!(percent > 0.0 && percent <= 100.0))
+    throw std::invalid_argument("loss percent must be in (0, 100]");
   const long per_mille = std::lround(percent * 10.0);
-  return "numgen random mod 1000 < " + std::to_string(per_mille) + " counter name \"rx_user_drop\" drop\n";
+  return "numgen random mod 1000 < " + std::to_string(per_mille) +
+         " counter name \"rx_user_drop\" drop\n";
 }
 
 std::string user_blackout_rule() { return "counter name \"rx_user_drop\" drop\n"; }
 std::string meta_blackout_rule() { return "counter name \"rx_meta_drop\" drop\n"; }
 
-std::vector<std::string> queue_rule_argv(const std::string& veth, int peer_user_port, int queue_num) {
-  return {"iptables", "-w", "-A", "OUTPUT", "-o", veth, "-p", "udp", "--dport", std::to_string(peer_user_port),
-          "-m", "mark", "!", "--mark", std::to_string(kDuplicateMark), "-j", "NFQUEUE", "--queue-num",
+std::vector<std::string> queue_rule_argv(const std::string& veth, int peer_user_port,
+                                         int queue_num) {
+  return {"iptables",
+          "-w",
+          "-A",
+          "OUTPUT",
+          "-o",
+          veth,
+          "-p",
+          "udp",
+          "--dport",
+          std::to_string(peer_user_port),
+          "-m",
+          "mark",
+          "!",
+          "--mark",
+          std::to_string(kDuplicateMark),
+          "-j",
+          "NFQUEUE",
+          "--queue-num",
           std::to_string(queue_num)};
 }
 
@@ -63,7 +88,8 @@ std::string flush_chain(const std::string& chain) {
 std::map<std::string, CounterValue> parse_counters(const std::string& text) {
   std::map<std::string, CounterValue> out;
   static const std::regex re(R"(counter\s+(\w+)\s*\{\s*packets\s+(\d+)\s+bytes\s+(\d+))");
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), re); it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), re); it != std::sregex_iterator();
+       ++it) {
     out[(*it)[1].str()] = {std::stoull((*it)[2].str()), std::stoull((*it)[3].str())};
   }
   return out;

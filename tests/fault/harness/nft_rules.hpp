@@ -34,13 +34,14 @@ DdsPorts dds_ports(int domain_id);
 
 std::string base_ruleset(const std::string& veth, int own_user_port, int peer_user_port);
 // Rules for the per-fault chains (one per line, for `nft -f`).
-std::string loss_rule(double percent);       // into ingress_user
-std::string user_blackout_rule();            // into ingress_user
-std::string meta_blackout_rule();            // into ingress_meta
+std::string loss_rule(double percent);  // into ingress_user
+std::string user_blackout_rule();       // into ingress_user
+std::string meta_blackout_rule();       // into ingress_meta
 // This kernel has no nft `queue` expression (CONFIG_NFT_QUEUE unset) but has the xtables
 // NFQUEUE target through nft_compat: the queue rule is an iptables-nft rule (OUTPUT, filter
 // priority 0, after our counters at -10) that skips the delayer's own marked copies.
-std::vector<std::string> queue_rule_argv(const std::string& veth, int peer_user_port, int queue_num);
+std::vector<std::string> queue_rule_argv(const std::string& veth, int peer_user_port,
+                                         int queue_num);
 std::string add_rules(const std::string& chain, const std::string& rules);
 std::string flush_chain(const std::string& chain);
 

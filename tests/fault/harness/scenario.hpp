@@ -1,10 +1,10 @@
 #pragma once
 // One network-fault scenario (the table is in scenario_table.cpp) and what a run measured.
+#include <yaml-cpp/yaml.h>
+
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 #include "delay_schedule.hpp"
 
@@ -47,10 +47,10 @@ struct DelayerCounts {
 // One direction: the sender's egress, the receiver's ingress, the injection, the receiving
 // agent's monitor.
 struct DirectionResult {
-  std::uint64_t sent = 0;       // sender's tx_user (originals and copies)
-  std::uint64_t copies = 0;     // sender's tx_dup (the delayer's duplicates)
-  std::uint64_t arrived = 0;    // receiver's rx_user
-  std::uint64_t dropped = 0;    // receiver's rx_user_drop (nftables)
+  std::uint64_t sent = 0;     // sender's tx_user (originals and copies)
+  std::uint64_t copies = 0;   // sender's tx_dup (the delayer's duplicates)
+  std::uint64_t arrived = 0;  // receiver's rx_user
+  std::uint64_t dropped = 0;  // receiver's rx_user_drop (nftables)
   std::uint64_t meta_sent = 0, meta_arrived = 0, meta_dropped = 0;
   std::uint64_t tbf_sent = 0, tbf_dropped = 0;  // tc -s on the sender's veth
   std::uint64_t netem_sent = 0, netem_dropped = 0;
@@ -73,7 +73,8 @@ struct ScenarioResult {
   // one tc/nft/iptables run per namespace (tens of ms, more on a busy machine): *_t_s is
   // taken before the first one (the fault cannot act earlier), *_done_t_s after the last
   // (it acts by then).
-  double fault_on_t_s = -1.0, fault_on_done_t_s = -1.0, fault_off_t_s = -1.0, fault_off_done_t_s = -1.0;
+  double fault_on_t_s = -1.0, fault_on_done_t_s = -1.0, fault_off_t_s = -1.0,
+         fault_off_done_t_s = -1.0;
   double arm_t_s = -1.0, rearm_t_s = -1.0;
   double hmi_stop_t_s = -1.0;       // when the harness stopped the HMI (its session ends then)
   double robot_start_unix_s = 0.0;  // wall clock at robot_t() == 0, to align the robot's own times

@@ -24,7 +24,8 @@ double delay_tolerance_ms(double injected_ms);
 
 // `baseline` is the no-fault scenario's result (its one-way p50 and RTT p50 are subtracted),
 // nullptr when it did not run.
-std::vector<Check> check_scenario(const Scenario& s, const ScenarioResult& r, const ScenarioResult* baseline);
+std::vector<Check> check_scenario(const Scenario& s, const ScenarioResult& r,
+                                  const ScenarioResult* baseline);
 
 // A loop of either agent that woke this late (SCHED_FIFO 80, so only the host can hold it
 // off: another real-time process, the hypervisor) starves the robot of commands longer than

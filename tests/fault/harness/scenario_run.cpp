@@ -50,7 +50,8 @@ std::string nft(const std::string& ns, const std::string& script) {
 }
 
 std::map<std::string, CounterValue> counters(const std::string& ns) {
-  return parse_counters(run_checked(in_netns(ns, {"nft", "list", "counters", "table", "inet", kNftTable})));
+  return parse_counters(
+      run_checked(in_netns(ns, {"nft", "list", "counters", "table", "inet", kNftTable})));
 }
 
 std::string config_text(const std::string& base_file, const std::string& profiles) {
@@ -58,7 +59,8 @@ std::string config_text(const std::string& base_file, const std::string& profile
   // Paths relative to tests/fault/config/ that reach the source root become absolute.
   const std::string root = profiles.substr(0, profiles.rfind("/deploy/dds/"));
   const std::string rel = "../../../";
-  for (auto at = t.find(rel); at != std::string::npos; at = t.find(rel, at)) t.replace(at, rel.size(), root + "/");
+  for (auto at = t.find(rel); at != std::string::npos; at = t.find(rel, at))
+    t.replace(at, rel.size(), root + "/");
   return t;
 }
 
@@ -77,8 +79,8 @@ DelayerCounts read_delayer(const std::string& file) {
   d.held_back = n["held_back"].as<std::uint64_t>();
   d.overtaken = n["overtaken"].as<std::uint64_t>();
   d.duplicated = n["duplicated"].as<std::uint64_t>();
-  d.errors = n["verdict_errors"].as<std::uint64_t>() + n["duplicate_send_errors"].as<std::uint64_t>() +
-             n["enobufs"].as<std::uint64_t>();
+  d.errors = n["verdict_errors"].as<std::uint64_t>() +
+             n["duplicate_send_errors"].as<std::uint64_t>() + n["enobufs"].as<std::uint64_t>();
   d.hold_p50_ms = n["hold_ms"]["p50"].as<double>();
   d.hold_p99_ms = n["hold_ms"]["p99"].as<double>();
   d.hold_mean_ms = n["hold_ms"]["mean"].as<double>();
@@ -97,20 +99,24 @@ void read_monitor(const YAML::Node& link, DirectionResult& d) {
   d.one_way_p99_ms = link["one_way_total"]["p99_ms"].as<double>(0.0);
 }
 
-bool uses_delayer(FaultKind k) { return k == FaultKind::kDelay || k == FaultKind::kReorder || k == FaultKind::kDuplicate; }
+bool uses_delayer(FaultKind k) {
+  return k == FaultKind::kDelay || k == FaultKind::kReorder || k == FaultKind::kDuplicate;
+}
 
 }  // namespace
 
 bool netem_available(const NetnsPair& pair) {
   if (std::getenv("SATYRR_FAULT_NO_NETEM") != nullptr) return false;
   const auto& n = pair.names();
-  const bool ok =
-      run_command(in_netns(n.hmi_ns, {"tc", "qdisc", "add", "dev", n.hmi_if, "root", "netem", "delay", "1ms"})).status == 0;
+  const bool ok = run_command(in_netns(n.hmi_ns, {"tc", "qdisc", "add", "dev", n.hmi_if, "root",
+                                                  "netem", "delay", "1ms"}))
+                      .status == 0;
   if (ok) run_command(in_netns(n.hmi_ns, {"tc", "qdisc", "del", "dev", n.hmi_if, "root"}));
   return ok;
 }
 
-ScenarioResult run_scenario(const Scenario& s, int domain_id, const RunEnv& env, const NetnsPair& pair) {
+ScenarioResult run_scenario(const Scenario& s, int domain_id, const RunEnv& env,
+                            const NetnsPair& pair) {
   ScenarioResult r;
   const auto& n = pair.names();
   const DdsPorts ports = dds_ports(domain_id);
@@ -119,19 +125,31 @@ ScenarioResult run_scenario(const Scenario& s, int domain_id, const RunEnv& env,
   const std::string dir = satyrr::testing::make_temp_dir("fault-" + s.name);
   // Direction -> (sender, receiver).
   auto sender = [&](Direction d) -> const Host& { return d == Direction::kCommand ? hmi : robot; };
-  auto receiver = [&](Direction d) -> const Host& { return d == Direction::kCommand ? robot : hmi; };
+  auto receiver = [&](Direction d) -> const Host& {
+    return d == Direction::kCommand ? robot : hmi;
+  };
   std::vector<Direction> dirs;
   for (Direction d : {Direction::kCommand, Direction::kState}) {
     if (s.kind != FaultKind::kNone && s.affects(d)) dirs.push_back(d);
   }
-  const bool netem = env.use_netem && s.kind != FaultKind::kBlackout && s.kind != FaultKind::kBandwidth &&
-                     s.kind != FaultKind::kNone;
+  const bool netem = env.use_netem && s.kind != FaultKind::kBlackout &&
+                     s.kind != FaultKind::kBandwidth && s.kind != FaultKind::kNone;
   switch (s.kind) {
-    case FaultKind::kNone: r.mechanism = "none"; break;
-    case FaultKind::kLoss: r.mechanism = netem ? "netem loss" : "nft numgen drop (rx)"; break;
-    case FaultKind::kBlackout: r.mechanism = "nft drop-all (rx)"; break;
-    case FaultKind::kBandwidth: r.mechanism = "tbf (tx)"; break;
-    default: r.mechanism = netem ? "netem (tx)" : "NFQUEUE fault_delayer (tx)"; break;
+    case FaultKind::kNone:
+      r.mechanism = "none";
+      break;
+    case FaultKind::kLoss:
+      r.mechanism = netem ? "netem loss" : "nft numgen drop (rx)";
+      break;
+    case FaultKind::kBlackout:
+      r.mechanism = "nft drop-all (rx)";
+      break;
+    case FaultKind::kBandwidth:
+      r.mechanism = "tbf (tx)";
+      break;
+    default:
+      r.mechanism = netem ? "netem (tx)" : "NFQUEUE fault_delayer (tx)";
+      break;
   }
 
   // Clean slate in both namespaces, then the counting rulesets.
@@ -153,18 +171,35 @@ ScenarioResult run_scenario(const Scenario& s, int domain_id, const RunEnv& env,
       const std::string ready = dir + "/delayer" + std::to_string(idx) + ".ready";
       delayers.push_back(std::make_unique<Child>(
           sender(d).ns,
-          std::vector<std::string>{env.delayer, "--queue", "3", "--delay-ms", std::to_string(s.delay.delay_ms),
-                                   "--jitter-ms", std::to_string(s.delay.jitter_ms), "--reorder-percent",
-                                   std::to_string(s.delay.reorder_percent), "--reorder-extra-ms",
-                                   std::to_string(s.delay.reorder_extra_ms), "--duplicate-percent",
-                                   std::to_string(s.delay.duplicate_percent), "--mark", std::to_string(kDuplicateMark),
-                                   "--seed", std::to_string(domain_id * 10 + idx), "--fifo-priority", "70",
-                                   "--stats-file", delayer_stats[idx], "--ready-file", ready},
+          std::vector<std::string>{env.delayer,
+                                   "--queue",
+                                   "3",
+                                   "--delay-ms",
+                                   std::to_string(s.delay.delay_ms),
+                                   "--jitter-ms",
+                                   std::to_string(s.delay.jitter_ms),
+                                   "--reorder-percent",
+                                   std::to_string(s.delay.reorder_percent),
+                                   "--reorder-extra-ms",
+                                   std::to_string(s.delay.reorder_extra_ms),
+                                   "--duplicate-percent",
+                                   std::to_string(s.delay.duplicate_percent),
+                                   "--mark",
+                                   std::to_string(kDuplicateMark),
+                                   "--seed",
+                                   std::to_string(domain_id * 10 + idx),
+                                   "--fifo-priority",
+                                   "70",
+                                   "--stats-file",
+                                   delayer_stats[idx],
+                                   "--ready-file",
+                                   ready},
           dir + "/delayer" + std::to_string(idx)));
       const auto until = Clock::now() + std::chrono::seconds(5);
       while (access(ready.c_str(), F_OK) != 0) {
         if (Clock::now() > until || (*delayers.back())->wait(0.0)) {
-          throw std::runtime_error("fault_delayer did not start: " + (*delayers.back())->stderr_text());
+          throw std::runtime_error("fault_delayer did not start: " +
+                                   (*delayers.back())->stderr_text());
         }
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
       }
@@ -180,16 +215,22 @@ ScenarioResult run_scenario(const Scenario& s, int domain_id, const RunEnv& env,
         continue;
       }
       switch (s.kind) {
-        case FaultKind::kLoss: nft(rx.ns, add_rules("ingress_user", loss_rule(s.loss_percent))); break;
+        case FaultKind::kLoss:
+          nft(rx.ns, add_rules("ingress_user", loss_rule(s.loss_percent)));
+          break;
         case FaultKind::kBlackout:
-          nft(rx.ns, add_rules("ingress_user", user_blackout_rule()) + add_rules("ingress_meta", meta_blackout_rule()));
+          nft(rx.ns, add_rules("ingress_user", user_blackout_rule()) +
+                         add_rules("ingress_meta", meta_blackout_rule()));
           break;
         case FaultKind::kBandwidth:
-          run_checked(in_netns(tx.ns, {"tc", "qdisc", "add", "dev", tx.veth, "root", "tbf", "rate",
-                                       std::to_string(static_cast<int>(s.rate_kbit)) + "kbit", "burst", "1600",
-                                       "latency", std::to_string(static_cast<int>(s.tbf_latency_ms)) + "ms"}));
+          run_checked(in_netns(
+              tx.ns, {"tc", "qdisc", "add", "dev", tx.veth, "root", "tbf", "rate",
+                      std::to_string(static_cast<int>(s.rate_kbit)) + "kbit", "burst", "1600",
+                      "latency", std::to_string(static_cast<int>(s.tbf_latency_ms)) + "ms"}));
           break;
-        default: run_checked(in_netns(tx.ns, queue_rule_argv(tx.veth, tx.peer_user, 3))); break;
+        default:
+          run_checked(in_netns(tx.ns, queue_rule_argv(tx.veth, tx.peer_user, 3)));
+          break;
       }
     }
   };
@@ -214,26 +255,35 @@ ScenarioResult run_scenario(const Scenario& s, int domain_id, const RunEnv& env,
   // The harness is the operator: it arms (and re-arms) through the HMI's operator FIFO.
   const std::string fifo = dir + "/operator.fifo";
   if (mkfifo(fifo.c_str(), 0600) != 0) throw std::runtime_error("mkfifo " + fifo + " failed");
-  const UniqueFd fifo_fd(open(fifo.c_str(), O_RDWR | O_NONBLOCK));  // never blocks, keeps the pipe open
+  const UniqueFd fifo_fd(
+      open(fifo.c_str(), O_RDWR | O_NONBLOCK));  // never blocks, keeps the pipe open
   if (!fifo_fd.valid()) throw std::runtime_error("cannot open " + fifo);
-  const std::vector<std::string> hmi_fifo_args = {"--set", "operator.fifo=" + fifo, "--set", "operator.auto_arm=false"};
+  const std::vector<std::string> hmi_fifo_args = {"--set", "operator.fifo=" + fifo, "--set",
+                                                  "operator.auto_arm=false"};
   auto operator_says = [&](const char* line) {
-    if (write(fifo_fd.get(), line, std::strlen(line)) < 0) r.notes.push_back("operator FIFO write failed");
+    if (write(fifo_fd.get(), line, std::strlen(line)) < 0)
+      r.notes.push_back("operator FIFO write failed");
   };
-  satyrr::testing::write_file(dir + "/robot.yaml", config_text(env.config_dir + "/robot.yaml", env.profiles_file));
-  satyrr::testing::write_file(dir + "/hmi.yaml", config_text(env.config_dir + "/hmi.yaml", env.profiles_file));
+  satyrr::testing::write_file(dir + "/robot.yaml",
+                              config_text(env.config_dir + "/robot.yaml", env.profiles_file));
+  satyrr::testing::write_file(dir + "/hmi.yaml",
+                              config_text(env.config_dir + "/hmi.yaml", env.profiles_file));
 
   if (s.kind != FaultKind::kNone && s.whole_run()) fault_on();
   const std::string domain = std::to_string(domain_id);
   const auto robot_start = Clock::now();
-  r.robot_start_unix_s = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+  r.robot_start_unix_s =
+      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
   auto robot_t = [&] { return std::chrono::duration<double>(Clock::now() - robot_start).count(); };
-  std::vector<std::string> robot_args = {env.robot_agent, "-c", dir + "/robot.yaml", "--domain-id", domain, "-q",
-                                         "--summary-file", dir + "/robot_summary.yaml", "--state-dir", dir};
+  std::vector<std::string> robot_args = {
+      env.robot_agent, "-c", dir + "/robot.yaml", "--domain-id",
+      domain,          "-q", "--summary-file",    dir + "/robot_summary.yaml",
+      "--state-dir",   dir};
   robot_args.insert(robot_args.end(), s.robot_args.begin(), s.robot_args.end());
   Child robot_p(robot.ns, robot_args, dir + "/robot");
-  std::vector<std::string> hmi_args = {env.hmi_agent, "-c", dir + "/hmi.yaml", "--domain-id", domain, "-q",
-                                       "--summary-file", dir + "/hmi_summary.yaml"};
+  std::vector<std::string> hmi_args = {
+      env.hmi_agent, "-c", dir + "/hmi.yaml", "--domain-id",
+      domain,        "-q", "--summary-file",  dir + "/hmi_summary.yaml"};
   hmi_args.insert(hmi_args.end(), hmi_fifo_args.begin(), hmi_fifo_args.end());
   hmi_args.insert(hmi_args.end(), s.hmi_args.begin(), s.hmi_args.end());
   Child hmi_p(hmi.ns, hmi_args, dir + "/hmi");
@@ -251,7 +301,9 @@ ScenarioResult run_scenario(const Scenario& s, int domain_id, const RunEnv& env,
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   const auto flow = Clock::now();
-  auto at = [&](double t_s) { std::this_thread::sleep_until(flow + std::chrono::duration<double>(t_s)); };
+  auto at = [&](double t_s) {
+    std::this_thread::sleep_until(flow + std::chrono::duration<double>(t_s));
+  };
   operator_says("arm\n");
   r.arm_t_s = robot_t();
   if (!s.whole_run() && s.kind != FaultKind::kNone) {
@@ -307,10 +359,12 @@ ScenarioResult run_scenario(const Scenario& s, int domain_id, const RunEnv& env,
       d.wire_loss_percent = 100.0 * static_cast<double>(d.dropped) / static_cast<double>(d.arrived);
     } else if (d.tbf_dropped > 0 && d.sent > 0) {
       // tbf's own counters include discovery; the user port's egress/ingress counters do not.
-      d.wire_loss_percent = std::max(0.0, 100.0 * (static_cast<double>(d.sent) - static_cast<double>(d.arrived)) /
-                                              static_cast<double>(d.sent));
+      d.wire_loss_percent =
+          std::max(0.0, 100.0 * (static_cast<double>(d.sent) - static_cast<double>(d.arrived)) /
+                            static_cast<double>(d.sent));
     } else if (d.netem_sent > 0 && d.sent > 0) {
-      const double lost = static_cast<double>(d.sent) + static_cast<double>(d.copies) - static_cast<double>(d.arrived);
+      const double lost = static_cast<double>(d.sent) + static_cast<double>(d.copies) -
+                          static_cast<double>(d.arrived);
       d.wire_loss_percent = std::max(0.0, 100.0 * lost / static_cast<double>(d.sent));
     }
   };

@@ -21,6 +21,7 @@ struct RunEnv {
 // unset), "fallback" otherwise.
 bool netem_available(const NetnsPair& pair);
 
-ScenarioResult run_scenario(const Scenario& s, int domain_id, const RunEnv& env, const NetnsPair& pair);
+ScenarioResult run_scenario(const Scenario& s, int domain_id, const RunEnv& env,
+                            const NetnsPair& pair);
 
 }  // namespace satyrr::fault

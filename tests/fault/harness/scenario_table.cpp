@@ -5,7 +5,8 @@
 namespace satyrr::fault {
 namespace {
 
-Scenario loss(const char* name, Direction d, double pct, Expect e, double start = 0.0, double dur = -1.0) {
+Scenario loss(const char* name, Direction d, double pct, Expect e, double start = 0.0,
+              double dur = -1.0) {
   Scenario s;
   s.name = name;
   s.kind = FaultKind::kLoss;
@@ -18,8 +19,8 @@ Scenario loss(const char* name, Direction d, double pct, Expect e, double start 
   return s;
 }
 
-Scenario delay(const char* name, Direction d, double ms, double jitter_ms, Expect e, double start = 0.0,
-               double dur = -1.0) {
+Scenario delay(const char* name, Direction d, double ms, double jitter_ms, Expect e,
+               double start = 0.0, double dur = -1.0) {
   Scenario s;
   s.name = name;
   s.kind = FaultKind::kDelay;
@@ -53,7 +54,8 @@ std::vector<Scenario> build() {
   t.push_back(blackout);
   t.push_back(delay("delay_5ms_command", Direction::kCommand, 5.0, 1.0, Expect::kTeleoperated));
   t.push_back(delay("delay_20ms_command", Direction::kCommand, 20.0, 4.0, Expect::kTeleoperated));
-  t.push_back(delay("delay_50ms_command", Direction::kCommand, 50.0, 10.0, Expect::kDegraded, 1.0, 6.0));
+  t.push_back(
+      delay("delay_50ms_command", Direction::kCommand, 50.0, 10.0, Expect::kDegraded, 1.0, 6.0));
   t.push_back(delay("delay_20ms_state", Direction::kState, 20.0, 4.0, Expect::kTeleoperated));
   t.push_back(delay("delay_10ms_symmetric", Direction::kBoth, 10.0, 0.0, Expect::kTeleoperated));
   Scenario reorder;
@@ -92,17 +94,32 @@ const std::vector<Scenario>& scenario_table() {
 
 std::string describe_fault(const Scenario& s) {
   std::ostringstream o;
-  const char* dir = s.direction == Direction::kCommand ? "cmd" : s.direction == Direction::kState ? "state" : "both";
+  const char* dir = s.direction == Direction::kCommand ? "cmd"
+                    : s.direction == Direction::kState ? "state"
+                                                       : "both";
   switch (s.kind) {
-    case FaultKind::kNone: o << "none"; break;
-    case FaultKind::kLoss: o << "loss " << s.loss_percent << "% " << dir; break;
-    case FaultKind::kBlackout: o << "blackout " << s.duration_s << "s both"; break;
-    case FaultKind::kDelay: o << "delay " << s.delay.delay_ms << "+-" << s.delay.jitter_ms << "ms " << dir; break;
-    case FaultKind::kReorder:
-      o << "reorder " << s.delay.reorder_percent << "% +" << s.delay.reorder_extra_ms << "ms " << dir;
+    case FaultKind::kNone:
+      o << "none";
       break;
-    case FaultKind::kDuplicate: o << "dup " << s.delay.duplicate_percent << "% " << dir; break;
-    case FaultKind::kBandwidth: o << "tbf " << s.rate_kbit << "kbit " << dir; break;
+    case FaultKind::kLoss:
+      o << "loss " << s.loss_percent << "% " << dir;
+      break;
+    case FaultKind::kBlackout:
+      o << "blackout " << s.duration_s << "s both";
+      break;
+    case FaultKind::kDelay:
+      o << "delay " << s.delay.delay_ms << "+-" << s.delay.jitter_ms << "ms " << dir;
+      break;
+    case FaultKind::kReorder:
+      o << "reorder " << s.delay.reorder_percent << "% +" << s.delay.reorder_extra_ms << "ms "
+        << dir;
+      break;
+    case FaultKind::kDuplicate:
+      o << "dup " << s.delay.duplicate_percent << "% " << dir;
+      break;
+    case FaultKind::kBandwidth:
+      o << "tbf " << s.rate_kbit << "kbit " << dir;
+      break;
   }
   if (!s.whole_run()) o << " @" << s.start_s << "s";
   return o.str();
@@ -110,9 +127,12 @@ std::string describe_fault(const Scenario& s) {
 
 std::string describe_expect(Expect e) {
   switch (e) {
-    case Expect::kTeleoperated: return "teleoperated";
-    case Expect::kDegraded: return "degraded,recovers";
-    case Expect::kSafeStopThenRearm: return "safe_stop,rearm";
+    case Expect::kTeleoperated:
+      return "teleoperated";
+    case Expect::kDegraded:
+      return "degraded,recovers";
+    case Expect::kSafeStopThenRearm:
+      return "safe_stop,rearm";
   }
   return "?";
 }

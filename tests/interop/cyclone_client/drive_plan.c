@@ -3,12 +3,7 @@
 #include <math.h>
 
 /* satyrr::msg::v1::SafetyState values (idl/Common.idl); main.c checks them against idlc's enum. */
-enum {
-  kStateBalancing = 1,
-  kStateTeleoperated = 2,
-  kStateDegraded = 3,
-  kStateSafeStop = 4
-};
+enum { kStateBalancing = 1, kStateTeleoperated = 2, kStateDegraded = 3, kStateSafeStop = 4 };
 
 static bool waits_for_arm(uint32_t s) { return s == kStateBalancing || s == kStateSafeStop; }
 static bool driven(uint32_t s) { return s == kStateTeleoperated || s == kStateDegraded; }
@@ -51,7 +46,8 @@ static void step_arming(drive_plan* p, double t_s, const robot_view* r) {
   }
   if (pressing(p, t_s)) return;
   /* arm_request has been low since the end of the last press (or since arming began). */
-  const double low_from = p->press_at_s >= 0.0 ? p->press_at_s + p->cfg.arm_pulse_s : p->low_since_s;
+  const double low_from =
+      p->press_at_s >= 0.0 ? p->press_at_s + p->cfg.arm_pulse_s : p->low_since_s;
   const bool retry_due = p->press_at_s < 0.0 || t_s - p->press_at_s >= p->cfg.arm_retry_s;
   if (retry_due && t_s - low_from >= p->cfg.arm_low_s) {
     if (p->arm_attempts >= p->cfg.max_arm_attempts) {
@@ -63,12 +59,15 @@ static void step_arming(drive_plan* p, double t_s, const robot_view* r) {
   }
 }
 
-static bool keeps_control(const robot_view* r) { return driven(r->safety_state) && r->controller_is_ours; }
+static bool keeps_control(const robot_view* r) {
+  return driven(r->safety_state) && r->controller_is_ours;
+}
 
 drive_command drive_plan_step(drive_plan* p, double t_s, const robot_view* r) {
   const double dt = t_s > p->last_t_s ? t_s - p->last_t_s : 0.0;
   p->last_t_s = t_s;
-  if (p->phase != DRIVE_DONE && p->phase != DRIVE_FAILED && t_s >= p->cfg.timeout_s) fail(p, DRIVE_FAILURE_TIMEOUT);
+  if (p->phase != DRIVE_DONE && p->phase != DRIVE_FAILED && t_s >= p->cfg.timeout_s)
+    fail(p, DRIVE_FAILURE_TIMEOUT);
 
   switch (p->phase) {
     case DRIVE_WAIT_ROBOT:
@@ -127,24 +126,36 @@ drive_command drive_plan_step(drive_plan* p, double t_s, const robot_view* r) {
 
 const char* drive_phase_name(drive_phase ph) {
   switch (ph) {
-    case DRIVE_WAIT_ROBOT: return "wait_robot";
-    case DRIVE_WAIT_BALANCING: return "wait_balancing";
-    case DRIVE_ARMING: return "arming";
-    case DRIVE_DRIVING: return "driving";
-    case DRIVE_STOPPING: return "stopping";
-    case DRIVE_HOLDING: return "holding";
-    case DRIVE_DONE: return "done";
-    case DRIVE_FAILED: return "failed";
+    case DRIVE_WAIT_ROBOT:
+      return "wait_robot";
+    case DRIVE_WAIT_BALANCING:
+      return "wait_balancing";
+    case DRIVE_ARMING:
+      return "arming";
+    case DRIVE_DRIVING:
+      return "driving";
+    case DRIVE_STOPPING:
+      return "stopping";
+    case DRIVE_HOLDING:
+      return "holding";
+    case DRIVE_DONE:
+      return "done";
+    case DRIVE_FAILED:
+      return "failed";
   }
   return "?";
 }
 
 const char* drive_failure_name(drive_failure f) {
   switch (f) {
-    case DRIVE_FAILURE_NONE: return "none";
-    case DRIVE_FAILURE_TIMEOUT: return "timeout";
-    case DRIVE_FAILURE_NOT_ARMED: return "not_armed";
-    case DRIVE_FAILURE_LOST_CONTROL: return "lost_control";
+    case DRIVE_FAILURE_NONE:
+      return "none";
+    case DRIVE_FAILURE_TIMEOUT:
+      return "timeout";
+    case DRIVE_FAILURE_NOT_ARMED:
+      return "not_armed";
+    case DRIVE_FAILURE_LOST_CONTROL:
+      return "lost_control";
   }
   return "?";
 }

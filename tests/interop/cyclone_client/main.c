@@ -5,13 +5,14 @@
  * It reads the robot's streams (RobotState, LinkStats) and reports their received rates,
  * and drives the robot like the HMI: TeleopCommand at 1 kHz (its own session id, sequence
  * numbers from 1, send stamps), OperatorControl reliable and transient-local (no e-stop,
- * re-published at 20 Hz as the robot's e-stop check-in, session_ended at the end), arming with an arm_request press once
- * the robot balances, 1 m forward in velocity mode, stop, hold. Summary (YAML) on stdout
- * and in --summary-file.
+ * re-published at 20 Hz as the robot's e-stop check-in, session_ended at the end), arming with an
+ * arm_request press once the robot balances, 1 m forward in velocity mode, stop, hold. Summary
+ * (YAML) on stdout and in --summary-file.
  *
  *   satyrr_cyclone_client --domain-id N [--summary-file F] [--distance-m 1] [--speed-mps 0.4]
  *                         [--min-run-s 12] [--timeout-s 60] [-q]
- * Exit status: 0 drove and stopped, 1 the drive failed (see outcome), 2 bad arguments or DDS setup. */
+ * Exit status: 0 drove and stopped, 1 the drive failed (see outcome), 2 bad arguments or DDS setup.
+ */
 #define _GNU_SOURCE
 #include <dds/dds.h>
 #include <dds/version.h>
@@ -35,8 +36,10 @@
 #include "qos.h"
 #include "satyrr_topics.h"
 
-_Static_assert(satyrr_msg_v1_SAFETY_STATE_BALANCING == 1 && satyrr_msg_v1_SAFETY_STATE_TELEOPERATED == 2 &&
-                   satyrr_msg_v1_SAFETY_STATE_DEGRADED == 3 && satyrr_msg_v1_SAFETY_STATE_SAFE_STOP == 4,
+_Static_assert(satyrr_msg_v1_SAFETY_STATE_BALANCING == 1 &&
+                   satyrr_msg_v1_SAFETY_STATE_TELEOPERATED == 2 &&
+                   satyrr_msg_v1_SAFETY_STATE_DEGRADED == 3 &&
+                   satyrr_msg_v1_SAFETY_STATE_SAFE_STOP == 4,
                "drive_plan.c's safety state numbers are idl/Common.idl's");
 
 /* The agents' topic names: the project's topic table (idl/topics.tsv, satyrr_topics.h). */
@@ -46,7 +49,7 @@ static const char kOperatorTopic[] = SATYRR_TOPIC_OPERATOR_CONTROL;
 static const char kLinkTopic[] = SATYRR_TOPIC_LINK_STATS;
 
 enum { kMaxTransitions = 32 };
-static const double kRateWarmupS = 1.0;  /* rates are measured from 1 s after the first sample */
+static const double kRateWarmupS = 1.0; /* rates are measured from 1 s after the first sample */
 
 static int64_t mono_ns(void) {
   struct timespec ts;
@@ -66,9 +69,9 @@ typedef struct stream_stats {
   uint32_t highest_seq;
   double first_t_s;
   double last_t_s;
-  double window_from_t_s;     /* < 0 until the warm-up is over */
-  uint64_t window_received0;  /* received at window_from_t_s */
-  uint32_t window_seq0;       /* the writer's seq at window_from_t_s */
+  double window_from_t_s;    /* < 0 until the warm-up is over */
+  uint64_t window_received0; /* received at window_from_t_s */
+  uint32_t window_seq0;      /* the writer's seq at window_from_t_s */
 } stream_stats;
 
 static void stream_arrival(stream_stats* s, uint32_t seq, double t_s) {
@@ -115,7 +118,9 @@ static shared_state g = {.lock = PTHREAD_MUTEX_INITIALIZER};
 static volatile sig_atomic_t g_stop = 0;
 static void on_signal(int sig) { g_stop = sig; }
 
-static double since_start_s(int64_t now_mono_ns) { return (double)(now_mono_ns - g.start_mono_ns) * 1e-9; }
+static double since_start_s(int64_t now_mono_ns) {
+  return (double)(now_mono_ns - g.start_mono_ns) * 1e-9;
+}
 
 static void on_robot_state(dds_entity_t reader, void* arg) {
   (void)arg;
@@ -132,12 +137,14 @@ static void on_robot_state(dds_entity_t reader, void* arg) {
       const satyrr_msg_v1_RobotState* m = &buf[i];
       stream_arrival(&g.robot_state, m->header.seq, t_s);
       const uint32_t state = (uint32_t)m->safety_state;
-      if ((!g.seen || state != (uint32_t)g.last.safety_state) && g.n_transitions < kMaxTransitions) {
+      if ((!g.seen || state != (uint32_t)g.last.safety_state) &&
+          g.n_transitions < kMaxTransitions) {
         g.transitions[g.n_transitions++] = (transition){t_s, state, m->position_m};
       }
       g.last = *m;
       g.seen = true;
-      if (m->balance_valid && fabs(m->pitch_rad) > g.max_abs_pitch_rad) g.max_abs_pitch_rad = fabs(m->pitch_rad);
+      if (m->balance_valid && fabs(m->pitch_rad) > g.max_abs_pitch_rad)
+        g.max_abs_pitch_rad = fabs(m->pitch_rad);
       if (m->echo.valid && m->echo.session_id == g.session_id) {
         g.robot_cmd_received = m->cmd_received_count;
         g.robot_cmd_first_seq = m->cmd_first_seq;
@@ -159,7 +166,8 @@ static void on_link_stats(dds_entity_t reader, void* arg) {
     const double t_s = since_start_s(mono_ns());
     pthread_mutex_lock(&g.lock);
     for (int i = 0; i < n; ++i) {
-      if (info[i].valid_data && buf[i].side == satyrr_msg_v1_LINK_SIDE_ROBOT) stream_arrival(&g.link_stats, buf[i].header.seq, t_s);
+      if (info[i].valid_data && buf[i].side == satyrr_msg_v1_LINK_SIDE_ROBOT)
+        stream_arrival(&g.link_stats, buf[i].header.seq, t_s);
     }
     pthread_mutex_unlock(&g.lock);
   }
@@ -180,8 +188,8 @@ static robot_view snapshot(void) {
 }
 
 static const char* state_name(uint32_t s) {
-  static const char* const names[] = {"IDLE", "BALANCING", "TELEOPERATED", "DEGRADED",
-                                      "SAFE_STOP", "FALLEN", "FAULTED", "ESTOPPED"};
+  static const char* const names[] = {"IDLE",      "BALANCING", "TELEOPERATED", "DEGRADED",
+                                      "SAFE_STOP", "FALLEN",    "FAULTED",      "ESTOPPED"};
   return s < sizeof names / sizeof names[0] ? names[s] : "?";
 }
 
@@ -194,11 +202,14 @@ typedef struct options {
 } options;
 
 static int parse_options(int argc, char** argv, options* o) {
-  static const struct option longopts[] = {
-      {"domain-id", required_argument, NULL, 'd'}, {"summary-file", required_argument, NULL, 'f'},
-      {"distance-m", required_argument, NULL, 'x'}, {"speed-mps", required_argument, NULL, 'v'},
-      {"min-run-s", required_argument, NULL, 'm'},  {"timeout-s", required_argument, NULL, 't'},
-      {"quiet", no_argument, NULL, 'q'},            {NULL, 0, NULL, 0}};
+  static const struct option longopts[] = {{"domain-id", required_argument, NULL, 'd'},
+                                           {"summary-file", required_argument, NULL, 'f'},
+                                           {"distance-m", required_argument, NULL, 'x'},
+                                           {"speed-mps", required_argument, NULL, 'v'},
+                                           {"min-run-s", required_argument, NULL, 'm'},
+                                           {"timeout-s", required_argument, NULL, 't'},
+                                           {"quiet", no_argument, NULL, 'q'},
+                                           {NULL, 0, NULL, 0}};
   int c;
   char* end = NULL;
   while ((c = getopt_long(argc, argv, "q", longopts, NULL)) != -1) {
@@ -212,19 +223,32 @@ static int parse_options(int argc, char** argv, options* o) {
         o->domain_given = true;
         break;
       }
-      case 'f': o->summary_file = optarg; break;
-      case 'x': o->plan.distance_m = strtod(optarg, &end); break;
-      case 'v': o->plan.cruise_speed_mps = strtod(optarg, &end); break;
-      case 'm': o->plan.min_run_s = strtod(optarg, &end); break;
-      case 't': o->plan.timeout_s = strtod(optarg, &end); break;
-      case 'q': o->quiet = true; break;
-      default: return -1;
+      case 'f':
+        o->summary_file = optarg;
+        break;
+      case 'x':
+        o->plan.distance_m = strtod(optarg, &end);
+        break;
+      case 'v':
+        o->plan.cruise_speed_mps = strtod(optarg, &end);
+        break;
+      case 'm':
+        o->plan.min_run_s = strtod(optarg, &end);
+        break;
+      case 't':
+        o->plan.timeout_s = strtod(optarg, &end);
+        break;
+      case 'q':
+        o->quiet = true;
+        break;
+      default:
+        return -1;
     }
     if (end != NULL && *end != '\0') return -1;
   }
   if (!o->domain_given || optind != argc) return -1;
-  if (!(o->plan.distance_m > 0.0) || !(o->plan.cruise_speed_mps > 0.0) || o->plan.cruise_speed_mps > 1.0 ||
-      !(o->plan.timeout_s > o->plan.min_run_s)) {
+  if (!(o->plan.distance_m > 0.0) || !(o->plan.cruise_speed_mps > 0.0) ||
+      o->plan.cruise_speed_mps > 1.0 || !(o->plan.timeout_s > o->plan.min_run_s)) {
     return -1;
   }
   return 0;
@@ -233,7 +257,8 @@ static int parse_options(int argc, char** argv, options* o) {
 static void emit_stream(FILE* f, const char* name, const stream_stats* s, double nominal_hz) {
   const double window_s = s->window_from_t_s >= 0.0 ? s->last_t_s - s->window_from_t_s : 0.0;
   const double rate = window_s > 0.0 ? (double)(s->received - s->window_received0) / window_s : 0.0;
-  const double sent_rate = window_s > 0.0 ? (double)(s->highest_seq - s->window_seq0) / window_s : 0.0;
+  const double sent_rate =
+      window_s > 0.0 ? (double)(s->highest_seq - s->window_seq0) / window_s : 0.0;
   const uint64_t span = s->received > 0 ? (uint64_t)(s->highest_seq - s->first_seq) + 1 : 0;
   fprintf(f, "    %s:\n", name);
   fprintf(f, "      nominal_rate_hz: %.1f\n", nominal_hz);
@@ -242,24 +267,26 @@ static void emit_stream(FILE* f, const char* name, const stream_stats* s, double
   fprintf(f, "      seq_span: %llu\n", (unsigned long long)span);
   fprintf(f, "      rate_window_s: %.3f\n", window_s);
   fprintf(f, "      received_rate_hz: %.2f\n", rate);
-  fprintf(f, "      writer_rate_hz: %.2f\n", sent_rate);  /* from the writer's sequence numbers */
+  fprintf(f, "      writer_rate_hz: %.2f\n", sent_rate); /* from the writer's sequence numbers */
 }
 
-static void emit_summary(FILE* f, const drive_plan* p, uint64_t commands_sent, uint64_t operator_sent,
-                         double run_s) {
+static void emit_summary(FILE* f, const drive_plan* p, uint64_t commands_sent,
+                         uint64_t operator_sent, double run_s) {
   pthread_mutex_lock(&g.lock);
   fprintf(f, "cyclone_client:\n");
   fprintf(f, "  dds: \"CycloneDDS %s, idlc-generated C types\"\n", DDS_VERSION);
   fprintf(f, "  session_id: %llu\n", (unsigned long long)g.session_id);
   fprintf(f, "  run_s: %.3f\n", run_s);
-  fprintf(f, "  outcome: %s\n", p->phase == DRIVE_DONE ? "stopped" : drive_failure_name(p->failure));
+  fprintf(f, "  outcome: %s\n",
+          p->phase == DRIVE_DONE ? "stopped" : drive_failure_name(p->failure));
   fprintf(f, "  phase: %s\n", drive_phase_name(p->phase));
   fprintf(f, "  armed: %s\n", p->armed_at_s >= 0.0 ? "true" : "false");
   fprintf(f, "  arm_presses: %u\n", p->arm_attempts);
   fprintf(f, "  armed_at_s: %.3f\n", p->armed_at_s);
   fprintf(f, "  start_position_m: %.4f\n", p->start_position_m);
   fprintf(f, "  stop_position_m: %.4f\n", p->stop_position_m);
-  fprintf(f, "  distance_m: %.4f\n", p->phase == DRIVE_DONE ? p->stop_position_m - p->start_position_m : 0.0);
+  fprintf(f, "  distance_m: %.4f\n",
+          p->phase == DRIVE_DONE ? p->stop_position_m - p->start_position_m : 0.0);
   fprintf(f, "  last_position_m: %.4f\n", g.last.position_m);
   fprintf(f, "  last_velocity_mps: %.4f\n", g.last.velocity_mps);
   fprintf(f, "  last_state: %s\n", state_name((uint32_t)g.last.safety_state));
@@ -279,8 +306,9 @@ static void emit_summary(FILE* f, const drive_plan* p, uint64_t commands_sent, u
   pthread_mutex_unlock(&g.lock);
 }
 
-static dds_entity_t reader_with_listener(dds_entity_t participant, const dds_topic_descriptor_t* desc,
-                                         const char* name, dds_qos_t* qos, dds_on_data_available_fn cb) {
+static dds_entity_t reader_with_listener(dds_entity_t participant,
+                                         const dds_topic_descriptor_t* desc, const char* name,
+                                         dds_qos_t* qos, dds_on_data_available_fn cb) {
   const dds_entity_t topic = dds_create_topic(participant, desc, name, NULL, NULL);
   if (topic < 0) return topic;
   dds_listener_t* l = dds_create_listener(NULL);
@@ -291,8 +319,8 @@ static dds_entity_t reader_with_listener(dds_entity_t participant, const dds_top
   return r;
 }
 
-static dds_entity_t writer_for(dds_entity_t participant, const dds_topic_descriptor_t* desc, const char* name,
-                               dds_qos_t* qos) {
+static dds_entity_t writer_for(dds_entity_t participant, const dds_topic_descriptor_t* desc,
+                               const char* name, dds_qos_t* qos) {
   const dds_entity_t topic = dds_create_topic(participant, desc, name, NULL, NULL);
   if (topic < 0) return topic;
   const dds_entity_t w = dds_create_writer(participant, topic, qos, NULL);
@@ -320,8 +348,10 @@ int main(int argc, char** argv) {
                         .min_run_s = 12.0,
                         .timeout_s = 60.0}};
   if (parse_options(argc, argv, &o) != 0) {
-    fprintf(stderr, "usage: %s --domain-id N [--summary-file F] [--distance-m M] [--speed-mps V (<= 1)] "
-                    "[--min-run-s S] [--timeout-s T (> min-run)] [-q]\n", argv[0]);
+    fprintf(stderr,
+            "usage: %s --domain-id N [--summary-file F] [--distance-m M] [--speed-mps V (<= 1)] "
+            "[--min-run-s S] [--timeout-s T (> min-run)] [-q]\n",
+            argv[0]);
     return 2;
   }
   while (g.session_id == 0) {
@@ -333,17 +363,20 @@ int main(int argc, char** argv) {
 
   const dds_entity_t participant = dds_create_participant(o.domain_id, NULL, NULL);
   if (participant < 0) {
-    fprintf(stderr, "satyrr_cyclone_client: dds_create_participant: %s\n", dds_strretcode(participant));
+    fprintf(stderr, "satyrr_cyclone_client: dds_create_participant: %s\n",
+            dds_strretcode(participant));
     return 2;
   }
   const dds_entity_t state_reader =
-      reader_with_listener(participant, &satyrr_msg_v1_RobotState_desc, kStateTopic, satyrr_stream_qos(), on_robot_state);
+      reader_with_listener(participant, &satyrr_msg_v1_RobotState_desc, kStateTopic,
+                           satyrr_stream_qos(), on_robot_state);
   const dds_entity_t link_reader =
-      reader_with_listener(participant, &satyrr_msg_v1_LinkStats_desc, kLinkTopic, satyrr_link_stats_qos(), on_link_stats);
+      reader_with_listener(participant, &satyrr_msg_v1_LinkStats_desc, kLinkTopic,
+                           satyrr_link_stats_qos(), on_link_stats);
   const dds_entity_t command_writer =
       writer_for(participant, &satyrr_msg_v1_TeleopCommand_desc, kTeleopTopic, satyrr_stream_qos());
-  const dds_entity_t operator_writer =
-      writer_for(participant, &satyrr_msg_v1_OperatorControl_desc, kOperatorTopic, satyrr_operator_control_qos());
+  const dds_entity_t operator_writer = writer_for(participant, &satyrr_msg_v1_OperatorControl_desc,
+                                                  kOperatorTopic, satyrr_operator_control_qos());
   if (state_reader < 0 || link_reader < 0 || command_writer < 0 || operator_writer < 0) {
     fprintf(stderr, "satyrr_cyclone_client: cannot create the DDS endpoints\n");
     dds_delete(participant);
@@ -361,15 +394,17 @@ int main(int argc, char** argv) {
 
   drive_plan plan;
   drive_plan_init(&plan, &o.plan);
-  const int64_t period_ns = 1000000;  /* 1 kHz, like the HMI */
+  const int64_t period_ns = 1000000; /* 1 kHz, like the HMI */
   int64_t next_ns = mono_ns();
   double next_operator_s = 0.0, next_status_s = 1.0;
   while (plan.phase != DRIVE_DONE && plan.phase != DRIVE_FAILED && g_stop == 0) {
     next_ns += period_ns;
-    const struct timespec ts = {.tv_sec = next_ns / 1000000000LL, .tv_nsec = next_ns % 1000000000LL};
+    const struct timespec ts = {.tv_sec = next_ns / 1000000000LL,
+                                .tv_nsec = next_ns % 1000000000LL};
     clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, NULL);
     const int64_t now = mono_ns();
-    if (now - next_ns > period_ns) next_ns = now;  /* overrun: re-phase, no burst of catch-up sends */
+    if (now - next_ns > period_ns)
+      next_ns = now; /* overrun: re-phase, no burst of catch-up sends */
     const double t_s = since_start_s(now);
     const robot_view view = snapshot();
     const drive_command c = drive_plan_step(&plan, t_s, &view);
@@ -378,15 +413,16 @@ int main(int argc, char** argv) {
     cmd.arm_request = c.arm_request;
     stamp(&cmd.header, &cmd_seq);
     if (dds_write(command_writer, &cmd) == DDS_RETCODE_OK) ++commands_sent;
-    if (t_s >= next_operator_s) {  /* the e-stop check-in, at the HMI's operator.checkin_period_s */
+    if (t_s >= next_operator_s) { /* the e-stop check-in, at the HMI's operator.checkin_period_s */
       stamp(&op.header, &op_seq);
       if (dds_write(operator_writer, &op) == DDS_RETCODE_OK) ++operator_sent;
       next_operator_s = t_s + 0.05;
     }
     if (!o.quiet && t_s >= next_status_s) {
-      fprintf(stderr, "cyclone_client t %.1f s  %s  robot %s x %.3f m v %.3f m/s  cmd %.2f m/s%s\n", t_s,
-              drive_phase_name(plan.phase), view.seen ? state_name(view.safety_state) : "-", view.position_m,
-              view.velocity_mps, c.forward_velocity_mps, c.arm_request ? " ARM" : "");
+      fprintf(stderr, "cyclone_client t %.1f s  %s  robot %s x %.3f m v %.3f m/s  cmd %.2f m/s%s\n",
+              t_s, drive_phase_name(plan.phase), view.seen ? state_name(view.safety_state) : "-",
+              view.position_m, view.velocity_mps, c.forward_velocity_mps,
+              c.arm_request ? " ARM" : "");
       next_status_s = t_s + 1.0;
     }
   }
@@ -396,13 +432,14 @@ int main(int argc, char** argv) {
   if (dds_write(operator_writer, &op) == DDS_RETCODE_OK) ++operator_sent;
   dds_wait_for_acks(operator_writer, DDS_SECS(1));
   const double run_s = since_start_s(mono_ns());
-  dds_delete(participant);  /* no listener runs after this */
+  dds_delete(participant); /* no listener runs after this */
 
   emit_summary(stdout, &plan, commands_sent, operator_sent, run_s);
   if (o.summary_file != NULL) {
     FILE* f = fopen(o.summary_file, "w");
     if (f == NULL) {
-      fprintf(stderr, "satyrr_cyclone_client: cannot write %s: %s\n", o.summary_file, strerror(errno));
+      fprintf(stderr, "satyrr_cyclone_client: cannot write %s: %s\n", o.summary_file,
+              strerror(errno));
       return 2;
     }
     emit_summary(f, &plan, commands_sent, operator_sent, run_s);

@@ -1,8 +1,8 @@
 // FROZEN REFERENCE (tests only), see reference_supervisor.hpp.
-#include "reference_supervisor_detail.hpp"
-
 #include <cmath>
 #include <limits>
+
+#include "reference_supervisor_detail.hpp"
 
 // The state machine's step and its output; the parts it calls are in supervisor_control.cpp,
 // supervisor_health.cpp and supervisor_arming.cpp.
@@ -28,7 +28,8 @@ SafetySupervisor::SafetySupervisor(const SafetyConfig& cfg, EstopLatch restored,
 SafetySupervisor::SafetySupervisor(const SafetyConfig& cfg, const SupervisorStart& start)
     : cfg_(cfg), latch_(start.latch) {
   cfg_.validate();
-  if (start.rewrite_store) latch_version_ = 1;  // differs from anything saved: the caller rewrites the store
+  if (start.rewrite_store)
+    latch_version_ = 1;  // differs from anything saved: the caller rewrites the store
   if (latch_.latched()) {
     state_ = SafetyState::kEstopped;
     reason_ = start.reason == SafetyReason::kStartup ? SafetyReason::kEstopRestored : start.reason;
@@ -56,7 +57,8 @@ void SafetySupervisor::step(const SafetyInput& in, SafetyOutput& out) noexcept {
   const SafetyReason fault = device_fault(in, flags);
   const bool possible = arm_possible(in, v);
   const bool arm = arm_triggered(in, v, possible);
-  const bool standstill = std::fabs(in.controller.measured_forward_speed_mps) < cfg_.standstill_speed_mps;
+  const bool standstill =
+      std::fabs(in.controller.measured_forward_speed_mps) < cfg_.standstill_speed_mps;
   const bool ready = in.controller.ready;
   const bool fallen = in.controller.fallen;
   const bool was_active = active_;
@@ -74,11 +76,13 @@ void SafetySupervisor::step(const SafetyInput& in, SafetyOutput& out) noexcept {
     // once on a fault or fall (balancing is then impossible).
     // Stopped = the ramp is done and the robot stands still (the wheel speed alone dips
     // through zero while the body still leans back).
-    const bool ramp_done = std::fabs(in.controller.reference_forward_speed_mps) < cfg_.standstill_speed_mps &&
-                           std::fabs(in.controller.reference_forward_accel_mps2) < kRampDoneAccelMps2;
+    const bool ramp_done =
+        std::fabs(in.controller.reference_forward_speed_mps) < cfg_.standstill_speed_mps &&
+        std::fabs(in.controller.reference_forward_accel_mps2) < kRampDoneAccelMps2;
     if (active_ && standstill && ramp_done) lowering_ = true;
-    if (active_ && ((lowering_ && standstill && in.controller.height_settled) || fault != SafetyReason::kNone ||
-                    fallen || !ready || elapsed_s(now, estop_entered_ns_) >= cfg_.estop_max_stop_s))
+    if (active_ && ((lowering_ && standstill && in.controller.height_settled) ||
+                    fault != SafetyReason::kNone || fallen || !ready ||
+                    elapsed_s(now, estop_entered_ns_) >= cfg_.estop_max_stop_s))
       active_ = false;
   } else if (state_ == SafetyState::kEstopped) {
     const bool keep = active_ && ready && fault == SafetyReason::kNone && !fallen;
@@ -94,8 +98,9 @@ void SafetySupervisor::step(const SafetyInput& in, SafetyOutput& out) noexcept {
     switch (state_) {
       case SafetyState::kIdle: {
         if (balance_start_allowed(in, ready && standstill && !fallen)) {
-          enter(SafetyState::kBalancing, cfg_.balance_start == BalanceStart::kAutomatic ? SafetyReason::kControllerReady
-                                                                                        : SafetyReason::kOperatorEnable,
+          enter(SafetyState::kBalancing,
+                cfg_.balance_start == BalanceStart::kAutomatic ? SafetyReason::kControllerReady
+                                                               : SafetyReason::kOperatorEnable,
                 now);
         }
         break;
@@ -106,18 +111,25 @@ void SafetySupervisor::step(const SafetyInput& in, SafetyOutput& out) noexcept {
           controller_session_ = in.command.session_id;
           controller_writer_ = in.command.writer;  // bound to the writer that armed it
           controller_last_rx_ns_ = v.rx_ns;
-          if (link_bad(in.link, why)) enter(SafetyState::kDegraded, why, now);
-          else enter(SafetyState::kTeleoperated, SafetyReason::kArmed, now);
+          if (link_bad(in.link, why))
+            enter(SafetyState::kDegraded, why, now);
+          else
+            enter(SafetyState::kTeleoperated, SafetyReason::kArmed, now);
         }
         break;
       case SafetyState::kTeleoperated:
       case SafetyState::kDegraded: {
         SafetyReason stop = SafetyReason::kNone;
-        if (session_ended_event_) stop = SafetyReason::kSessionEnded;
-        else if (session_timeout_event_) stop = SafetyReason::kSessionTimedOut;
-        else if (elapsed_s(now, controller_last_rx_ns_) > cfg_.command_stale_s) stop = SafetyReason::kCommandStale;
-        else if (v.own && v.value_status != SafetyReason::kNone) stop = v.value_status;
-        else if (!checked_in(now)) stop = SafetyReason::kOperatorCheckinLost;
+        if (session_ended_event_)
+          stop = SafetyReason::kSessionEnded;
+        else if (session_timeout_event_)
+          stop = SafetyReason::kSessionTimedOut;
+        else if (elapsed_s(now, controller_last_rx_ns_) > cfg_.command_stale_s)
+          stop = SafetyReason::kCommandStale;
+        else if (v.own && v.value_status != SafetyReason::kNone)
+          stop = v.value_status;
+        else if (!checked_in(now))
+          stop = SafetyReason::kOperatorCheckinLost;
         if (stop != SafetyReason::kNone) {
           enter(SafetyState::kSafeStop, stop, now);
         } else if (link_bad(in.link, why)) {
@@ -156,17 +168,26 @@ void SafetySupervisor::fill_output(const SafetyInput& in, const CommandView& v, 
   const bool driving = is_driving_state(state_);
   out.commands_drive = driving && v.own && v.fresh && v.value_status == SafetyReason::kNone &&
                        in.command.session_id == controller_session_;
-  if (out.commands_drive) out.command_status = SafetyReason::kNone;
-  else if (in.peers.no_compatible_hmi && !driving) out.command_status = SafetyReason::kNoCompatibleHmi;
-  else if (store_refuses_arming(in) && !driving) out.command_status = SafetyReason::kLatchSaveFailed;
-  else if (!v.present) out.command_status = SafetyReason::kNoCommand;
-  else if (v.foreign) out.command_status = SafetyReason::kForeignSession;
-  else if (v.value_status != SafetyReason::kNone) out.command_status = v.value_status;
-  else if (!v.fresh) out.command_status = SafetyReason::kCommandStale;
+  if (out.commands_drive)
+    out.command_status = SafetyReason::kNone;
+  else if (in.peers.no_compatible_hmi && !driving)
+    out.command_status = SafetyReason::kNoCompatibleHmi;
+  else if (store_refuses_arming(in) && !driving)
+    out.command_status = SafetyReason::kLatchSaveFailed;
+  else if (!v.present)
+    out.command_status = SafetyReason::kNoCommand;
+  else if (v.foreign)
+    out.command_status = SafetyReason::kForeignSession;
+  else if (v.value_status != SafetyReason::kNone)
+    out.command_status = v.value_status;
+  else if (!v.fresh)
+    out.command_status = SafetyReason::kCommandStale;
   else if (state_ == SafetyState::kIdle && cfg_.balance_start == BalanceStart::kOperatorEnable)
     out.command_status = SafetyReason::kNotEnabled;
-  else if (!checked_in(in.now_mono_ns)) out.command_status = SafetyReason::kOperatorCheckinLost;
-  else out.command_status = SafetyReason::kNotArmed;
+  else if (!checked_in(in.now_mono_ns))
+    out.command_status = SafetyReason::kOperatorCheckinLost;
+  else
+    out.command_status = SafetyReason::kNotArmed;
   out.speed_cap_mps = state_ == SafetyState::kTeleoperated ? std::numeric_limits<double>::infinity()
                       : state_ == SafetyState::kDegraded   ? cfg_.degraded_speed_cap_mps
                                                            : 0.0;

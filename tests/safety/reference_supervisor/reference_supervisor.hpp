@@ -10,12 +10,12 @@
 //
 //   IDLE --ready & standstill (& operator enable, balance_start: operator_enable)--> BALANCING
 //   BALANCING --fresh own command, near zero, operator checked in, arm--> TELEOPERATED
-//   TELEOPERATED <--loss above, or latency above for its hold / both below for hold--> DEGRADED (speed capped)
-//   TELEOPERATED|DEGRADED --stale, session ended, bad value, check-in lost--> SAFE_STOP (ramp to 0, balancing)
-//   SAFE_STOP --standstill & fresh own command, near zero, arm--> TELEOPERATED
-//   any --fault--> FAULTED (damped) --clear for hold--> IDLE
-//   any --fall--> FALLEN (damped) --upright for hold--> IDLE
-//   any --e-stop latch--> ESTOPPED (controlled stop, lower, then damped) --every latch reset--> BALANCING|IDLE
+//   TELEOPERATED <--loss above, or latency above for its hold / both below for hold--> DEGRADED
+//   (speed capped) TELEOPERATED|DEGRADED --stale, session ended, bad value, check-in lost-->
+//   SAFE_STOP (ramp to 0, balancing) SAFE_STOP --standstill & fresh own command, near zero, arm-->
+//   TELEOPERATED any --fault--> FAULTED (damped) --clear for hold--> IDLE any --fall--> FALLEN
+//   (damped) --upright for hold--> IDLE any --e-stop latch--> ESTOPPED (controlled stop, lower,
+//   then damped) --every latch reset--> BALANCING|IDLE
 // Full table with thresholds: robot_agent/safety/SAFETY.md.
 //
 // Pure: time comes in as SafetyInput::now_mono_ns; step() does no allocation, lock, I/O,
@@ -43,7 +43,7 @@ enum class CommandOrigin : std::uint8_t {
 
 // A binding without a valid writer (a test's plain input) binds the session only.
 inline CommandOrigin command_origin(const ControlBinding& b, std::uint64_t session_id,
-                                       const WriterId& writer) noexcept {
+                                    const WriterId& writer) noexcept {
   if (!b.bound()) return CommandOrigin::kFree;
   if (session_id != b.session_id) return CommandOrigin::kForeignSession;
   if (b.writer.valid() && writer != b.writer) return CommandOrigin::kForeignWriter;
@@ -94,7 +94,7 @@ class SafetySupervisor {
   SafetyConfig cfg_;
   SafetyState state_ = SafetyState::kIdle;
   SafetyReason reason_ = SafetyReason::kStartup;
-  bool active_ = false;  // motors balancing (ESTOPPED: still in its controlled stop)
+  bool active_ = false;    // motors balancing (ESTOPPED: still in its controlled stop)
   bool lowering_ = false;  // ESTOPPED: stopped, lowering the body before damping
 
   EstopLatch latch_;
@@ -121,9 +121,9 @@ class SafetySupervisor {
   bool latency_high_held_ = false;           // ... for degrade_latency_hold_s
   std::int64_t clear_since_ns_ = -1;
 
-  std::uint64_t checkin_session_ = 0;         // the session whose check-ins count (0: none)
-  std::int64_t checkin_rx_ns_ = -1;           // its newest check-in's arrival (-1: none yet)
-  bool enabled_this_step_ = false;            // an operator enable started balancing this step
+  std::uint64_t checkin_session_ = 0;  // the session whose check-ins count (0: none)
+  std::int64_t checkin_rx_ns_ = -1;    // its newest check-in's arrival (-1: none yet)
+  bool enabled_this_step_ = false;     // an operator enable started balancing this step
 
   std::uint64_t last_foreign_session_ = 0;
   std::uint32_t last_foreign_seq_ = 0;

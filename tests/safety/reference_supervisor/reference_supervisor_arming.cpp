@@ -1,7 +1,5 @@
 // FROZEN REFERENCE (tests only), see reference_supervisor.hpp.
 // SafetySupervisor: arming, the operator check-in and the balance start.
-#include "reference_supervisor_detail.hpp"
-
 #include <cmath>
 
 #include "reference_supervisor_detail.hpp"
@@ -11,13 +9,14 @@ using namespace supervisor_detail;
 
 bool SafetySupervisor::arm_possible(const SafetyInput& in, const CommandView& v) const noexcept {
   const bool from_stop = state_ == SafetyState::kBalancing || state_ == SafetyState::kSafeStop;
-  return from_stop && !in.peers.no_compatible_hmi && !store_refuses_arming(in) && checked_in(in.now_mono_ns) &&
-         v.own && v.fresh && v.value_status == SafetyReason::kNone &&
+  return from_stop && !in.peers.no_compatible_hmi && !store_refuses_arming(in) &&
+         checked_in(in.now_mono_ns) && v.own && v.fresh && v.value_status == SafetyReason::kNone &&
          command_near_zero(in.command, cfg_.arm) &&
          std::fabs(in.controller.measured_forward_speed_mps) < cfg_.standstill_speed_mps;
 }
 
-bool SafetySupervisor::arm_triggered(const SafetyInput& in, const CommandView& v, bool possible) noexcept {
+bool SafetySupervisor::arm_triggered(const SafetyInput& in, const CommandView& v,
+                                     bool possible) noexcept {
   const CommandInput& c = in.command;
   bool edge = false;
   if (v.own && v.fresh) {
@@ -40,14 +39,16 @@ bool SafetySupervisor::arm_triggered(const SafetyInput& in, const CommandView& v
 // the session whose command the loop sees, which is the one that may arm. The DDS edge
 // hands over only OperatorControl arrivals of the command stream's session.
 void SafetySupervisor::update_checkin(const SafetyInput& in) noexcept {
-  const std::uint64_t target =
-      controller_session_ != 0 ? controller_session_ : (in.command.present ? in.command.session_id : 0);
+  const std::uint64_t target = controller_session_ != 0
+                                   ? controller_session_
+                                   : (in.command.present ? in.command.session_id : 0);
   if (target != checkin_session_) {
     checkin_session_ = target;
     checkin_rx_ns_ = -1;
   }
   const OperatorInput& op = in.op;
-  if (target != 0 && op.checkin_present && op.checkin_session_id == target && op.checkin_rx_mono_ns > checkin_rx_ns_)
+  if (target != 0 && op.checkin_present && op.checkin_session_id == target &&
+      op.checkin_rx_mono_ns > checkin_rx_ns_)
     checkin_rx_ns_ = op.checkin_rx_mono_ns;
 }
 

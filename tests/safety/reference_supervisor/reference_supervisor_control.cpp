@@ -1,7 +1,6 @@
 // FROZEN REFERENCE (tests only), see reference_supervisor.hpp.
-// SafetySupervisor: the e-stop latch and who controls (session, writer, foreign and invalid command counts).
-#include "reference_supervisor_detail.hpp"
-
+// SafetySupervisor: the e-stop latch and who controls (session, writer, foreign and invalid command
+// counts).
 #include <cmath>
 
 #include "reference_supervisor_detail.hpp"
@@ -21,12 +20,16 @@ void SafetySupervisor::update_latch(const SafetyInput& in) noexcept {
   prev_hmi_reset_ = e.hmi_reset;
   prev_local_reset_ = e.local_reset;
   if (hmi_edge && latch_.hmi) {
-    if (e.hmi_estop) ++counters_.refused_estop_resets;
-    else latch_.hmi = false;
+    if (e.hmi_estop)
+      ++counters_.refused_estop_resets;
+    else
+      latch_.hmi = false;
   }
   if (local_edge && latch_.local) {
-    if (e.local_estop) ++counters_.refused_estop_resets;
-    else latch_.local = false;
+    if (e.local_estop)
+      ++counters_.refused_estop_resets;
+    else
+      latch_.local = false;
   }
   if (!(latch_ == before)) ++latch_version_;
 }
@@ -59,7 +62,8 @@ void SafetySupervisor::update_control(const SafetyInput& in, CommandView& v) noe
       controller_session_ = 0;
       session_ended_event_ = true;
     } else {
-      if (v.present && origin_of(c) == CommandOrigin::kController && v.rx_ns > controller_last_rx_ns_)
+      if (v.present && origin_of(c) == CommandOrigin::kController &&
+          v.rx_ns > controller_last_rx_ns_)
         controller_last_rx_ns_ = v.rx_ns;
       if (elapsed_s(now, controller_last_rx_ns_) > cfg_.session_timeout_s) {
         controller_session_ = 0;
@@ -72,7 +76,8 @@ void SafetySupervisor::update_control(const SafetyInput& in, CommandView& v) noe
   v.foreign_writer = v.present && origin == CommandOrigin::kForeignWriter;
   v.foreign = v.present && !v.own;
   count_foreign_writer(v, c);
-  if (v.foreign && !v.foreign_writer && !(counted_foreign_ && last_foreign_session_ == c.session_id && last_foreign_seq_ == c.seq)) {
+  if (v.foreign && !v.foreign_writer &&
+      !(counted_foreign_ && last_foreign_session_ == c.session_id && last_foreign_seq_ == c.seq)) {
     ++counters_.rejected_foreign_commands;
     counted_foreign_ = true;
     last_foreign_session_ = c.session_id;

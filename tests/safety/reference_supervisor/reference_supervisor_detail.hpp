@@ -14,7 +14,8 @@ inline double elapsed_s(std::int64_t now_ns, std::int64_t since_ns) noexcept {
 }
 
 // Starts (or keeps) a timer while `cond` holds; returns true once it held for hold_s.
-inline bool held_for(bool cond, std::int64_t now_ns, std::int64_t& since_ns, double hold_s) noexcept {
+inline bool held_for(bool cond, std::int64_t now_ns, std::int64_t& since_ns,
+                     double hold_s) noexcept {
   if (!cond) {
     since_ns = -1;
     return false;
@@ -44,9 +45,9 @@ bool command_near_zero(const CommandInput& c, const ArmConfig& arm) noexcept;
 
 struct SafetySupervisor::CommandView {
   bool present = false;
-  bool fresh = false;    // age within command_stale_s
-  bool own = false;      // nobody holds control, or this session does
-  bool foreign = false;  // another session holds control
+  bool fresh = false;           // age within command_stale_s
+  bool own = false;             // nobody holds control, or this session does
+  bool foreign = false;         // another session holds control
   bool foreign_writer = false;  // the controlling session's id from another writer
   SafetyReason value_status = SafetyReason::kNone;
   std::int64_t rx_ns = 0;

@@ -1,9 +1,8 @@
 // FROZEN REFERENCE (tests only), see reference_supervisor.hpp.
 // SafetySupervisor: device faults and link quality (degrade and recover thresholds).
-#include "reference_supervisor_detail.hpp"
-
 #include <cmath>
 
+#include "reference_supervisor_detail.hpp"
 #include "satyrr/robot/safety/device_fault_flags.hpp"
 
 namespace satyrr::robot::safety_reference {
@@ -43,13 +42,15 @@ SafetyReason SafetySupervisor::device_fault(const SafetyInput& in, std::uint32_t
 // that has been slow for the hold goes to DEGRADED directly.
 void SafetySupervisor::update_latency(const SafetyInput& in) noexcept {
   const LinkInput& l = in.link;
-  const bool high =
-      l.latency_valid && std::isfinite(l.latency_p99_ms) && l.latency_p99_ms > cfg_.degrade_latency_p99_ms;
-  latency_high_held_ = held_for(high, in.now_mono_ns, latency_high_since_ns_, cfg_.degrade_latency_hold_s);
+  const bool high = l.latency_valid && std::isfinite(l.latency_p99_ms) &&
+                    l.latency_p99_ms > cfg_.degrade_latency_p99_ms;
+  latency_high_held_ =
+      held_for(high, in.now_mono_ns, latency_high_since_ns_, cfg_.degrade_latency_hold_s);
 }
 
 bool SafetySupervisor::link_bad(const LinkInput& l, SafetyReason& why) const noexcept {
-  if (l.loss_valid && std::isfinite(l.loss_percent_window) && l.loss_percent_window > cfg_.degrade_loss_percent) {
+  if (l.loss_valid && std::isfinite(l.loss_percent_window) &&
+      l.loss_percent_window > cfg_.degrade_loss_percent) {
     why = SafetyReason::kLinkLossHigh;
     return true;
   }

@@ -3,16 +3,16 @@
 // its thread-local state uses the initial-exec TLS model, so reading it never allocates.
 #include "satyrr/testing/alloc_counter.h"
 
+#include <dlfcn.h>
 #include <fcntl.h>
 #include <unistd.h>
-#include <dlfcn.h>
 
 #include <atomic>
 #include <cerrno>
-#include <new>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <new>
 
 extern "C" {
 void* __libc_malloc(size_t size);
@@ -29,8 +29,10 @@ namespace {
 // Initial-exec TLS: a fixed offset from the thread pointer, no __tls_get_addr (which may
 // allocate) on first use.
 constinit thread_local bool t_in_step __attribute__((tls_model("initial-exec"))) = false;
-constinit thread_local std::uint64_t t_steps __attribute__((tls_model("initial-exec"))) = 0;   // steps begun
-constinit thread_local std::uint64_t t_thread __attribute__((tls_model("initial-exec"))) = 0;  // 0: never marked
+constinit thread_local std::uint64_t t_steps __attribute__((tls_model("initial-exec"))) =
+    0;  // steps begun
+constinit thread_local std::uint64_t t_thread __attribute__((tls_model("initial-exec"))) =
+    0;  // 0: never marked
 
 std::atomic<std::uint64_t> g_threads{0}, g_steps{0}, g_first{0}, g_step_allocs{0}, g_step_bytes{0},
     g_step_frees{0}, g_unmarked{0};
@@ -68,7 +70,8 @@ void report_path(char* out, std::size_t cap, const char* pattern) {
   std::size_t n = 0;
   for (const char* p = pattern; *p != '\0' && n + 1 < cap; ++p) {
     if (p[0] == '%' && p[1] == 'p') {
-      n += static_cast<std::size_t>(std::snprintf(out + n, cap - n, "%d", static_cast<int>(getpid())));
+      n += static_cast<std::size_t>(
+          std::snprintf(out + n, cap - n, "%d", static_cast<int>(getpid())));
       ++p;
     } else {
       out[n++] = *p;
@@ -87,29 +90,32 @@ __attribute__((destructor)) void write_report() {
   SatyrrAllocCounts c{};
   satyrr_alloc_counter_read(&c);
   char buf[8192];
-  int n = std::snprintf(buf, sizeof buf,
-                        "alloc_counter:\n  pid: %d\n  marked_threads: %llu\n  marked_steps: %llu\n"
-                        "  first_step_allocations: %llu\n  step_allocations: %llu\n  step_bytes: %llu\n"
-                        "  step_frees: %llu\n  unmarked_allocations: %llu\n  events:%s\n",
-                        static_cast<int>(getpid()), static_cast<unsigned long long>(c.marked_threads),
-                        static_cast<unsigned long long>(c.marked_steps),
-                        static_cast<unsigned long long>(c.first_step_allocations),
-                        static_cast<unsigned long long>(c.step_allocations),
-                        static_cast<unsigned long long>(c.step_bytes), static_cast<unsigned long long>(c.step_frees),
-                        static_cast<unsigned long long>(c.unmarked_allocations), c.step_allocations ? "" : " []");
+  int n = std::snprintf(
+      buf, sizeof buf,
+      "alloc_counter:\n  pid: %d\n  marked_threads: %llu\n  marked_steps: %llu\n"
+      "  first_step_allocations: %llu\n  step_allocations: %llu\n  step_bytes: %llu\n"
+      "  step_frees: %llu\n  unmarked_allocations: %llu\n  events:%s\n",
+      static_cast<int>(getpid()), static_cast<unsigned long long>(c.marked_threads),
+      static_cast<unsigned long long>(c.marked_steps),
+      static_cast<unsigned long long>(c.first_step_allocations),
+      static_cast<unsigned long long>(c.step_allocations),
+      static_cast<unsigned long long>(c.step_bytes), static_cast<unsigned long long>(c.step_frees),
+      static_cast<unsigned long long>(c.unmarked_allocations), c.step_allocations ? "" : " []");
   SatyrrAllocEvent ev[kSatyrrAllocEvents];
   const int k = satyrr_alloc_counter_events(ev, kSatyrrAllocEvents);
   for (int i = 0; i < k && n > 0 && n < static_cast<int>(sizeof buf); ++i) {
     Dl_info info{};
     const bool named = dladdr(ev[i].caller, &info) != 0 && info.dli_fname != nullptr;
-    const auto offset = named ? static_cast<unsigned long long>(static_cast<const char*>(ev[i].caller) -
-                                                                static_cast<const char*>(info.dli_fbase))
-                              : 0ULL;
-    n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n),
-                       "    - {thread: %llu, step: %llu, size: %llu, caller: \"%s+0x%llx\", symbol: \"%s\"}\n",
-                       static_cast<unsigned long long>(ev[i].thread), static_cast<unsigned long long>(ev[i].step),
-                       static_cast<unsigned long long>(ev[i].size), named ? info.dli_fname : "?", offset,
-                       named && info.dli_sname ? info.dli_sname : "?");
+    const auto offset =
+        named ? static_cast<unsigned long long>(static_cast<const char*>(ev[i].caller) -
+                                                static_cast<const char*>(info.dli_fbase))
+              : 0ULL;
+    n += std::snprintf(
+        buf + n, sizeof buf - static_cast<std::size_t>(n),
+        "    - {thread: %llu, step: %llu, size: %llu, caller: \"%s+0x%llx\", symbol: \"%s\"}\n",
+        static_cast<unsigned long long>(ev[i].thread), static_cast<unsigned long long>(ev[i].step),
+        static_cast<unsigned long long>(ev[i].size), named ? info.dli_fname : "?", offset,
+        named && info.dli_sname ? info.dli_sname : "?");
   }
   if (n > static_cast<int>(sizeof buf)) n = static_cast<int>(sizeof buf);
   for (int done = 0; n > 0 && done < n;) {
@@ -179,7 +185,8 @@ void* reallocarray(void* p, size_t n, size_t size) noexcept {
 }
 
 void free(void* p) noexcept {
-  if (p != nullptr && t_in_step && t_steps > 1) g_step_frees.fetch_add(1, std::memory_order_relaxed);
+  if (p != nullptr && t_in_step && t_steps > 1)
+    g_step_frees.fetch_add(1, std::memory_order_relaxed);
   __libc_free(p);
 }
 

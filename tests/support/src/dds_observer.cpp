@@ -6,12 +6,12 @@
 #include <satyrr_msgs/OperatorControlPubSubTypes.h>
 #include <satyrr_msgs/RobotStatePubSubTypes.h>
 #include <satyrr_msgs/TeleopCommandPubSubTypes.h>
-#include <satyrr_msgs/wire.hpp>
 
 #include <atomic>
-#include <ctime>
-#include <stdexcept>
 #include <chrono>
+#include <ctime>
+#include <satyrr_msgs/wire.hpp>
+#include <stdexcept>
 #include <thread>
 
 #include "satyrr/dds/participant.hpp"
@@ -57,84 +57,94 @@ struct DdsObserver::Impl {
     }
     return w;
   }
-  double now_s() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); }
+  double now_s() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
 };
 
 DdsObserver::DdsObserver(int domain_id, const std::string& profiles_file)
     : DdsObserver(domain_id, profiles_file, dds::SecurityConfig{}) {}
 
-DdsObserver::DdsObserver(int domain_id, const std::string& profiles_file, const dds::SecurityConfig& security,
-                         int participant_id)
+DdsObserver::DdsObserver(int domain_id, const std::string& profiles_file,
+                         const dds::SecurityConfig& security, int participant_id)
     : impl_(std::make_unique<Impl>()) {
   dds::DdsConfig cfg;
   cfg.profiles_file = profiles_file;
   cfg.participant_profile = "satyrr_loopback";
   cfg.domain_id = domain_id;
   cfg.security = security;
-  impl_->participant = std::make_unique<dds::Participant>(cfg, "satyrr_test_observer", participant_id);
+  impl_->participant =
+      std::make_unique<dds::Participant>(cfg, "satyrr_test_observer", participant_id);
   auto& p = *impl_->participant;
-  auto* state_topic = p.topic(satyrr::topics::kRobotState.name, fdds::TypeSupport(new msg::RobotStatePubSubType()));
-  auto* hmi_topic = p.topic(satyrr::topics::kHmiState.name, fdds::TypeSupport(new msg::HmiStatePubSubType()));
-  auto* cmd_topic = p.topic(satyrr::topics::kTeleopCommand.name, fdds::TypeSupport(new msg::TeleopCommandPubSubType()));
-  auto* ff_topic = p.topic(satyrr::topics::kForceFeedback.name, fdds::TypeSupport(new msg::ForceFeedbackPubSubType()));
+  auto* state_topic =
+      p.topic(satyrr::topics::kRobotState.name, fdds::TypeSupport(new msg::RobotStatePubSubType()));
+  auto* hmi_topic =
+      p.topic(satyrr::topics::kHmiState.name, fdds::TypeSupport(new msg::HmiStatePubSubType()));
+  auto* cmd_topic = p.topic(satyrr::topics::kTeleopCommand.name,
+                            fdds::TypeSupport(new msg::TeleopCommandPubSubType()));
+  auto* ff_topic = p.topic(satyrr::topics::kForceFeedback.name,
+                           fdds::TypeSupport(new msg::ForceFeedbackPubSubType()));
   Impl* impl = impl_.get();
-  impl_->robot_listener = std::make_unique<dds::SampleListener<msg::RobotState>>([impl](const dds::Received<msg::RobotState>& rx) {
-    const msg::RobotState& m = rx.sample;
-    RobotStateRecord r;
-    r.t_s = impl->now_s();
-    r.session_id = m.header().session_id();
-    r.state = static_cast<std::uint32_t>(m.safety_state());
-    r.reason = m.safety_reason();
-    r.balance_valid = m.balance_valid();
-    r.pitch_rad = m.pitch_rad();
-    r.velocity_mps = m.velocity_mps();
-    r.position_m = m.position_m();
-    r.motors_damped = m.motors_damped();
-    r.controller_session_id = m.controller_session_id();
-    r.rejected_foreign_commands = m.rejected_foreign_commands();
-    r.device_fault_flags = m.device_fault_flags();
-    r.echo_session_id = m.echo().session_id();
-    r.echo_seq = m.echo().seq();
-    r.yaw_rad = m.yaw_rad();
-    r.loop_overruns = m.loop_overruns();
-    r.rejected_foreign_writer = m.rejected_foreign_writer();
-    r.rejected_implausible_seq = m.rejected_implausible_seq();
-    r.rejected_operator_control = m.rejected_operator_control();
-    r.rejected_link_stats = m.rejected_link_stats();
-    std::lock_guard<std::mutex> lock(impl->mutex);
-    impl->robot.push_back(r);
-  });
-  impl_->hmi_listener = std::make_unique<dds::SampleListener<msg::HmiState>>([impl](const dds::Received<msg::HmiState>& rx) {
-    const msg::HmiState& m = rx.sample;
-    HmiStateRecord r;
-    r.t_s = impl->now_s();
-    r.session_id = m.header().session_id();
-    r.link_up = m.link_up();
-    r.estop = m.estop();
-    r.actuator_force_n[0] = m.actuator_force_n()[0];
-    r.actuator_force_n[1] = m.actuator_force_n()[1];
-    r.feedback_ramp = m.feedback_ramp();
-    r.p_x_input_m = m.p_x_input_m();
-    r.theta_h_rad = m.theta_h_rad();
-    r.stop_reason = static_cast<std::uint32_t>(m.stop_reason());
-    std::lock_guard<std::mutex> lock(impl->mutex);
-    impl->hmi.push_back(r);
-  });
-  impl_->command_listener = std::make_unique<dds::SampleListener<msg::TeleopCommand>>([impl](const dds::Received<msg::TeleopCommand>& rx) {
-    if (!impl->record_commands.load(std::memory_order_relaxed)) return;
-    const msg::TeleopCommand& m = rx.sample;
-    CommandRecord r;
-    r.t_s = impl->now_s();
-    r.session_id = m.header().session_id();
-    r.seq = m.header().seq();
-    r.mode = static_cast<std::uint32_t>(m.mode());
-    r.forward_velocity_mps = m.forward_velocity_mps();
-    r.yaw_rate_radps = m.yaw_rate_radps();
-    r.tilt_des_rad = m.tilt_des_rad();
-    r.arm_request = m.arm_request();
-    std::lock_guard<std::mutex> lock(impl->mutex);
-    impl->commands.push_back(r);
-  });
+  impl_->robot_listener = std::make_unique<dds::SampleListener<msg::RobotState>>(
+      [impl](const dds::Received<msg::RobotState>& rx) {
+        const msg::RobotState& m = rx.sample;
+        RobotStateRecord r;
+        r.t_s = impl->now_s();
+        r.session_id = m.header().session_id();
+        r.state = static_cast<std::uint32_t>(m.safety_state());
+        r.reason = m.safety_reason();
+        r.balance_valid = m.balance_valid();
+        r.pitch_rad = m.pitch_rad();
+        r.velocity_mps = m.velocity_mps();
+        r.position_m = m.position_m();
+        r.motors_damped = m.motors_damped();
+        r.controller_session_id = m.controller_session_id();
+        r.rejected_foreign_commands = m.rejected_foreign_commands();
+        r.device_fault_flags = m.device_fault_flags();
+        r.echo_session_id = m.echo().session_id();
+        r.echo_seq = m.echo().seq();
+        r.yaw_rad = m.yaw_rad();
+        r.loop_overruns = m.loop_overruns();
+        r.rejected_foreign_writer = m.rejected_foreign_writer();
+        r.rejected_implausible_seq = m.rejected_implausible_seq();
+        r.rejected_operator_control = m.rejected_operator_control();
+        r.rejected_link_stats = m.rejected_link_stats();
+        std::lock_guard<std::mutex> lock(impl->mutex);
+        impl->robot.push_back(r);
+      });
+  impl_->hmi_listener = std::make_unique<dds::SampleListener<msg::HmiState>>(
+      [impl](const dds::Received<msg::HmiState>& rx) {
+        const msg::HmiState& m = rx.sample;
+        HmiStateRecord r;
+        r.t_s = impl->now_s();
+        r.session_id = m.header().session_id();
+        r.link_up = m.link_up();
+        r.estop = m.estop();
+        r.actuator_force_n[0] = m.actuator_force_n()[0];
+        r.actuator_force_n[1] = m.actuator_force_n()[1];
+        r.feedback_ramp = m.feedback_ramp();
+        r.p_x_input_m = m.p_x_input_m();
+        r.theta_h_rad = m.theta_h_rad();
+        r.stop_reason = static_cast<std::uint32_t>(m.stop_reason());
+        std::lock_guard<std::mutex> lock(impl->mutex);
+        impl->hmi.push_back(r);
+      });
+  impl_->command_listener = std::make_unique<dds::SampleListener<msg::TeleopCommand>>(
+      [impl](const dds::Received<msg::TeleopCommand>& rx) {
+        if (!impl->record_commands.load(std::memory_order_relaxed)) return;
+        const msg::TeleopCommand& m = rx.sample;
+        CommandRecord r;
+        r.t_s = impl->now_s();
+        r.session_id = m.header().session_id();
+        r.seq = m.header().seq();
+        r.mode = static_cast<std::uint32_t>(m.mode());
+        r.forward_velocity_mps = m.forward_velocity_mps();
+        r.yaw_rate_radps = m.yaw_rate_radps();
+        r.tilt_des_rad = m.tilt_des_rad();
+        r.arm_request = m.arm_request();
+        std::lock_guard<std::mutex> lock(impl->mutex);
+        impl->commands.push_back(r);
+      });
   // Under DDS Security, Access-Permissions refuses an endpoint the identity may not have:
   // it is not created (Participant::writer / reader throw).
   const auto writer_or_refused = [&](fdds::Topic* t, const char* profile) -> fdds::DataWriter* {
@@ -154,7 +164,8 @@ DdsObserver::DdsObserver(int domain_id, const std::string& profiles_file, const 
       return nullptr;
     }
   };
-  impl_->command_reader = reader_or_refused(cmd_topic, "command_reader", impl_->command_listener.get());
+  impl_->command_reader =
+      reader_or_refused(cmd_topic, "command_reader", impl_->command_listener.get());
   impl_->state_reader = reader_or_refused(state_topic, "state_reader", impl_->robot_listener.get());
   reader_or_refused(hmi_topic, "hmi_state_reader", impl_->hmi_listener.get());
   impl_->command_writer = writer_or_refused(cmd_topic, "command_writer");
@@ -201,14 +212,17 @@ std::vector<HmiStateRecord> DdsObserver::hmi_states() const {
   return impl_->hmi;
 }
 
-void DdsObserver::record_commands(bool on) { impl_->record_commands.store(on, std::memory_order_relaxed); }
+void DdsObserver::record_commands(bool on) {
+  impl_->record_commands.store(on, std::memory_order_relaxed);
+}
 
 std::vector<CommandRecord> DdsObserver::commands() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
   return impl_->commands;
 }
 
-RobotStateRecord DdsObserver::wait_robot(const std::function<bool(const RobotStateRecord&)>& pred, double timeout_s) const {
+RobotStateRecord DdsObserver::wait_robot(const std::function<bool(const RobotStateRecord&)>& pred,
+                                         double timeout_s) const {
   const double end = now_s() + timeout_s;
   std::size_t seen = 0;
   while (now_s() < end) {
@@ -225,7 +239,8 @@ RobotStateRecord DdsObserver::wait_robot(const std::function<bool(const RobotSta
   return none;
 }
 
-HmiStateRecord DdsObserver::wait_hmi(const std::function<bool(const HmiStateRecord&)>& pred, double timeout_s) const {
+HmiStateRecord DdsObserver::wait_hmi(const std::function<bool(const HmiStateRecord&)>& pred,
+                                     double timeout_s) const {
   const double end = now_s() + timeout_s;
   std::size_t seen = 0;
   while (now_s() < end) {
@@ -264,7 +279,8 @@ void DdsObserver::check_in(std::uint64_t session_id) {
 void DdsObserver::set_checking_in(bool on) { impl_->checking_in = on; }
 double DdsObserver::last_checkin_s() const { return impl_->last_checkin_s; }
 
-void DdsObserver::publish_commands(msg::TeleopCommand& cmd, std::uint32_t& seq, double v_mps, bool arm, int n) {
+void DdsObserver::publish_commands(msg::TeleopCommand& cmd, std::uint32_t& seq, double v_mps,
+                                   bool arm, int n) {
   for (int i = 0; i < n; ++i) {
     if (seq % 50 == 0 && impl_->checking_in) check_in(cmd.header().session_id());
     cmd.header().seq(++seq);
@@ -285,24 +301,30 @@ std::int64_t realtime_ns() {
 
 void DdsObserver::publish_operator_control(msg::OperatorControl& m) {
   auto& p = *impl_->participant;
-  auto* w = impl_->operator_writer != nullptr
-                ? impl_->operator_writer
-                : impl_->lazy_writer(impl_->operator_writer,
-                                     p.topic<msg::OperatorControlPubSubType>(satyrr::topics::kOperatorControl.name),
-                                     "operator_control_writer");
+  auto* w =
+      impl_->operator_writer != nullptr
+          ? impl_->operator_writer
+          : impl_->lazy_writer(
+                impl_->operator_writer,
+                p.topic<msg::OperatorControlPubSubType>(satyrr::topics::kOperatorControl.name),
+                "operator_control_writer");
   m.header().sample_stamp_realtime_ns(realtime_ns());
   m.header().send_stamp_realtime_ns(m.header().sample_stamp_realtime_ns());
   if (w != nullptr) w->write(&m);
 }
 
-bool DdsObserver::operator_control_writer_refused() const { return impl_->operator_writer == nullptr; }
+bool DdsObserver::operator_control_writer_refused() const {
+  return impl_->operator_writer == nullptr;
+}
 
 void DdsObserver::publish_link_stats(msg::LinkStats& m) {
   auto& p = *impl_->participant;
-  auto* w = impl_->link_stats_writer != nullptr
-                ? impl_->link_stats_writer
-                : impl_->lazy_writer(impl_->link_stats_writer, p.topic<msg::LinkStatsPubSubType>(satyrr::topics::kLinkStats.name),
-                                     "link_stats_writer");
+  auto* w =
+      impl_->link_stats_writer != nullptr
+          ? impl_->link_stats_writer
+          : impl_->lazy_writer(impl_->link_stats_writer,
+                               p.topic<msg::LinkStatsPubSubType>(satyrr::topics::kLinkStats.name),
+                               "link_stats_writer");
   m.header().sample_stamp_realtime_ns(realtime_ns());
   m.header().send_stamp_realtime_ns(m.header().sample_stamp_realtime_ns());
   if (w != nullptr) w->write(&m);

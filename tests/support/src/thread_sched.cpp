@@ -55,12 +55,18 @@ std::set<int> own_cpus() {
 
 std::string policy_name(int policy) {
   switch (policy) {
-    case SCHED_OTHER: return "OTHER";
-    case SCHED_FIFO: return "FIFO";
-    case SCHED_RR: return "RR";
-    case SCHED_BATCH: return "BATCH";
-    case SCHED_IDLE: return "IDLE";
-    default: return "policy " + std::to_string(policy);
+    case SCHED_OTHER:
+      return "OTHER";
+    case SCHED_FIFO:
+      return "FIFO";
+    case SCHED_RR:
+      return "RR";
+    case SCHED_BATCH:
+      return "BATCH";
+    case SCHED_IDLE:
+      return "IDLE";
+    default:
+      return "policy " + std::to_string(policy);
   }
 }
 

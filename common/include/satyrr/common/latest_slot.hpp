@@ -30,13 +30,14 @@ namespace satyrr {
 
 struct NoSlotProbe {
   static void writer_mid_copy(int /*copy*/) noexcept {}  // the writer has stored half of a copy
-  static void reader_copied() noexcept {}                // a reader copied the words, not yet checked
+  static void reader_copied() noexcept {}  // a reader copied the words, not yet checked
 };
 
 template <typename T, typename Probe = NoSlotProbe>
 class LatestSlot {
   static_assert(std::is_trivially_copyable_v<T>, "LatestSlot needs a trivially copyable type");
-  static constexpr std::size_t kWords = (sizeof(T) + sizeof(std::uint64_t) - 1) / sizeof(std::uint64_t);
+  static constexpr std::size_t kWords =
+      (sizeof(T) + sizeof(std::uint64_t) - 1) / sizeof(std::uint64_t);
   using Words = std::array<std::atomic<std::uint64_t>, kWords>;
 
  public:

@@ -29,23 +29,24 @@ enum class PortSign : int { kHmi = -1, kRobot = 1 };
 
 struct PortConfig {
   PortSign sign = PortSign::kHmi;
-  bool control = true;        // false: observe only (W may go negative), never modify the output
-  double tolerance_j = 0.0;   // W may go this far below 0 before the controller acts (>= 0)
+  bool control = true;       // false: observe only (W may go negative), never modify the output
+  double tolerance_j = 0.0;  // W may go this far below 0 before the controller acts (>= 0)
 };
 
 struct PortStep {
-  double output = 0.0;         // the port's output after the controller (scaled by k)
-  double scale = 1.0;          // k
-  double power_in_w = 0.0;     // P_in with the controlled output
-  bool dissipating = false;    // k < 1 this step
+  double output = 0.0;       // the port's output after the controller (scaled by k)
+  double scale = 1.0;        // k
+  double power_in_w = 0.0;   // P_in with the controlled output
+  bool dissipating = false;  // k < 1 this step
 };
 
 struct PortEnergies {
-  double energy_in_j = 0.0;       // entered the channel at this port
-  double energy_out_j = 0.0;      // left the channel at this port (after the controller)
-  double dissipated_j = 0.0;      // taken out by this port's controller
-  double remote_energy_in_j = 0.0;  // the other port's E_in (relative to its session's first sample)
-  double observed_energy_j = 0.0;   // W = remote E_in - E_out
+  double energy_in_j = 0.0;   // entered the channel at this port
+  double energy_out_j = 0.0;  // left the channel at this port (after the controller)
+  double dissipated_j = 0.0;  // taken out by this port's controller
+  double remote_energy_in_j =
+      0.0;                         // the other port's E_in (relative to its session's first sample)
+  double observed_energy_j = 0.0;  // W = remote E_in - E_out
 };
 
 // The other port's newest report as the local step takes it (present = false: none yet).

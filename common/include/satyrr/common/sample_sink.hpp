@@ -11,7 +11,8 @@ template <typename Msg>
 class SampleSink {
  public:
   virtual ~SampleSink() = default;
-  virtual bool record(const Msg& m, std::int64_t recv_stamp_ns, std::int64_t source_stamp_ns) noexcept = 0;
+  virtual bool record(const Msg& m, std::int64_t recv_stamp_ns,
+                      std::int64_t source_stamp_ns) noexcept = 0;
 };
 
 }  // namespace satyrr

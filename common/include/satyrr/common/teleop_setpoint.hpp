@@ -11,12 +11,12 @@ enum class TeleopMode : std::uint8_t { kStop = 0, kVelocity = 1, kAcceleration =
 
 struct TeleopSetpoint {
   TeleopMode mode = TeleopMode::kStop;
-  double forward_velocity_mps = 0.0;   // velocity mapping: desired forward velocity
-  double yaw_rate_radps = 0.0;         // both mappings
-  double tilt_des_rad = 0.0;           // acceleration mapping: theta_R^des (forward positive)
+  double forward_velocity_mps = 0.0;  // velocity mapping: desired forward velocity
+  double yaw_rate_radps = 0.0;        // both mappings
+  double tilt_des_rad = 0.0;          // acceleration mapping: theta_R^des (forward positive)
   double tilt_des_rate_radps = 0.0;
   double tilt_des_accel_radps2 = 0.0;
-  bool arm_request = false;            // the operator holds "arm" (acts on a rising edge)
+  bool arm_request = false;  // the operator holds "arm" (acts on a rising edge)
 };
 
 // The set-point with every motion term zeroed (mode kStop), keeping the arm request.

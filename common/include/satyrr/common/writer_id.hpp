@@ -18,7 +18,9 @@ struct WriterId {
     return false;
   }
   // Same participant (first 12 bytes: the GUID prefix).
-  bool same_participant(const WriterId& o) const noexcept { return std::memcmp(guid.data(), o.guid.data(), 12) == 0; }
+  bool same_participant(const WriterId& o) const noexcept {
+    return std::memcmp(guid.data(), o.guid.data(), 12) == 0;
+  }
   friend bool operator==(const WriterId& a, const WriterId& b) noexcept { return a.guid == b.guid; }
   friend bool operator!=(const WriterId& a, const WriterId& b) noexcept { return !(a == b); }
 };

@@ -19,7 +19,8 @@ ForcePlateConfig parse_force_plate(config::ConfigSection s) {
   c.home_cop_x_m = s.number("home_cop_x_m", 0.0, Range::closed(-0.5, 0.5));
   c.home_cop_y_m = s.number("home_cop_y_m", 0.0, Range::closed(-0.5, 0.5));
   auto cells = s.sections("cells");
-  if (cells.size() != 6) s.fail("cells", "needs exactly 6 load cells, got " + std::to_string(cells.size()));
+  if (cells.size() != 6)
+    s.fail("cells", "needs exactly 6 load cells, got " + std::to_string(cells.size()));
   for (std::size_t i = 0; i < 6; ++i) {
     auto& cs = cells[i];
     auto& cell = c.cells[i];
@@ -27,7 +28,8 @@ ForcePlateConfig parse_force_plate(config::ConfigSection s) {
     const auto u = cs.numbers("axis", {}, 3, Range::closed(-1.0, 1.0));
     cell.position_m = Eigen::Vector3d(p[0], p[1], p[2]);
     const Eigen::Vector3d axis(u[0], u[1], u[2]);
-    if (std::fabs(axis.norm() - 1.0) > 0.01) cs.fail("axis", "must be a unit vector (norm within 1 %)");
+    if (std::fabs(axis.norm() - 1.0) > 0.01)
+      cs.fail("axis", "must be a unit vector (norm within 1 %)");
     cell.axis = axis.normalized();
     cell.gain_n_per_v = cs.required_number("gain_n_per_v", Range{0.0, 1e6, false, true});
     cell.offset_v = cs.number("offset_v", 0.0, Range::closed(-100.0, 100.0));

@@ -14,8 +14,9 @@ TwoSlopeMap parse_two_slope_map(config::ConfigSection s, const TwoSlopeKeys& key
                                   map_value_text(m.dead_band) + ")");
   m.c_swp = m.slope_1 * (m.switch_point - m.dead_band);
   if (m.c_swp >= m.output_max)
-    s.fail(keys.output_max, "alpha_1 * (" + std::string(keys.switch_point) + " - " + keys.dead_band +
-                                ") = " + map_value_text(m.c_swp) + " already reaches " + keys.output_max +
+    s.fail(keys.output_max, "alpha_1 * (" + std::string(keys.switch_point) + " - " +
+                                keys.dead_band + ") = " + map_value_text(m.c_swp) +
+                                " already reaches " + keys.output_max +
                                 ": the second section would never be used");
   const bool has_a2 = s.has("alpha_2");
   const bool has_max = s.has(keys.input_max);
@@ -29,7 +30,8 @@ TwoSlopeMap parse_two_slope_map(config::ConfigSection s, const TwoSlopeKeys& key
       m.input_max = s.required_number(keys.input_max, Range::positive());
       if (!map_values_agree(m.input_max, derived_max))
         s.fail(keys.input_max, "contradicts alpha_2: continuity at the saturation point needs " +
-                                   std::string(keys.input_max) + " = " + map_value_text(derived_max) +
+                                   std::string(keys.input_max) + " = " +
+                                   map_value_text(derived_max) +
                                    " (alpha_2 * (max - swp) + c_swp = " + keys.output_max + ")");
     }
     m.input_max = derived_max;
@@ -59,9 +61,10 @@ TiltMap parse_tilt_map(config::ConfigSection& s, double theta_h_max_default_rad)
     if (has_ymax) {
       m.output_max = s.required_number("theta_r_max_rad", Range::closed(0.0, 0.5));
       if (!map_values_agree(m.output_max, derived))
-        s.fail("theta_r_max_rad", "contradicts alpha: continuity at theta_h_max_rad needs "
-                                  "theta_r_max_rad = alpha * (theta_h_max_rad - theta_db_rad) = " +
-                                      map_value_text(derived));
+        s.fail("theta_r_max_rad",
+               "contradicts alpha: continuity at theta_h_max_rad needs "
+               "theta_r_max_rad = alpha * (theta_h_max_rad - theta_db_rad) = " +
+                   map_value_text(derived));
     }
     m.output_max = derived;
     if (m.output_max > 0.5) s.fail("alpha", "gives a robot tilt above 0.5 rad at theta_h_max_rad");

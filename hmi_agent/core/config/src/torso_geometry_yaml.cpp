@@ -4,7 +4,8 @@
 
 namespace satyrr::hmi {
 
-// torso: {rest_point_m, harness_half_width_m, actuators: [2 x {base_m, min_length_m, max_length_m}]}
+// torso: {rest_point_m, harness_half_width_m, actuators: [2 x {base_m, min_length_m,
+// max_length_m}]}
 TorsoGeometry parse_torso_geometry(config::ConfigSection s) {
   using config::Range;
   TorsoGeometry g;
@@ -18,7 +19,8 @@ TorsoGeometry parse_torso_geometry(config::ConfigSection s) {
     g.base_m[i] = Eigen::Vector3d(b[0], b[1], b[2]);
     g.min_length_m[i] = acts[i].number("min_length_m", 0.35, Range::positive());
     g.max_length_m[i] = acts[i].number("max_length_m", 0.90, Range::positive());
-    if (g.max_length_m[i] <= g.min_length_m[i]) acts[i].fail("max_length_m", "must exceed min_length_m");
+    if (g.max_length_m[i] <= g.min_length_m[i])
+      acts[i].fail("max_length_m", "must exceed min_length_m");
     acts[i].finish();
   }
   try {

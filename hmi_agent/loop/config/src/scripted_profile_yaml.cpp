@@ -8,7 +8,8 @@ ScriptedProfile parse_scripted_profile(config::ConfigSection s) {
   for (auto& pt : s.sections("points")) {
     ScriptPoint q;
     q.t_s = pt.required_number("t_s", config::Range::non_negative());
-    q.forward_velocity_mps = pt.number("forward_velocity_mps", 0.0, config::Range::closed(-5.0, 5.0));
+    q.forward_velocity_mps =
+        pt.number("forward_velocity_mps", 0.0, config::Range::closed(-5.0, 5.0));
     q.yaw_rate_radps = pt.number("yaw_rate_radps", 0.0, config::Range::closed(-10.0, 10.0));
     if (!p.points.empty() && q.t_s <= p.points.back().t_s) {
       pt.fail("t_s", "must be later than the previous point's t_s");

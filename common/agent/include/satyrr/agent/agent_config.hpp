@@ -2,8 +2,8 @@
 // Sections every agent config has: loop, realtime, dds, link, security, recording.
 #include <string>
 
-#include "satyrr/common/config_reader.hpp"
 #include "satyrr/agent/recording_config.hpp"
+#include "satyrr/common/config_reader.hpp"
 #include "satyrr/common/realtime_config.hpp"
 #include "satyrr/dds/dds_config.hpp"
 #include "satyrr/link/link_monitor_config.hpp"
@@ -27,7 +27,8 @@ struct AgentBaseConfig {
 };
 
 LoopConfig parse_loop_config(config::ConfigSection s, double default_rate_hz);
-// Reads `loop`, `realtime`, `dds`, `link`, `security` and `recording` (into dds.security) from the top-level section `root`.
+// Reads `loop`, `realtime`, `dds`, `link`, `security` and `recording` (into dds.security) from the
+// top-level section `root`.
 AgentBaseConfig parse_agent_base_config(config::ConfigSection& root, double default_rate_hz);
 // Folder of a config file, for relative paths inside it.
 std::string config_dir_of(const std::string& path);

@@ -20,7 +20,8 @@ struct AgentIdentity {
 };
 
 inline AgentIdentity make_agent_identity(double loop_rate_hz) {
-  return AgentIdentity{new_session_id(), static_cast<std::int64_t>(std::llround(1e9 / loop_rate_hz)), mono_now_ns(),
+  return AgentIdentity{new_session_id(),
+                       static_cast<std::int64_t>(std::llround(1e9 / loop_rate_hz)), mono_now_ns(),
                        realtime_now_ns()};
 }
 

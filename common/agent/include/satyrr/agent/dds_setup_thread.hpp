@@ -11,8 +11,8 @@
 //      would otherwise start on the first log entry, possibly inside a loop step;
 //   4. the thread ends; what `make` threw is rethrown to the caller.
 // RLIMIT_RTTIME (realtime.rttime_limit_s) guards a runaway real-time step, not set-up: `make`
-// runs under satyrr::kSetupRttimeLimitS (10 s) instead (participant creation under DDS Security verifies
-// certificates and signed documents and creates keys on this SCHED_FIFO thread; with the
+// runs under satyrr::kSetupRttimeLimitS (10 s) instead (participant creation under DDS Security
+// verifies certificates and signed documents and creates keys on this SCHED_FIFO thread; with the
 // 0.5 s step limit a loaded host killed the HMI with SIGXCPU during it), and the configured
 // limit is set again once the set-up thread has ended.
 // Setup only.
@@ -27,6 +27,7 @@ namespace satyrr::agent {
 inline constexpr const char* kDdsThreadName = "satyrr.dds";
 
 // Returns the warnings of applying the scheduling (refusals are warnings, as for the loop).
-std::vector<std::string> create_dds_entities(const RealtimeConfig& rt, const std::function<void()>& make);
+std::vector<std::string> create_dds_entities(const RealtimeConfig& rt,
+                                             const std::function<void()>& make);
 
 }  // namespace satyrr::agent

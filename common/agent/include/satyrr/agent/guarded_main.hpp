@@ -18,7 +18,8 @@ int guarded_main(const char* name, Body&& body) noexcept {
     return body();
   } catch (const std::bad_alloc&) {
     // No allocation here: the message is a literal, stderr is unbuffered.
-    std::fprintf(stderr, "%s: out of memory during set-up (std::bad_alloc); nothing is running\n", name);
+    std::fprintf(stderr, "%s: out of memory during set-up (std::bad_alloc); nothing is running\n",
+                 name);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s: %s\n", name, e.what());
   } catch (...) {

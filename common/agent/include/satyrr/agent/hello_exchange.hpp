@@ -10,15 +10,15 @@
 // Threads: the DDS listener thread updates the table (under a lock, never in a loop step);
 // the status thread reads snapshots; the loop thread reads only_incompatible_watched()
 // (an atomic).
-#include <fastdds/dds/publisher/DataWriter.hpp>
-#include <fastdds/dds/subscriber/DataReader.hpp>
-#include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <satyrr_hello/Hello.h>
 #include <satyrr_hello/HelloPubSubTypes.h>
 
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -40,8 +40,9 @@ class HelloExchange {
   // the role whose compatibility only_incompatible_watched() reports (the robot: "hmi").
   // `sink` (the agent's own recording, or null; it outlives the participant) gets this
   // agent's hello and every peer's.
-  HelloExchange(dds::Participant& p, std::string_view role, std::string_view watch_role, std::uint64_t session_id,
-                std::int64_t start_realtime_ns, SampleSink<satyrr::hello::ProtocolHello>* sink = nullptr);
+  HelloExchange(dds::Participant& p, std::string_view role, std::string_view watch_role,
+                std::uint64_t session_id, std::int64_t start_realtime_ns,
+                SampleSink<satyrr::hello::ProtocolHello>* sink = nullptr);
   ~HelloExchange();
   HelloExchange(const HelloExchange&) = delete;
   HelloExchange& operator=(const HelloExchange&) = delete;
@@ -50,12 +51,15 @@ class HelloExchange {
   peers::PeerTable peers() const;
   // Loop thread (lock-free): peers of the watched role were seen and none alive is
   // compatible (PeerTable::only_incompatible).
-  bool only_incompatible_watched() const noexcept { return only_incompatible_.load(std::memory_order_relaxed); }
+  bool only_incompatible_watched() const noexcept {
+    return only_incompatible_.load(std::memory_order_relaxed);
+  }
   std::uint64_t hellos_received() const noexcept { return hellos_.load(std::memory_order_relaxed); }
 
  private:
   class Listener;
-  void on_hello(const satyrr::hello::ProtocolHello& m, const eprosima::fastrtps::rtps::InstanceHandle_t& writer);
+  void on_hello(const satyrr::hello::ProtocolHello& m,
+                const eprosima::fastrtps::rtps::InstanceHandle_t& writer);
   void on_writer_gone(const eprosima::fastrtps::rtps::InstanceHandle_t& writer);
 
   std::string watch_role_;
@@ -67,7 +71,8 @@ class HelloExchange {
   std::atomic<bool> only_incompatible_{false};
   std::atomic<std::uint64_t> hellos_{0};
   eprosima::fastrtps::rtps::GuidPrefix_t own_prefix_;
-  SampleSink<satyrr::hello::ProtocolHello>* sink_ = nullptr;  // own hello (set-up), then the listener's
+  SampleSink<satyrr::hello::ProtocolHello>* sink_ =
+      nullptr;  // own hello (set-up), then the listener's
   std::unique_ptr<Listener> listener_;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;

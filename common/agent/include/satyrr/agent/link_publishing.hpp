@@ -1,11 +1,11 @@
 #pragma once
 // Edges between the link monitor's plain structs and the outside: the LinkStats DDS message
 // and the YAML exit summary. Status thread only (allocation is fine there).
+#include <satyrr_msgs/Common.h>
 #include <satyrr_msgs/LinkStats.h>
 #include <yaml-cpp/yaml.h>
 
 #include <fastdds/dds/publisher/DataWriter.hpp>
-#include <satyrr_msgs/Common.h>
 #include <satyrr_msgs/wire.hpp>
 
 #include "satyrr/agent/status_line.hpp"
@@ -38,7 +38,8 @@ class PeerLinkTracker {
   PeerLinkView last_{};
   LatestSlot<PeerLinkView> slot_;
 };
-// Older than this, the peer's view is marked stale (LinkStats come at the peer's loop.status_rate_hz, >= 0.2 Hz).
+// Older than this, the peer's view is marked stale (LinkStats come at the peer's
+// loop.status_rate_hz, >= 0.2 Hz).
 inline constexpr double kPeerLinkStaleS = 6.0;
 // Status line: the peer's view as a LinkBrief (stale when older than kPeerLinkStaleS).
 LinkBrief peer_link_brief(const PeerLinkView& v, std::int64_t now_mono_ns);
@@ -56,8 +57,8 @@ void write_summary(const YAML::Emitter& summary, const std::string& path);
 void stamp_header(satyrr::wire::StreamHeader& h, std::uint64_t session_id, std::uint32_t& seq);
 
 // Status thread: Fast DDS's own signals into the monitor, then its snapshot on LinkStats.
-void publish_link_stats(link::LinkMonitor& monitor, std::uint32_t deadline_missed, std::uint32_t liveliness_lost,
-                        std::uint64_t session_id, std::uint32_t& seq, satyrr::wire::LinkStats& msg,
-                        eprosima::fastdds::dds::DataWriter& writer);
+void publish_link_stats(link::LinkMonitor& monitor, std::uint32_t deadline_missed,
+                        std::uint32_t liveliness_lost, std::uint64_t session_id, std::uint32_t& seq,
+                        satyrr::wire::LinkStats& msg, eprosima::fastdds::dds::DataWriter& writer);
 
 }  // namespace satyrr::agent

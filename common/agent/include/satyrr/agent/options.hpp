@@ -11,9 +11,9 @@ struct AgentOptions {
   std::optional<int> domain_id;  // overrides dds.domain_id (tests give each their own)
   double duration_s = 0.0;       // 0: run until SIGINT/SIGTERM
   std::string summary_file;      // also write the exit summary (YAML) here
-  std::string state_dir;         // folder for persistent state (e-stop latch); overrides the config's
+  std::string state_dir;  // folder for persistent state (e-stop latch); overrides the config's
   std::vector<std::string> overrides;  // --set key.path=value (applied to the config file)
-  bool quiet = false;            // no live status line
+  bool quiet = false;                  // no live status line
 };
 
 // Parses argv. On --help prints usage and returns 0 in `exit_code`; on a bad command line

@@ -3,9 +3,9 @@
 // energies into the message, and the peer's message into the plain report the local port's
 // observer takes (passivity::PassivityPort::on_remote). Loop thread; no allocation.
 #include <satyrr_msgs/PassivityPort.h>
-#include <satyrr_msgs/wire.hpp>
 
 #include <cstdint>
+#include <satyrr_msgs/wire.hpp>
 
 #include "satyrr/common/passivity_port.hpp"
 
@@ -24,12 +24,13 @@ struct PortSample {
   double effort_n = 0.0;
   double flow_mps = 0.0;
   std::int64_t feedback_sample_stamp_realtime_ns = 0;  // HMI: the ForceFeedback rendered
-  double feedback_scaled_n = 0.0;                       // HMI: gain x received estimate
+  double feedback_scaled_n = 0.0;                      // HMI: gain x received estimate
 };
 
 // Fills everything but the header (stamped by the caller).
 void fill_passivity_port(satyrr::wire::PassivityPortSide side, const PortSample& s,
                          const passivity::PortEnergies& e, satyrr::wire::PassivityPort& m) noexcept;
-PeerPortReport to_peer_report(const satyrr::wire::PassivityPort& m, std::int64_t rx_mono_ns) noexcept;
+PeerPortReport to_peer_report(const satyrr::wire::PassivityPort& m,
+                              std::int64_t rx_mono_ns) noexcept;
 
 }  // namespace satyrr::agent

@@ -6,10 +6,10 @@ namespace satyrr::agent {
 
 // Exit codes of both agents (documented in README.md).
 enum ExitCode : int {
-  kExitOk = 0,             // clean shutdown (duration reached, SIGINT or SIGTERM)
-  kExitRuntimeError = 1,   // setup failed after the config was accepted (DDS, devices)
-  kExitConfigError = 2,    // command line or config rejected; no DDS entity was created
-  kExitSafetyStop = 3,     // ran, but ended in a fault state the operator must look at
+  kExitOk = 0,            // clean shutdown (duration reached, SIGINT or SIGTERM)
+  kExitRuntimeError = 1,  // setup failed after the config was accepted (DDS, devices)
+  kExitConfigError = 2,   // command line or config rejected; no DDS entity was created
+  kExitSafetyStop = 3,    // ran, but ended in a fault state the operator must look at
 };
 
 // Blocks SIGINT, SIGTERM and SIGHUP in the calling thread; call first thing in main so every

@@ -19,22 +19,22 @@ namespace satyrr::agent {
 
 // One direction of the link as a status line shows it.
 struct LinkBrief {
-  bool known = false;               // a measurement of this direction is at hand
+  bool known = false;  // a measurement of this direction is at hand
   double loss_percent_window = 0.0;
   bool one_way_valid = false;
   double one_way_p99_ms = 0.0;
-  bool stale = false;               // the peer's LinkStats stopped arriving
+  bool stale = false;  // the peer's LinkStats stopped arriving
 };
 
 LinkBrief brief_of(const link::LinkSnapshot& s);
 
 struct StatusLineParts {
-  std::string who;      // "robot", "hmi"
-  std::string state;    // safety state name, or e.g. "LINK-DOWN"
-  std::string reason;   // safety reason name; empty: none shown
-  std::string detail;   // optional, e.g. "v 0.75/0.80"
-  LinkBrief hmi_to_robot;  // command link (the robot's measurement)
-  LinkBrief robot_to_hmi;  // state link (the HMI's measurement)
+  std::string who;                    // "robot", "hmi"
+  std::string state;                  // safety state name, or e.g. "LINK-DOWN"
+  std::string reason;                 // safety reason name; empty: none shown
+  std::string detail;                 // optional, e.g. "v 0.75/0.80"
+  LinkBrief hmi_to_robot;             // command link (the robot's measurement)
+  LinkBrief robot_to_hmi;             // state link (the HMI's measurement)
   std::vector<std::string> warnings;  // short words: "E-STOP", "INSECURE", "FAULTS 3", ...
 };
 
@@ -48,6 +48,7 @@ std::string compose_status_line(const StatusLineParts& p, std::size_t columns = 
 std::string security_warning(bool insecure, std::uint64_t unauthenticated_participants);
 //   wire: "INCOMPAT hmi v2" for each alive peer of another wire major (given as "hmi v2"),
 //   "UNDEC n": n samples could not be decoded.
-std::string wire_warning(const std::vector<std::string>& incompatible_peers, std::uint64_t undecodable_samples);
+std::string wire_warning(const std::vector<std::string>& incompatible_peers,
+                         std::uint64_t undecodable_samples);
 
 }  // namespace satyrr::agent

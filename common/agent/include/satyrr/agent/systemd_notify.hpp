@@ -31,10 +31,10 @@ class SystemdNotifier {
   // The watchdog period systemd asked for (WatchdogSec=), 0 when none. Kick at half of it.
   std::int64_t watchdog_interval_us() const { return watchdog_interval_us_; }
 
-  bool ready() { return notify("READY=1"); }          // after setup, once the loop runs
-  bool watchdog() { return notify("WATCHDOG=1"); }    // only while the loop makes progress
-  bool stopping() { return notify("STOPPING=1"); }    // when shutdown begins
-  bool status(std::string_view text);                 // STATUS=<one line>, shown by systemctl status
+  bool ready() { return notify("READY=1"); }        // after setup, once the loop runs
+  bool watchdog() { return notify("WATCHDOG=1"); }  // only while the loop makes progress
+  bool stopping() { return notify("STOPPING=1"); }  // when shutdown begins
+  bool status(std::string_view text);               // STATUS=<one line>, shown by systemctl status
   // Sends `message` as one datagram; false when sending failed (errno kept), true when disabled.
   bool notify(std::string_view message);
 

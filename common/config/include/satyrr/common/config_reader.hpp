@@ -66,7 +66,8 @@ class ConfigSection {
   // As load_file, then applies command-line overrides "a.b.c=value" (value in YAML syntax,
   // e.g. "goal.enabled=false", "realtime.cpu_affinity=[1]"); a malformed override is a
   // ConfigError naming it. Overridden keys are validated like any other.
-  static ConfigSection load_file(const std::string& path, const std::vector<std::string>& overrides);
+  static ConfigSection load_file(const std::string& path,
+                                 const std::vector<std::string>& overrides);
 
   // Child mapping. An absent or empty key gives an empty section (all defaults).
   ConfigSection section(const std::string& key);

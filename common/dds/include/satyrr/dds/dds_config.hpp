@@ -11,7 +11,7 @@
 namespace satyrr::dds {
 
 struct DdsConfig {
-  std::string profiles_file;            // absolute, resolved against the config file's folder
+  std::string profiles_file;  // absolute, resolved against the config file's folder
   std::string participant_profile = "satyrr_loopback";
   int domain_id = 0;
   std::vector<std::string> initial_peers;  // IPv4 addresses of the peer host(s); empty: profile's

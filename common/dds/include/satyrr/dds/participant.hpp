@@ -3,6 +3,8 @@
 // Setup only: everything here may throw std::runtime_error with a message naming the
 // profile and what failed. Fast DDS 2.9.1 threads inherit the creating thread's scheduling:
 // the agents create it on their DDS set-up thread (satyrr/agent/dds_setup_thread.hpp).
+#include <atomic>
+#include <cstdint>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -12,8 +14,6 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-#include <atomic>
-#include <cstdint>
 #include <map>
 #include <memory>
 #include <string>
@@ -36,14 +36,16 @@ class Participant {
   Participant& operator=(const Participant&) = delete;
 
   // The topic `name` (created on first use; the same Topic for every later call).
-  eprosima::fastdds::dds::Topic* topic(const std::string& name, eprosima::fastdds::dds::TypeSupport type);
+  eprosima::fastdds::dds::Topic* topic(const std::string& name,
+                                       eprosima::fastdds::dds::TypeSupport type);
   // The topic of a generated type, e.g. topic<satyrr::wire::RobotStatePubSubType>(name),
   // its samples decoded by a CountingPubSubType that counts the undecodable ones for this
   // topic (deserialise_failures). One type per topic: the type registered first decodes
   // (a later call for the same topic returns the existing Topic, its type name checked).
   template <typename PubSubType>
   eprosima::fastdds::dds::Topic* topic(const std::string& name) {
-    return topic(name, eprosima::fastdds::dds::TypeSupport(new CountingPubSubType<PubSubType>(&failures_of(name))));
+    return topic(name, eprosima::fastdds::dds::TypeSupport(
+                           new CountingPubSubType<PubSubType>(&failures_of(name))));
   }
   // The topic of a row of the topic table (satyrr/topics/topic_table.hpp), e.g.
   // topic<satyrr::wire::RobotStatePubSubType>(topics::kRobotState); throws std::logic_error
@@ -59,8 +61,10 @@ class Participant {
     return writer(topic<PubSubType>(row), row.writer_qos);
   }
   // Endpoint QoS from the XML profile named `profile` (e.g. "command_writer").
-  eprosima::fastdds::dds::DataWriter* writer(eprosima::fastdds::dds::Topic* t, const std::string& profile);
-  eprosima::fastdds::dds::DataReader* reader(eprosima::fastdds::dds::Topic* t, const std::string& profile,
+  eprosima::fastdds::dds::DataWriter* writer(eprosima::fastdds::dds::Topic* t,
+                                             const std::string& profile);
+  eprosima::fastdds::dds::DataReader* reader(eprosima::fastdds::dds::Topic* t,
+                                             const std::string& profile,
                                              eprosima::fastdds::dds::DataReaderListener* listener);
   eprosima::fastdds::dds::DomainParticipant* raw() const { return participant_; }
   // DataWriters and DataReaders created so far (a read-only participant has no writer).
@@ -71,8 +75,12 @@ class Participant {
   // revoked or expired certificate, a bad handshake) and that passed it, as this side saw
   // it: Fast DDS reports a failed handshake on the side that verified the peer first, the
   // other side's handshake just times out (not counted). Any thread.
-  std::uint64_t unauthenticated_participants() const { return auth_.rejected.load(std::memory_order_relaxed); }
-  std::uint64_t authenticated_participants() const { return auth_.accepted.load(std::memory_order_relaxed); }
+  std::uint64_t unauthenticated_participants() const {
+    return auth_.rejected.load(std::memory_order_relaxed);
+  }
+  std::uint64_t authenticated_participants() const {
+    return auth_.accepted.load(std::memory_order_relaxed);
+  }
   bool secure() const { return secure_; }
 
   // Samples of each topic this participant reads that could not be decoded (topic name,
@@ -85,8 +93,9 @@ class Participant {
   std::atomic<std::uint64_t>& failures_of(const std::string& topic_name);
 
   struct AuthListener : eprosima::fastdds::dds::DomainParticipantListener {
-    void onParticipantAuthentication(eprosima::fastdds::dds::DomainParticipant*,
-                                     eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override;
+    void onParticipantAuthentication(
+        eprosima::fastdds::dds::DomainParticipant*,
+        eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override;
     std::atomic<std::uint64_t> rejected{0};
     std::atomic<std::uint64_t> accepted{0};
   };

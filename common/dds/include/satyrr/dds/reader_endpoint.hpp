@@ -20,7 +20,8 @@ class ReaderEndpoint {
   ReaderEndpoint(Participant& p, const topics::Topic& row, Handler handler)
       : ReaderEndpoint(p, row, row.reader_qos, std::move(handler)) {}
   // The same with another profile of deploy/dds/satyrr_profiles.xml.
-  ReaderEndpoint(Participant& p, const topics::Topic& row, const std::string& reader_profile, Handler handler)
+  ReaderEndpoint(Participant& p, const topics::Topic& row, const std::string& reader_profile,
+                 Handler handler)
       : listener_(std::make_unique<SampleListener<Msg>>(std::move(handler))) {
     reader_ = p.reader(p.topic<PubSubType>(row), reader_profile, listener_.get());
   }

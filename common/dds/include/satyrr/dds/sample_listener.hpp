@@ -4,17 +4,16 @@
 // reception stamps (typically: writer binding and a link monitor, then a LatestSlot for the
 // loop). The message buffer is a member, so taking allocates nothing for
 // bounded types. Deadline-missed and liveliness-lost events are counted for the link monitor.
+#include <time.h>
+
+#include <atomic>
+#include <cstdint>
+#include <cstring>
 #include <fastdds/dds/core/status/DeadlineMissedStatus.hpp>
 #include <fastdds/dds/core/status/LivelinessChangedStatus.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
-
-#include <time.h>
-
-#include <atomic>
-#include <cstring>
-#include <cstdint>
 #include <functional>
 
 #include "satyrr/common/writer_id.hpp"
@@ -22,7 +21,8 @@
 namespace satyrr::dds {
 
 inline std::int64_t to_ns(const eprosima::fastrtps::rtps::Time_t& t) {
-  return static_cast<std::int64_t>(t.seconds()) * 1'000'000'000LL + static_cast<std::int64_t>(t.nanosec());
+  return static_cast<std::int64_t>(t.seconds()) * 1'000'000'000LL +
+         static_cast<std::int64_t>(t.nanosec());
 }
 
 inline WriterId to_writer_id(const eprosima::fastrtps::rtps::GUID_t& g) {
@@ -36,9 +36,9 @@ inline WriterId to_writer_id(const eprosima::fastrtps::rtps::GUID_t& g) {
 template <typename Msg>
 struct Received {
   const Msg& sample;
-  WriterId writer;                  // DataWriter GUID (SampleInfo publication handle)
-  std::int64_t rx_realtime_ns = 0;  // DDS reception stamp (this host's realtime clock)
-  std::int64_t rx_mono_ns = 0;      // this host's monotonic clock when the listener took it
+  WriterId writer;                      // DataWriter GUID (SampleInfo publication handle)
+  std::int64_t rx_realtime_ns = 0;      // DDS reception stamp (this host's realtime clock)
+  std::int64_t rx_mono_ns = 0;          // this host's monotonic clock when the listener took it
   std::int64_t source_realtime_ns = 0;  // DDS source stamp (the writer's realtime clock)
 };
 
@@ -53,26 +53,31 @@ class SampleListener : public eprosima::fastdds::dds::DataReaderListener {
       if (!info_.valid_data) continue;
       timespec mono{};
       clock_gettime(CLOCK_MONOTONIC, &mono);
-      const Received<Msg> r{msg_, to_writer_id(eprosima::fastrtps::rtps::iHandle2GUID(info_.publication_handle)),
-                            to_ns(info_.reception_timestamp),
-                            static_cast<std::int64_t>(mono.tv_sec) * 1'000'000'000LL + mono.tv_nsec,
-                            to_ns(info_.source_timestamp)};
+      const Received<Msg> r{
+          msg_, to_writer_id(eprosima::fastrtps::rtps::iHandle2GUID(info_.publication_handle)),
+          to_ns(info_.reception_timestamp),
+          static_cast<std::int64_t>(mono.tv_sec) * 1'000'000'000LL + mono.tv_nsec,
+          to_ns(info_.source_timestamp)};
       handler_(r);
     }
   }
-  void on_requested_deadline_missed(eprosima::fastdds::dds::DataReader*,
-                                    const eprosima::fastdds::dds::RequestedDeadlineMissedStatus&) override {
+  void on_requested_deadline_missed(
+      eprosima::fastdds::dds::DataReader*,
+      const eprosima::fastdds::dds::RequestedDeadlineMissedStatus&) override {
     deadline_missed_.fetch_add(1, std::memory_order_relaxed);
   }
-  void on_liveliness_changed(eprosima::fastdds::dds::DataReader*,
-                             const eprosima::fastdds::dds::LivelinessChangedStatus& status) override {
+  void on_liveliness_changed(
+      eprosima::fastdds::dds::DataReader*,
+      const eprosima::fastdds::dds::LivelinessChangedStatus& status) override {
     if (status.not_alive_count_change > 0) {
-      liveliness_lost_.fetch_add(static_cast<std::uint32_t>(status.not_alive_count_change), std::memory_order_relaxed);
+      liveliness_lost_.fetch_add(static_cast<std::uint32_t>(status.not_alive_count_change),
+                                 std::memory_order_relaxed);
     }
     alive_writers_.store(status.alive_count, std::memory_order_relaxed);
   }
-  void on_subscription_matched(eprosima::fastdds::dds::DataReader*,
-                               const eprosima::fastdds::dds::SubscriptionMatchedStatus& status) override {
+  void on_subscription_matched(
+      eprosima::fastdds::dds::DataReader*,
+      const eprosima::fastdds::dds::SubscriptionMatchedStatus& status) override {
     matched_writers_.store(status.current_count, std::memory_order_relaxed);
   }
 

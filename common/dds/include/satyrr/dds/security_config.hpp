@@ -37,10 +37,11 @@ SecurityConfig parse_security_config(config::ConfigSection s, const std::string&
 // "recorder" identity, satyrr_bag replay: "replay"; deploy/config/recorder.yaml, replay.yaml):
 // a `security:` section as the agents have it and nothing else, with command-line overrides
 // ("security.dir=..."). ConfigError (file:line: key) on an unknown key or a bad value.
-SecurityConfig load_security_config_file(const std::string& path, const std::vector<std::string>& overrides);
+SecurityConfig load_security_config_file(const std::string& path,
+                                         const std::vector<std::string>& overrides);
 
-// The Fast DDS participant properties of an enabled config (dds.sec.*, values as file:// URIs of absolute paths);
-// empty when disabled.
+// The Fast DDS participant properties of an enabled config (dds.sec.*, values as file:// URIs of
+// absolute paths); empty when disabled.
 std::vector<std::pair<std::string, std::string>> security_properties(const SecurityConfig& c);
 
 }  // namespace satyrr::dds

@@ -31,8 +31,9 @@ struct StreamStats {
   std::uint64_t duplicates = 0;
   std::uint64_t foreign_session = 0;
   std::uint64_t replayed = 0;
-  std::uint64_t foreign_writer = 0;   // the current session from another DataWriter
-  std::uint64_t implausible_seq = 0;  // seq jumps beyond the stream's rate (seq_rate_hz, seq_margin)
+  std::uint64_t foreign_writer = 0;  // the current session from another DataWriter
+  std::uint64_t implausible_seq =
+      0;  // seq jumps beyond the stream's rate (seq_rate_hz, seq_margin)
   std::uint32_t max_loss_run = 0;
   double loss_percent_window = 0.0;
   double loss_percent_total = 0.0;
@@ -58,9 +59,9 @@ struct LinkReport {
   LatencySummary age_at_use_total{};
   LatencySummary rtt_total{};
   std::uint64_t session_changes = 0;
-  std::uint64_t uses = 0;          // on_use calls with a sample
-  std::uint64_t repeated_uses = 0; // uses that found no new sample since the previous use
-  std::uint64_t echoes = 0;        // distinct echoes used for RTT / offset
+  std::uint64_t uses = 0;           // on_use calls with a sample
+  std::uint64_t repeated_uses = 0;  // uses that found no new sample since the previous use
+  std::uint64_t echoes = 0;         // distinct echoes used for RTT / offset
   std::uint64_t echoes_rejected = 0;
   std::int64_t last_arrival_mono_ns = 0;  // 0: nothing arrived
   std::int64_t last_use_mono_ns = 0;      // 0: never used

@@ -143,7 +143,9 @@ class StreamMonitor {
   void request_session(std::uint64_t session_id) noexcept {
     requested_session_.store(session_id, std::memory_order_relaxed);
   }
-  std::uint64_t current_session() const noexcept { return current_session_.load(std::memory_order_relaxed); }
+  std::uint64_t current_session() const noexcept {
+    return current_session_.load(std::memory_order_relaxed);
+  }
 
   // Any thread.
   ArrivalStats arrival_stats() const noexcept;

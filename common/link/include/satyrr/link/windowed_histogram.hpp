@@ -25,7 +25,9 @@ class WindowRing {
   // slot after the previous current one. The caller clears them via slot_of(first + i).
   int advance(std::int64_t stamp_ns, std::int64_t& first_cleared_epoch) noexcept;
   std::size_t slot_of(std::int64_t epoch) const noexcept;
-  bool in_window(std::int64_t epoch) const noexcept { return epoch > current_ - n_ && epoch <= current_; }
+  bool in_window(std::int64_t epoch) const noexcept {
+    return epoch > current_ - n_ && epoch <= current_;
+  }
   std::int64_t current() const noexcept { return current_; }
   int size() const noexcept { return static_cast<int>(n_); }
 

@@ -3,9 +3,9 @@
 // robot_agent/safety's to_string(SafetyState / SafetyReason) gives these (a unit test checks).
 // A value the IDL does not define is "UNKNOWN" (state) or "unknown" (reason).
 #include <satyrr_msgs/Common.h>
-#include <satyrr_msgs/wire.hpp>
 
 #include <cstdint>
+#include <satyrr_msgs/wire.hpp>
 #include <string>
 
 namespace satyrr::msg_names {

@@ -17,13 +17,14 @@ struct DeadlineAdvance {
 };
 
 // Pure: the deadline after `deadline_ns` given the time `now_ns` when the step finished.
-DeadlineAdvance next_deadline(std::int64_t deadline_ns, std::int64_t now_ns, std::int64_t period_ns);
+DeadlineAdvance next_deadline(std::int64_t deadline_ns, std::int64_t now_ns,
+                              std::int64_t period_ns);
 
 struct LoopStats {
   std::uint64_t cycles = 0;
-  std::uint64_t overruns = 0;   // periods skipped because a step ran past the next deadline
-  Histogram lateness_ns;         // wake-up time minus deadline
-  Histogram step_ns;             // duration of the step
+  std::uint64_t overruns = 0;  // periods skipped because a step ran past the next deadline
+  Histogram lateness_ns;       // wake-up time minus deadline
+  Histogram step_ns;           // duration of the step
 };
 
 class LoopTimer {

@@ -32,7 +32,9 @@ struct Peer {
   bool alive = false;       // its hello writer is still there
 };
 
-constexpr bool compatible_major(std::uint32_t ours, std::uint32_t theirs) noexcept { return ours == theirs; }
+constexpr bool compatible_major(std::uint32_t ours, std::uint32_t theirs) noexcept {
+  return ours == theirs;
+}
 
 class PeerTable {
  public:

@@ -26,16 +26,16 @@ enum class Protection : std::uint8_t { kSign, kEncrypt };
 enum class Module : std::uint8_t { kWire, kHello };
 
 struct Topic {
-  const char* key;           // "teleop_command"
-  const char* name;          // the DDS topic name (satyrr/teleop_command)
-  const char* type;          // the IDL struct, "TeleopCommand"
+  const char* key;   // "teleop_command"
+  const char* name;  // the DDS topic name (satyrr/teleop_command)
+  const char* type;  // the IDL struct, "TeleopCommand"
   Module module;
   const char* writer_qos;    // "command_writer"
   const char* reader_qos;    // "command_reader"
   const char* recorder_qos;  // "recorder_best_effort_reader"
   Protection protection;
-  std::uint32_t writers;     // Role bits
-  std::uint32_t readers;     // Role bits
+  std::uint32_t writers;  // Role bits
+  std::uint32_t readers;  // Role bits
 
   constexpr bool written_by(Role r) const { return (writers & r) != 0U; }
   constexpr bool read_by(Role r) const { return (readers & r) != 0U; }

@@ -8,7 +8,7 @@ namespace satyrr::host_check {
 enum class Level { kPass, kWarn, kFail, kSkip };
 
 struct CheckResult {
-  std::string name;    // e.g. "kernel preemption"
+  std::string name;  // e.g. "kernel preemption"
   Level level = Level::kSkip;
   std::string detail;  // what was found, and what to do when it is not PASS
 };

@@ -16,9 +16,10 @@ namespace satyrr::host_check {
 enum class PreemptModel { kRt, kFull, kVoluntary, kNone, kDynamicUnknown, kUnknown };
 
 struct KernelFacts {
-  std::optional<std::string> realtime_flag;   // /sys/kernel/realtime ("1" on PREEMPT_RT)
-  std::optional<std::string> version;         // /proc/sys/kernel/version (= uname -v)
-  std::optional<std::string> dynamic_preempt; // /sys/kernel/debug/sched/preempt, "none voluntary (full)"
+  std::optional<std::string> realtime_flag;  // /sys/kernel/realtime ("1" on PREEMPT_RT)
+  std::optional<std::string> version;        // /proc/sys/kernel/version (= uname -v)
+  std::optional<std::string>
+      dynamic_preempt;  // /sys/kernel/debug/sched/preempt, "none voluntary (full)"
 };
 
 PreemptModel preempt_model(const KernelFacts& k);

@@ -7,10 +7,10 @@
 namespace satyrr::host_check {
 
 struct ClockSync {
-  std::string source;        // "chrony" or "ptp"
+  std::string source;  // "chrony" or "ptp"
   bool synchronised = false;
-  double offset_us = 0.0;    // signed: system (or PTP hardware) clock minus its reference
-  std::string detail;        // reference, stratum / grandmaster, RMS offset
+  double offset_us = 0.0;  // signed: system (or PTP hardware) clock minus its reference
+  std::string detail;      // reference, stratum / grandmaster, RMS offset
 };
 
 // nullopt when `text` is not a tracking report (e.g. "506 Cannot talk to daemon").

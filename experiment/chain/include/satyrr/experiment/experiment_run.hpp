@@ -39,15 +39,15 @@ const char* to_string(InputDevice d) noexcept;
 const char* to_string(Mapping m) noexcept;
 
 struct RunSpec {
-  std::string combination;        // label in the results
+  std::string combination;  // label in the results
   Course course;
   InputDevice input = InputDevice::kHmi;
   Mapping mapping = Mapping::kVelocity;
-  std::string robot_config;       // robot_agent's yaml (sim_can / sim_packets backends)
-  std::string hmi_config;         // hmi_agent's yaml
-  std::string pilot_profile;      // the HMI pilot profile (mapping gains)
-  double gain_scale = 1.0;        // velocity mapping's slopes and xdot_max x this (experiment 2)
-  PilotParams pilot;              // before the run's variation (vary_for_run(seed))
+  std::string robot_config;   // robot_agent's yaml (sim_can / sim_packets backends)
+  std::string hmi_config;     // hmi_agent's yaml
+  std::string pilot_profile;  // the HMI pilot profile (mapping gains)
+  double gain_scale = 1.0;    // velocity mapping's slopes and xdot_max x this (experiment 2)
+  PilotParams pilot;          // before the run's variation (vary_for_run(seed))
   TransportParams transport;
   double plant_integration_rate_hz = 833.0;
   std::uint64_t seed = 1;
@@ -58,7 +58,7 @@ struct RunSpec {
   // Disturbance: a horizontal push on the body (tests: a run that falls).
   double push_force_n = 0.0;
   double push_from_s = 0.0, push_until_s = 0.0;  // run time (0 = start of the countdown)
-  double stand_still_s = 0.0;     // > 0: no pilot, only stand this long after arming (oscillation)
+  double stand_still_s = 0.0;  // > 0: no pilot, only stand this long after arming (oscillation)
   bool keep_trace = true;
   // An extra lean (m, added to the pilot's lean target before its limits) from what the
   // pilot feels: called every HMI step with the run time and the torso actuators' commanded
@@ -73,12 +73,13 @@ inline constexpr std::size_t kTraceTopics = static_cast<std::size_t>(TraceTopic:
 
 // One row of the per-run trace (robot step rate).
 struct TraceRow {
-  double t_s = 0.0;                   // run time: 0 at the start of the countdown
+  double t_s = 0.0;  // run time: 0 at the start of the countdown
   double x_m = 0.0, y_m = 0.0, yaw_rad = 0.0, pitch_rad = 0.0, speed_mps = 0.0;  // truth
-  double odo_x_m = 0.0, odo_y_m = 0.0;                  // wheel odometry (the robot's estimate)
+  double odo_x_m = 0.0, odo_y_m = 0.0;  // wheel odometry (the robot's estimate)
   double est_x_m = 0.0, est_speed_mps = 0.0, est_pitch_rad = 0.0;
   double des_x_m = 0.0, des_speed_mps = 0.0, des_tilt_rad = 0.0, des_yaw_rate_radps = 0.0;
-  double wheel_torque_l_nm = 0.0, wheel_torque_r_nm = 0.0, hip_torque_l_nm = 0.0, hip_torque_r_nm = 0.0;
+  double wheel_torque_l_nm = 0.0, wheel_torque_r_nm = 0.0, hip_torque_l_nm = 0.0,
+         hip_torque_r_nm = 0.0;
   double pilot_cop_x_m = 0.0, pilot_lean_m = 0.0, pilot_twist_rad = 0.0, theta_h_rad = 0.0;
   double cmd_speed_mps = 0.0, cmd_yaw_rate_radps = 0.0, cmd_tilt_rad = 0.0;
   double wish_speed_mps = 0.0, wish_yaw_rate_radps = 0.0;
@@ -87,9 +88,9 @@ struct TraceRow {
 
 struct RunOutput {
   RunResult result;
-  std::vector<TraceRow> trace;        // keep_trace
-  double go_s = 0.0;                  // run time of the go signal
-  double simulated_s = 0.0;           // harness time simulated (arming included)
+  std::vector<TraceRow> trace;  // keep_trace
+  double go_s = 0.0;            // run time of the go signal
+  double simulated_s = 0.0;     // harness time simulated (arming included)
   std::uint64_t commands_sent = 0, commands_lost = 0, states_sent = 0;
   std::array<int, kMaxCones> cone_sides{};
   // Standing oscillation (stand_still_s): peak-to-peak / 2 of the wheel position, last 60 %.

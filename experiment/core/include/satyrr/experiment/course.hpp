@@ -21,14 +21,14 @@ inline constexpr int kMaxCones = 8;
 
 struct Course {
   std::string name;
-  double finish_x_m = 4.0;            // paper: start 4 m before the finish line
-  double countdown_s = 3.0;           // paper: CT counts from the end of a 3 s countdown
-  double timeout_s = 30.0;            // CT above: failed (timeout)
-  double settle_after_line_s = 2.0;   // must stay stable this long after the line
+  double finish_x_m = 4.0;           // paper: start 4 m before the finish line
+  double countdown_s = 3.0;          // paper: CT counts from the end of a 3 s countdown
+  double timeout_s = 30.0;           // CT above: failed (timeout)
+  double settle_after_line_s = 2.0;  // must stay stable this long after the line
   double region_x_min_m = -1.0, region_x_max_m = 7.0;
   double region_y_min_m = -1.0, region_y_max_m = 1.0;
   double cone_radius_m = 0.12;
-  double footprint_radius_m = 0.16;   // robot: half the 0.26 m track + half a wheel's width
+  double footprint_radius_m = 0.16;  // robot: half the 0.26 m track + half a wheel's width
   int cone_count = 0;
   std::array<Cone, kMaxCones> cones{};
   // Stability after the line: |pitch| beyond this is "unstable" (as is a fall).

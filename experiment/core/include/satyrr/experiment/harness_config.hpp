@@ -11,8 +11,8 @@
 namespace satyrr::experiment {
 
 struct HarnessConfig {
-  std::string robot_config;   // robot_agent's file (absolute after loading)
-  std::string hmi_config;     // hmi_agent's file
+  std::string robot_config;                      // robot_agent's file (absolute after loading)
+  std::string hmi_config;                        // hmi_agent's file
   std::string pilot_a_profile, pilot_b_profile;  // the HMI's pilot profiles (mapping gains)
   std::string course_straight, course_cone;      // course files
   double plant_integration_rate_hz = 833.0;

@@ -15,13 +15,13 @@
 namespace satyrr::experiment {
 
 struct PlannerParams {
-  double cruise_speed_mps = 1.4;     // the speed the pilot aims for on a free path
-  double lateral_accel_mps2 = 1.0;   // the turn speed the pilot accepts: v^2 kappa below this
+  double cruise_speed_mps = 1.4;    // the speed the pilot aims for on a free path
+  double lateral_accel_mps2 = 1.0;  // the turn speed the pilot accepts: v^2 kappa below this
   double lookahead_m = 0.6;
   double preview_m = 1.0;
-  double gate_offset_m = 0.45;       // from the cone's centre to the gate the pilot aims through
-  double gate_half_length_m = 0.2;   // the gate is a straight this long either side of the cone
-  double run_out_m = 2.0;            // the path continues this far beyond the line
+  double gate_offset_m = 0.45;      // from the cone's centre to the gate the pilot aims through
+  double gate_half_length_m = 0.2;  // the gate is a straight this long either side of the cone
+  double run_out_m = 2.0;           // the path continues this far beyond the line
 };
 
 struct PlannerPose {

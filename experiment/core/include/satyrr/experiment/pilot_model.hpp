@@ -34,16 +34,16 @@ struct PilotParams {
   double start_delay_s = 0.2;
   // Planning.
   PlannerParams planner;
-  double speed_gain_per_s = 1.5;   // acceleration mapping: desired accel = gain x speed error
+  double speed_gain_per_s = 1.5;  // acceleration mapping: desired accel = gain x speed error
   // Body (HMI) or hand (joystick).
-  double max_lean_m = 0.13;        // |p_x| the pilot reaches at most
-  double max_twist_rad = 0.35;     // |gamma_h| at most
-  double lean_noise_m = 0.002;     // white, per 1 ms step (the body low-passes it)
+  double max_lean_m = 0.13;     // |p_x| the pilot reaches at most
+  double max_twist_rad = 0.35;  // |gamma_h| at most
+  double lean_noise_m = 0.002;  // white, per 1 ms step (the body low-passes it)
   double twist_noise_rad = 0.005;
-  double reaction_lag_s = 0.15;    // HMI body (hmi_sim::PilotBodyParams)
+  double reaction_lag_s = 0.15;  // HMI body (hmi_sim::PilotBodyParams)
   double lean_bandwidth_hz = 1.2;
   double twist_bandwidth_hz = 1.5;
-  double hand_lag_s = 0.05;        // joystick: first-order lag of the thumb
+  double hand_lag_s = 0.05;  // joystick: first-order lag of the thumb
   // Run-to-run variability: each run draws factors uniform in [1 - v, 1 + v] (vary_for_run).
   double variability = 0.1;
 
@@ -61,7 +61,7 @@ struct SeenRobot {
 };
 
 struct PilotWish {
-  bool go = false;              // the countdown is over (and the pilot has seen it)
+  bool go = false;  // the countdown is over (and the pilot has seen it)
   bool past_line = false;
   double speed_mps = 0.0;       // desired robot speed
   double seen_speed_mps = 0.0;  // the robot's speed as seen

@@ -13,15 +13,15 @@ namespace satyrr::experiment {
 
 // What bound the robot's top speed in a run (at the moment of its maximum speed).
 enum class SpeedBound : std::uint8_t {
-  kPilot = 0,   // none: the pilot asked for no more
-  kMapping,     // the mapping's output limit (velocity: xdot_max; acceleration: tilt max)
-  kCap,         // the robot's speed cap (control.reference.top_speed_mps)
-  kMotor,       // the motors' torque-speed curve (wheel speed beyond the torque knee)
+  kPilot = 0,  // none: the pilot asked for no more
+  kMapping,    // the mapping's output limit (velocity: xdot_max; acceleration: tilt max)
+  kCap,        // the robot's speed cap (control.reference.top_speed_mps)
+  kMotor,      // the motors' torque-speed curve (wheel speed beyond the torque knee)
 };
 const char* to_string(SpeedBound b) noexcept;
 
 struct RunResult {
-  std::string combination;     // e.g. "hmi-acceleration-straight"
+  std::string combination;  // e.g. "hmi-acceleration-straight"
   int run = 0;
   std::uint64_t seed = 0;
   bool success = false;
@@ -30,11 +30,12 @@ struct RunResult {
   double path_length_m = 0.0;      // true (plant), start to line
   double odometry_length_m = 0.0;  // the robot's wheel odometry (mean wheel travel), start to line
   double max_speed_mps = 0.0;
-  double max_pitch_rad = 0.0;      // |pitch|, whole run
+  double max_pitch_rad = 0.0;  // |pitch|, whole run
   double min_cone_clearance_m = 0.0;
-  double initial_backward_m = 0.0; // largest backward travel before moving forward (non-minimum phase)
+  double initial_backward_m =
+      0.0;  // largest backward travel before moving forward (non-minimum phase)
   SpeedBound speed_bound = SpeedBound::kPilot;
-  std::string trace_file;          // the run's bag (empty: none)
+  std::string trace_file;  // the run's bag (empty: none)
 };
 
 struct CombinationSummary {

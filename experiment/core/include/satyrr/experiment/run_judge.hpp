@@ -30,10 +30,10 @@ const char* to_string(Failure f) noexcept;
 enum class RunPhase : std::uint8_t { kCountdown, kRunning, kSettling, kDone };
 
 struct JudgeInput {
-  double t_s = 0.0;           // since the run began (the countdown starts at 0)
+  double t_s = 0.0;  // since the run began (the countdown starts at 0)
   double x_m = 0.0, y_m = 0.0;
   double pitch_rad = 0.0;
-  bool fallen = false;        // the controller's fall detector or the body on the ground
+  bool fallen = false;  // the controller's fall detector or the body on the ground
 };
 
 struct JudgeState {
@@ -44,7 +44,7 @@ struct JudgeState {
   bool crossed = false;
   int cones_passed = 0;
   std::array<int, kMaxCones> passed_side{};  // +1 left, -1 right, 0 not yet
-  double min_cone_clearance_m = 1e9;          // axle centre to cone edge minus footprint
+  double min_cone_clearance_m = 1e9;         // axle centre to cone edge minus footprint
 };
 
 class RunJudge {

@@ -13,10 +13,10 @@
 namespace satyrr::experiment {
 
 struct TransportParams {
-  double delay_s = 0.002;        // one way; assumed: a WiFi hop in the lab (loopback: ~0.1 ms)
+  double delay_s = 0.002;  // one way; assumed: a WiFi hop in the lab (loopback: ~0.1 ms)
   double jitter_s = 0.001;
   double loss_probability = 0.0;
-  void validate() const;         // throws std::invalid_argument naming the field
+  void validate() const;  // throws std::invalid_argument naming the field
 };
 
 class TransportModel {

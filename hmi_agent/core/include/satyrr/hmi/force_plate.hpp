@@ -48,8 +48,8 @@ struct Wrench {
 };
 
 struct ForcePlateReading {
-  Wrench wrench;             // ground reaction on the operator, about the plate origin
-  double cop_x_m = 0.0;      // plate frame
+  Wrench wrench;         // ground reaction on the operator, about the plate origin
+  double cop_x_m = 0.0;  // plate frame
   double cop_y_m = 0.0;
   double free_moment_z_nm = 0.0;
   bool occupied = false;

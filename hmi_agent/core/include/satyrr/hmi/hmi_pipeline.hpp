@@ -6,8 +6,8 @@
 //   actuator lengths --TorsoKinematics--> q = (p_x, gamma_h), J;  qdot by filtered difference
 //   source (torso | CoP | joystick) --> p_x_in, gamma_in;  theta_H = atan2(p_x_in, h_pivot)
 //   velocity mode: xdot = V(p_x_in), yaw = Y(gamma_in)
-//   acceleration mode: theta_R = T(theta_H) -> TiltDerivativeFilter -> (tilt, rate, accel), yaw = Y(gamma_in)
-//   force feedback --gate (fresh, operator on, driven, velocity mapping), ramp, slew-->
+//   acceleration mode: theta_R = T(theta_H) -> TiltDerivativeFilter -> (tilt, rate, accel), yaw =
+//   Y(gamma_in) force feedback --gate (fresh, operator on, driven, velocity mapping), ramp, slew-->
 //     --HMI port of the passivity network (effort: feedback force, flow: velocity command)-->
 //   spring + force feedback --J^-T, saturate, ramp--> actuator forces
 // Stop (mode kStop, all set-points 0, the tilt filter reset) when: nobody on the plate (plate
@@ -43,8 +43,8 @@ struct HmiStepInput {
   HmiRawSample raw;
   JoystickState joystick;
   ForceFeedbackInput force_feedback;
-  FeedbackConditions feedback;        // operator enable, robot driven (HmiLoop)
-  passivity::RemotePort robot_port;   // the robot's newest PassivityPort
+  FeedbackConditions feedback;       // operator enable, robot driven (HmiLoop)
+  passivity::RemotePort robot_port;  // the robot's newest PassivityPort
   bool actuators_enable = true;
   std::int64_t now_mono_ns = 0;
 };
@@ -85,8 +85,9 @@ struct HmiStepOutput {
   double feedback_force_n = 0.0;
   double passivity_scale = 1.0;
   passivity::PortEnergies port;
-  double port_flow_mps = 0.0;          // the port's flow: the velocity command
-  std::int64_t feedback_sample_stamp_realtime_ns = 0;  // the ForceFeedback sample rendered (0: none)
+  double port_flow_mps = 0.0;  // the port's flow: the velocity command
+  std::int64_t feedback_sample_stamp_realtime_ns =
+      0;  // the ForceFeedback sample rendered (0: none)
 };
 
 class HmiPipeline {

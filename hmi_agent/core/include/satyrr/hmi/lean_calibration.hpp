@@ -23,7 +23,8 @@ struct LeanCalibration {
 
 // Throws std::invalid_argument when fewer than 100 samples lean to either side by at
 // least 0.02 rad (the operator did not lean) or the percentile is outside (0.5, 1].
-LeanCalibration compute_lean_calibration(std::span<const double> theta_h_rad, double percentile = 0.95);
+LeanCalibration compute_lean_calibration(std::span<const double> theta_h_rad,
+                                         double percentile = 0.95);
 std::string format_calibration_yaml(const LeanCalibration& c, double pivot_height_m);
 
 class LeanCalibrator {
@@ -34,7 +35,9 @@ class LeanCalibrator {
     samples_.push_back(theta_h_rad);
     return true;
   }
-  LeanCalibration result(double percentile = 0.95) const { return compute_lean_calibration(samples_, percentile); }
+  LeanCalibration result(double percentile = 0.95) const {
+    return compute_lean_calibration(samples_, percentile);
+  }
 
  private:
   std::vector<double> samples_;

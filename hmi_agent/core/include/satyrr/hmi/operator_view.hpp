@@ -6,7 +6,8 @@ namespace satyrr::hmi {
 
 struct OperatorView {
   bool robot_valid = false;
-  bool robot_driving = false;  // link up, robot teleoperated or degraded (else: stand upright to arm)
+  bool robot_driving =
+      false;  // link up, robot teleoperated or degraded (else: stand upright to arm)
   double position_m = 0.0;
   double velocity_mps = 0.0;
 };

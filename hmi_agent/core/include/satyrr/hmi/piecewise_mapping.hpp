@@ -22,13 +22,13 @@
 namespace satyrr::hmi {
 
 struct TwoSlopeMap {
-  double dead_band = 0.0;   // u_db
-  double slope_1 = 0.0;     // a1
+  double dead_band = 0.0;     // u_db
+  double slope_1 = 0.0;       // a1
   double switch_point = 0.0;  // u_swp
-  double slope_2 = 0.0;     // a2
-  double input_max = 0.0;   // u_max
-  double output_max = 0.0;  // y_max
-  double c_swp = 0.0;       // derived: a1 * (u_swp - u_db)
+  double slope_2 = 0.0;       // a2
+  double input_max = 0.0;     // u_max
+  double output_max = 0.0;    // y_max
+  double c_swp = 0.0;         // derived: a1 * (u_swp - u_db)
 
   double operator()(double u) const noexcept;
   // Signs, order of the points and continuity; throws std::invalid_argument naming the field

@@ -20,8 +20,8 @@ enum class MappingMode { kVelocity, kAcceleration };
 enum class InputSource : std::uint8_t { kTorso = 1, kForcePlate = 2, kJoystick = 3 };
 
 struct SpringParams {
-  double stiffness_px_npm = 400.0;         // along p_x
-  double stiffness_gamma_nmprad = 40.0;    // about z
+  double stiffness_px_npm = 400.0;       // along p_x
+  double stiffness_gamma_nmprad = 40.0;  // about z
   double damping_px_nspm = 60.0;
   double damping_gamma_nmsprad = 4.0;
   double rest_px_m = 0.0;

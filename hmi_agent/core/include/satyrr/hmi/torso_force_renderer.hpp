@@ -45,8 +45,9 @@ class TorsoForceRenderer {
  public:
   TorsoForceRenderer(const SpringParams& spring, const ActuatorLimits& limits);
   // `enable` false (disabled, or an HMI device fault) ramps the forces out.
-  TorsoForces step(const Eigen::Vector2d& q, const Eigen::Vector2d& qdot, const Eigen::Matrix2d& jacobian,
-                   const Eigen::Vector2d& tau_feedback, bool enable, double dt_s) noexcept;
+  TorsoForces step(const Eigen::Vector2d& q, const Eigen::Vector2d& qdot,
+                   const Eigen::Matrix2d& jacobian, const Eigen::Vector2d& tau_feedback,
+                   bool enable, double dt_s) noexcept;
   double ramp() const noexcept { return ramp_.value(); }
   const ActuatorLimits& limits() const noexcept { return limits_; }
 

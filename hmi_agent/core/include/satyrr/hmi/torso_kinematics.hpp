@@ -21,7 +21,8 @@ namespace satyrr::hmi {
 struct TorsoGeometry {
   Eigen::Vector3d rest_point_m{0.0, 0.0, 1.0};  // T0
   double harness_half_width_m = 0.15;           // w
-  std::array<Eigen::Vector3d, 2> base_m{Eigen::Vector3d(-0.6, 0.25, 1.0), Eigen::Vector3d(-0.6, -0.25, 1.0)};
+  std::array<Eigen::Vector3d, 2> base_m{Eigen::Vector3d(-0.6, 0.25, 1.0),
+                                        Eigen::Vector3d(-0.6, -0.25, 1.0)};
   std::array<double, 2> min_length_m{0.35, 0.35};
   std::array<double, 2> max_length_m{0.90, 0.90};
 

@@ -12,11 +12,11 @@
 namespace satyrr::hmi {
 
 enum class DeviceStatus {
-  kOk,        // a new sample was returned
-  kNoData,    // nothing new since the last read (the sample is left unchanged)
-  kStale,     // the newest sample is older than the device's max age
-  kFault,     // the device reports a fault (sample.valid = false)
-  kIoError,   // socket / OS error
+  kOk,       // a new sample was returned
+  kNoData,   // nothing new since the last read (the sample is left unchanged)
+  kStale,    // the newest sample is older than the device's max age
+  kFault,    // the device reports a fault (sample.valid = false)
+  kIoError,  // socket / OS error
 };
 
 struct DeviceCounters {

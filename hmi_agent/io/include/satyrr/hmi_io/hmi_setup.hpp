@@ -4,7 +4,8 @@
 //   auto setup = load_hmi_setup(devices_path, pilot_path);
 //   HmiPipeline pipeline(setup.core);
 //   auto device = make_hmi_device(setup, 0.001);
-//   std::optional<JoystickDevice> joy; if (setup.core.pilot.source == InputSource::kJoystick) joy.emplace(setup.joystick_device, setup.joystick_axes);
+//   std::optional<JoystickDevice> joy; if (setup.core.pilot.source == InputSource::kJoystick)
+//   joy.emplace(setup.joystick_device, setup.joystick_axes);
 #include <memory>
 #include <string>
 
@@ -21,9 +22,10 @@ struct HmiSetup {
   satyrr::hmi::HmiConfig core;
   enum class Backend { kSim, kIoController } backend = Backend::kSim;
   IoControllerConfig iocontroller;
-  std::string sim_script;  // empty: stand upright
+  std::string sim_script;                           // empty: stand upright
   satyrr::hmi_sim::BalanceReflexParams sim_reflex;  // backends.sim.reflex (balance_reflex.hpp)
-  bool sim_pilot_active = true;  // backends.sim.pilot: active | passive (a torso on the spring, no human)
+  bool sim_pilot_active =
+      true;  // backends.sim.pilot: active | passive (a torso on the spring, no human)
   std::string joystick_device = "/dev/input/js0";
   JoystickAxes joystick_axes;
 };

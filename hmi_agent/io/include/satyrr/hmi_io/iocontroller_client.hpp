@@ -5,8 +5,8 @@
 // older or repeated ones are "late" and dropped; far-off ones are "rejected" unless the
 // stream has been silent for stream_epoch_silence_s (then: a new epoch, the controller
 // rebooted); frames that fail to decode are "corrupted"; sequence gaps are "lost" (a gap
-// later filled by a late frame is not counted as lost). The sample is stamped at reception with the caller's
-// CLOCK_MONOTONIC `now` and CLOCK_REALTIME (the controller's own clock is not ours).
+// later filled by a late frame is not counted as lost). The sample is stamped at reception with the
+// caller's CLOCK_MONOTONIC `now` and CLOCK_REALTIME (the controller's own clock is not ours).
 #include <cstdint>
 #include <string>
 
@@ -33,8 +33,10 @@ class IoControllerClient final : public hmi::HmiDevice {
  public:
   explicit IoControllerClient(const IoControllerConfig& c);  // throws std::system_error
 
-  hmi::DeviceStatus read(satyrr::hmi::HmiRawSample& sample, std::int64_t now_mono_ns) noexcept override;
-  hmi::DeviceStatus write(const std::array<double, 2>& force_n, bool enable_drives, std::int64_t now_mono_ns) noexcept override;
+  hmi::DeviceStatus read(satyrr::hmi::HmiRawSample& sample,
+                         std::int64_t now_mono_ns) noexcept override;
+  hmi::DeviceStatus write(const std::array<double, 2>& force_n, bool enable_drives,
+                          std::int64_t now_mono_ns) noexcept override;
   hmi::DeviceCounters counters() const noexcept override { return counters_; }
   std::uint32_t last_echo_command_seq() const noexcept { return last_.echo_command_seq; }
   std::uint16_t local_port() const noexcept { return local_port_; }

@@ -48,7 +48,8 @@ std::uint32_t crc32_ieee(std::span<const std::uint8_t> bytes) noexcept;
 
 void encode_sensor(const SensorFrame& f, std::array<std::uint8_t, kSensorFrameSize>& out) noexcept;
 DecodeStatus decode_sensor(std::span<const std::uint8_t> in, SensorFrame& f) noexcept;
-void encode_command(const CommandFrame& f, std::array<std::uint8_t, kCommandFrameSize>& out) noexcept;
+void encode_command(const CommandFrame& f,
+                    std::array<std::uint8_t, kCommandFrameSize>& out) noexcept;
 DecodeStatus decode_command(std::span<const std::uint8_t> in, CommandFrame& f) noexcept;
 
 const char* to_string(DecodeStatus s) noexcept;

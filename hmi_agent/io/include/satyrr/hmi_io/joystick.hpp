@@ -30,8 +30,12 @@ class JoystickParser {
   static constexpr int kMaxButtons = 32;
   // Returns the number of complete events consumed.
   int feed(std::span<const std::uint8_t> bytes) noexcept;
-  double axis(int n) const noexcept { return n >= 0 && n < kMaxAxes ? axes_[static_cast<std::size_t>(n)] : 0.0; }
-  bool button(int n) const noexcept { return n >= 0 && n < kMaxButtons && buttons_[static_cast<std::size_t>(n)]; }
+  double axis(int n) const noexcept {
+    return n >= 0 && n < kMaxAxes ? axes_[static_cast<std::size_t>(n)] : 0.0;
+  }
+  bool button(int n) const noexcept {
+    return n >= 0 && n < kMaxButtons && buttons_[static_cast<std::size_t>(n)];
+  }
   bool initialised() const noexcept { return init_seen_; }
   std::uint32_t last_time_ms() const noexcept { return last_time_ms_; }
 
@@ -45,7 +49,8 @@ class JoystickParser {
   void apply(const std::uint8_t* e) noexcept;
 };
 
-satyrr::hmi::JoystickState joystick_state(const JoystickParser& p, const JoystickAxes& axes, bool connected) noexcept;
+satyrr::hmi::JoystickState joystick_state(const JoystickParser& p, const JoystickAxes& axes,
+                                          bool connected) noexcept;
 
 class JoystickDevice final : public satyrr::hmi::JoystickInput {
  public:

@@ -20,7 +20,8 @@ class SimHmiDevice final : public hmi::HmiDevice {
     ++counters_.received;
     return hmi::DeviceStatus::kOk;
   }
-  hmi::DeviceStatus write(const std::array<double, 2>& f, bool enable, std::int64_t) noexcept override {
+  hmi::DeviceStatus write(const std::array<double, 2>& f, bool enable,
+                          std::int64_t) noexcept override {
     pilot_.set_actuator_forces(enable ? f[0] : 0.0, enable ? f[1] : 0.0);
     ++counters_.sent;
     return hmi::DeviceStatus::kOk;

@@ -13,15 +13,15 @@ namespace satyrr::hmi_io {
 
 class SimulatedOperatorDevice final : public hmi::HmiDevice {
  public:
-  SimulatedOperatorDevice(std::unique_ptr<SimHmiDevice> device, const hmi_sim::OperatorGoalConfig& goal,
-                          const hmi::PilotProfile& pilot);
+  SimulatedOperatorDevice(std::unique_ptr<SimHmiDevice> device,
+                          const hmi_sim::OperatorGoalConfig& goal, const hmi::PilotProfile& pilot);
 
   void observe(const hmi::OperatorView& view) noexcept override;
   hmi::DeviceStatus read(hmi::HmiRawSample& sample, std::int64_t now_mono_ns) noexcept override {
     return device_->read(sample, now_mono_ns);
   }
   hmi::DeviceStatus write(const std::array<double, 2>& force_n, bool enable_drives,
-                             std::int64_t now_mono_ns) noexcept override {
+                          std::int64_t now_mono_ns) noexcept override {
     return device_->write(force_n, enable_drives, now_mono_ns);
   }
   hmi::DeviceCounters counters() const noexcept override { return device_->counters(); }

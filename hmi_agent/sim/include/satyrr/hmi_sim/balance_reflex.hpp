@@ -18,14 +18,15 @@ namespace satyrr::hmi_sim {
 
 struct BalanceReflexParams {
   bool enabled = false;
-  double gain_m_per_n = 0.003;   // k_r: 10 N unexpected -> 3 cm lean against it
-  double latency_s = 0.12;       // T_r: human postural reflexes answer in ~100-150 ms
-  double max_lean_m = 0.06;      // lean_max
+  double gain_m_per_n = 0.003;  // k_r: 10 N unexpected -> 3 cm lean against it
+  double latency_s = 0.12;      // T_r: human postural reflexes answer in ~100-150 ms
+  double max_lean_m = 0.06;     // lean_max
 };
 
 class BalanceReflex {
  public:
-  BalanceReflex(const BalanceReflexParams& p, double spring_stiffness_n_per_m, double spring_damping_n_s_per_m)
+  BalanceReflex(const BalanceReflexParams& p, double spring_stiffness_n_per_m,
+                double spring_damping_n_s_per_m)
       : p_(p), k_(spring_stiffness_n_per_m), d_(spring_damping_n_s_per_m) {}
 
   // One step: the device's force on p_x and the torso state; returns the lean offset (m).

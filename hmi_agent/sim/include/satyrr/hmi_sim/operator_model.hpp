@@ -17,15 +17,16 @@ using hmi::TwoSlopeMap;
 
 struct OperatorGoalConfig {
   bool enabled = false;
-  double distance_m = 4.0;         // the mark, from where the robot started
-  double cruise_speed_mps = 0.8;   // the operator's chosen speed on the way
-  double approach_gain_per_s = 1.0;// desired speed = gain x distance left (capped at cruise)
-  double speed_gain_per_s = 1.5;   // acceleration mapping: desired accel = gain x speed error
-  double arrive_tolerance_m = 0.03;// closer than this: stand upright
+  double distance_m = 4.0;           // the mark, from where the robot started
+  double cruise_speed_mps = 0.8;     // the operator's chosen speed on the way
+  double approach_gain_per_s = 1.0;  // desired speed = gain x distance left (capped at cruise)
+  double speed_gain_per_s = 1.5;     // acceleration mapping: desired accel = gain x speed error
+  double arrive_tolerance_m = 0.03;  // closer than this: stand upright
 };
 
 // Lean target (torso p_x in m) for the pilot body.
-double operator_lean_target_m(const OperatorGoalConfig& goal, const PilotProfile& pilot, const OperatorView& view);
+double operator_lean_target_m(const OperatorGoalConfig& goal, const PilotProfile& pilot,
+                              const OperatorView& view);
 
 // Inverse of a monotone mapping by bisection over [-input_max, input_max] (clamped).
 double invert_two_slope(const TwoSlopeMap& map, double output);

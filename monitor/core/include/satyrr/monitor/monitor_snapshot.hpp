@@ -54,13 +54,13 @@ struct CommandView {
 
 struct HmiView {
   StreamAge stream;
-  double p_x_input_m = 0.0;      // the lean the mapping used
+  double p_x_input_m = 0.0;  // the lean the mapping used
   double torso_px_m = 0.0;
   double torso_gamma_rad = 0.0;
   double theta_h_rad = 0.0;
   double actuator_force_n[2] = {0.0, 0.0};
   bool nobody_on_plate = false;
-  std::string stop_reason;       // "none", "nobody_on_plate", ...
+  std::string stop_reason;  // "none", "nobody_on_plate", ...
   bool link_up = false;
   bool estop = false;
 };

@@ -27,7 +27,8 @@ class Recorder;
 
 class AgentRecording {
  public:
-  AgentRecording(const agent::RecordingConfig& cfg, const std::string& agent_name, std::uint64_t session_id);
+  AgentRecording(const agent::RecordingConfig& cfg, const std::string& agent_name,
+                 std::uint64_t session_id);
   ~AgentRecording();
   AgentRecording(const AgentRecording&) = delete;
   AgentRecording& operator=(const AgentRecording&) = delete;

@@ -20,7 +20,8 @@ struct CsvExportTopic {
 
 // False and `error` when the bag cannot be read, DIR cannot be written or a topic's
 // definition is missing.
-bool export_csv(const BagReader& bag, const std::string& dir, std::vector<CsvExportTopic>& out, std::string& error);
+bool export_csv(const BagReader& bag, const std::string& dir, std::vector<CsvExportTopic>& out,
+                std::string& error);
 std::string csv_file_name(const std::string& topic);
 
 }  // namespace satyrr::recorder

@@ -30,7 +30,7 @@ enum class BagStatus { kOk, kDiskFull, kIoError };
 const char* bag_status_name(BagStatus s);
 
 struct BagWriterConfig {
-  std::string dir;                          // the bag folder; must not exist yet
+  std::string dir;                            // the bag folder; must not exist yet
   std::uint64_t max_file_bytes = 256u << 20;  // rotate after a commit once a file is this big
 };
 
@@ -53,7 +53,9 @@ class BagWriter {
   BagStatus close();
 
   const std::string& last_error() const { return error_; }
-  std::uint64_t rows_committed(std::size_t topic_index) const { return topic_index < committed_.size() ? committed_[topic_index] : 0; }
+  std::uint64_t rows_committed(std::size_t topic_index) const {
+    return topic_index < committed_.size() ? committed_[topic_index] : 0;
+  }
   const BagMetadata& metadata() const { return meta_; }
   std::size_t file_count() const { return meta_.files.size(); }
 

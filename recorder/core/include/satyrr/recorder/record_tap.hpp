@@ -47,7 +47,8 @@ class RecordTap {
   bool record(const Msg& m, std::int64_t recv_stamp_ns, std::int64_t source_stamp_ns) noexcept {
     if (ring_ == nullptr) return false;
     eprosima::fastcdr::FastBuffer buffer(reinterpret_cast<char*>(slot_.data), kMaxSampleBytes);
-    eprosima::fastcdr::Cdr ser(buffer, eprosima::fastcdr::Cdr::DEFAULT_ENDIAN, eprosima::fastcdr::Cdr::DDS_CDR);
+    eprosima::fastcdr::Cdr ser(buffer, eprosima::fastcdr::Cdr::DEFAULT_ENDIAN,
+                               eprosima::fastcdr::Cdr::DDS_CDR);
     try {
       ser.serialize_encapsulation();
       m.serialize(ser);

@@ -79,7 +79,8 @@ class Recorder {
   std::vector<std::uint64_t> uncommitted_;  // writer thread: rows in the open batch per topic
   std::atomic<RecorderState> state_{RecorderState::recording};
   std::atomic<bool> stop_{false};
-  mutable std::mutex message_mutex_;  // writer thread and readers of stop_message(); never a producer
+  mutable std::mutex
+      message_mutex_;  // writer thread and readers of stop_message(); never a producer
   std::string message_;
   std::thread thread_;
   bool closed_ = false;

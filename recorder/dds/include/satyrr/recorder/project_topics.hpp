@@ -5,7 +5,6 @@
 // the recorder's readers' (deploy/dds/satyrr_profiles.xml, recorder_*_reader: deep history,
 // reliable where the writers are, so recording loses nothing the link delivers).
 #include <fastdds/dds/topic/TypeSupport.hpp>
-
 #include <functional>
 #include <string>
 #include <vector>
@@ -18,7 +17,8 @@ struct ProjectTopic {
   std::string writer_profile;    // "command_writer"
   std::string recorder_profile;  // "recorder_best_effort_reader"
   std::string idl_definition;    // complete ros2idl definition
-  std::function<eprosima::fastdds::dds::TypeSupport()> raw_type;  // a RawPubSubType of the generated type
+  std::function<eprosima::fastdds::dds::TypeSupport()>
+      raw_type;                          // a RawPubSubType of the generated type
   std::size_t max_serialized_bytes = 0;  // the generated type's bound (header included)
 };
 

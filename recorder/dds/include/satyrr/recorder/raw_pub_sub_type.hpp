@@ -40,7 +40,8 @@ class RawPubSubType : public PubSubType {
   std::function<uint32_t()> getSerializedSizeProvider(void* data) override {
     return [data]() -> uint32_t { return static_cast<const RecordSample*>(data)->size; };
   }
-  bool getKey(void* data, eprosima::fastrtps::rtps::InstanceHandle_t* handle, bool force_md5 = false) override {
+  bool getKey(void* data, eprosima::fastrtps::rtps::InstanceHandle_t* handle,
+              bool force_md5 = false) override {
     if (!this->m_isGetKeyDefined) return false;
     const auto* s = static_cast<const RecordSample*>(data);
     eprosima::fastrtps::rtps::SerializedPayload_t payload(s->size);

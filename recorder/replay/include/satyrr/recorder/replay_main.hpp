@@ -11,7 +11,6 @@
 // replay.yaml; the "replay" role of deploy/security/satyrr-pki: it may publish the HMI's
 // topics, so the robot treats it as one more operator session under its authority rules).
 #include <CLI/CLI.hpp>
-
 #include <cstdint>
 #include <string>
 #include <vector>

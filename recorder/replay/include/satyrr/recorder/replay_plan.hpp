@@ -6,13 +6,13 @@
 // later state), so a fresh simulated robot, started and waited for until it is BALANCING,
 // sees the same commands at the same time after it became ready. The recorded distance is
 // the robot's position_m from that start to the last state while (or after) the commands ran.
-#include <satyrr_msgs/wire.hpp>
 #include <satyrr_msgs/OperatorControl.h>
 #include <satyrr_msgs/RobotState.h>
 #include <satyrr_msgs/TeleopCommand.h>
 
 #include <cstdint>
 #include <optional>
+#include <satyrr_msgs/wire.hpp>
 #include <string>
 #include <vector>
 
@@ -38,10 +38,11 @@ struct ReplayPlan {
 // False and `error` when the bag has no commands (of that session) or no ready robot state.
 bool make_replay_plan(const std::vector<Timed<wire::TeleopCommand>>& commands,
                       const std::vector<Timed<wire::OperatorControl>>& operator_controls,
-                      const std::vector<Timed<wire::RobotState>>& states, std::optional<std::uint64_t> session,
-                      ReplayPlan& plan, std::string& error);
+                      const std::vector<Timed<wire::RobotState>>& states,
+                      std::optional<std::uint64_t> session, ReplayPlan& plan, std::string& error);
 
 // A fresh session's header: its own session id, seq from 1, stamps of now.
-void restamp(wire::StreamHeader& h, std::uint64_t session_id, std::uint32_t seq, std::int64_t now_realtime_ns);
+void restamp(wire::StreamHeader& h, std::uint64_t session_id, std::uint32_t seq,
+             std::int64_t now_realtime_ns);
 
 }  // namespace satyrr::recorder

@@ -19,11 +19,12 @@ std::vector<std::string> cdr_columns(const IdlSchema& schema, const std::string&
 
 struct CdrDecodeResult {
   bool ok = false;
-  std::string error;        // why not, when !ok
+  std::string error;         // why not, when !ok
   std::size_t consumed = 0;  // payload bytes read, header included
 };
 // Fills `values` (one per column of cdr_columns, same order).
-CdrDecodeResult decode_cdr(const IdlSchema& schema, const std::string& type, const std::uint8_t* data,
-                           std::size_t size, std::vector<std::string>& values);
+CdrDecodeResult decode_cdr(const IdlSchema& schema, const std::string& type,
+                           const std::uint8_t* data, std::size_t size,
+                           std::vector<std::string>& values);
 
 }  // namespace satyrr::recorder

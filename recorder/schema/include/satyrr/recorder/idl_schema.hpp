@@ -12,14 +12,29 @@
 
 namespace satyrr::recorder {
 
-enum class IdlKind { boolean, octet, int8, uint8, int16, uint16, int32, uint32, int64, uint64, float32, float64,
-                     string, enumeration, structure };
+enum class IdlKind {
+  boolean,
+  octet,
+  int8,
+  uint8,
+  int16,
+  uint16,
+  int32,
+  uint32,
+  int64,
+  uint64,
+  float32,
+  float64,
+  string,
+  enumeration,
+  structure
+};
 
 struct IdlField {
   std::string name;
   IdlKind kind = IdlKind::int32;
-  std::string type_name;          // scoped name of the enum or struct (kind enumeration / structure)
-  std::size_t string_bound = 0;   // string<N>: N (0: unbounded)
+  std::string type_name;         // scoped name of the enum or struct (kind enumeration / structure)
+  std::size_t string_bound = 0;  // string<N>: N (0: unbounded)
   std::vector<std::size_t> dims;  // fixed array dimensions, outermost first
 };
 

@@ -20,7 +20,7 @@ struct CanBudget {
 CanBudget can_budget(std::size_t motors, double rate_hz, double bitrate_bps);
 
 // Throws std::invalid_argument with the figures when utilisation exceeds the limit.
-void check_can_budget(std::size_t motors, double rate_hz, double bitrate_bps, double max_utilisation,
-                      const std::string& bus_name);
+void check_can_budget(std::size_t motors, double rate_hz, double bitrate_bps,
+                      double max_utilisation, const std::string& bus_name);
 
 }  // namespace satyrr::robot_io

@@ -20,7 +20,8 @@ class JointPhysics {
  public:
   virtual ~JointPhysics() = default;
   // Applies the torques for dt_s and advances the joints.
-  virtual void apply_torques(const std::array<double, robot::kMotorCount>& torque_nm, double dt_s) = 0;
+  virtual void apply_torques(const std::array<double, robot::kMotorCount>& torque_nm,
+                             double dt_s) = 0;
   virtual JointStates read() const = 0;
 };
 
@@ -28,7 +29,8 @@ class IndependentJoints final : public JointPhysics {
  public:
   explicit IndependentJoints(double inertia_kg_m2 = 0.01, double damping_nm_s = 0.05)
       : inertia_(inertia_kg_m2), damping_(damping_nm_s) {}
-  void apply_torques(const std::array<double, robot::kMotorCount>& torque_nm, double dt_s) override {
+  void apply_torques(const std::array<double, robot::kMotorCount>& torque_nm,
+                     double dt_s) override {
     for (std::size_t i = 0; i < state_.size(); ++i) {
       auto& s = state_[i];
       s.torque_nm = torque_nm[i];

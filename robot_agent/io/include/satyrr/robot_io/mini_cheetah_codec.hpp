@@ -30,11 +30,11 @@ namespace satyrr::robot_io {
 enum class PositionBeyondRange : std::uint8_t { kWrap, kSaturate };
 
 struct MotorRanges {
-  double position_max_rad = 12.5;       // P in [-max, +max]
-  double velocity_max_radps = 65.0;     // V in [-max, +max]
-  double kp_max_nm_per_rad = 500.0;     // KP in [0, max]
-  double kd_max_nm_s_per_rad = 5.0;     // KD in [0, max]
-  double torque_max_nm = 18.0;          // T in [-max, +max]
+  double position_max_rad = 12.5;                                        // P in [-max, +max]
+  double velocity_max_radps = 65.0;                                      // V in [-max, +max]
+  double kp_max_nm_per_rad = 500.0;                                      // KP in [0, max]
+  double kd_max_nm_s_per_rad = 5.0;                                      // KD in [0, max]
+  double torque_max_nm = 18.0;                                           // T in [-max, +max]
   PositionBeyondRange position_beyond_max = PositionBeyondRange::kWrap;  // the stock firmware's
 };
 
@@ -42,7 +42,11 @@ struct MotorRanges {
 double position_lsb_rad(const MotorRanges& ranges);
 double position_wrap_period_rad(const MotorRanges& ranges);
 
-enum class SpecialFrame : std::uint8_t { kEnterMotorMode = 0xFC, kExitMotorMode = 0xFD, kSetZero = 0xFE };
+enum class SpecialFrame : std::uint8_t {
+  kEnterMotorMode = 0xFC,
+  kExitMotorMode = 0xFD,
+  kSetZero = 0xFE
+};
 
 struct MotorReply {
   std::uint8_t motor_id = 0;

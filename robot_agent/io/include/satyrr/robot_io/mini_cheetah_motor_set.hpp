@@ -28,25 +28,25 @@
 namespace satyrr::robot_io {
 
 struct MotorChannelConfig {
-  std::string name;                 // for messages
+  std::string name;  // for messages
   std::uint32_t can_id = 1;
   MotorRanges ranges;
-  double direction = 1.0;           // +1 or -1
+  double direction = 1.0;  // +1 or -1
   double offset_rad = 0.0;
 };
 
 struct MotorManagerConfig {
   std::array<MotorChannelConfig, robot::kMotorCount> motors{};  // index = robot::Motor
-  std::uint32_t master_id = 0;      // replies arrive on this id; byte 0 names the motor
+  std::uint32_t master_id = 0;  // replies arrive on this id; byte 0 names the motor
   std::string bus_name = "can0";
   double bitrate_bps = 1e6;
   double max_bus_utilisation = 0.9;
   double cycle_rate_hz = 833.0;
   double reply_deadline_s = 0.0008;
-  int fault_after_missed = 3;       // 1..3
+  int fault_after_missed = 3;  // 1..3
   double enable_reply_timeout_s = 0.05;
   int enable_attempts = 3;
-  bool zero_on_enable = false;      // guarded: only at standstill
+  bool zero_on_enable = false;  // guarded: only at standstill
   double zero_max_speed_radps = 0.05;
 };
 
@@ -54,8 +54,8 @@ struct MotorChannelStats {
   std::uint64_t commands_sent = 0;
   std::uint64_t replies = 0;
   std::uint64_t missed_replies = 0;
-  std::uint64_t late_replies = 0;   // arrived after their cycle's deadline
-  std::uint64_t bad_replies = 0;    // undecodable
+  std::uint64_t late_replies = 0;  // arrived after their cycle's deadline
+  std::uint64_t bad_replies = 0;   // undecodable
   std::uint32_t consecutive_missed = 0;
 };
 
@@ -73,13 +73,17 @@ class MiniCheetahMotorSet final : public robot::MotorSet {
   bool enabled() const { return enabled_; }
   const MotorChannelStats& stats(robot::Motor m) const { return stats_[robot::index(m)]; }
   std::uint64_t unknown_frames() const { return unknown_frames_; }
-  const PositionTrackerState& position_tracker(robot::Motor m) const { return trackers_[robot::index(m)]; }
+  const PositionTrackerState& position_tracker(robot::Motor m) const {
+    return trackers_[robot::index(m)];
+  }
 
  private:
   int motor_of(const CanFrame& reply) const noexcept;  // -1 when not one of ours
-  void store(std::size_t i, const MotorReply& r, std::int64_t stamp, robot::MotorReading& out) noexcept;
+  void store(std::size_t i, const MotorReply& r, std::int64_t stamp,
+             robot::MotorReading& out) noexcept;
   // Sends `frame` to motor i and waits for its reply; true when it came.
-  bool exchange(std::size_t i, const CanFrame& frame, std::int64_t timeout_ns, MotorReply& reply) noexcept;
+  bool exchange(std::size_t i, const CanFrame& frame, std::int64_t timeout_ns,
+                MotorReply& reply) noexcept;
   void drain(std::int64_t now_mono_ns) noexcept;
 
   CanBus& bus_;

@@ -33,18 +33,18 @@ namespace satyrr::robot_io {
 
 struct PositionTrackerState {
   bool started = false;
-  double position_rad = 0.0;         // tracked (continuous)
-  double reported_rad = 0.0;         // last reported
-  double velocity_radps = 0.0;       // last reported
-  std::int64_t stamp_ns = 0;         // of the last reply
-  std::int64_t turns = 0;            // kWrap: k of the last reply
-  std::uint64_t wraps = 0;           // kWrap: boundary crossings seen (either way)
-  bool at_rail = false;              // kSaturate: last reply at +-P_MAX
-  std::uint64_t rail_replies = 0;    // kSaturate: replies integrated at the rail
-  std::uint64_t rail_exits = 0;      // kSaturate: re-anchorings
+  double position_rad = 0.0;       // tracked (continuous)
+  double reported_rad = 0.0;       // last reported
+  double velocity_radps = 0.0;     // last reported
+  std::int64_t stamp_ns = 0;       // of the last reply
+  std::int64_t turns = 0;          // kWrap: k of the last reply
+  std::uint64_t wraps = 0;         // kWrap: boundary crossings seen (either way)
+  bool at_rail = false;            // kSaturate: last reply at +-P_MAX
+  std::uint64_t rail_replies = 0;  // kSaturate: replies integrated at the rail
+  std::uint64_t rail_exits = 0;    // kSaturate: re-anchorings
   double last_reanchor_step_rad = 0.0;
-  int rail_run = 0;                  // kWrap: consecutive moving replies at the rail
-  bool mismatch = false;             // stream contradicts position_beyond_max (latched)
+  int rail_run = 0;       // kWrap: consecutive moving replies at the rail
+  bool mismatch = false;  // stream contradicts position_beyond_max (latched)
 };
 
 // Feeds one reply; returns the tracked position (also in s.position_rad). The first reply

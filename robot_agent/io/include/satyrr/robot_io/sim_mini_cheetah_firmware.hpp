@@ -24,12 +24,16 @@ struct SimFirmwareStats {
 
 class SimMiniCheetahFirmware {
  public:
-  SimMiniCheetahFirmware(std::uint8_t can_id, std::uint32_t master_id, const MotorRanges& ranges, double timeout_s)
-      : can_id_(can_id), master_id_(master_id), ranges_(ranges),
+  SimMiniCheetahFirmware(std::uint8_t can_id, std::uint32_t master_id, const MotorRanges& ranges,
+                         double timeout_s)
+      : can_id_(can_id),
+        master_id_(master_id),
+        ranges_(ranges),
         timeout_ns_(static_cast<std::int64_t>(timeout_s * 1e9)) {}
 
   // Handles a frame seen on the bus; true, with `reply` filled, when it was for this motor.
-  bool on_frame(const CanFrame& frame, std::int64_t now_mono_ns, const JointState& joint, CanFrame& reply);
+  bool on_frame(const CanFrame& frame, std::int64_t now_mono_ns, const JointState& joint,
+                CanFrame& reply);
   // Torque to apply now (also applies the firmware timeout).
   double torque_nm(const JointState& joint, std::int64_t now_mono_ns);
 

@@ -11,8 +11,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "satyrr/robot_io/can_bus.hpp"
 #include "satyrr/common/unique_fd.hpp"
+#include "satyrr/robot_io/can_bus.hpp"
 
 namespace satyrr::robot_io {
 
@@ -53,6 +53,7 @@ class SocketCanBus final : public CanBus {
 
 // Maps a SocketCAN error frame (can_id with CAN_ERR_FLAG, data[1] controller status) to
 // robot::BusFault bits. Pure; exposed for tests.
-std::uint32_t bus_faults_from_error_frame(std::uint32_t can_id, const std::uint8_t* data, std::uint8_t dlc);
+std::uint32_t bus_faults_from_error_frame(std::uint32_t can_id, const std::uint8_t* data,
+                                          std::uint8_t dlc);
 
 }  // namespace satyrr::robot_io

@@ -29,9 +29,11 @@ void to_imu_sample(const Vn100Packet& p, const ImuConfig& mounting, robot::ImuSa
 // vn100_sample_check.hpp); otherwise mapped and stamped with its TimeStartup through `clock`
 // (or with `read_mono_ns`, when it was read, if it carries no TimeStartup).
 bool accept_vn100_packet(const Vn100Packet& p, const ImuConfig& mounting, std::int64_t read_mono_ns,
-                         Vn100SampleCheck& check, SensorClockMap& clock, robot::ImuSample& latest) noexcept;
+                         Vn100SampleCheck& check, SensorClockMap& clock,
+                         robot::ImuSample& latest) noexcept;
 // Age-based status of the newest sample: kFault before any sample or after fault_after_s,
 // kDegraded after stale_after_s.
-robot::DeviceStatus imu_status(const robot::ImuSample& s, std::int64_t now_mono_ns, const ImuConfig& c);
+robot::DeviceStatus imu_status(const robot::ImuSample& s, std::int64_t now_mono_ns,
+                               const ImuConfig& c);
 
 }  // namespace satyrr::robot_io

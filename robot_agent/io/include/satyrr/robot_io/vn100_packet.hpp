@@ -23,8 +23,8 @@ inline constexpr std::uint16_t kVn100Accel = 1U << 8;
 inline constexpr std::size_t kVn100MaxPacketBytes = 256;
 
 struct Vn100Packet {
-  std::uint16_t fields = 0;               // Common-group mask the packet carried
-  std::uint64_t time_startup_ns = 0;      // sensor clock since power-up
+  std::uint16_t fields = 0;           // Common-group mask the packet carried
+  std::uint64_t time_startup_ns = 0;  // sensor clock since power-up
   std::array<float, 3> yaw_pitch_roll_deg{};
   std::array<float, 3> angular_rate_radps{};  // sensor x, y, z
   std::array<float, 3> accel_mps2{};          // sensor x, y, z (compensated acceleration)

@@ -16,8 +16,8 @@ namespace satyrr::robot_io {
 struct Vn100ParserStats {
   std::uint64_t packets = 0;
   std::uint64_t crc_failures = 0;
-  std::uint64_t bad_headers = 0;     // unsupported group or mask after a sync byte
-  std::uint64_t skipped_bytes = 0;   // bytes discarded while looking for sync
+  std::uint64_t bad_headers = 0;    // unsupported group or mask after a sync byte
+  std::uint64_t skipped_bytes = 0;  // bytes discarded while looking for sync
 };
 
 class Vn100Parser {
@@ -50,6 +50,7 @@ class Vn100Parser {
 };
 
 // Decodes the payload of a CRC-checked packet (exposed for tests).
-bool decode_vn100_payload(std::uint16_t mask, const std::uint8_t* payload, std::size_t n, Vn100Packet& out);
+bool decode_vn100_payload(std::uint16_t mask, const std::uint8_t* payload, std::size_t n,
+                          Vn100Packet& out);
 
 }  // namespace satyrr::robot_io

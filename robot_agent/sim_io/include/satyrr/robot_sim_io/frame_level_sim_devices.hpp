@@ -36,7 +36,8 @@ namespace satyrr::robot_sim_io {
 class FrameLevelSimDevices final : public robot::LoopDevices {
  public:
   // `robot` must outlive this object.
-  FrameLevelSimDevices(const robot_io::RobotIoConfig& io, const SimBusConfig& bus, robot::sim::SimulatedRobot& robot);
+  FrameLevelSimDevices(const robot_io::RobotIoConfig& io, const SimBusConfig& bus,
+                       robot::sim::SimulatedRobot& robot);
   FrameLevelSimDevices(const FrameLevelSimDevices&) = delete;
   FrameLevelSimDevices& operator=(const FrameLevelSimDevices&) = delete;
 
@@ -47,7 +48,9 @@ class FrameLevelSimDevices final : public robot::LoopDevices {
   std::int64_t device_now_mono_ns(std::int64_t /*now_mono_ns*/) const noexcept override {
     return robot_.now_mono_ns();
   }
-  void tick(std::int64_t period_ns, std::int64_t /*now_mono_ns*/) noexcept override { tick_ns(period_ns); }
+  void tick(std::int64_t period_ns, std::int64_t /*now_mono_ns*/) noexcept override {
+    tick_ns(period_ns);
+  }
 
   // For tests, fault injection and diagnostics.
   robot_io::MiniCheetahMotorSet& motor_manager() { return motors_; }

@@ -33,13 +33,14 @@ struct SimImuStreamStats {
 
 // Inverse of the mounting in accept_vn100_packet: the packet a VN-100 mounted as `m` sends
 // for `sample` (exposed for tests).
-robot_io::Vn100Packet vn100_packet_for(const robot::ImuSample& sample, const robot_io::ImuConfig& m);
+robot_io::Vn100Packet vn100_packet_for(const robot::ImuSample& sample,
+                                       const robot_io::ImuConfig& m);
 
 class SimVn100Imu final : public robot::Imu {
  public:
   // `source` must outlive this object. `seed` drives chunking, garbage and corruption.
-  SimVn100Imu(robot::Imu& source, const robot_io::ImuConfig& mounting, const SimImuStreamConfig& stream,
-              std::uint64_t seed);
+  SimVn100Imu(robot::Imu& source, const robot_io::ImuConfig& mounting,
+              const SimImuStreamConfig& stream, std::uint64_t seed);
   robot::DeviceStatus poll(std::int64_t now_mono_ns, robot::ImuSample& latest) noexcept override;
 
   const robot_io::Vn100ParserStats& parser_stats() const { return parser_.stats(); }
@@ -48,7 +49,7 @@ class SimVn100Imu final : public robot::Imu {
 
  private:
   std::size_t build_stream(const robot::ImuSample& s) noexcept;  // bytes in bytes_
-  int uniform_int(int lo, int hi) noexcept;                       // [lo, hi]
+  int uniform_int(int lo, int hi) noexcept;                      // [lo, hi]
 
   robot::Imu& source_;
   robot_io::ImuConfig mounting_;

@@ -31,12 +31,12 @@
 namespace satyrr::robot_sim_io {
 
 struct VirtualMotorStats {
-  std::uint64_t commands_sent = 0;       // frames the master sent to this motor's id
+  std::uint64_t commands_sent = 0;  // frames the master sent to this motor's id
   std::uint64_t commands_dropped = 0;
-  std::uint64_t commands_unheard = 0;    // delivered while the motor was silent
-  std::uint64_t replies_sent = 0;        // replies the firmware produced
+  std::uint64_t commands_unheard = 0;  // delivered while the motor was silent
+  std::uint64_t replies_sent = 0;      // replies the firmware produced
   std::uint64_t replies_dropped = 0;
-  std::uint64_t replies_delivered = 0;   // returned to the master by receive()
+  std::uint64_t replies_delivered = 0;  // returned to the master by receive()
 };
 
 struct VirtualBusStats {
@@ -51,11 +51,12 @@ class VirtualCanBus final : public robot_io::CanBus {
  public:
   // Firmware i answers channels[i].can_id with channels[i].ranges. `joints` and `clock`
   // must outlive the bus. Throws std::invalid_argument on a bad probability or latency.
-  VirtualCanBus(robot_io::JointPhysics& joints, const SimClock& clock, const robot_io::MotorManagerConfig& motors,
-                const SimBusConfig& config);
+  VirtualCanBus(robot_io::JointPhysics& joints, const SimClock& clock,
+                const robot_io::MotorManagerConfig& motors, const SimBusConfig& config);
 
   robot_io::CanIoStatus send(const robot_io::CanFrame& frame) noexcept override;
-  robot_io::CanIoStatus receive(robot_io::CanFrame& frame, std::int64_t deadline_mono_ns) noexcept override;
+  robot_io::CanIoStatus receive(robot_io::CanFrame& frame,
+                                std::int64_t deadline_mono_ns) noexcept override;
   std::uint32_t bus_faults() const noexcept override { return faults_; }
   void clear_bus_faults() noexcept override { faults_ = 0; }
   std::int64_t now_mono_ns() const noexcept override { return clock_.now_mono_ns(); }
@@ -67,7 +68,9 @@ class VirtualCanBus final : public robot_io::CanBus {
   void set_silent(robot::Motor m, bool silent) noexcept { silent_[robot::index(m)] = silent; }
 
   const VirtualBusStats& stats() const { return stats_; }
-  const robot_io::SimMiniCheetahFirmware& firmware(robot::Motor m) const { return firmware_[robot::index(m)]; }
+  const robot_io::SimMiniCheetahFirmware& firmware(robot::Motor m) const {
+    return firmware_[robot::index(m)];
+  }
   std::size_t in_flight() const { return count_; }
 
  private:
@@ -75,7 +78,7 @@ class VirtualCanBus final : public robot_io::CanBus {
     std::int64_t due_ns = 0;
     std::uint64_t order = 0;  // FIFO among equal due times
     robot_io::CanFrame frame;
-    int motor = -1;           // addressed (to a firmware) or answering (to the master)
+    int motor = -1;  // addressed (to a firmware) or answering (to the master)
     bool to_master = false;
   };
   static constexpr std::size_t kCapacity = 64;

@@ -3,6 +3,7 @@
 // samples of the wire layout test and the codec benchmark.
 #include <satyrr_msgs/RobotState.h>
 #include <satyrr_msgs/TeleopCommand.h>
+
 #include <satyrr_msgs/wire.hpp>
 
 namespace satyrr::interop {

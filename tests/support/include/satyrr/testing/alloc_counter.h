@@ -7,7 +7,8 @@
 // A thread is inside a step between satyrr_loop_step_begin() and satyrr_loop_step_end().
 // satyrr::agent::LoopThread calls both around every cycle (step and timer bookkeeping)
 // through weak references: they are no-ops unless this library is loaded, e.g.
-//   LD_PRELOAD=libsatyrr_alloc_counter.so SATYRR_ALLOC_COUNTER_REPORT=/tmp/a-%p.yaml robot_agent ...
+//   LD_PRELOAD=libsatyrr_alloc_counter.so SATYRR_ALLOC_COUNTER_REPORT=/tmp/a-%p.yaml robot_agent
+//   ...
 // or linked into a test program. A thread's first marked step is counted apart (lazy
 // initialisation is allowed there); every later one must not allocate.
 //

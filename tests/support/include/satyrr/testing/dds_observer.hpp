@@ -7,13 +7,13 @@
 #include <satyrr_msgs/OperatorControl.h>
 #include <satyrr_msgs/RobotState.h>
 #include <satyrr_msgs/TeleopCommand.h>
-#include <satyrr_msgs/wire.hpp>
 
 #include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <satyrr_msgs/wire.hpp>
 #include <vector>
 
 #include "satyrr/dds/security_config.hpp"
@@ -76,8 +76,8 @@ class DdsObserver {
  public:
   DdsObserver(int domain_id, const std::string& profiles_file);
   // With DDS Security (`security.enabled`): an endpoint its permissions refuse is not created
-  // (command_writer_refused(); publishing then does nothing, a refused reader records nothing). `participant_id` fixes its
-  // ports: one per observer of a process.
+  // (command_writer_refused(); publishing then does nothing, a refused reader records nothing).
+  // `participant_id` fixes its ports: one per observer of a process.
   DdsObserver(int domain_id, const std::string& profiles_file, const dds::SecurityConfig& security,
               int participant_id = 5);
   ~DdsObserver();
@@ -89,15 +89,18 @@ class DdsObserver {
   // Off: TeleopCommand samples are taken but not recorded (a flood of this observer's own).
   void record_commands(bool on);
   // Waits up to timeout_s for a RobotState satisfying pred; returns it (t_s < 0: none).
-  RobotStateRecord wait_robot(const std::function<bool(const RobotStateRecord&)>& pred, double timeout_s) const;
-  HmiStateRecord wait_hmi(const std::function<bool(const HmiStateRecord&)>& pred, double timeout_s) const;
+  RobotStateRecord wait_robot(const std::function<bool(const RobotStateRecord&)>& pred,
+                              double timeout_s) const;
+  HmiStateRecord wait_hmi(const std::function<bool(const HmiStateRecord&)>& pred,
+                          double timeout_s) const;
 
   // Third-party publishing (an HMI of this test's own).
   void publish_command(satyrr::wire::TeleopCommand& cmd);
   // Publishes `n` commands 1 ms apart (a 1 kHz HMI stream): each is `cmd` with the next
   // sequence number (`seq` is advanced), forward velocity `v_mps` and arm request `arm`; as
   // an HMI does, every 50th command comes with the session's e-stop check-in (check_in).
-  void publish_commands(satyrr::wire::TeleopCommand& cmd, std::uint32_t& seq, double v_mps, bool arm, int n);
+  void publish_commands(satyrr::wire::TeleopCommand& cmd, std::uint32_t& seq, double v_mps,
+                        bool arm, int n);
   // One OperatorControl of `session_id` (no e-stop, no reset, no enable): the robot's e-stop
   // check-in (nothing when DDS Security refused the writer).
   void check_in(std::uint64_t session_id);

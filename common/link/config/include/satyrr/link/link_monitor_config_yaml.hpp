@@ -1,5 +1,6 @@
 #pragma once
-// The `link:` section of an agent config -> LinkMonitorConfig (satyrr/link/link_monitor_config.hpp).
+// The `link:` section of an agent config -> LinkMonitorConfig
+// (satyrr/link/link_monitor_config.hpp).
 #include "satyrr/common/config_reader.hpp"
 #include "satyrr/link/link_monitor_config.hpp"
 

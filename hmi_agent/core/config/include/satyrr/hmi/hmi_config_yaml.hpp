@@ -25,11 +25,14 @@ HmiConfig parse_hmi_config(config::ConfigSection& devices_top, const PilotProfil
 // Refuses a singular / ill-conditioned geometry with the file, line and key.
 ForcePlateConfig parse_force_plate(config::ConfigSection s);
 
-// torso: {rest_point_m, harness_half_width_m, actuators: [2 x {base_m, min_length_m, max_length_m}]}
+// torso: {rest_point_m, harness_half_width_m, actuators: [2 x {base_m, min_length_m,
+// max_length_m}]}
 TorsoGeometry parse_torso_geometry(config::ConfigSection s);
 
-// force_feedback: {renderer: none | direct, gain, max_age_ms, ramp_in_s, ramp_out_s, max_rate_n_per_s,
-//                  enabled_at_start, passivity: {mode: control | observe, tolerance_j, port_rate_hz}}
+// force_feedback: {renderer: none | direct, gain, max_age_ms, ramp_in_s, ramp_out_s,
+// max_rate_n_per_s,
+//                  enabled_at_start, passivity: {mode: control | observe, tolerance_j,
+//                  port_rate_hz}}
 ForceFeedbackConfig parse_force_feedback(config::ConfigSection s);
 
 // A pilot profile file, or its already loaded top level.

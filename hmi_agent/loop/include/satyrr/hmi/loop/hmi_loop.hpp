@@ -22,24 +22,24 @@
 #include <string>
 
 #include "satyrr/common/teleop_setpoint.hpp"
+#include "satyrr/hmi/hmi_device.hpp"
 #include "satyrr/hmi/hmi_pipeline.hpp"
+#include "satyrr/hmi/joystick_input.hpp"
 #include "satyrr/hmi/loop/robot_state_sample.hpp"
 #include "satyrr/hmi/loop/scripted_profile.hpp"
-#include "satyrr/hmi/hmi_device.hpp"
-#include "satyrr/hmi/joystick_input.hpp"
 
 namespace satyrr::hmi {
 
 enum class InputKind { kScripted, kDevices };
 
 struct OperatorConfig {
-  bool auto_arm = false;       // simulated operator: arm whenever the robot waits for it
-                               // (refused with a real HMI backend: I/O controller, joystick)
-  std::string fifo;            // named pipe for "arm" / "estop" / "reset" / "enable" (empty: none)
+  bool auto_arm = false;  // simulated operator: arm whenever the robot waits for it
+                          // (refused with a real HMI backend: I/O controller, joystick)
+  std::string fifo;       // named pipe for "arm" / "estop" / "reset" / "enable" (empty: none)
   double checkin_period_s = 0.05;  // OperatorControl re-published this often: the robot's
                                    // e-stop check-in (at least 10 Hz)
-  double arm_pulse_s = 0.2;    // arm_request stays set this long after "arm"
-  double link_timeout_s = 0.5; // no RobotState this long: link down (stop, drop force feedback)
+  double arm_pulse_s = 0.2;        // arm_request stays set this long after "arm"
+  double link_timeout_s = 0.5;     // no RobotState this long: link down (stop, drop force feedback)
   double hmi_state_rate_hz = 100.0;
 };
 
@@ -55,13 +55,14 @@ inline constexpr std::int64_t kAutoArmDelayNs = 300'000'000;
 inline constexpr std::int64_t kAutoArmRepeatNs = 1'000'000'000;
 
 struct HmiLoopInput {
-  RobotStateSample robot;              // newest RobotState taken (kept until a newer one)
-  std::uint64_t robot_samples = 0;     // RobotStates taken so far (0: none yet)
-  ForceFeedbackInput force_feedback;   // newest ForceFeedback (present = false: none yet)
-  passivity::RemotePort robot_port;    // the robot's newest PassivityPort (present = false: none yet)
-  bool feedback_enable = true;         // the operator's force-feedback switch
-  std::int64_t arm_press_mono_ns = 0;  // the operator's newest "arm" (0: none); a new value starts a pulse
-  std::int64_t now_realtime_ns = 0;    // sample stamp of a scripted set-point
+  RobotStateSample robot;             // newest RobotState taken (kept until a newer one)
+  std::uint64_t robot_samples = 0;    // RobotStates taken so far (0: none yet)
+  ForceFeedbackInput force_feedback;  // newest ForceFeedback (present = false: none yet)
+  passivity::RemotePort robot_port;  // the robot's newest PassivityPort (present = false: none yet)
+  bool feedback_enable = true;       // the operator's force-feedback switch
+  std::int64_t arm_press_mono_ns =
+      0;  // the operator's newest "arm" (0: none); a new value starts a pulse
+  std::int64_t now_realtime_ns = 0;  // sample stamp of a scripted set-point
 };
 
 struct HmiLoopOutput {

@@ -46,20 +46,20 @@ struct ControlInput {
 };
 
 struct ControlStatus {
-  StateEstimate estimate;        // pitch, pitch rate, x, xd, yaw, yaw rate, height, IMU age
-  Reference reference;           // x_des, xd_des, tilt ref, yaw_des, yaw rate des, cap
-  double height_des_m = 0.0;                  // the height reference this step
+  StateEstimate estimate;     // pitch, pitch rate, x, xd, yaw, yaw rate, height, IMU age
+  Reference reference;        // x_des, xd_des, tilt ref, yaw_des, yaw rate des, cap
+  double height_des_m = 0.0;  // the height reference this step
   // The height reference reached the commanded height (command.height_m) and the measured
   // height settled there (within 1 cm, |rate| < 2 cm/s): the e-stop may damp now.
   bool height_settled = false;
-  double wheel_force_n = 0.0;                 // u after limits, (tau_L + tau_R) / r
-  std::array<double, 2> wheel_torque_nm{};    // [left, right], as commanded
-  std::array<double, 2> hip_torque_nm{};      // [left, right], as commanded
+  double wheel_force_n = 0.0;               // u after limits, (tau_L + tau_R) / r
+  std::array<double, 2> wheel_torque_nm{};  // [left, right], as commanded
+  std::array<double, 2> hip_torque_nm{};    // [left, right], as commanded
   bool fallen = false;
   bool wheel_torque_saturated = false;
   bool hip_torque_saturated = false;
   bool speed_limited = false;
-  bool yaw_torque_limited = false;            // yaw got less than it asked (balance first)
+  bool yaw_torque_limited = false;  // yaw got less than it asked (balance first)
   // External horizontal force on the body (disturbance_observer.hpp), from this step's
   // estimate and the motors' wheel torques; not valid until the estimate is, and after a fall.
   DisturbanceEstimate disturbance;

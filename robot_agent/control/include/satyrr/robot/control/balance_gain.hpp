@@ -4,9 +4,8 @@
 // loop period, then either solve the DARE for Q, R from config or take the fixed K.
 // Either way the nominal closed loop Ad - Bd K must have all eigenvalues inside the unit
 // circle, otherwise construction throws (setup only).
-#include <array>
-
 #include <Eigen/Dense>
+#include <array>
 
 #include "satyrr/robot/control/control_config.hpp"
 #include "satyrr/robot/control/discretise.hpp"
@@ -16,10 +15,10 @@ namespace satyrr::robot::control {
 struct BalanceGain {
   Eigen::RowVector4d k = Eigen::RowVector4d::Zero();
   GainSource source = GainSource::kDare;
-  DiscreteSystem plant;                 // nominal (Ad, Bd)
-  double dare_residual = 0.0;           // 0 for a fixed K
+  DiscreteSystem plant;        // nominal (Ad, Bd)
+  double dare_residual = 0.0;  // 0 for a fixed K
   int dare_iterations = 0;
-  double spectral_radius = 0.0;         // max |eig(Ad - Bd K)|
+  double spectral_radius = 0.0;  // max |eig(Ad - Bd K)|
 };
 
 // Throws std::runtime_error when the DARE fails or the closed loop is not stable.
@@ -36,8 +35,8 @@ struct BalanceGainSchedule {
   static constexpr int kPoints = 8;
   std::array<double, kPoints> height_m{};
   std::array<Eigen::RowVector4d, kPoints> k{};
-  int points = 1;                      // 1 when min_height_m == height_des_m
-  double max_spectral_radius = 0.0;    // over design heights and midpoints
+  int points = 1;                    // 1 when min_height_m == height_des_m
+  double max_spectral_radius = 0.0;  // over design heights and midpoints
 
   // Interpolated K at `height_m` (clamped to the range). Allocation-free.
   Eigen::RowVector4d at(double height_m) const noexcept;

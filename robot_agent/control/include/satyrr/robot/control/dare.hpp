@@ -22,8 +22,8 @@ struct DareResult {
 
 struct DareOptions {
   int max_iterations = 100;
-  double tolerance = 1e-12;     // relative change of H between doubling steps
-  double max_residual = 1e-9;   // solve_dare_or_throw throws above this
+  double tolerance = 1e-12;    // relative change of H between doubling steps
+  double max_residual = 1e-9;  // solve_dare_or_throw throws above this
 };
 
 // Never throws on non-convergence: check `converged` and `residual`. Throws

@@ -20,11 +20,13 @@ inline double hip_gravity_torque_nm(const RobotModel& m, double hip_angle_rad) {
 
 inline double height_pd_torque_nm(const RobotModel& m, const HeightConfig& c, double hip_angle_rad,
                                   double hip_rate_radps, double hip_angle_des_rad) {
-  return hip_gravity_torque_nm(m, hip_angle_rad) + c.kp_nm_per_rad * (hip_angle_des_rad - hip_angle_rad) +
+  return hip_gravity_torque_nm(m, hip_angle_rad) +
+         c.kp_nm_per_rad * (hip_angle_des_rad - hip_angle_rad) +
          c.kd_nm_s_per_rad * (0.0 - hip_rate_radps);
 }
 
-inline double yaw_pd_torque_nm(const YawConfig& c, double yaw_error_rad, double yaw_rate_error_radps) {
+inline double yaw_pd_torque_nm(const YawConfig& c, double yaw_error_rad,
+                               double yaw_rate_error_radps) {
   return c.kp_nm_per_rad * yaw_error_rad + c.kd_nm_s_per_rad * yaw_rate_error_radps;
 }
 

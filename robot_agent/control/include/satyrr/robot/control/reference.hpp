@@ -44,13 +44,13 @@ struct Reference {
   // is the body's (CoM's) and the wheel's xd_mps runs L tilt_rate behind it (v_com = v_wheel
   // + L thd); otherwise = xd_mps.
   double body_xd_mps = 0.0;
-  double tilt_rad = 0.0;                 // lean the model needs for xdd_mps2
+  double tilt_rad = 0.0;  // lean the model needs for xdd_mps2
   double tilt_rate_radps = 0.0;
   double tilt_accel_radps2 = 0.0;
   double yaw_rad = 0.0;
   double yaw_rate_radps = 0.0;
-  double speed_cap_mps = 0.0;            // the cap in force this step
-  bool speed_capped = false;             // xd_des held at the cap this step
+  double speed_cap_mps = 0.0;  // the cap in force this step
+  bool speed_capped = false;   // xd_des held at the cap this step
 };
 
 }  // namespace satyrr::robot::control

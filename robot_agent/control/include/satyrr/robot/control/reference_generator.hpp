@@ -56,9 +56,9 @@ class ReferenceGenerator {
   WipParams wip_;
   double kappa_ = 0.0;
   Reference ref_;
-  double velocity_target_mps_ = 0.0;   // held across invalid commands
+  double velocity_target_mps_ = 0.0;  // held across invalid commands
   double yaw_rate_target_radps_ = 0.0;
-  double tilt_des_rad_ = 0.0;          // theta_R^des state (acceleration mode)
+  double tilt_des_rad_ = 0.0;  // theta_R^des state (acceleration mode)
   // Velocity mode / stops: the jerk-limited profile, then a first-order lag on its
   // acceleration (lean_smoothing_s) is the reference.
   bool slewing_ = false;

@@ -29,13 +29,13 @@ struct StateEstimate {
   double pitch_rate_radps = 0.0;
   double yaw_rad = 0.0;
   double yaw_rate_radps = 0.0;
-  double height_m = 0.0;               // mean hip-to-wheel distance
+  double height_m = 0.0;  // mean hip-to-wheel distance
   double height_rate_mps = 0.0;
-  double hip_angle_rad[2] = {0.0, 0.0};        // [left, right]
+  double hip_angle_rad[2] = {0.0, 0.0};  // [left, right]
   double hip_rate_radps[2] = {0.0, 0.0};
   double imu_age_s = 0.0;
-  bool imu_stale = true;               // no sample yet, invalid, or older than imu_max_age
-  bool valid = false;                  // an IMU sample has been seen since reset()
+  bool imu_stale = true;  // no sample yet, invalid, or older than imu_max_age
+  bool valid = false;     // an IMU sample has been seen since reset()
 };
 
 class StateEstimator {

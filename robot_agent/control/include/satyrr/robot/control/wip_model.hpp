@@ -18,17 +18,21 @@
 namespace satyrr::robot::control {
 
 struct WipParams {
-  double body_mass_kg = 0.0;          // m_o
-  double body_inertia_kgm2 = 0.0;     // I_o about the CoM
-  double wheel_mass_kg = 0.0;         // m_w, both wheels
-  double wheel_inertia_kgm2 = 0.0;    // I_w, both wheels
-  double wheel_radius_m = 0.0;        // r
-  double pendulum_length_m = 0.0;     // L
+  double body_mass_kg = 0.0;        // m_o
+  double body_inertia_kgm2 = 0.0;   // I_o about the CoM
+  double wheel_mass_kg = 0.0;       // m_w, both wheels
+  double wheel_inertia_kgm2 = 0.0;  // I_w, both wheels
+  double wheel_radius_m = 0.0;      // r
+  double pendulum_length_m = 0.0;   // L
   double gravity_mps2 = 9.81;
-  double reaction = 1.0;              // c above: 1 or 0
+  double reaction = 1.0;  // c above: 1 or 0
 
-  double m_x() const { return body_mass_kg + wheel_mass_kg + wheel_inertia_kgm2 / (wheel_radius_m * wheel_radius_m); }
-  double j_theta() const { return body_mass_kg * pendulum_length_m * pendulum_length_m + body_inertia_kgm2; }
+  double m_x() const {
+    return body_mass_kg + wheel_mass_kg + wheel_inertia_kgm2 / (wheel_radius_m * wheel_radius_m);
+  }
+  double j_theta() const {
+    return body_mass_kg * pendulum_length_m * pendulum_length_m + body_inertia_kgm2;
+  }
   double m_l() const { return body_mass_kg * pendulum_length_m; }
 };
 
@@ -46,8 +50,8 @@ Eigen::Vector2d wip_accelerations(const WipParams& p, const WipState& q, double 
                                   double body_force_n = 0.0);
 // The same with generalised forces added to the x and theta equations (N, N m), e.g. a
 // ground contact of the body.
-Eigen::Vector2d wip_accelerations(const WipParams& p, const WipState& q, double u_n, double body_force_n,
-                                  const Eigen::Vector2d& generalised_force);
+Eigen::Vector2d wip_accelerations(const WipParams& p, const WipState& q, double u_n,
+                                  double body_force_n, const Eigen::Vector2d& generalised_force);
 // qdot = f(q, u).
 WipState wip_derivative(const WipParams& p, const WipState& q, double u_n);
 

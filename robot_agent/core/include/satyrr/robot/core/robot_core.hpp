@@ -31,7 +31,7 @@ class RobotCore {
   control::BalanceController controller_;
   safety::SafetySupervisor supervisor_;
   control::ControlStatus last_status_{};
-  bool last_lowered_ = false;  // last step asked the controller for its minimum height
+  bool last_lowered_ = false;    // last step asked the controller for its minimum height
   bool last_balancing_ = false;  // last step's motors balanced (its controller output was applied)
   double upright_reset_pitch_rad_;
 };

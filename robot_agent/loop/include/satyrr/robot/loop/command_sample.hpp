@@ -17,7 +17,7 @@ struct CommandSample {
   std::int64_t send_stamp_realtime_ns = 0;
   std::int64_t receive_stamp_realtime_ns = 0;  // DDS reception stamp (robot clock)
   std::int64_t receive_mono_ns = 0;
-  WriterId writer;                             // the DataWriter that wrote it
+  WriterId writer;  // the DataWriter that wrote it
   TeleopSetpoint setpoint;
 };
 
@@ -26,8 +26,8 @@ struct OperatorSample {
   bool estop = false;
   std::uint32_t estop_reset_count = 0;
   bool session_ended = false;
-  std::uint32_t enable_count = 0;   // the operator's enables (a change within a session: one)
-  WriterId writer;                  // the DataWriter that wrote it
+  std::uint32_t enable_count = 0;    // the operator's enables (a change within a session: one)
+  WriterId writer;                   // the DataWriter that wrote it
   std::int64_t receive_mono_ns = 0;  // robot monotonic clock at the listener
 };
 

@@ -15,7 +15,9 @@ class ControllerCore {
  public:
   explicit ControllerCore(const control::ControlConfig& config) : controller_(config) {}
 
-  void set_reference(const control::ReferenceCommand& reference) noexcept { reference_ = reference; }
+  void set_reference(const control::ReferenceCommand& reference) noexcept {
+    reference_ = reference;
+  }
   const control::ReferenceCommand& reference() const { return reference_; }
   // The controller on the step's devices and time; out.safety is left as it is.
   void step(const RobotStepInput& in, RobotStepOutput& out) noexcept {

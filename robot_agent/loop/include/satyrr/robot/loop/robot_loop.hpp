@@ -43,24 +43,24 @@ LoopPeriod loop_period_from_seconds(double period_s) noexcept;
 
 // What the DDS side hands to a step, as plain structs. They persist between steps.
 struct RobotLoopInputs {
-  bool command_present = false;    // a command has arrived (any session, any time)
-  CommandSample command;           // the newest one (valid when present)
+  bool command_present = false;  // a command has arrived (any session, any time)
+  CommandSample command;         // the newest one (valid when present)
   // OperatorControl as the edge's OperatorIntake sorted it (safety/operator_intake.hpp):
-  bool operator_present = false;   // a sample of the controlling session's participant arrived
-  OperatorSample operator_sample;  // its newest (valid when present)
+  bool operator_present = false;       // a sample of the controlling session's participant arrived
+  OperatorSample operator_sample;      // its newest (valid when present)
   std::uint64_t estop_assertions = 0;  // e-stop assertions from any HMI writer (a count)
   OperatorSample estop_assertion;      // the newest of them
   std::uint64_t reset_requests = 0;    // explicit reset requests (a count)
   OperatorSample reset_request;        // the newest of them
   bool authenticated_hmis = false;     // DDS Security on: every HMI writer is an HMI identity
-  link::LinkSnapshot link;         // the robot's link monitor (rx = TeleopCommand)
-  bool local_estop = false;        // the local e-stop input is asserted
-  bool local_reset = false;        // a local reset request (one step)
-  bool shutdown = false;           // the agent is stopping: settle then cut (kept once set)
-  bool no_compatible_hmi = false;  // hello topic: only HMIs of another protocol major seen
-  bool checkin_present = false;    // an OperatorControl of the command session has arrived
-  OperatorCheckin checkin;         // its newest arrival (valid when present)
-  bool latch_save_failed = false;  // status thread: the e-stop latch store's last save failed
+  link::LinkSnapshot link;             // the robot's link monitor (rx = TeleopCommand)
+  bool local_estop = false;            // the local e-stop input is asserted
+  bool local_reset = false;            // a local reset request (one step)
+  bool shutdown = false;               // the agent is stopping: settle then cut (kept once set)
+  bool no_compatible_hmi = false;      // hello topic: only HMIs of another protocol major seen
+  bool checkin_present = false;        // an OperatorControl of the command session has arrived
+  OperatorCheckin checkin;             // its newest arrival (valid when present)
+  bool latch_save_failed = false;      // status thread: the e-stop latch store's last save failed
 };
 
 // The window loss of the link snapshot counts as evidence once this many commands were

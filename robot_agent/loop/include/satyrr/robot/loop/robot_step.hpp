@@ -18,7 +18,7 @@ struct RobotStepInput {
   std::int64_t now_mono_ns = 0;         // the robot computer's clock (command ages, timeouts)
   double dt_s = 0.0;
   bool command_present = false;
-  CommandSample command;                // newest command of any session (valid if present)
+  CommandSample command;  // newest command of any session (valid if present)
   safety::LinkInput link;
   safety::EstopInput estop;
   safety::PeerInput peers;
@@ -30,13 +30,14 @@ struct RobotStepOutput {
   MotorSetCommand motors;
   control::ControlStatus control;
   safety::SafetyOutput safety;
-  bool controller_reset = false;        // the fall latch was cleared this step (robot upright again)
+  bool controller_reset = false;  // the fall latch was cleared this step (robot upright again)
 };
 
 // What RobotLoop needs of its core.
 template <class Core>
 concept RobotStepCore = requires(Core& core, const RobotStepInput& in, RobotStepOutput& out) {
-  { core.step(in, out) } noexcept;
+  { core.step(in, out) }
+  noexcept;
 };
 
 }  // namespace satyrr::robot

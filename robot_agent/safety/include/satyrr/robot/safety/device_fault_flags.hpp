@@ -23,17 +23,21 @@ inline constexpr std::uint32_t kFaultImuDeviceFault = 1u << 1;
 
 // The position of motor i's code bit `code` (a robot::MotorFault bit).
 constexpr std::uint32_t motor_fault_bit(std::size_t motor, std::uint32_t code) noexcept {
-  return (code & kFaultMotorCodeMask) << (kFaultMotorShift + kFaultMotorCodeBits * static_cast<std::uint32_t>(motor));
+  return (code & kFaultMotorCodeMask)
+         << (kFaultMotorShift + kFaultMotorCodeBits * static_cast<std::uint32_t>(motor));
 }
 
 // Parts wider than their field are cut to it (never spill into a neighbour); at most 4 motors.
 template <std::size_t N>
-constexpr std::uint32_t device_fault_flags(std::uint32_t supervisor_flags, const std::array<std::uint32_t, N>& motor_faults,
-                                           std::uint32_t bus_faults, std::uint32_t imu_device_bits = 0) noexcept {
+constexpr std::uint32_t device_fault_flags(std::uint32_t supervisor_flags,
+                                           const std::array<std::uint32_t, N>& motor_faults,
+                                           std::uint32_t bus_faults,
+                                           std::uint32_t imu_device_bits = 0) noexcept {
   static_assert(N <= 4, "four motor nibbles in bits 8..23");
   std::uint32_t flags = supervisor_flags & 0xFFu;
   for (std::size_t i = 0; i < N; ++i) flags |= motor_fault_bit(i, motor_faults[i]);
-  return flags | (bus_faults & kFaultBusMask) << kFaultBusShift | (imu_device_bits & 0xFu) << kFaultImuShift;
+  return flags | (bus_faults & kFaultBusMask) << kFaultBusShift |
+         (imu_device_bits & 0xFu) << kFaultImuShift;
 }
 
 }  // namespace satyrr::robot::safety

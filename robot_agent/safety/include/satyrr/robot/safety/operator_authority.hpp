@@ -47,12 +47,13 @@ struct OperatorAuthorityInput {
   OperatorNote assertion;           // the newest of them
   std::uint64_t resets = 0;         // explicit reset requests the edge saw (a count)
   OperatorNote reset;               // the newest of them
-  bool authenticated_hmis = false;  // DDS Security on: every HMI writer is an authenticated identity
-  bool local_reset = false;         // the local reset input this step (at the robot)
-  EstopLatch latch;                 // the supervisor's latch after the previous step
-  ControlBinding control;           // ... and its control binding: the controller's sample counts
-                                    // only while its session still holds control (a dead HMI's
-                                    // last sample stays in the slot)
+  bool authenticated_hmis =
+      false;                 // DDS Security on: every HMI writer is an authenticated identity
+  bool local_reset = false;  // the local reset input this step (at the robot)
+  EstopLatch latch;          // the supervisor's latch after the previous step
+  ControlBinding control;    // ... and its control binding: the controller's sample counts
+                             // only while its session still holds control (a dead HMI's
+                             // last sample stays in the slot)
 };
 
 class OperatorAuthority {

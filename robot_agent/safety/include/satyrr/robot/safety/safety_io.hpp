@@ -19,7 +19,7 @@ struct CommandInput {
   double age_s = 0.0;            // now - reception stamp (robot monotonic clock)
   std::uint64_t session_id = 0;  // StreamHeader.session_id (never 0 when present)
   std::uint32_t seq = 0;
-  WriterId writer;               // the DataWriter that wrote it (control binds to it at arm)
+  WriterId writer;  // the DataWriter that wrote it (control binds to it at arm)
   TeleopSetpoint setpoint;
 };
 
@@ -33,10 +33,10 @@ struct LinkInput {
 };
 
 struct EstopInput {
-  bool hmi_estop = false;        // HMI's latched e-stop flag (reliable, durable topic)
-  bool hmi_reset = false;        // HMI's explicit reset request (acts on its rising edge)
-  bool local_estop = false;      // local e-stop input asserted (the cause, while held)
-  bool local_reset = false;      // local reset input (acts on its rising edge)
+  bool hmi_estop = false;              // HMI's latched e-stop flag (reliable, durable topic)
+  bool hmi_reset = false;              // HMI's explicit reset request (acts on its rising edge)
+  bool local_estop = false;            // local e-stop input asserted (the cause, while held)
+  bool local_reset = false;            // local reset input (acts on its rising edge)
   std::uint64_t ended_session_id = 0;  // a session that announced its end (0: none)
   // The agent is shutting down (SIGTERM): the e-stop's settle-then-cut without a latch
   // (nothing persisted; reported as ESTOPPED, kEstopLocal). Never cleared once set.
@@ -73,10 +73,10 @@ struct PeerInput {
 // arrival time of the command session's samples; the enable is a change of enable_count
 // within one session, mapped by the robot loop).
 struct OperatorInput {
-  bool checkin_present = false;          // an OperatorControl of checkin_session_id arrived
+  bool checkin_present = false;  // an OperatorControl of checkin_session_id arrived
   std::uint64_t checkin_session_id = 0;
-  std::int64_t checkin_rx_mono_ns = 0;   // its newest arrival (robot monotonic clock)
-  bool enable = false;                   // the operator's "enable" (this step only)
+  std::int64_t checkin_rx_mono_ns = 0;  // its newest arrival (robot monotonic clock)
+  bool enable = false;                  // the operator's "enable" (this step only)
 };
 
 // The e-stop latch store, as the status thread last found it.
@@ -138,7 +138,7 @@ struct SafetyOutput {
   std::uint64_t controller_session_id = 0;  // 0: nobody holds control
   ControlBinding control;                   // the controlling session and the writer that armed it
   EstopLatch latch;
-  bool latch_changed = false;     // latch differs from the previous step
+  bool latch_changed = false;       // latch differs from the previous step
   std::uint64_t latch_version = 0;  // +1 on every latch change (status thread saves on change)
   std::uint32_t fault_flags = 0;
   SafetyCounters counters;

@@ -41,27 +41,28 @@ enum class SafetyReason : std::uint32_t {
   kLatchStoreCorrupt = 17,  // latch file unreadable/corrupt: treated as latched (both)
   kEstopReset = 18,         // every latch reset: ESTOPPED -> BALANCING or IDLE
   kFallDetected = 19,
-  kFallCleared = 20,        // FALLEN -> IDLE after upright_hold_s
+  kFallCleared = 20,  // FALLEN -> IDLE after upright_hold_s
   kMotorSilent = 21,
   kImuStale = 22,
   kCanBusOff = 23,
   kTorqueLimitHeld = 24,
   kSpeedLimitHeld = 25,
-  kFaultCleared = 26,       // FAULTED -> IDLE after fault_clear_hold_s
-  kNoCommand = 27,          // command status only: nothing received from the session
-  kNotArmed = 28,           // command status only: fresh command, but the robot is not armed
-  kNoCompatibleHmi = 29,    // command status only: the only HMIs seen (hello) speak another
-                            // protocol major; arming is refused
+  kFaultCleared = 26,         // FAULTED -> IDLE after fault_clear_hold_s
+  kNoCommand = 27,            // command status only: nothing received from the session
+  kNotArmed = 28,             // command status only: fresh command, but the robot is not armed
+  kNoCompatibleHmi = 29,      // command status only: the only HMIs seen (hello) speak another
+                              // protocol major; arming is refused
   kOperatorCheckinLost = 30,  // TELEOPERATED/DEGRADED -> SAFE_STOP: no OperatorControl of the
                               // controlling session for operator_checkin_timeout_s; as command
                               // status: arming refused, the arming session has not checked in
-  kLatchStoreMissing = 31,  // latch_store_required and no latch file: local latch at start-up
-  kLatchSaveFailed = 32,    // command status only: latch_store_required and the latch could
-                            // not be saved; arming is refused (a balancing robot keeps balancing)
-  kUncleanExit = 33,        // the previous run did not exit cleanly (crash, watchdog, SIGKILL):
-                            // local latch at start-up, restart is not re-enable
-  kOperatorEnable = 34,     // IDLE -> BALANCING on the operator's enable (balance_start: operator_enable)
-  kNotEnabled = 35,         // command status only: IDLE, balancing waits for the operator's enable
+  kLatchStoreMissing = 31,    // latch_store_required and no latch file: local latch at start-up
+  kLatchSaveFailed = 32,      // command status only: latch_store_required and the latch could
+                              // not be saved; arming is refused (a balancing robot keeps balancing)
+  kUncleanExit = 33,          // the previous run did not exit cleanly (crash, watchdog, SIGKILL):
+                              // local latch at start-up, restart is not re-enable
+  kOperatorEnable =
+      34,            // IDLE -> BALANCING on the operator's enable (balance_start: operator_enable)
+  kNotEnabled = 35,  // command status only: IDLE, balancing waits for the operator's enable
 };
 
 // What the motors are told to do. Never "limp": the firmware's own timeout zeroes the

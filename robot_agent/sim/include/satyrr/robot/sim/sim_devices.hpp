@@ -47,7 +47,8 @@ class SimImu final : public Imu {
 
 // Encoder quantisation: nearest multiple of step.
 inline double quantise(double angle_rad, double step_rad) {
-  return step_rad * static_cast<double>(static_cast<std::int64_t>(angle_rad / step_rad + (angle_rad >= 0 ? 0.5 : -0.5)));
+  return step_rad * static_cast<double>(static_cast<std::int64_t>(angle_rad / step_rad +
+                                                                  (angle_rad >= 0 ? 0.5 : -0.5)));
 }
 
 }  // namespace satyrr::robot::sim
