@@ -20,7 +20,13 @@ class Template {
  public:
   explicit Template(std::string text) : text_(std::move(text)) {}
   Template& set(std::string_view key, const std::string& value) {
-    const std::string k = "{" + std::string(key) + "}";
+    // Appended, not "{" + std::string(key) + "}": GCC 12 at -O3 warns a false -Wrestrict on
+    // that (GCC bug 105329), an error in the Release tree.
+    std::string k;
+    k.reserve(key.size() + 2);
+    k += '{';
+    k += key;
+    k += '}';
     for (auto at = text_.find(k); at != std::string::npos; at = text_.find(k, at + value.size())) {
       text_.replace(at, k.size(), value);
     }
