@@ -65,7 +65,8 @@ TEST(Recording,
   int rc = 0;
   const std::string text = run_tool(SATYRR_BAG, {"info", bag}, dir + "/info", &rc);
   EXPECT_EQ(rc, 0) << text;
-  EXPECT_NE(text.find("satyrr/teleop_command:"), std::string::npos) << text;
+  EXPECT_NE(text.find(std::string(satyrr::topics::kTeleopCommand.name) + ":"), std::string::npos)
+      << text;
   EXPECT_NE(text.find("seq_gaps: 0"), std::string::npos) << text;
   const std::string exported =
       run_tool(SATYRR_BAG, {"export", "--csv", dir + "/csv", bag}, dir + "/export", &rc);
