@@ -1,3 +1,7 @@
+# What the closed-loop benchmarks share (timed sim devices, the scenario's reference).
+add_library(satyrr_bench_support INTERFACE)
+target_include_directories(satyrr_bench_support INTERFACE support/include)
+target_link_libraries(satyrr_bench_support INTERFACE satyrr::robot_sim satyrr::robot_control)
 # Benchmarks: programs that print figures (never timed tests).
 add_executable(loop_lateness_bench loop_lateness_bench.cpp)
 target_link_libraries(loop_lateness_bench PRIVATE satyrr::os satyrr::test_support yaml-cpp satyrr::warnings)

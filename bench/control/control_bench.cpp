@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "satyrr/bench/closed_loop_bench.hpp"
 #include "satyrr/common/histogram.hpp"
 #include "satyrr/robot/control/balance_controller.hpp"
 #include "satyrr/robot/loop/controller_core.hpp"
@@ -21,11 +22,8 @@ namespace ss = satyrr::robot::sim;
 namespace sr = satyrr::robot;
 
 namespace {
-std::int64_t mono_ns() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
+using satyrr::bench::mono_ns;
+using satyrr::bench::TimedTickDevices;
 
 // ControllerCore with its step timed.
 class TimedControllerCore {
@@ -43,25 +41,6 @@ class TimedControllerCore {
   sr::ControllerCore core_;
 };
 
-// The SimulatedRobot with its tick timed.
-class TimedTickDevices final : public sr::LoopDevices {
- public:
-  explicit TimedTickDevices(ss::SimulatedRobot& sim) : sim_(sim) {}
-  sr::MotorSet& motors() override { return sim_.motors(); }
-  sr::Imu& imu() override { return sim_.imu(); }
-  std::int64_t device_now_mono_ns(std::int64_t now_mono_ns) const noexcept override {
-    return sim_.device_now_mono_ns(now_mono_ns);
-  }
-  void tick(std::int64_t period_ns, std::int64_t now_mono_ns) noexcept override {
-    const std::int64_t t0 = mono_ns();
-    sim_.tick(period_ns, now_mono_ns);
-    tick_total_ns += mono_ns() - t0;
-  }
-  std::int64_t tick_total_ns = 0;
-
- private:
-  ss::SimulatedRobot& sim_;
-};
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -81,12 +60,7 @@ int main(int argc, char** argv) {
   const auto steps = static_cast<long>(sim_seconds / cfg.loop_period_s);
   const std::int64_t wall_start = mono_ns();
   for (long i = 0; i < steps; ++i) {
-    // A varied scenario: stand, drive, turn, stop.
-    const double t = static_cast<double>(i) * cfg.loop_period_s;
-    const double phase = std::fmod(t, 10.0);
-    ref.setpoint.mode = phase < 2.0 ? satyrr::TeleopMode::kStop : satyrr::TeleopMode::kVelocity;
-    ref.setpoint.forward_velocity_mps = phase < 6.0 ? 1.0 : -0.5;
-    ref.setpoint.yaw_rate_radps = phase > 4.0 && phase < 8.0 ? 0.8 : 0.0;
+    satyrr::bench::scenario_reference(static_cast<double>(i) * cfg.loop_period_s, ref);
     loop.core().set_reference(ref);
     loop.step(sim.now_mono_ns(), sim.now_mono_ns());
   }
