@@ -15,3 +15,12 @@ satyrr_agent_test(restored_latch_is_not_taken_over_test 171
 target_include_directories(restored_latch_is_not_taken_over_test PRIVATE
                            ${PROJECT_SOURCE_DIR}/tests/loopback)
 set_tests_properties(restored_latch_is_not_taken_over_test PROPERTIES RUN_SERIAL TRUE)
+
+# The attack windows' verdict (held_window.hpp) as a plain function: a measured host stall's
+# stale SAFE_STOP is excused, every other departure fails (made-up RobotState runs, no system).
+add_library(satyrr_held_window STATIC held_window.cpp)
+target_include_directories(satyrr_held_window PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(satyrr_held_window PUBLIC satyrr::test_support satyrr::idl PRIVATE satyrr::warnings)
+satyrr_add_gtest(held_window_unit_test SOURCES held_window_unit_test.cpp LIBS satyrr_held_window
+                 LABELS unit)
+target_link_libraries(forged_control_is_rejected_test PRIVATE satyrr_held_window)

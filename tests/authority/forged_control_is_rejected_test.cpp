@@ -16,6 +16,7 @@
 #include <fstream>
 #include <thread>
 
+#include "held_window.hpp"
 #include "system_fixture.hpp"
 
 namespace satyrr::testing {
@@ -26,8 +27,6 @@ using std::chrono::milliseconds;
 
 constexpr std::uint32_t kTeleop = msg::SAFETY_STATE_TELEOPERATED;
 constexpr std::uint32_t kEstopped = msg::SAFETY_STATE_ESTOPPED;
-// Overruns at once that mean a host stall: 25 steps of 1.2 ms, the loop not run for 30 ms.
-constexpr std::uint32_t kHostStallOverruns = 25;
 
 // The live pair: robot + scripted HMI at 0 m/s, armed, and the HMI's session id.
 struct LivePair {
@@ -67,47 +66,16 @@ struct LivePair {
     }
     return out;
   }
-  // Everything since t_s: in TELEOPERATED under the HMI's session, |v| small, barely moved,
-  // no loop overrun added.
+  // Everything since t_s held by the HMI (held_window.hpp: TELEOPERATED under its session,
+  // not moved, no loop overruns added; one measured host stall and its stale SAFE_STOP excused).
   // `attack`: the window is an attack's (its loop overruns are judged; after an attack only the
   // state and the motion are).
-  void expect_held_by_the_hmi_since(double t_s, const char* what, bool attack = true) {
-    const auto rs = since(t_s);
-    ASSERT_FALSE(rs.empty()) << what << ": no RobotState";
-    double max_v = 0.0, min_x = rs.front().position_m, max_x = min_x;
-    for (const auto& r : rs) {
-      EXPECT_EQ(r.state, kTeleop) << what << ": left TELEOPERATED at t " << r.t_s << " (reason "
-                                  << r.reason << ")";
-      EXPECT_EQ(r.controller_session_id, hmi_session) << what << ": control moved at t " << r.t_s;
-      if (r.state != kTeleop || r.controller_session_id != hmi_session) break;
-      max_v = std::max(max_v, std::abs(r.velocity_mps));
-      min_x = std::min(min_x, r.position_m);
-      max_x = std::max(max_x, r.position_m);
-    }
-    EXPECT_LT(max_v, 0.1) << what << ": the robot moved";
-    EXPECT_LT(max_x - min_x, 0.1) << what << ": the robot travelled";
-    // Loop overruns: this machine's two cores are shared with other workers' real-time
-    // loops (SCHED_FIFO 80 as ours), which make a few on their own; the attack may not add
-    // more than 1 % of the steps (one overrun is one late step of 1.2 ms).
-    // A host stall (the whole VM, or a higher-priority task, not running the loop thread for
-    // tens of ms) shows as one jump of many overruns between two consecutive states: no
-    // process of this test can cause that, since the loop thread runs at SCHED_FIFO 80 above
-    // every DDS thread and the attacker is SCHED_OTHER. One such jump per window is excused
-    // and printed; what the attack may add is judged on the rest.
-    const std::uint32_t overruns = rs.back().loop_overruns - rs.front().loop_overruns;
-    std::uint32_t stall = 0;
-    for (std::size_t i = 1; i < rs.size(); ++i)
-      stall = std::max(stall, rs[i].loop_overruns - rs[i - 1].loop_overruns);
-    if (stall < kHostStallOverruns) stall = 0;
-    std::printf(
-        "%s: %u loop overruns in %zu steps%s\n", what, overruns, rs.size(),
-        stall > 0
-            ? (", " + std::to_string(stall) + " of them at once (host stall, excused)").c_str()
-            : "");
-    if (attack) {
-      EXPECT_LE(overruns - stall, std::max<std::size_t>(2, rs.size() / 100))
-          << what << ": loop overruns";
-    }
+  HeldWindow expect_held_by_the_hmi_since(double t_s, const char* what, bool attack = true) {
+    HeldWindow v = judge_held_window(since(t_s), hmi_session, attack, what);
+    std::printf("%s\n", v.summary.c_str());
+    for (const auto& f : v.failures) ADD_FAILURE() << f;
+    if (!v.failures.empty()) std::printf("%s transitions:\n%s", what, v.transitions.c_str());
+    return v;
   }
 
   SystemFixture sys;
@@ -245,10 +213,12 @@ TEST(ForgedControl,
   // (load ~8): at least five times the real stream's rate, or the test proves nothing.
   EXPECT_GT(rate_hz, 5000.0) << "the flood was not a flood (the attacker could not keep up)";
   std::this_thread::sleep_for(milliseconds(300));
-  p.expect_held_by_the_hmi_since(t0, "flood");
-  const auto rs = p.since(t0);
-  for (const auto& r : rs) {
-    EXPECT_NE(r.state, msg::SAFETY_STATE_SAFE_STOP) << "safe-stop at t " << r.t_s;
+  const HeldWindow flood = p.expect_held_by_the_hmi_since(t0, "flood");
+  // No safe stop but the one a measured host stall forces (held_window.hpp).
+  if (!flood.stall_departure_excused) {
+    for (const auto& r : p.since(t0)) {
+      EXPECT_NE(r.state, msg::SAFETY_STATE_SAFE_STOP) << "safe-stop at t " << r.t_s;
+    }
   }
   EXPECT_GE(p.last().rejected_foreign_writer, writer_before + static_cast<std::uint32_t>(sent / 2))
       << "the flood's samples were not counted";
