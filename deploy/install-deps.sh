@@ -35,6 +35,9 @@ packages=(
   # the MuJoCo contact plant (robot_agent/sim_mujoco, devices.sim_plant: mujoco): Debian's
   # MuJoCo 2.2, headless (models are loaded and stepped without GL)
   libmujoco-dev
+  # the wire's types are the ROS 2 interface package ros2/satyrr_v<major>_msgs: its .msg files
+  # are read by rosidl's own parser (python3-rosidl) into the IDL fastddsgen and idlc compile
+  python3-rosidl
   # style, enforced by the test command: the formatter (tests/style, deploy/format.sh)
   clang-format
 )

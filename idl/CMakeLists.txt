@@ -4,11 +4,9 @@
 # The versioned types (module satyrr::msg::v<SATYRR_WIRE_MAJOR>): one library per wire
 # flavour, satyrr_idl (satyrr::idl) for this build's major and satyrr_idl_wire_v<N> for the
 # test flavour, each with its satyrr_msgs/wire.hpp.
-set(idl_names Common TeleopCommand RobotState LinkStats ForceFeedback OperatorControl HmiState PassivityPort)
 foreach(major IN LISTS SATYRR_WIRE_MAJORS)
   satyrr_wire_suffix(${major} sfx)
-  satyrr_add_wire_idl(MAJOR ${major} TARGET satyrr_idl${sfx} SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}
-                      STEMS ${idl_names})
+  satyrr_add_wire_idl(MAJOR ${major} TARGET satyrr_idl${sfx})
 endforeach()
 add_library(satyrr::idl ALIAS satyrr_idl)
 

@@ -34,11 +34,11 @@ target_include_directories(satyrr_recorder PUBLIC core/include)
 target_link_libraries(satyrr_recorder PUBLIC satyrr::bag satyrr::common fastcdr Threads::Threads PRIVATE satyrr::warnings)
 add_library(satyrr::recorder ALIAS satyrr_recorder)
 
-# The IDL texts the types of this build were generated from (idl/'s copies for this wire
-# major, written at configure time by satyrr_add_wire_idl, and Hello.idl), as C++ strings.
+# The IDL texts the types of this build were generated from (the wire's, written from the
+# ROS 2 package's .msg at configure time by satyrr_add_wire_idl, and Hello.idl), as C++ strings.
 set(idl_copies ${PROJECT_BINARY_DIR}/idl/wire_v${SATYRR_WIRE_MAJOR}/idl)
 set(idl_entries "")
-foreach(stem Common TeleopCommand RobotState LinkStats ForceFeedback PassivityPort OperatorControl HmiState Hello)
+foreach(stem ${SATYRR_WIRE_MSGS} Hello)
   if(stem STREQUAL "Hello")
     set(src ${PROJECT_SOURCE_DIR}/idl/Hello.idl)
   else()

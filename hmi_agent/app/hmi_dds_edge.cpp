@@ -48,19 +48,19 @@ HmiDdsEdge::HmiDdsEdge(const dds::DdsConfig& dds, const link::LinkMonitorConfig&
   auto& p = *dds_;
   recorder::Recorder* rec = recording != nullptr ? recording->open(p) : nullptr;
   if (rec != nullptr) {
-    command_tap_ = {*rec, topics::kTeleopCommand.name};
-    hmi_state_tap_ = {*rec, topics::kHmiState.name};
-    link_tap_ = {*rec, topics::kLinkStats.name};
-    operator_tap_ = {*rec, topics::kOperatorControl.name};
-    state_rx_tap_ = {*rec, topics::kRobotState.name};
-    link_rx_tap_ = {*rec, topics::kLinkStats.name};
-    ff_rx_tap_ = {*rec, topics::kForceFeedback.name};
-    port_tap_ = {*rec, topics::kPassivityPortHmi.name};
-    port_rx_tap_ = {*rec, topics::kPassivityPortRobot.name};
+    command_tap_ = {*rec, p.name_of(topics::kTeleopCommand)};
+    hmi_state_tap_ = {*rec, p.name_of(topics::kHmiState)};
+    link_tap_ = {*rec, p.name_of(topics::kLinkStats)};
+    operator_tap_ = {*rec, p.name_of(topics::kOperatorControl)};
+    state_rx_tap_ = {*rec, p.name_of(topics::kRobotState)};
+    link_rx_tap_ = {*rec, p.name_of(topics::kLinkStats)};
+    ff_rx_tap_ = {*rec, p.name_of(topics::kForceFeedback)};
+    port_tap_ = {*rec, p.name_of(topics::kPassivityPortHmi)};
+    port_rx_tap_ = {*rec, p.name_of(topics::kPassivityPortRobot)};
   }
   if (rec != nullptr) {
     hello_tap_ = std::make_unique<recorder::SinkTap<satyrr::hello::ProtocolHelloPubSubType>>(
-        *rec, topics::kHello.name);
+        *rec, p.name_of(topics::kHello));
   }
   hello_ = std::make_unique<agent::HelloExchange>(
       p, peers::kRoleHmi, peers::kRoleRobot, id.session_id, id.start_realtime_ns, hello_tap_.get());
@@ -174,6 +174,8 @@ void HmiDdsEdge::publish_command(const HmiLoopOutput& out, std::int64_t now_real
   h.seq(command_seq_.load(std::memory_order_relaxed) + 1);
   h.sample_stamp_realtime_ns(out.sample_stamp_realtime_ns);
   h.send_stamp_realtime_ns(now_realtime_ns);
+  // The supervising (status) thread's check-in count: advances only while it runs.
+  command_msg_.operator_checkin_count(operator_checkins_.load(std::memory_order_relaxed));
   command_writer_->write(&command_msg_);
   command_seq_.store(h.seq(), std::memory_order_relaxed);
   command_tap_.record(command_msg_, now_realtime_ns, now_realtime_ns);
@@ -202,6 +204,7 @@ void HmiDdsEdge::publish_operator_control(bool estop, std::uint32_t estop_reset_
   operator_msg_.session_ended(session_ended);
   agent::stamp_header(operator_msg_.header(), session_id_, operator_seq_);
   operator_writer_->write(&operator_msg_);
+  operator_checkins_.store(operator_msg_.header().seq(), std::memory_order_relaxed);
   const std::int64_t sent = operator_msg_.header().send_stamp_realtime_ns();
   operator_tap_.record(operator_msg_, sent, sent);
 }

@@ -149,6 +149,9 @@ class HmiDdsEdge {
   std::uint32_t link_seq_ = 0;
   satyrr::wire::OperatorControl operator_msg_;
   std::uint32_t operator_seq_ = 0;
+  // OperatorControl seq last published (status thread), copied into every TeleopCommand as
+  // its operator_checkin_count (loop thread).
+  std::atomic<std::uint32_t> operator_checkins_{0};
 
   // The agent's own recording (off: every tap is a null check). One per producer thread.
   recorder::RecordTap<satyrr::wire::TeleopCommandPubSubType> command_tap_;  // loop thread

@@ -4,7 +4,7 @@ namespace satyrr::hmi {
 namespace msg = satyrr::wire;
 
 RobotStateSample to_robot_state_sample(const msg::RobotState& m, std::int64_t rx_mono_ns) {
-  const msg::SafetyState state = m.safety_state();
+  const std::uint32_t state = m.safety_state();
   RobotStateSample s;
   s.session_id = m.header().session_id();
   s.seq = m.header().seq();
@@ -25,9 +25,8 @@ RobotStateSample to_robot_state_sample(const msg::RobotState& m, std::int64_t rx
 
 void to_msg(const HmiLoopOutput& o, msg::TeleopCommand& m) {
   const TeleopSetpoint& s = o.setpoint;
-  m.mode(static_cast<msg::CommandMode>(s.mode));
-  m.source(o.scripted ? msg::INPUT_SOURCE_SCRIPTED
-                      : static_cast<msg::InputSource>(o.pipeline.source));
+  m.mode(static_cast<std::uint32_t>(s.mode));
+  m.source(o.scripted ? msg::INPUT_SOURCE_SCRIPTED : static_cast<std::uint32_t>(o.pipeline.source));
   m.forward_velocity_mps(s.forward_velocity_mps);
   m.yaw_rate_radps(s.yaw_rate_radps);
   m.tilt_des_rad(s.tilt_des_rad);
@@ -55,7 +54,7 @@ void to_msg(const HmiStepOutput& o, msg::HmiState& m) {
 
 void to_msg(const HmiLoopOutput& o, bool estop, msg::HmiState& m) {
   to_msg(o.pipeline, m);
-  m.stop_reason(static_cast<msg::HmiStopReason>(o.stop_reason));
+  m.stop_reason(static_cast<std::uint32_t>(o.stop_reason));
   m.link_up(o.link_up);
   m.estop(estop);
 }

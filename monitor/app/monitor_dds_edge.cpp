@@ -8,7 +8,7 @@ namespace msg = satyrr::wire;
 
 namespace {
 
-const char* mode_name(msg::CommandMode m) {
+const char* mode_name(std::uint32_t m) {
   switch (m) {
     case msg::COMMAND_MODE_STOP:
       return "stop";
@@ -20,7 +20,7 @@ const char* mode_name(msg::CommandMode m) {
   return "unknown";
 }
 
-const char* source_name(msg::InputSource s) {
+const char* source_name(std::uint32_t s) {
   switch (s) {
     case msg::INPUT_SOURCE_SCRIPTED:
       return "scripted";
@@ -34,7 +34,7 @@ const char* source_name(msg::InputSource s) {
   return "unknown";
 }
 
-const char* stop_name(msg::HmiStopReason r) {
+const char* stop_name(std::uint32_t r) {
   switch (r) {
     case msg::HMI_STOP_NONE:
       return "none";
@@ -52,7 +52,7 @@ const char* stop_name(msg::HmiStopReason r) {
   return "unknown";
 }
 
-const char* method_name(msg::OneWayMethod m) {
+const char* method_name(std::uint32_t m) {
   switch (m) {
     case msg::ONE_WAY_METHOD_NONE:
       return "none";

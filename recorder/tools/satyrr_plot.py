@@ -117,11 +117,25 @@ def main():
     return 0
 
 
+def topic_csv(csv_dir, topic):
+    """The CSV of a robot's topic (satyrr_bag export names it after the DDS topic,
+    rt/<robot>/<topic> -> rt_<robot>_<topic>.csv). A bag of several robots: the first robot
+    in name order, said on stderr."""
+    suffix = "_" + topic + ".csv"
+    found = sorted(f for f in os.listdir(csv_dir) if f.startswith("rt_") and f.endswith(suffix))
+    if not found:
+        return os.path.join(csv_dir, "rt_" + topic + ".csv")  # absent: read_csv says so
+    if len(found) > 1:
+        sys.stderr.write("satyrr_plot: %d robots' %s in the bag, plotting %s\n"
+                         % (len(found), topic, found[0]))
+    return os.path.join(csv_dir, found[0])
+
+
 def plot_all(csv_dir, out):
-    rs = read_csv(os.path.join(csv_dir, "satyrr_robot_state.csv"))
-    cmd = read_csv(os.path.join(csv_dir, "satyrr_teleop_command.csv"))
-    hmi = read_csv(os.path.join(csv_dir, "satyrr_hmi_state.csv"))
-    link = read_csv(os.path.join(csv_dir, "satyrr_link_stats.csv"))
+    rs = read_csv(topic_csv(csv_dir, "robot_state"))
+    cmd = read_csv(topic_csv(csv_dir, "teleop_command"))
+    hmi = read_csv(topic_csv(csv_dir, "hmi_state"))
+    link = read_csv(topic_csv(csv_dir, "link_stats"))
     firsts = [c["recv_stamp_realtime_ns"][0] for c in (rs, cmd, hmi, link) if c]
     if not firsts:
         sys.stderr.write("satyrr_plot: the bag holds none of RobotState, TeleopCommand, HmiState, LinkStats\n")

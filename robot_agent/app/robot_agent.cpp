@@ -76,6 +76,7 @@ RobotAgent::RobotAgent(RobotAgentConfig cfg, agent::AgentOptions options)
                                                             id_.session_id);
     edge_ = std::make_unique<RobotDdsEdge>(cfg_.base.dds, cfg_.base.link, id_.session_id,
                                            id_.start_realtime_ns, recording_.get());
+    edge_->set_limits(cfg_.control.reference);
     recording_->start();
   });
 }

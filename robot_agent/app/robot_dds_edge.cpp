@@ -23,18 +23,18 @@ RobotDdsEdge::RobotDdsEdge(const dds::DdsConfig& dds, const link::LinkMonitorCon
   dds_ = std::make_unique<dds::Participant>(dds, "satyrr_robot_agent", 0);
   recorder::Recorder* rec = recording != nullptr ? recording->open(*dds_) : nullptr;
   if (rec != nullptr) {
-    state_tap_ = {*rec, topics::kRobotState.name};
-    link_tap_ = {*rec, topics::kLinkStats.name};
-    command_rx_tap_ = {*rec, topics::kTeleopCommand.name};
-    operator_rx_tap_ = {*rec, topics::kOperatorControl.name};
-    link_rx_tap_ = {*rec, topics::kLinkStats.name};
-    ff_tap_ = {*rec, topics::kForceFeedback.name};
-    port_tap_ = {*rec, topics::kPassivityPortRobot.name};
-    port_rx_tap_ = {*rec, topics::kPassivityPortHmi.name};
+    state_tap_ = {*rec, dds_->name_of(topics::kRobotState)};
+    link_tap_ = {*rec, dds_->name_of(topics::kLinkStats)};
+    command_rx_tap_ = {*rec, dds_->name_of(topics::kTeleopCommand)};
+    operator_rx_tap_ = {*rec, dds_->name_of(topics::kOperatorControl)};
+    link_rx_tap_ = {*rec, dds_->name_of(topics::kLinkStats)};
+    ff_tap_ = {*rec, dds_->name_of(topics::kForceFeedback)};
+    port_tap_ = {*rec, dds_->name_of(topics::kPassivityPortRobot)};
+    port_rx_tap_ = {*rec, dds_->name_of(topics::kPassivityPortHmi)};
   }
   if (rec != nullptr) {
     hello_tap_ = std::make_unique<recorder::SinkTap<satyrr::hello::ProtocolHelloPubSubType>>(
-        *rec, topics::kHello.name);
+        *rec, dds_->name_of(topics::kHello));
   }
   hello_ = std::make_unique<agent::HelloExchange>(*dds_, peers::kRoleRobot, peers::kRoleHmi,
                                                   session_id, start_realtime_ns, hello_tap_.get());

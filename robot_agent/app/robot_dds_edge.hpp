@@ -81,6 +81,12 @@ class RobotDdsEdge {
   RobotDdsEdge(const RobotDdsEdge&) = delete;
   RobotDdsEdge& operator=(const RobotDdsEdge&) = delete;
 
+  // Setup, before the loop runs: the robot's limits every RobotState carries (the HMI maps
+  // its operator's input into them).
+  void set_limits(const control::ReferenceConfig& reference) noexcept {
+    fill_robot_limits(reference, state_msg_);
+  }
+
   // Loop thread, once per step: the newest command (counted as used by the link monitor at
   // `now_mono_ns`), the newest operator sample and the link snapshot.
   void read_inputs(std::int64_t now_mono_ns, RobotLoopInputs& in) noexcept;

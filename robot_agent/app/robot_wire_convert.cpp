@@ -65,7 +65,7 @@ bool to_hmi_port_report(const msg::PassivityPort& m, std::int64_t rx_mono_ns,
 void fill_robot_state(const RobotStepOutput& out, msg::RobotState& m) noexcept {
   const auto& est = out.control.estimate;
   const auto& so = out.safety;
-  m.safety_state(static_cast<msg::SafetyState>(so.state));
+  m.safety_state(static_cast<std::uint32_t>(so.state));
   m.safety_reason(static_cast<std::uint32_t>(so.reason));
   m.controller_session_id(so.controller_session_id);
   m.motors_damped(so.motor_mode == safety::MotorMode::kDamped);
@@ -80,6 +80,11 @@ void fill_robot_state(const RobotStepOutput& out, msg::RobotState& m) noexcept {
   m.velocity_des_mps(out.control.reference.xd_mps);
   m.wheel_torque_nm({out.control.wheel_torque_nm[0], out.control.wheel_torque_nm[1]});
   m.hip_torque_nm({out.control.hip_torque_nm[0], out.control.hip_torque_nm[1]});
+}
+
+void fill_robot_limits(const control::ReferenceConfig& reference, msg::RobotState& m) noexcept {
+  m.top_speed_mps(reference.top_speed_mps);
+  m.max_yaw_rate_radps(reference.max_yaw_rate_radps);
 }
 
 void fill_force_feedback(bool valid, double body_force_n, msg::ForceFeedback& m) noexcept {

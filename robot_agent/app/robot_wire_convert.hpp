@@ -18,6 +18,7 @@
 #include "satyrr/common/passivity_port.hpp"
 #include "satyrr/common/teleop_setpoint.hpp"
 #include "satyrr/common/writer_id.hpp"
+#include "satyrr/robot/control/control_config.hpp"
 #include "satyrr/robot/loop/command_sample.hpp"
 #include "satyrr/robot/loop/robot_step.hpp"
 
@@ -40,6 +41,10 @@ bool to_hmi_port_report(const satyrr::wire::PassivityPort& m, std::int64_t rx_mo
 // reason, the controlling session, whether the motors are damped, the estimate, the reference
 // speed, the torques. The edge adds the command echo, the counters and the telemetry.
 void fill_robot_state(const RobotStepOutput& out, satyrr::wire::RobotState& m) noexcept;
+// The robot's limits the HMI maps into (RobotState.top_speed_mps, .max_yaw_rate_radps): its
+// reference's caps. Set once; every RobotState carries them.
+void fill_robot_limits(const control::ReferenceConfig& reference,
+                       satyrr::wire::RobotState& m) noexcept;
 // The disturbance estimate as the body force along +x (robot frame = HMI frame: x forward);
 // zero when not valid.
 void fill_force_feedback(bool valid, double body_force_n, satyrr::wire::ForceFeedback& m) noexcept;

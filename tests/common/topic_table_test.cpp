@@ -34,16 +34,39 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-// "file:line: "name"" for every quoted topic name of the table in `text`.
+// "file:line: "name"" for every quoted topic name of the table in `text`: a string literal of
+// one word that ends as a row's name does after its {robot} (rt/alpha/robot_state,
+// satyrr/robot_state, /robot_state) or, for a name that ends in {robot} (the hello), starts as
+// it does before it (satyrr/hello/alpha). A quote escaped inside another literal (this test's
+// own fixtures) is not one.
 std::vector<std::string> literal_topic_names(const std::string& file, const std::string& text) {
   std::vector<std::string> hits;
+  const auto add = [&](std::size_t open, std::size_t close) {
+    const std::string quoted = text.substr(open, close + 1 - open);
+    if (quoted.find_first_of(" \n\t") != std::string::npos) return;
+    if (text[close - 1] == '\\' || (open > 0 && text[open - 1] == '\\')) return;
+    const auto line =
+        1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(open), '\n');
+    hits.push_back(file + ":" + std::to_string(line) + ": " + quoted);
+  };
   for (const topics::Topic& t : topics::kAll) {
-    const std::string quoted = std::string("\"") + t.name + "\"";
-    for (std::size_t at = text.find(quoted); at != std::string::npos;
-         at = text.find(quoted, at + 1)) {
-      const auto line =
-          1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
-      hits.push_back(file + ":" + std::to_string(line) + ": " + quoted);
+    const std::string name(t.name);
+    const std::size_t at_robot = name.find(topics::kRobotPlaceholder);
+    const std::string head = name.substr(0, at_robot);
+    const std::string tail = name.substr(at_robot + topics::kRobotPlaceholder.size());
+    if (!tail.empty()) {
+      const std::string end = tail + "\"";
+      for (std::size_t at = text.find(end); at != std::string::npos; at = text.find(end, at + 1)) {
+        const std::size_t open = at == 0 ? std::string::npos : text.rfind('"', at - 1);
+        if (open != std::string::npos) add(open, at + end.size() - 1);
+      }
+    } else {
+      const std::string begin = "\"" + head;
+      for (std::size_t at = text.find(begin); at != std::string::npos;
+           at = text.find(begin, at + 1)) {
+        const std::size_t close = text.find('"', at + 1);
+        if (close != std::string::npos) add(at, close);
+      }
     }
   }
   return hits;
@@ -95,15 +118,18 @@ TEST(TopicTable, when_compared_with_the_generated_types_expect_each_row_to_name_
   EXPECT_TRUE(topics::kHello.has_type(satyrr::hello::ProtocolHelloPubSubType().getName()));
   // A name that only ends like the type is not it.
   EXPECT_FALSE(topics::kHello.has_type("satyrr::hello::NotProtocolHello"));
-  EXPECT_FALSE(topics::kRobotState.has_type("satyrr::msg::v1::TeleopCommand"));
+  EXPECT_FALSE(topics::kRobotState.has_type("satyrr_v2_msgs::msg::dds_::TeleopCommand_"));
 }
 
 TEST(TopicTable, when_a_file_writes_a_topic_name_literal_expect_the_scan_to_find_it) {
   // Positive control of the tree scan below.
-  const auto hits =
-      literal_topic_names("fixture.cpp", "int x;\nauto* t = p.topic<T>(\"satyrr/robot_state\");\n");
+  const auto hits = literal_topic_names(
+      "fixture.cpp", "int x;\nauto* t = p.topic<T>(\"rt/alpha/robot_state\");\n");
   ASSERT_EQ(hits.size(), 1U);
-  EXPECT_EQ(hits[0], "fixture.cpp:2: \"satyrr/robot_state\"");
+  EXPECT_EQ(hits[0], "fixture.cpp:2: \"rt/alpha/robot_state\"");
+  const auto hello = literal_topic_names("f.cpp", "x(\"satyrr/hello/beta\");");
+  ASSERT_EQ(hello.size(), 1U);
+  EXPECT_EQ(hello[0], "f.cpp:1: \"satyrr/hello/beta\"");
 }
 
 TEST(TopicTable, when_the_tree_is_scanned_expect_no_topic_name_literal_outside_the_table) {

@@ -39,7 +39,8 @@ TEST(SatyrrExperimentCommand,
   const std::string info =
       std::string(SATYRR_BAG) + " info " + bag + " > " + dir + "/info.txt 2>&1";
   ASSERT_EQ(std::system(info.c_str()), 0) << slurp(dir + "/info.txt");
-  EXPECT_NE(slurp(dir + "/info.txt").find(satyrr::topics::kRobotState.name), std::string::npos);
+  EXPECT_NE(slurp(dir + "/info.txt").find(satyrr::topics::dds_name(satyrr::topics::kRobotState)),
+            std::string::npos);
   const std::string plot =
       std::string(SATYRR_PLOT) + " --experiment " + dir + " > " + dir + "/plot.txt 2>&1";
   ASSERT_EQ(std::system(plot.c_str()), 0) << slurp(dir + "/plot.txt");

@@ -18,7 +18,7 @@ namespace {
 constexpr std::int64_t kStepNs = 1'000'000;
 constexpr std::int64_t kT0 = 5'000'000'000;  // the loop's first step (any monotonic time)
 constexpr std::int64_t kMs = 1'000'000;
-constexpr std::uint32_t kBalancing = 1;  // satyrr::wire::SafetyState values
+constexpr std::uint32_t kBalancing = 1;  // RobotState SAFETY_STATE_* values
 constexpr std::uint32_t kTeleoperated = 2;
 
 // The robot as the DDS edge hands it to the loop: a new RobotState every step while `fresh`.

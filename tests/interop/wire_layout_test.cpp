@@ -99,10 +99,11 @@ TEST(WireLayout, when_both_generators_compile_idl_expect_the_same_type_names) {
   EXPECT_EQ(fastdds_name<msg::HmiStatePubSubType>(), cy::HmiState_desc.m_typename);
   EXPECT_EQ(fastdds_name<msg::PassivityPortPubSubType>(),
             cy::PassivityPort_desc.m_typename);  // minor 1
-  // The protocol major is part of every type name on the wire (idl/README.md).
-  const std::string v = "satyrr::msg::v" + std::to_string(satyrr::kWireMajor) + "::";
-  EXPECT_EQ(fastdds_name<msg::TeleopCommandPubSubType>(), v + "TeleopCommand");
-  EXPECT_EQ(fastdds_name<msg::RobotStatePubSubType>(), v + "RobotState");
+  // ROS 2's DDS form, the protocol major in the package name (idl/README.md).
+  const std::string v = "satyrr_v" + std::to_string(satyrr::kWireMajor) + "_msgs::msg::dds_::";
+  EXPECT_EQ(std::string(satyrr::kWirePackage) + "::msg::dds_::", v);
+  EXPECT_EQ(fastdds_name<msg::TeleopCommandPubSubType>(), v + "TeleopCommand_");
+  EXPECT_EQ(fastdds_name<msg::RobotStatePubSubType>(), v + "RobotState_");
 }
 
 TEST(WireLayout, when_idlc_compiles_idl_expect_every_topic_type_plain_cdr) {
@@ -117,9 +118,10 @@ TEST(WireLayout, when_idlc_compiles_idl_expect_every_topic_type_plain_cdr) {
 
 TEST(WireLayout, when_fast_dds_serialises_expect_the_pinned_plain_cdr_sizes) {
   // Fixed-size types: the size does not depend on the values.
-  EXPECT_EQ(fastdds_bytes<msg::TeleopCommandPubSubType>(msg::TeleopCommand{}).size(), 81U);
+  EXPECT_EQ(fastdds_bytes<msg::TeleopCommandPubSubType>(msg::TeleopCommand{}).size(),
+            88U);  // v2: + operator_checkin_count (81 + 3 padding + 4)
   EXPECT_EQ(fastdds_bytes<msg::RobotStatePubSubType>(msg::RobotState{}).size(),
-            232U);  // + rejection counters (issue 14)
+            248U);  // v2: + top_speed_mps, max_yaw_rate_radps (232 + 16)
   EXPECT_EQ(fastdds_bytes<msg::OperatorControlPubSubType>(msg::OperatorControl{}).size(),
             48U);  // + enable_count (issue 14)
   EXPECT_EQ(fastdds_bytes<msg::LinkStatsPubSubType>(msg::LinkStats{}).size(),

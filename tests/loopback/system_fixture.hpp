@@ -2,7 +2,6 @@
 // Whole-system test fixture: robot_agent and hmi_agent as processes over real Fast DDS with
 // the simulated robot in lock-step, plus the test's own DDS observer of RobotState/HmiState.
 #include <gtest/gtest.h>
-#include <satyrr_msgs/Common.h>
 
 #include <csignal>
 #include <fstream>
@@ -65,7 +64,7 @@ class SystemFixture {
   DdsObserver& observer() { return observer_; }
   const std::string& dir() const { return dir_; }
 
-  // Waits for a robot state (satyrr::wire::SafetyState) from now on.
+  // Waits for a robot state (RobotState SAFETY_STATE_*) from now on.
   RobotStateRecord wait_state(std::uint32_t state, double timeout_s) {
     const double from = observer_.now_s();
     return observer_.wait_robot(

@@ -11,7 +11,6 @@
 // once per look, failed 4 of 5 runs late in its history): DESIGN note in tests/monitor/
 // CMakeLists.txt.
 #include <gtest/gtest.h>
-#include <satyrr_msgs/Common.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 

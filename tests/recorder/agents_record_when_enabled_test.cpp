@@ -105,53 +105,58 @@ TEST(AgentRecording,
   const YAML::Node hs = YAML::LoadFile(dir + "/hmi_summary.yaml")["hmi_agent"];
   // The robot's bag: the commands it took (one session, clean loopback: each once), the
   // operator controls it took, and its own RobotState stream (written from its loop).
-  EXPECT_EQ(robot_bag.rows.at(satyrr::topics::kTeleopCommand.name),
+  EXPECT_EQ(robot_bag.rows.at(satyrr::topics::dds_name(satyrr::topics::kTeleopCommand)),
             rs["commands"]["received_unique"].as<std::uint64_t>());
-  EXPECT_EQ(robot_bag.rows.at(satyrr::topics::kOperatorControl.name),
+  EXPECT_EQ(robot_bag.rows.at(satyrr::topics::dds_name(satyrr::topics::kOperatorControl)),
             rs["commands"]["operator_controls_received"].as<std::uint64_t>());
-  EXPECT_GT(robot_bag.rows.at(satyrr::topics::kRobotState.name), 6000U);
-  EXPECT_EQ(rows_with_equal_stamps(robot_bag.path, satyrr::topics::kRobotState.name),
-            robot_bag.rows.at(satyrr::topics::kRobotState.name))
+  EXPECT_GT(robot_bag.rows.at(satyrr::topics::dds_name(satyrr::topics::kRobotState)), 6000U);
+  EXPECT_EQ(
+      rows_with_equal_stamps(robot_bag.path, satyrr::topics::dds_name(satyrr::topics::kRobotState)),
+      robot_bag.rows.at(satyrr::topics::dds_name(satyrr::topics::kRobotState)))
       << "own samples: write time as both stamps";
-  EXPECT_GT(robot_bag.rows.at(satyrr::topics::kLinkStats.name), 10U)
+  EXPECT_GT(robot_bag.rows.at(satyrr::topics::dds_name(satyrr::topics::kLinkStats)), 10U)
       << "its own and the HMI's LinkStats";
-  EXPECT_EQ(robot_bag.rows.at(satyrr::topics::kHello.name), 2U) << "its own hello and the HMI's";
-  EXPECT_EQ(robot_bag.rows.at(satyrr::topics::kHmiState.name), 0U)
+  EXPECT_EQ(robot_bag.rows.at(satyrr::topics::dds_name(satyrr::topics::kHello)), 2U)
+      << "its own hello and the HMI's";
+  EXPECT_EQ(robot_bag.rows.at(satyrr::topics::dds_name(satyrr::topics::kHmiState)), 0U)
       << "the robot neither writes nor reads HmiState";
 
   // The HMI's bag: every command it sent (from its loop), its HmiState and OperatorControl
   // streams, and the RobotStates it took.
-  EXPECT_EQ(hmi_bag.rows.at(satyrr::topics::kTeleopCommand.name),
+  EXPECT_EQ(hmi_bag.rows.at(satyrr::topics::dds_name(satyrr::topics::kTeleopCommand)),
             hs["commands"]["sent"].as<std::uint64_t>());
-  EXPECT_EQ(hmi_bag.rows.at(satyrr::topics::kOperatorControl.name),
+  EXPECT_EQ(hmi_bag.rows.at(satyrr::topics::dds_name(satyrr::topics::kOperatorControl)),
             hs["operator_control"]["sent"].as<std::uint64_t>());
-  EXPECT_GT(hmi_bag.rows.at(satyrr::topics::kHmiState.name), 500U);
-  EXPECT_EQ(hmi_bag.rows.at(satyrr::topics::kRobotState.name),
+  EXPECT_GT(hmi_bag.rows.at(satyrr::topics::dds_name(satyrr::topics::kHmiState)), 500U);
+  EXPECT_EQ(hmi_bag.rows.at(satyrr::topics::dds_name(satyrr::topics::kRobotState)),
             hs["robot_states_received"].as<std::uint64_t>());
-  EXPECT_EQ(hmi_bag.rows.at(satyrr::topics::kHello.name), 2U);
-  EXPECT_EQ(rows_with_equal_stamps(hmi_bag.path, satyrr::topics::kTeleopCommand.name),
-            hmi_bag.rows.at(satyrr::topics::kTeleopCommand.name));
-  EXPECT_LT(rows_with_equal_stamps(hmi_bag.path, satyrr::topics::kRobotState.name),
-            hmi_bag.rows.at(satyrr::topics::kRobotState.name) / 10)
+  EXPECT_EQ(hmi_bag.rows.at(satyrr::topics::dds_name(satyrr::topics::kHello)), 2U);
+  EXPECT_EQ(rows_with_equal_stamps(hmi_bag.path,
+                                   satyrr::topics::dds_name(satyrr::topics::kTeleopCommand)),
+            hmi_bag.rows.at(satyrr::topics::dds_name(satyrr::topics::kTeleopCommand)));
+  EXPECT_LT(
+      rows_with_equal_stamps(hmi_bag.path, satyrr::topics::dds_name(satyrr::topics::kRobotState)),
+      hmi_bag.rows.at(satyrr::topics::dds_name(satyrr::topics::kRobotState)) / 10)
       << "received samples: reception and source stamps differ";
 
   // LinkStats both ways in both bags: the agent's own (write time as both stamps) and its peer's.
   for (const AgentBag* b : {&robot_bag, &hmi_bag}) {
-    const std::uint64_t own = rows_with_equal_stamps(b->path, satyrr::topics::kLinkStats.name);
+    const std::uint64_t own =
+        rows_with_equal_stamps(b->path, satyrr::topics::dds_name(satyrr::topics::kLinkStats));
     EXPECT_GT(own, 10U) << b->path << ": its own LinkStats";
-    EXPECT_GT(b->rows.at(satyrr::topics::kLinkStats.name) - own, 10U)
+    EXPECT_GT(b->rows.at(satyrr::topics::dds_name(satyrr::topics::kLinkStats)) - own, 10U)
         << b->path << ": its peer's LinkStats";
   }
 
   // Across the two: the robot took no more commands than the HMI sent, the HMI no more
   // RobotStates than the robot wrote; on a clean loopback nearly all of them.
-  EXPECT_LE(robot_bag.rows.at(satyrr::topics::kTeleopCommand.name),
-            hmi_bag.rows.at(satyrr::topics::kTeleopCommand.name));
-  EXPECT_GT(robot_bag.rows.at(satyrr::topics::kTeleopCommand.name),
-            hmi_bag.rows.at(satyrr::topics::kTeleopCommand.name) * 9 / 10);
-  EXPECT_LE(hmi_bag.rows.at(satyrr::topics::kRobotState.name),
-            robot_bag.rows.at(satyrr::topics::kRobotState.name));
-  EXPECT_GT(hmi_bag.rows.at(satyrr::topics::kRobotState.name), 5000U);
+  EXPECT_LE(robot_bag.rows.at(satyrr::topics::dds_name(satyrr::topics::kTeleopCommand)),
+            hmi_bag.rows.at(satyrr::topics::dds_name(satyrr::topics::kTeleopCommand)));
+  EXPECT_GT(robot_bag.rows.at(satyrr::topics::dds_name(satyrr::topics::kTeleopCommand)),
+            hmi_bag.rows.at(satyrr::topics::dds_name(satyrr::topics::kTeleopCommand)) * 9 / 10);
+  EXPECT_LE(hmi_bag.rows.at(satyrr::topics::dds_name(satyrr::topics::kRobotState)),
+            robot_bag.rows.at(satyrr::topics::dds_name(satyrr::topics::kRobotState)));
+  EXPECT_GT(hmi_bag.rows.at(satyrr::topics::dds_name(satyrr::topics::kRobotState)), 5000U);
 }
 
 }  // namespace

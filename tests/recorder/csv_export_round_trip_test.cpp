@@ -49,21 +49,24 @@ std::vector<std::uint8_t> generated_round_trip(const std::vector<std::uint8_t>& 
 const std::map<std::string,
                std::function<std::vector<std::uint8_t>(const std::vector<std::uint8_t>&)>>
     kGenerated = {
-        {satyrr::topics::kTeleopCommand.name,
+        {satyrr::topics::dds_name(satyrr::topics::kTeleopCommand),
          generated_round_trip<satyrr::wire::TeleopCommandPubSubType>},
-        {satyrr::topics::kRobotState.name,
+        {satyrr::topics::dds_name(satyrr::topics::kRobotState),
          generated_round_trip<satyrr::wire::RobotStatePubSubType>},
-        {satyrr::topics::kHmiState.name, generated_round_trip<satyrr::wire::HmiStatePubSubType>},
-        {satyrr::topics::kLinkStats.name, generated_round_trip<satyrr::wire::LinkStatsPubSubType>},
-        {satyrr::topics::kForceFeedback.name,
+        {satyrr::topics::dds_name(satyrr::topics::kHmiState),
+         generated_round_trip<satyrr::wire::HmiStatePubSubType>},
+        {satyrr::topics::dds_name(satyrr::topics::kLinkStats),
+         generated_round_trip<satyrr::wire::LinkStatsPubSubType>},
+        {satyrr::topics::dds_name(satyrr::topics::kForceFeedback),
          generated_round_trip<satyrr::wire::ForceFeedbackPubSubType>},
-        {satyrr::topics::kPassivityPortRobot.name,
+        {satyrr::topics::dds_name(satyrr::topics::kPassivityPortRobot),
          generated_round_trip<satyrr::wire::PassivityPortPubSubType>},
-        {satyrr::topics::kPassivityPortHmi.name,
+        {satyrr::topics::dds_name(satyrr::topics::kPassivityPortHmi),
          generated_round_trip<satyrr::wire::PassivityPortPubSubType>},
-        {satyrr::topics::kOperatorControl.name,
+        {satyrr::topics::dds_name(satyrr::topics::kOperatorControl),
          generated_round_trip<satyrr::wire::OperatorControlPubSubType>},
-        {satyrr::topics::kHello.name, generated_round_trip<satyrr::hello::ProtocolHelloPubSubType>},
+        {satyrr::topics::dds_name(satyrr::topics::kHello),
+         generated_round_trip<satyrr::hello::ProtocolHelloPubSubType>},
 };
 
 std::vector<std::string> split_csv_line(const std::string& line) {
@@ -94,7 +97,9 @@ std::vector<std::string> split_csv_line(const std::string& line) {
 TEST(CsvExport, when_every_project_type_is_stored_and_exported_expect_every_field_back) {
   const std::string dir = satyrr::testing::make_temp_dir("csv_round_trip");
   std::vector<BagTopic> topics;
-  for (const auto& t : project_topics()) topics.push_back({t.name, t.type, "", t.idl_definition});
+  for (const auto& t : project_topics())
+    topics.push_back({satyrr::topics::resolve(t.name, satyrr::topics::kDefaultRobotName), t.type,
+                      "", t.idl_definition});
   ASSERT_EQ(topics.size(), kGenerated.size())
       << "a project topic without its generated type in this test";
 
@@ -151,7 +156,7 @@ TEST(CsvExport, when_every_project_type_is_stored_and_exported_expect_every_fiel
 TEST(CsvExport, when_robot_state_is_exported_expect_units_in_the_column_names) {
   const ProjectTopic* rs = nullptr;
   for (const auto& t : project_topics()) {
-    if (t.name == satyrr::topics::kRobotState.name) rs = &t;
+    if (t.name == std::string(satyrr::topics::kRobotState.name)) rs = &t;
   }
   ASSERT_NE(rs, nullptr);
   IdlSchema schema;

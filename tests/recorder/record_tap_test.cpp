@@ -29,7 +29,8 @@ namespace w = satyrr::wire;
 std::vector<BagTopic> bag_topics() {
   std::vector<BagTopic> out;
   for (const auto& t : project_topics())
-    out.push_back({t.name, t.type, "- history: 1\n", t.idl_definition});
+    out.push_back({satyrr::topics::resolve(t.name, satyrr::topics::kDefaultRobotName), t.type,
+                   "- history: 1\n", t.idl_definition});
   return out;
 }
 
@@ -72,7 +73,8 @@ TEST(RecordTap,
   std::uint64_t allocations = 0;
   {
     Recorder rec(config(dir), bag_topics());
-    RecordTap<w::RobotStatePubSubType> tap(rec, satyrr::topics::kRobotState.name);
+    RecordTap<w::RobotStatePubSubType> tap(rec,
+                                           satyrr::topics::dds_name(satyrr::topics::kRobotState));
     ASSERT_TRUE(tap.on());
     rec.start();
     std::thread loop([&] {
@@ -101,7 +103,9 @@ TEST(RecordTap,
     loop.join();
     rec.stop();
     for (const auto& c : rec.counts()) {
-      EXPECT_EQ(c.received, c.topic == satyrr::topics::kRobotState.name ? kSamples : 0U) << c.topic;
+      EXPECT_EQ(c.received,
+                c.topic == satyrr::topics::dds_name(satyrr::topics::kRobotState) ? kSamples : 0U)
+          << c.topic;
       EXPECT_EQ(c.written, c.received) << c.topic;
       EXPECT_EQ(c.dropped_ring + c.dropped_write, 0U) << c.topic;
     }
@@ -115,7 +119,7 @@ TEST(RecordTap,
   ASSERT_TRUE(r.for_each(
       [&](const BagMessage& m) {
         ++n;
-        EXPECT_EQ(r.topics()[m.topic].name, satyrr::topics::kRobotState.name);
+        EXPECT_EQ(r.topics()[m.topic].name, satyrr::topics::dds_name(satyrr::topics::kRobotState));
         EXPECT_EQ(m.recv_stamp_ns, static_cast<std::int64_t>(10 + n));
         EXPECT_EQ(m.source_stamp_ns, static_cast<std::int64_t>(9 + n));
         const std::vector<std::uint8_t> expected = wire_bytes(state_sample(n));
@@ -142,14 +146,15 @@ TEST(RecordTap, a_tap_of_a_topic_the_recording_does_not_have_is_a_setup_error) {
 TEST(RecordTap, a_full_ring_drops_and_counts_the_samples_it_cannot_take) {
   const std::string dir = satyrr::testing::make_temp_dir("record_tap_full");
   Recorder rec(config(dir), bag_topics());
-  RecordTap<w::RobotStatePubSubType> tap(rec, satyrr::topics::kRobotState.name);
+  RecordTap<w::RobotStatePubSubType> tap(rec,
+                                         satyrr::topics::dds_name(satyrr::topics::kRobotState));
   // Not started: nobody drains the ring.
   std::uint32_t pushed = 0;
   for (std::uint32_t i = 1; i <= kRecordRingCapacity + 5; ++i)
     pushed += tap.record(state_sample(i), i, i) ? 1 : 0;
   EXPECT_EQ(pushed, kRecordRingCapacity);
   for (const auto& c : rec.counts()) {
-    if (c.topic != satyrr::topics::kRobotState.name) continue;
+    if (c.topic != satyrr::topics::dds_name(satyrr::topics::kRobotState)) continue;
     EXPECT_EQ(c.received, kRecordRingCapacity + 5);
     EXPECT_EQ(c.dropped_ring, 5U);
   }

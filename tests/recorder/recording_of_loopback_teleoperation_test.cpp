@@ -42,12 +42,12 @@ TEST(Recording,
     EXPECT_EQ(t.second["dropped_write"].as<std::uint64_t>(), 0U) << name;
   }
   // ~12 s of the HMI at 1 kHz and the robot at 833 Hz, minus discovery.
-  EXPECT_GT(rows.at(satyrr::topics::kTeleopCommand.name), 9000U);
-  EXPECT_GT(rows.at(satyrr::topics::kRobotState.name), 7500U);
-  EXPECT_GT(rows.at(satyrr::topics::kHmiState.name), 900U);
-  EXPECT_GT(rows.at(satyrr::topics::kLinkStats.name), 20U);
-  EXPECT_GE(rows.at(satyrr::topics::kOperatorControl.name), 1U);
-  EXPECT_GE(rows.at(satyrr::topics::kHello.name), 2U) << "both agents' hello";
+  EXPECT_GT(rows.at(satyrr::topics::dds_name(satyrr::topics::kTeleopCommand)), 9000U);
+  EXPECT_GT(rows.at(satyrr::topics::dds_name(satyrr::topics::kRobotState)), 7500U);
+  EXPECT_GT(rows.at(satyrr::topics::dds_name(satyrr::topics::kHmiState)), 900U);
+  EXPECT_GT(rows.at(satyrr::topics::dds_name(satyrr::topics::kLinkStats)), 20U);
+  EXPECT_GE(rows.at(satyrr::topics::dds_name(satyrr::topics::kOperatorControl)), 1U);
+  EXPECT_GE(rows.at(satyrr::topics::dds_name(satyrr::topics::kHello)), 2U) << "both agents' hello";
 
   BagReader reader;
   std::string error;
@@ -65,7 +65,8 @@ TEST(Recording,
   int rc = 0;
   const std::string text = run_tool(SATYRR_BAG, {"info", bag}, dir + "/info", &rc);
   EXPECT_EQ(rc, 0) << text;
-  EXPECT_NE(text.find(std::string(satyrr::topics::kTeleopCommand.name) + ":"), std::string::npos)
+  EXPECT_NE(text.find(std::string(satyrr::topics::dds_name(satyrr::topics::kTeleopCommand)) + ":"),
+            std::string::npos)
       << text;
   EXPECT_NE(text.find("seq_gaps: 0"), std::string::npos) << text;
   const std::string exported =
@@ -73,7 +74,7 @@ TEST(Recording,
   EXPECT_EQ(rc, 0) << exported;
   const std::string csv = satyrr::testing::read_file(dir + "/csv/satyrr_teleop_command.csv");
   EXPECT_EQ(static_cast<std::uint64_t>(std::count(csv.begin(), csv.end(), '\n')),
-            rows.at(satyrr::topics::kTeleopCommand.name) + 1);
+            rows.at(satyrr::topics::dds_name(satyrr::topics::kTeleopCommand)) + 1);
 }
 
 }  // namespace

@@ -17,7 +17,7 @@ Timed<w::TeleopCommand> cmd(std::int64_t t_ns, std::uint64_t session, double v) 
   return c;
 }
 
-Timed<w::RobotState> state(std::int64_t t_ns, w::SafetyState s, double x) {
+Timed<w::RobotState> state(std::int64_t t_ns, std::uint32_t s, double x) {
   Timed<w::RobotState> r;
   r.t_ns = t_ns;
   r.sample.safety_state(s);

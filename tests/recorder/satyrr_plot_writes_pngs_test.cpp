@@ -32,8 +32,9 @@ TEST(SatyrrPlot, when_given_a_small_bag_expect_every_documented_png_written) {
   std::vector<BagTopic> topics;
   std::map<std::string, std::size_t> index;
   for (const auto& t : project_topics()) {
-    index[t.name] = topics.size();
-    topics.push_back({t.name, t.type, "", t.idl_definition});
+    const std::string name = satyrr::topics::resolve(t.name, satyrr::topics::kDefaultRobotName);
+    index[name] = topics.size();
+    topics.push_back({name, t.type, "", t.idl_definition});
   }
   BagWriter bag;
   std::string error;
@@ -45,7 +46,8 @@ TEST(SatyrrPlot, when_given_a_small_bag_expect_every_documented_png_written) {
     w::TeleopCommand c;
     c.header().seq(static_cast<std::uint32_t>(i + 1));
     c.forward_velocity_mps(s < 1.0 ? 0.0 : 0.8);
-    put<w::TeleopCommandPubSubType>(bag, index[satyrr::topics::kTeleopCommand.name], t, c);
+    put<w::TeleopCommandPubSubType>(
+        bag, index[satyrr::topics::dds_name(satyrr::topics::kTeleopCommand)], t, c);
     w::RobotState r;
     r.header().seq(static_cast<std::uint32_t>(i + 1));
     r.safety_state(s < 1.0 ? w::SAFETY_STATE_BALANCING : w::SAFETY_STATE_TELEOPERATED);
@@ -57,17 +59,20 @@ TEST(SatyrrPlot, when_given_a_small_bag_expect_every_documented_png_written) {
     r.echo().valid(true);
     r.echo().send_stamp_realtime_ns(t - 2'000'000);
     r.echo().receive_stamp_realtime_ns(t - 1'500'000);
-    put<w::RobotStatePubSubType>(bag, index[satyrr::topics::kRobotState.name], t, r);
+    put<w::RobotStatePubSubType>(bag, index[satyrr::topics::dds_name(satyrr::topics::kRobotState)],
+                                 t, r);
     w::HmiState h;
     h.torso_px_m(0.05 * std::sin(s));
     h.actuator_force_n({10.0 * s, -10.0 * s});
-    put<w::HmiStatePubSubType>(bag, index[satyrr::topics::kHmiState.name], t, h);
+    put<w::HmiStatePubSubType>(bag, index[satyrr::topics::dds_name(satyrr::topics::kHmiState)], t,
+                               h);
     if (i % 20 == 0) {
       w::LinkStats l;
       l.side(i % 40 == 0 ? w::LINK_SIDE_ROBOT : w::LINK_SIDE_HMI);
       l.rx().one_way().p50_ms(0.4);
       l.rx().loss_percent_window(i % 80 == 0 ? 1.0 : 0.0);
-      put<w::LinkStatsPubSubType>(bag, index[satyrr::topics::kLinkStats.name], t, l);
+      put<w::LinkStatsPubSubType>(bag, index[satyrr::topics::dds_name(satyrr::topics::kLinkStats)],
+                                  t, l);
     }
   }
   ASSERT_EQ(bag.close(), BagStatus::kOk);

@@ -37,7 +37,7 @@ TEST(RobotDdsEdge, when_teleop_command_converted_expect_every_setpoint_field_and
 
 TEST(RobotDdsEdge, when_teleop_mode_unknown_expect_stop) {
   msg::TeleopCommand m = acceleration_command();
-  m.mode(static_cast<msg::CommandMode>(7));
+  m.mode(static_cast<std::uint32_t>(7));
   EXPECT_EQ(to_setpoint(m).mode, TeleopMode::kStop);
 }
 

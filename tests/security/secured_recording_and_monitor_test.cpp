@@ -224,10 +224,10 @@ TEST_F(SecuredObservability,
               0U)
         << topic;
   }
-  EXPECT_GT(rows.at(satyrr::topics::kTeleopCommand.name), 5000U);
-  EXPECT_GT(rows.at(satyrr::topics::kRobotState.name), 5000U);
-  EXPECT_GT(rows.at(satyrr::topics::kOperatorControl.name), 0U);
-  EXPECT_GT(rows.at(satyrr::topics::kLinkStats.name), 0U);
+  EXPECT_GT(rows.at(satyrr::topics::dds_name(satyrr::topics::kTeleopCommand)), 5000U);
+  EXPECT_GT(rows.at(satyrr::topics::dds_name(satyrr::topics::kRobotState)), 5000U);
+  EXPECT_GT(rows.at(satyrr::topics::dds_name(satyrr::topics::kOperatorControl)), 0U);
+  EXPECT_GT(rows.at(satyrr::topics::dds_name(satyrr::topics::kLinkStats)), 0U);
   // Without an identity the same recorder matched nothing on the secured domain.
   const auto plain_rows = rows_per_topic(plain_bag);
   for (const auto& [topic, n] : plain_rows) EXPECT_EQ(n, 0U) << "unsecured recorder got " << topic;
@@ -240,14 +240,16 @@ TEST_F(SecuredObservability,
   ASSERT_FALSE(hmi_bag.empty()) << "the HMI left no bag";
   const auto hmi_rows = rows_per_topic(hmi_bag);
   const std::uint64_t sent = hs["commands"]["sent"].as<std::uint64_t>();
-  EXPECT_EQ(hmi_rows.at(satyrr::topics::kTeleopCommand.name), sent);
-  EXPECT_GT(hmi_rows.at(satyrr::topics::kRobotState.name), 5000U);
+  EXPECT_EQ(hmi_rows.at(satyrr::topics::dds_name(satyrr::topics::kTeleopCommand)), sent);
+  EXPECT_GT(hmi_rows.at(satyrr::topics::dds_name(satyrr::topics::kRobotState)), 5000U);
   std::printf(
       "secured session: the HMI sent %llu commands, its own bag holds %llu, satyrr_record got "
       "%llu\n",
       static_cast<unsigned long long>(sent),
-      static_cast<unsigned long long>(hmi_rows.at(satyrr::topics::kTeleopCommand.name)),
-      static_cast<unsigned long long>(rows.at(satyrr::topics::kTeleopCommand.name)));
+      static_cast<unsigned long long>(
+          hmi_rows.at(satyrr::topics::dds_name(satyrr::topics::kTeleopCommand))),
+      static_cast<unsigned long long>(
+          rows.at(satyrr::topics::dds_name(satyrr::topics::kTeleopCommand))));
 
   // Replay with its own identity into a fresh secured robot: an operator session it arms and
   // drives.

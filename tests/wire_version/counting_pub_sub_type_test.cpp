@@ -115,7 +115,7 @@ TEST(CountingPubSubType, keeps_the_generated_type_name_so_it_matches_the_same_pe
   msg::TeleopCommandPubSubType plain;
   EXPECT_STREQ(counting.getName(), plain.getName());
   EXPECT_EQ(std::string(counting.getName()),
-            "satyrr::msg::v" + std::to_string(kWireMajor) + "::TeleopCommand");
+            "satyrr_v" + std::to_string(kWireMajor) + "_msgs::msg::dds_::TeleopCommand_");
 }
 
 }  // namespace

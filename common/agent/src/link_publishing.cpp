@@ -17,7 +17,7 @@ void fill(const link::LatencySummary& s, satyrr::wire::LatencySummary& out) {
   out.max_ms(s.max_ms);
 }
 
-satyrr::wire::OneWayMethod to_msg(link::OneWayMethod m) {
+std::uint32_t to_msg(link::OneWayMethod m) {
   switch (m) {
     case link::OneWayMethod::kSynchronisedClocks:
       return satyrr::wire::ONE_WAY_METHOD_SYNCHRONISED_CLOCKS;
@@ -32,7 +32,7 @@ link::LatencySummary from_msg(const satyrr::wire::LatencySummary& m) {
   return {m.valid(), m.count(), m.p50_ms(), m.p99_ms(), m.p999_ms(), m.max_ms()};
 }
 
-link::OneWayMethod from_msg(satyrr::wire::OneWayMethod m) {
+link::OneWayMethod from_msg(std::uint32_t m) {
   switch (m) {
     case satyrr::wire::ONE_WAY_METHOD_SYNCHRONISED_CLOCKS:
       return link::OneWayMethod::kSynchronisedClocks;

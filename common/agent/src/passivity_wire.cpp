@@ -2,8 +2,7 @@
 
 namespace satyrr::agent {
 
-void fill_passivity_port(satyrr::wire::PassivityPortSide side, const PortSample& s,
-                         const passivity::PortEnergies& e,
+void fill_passivity_port(std::uint32_t side, const PortSample& s, const passivity::PortEnergies& e,
                          satyrr::wire::PassivityPort& m) noexcept {
   m.side(side);
   m.valid(s.valid);

@@ -4,6 +4,8 @@
 
 #include <filesystem>
 
+#include "satyrr/topics/topic.hpp"
+
 namespace satyrr::dds {
 namespace {
 
@@ -17,6 +19,12 @@ bool is_ipv4(const std::string& s) {
 DdsConfig parse_dds_config(config::ConfigSection s, const std::string& config_dir) {
   DdsConfig c;
   c.domain_id = static_cast<int>(s.integer("domain_id", c.domain_id, 0, 232));
+  c.robot_name = s.string("robot_name", c.robot_name);
+  if (!topics::valid_robot_name(c.robot_name)) {
+    s.fail("robot_name", "'" + c.robot_name +
+                             "' is not a ROS 2 name token ([a-z][a-z0-9_]*, no '__', no "
+                             "trailing '_', at most 64 characters)");
+  }
   // Default: the layout of deploy/ and of the installed /etc/satyrr/.
   const std::string file = s.string("profiles_file", "../dds/satyrr_profiles.xml");
   std::filesystem::path p(file);

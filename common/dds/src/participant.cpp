@@ -102,7 +102,12 @@ void apply_overrides(const DdsConfig& cfg, int participant_id, fdds::DomainParti
 }  // namespace
 
 Participant::Participant(const DdsConfig& cfg, const std::string& name, int participant_id)
-    : profiles_file_(cfg.profiles_file) {
+    : profiles_file_(cfg.profiles_file), robot_name_(cfg.robot_name) {
+  if (!topics::valid_robot_name(robot_name_)) {
+    throw std::runtime_error("DDS participant " + name + ": robot name '" + robot_name_ +
+                             "' is not a ROS 2 name token ([a-z][a-z0-9_]*, no '__', no "
+                             "trailing '_')");
+  }
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   load_profiles_once(cfg.profiles_file);
   fdds::DomainParticipantQos qos;

@@ -5,7 +5,7 @@
 namespace satyrr::msg_names {
 namespace msg = satyrr::wire;
 
-const char* to_string(msg::SafetyState s) noexcept {
+const char* safety_state_name(std::uint32_t s) noexcept {
   switch (s) {
     case msg::SAFETY_STATE_IDLE:
       return "IDLE";
@@ -27,7 +27,7 @@ const char* to_string(msg::SafetyState s) noexcept {
   return "UNKNOWN";
 }
 
-const char* to_string(msg::SafetyReason r) noexcept {
+const char* safety_reason_name(std::uint32_t r) noexcept {
   switch (r) {
     case msg::SAFETY_REASON_NONE:
       return "none";

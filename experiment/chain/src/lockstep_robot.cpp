@@ -38,6 +38,7 @@ LockStepRobot::LockStepRobot(const RunSpec& spec)
       command_writer_(hmi_writer(kCommandWriterEntity)),
       operator_writer_(hmi_writer(kOperatorWriterEntity)) {
   devices_.motors().enable();
+  robot::fill_robot_limits(cfg_.control.reference, state_msg_);
 }
 
 // A horizontal push on the body during [push_from_s, push_until_s) of the run.

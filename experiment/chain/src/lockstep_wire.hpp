@@ -2,8 +2,6 @@
 // What the lock-step chain puts in the wire headers where the agents' edges read a clock or
 // DDS would name the writer: the sessions, the stamps (the time line's now) and the HMI's
 // DataWriters as the robot's edge would see them.
-#include <satyrr_msgs/Common.h>
-
 #include <cstdint>
 #include <satyrr_msgs/wire.hpp>
 

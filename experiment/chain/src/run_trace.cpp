@@ -40,18 +40,18 @@ std::string trace_csv(const std::vector<TraceRow>& trace) {
 
 std::string write_trace_bag(const RunOutput& out, const std::string& dir) {
   // By TraceTopic: the bag's topic index is the enum's value.
-  static const char* const kTopics[kTraceTopics] = {
-      topics::kTeleopCommand.name, topics::kOperatorControl.name, topics::kRobotState.name,
-      topics::kHmiState.name};
+  static const topics::Topic* const kTopics[kTraceTopics] = {
+      &topics::kTeleopCommand, &topics::kOperatorControl, &topics::kRobotState, &topics::kHmiState};
   std::vector<recorder::BagTopic> topics;
-  for (const char* name : kTopics) {
+  for (const topics::Topic* row : kTopics) {
     const recorder::ProjectTopic* found = nullptr;
     for (const auto& t : recorder::project_topics()) {
-      if (t.name == name) found = &t;
+      if (t.name == row->name) found = &t;
     }
-    if (found == nullptr) return std::string("no project topic ") + name;
-    // No DDS QoS was offered: the harness's transport model stands in for the link.
-    topics.push_back({found->name, found->type, "[]", found->idl_definition});
+    if (found == nullptr) return std::string("no project topic ") + row->name;
+    // No DDS QoS was offered: the harness's transport model stands in for the link; its one
+    // robot has the default name.
+    topics.push_back({topics::dds_name(*row), found->type, "[]", found->idl_definition});
   }
   recorder::BagWriter w;
   std::string error;

@@ -7,6 +7,7 @@
 
 #include "satyrr/dds/sample_listener.hpp"
 #include "satyrr/recorder/project_topics.hpp"
+#include "satyrr/topics/topic.hpp"
 
 namespace satyrr::recorder {
 
@@ -51,7 +52,7 @@ std::vector<BagTopic> project_bag_topics(dds::Participant& p) {
       throw std::runtime_error("recorder: no data_writer profile '" + t.writer_profile +
                                "' in the DDS profiles");
     }
-    out.push_back({t.name, t.type, qos_yaml(q), t.idl_definition});
+    out.push_back({topics::resolve(t.name, p.robot_name()), t.type, qos_yaml(q), t.idl_definition});
   }
   p.raw()->delete_publisher(pub);
   return out;
@@ -97,8 +98,9 @@ DdsRecording::DdsRecording(dds::Participant& p, Recorder& rec) {
   std::vector<fdds::DataReader*> readers;
   try {
     for (std::size_t i = 0; i < topics.size(); ++i) {
-      readers.push_back(p.reader(p.topic(topics[i].name, topics[i].raw_type()),
-                                 topics[i].recorder_profile, listeners_[i].get()));
+      readers.push_back(
+          p.reader(p.topic(topics::resolve(topics[i].name, p.robot_name()), topics[i].raw_type()),
+                   topics[i].recorder_profile, listeners_[i].get()));
     }
   } catch (...) {
     // The listeners die with this half-made object: detach them from the readers made so far.

@@ -9,6 +9,7 @@
 #include <satyrr_msgs/RobotStatePubSubTypes.h>
 #include <satyrr_msgs/TeleopCommandPubSubTypes.h>
 
+#include <algorithm>
 #include <satyrr_msgs/wire.hpp>
 #include <stdexcept>
 
@@ -27,13 +28,31 @@ const std::string& idl_text(const std::string& stem) {
   throw std::logic_error("recorder: no embedded IDL " + stem + ".idl");
 }
 
-// rosbag2 "ros2idl": every part after a line of 80 '=' and "IDL: <resource name>".
-std::string ros2idl(const std::string& type, const std::vector<std::string>& stems) {
+// The stems `stem`'s IDL includes ("#include \"StreamHeader.idl\""), transitively, after it.
+void with_includes(const std::string& stem, std::vector<std::string>& out) {
+  if (std::find(out.begin(), out.end(), stem) != out.end()) return;
+  out.push_back(stem);
+  const std::string& text = idl_text(stem);
+  const std::string marker = "#include \"";
+  for (std::size_t at = text.find(marker); at != std::string::npos;
+       at = text.find(marker, at + 1)) {
+    const std::size_t begin = at + marker.size();
+    const std::size_t end = text.find(".idl\"", begin);
+    if (end == std::string::npos) continue;
+    with_includes(text.substr(begin, end - begin), out);
+  }
+}
+
+// rosbag2 "ros2idl": every part after a line of 80 '=' and "IDL: <resource name>": the type's
+// own file first, then every file it includes.
+std::string ros2idl(const std::string& type, const std::string& root_stem) {
+  std::vector<std::string> stems;
+  with_includes(root_stem, stems);
   const std::string rule(80, '=');
+  const std::string scope = type.substr(0, type.rfind('/') + 1);
   std::string out;
   for (std::size_t i = 0; i < stems.size(); ++i) {
-    const std::string scope = type.substr(0, type.rfind('/') + 1);
-    out += rule + "\nIDL: " + (i == 0 ? type : scope + stems[i]) + "\n" + idl_text(stems[i]);
+    out += rule + "\nIDL: " + (i == 0 ? type : scope + stems[i] + "_") + "\n" + idl_text(stems[i]);
     if (out.back() != '\n') out += '\n';
   }
   return out;
@@ -51,10 +70,10 @@ ProjectTopic make(const topics::Topic& row) {
   t.type = resource_from_scoped(generated.getName());
   t.writer_profile = row.writer_qos;
   t.recorder_profile = row.recorder_qos;
-  // The wire types' files are named after their type (and use Common.idl); the hello's is
-  // Hello.idl.
-  t.idl_definition = row.module == topics::Module::kWire ? ros2idl(t.type, {row.type, "Common"})
-                                                         : ros2idl(t.type, {"Hello"});
+  // The wire types' files are named after their message (and include their dependencies);
+  // the hello's is Hello.idl.
+  t.idl_definition =
+      row.module == topics::Module::kWire ? ros2idl(t.type, row.type) : ros2idl(t.type, "Hello");
   t.raw_type = [] { return eprosima::fastdds::dds::TypeSupport(new RawPubSubType<PubSubType>()); };
   t.max_serialized_bytes = generated.m_typeSize;
   // The embedded text must define the very type this build generated (same major, same name).

@@ -6,7 +6,7 @@ namespace satyrr::recorder {
 
 namespace {
 
-bool ready(wire::SafetyState s) { return s != wire::SAFETY_STATE_IDLE; }
+bool ready(std::uint32_t s) { return s != wire::SAFETY_STATE_IDLE; }
 
 }  // namespace
 

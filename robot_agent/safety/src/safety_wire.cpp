@@ -1,6 +1,5 @@
 // The supervisor's wire values equal idl/'s (a compile-time check, no code): SafetyState and
 // SafetyReason as RobotState carries them, and the device_fault_flags layout.
-#include <satyrr_msgs/Common.h>
 #include <satyrr_msgs/RobotState.h>
 
 #include <cstdint>

@@ -2,7 +2,7 @@
 
 #include <math.h>
 
-/* satyrr::msg::v1::SafetyState values (idl/Common.idl); main.c checks them against idlc's enum. */
+/* RobotState.msg's SAFETY_STATE_* values; main.c checks them against idlc's constants. */
 enum { kStateBalancing = 1, kStateTeleoperated = 2, kStateDegraded = 3, kStateSafeStop = 4 };
 
 static bool waits_for_arm(uint32_t s) { return s == kStateBalancing || s == kStateSafeStop; }

@@ -24,7 +24,7 @@ typedef struct drive_plan_config {
 } drive_plan_config;
 
 /* What the client last saw of the robot (RobotState), with the robot's safety states as
- * numbers (satyrr_msg_v1_SafetyState). */
+ * numbers (RobotState.msg SAFETY_STATE_*). */
 typedef struct robot_view {
   bool seen;
   uint32_t safety_state;

@@ -9,8 +9,9 @@
  * arm_request press once the robot balances, 1 m forward in velocity mode, stop, hold. Summary
  * (YAML) on stdout and in --summary-file.
  *
- *   satyrr_cyclone_client --domain-id N [--summary-file F] [--distance-m 1] [--speed-mps 0.4]
- *                         [--min-run-s 12] [--timeout-s 60] [-q]
+ *   satyrr_cyclone_client --domain-id N [--robot NAME] [--summary-file F] [--distance-m 1]
+ *                         [--speed-mps 0.4] [--min-run-s 12] [--timeout-s 60] [-q]
+ * It drives the robot named NAME (default satyrr) by its ROS 2 topic names, rt/NAME/...
  * Exit status: 0 drove and stopped, 1 the drive failed (see outcome), 2 bad arguments or DDS setup.
  */
 #define _GNU_SOURCE
@@ -27,26 +28,28 @@
 #include <sys/random.h>
 #include <time.h>
 
-#include "Common.h"
 #include "LinkStats.h"
 #include "OperatorControl.h"
 #include "RobotState.h"
 #include "TeleopCommand.h"
 #include "drive_plan.h"
 #include "qos.h"
+#include "satyrr_cyclone_names.h"
 #include "satyrr_topics.h"
 
-_Static_assert(satyrr_msg_v1_SAFETY_STATE_BALANCING == 1 &&
-                   satyrr_msg_v1_SAFETY_STATE_TELEOPERATED == 2 &&
-                   satyrr_msg_v1_SAFETY_STATE_DEGRADED == 3 &&
-                   satyrr_msg_v1_SAFETY_STATE_SAFE_STOP == 4,
-               "drive_plan.c's safety state numbers are idl/Common.idl's");
+_Static_assert(SATYRR_C(RobotState, SAFETY_STATE_BALANCING) == 1 &&
+                   SATYRR_C(RobotState, SAFETY_STATE_TELEOPERATED) == 2 &&
+                   SATYRR_C(RobotState, SAFETY_STATE_DEGRADED) == 3 &&
+                   SATYRR_C(RobotState, SAFETY_STATE_SAFE_STOP) == 4,
+               "drive_plan.c's safety state numbers are RobotState.msg's");
 
-/* The agents' topic names: the project's topic table (idl/topics.tsv, satyrr_topics.h). */
-static const char kTeleopTopic[] = SATYRR_TOPIC_TELEOP_COMMAND;
-static const char kStateTopic[] = SATYRR_TOPIC_ROBOT_STATE;
-static const char kOperatorTopic[] = SATYRR_TOPIC_OPERATOR_CONTROL;
-static const char kLinkTopic[] = SATYRR_TOPIC_LINK_STATS;
+/* The agents' topic names for the robot named by --robot: the project's topic table
+ * (idl/topics.tsv, satyrr_topics.h: printf patterns of the robot's name). */
+enum { kTopicNameMax = 128 };
+static char kTeleopTopic[kTopicNameMax];
+static char kStateTopic[kTopicNameMax];
+static char kOperatorTopic[kTopicNameMax];
+static char kLinkTopic[kTopicNameMax];
 
 enum { kMaxTransitions = 32 };
 static const double kRateWarmupS = 1.0; /* rates are measured from 1 s after the first sample */
@@ -103,7 +106,7 @@ typedef struct shared_state {
   uint64_t session_id;
   stream_stats robot_state;
   stream_stats link_stats;
-  satyrr_msg_v1_RobotState last;
+  SATYRR_T(RobotState) last;
   bool seen;
   double max_abs_pitch_rad;
   transition transitions[kMaxTransitions];
@@ -124,7 +127,7 @@ static double since_start_s(int64_t now_mono_ns) {
 
 static void on_robot_state(dds_entity_t reader, void* arg) {
   (void)arg;
-  satyrr_msg_v1_RobotState buf[8];
+  SATYRR_T(RobotState) buf[8];
   void* ptrs[8];
   dds_sample_info_t info[8];
   for (int i = 0; i < 8; ++i) ptrs[i] = &buf[i];
@@ -134,7 +137,7 @@ static void on_robot_state(dds_entity_t reader, void* arg) {
     pthread_mutex_lock(&g.lock);
     for (int i = 0; i < n; ++i) {
       if (!info[i].valid_data) continue;
-      const satyrr_msg_v1_RobotState* m = &buf[i];
+      const SATYRR_T(RobotState)* m = &buf[i];
       stream_arrival(&g.robot_state, m->header.seq, t_s);
       const uint32_t state = (uint32_t)m->safety_state;
       if ((!g.seen || state != (uint32_t)g.last.safety_state) &&
@@ -157,7 +160,7 @@ static void on_robot_state(dds_entity_t reader, void* arg) {
 
 static void on_link_stats(dds_entity_t reader, void* arg) {
   (void)arg;
-  satyrr_msg_v1_LinkStats buf[8];
+  SATYRR_T(LinkStats) buf[8];
   void* ptrs[8];
   dds_sample_info_t info[8];
   for (int i = 0; i < 8; ++i) ptrs[i] = &buf[i];
@@ -166,7 +169,7 @@ static void on_link_stats(dds_entity_t reader, void* arg) {
     const double t_s = since_start_s(mono_ns());
     pthread_mutex_lock(&g.lock);
     for (int i = 0; i < n; ++i) {
-      if (info[i].valid_data && buf[i].side == satyrr_msg_v1_LINK_SIDE_ROBOT)
+      if (info[i].valid_data && buf[i].side == SATYRR_C(LinkStats, LINK_SIDE_ROBOT))
         stream_arrival(&g.link_stats, buf[i].header.seq, t_s);
     }
     pthread_mutex_unlock(&g.lock);
@@ -195,6 +198,7 @@ static const char* state_name(uint32_t s) {
 
 typedef struct options {
   uint32_t domain_id;
+  const char* robot;
   bool domain_given;
   const char* summary_file;
   bool quiet;
@@ -203,6 +207,7 @@ typedef struct options {
 
 static int parse_options(int argc, char** argv, options* o) {
   static const struct option longopts[] = {{"domain-id", required_argument, NULL, 'd'},
+                                           {"robot", required_argument, NULL, 'r'},
                                            {"summary-file", required_argument, NULL, 'f'},
                                            {"distance-m", required_argument, NULL, 'x'},
                                            {"speed-mps", required_argument, NULL, 'v'},
@@ -223,6 +228,9 @@ static int parse_options(int argc, char** argv, options* o) {
         o->domain_given = true;
         break;
       }
+      case 'r':
+        o->robot = optarg;
+        break;
       case 'f':
         o->summary_file = optarg;
         break;
@@ -247,6 +255,16 @@ static int parse_options(int argc, char** argv, options* o) {
     if (end != NULL && *end != '\0') return -1;
   }
   if (!o->domain_given || optind != argc) return -1;
+  /* A ROS 2 name token (the agents' dds.robot_name rule): [a-z][a-z0-9_]*, no "__", no
+   * trailing '_'. */
+  const size_t n = strlen(o->robot);
+  if (n == 0 || n > 64 || o->robot[0] < 'a' || o->robot[0] > 'z' || o->robot[n - 1] == '_')
+    return -1;
+  for (size_t i = 0; i < n; ++i) {
+    const char ch = o->robot[i];
+    if (!((ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '_')) return -1;
+    if (ch == '_' && o->robot[i + 1] == '_') return -1;
+  }
   if (!(o->plan.distance_m > 0.0) || !(o->plan.cruise_speed_mps > 0.0) ||
       o->plan.cruise_speed_mps > 1.0 || !(o->plan.timeout_s > o->plan.min_run_s)) {
     return -1;
@@ -328,7 +346,7 @@ static dds_entity_t writer_for(dds_entity_t participant, const dds_topic_descrip
   return w;
 }
 
-static void stamp(satyrr_msg_v1_StreamHeader* h, uint32_t* seq) {
+static void stamp(SATYRR_T(StreamHeader) * h, uint32_t* seq) {
   h->session_id = g.session_id;
   h->seq = ++*seq;
   h->sample_stamp_realtime_ns = realtime_ns();
@@ -336,7 +354,8 @@ static void stamp(satyrr_msg_v1_StreamHeader* h, uint32_t* seq) {
 }
 
 int main(int argc, char** argv) {
-  options o = {.plan = {.distance_m = 1.0,
+  options o = {.robot = "satyrr",
+               .plan = {.distance_m = 1.0,
                         .cruise_speed_mps = 0.4,
                         .accel_mps2 = 0.5,
                         .arm_low_s = 0.3,
@@ -361,21 +380,23 @@ int main(int argc, char** argv) {
   signal(SIGTERM, on_signal);
   g.start_mono_ns = mono_ns();
 
+  snprintf(kTeleopTopic, sizeof kTeleopTopic, SATYRR_TOPIC_TELEOP_COMMAND_FMT, o.robot);
+  snprintf(kStateTopic, sizeof kStateTopic, SATYRR_TOPIC_ROBOT_STATE_FMT, o.robot);
+  snprintf(kOperatorTopic, sizeof kOperatorTopic, SATYRR_TOPIC_OPERATOR_CONTROL_FMT, o.robot);
+  snprintf(kLinkTopic, sizeof kLinkTopic, SATYRR_TOPIC_LINK_STATS_FMT, o.robot);
   const dds_entity_t participant = dds_create_participant(o.domain_id, NULL, NULL);
   if (participant < 0) {
     fprintf(stderr, "satyrr_cyclone_client: dds_create_participant: %s\n",
             dds_strretcode(participant));
     return 2;
   }
-  const dds_entity_t state_reader =
-      reader_with_listener(participant, &satyrr_msg_v1_RobotState_desc, kStateTopic,
-                           satyrr_stream_qos(), on_robot_state);
-  const dds_entity_t link_reader =
-      reader_with_listener(participant, &satyrr_msg_v1_LinkStats_desc, kLinkTopic,
-                           satyrr_link_stats_qos(), on_link_stats);
+  const dds_entity_t state_reader = reader_with_listener(
+      participant, &SATYRR_DESC(RobotState), kStateTopic, satyrr_stream_qos(), on_robot_state);
+  const dds_entity_t link_reader = reader_with_listener(
+      participant, &SATYRR_DESC(LinkStats), kLinkTopic, satyrr_link_stats_qos(), on_link_stats);
   const dds_entity_t command_writer =
-      writer_for(participant, &satyrr_msg_v1_TeleopCommand_desc, kTeleopTopic, satyrr_stream_qos());
-  const dds_entity_t operator_writer = writer_for(participant, &satyrr_msg_v1_OperatorControl_desc,
+      writer_for(participant, &SATYRR_DESC(TeleopCommand), kTeleopTopic, satyrr_stream_qos());
+  const dds_entity_t operator_writer = writer_for(participant, &SATYRR_DESC(OperatorControl),
                                                   kOperatorTopic, satyrr_operator_control_qos());
   if (state_reader < 0 || link_reader < 0 || command_writer < 0 || operator_writer < 0) {
     fprintf(stderr, "satyrr_cyclone_client: cannot create the DDS endpoints\n");
@@ -383,11 +404,11 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  satyrr_msg_v1_TeleopCommand cmd;
+  SATYRR_T(TeleopCommand) cmd;
   memset(&cmd, 0, sizeof cmd);
-  cmd.mode = satyrr_msg_v1_COMMAND_MODE_VELOCITY;
-  cmd.source = satyrr_msg_v1_INPUT_SOURCE_SCRIPTED;
-  satyrr_msg_v1_OperatorControl op;
+  cmd.mode = SATYRR_C(TeleopCommand, COMMAND_MODE_VELOCITY);
+  cmd.source = SATYRR_C(TeleopCommand, INPUT_SOURCE_SCRIPTED);
+  SATYRR_T(OperatorControl) op;
   memset(&op, 0, sizeof op);
   uint32_t cmd_seq = 0, op_seq = 0;
   uint64_t commands_sent = 0, operator_sent = 0;

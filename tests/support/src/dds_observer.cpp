@@ -76,13 +76,13 @@ DdsObserver::DdsObserver(int domain_id, const std::string& profiles_file,
   impl_->participant =
       std::make_unique<dds::Participant>(cfg, "satyrr_test_observer", participant_id);
   auto& p = *impl_->participant;
-  auto* state_topic =
-      p.topic(satyrr::topics::kRobotState.name, fdds::TypeSupport(new msg::RobotStatePubSubType()));
-  auto* hmi_topic =
-      p.topic(satyrr::topics::kHmiState.name, fdds::TypeSupport(new msg::HmiStatePubSubType()));
-  auto* cmd_topic = p.topic(satyrr::topics::kTeleopCommand.name,
+  auto* state_topic = p.topic(satyrr::topics::dds_name(satyrr::topics::kRobotState),
+                              fdds::TypeSupport(new msg::RobotStatePubSubType()));
+  auto* hmi_topic = p.topic(satyrr::topics::dds_name(satyrr::topics::kHmiState),
+                            fdds::TypeSupport(new msg::HmiStatePubSubType()));
+  auto* cmd_topic = p.topic(satyrr::topics::dds_name(satyrr::topics::kTeleopCommand),
                             fdds::TypeSupport(new msg::TeleopCommandPubSubType()));
-  auto* ff_topic = p.topic(satyrr::topics::kForceFeedback.name,
+  auto* ff_topic = p.topic(satyrr::topics::dds_name(satyrr::topics::kForceFeedback),
                            fdds::TypeSupport(new msg::ForceFeedbackPubSubType()));
   Impl* impl = impl_.get();
   impl_->robot_listener = std::make_unique<dds::SampleListener<msg::RobotState>>(
@@ -304,10 +304,10 @@ void DdsObserver::publish_operator_control(msg::OperatorControl& m) {
   auto* w =
       impl_->operator_writer != nullptr
           ? impl_->operator_writer
-          : impl_->lazy_writer(
-                impl_->operator_writer,
-                p.topic<msg::OperatorControlPubSubType>(satyrr::topics::kOperatorControl.name),
-                "operator_control_writer");
+          : impl_->lazy_writer(impl_->operator_writer,
+                               p.topic<msg::OperatorControlPubSubType>(
+                                   satyrr::topics::dds_name(satyrr::topics::kOperatorControl)),
+                               "operator_control_writer");
   m.header().sample_stamp_realtime_ns(realtime_ns());
   m.header().send_stamp_realtime_ns(m.header().sample_stamp_realtime_ns());
   if (w != nullptr) w->write(&m);
@@ -319,12 +319,12 @@ bool DdsObserver::operator_control_writer_refused() const {
 
 void DdsObserver::publish_link_stats(msg::LinkStats& m) {
   auto& p = *impl_->participant;
-  auto* w =
-      impl_->link_stats_writer != nullptr
-          ? impl_->link_stats_writer
-          : impl_->lazy_writer(impl_->link_stats_writer,
-                               p.topic<msg::LinkStatsPubSubType>(satyrr::topics::kLinkStats.name),
-                               "link_stats_writer");
+  auto* w = impl_->link_stats_writer != nullptr
+                ? impl_->link_stats_writer
+                : impl_->lazy_writer(impl_->link_stats_writer,
+                                     p.topic<msg::LinkStatsPubSubType>(
+                                         satyrr::topics::dds_name(satyrr::topics::kLinkStats)),
+                                     "link_stats_writer");
   m.header().sample_stamp_realtime_ns(realtime_ns());
   m.header().send_stamp_realtime_ns(m.header().sample_stamp_realtime_ns());
   if (w != nullptr) w->write(&m);

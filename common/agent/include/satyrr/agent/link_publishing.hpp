@@ -1,7 +1,6 @@
 #pragma once
 // Edges between the link monitor's plain structs and the outside: the LinkStats DDS message
 // and the YAML exit summary. Status thread only (allocation is fine there).
-#include <satyrr_msgs/Common.h>
 #include <satyrr_msgs/LinkStats.h>
 #include <yaml-cpp/yaml.h>
 

@@ -28,8 +28,8 @@ struct PortSample {
 };
 
 // Fills everything but the header (stamped by the caller).
-void fill_passivity_port(satyrr::wire::PassivityPortSide side, const PortSample& s,
-                         const passivity::PortEnergies& e, satyrr::wire::PassivityPort& m) noexcept;
+void fill_passivity_port(std::uint32_t side, const PortSample& s, const passivity::PortEnergies& e,
+                         satyrr::wire::PassivityPort& m) noexcept;
 PeerPortReport to_peer_report(const satyrr::wire::PassivityPort& m,
                               std::int64_t rx_mono_ns) noexcept;
 

@@ -53,7 +53,7 @@ class Participant {
   template <typename PubSubType>
   eprosima::fastdds::dds::Topic* topic(const topics::Topic& row) {
     check_type(row, PubSubType().getName());
-    return topic<PubSubType>(row.name);
+    return topic<PubSubType>(name_of(row));
   }
   // A DataWriter of a table topic, with the row's writer profile.
   template <typename PubSubType>
@@ -67,6 +67,10 @@ class Participant {
                                              const std::string& profile,
                                              eprosima::fastdds::dds::DataReaderListener* listener);
   eprosima::fastdds::dds::DomainParticipant* raw() const { return participant_; }
+  // The robot whose topics this participant uses (DdsConfig::robot_name) and a table row's
+  // DDS topic name for it (rt/alpha/robot_state).
+  const std::string& robot_name() const { return robot_name_; }
+  std::string name_of(const topics::Topic& row) const { return topics::dds_name(row, robot_name_); }
   // DataWriters and DataReaders created so far (a read-only participant has no writer).
   std::size_t writer_count() const;
   std::size_t reader_count() const;
@@ -107,6 +111,7 @@ class Participant {
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::string profiles_file_;
+  std::string robot_name_;
   AuthListener auth_;
   bool secure_ = false;
 };

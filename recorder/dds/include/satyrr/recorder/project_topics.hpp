@@ -12,8 +12,8 @@
 namespace satyrr::recorder {
 
 struct ProjectTopic {
-  std::string name;              // the DDS topic (a name of the topic table, idl/topics.tsv)
-  std::string type;              // rosbag2 resource form: "satyrr/msg/v1/TeleopCommand"
+  std::string name;  // the DDS topic's pattern (topic table, idl/topics.tsv): "rt/{robot}/..."
+  std::string type;  // rosbag2 resource form: "satyrr_v2_msgs/msg/dds_/TeleopCommand_"
   std::string writer_profile;    // "command_writer"
   std::string recorder_profile;  // "recorder_best_effort_reader"
   std::string idl_definition;    // complete ros2idl definition

@@ -37,7 +37,7 @@ struct CommandRecord {
   double t_s = 0.0;
   std::uint64_t session_id = 0;
   std::uint32_t seq = 0;
-  std::uint32_t mode = 0;  // satyrr::wire::CommandMode
+  std::uint32_t mode = 0;  // TeleopCommand COMMAND_MODE_*
   double forward_velocity_mps = 0.0;
   double yaw_rate_radps = 0.0;
   double tilt_des_rad = 0.0;

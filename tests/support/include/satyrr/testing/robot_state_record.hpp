@@ -8,7 +8,7 @@ namespace satyrr::testing {
 struct RobotStateRecord {
   double t_s = 0.0;  // since the observer started
   std::uint64_t session_id = 0;
-  std::uint32_t state = 0;  // satyrr::wire::SafetyState
+  std::uint32_t state = 0;  // RobotState SAFETY_STATE_*
   std::uint32_t reason = 0;
   bool balance_valid = false;
   double pitch_rad = 0.0;

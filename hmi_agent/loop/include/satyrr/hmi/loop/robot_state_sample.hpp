@@ -9,7 +9,7 @@ struct RobotStateSample {
   std::uint64_t session_id = 0;
   std::uint32_t seq = 0;
   std::int64_t receive_mono_ns = 0;
-  std::uint32_t safety_state = 0;   // satyrr::wire::SafetyState
+  std::uint32_t safety_state = 0;   // RobotState SAFETY_STATE_*
   std::uint32_t safety_reason = 0;  // satyrr::wire::SafetyReason
   bool driven = false;              // TELEOPERATED or DEGRADED: the operator's commands drive it
   bool waits_for_arm = false;       // BALANCING or SAFE_STOP: an arm press would arm it

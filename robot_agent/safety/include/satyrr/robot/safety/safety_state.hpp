@@ -1,8 +1,9 @@
 #pragma once
 // The supervisor's states, the reason for every transition, and the motor modes.
 //
-// SafetyState maps 1:1 onto idl/Common.idl's satyrr::wire::SafetyState (same order, same
-// numeric values): the agent publishes static_cast<msg::SafetyState>(state). SafetyReason
+// SafetyState maps 1:1 onto RobotState's SAFETY_STATE_* constants (same numeric values,
+// static_asserts in safety_wire.cpp): the agent publishes the value as the uint32
+// RobotState.safety_state. SafetyReason
 // goes out as RobotState.safety_reason (uint32): its numeric values are part of the wire
 // contract with the HMI, so new reasons are appended, never renumbered.
 #include <cstdint>
