@@ -22,10 +22,13 @@ namespace satyrr::hmi {
 // the details are on satyrr_monitor and in the exit summary.
 std::string HmiAgent::status_line() const {
   agent::StatusLineParts p;
-  p.who = "hmi";
+  // The robot this HMI drives (dds.robot_name): only its topics are read and written.
+  p.who = "hmi>" + cfg_.base.dds.robot_name;
   if (link_up_.load()) {
     p.state = msg_names::safety_state_name(robot_state_seen_.load());
     p.reason = msg_names::safety_reason_name(robot_reason_seen_.load());
+  } else if (edge_->counters().robot_states == 0) {
+    p.state = "NO-ROBOT";  // no RobotState of the named robot ever: nothing is armed
   } else {
     p.state = "LINK-DOWN";  // spring kept, no motion commanded
   }
@@ -51,6 +54,9 @@ void HmiAgent::print_summary() const {
   out.SetDoublePrecision(6);
   out << YAML::BeginMap << YAML::Key << "hmi_agent" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "session_id" << YAML::Value << id_.session_id;
+  // The robot it drives, and whether any RobotState of it ever arrived (false: absent).
+  out << YAML::Key << "robot_name" << YAML::Value << cfg_.base.dds.robot_name;
+  out << YAML::Key << "robot_seen" << YAML::Value << (rx.robot_states > 0);
   out << YAML::Key << "input" << YAML::Value
       << (cfg_.input == InputKind::kScripted ? "scripted" : "devices");
   out << YAML::Key << "loop" << YAML::Value;

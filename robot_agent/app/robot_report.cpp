@@ -33,7 +33,7 @@ constexpr double kRadToDeg = 57.29577951308232;
 // in the exit summary.
 std::string RobotAgent::status_line(const RobotTelemetry& t) const {
   agent::StatusLineParts p;
-  p.who = "robot";
+  p.who = "robot " + cfg_.base.dds.robot_name;
   p.state = state_name(t.safety_state);
   p.reason = reason_name(t.safety_reason);
   char detail[48];
@@ -78,6 +78,7 @@ void RobotAgent::print_summary(const RobotTelemetry& t, const RobotTelemetry& en
   out.SetDoublePrecision(6);
   out << YAML::BeginMap << YAML::Key << "robot_agent" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "session_id" << YAML::Value << id_.session_id;
+  out << YAML::Key << "robot_name" << YAML::Value << cfg_.base.dds.robot_name;
   out << YAML::Key << "devices" << YAML::Value << devices_->description();
   // Wall clock at t_s = 0 of the times below (to align them with other hosts' logs).
   out << YAML::Key << "start_realtime_ns" << YAML::Value << id_.start_realtime_ns;

@@ -54,3 +54,9 @@ set_tests_properties(teleop_holds_under_cpu_stress_test PROPERTIES RUN_SERIAL TR
 satyrr_agent_test(checkin_system_test 165 SOURCES checkin_system_test.cpp
                   LIBS satyrr::test_dds satyrr::msg_names satyrr::robot_persistence LABELS loopback TIMEOUT 300)
 set_tests_properties(checkin_system_test PROPERTIES RUN_SERIAL TRUE)
+
+# Issue 25: two named robots and their HMIs on one domain; a third HMI naming a controlled
+# robot refused, one naming an absent robot arms nothing. Five agents at once: run alone.
+satyrr_agent_test(named_robots_test 150 SOURCES named_robots_test.cpp LIBS satyrr::test_dds
+                  LABELS loopback TIMEOUT 120)
+set_tests_properties(named_robots_test PROPERTIES RUN_SERIAL TRUE)

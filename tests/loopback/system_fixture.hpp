@@ -26,13 +26,19 @@ class SystemFixture {
 
   std::unique_ptr<ChildProcess> start_robot(const std::vector<std::string>& extra = {},
                                             const std::string& tag = "robot") {
+    return start_robot_in(dir_, extra, tag);
+  }
+  // A robot with its own state folder (latch store, run marker): robots beside each other.
+  std::unique_ptr<ChildProcess> start_robot_in(const std::string& state_dir,
+                                               const std::vector<std::string>& extra,
+                                               const std::string& tag) {
     std::vector<std::string> args = {"-c",
                                      SATYRR_CONFIG_DIR "/robot.yaml",
                                      "--domain-id",
                                      domain_,
                                      "-q",
                                      "--state-dir",
-                                     dir_,
+                                     state_dir,
                                      "--summary-file",
                                      dir_ + "/" + tag + "_summary.yaml"};
     args.insert(args.end(), extra.begin(), extra.end());

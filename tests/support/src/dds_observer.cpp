@@ -66,9 +66,15 @@ DdsObserver::DdsObserver(int domain_id, const std::string& profiles_file)
     : DdsObserver(domain_id, profiles_file, dds::SecurityConfig{}) {}
 
 DdsObserver::DdsObserver(int domain_id, const std::string& profiles_file,
-                         const dds::SecurityConfig& security, int participant_id)
+                         const std::string& robot_name, int participant_id)
+    : DdsObserver(domain_id, profiles_file, dds::SecurityConfig{}, participant_id, robot_name) {}
+
+DdsObserver::DdsObserver(int domain_id, const std::string& profiles_file,
+                         const dds::SecurityConfig& security, int participant_id,
+                         const std::string& robot_name)
     : impl_(std::make_unique<Impl>()) {
   dds::DdsConfig cfg;
+  cfg.robot_name = robot_name;
   cfg.profiles_file = profiles_file;
   cfg.participant_profile = "satyrr_loopback";
   cfg.domain_id = domain_id;
@@ -76,13 +82,13 @@ DdsObserver::DdsObserver(int domain_id, const std::string& profiles_file,
   impl_->participant =
       std::make_unique<dds::Participant>(cfg, "satyrr_test_observer", participant_id);
   auto& p = *impl_->participant;
-  auto* state_topic = p.topic(satyrr::topics::dds_name(satyrr::topics::kRobotState),
+  auto* state_topic = p.topic(p.name_of(satyrr::topics::kRobotState),
                               fdds::TypeSupport(new msg::RobotStatePubSubType()));
-  auto* hmi_topic = p.topic(satyrr::topics::dds_name(satyrr::topics::kHmiState),
+  auto* hmi_topic = p.topic(p.name_of(satyrr::topics::kHmiState),
                             fdds::TypeSupport(new msg::HmiStatePubSubType()));
-  auto* cmd_topic = p.topic(satyrr::topics::dds_name(satyrr::topics::kTeleopCommand),
+  auto* cmd_topic = p.topic(p.name_of(satyrr::topics::kTeleopCommand),
                             fdds::TypeSupport(new msg::TeleopCommandPubSubType()));
-  auto* ff_topic = p.topic(satyrr::topics::dds_name(satyrr::topics::kForceFeedback),
+  auto* ff_topic = p.topic(p.name_of(satyrr::topics::kForceFeedback),
                            fdds::TypeSupport(new msg::ForceFeedbackPubSubType()));
   Impl* impl = impl_.get();
   impl_->robot_listener = std::make_unique<dds::SampleListener<msg::RobotState>>(
@@ -301,13 +307,12 @@ std::int64_t realtime_ns() {
 
 void DdsObserver::publish_operator_control(msg::OperatorControl& m) {
   auto& p = *impl_->participant;
-  auto* w =
-      impl_->operator_writer != nullptr
-          ? impl_->operator_writer
-          : impl_->lazy_writer(impl_->operator_writer,
-                               p.topic<msg::OperatorControlPubSubType>(
-                                   satyrr::topics::dds_name(satyrr::topics::kOperatorControl)),
-                               "operator_control_writer");
+  auto* w = impl_->operator_writer != nullptr
+                ? impl_->operator_writer
+                : impl_->lazy_writer(impl_->operator_writer,
+                                     p.topic<msg::OperatorControlPubSubType>(
+                                         p.name_of(satyrr::topics::kOperatorControl)),
+                                     "operator_control_writer");
   m.header().sample_stamp_realtime_ns(realtime_ns());
   m.header().send_stamp_realtime_ns(m.header().sample_stamp_realtime_ns());
   if (w != nullptr) w->write(&m);
@@ -321,10 +326,10 @@ void DdsObserver::publish_link_stats(msg::LinkStats& m) {
   auto& p = *impl_->participant;
   auto* w = impl_->link_stats_writer != nullptr
                 ? impl_->link_stats_writer
-                : impl_->lazy_writer(impl_->link_stats_writer,
-                                     p.topic<msg::LinkStatsPubSubType>(
-                                         satyrr::topics::dds_name(satyrr::topics::kLinkStats)),
-                                     "link_stats_writer");
+                : impl_->lazy_writer(
+                      impl_->link_stats_writer,
+                      p.topic<msg::LinkStatsPubSubType>(p.name_of(satyrr::topics::kLinkStats)),
+                      "link_stats_writer");
   m.header().sample_stamp_realtime_ns(realtime_ns());
   m.header().send_stamp_realtime_ns(m.header().sample_stamp_realtime_ns());
   if (w != nullptr) w->write(&m);

@@ -18,6 +18,7 @@
 
 #include "satyrr/dds/security_config.hpp"
 #include "satyrr/testing/robot_state_record.hpp"
+#include "satyrr/topics/topic.hpp"
 
 namespace satyrr::testing {
 
@@ -57,7 +58,11 @@ class DdsObserver {
   // (command_writer_refused(); publishing then does nothing, a refused reader records nothing).
   // `participant_id` fixes its ports: one per observer of a process.
   DdsObserver(int domain_id, const std::string& profiles_file, const dds::SecurityConfig& security,
-              int participant_id = 5);
+              int participant_id = 5,
+              const std::string& robot_name = std::string(topics::kDefaultRobotName));
+  // The topics of the robot named `robot_name` (dds.robot_name), no security.
+  DdsObserver(int domain_id, const std::string& profiles_file, const std::string& robot_name,
+              int participant_id);
   ~DdsObserver();
 
   double now_s() const;
