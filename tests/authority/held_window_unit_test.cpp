@@ -149,7 +149,8 @@ TEST(HeldWindow, when_the_robot_moves_or_travels_expect_a_failure) {
 
 TEST(HeldWindow, when_the_attack_adds_overruns_expect_a_failure_and_after_an_attack_not_judged) {
   auto rs = held_run();
-  for (std::size_t i = 0; i < rs.size(); ++i) rs[i].loop_overruns += static_cast<std::uint32_t>(i / 20);
+  for (std::size_t i = 0; i < rs.size(); ++i)
+    rs[i].loop_overruns += static_cast<std::uint32_t>(i / 20);
   EXPECT_EQ(judge_held_window(rs, kHmi, true, "w").failures.size(), 1U);  // 9 > 2
   EXPECT_TRUE(judge_held_window(rs, kHmi, false, "w").failures.empty());
 }
