@@ -62,6 +62,40 @@ void check_rules(const Outer& c, const fields::RuleCheck& r) {
   r.require(c.count != 7, "count", "must not be 7");
 }
 
+// A list of exactly two elements, a list of up to three, a required key, and an element rule.
+struct Leg {
+  double length_m = 1.0;
+  double mass_kg = 2.0;
+};
+
+template <class V, fields::Of<Leg> C>
+void visit_fields(V& v, C& c) {
+  v.required("length_m", c.length_m, Range::positive(), "how long");
+  v.number("mass_kg", c.mass_kg, Range::positive(), "how heavy");
+}
+
+struct Frame {
+  std::array<Leg, 2> legs{};
+  std::array<double, 2> widths_m{0.1, 0.2};
+  int tag_count = 0;
+  std::array<Leg, 3> tags{};
+};
+
+template <class V, fields::Of<Frame> C>
+void visit_fields(V& v, C& c) {
+  v.list("legs", 2, {"needs exactly 2 legs", true}, "left, right", [&c](auto& e, std::size_t i) {
+    visit_fields(e, c.legs[i]);
+    e.number("width_m", c.widths_m[i], Range::positive(), "the leg's width");
+  });
+  v.list_up_to("tags", c.tag_count, 3, {"at most 3 tags"}, "optional tags",
+               [&c](auto& e, std::size_t i) { visit_fields(e, c.tags[i]); });
+}
+
+void check_rules(const Frame& c, const fields::RuleCheck& r) {
+  r.require(c.legs[1].length_m == c.legs[0].length_m, "legs[1].length_m",
+            "must equal legs[0].length_m");
+}
+
 }  // namespace walk_test
 
 namespace {
@@ -195,6 +229,117 @@ TEST(ConfigTableWalk, when_example_written_expect_every_key_with_default_range_a
             "    # upper (must be > 0)\n"
             "    high_m: 2\n");
   EXPECT_EQ(read("outer:\n" + y.substr(y.find("outer:\n") + 7)).count, 3) << "it reads back";
+}
+
+using walk_test::Frame;
+
+Frame read_frame(const std::string& yaml) {
+  auto root = ConfigSection::load_string(yaml, "f.yaml");
+  auto s = root.section("frame");
+  Frame c;
+  satyrr::config::read_table(s, c);
+  root.finish();
+  return c;
+}
+
+std::string frame_error(const std::string& yaml) {
+  try {
+    read_frame(yaml);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+std::string frame_validate_error(const Frame& c) {
+  try {
+    satyrr::fields::validate_fields(c, satyrr::FieldCheck("frame"));
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "(valid)";
+}
+
+TEST(ConfigTableWalk, when_lists_read_expect_each_element_through_its_table) {
+  const Frame c = read_frame(
+      "frame:\n  legs:\n    - {length_m: 3}\n    - {length_m: 3, mass_kg: 4, width_m: 0.5}\n"
+      "  tags:\n    - {length_m: 7}\n");
+  EXPECT_DOUBLE_EQ(c.legs[1].mass_kg, 4.0);
+  EXPECT_DOUBLE_EQ(c.legs[0].mass_kg, 2.0) << "an absent key keeps the element's default";
+  EXPECT_DOUBLE_EQ(c.widths_m[1], 0.5);
+  EXPECT_DOUBLE_EQ(c.widths_m[0], 0.1);
+  EXPECT_EQ(c.tag_count, 1);
+  EXPECT_DOUBLE_EQ(c.tags[0].length_m, 7.0);
+}
+
+TEST(ConfigTableWalk, when_a_list_is_bad_expect_its_key_or_element_named_at_its_line) {
+  EXPECT_EQ(frame_error("frame:\n  legs:\n    - {length_m: 1}\n"),
+            "f.yaml:2: frame.legs: needs exactly 2 legs, got 1");
+  EXPECT_EQ(frame_error("frame:\n  legs:\n    - {length_m: 1}\n    - {mass_kg: 1}\n"),
+            "f.yaml:4: frame.legs[1].length_m: is required");
+  EXPECT_EQ(frame_error("frame:\n  legs:\n    - {length_m: 1}\n    - {length_m: 1, foot: 1}\n"),
+            "f.yaml:4: frame.legs[1].foot: unknown key");
+  EXPECT_EQ(frame_error("frame:\n  legs:\n    - {length_m: 1}\n    -\n      length_m: 2\n"),
+            "f.yaml:5: frame.legs[1].length_m: must equal legs[0].length_m")
+      << "a rule on an element's key, at the key's line";
+  const std::string two_legs = "frame:\n  legs: [{length_m: 1}, {length_m: 1}]\n";
+  EXPECT_EQ(frame_error(two_legs + "  tags: [{length_m: 1}, {length_m: 1}, {length_m: 1}, "
+                                   "{length_m: 1}]\n"),
+            "f.yaml:3: frame.tags: at most 3 tags");
+  EXPECT_EQ(frame_error(two_legs + "  tags: [{length_m: -1}]\n"),
+            "f.yaml:3: frame.tags[0].length_m: must be > 0 (got -1)");
+
+  Frame c;
+  c.legs[1].mass_kg = -1.0;
+  EXPECT_EQ(frame_validate_error(c), "frame.legs[1].mass_kg: must be > 0 (got -1)");
+  c = Frame{};
+  c.widths_m[0] = 0.0;
+  EXPECT_EQ(frame_validate_error(c), "frame.legs[0].width_m: must be > 0 (got 0)");
+  c = Frame{};
+  c.legs[1].length_m = 2.0;
+  EXPECT_EQ(frame_validate_error(c), "frame.legs[1].length_m: must equal legs[0].length_m");
+  c = Frame{};
+  c.tag_count = 4;
+  EXPECT_EQ(frame_validate_error(c), "frame.tags: at most 3 tags");
+  c.tag_count = 1;
+  c.tags[0].length_m = 0.0;
+  EXPECT_EQ(frame_validate_error(c), "frame.tags[0].length_m: must be > 0 (got 0)");
+  EXPECT_EQ(frame_validate_error(Frame{}), "(valid)");
+}
+
+TEST(ConfigTableWalk, when_lists_written_expect_each_element_and_the_example_to_read_back) {
+  Frame f;
+  f.tag_count = 1;
+  const std::string y = satyrr::fields::example_yaml("frame", f, "the frame");
+  EXPECT_EQ(y,
+            "# the frame\n"
+            "frame:\n"
+            "  # left, right (needs exactly 2 legs)\n"
+            "  legs:\n"
+            "    -\n"
+            "      # how long (required, must be > 0)\n"
+            "      length_m: 1\n"
+            "      # how heavy (must be > 0)\n"
+            "      mass_kg: 2\n"
+            "      # the leg's width (must be > 0)\n"
+            "      width_m: 0.1\n"
+            "    -\n"
+            "      # how long (required, must be > 0)\n"
+            "      length_m: 1\n"
+            "      # how heavy (must be > 0)\n"
+            "      mass_kg: 2\n"
+            "      # the leg's width (must be > 0)\n"
+            "      width_m: 0.2\n"
+            "  # optional tags (at most 3)\n"
+            "  tags:\n"
+            "    -\n"
+            "      # how long (required, must be > 0)\n"
+            "      length_m: 1\n"
+            "      # how heavy (must be > 0)\n"
+            "      mass_kg: 2\n");
+  const Frame back = read_frame(y);
+  EXPECT_EQ(satyrr::fields::example_yaml("frame", back, "the frame"), y);
+  EXPECT_NE(satyrr::fields::example_yaml("frame", Frame{}).find("  tags: []\n"), std::string::npos);
 }
 
 }  // namespace

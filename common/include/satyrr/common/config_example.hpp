@@ -74,12 +74,17 @@ class ExampleWriter {
     }
     entry(key, current, why, "one of {" + words + "}");
   }
-  template <std::size_t N>
-  void numbers(std::string_view key, const std::array<double, N>& m, const Range& r,
-               std::string_view why) {
+  void required(std::string_view key, double m, const Range& r, std::string_view why) {
+    entry(key, format_number(m), why, "required, " + r.describe());
+  }
+  template <class A>
+  void numbers(std::string_view key, const A& m, const Range& r, std::string_view why) {
+    constexpr std::size_t n = fixed_size_v<A>;
     std::string list = "[";
-    for (std::size_t i = 0; i < N; ++i) list += (i == 0 ? "" : ", ") + format_number(m[i]);
-    entry(key, list + "]", why, std::to_string(N) + " numbers, each " + r.describe());
+    for (std::size_t i = 0; i < n; ++i) {
+      list += (i == 0 ? "" : ", ") + format_number(element(m, i));
+    }
+    entry(key, list + "]", why, std::to_string(n) + " numbers, each " + r.describe());
   }
   template <class S>
   void section(std::string_view key, const S& m, std::string_view why) {
@@ -95,8 +100,32 @@ class ExampleWriter {
     ExampleWriter sub(out_, indent_ + 2);
     fn(sub);
   }
+  // Each element as "-" and its mapping below (an empty list as []).
+  template <class Fn>
+  void list(std::string_view key, std::size_t n, const ListCount& count, std::string_view why,
+            Fn&& fn) {
+    elements(key, n, why, count.why, fn);
+  }
+  template <class Fn>
+  void list_up_to(std::string_view key, const int& count, std::size_t max, const ListCount&,
+                  std::string_view why, Fn&& fn) {
+    elements(key, static_cast<std::size_t>(count > 0 ? count : 0), why,
+             "at most " + std::to_string(max), fn);
+  }
 
  private:
+  template <class Fn>
+  void elements(std::string_view key, std::size_t n, std::string_view why, const std::string& what,
+                Fn& fn) {
+    comment(why, what);
+    const std::string lead(static_cast<std::size_t>(indent_), ' ');
+    out_ += lead + std::string(key) + (n == 0 ? ": []\n" : ":\n");
+    for (std::size_t i = 0; i < n; ++i) {
+      out_ += lead + "  -\n";
+      ExampleWriter sub(out_, indent_ + 4);
+      fn(sub, i);
+    }
+  }
   void comment(std::string_view why, const std::string& what);
   void entry(std::string_view key, const std::string& value, std::string_view why,
              const std::string& what);
@@ -112,6 +141,15 @@ std::string example_yaml(std::string_view root_key, const C& c, std::string_view
   std::string out;
   ExampleWriter w(out, 0);
   w.section(root_key, c, why);
+  return out;
+}
+
+// Every field of `c` at the top level of a file (a file that is one config: harness.yaml).
+template <class C>
+std::string example_yaml_top(const C& c, std::string_view why = "") {
+  std::string out = why.empty() ? "" : "# " + std::string(why) + "\n";
+  ExampleWriter w(out, 0);
+  visit_fields(w, c);
   return out;
 }
 

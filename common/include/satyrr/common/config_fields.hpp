@@ -30,10 +30,18 @@
 //   boolean(key, bool&, why)
 //   string(key, std::string&, why, StringOpts)         non-empty, a path relative to the file
 //   choice(key, enum&, const Named<enum> (&names)[N], why)  the words in the error's order
-//   numbers(key, std::array<double, N>&, Range, why)    exactly N elements, each in Range
+//   required(key, double&, Range, why)                 as number, but the key must be given
+//   numbers(key, std::array<double, N>&, Range, why)    exactly N elements, each in Range (also
+//       a fixed-size vector with SizeAtCompileTime and operator[], an Eigen::Vector3d)
 //   section(key, struct&, why)                         a nested mapping with its own table
 //   group(key, why, fn)    a nested mapping of members of this struct: fn(visitor) visits them
 //       (validate() names them by their key path, "sim.ground.friction")
+//   list(key, N, ListCount, why, fn)   a list of exactly N mappings: fn(visitor, i) visits the
+//       members of element i (validate() names them "cells[2].axis"); another length is
+//       refused at the key with ListCount's reason
+//   list_up_to(key, int& count, max, ListCount, why, fn)   a list of 0 ... max mappings, their
+//       number in `count`
+// A rule on an element's key names it by its index: "cells[2].axis".
 // Setup only: nothing here runs in a loop step.
 #include <array>
 #include <concepts>
@@ -68,6 +76,43 @@ struct StringOpts {
   // A relative path is taken relative to the config file's folder (by the YAML reader).
   bool path_relative_to_file = false;
 };
+
+// The reason a list of the wrong length is refused ("needs exactly 6 load cells"), with
+// ", got <n>" appended when say_got.
+struct ListCount {
+  const char* why;
+  bool say_got = false;
+  std::string text(std::size_t got) const {
+    return std::string(why) + (say_got ? ", got " + std::to_string(got) : "");
+  }
+};
+
+// The element count of a list of numbers: std::array<double, N>, or a fixed-size vector type
+// with SizeAtCompileTime (an Eigen vector: no Eigen header needed here).
+template <class A>
+struct FixedSize;
+template <std::size_t N>
+struct FixedSize<std::array<double, N>> {
+  static constexpr std::size_t value = N;
+};
+template <class A>
+requires requires { A::SizeAtCompileTime; }
+struct FixedSize<A> {
+  static_assert(A::SizeAtCompileTime > 0, "a fixed-size vector");
+  static constexpr std::size_t value = static_cast<std::size_t>(A::SizeAtCompileTime);
+};
+template <class A>
+inline constexpr std::size_t fixed_size_v = FixedSize<std::remove_const_t<A>>::value;
+
+// Element i of such a list (an Eigen vector is indexed by a signed index).
+template <class A>
+decltype(auto) element(A& m, std::size_t i) {
+  if constexpr (requires { std::remove_const_t<A>::SizeAtCompileTime; }) {
+    return m[static_cast<std::ptrdiff_t>(i)];
+  } else {
+    return m[i];
+  }
+}
 
 // The failure of a cross-field rule: `field` is the key's path below the struct
 // ("recover_loss_percent", "height.min_height_m"), `what` the reason. The walk's fail throws.
@@ -150,11 +195,13 @@ class FieldValidator {
   // An enum member holds one of its values: nothing to check.
   template <class E, std::size_t N>
   void choice(std::string_view, const E&, const Named<E> (&)[N], std::string_view) const {}
-  template <std::size_t N>
-  void numbers(std::string_view key, const std::array<double, N>& m, const Range& r,
-               std::string_view) const {
-    for (std::size_t i = 0; i < N; ++i) {
-      f_.range(std::string(key) + "[" + std::to_string(i) + "]", m[i], r);
+  void required(std::string_view key, double m, const Range& r, std::string_view) const {
+    f_.range(key, m, r);
+  }
+  template <class A>
+  void numbers(std::string_view key, const A& m, const Range& r, std::string_view) const {
+    for (std::size_t i = 0; i < fixed_size_v<A>; ++i) {
+      f_.range(std::string(key) + "[" + std::to_string(i) + "]", element(m, i), r);
     }
   }
   template <class S>
@@ -167,8 +214,28 @@ class FieldValidator {
     FieldValidator v(g);
     fn(v);
   }
+  template <class Fn>
+  void list(std::string_view key, std::size_t n, const ListCount&, std::string_view,
+            Fn&& fn) const {
+    elements(key, n, fn);
+  }
+  template <class Fn>
+  void list_up_to(std::string_view key, const int& count, std::size_t max, const ListCount& c,
+                  std::string_view, Fn&& fn) const {
+    f_.require(count >= 0 && static_cast<std::size_t>(count) <= max, key, c.why);
+    elements(key, static_cast<std::size_t>(count), fn);
+  }
 
  private:
+  template <class Fn>
+  void elements(std::string_view key, std::size_t n, Fn& fn) const {
+    for (std::size_t i = 0; i < n; ++i) {
+      const FieldCheck e = f_.at(std::string(key) + "[" + std::to_string(i) + "]");
+      FieldValidator v(e);
+      fn(v, i);
+    }
+  }
+
   const FieldCheck& f_;
 };
 

@@ -18,7 +18,8 @@ namespace satyrr::config {
 template <class C>
 void read_table(ConfigSection& s, C& c);
 
-// A rule's failure at `field` below `s` ("a.b.key": the line of key in section a.b).
+// A rule's failure at `field` below `s` ("a.b.key": the line of key in section a.b;
+// "cells[2].axis": the line of axis in element 2 of the list cells).
 [[noreturn]] void fail_at(ConfigSection s, std::string_view field, const std::string& what);
 
 // `path` taken relative to the folder of `file` when it is relative.
@@ -72,10 +73,16 @@ class TableReader {
       if (got == n.name) m = n.value;
     }
   }
-  template <std::size_t N>
-  void numbers(const std::string& key, std::array<double, N>& m, const Range& r, std::string_view) {
-    const std::vector<double> v = s_.numbers(key, std::vector<double>(m.begin(), m.end()), N, r);
-    for (std::size_t i = 0; i < N; ++i) m[i] = v[i];
+  void required(const std::string& key, double& m, const Range& r, std::string_view) {
+    m = s_.required_number(key, r);
+  }
+  template <class A>
+  void numbers(const std::string& key, A& m, const Range& r, std::string_view) {
+    constexpr std::size_t n = fields::fixed_size_v<A>;
+    std::vector<double> given(n);
+    for (std::size_t i = 0; i < n; ++i) given[i] = fields::element(m, i);
+    const std::vector<double> v = s_.numbers(key, given, n, r);
+    for (std::size_t i = 0; i < n; ++i) fields::element(m, i) = v[i];
   }
   template <class S>
   void section(const std::string& key, S& m, std::string_view) {
@@ -89,20 +96,52 @@ class TableReader {
     fn(r);
     sub.finish();
   }
+  template <class Fn>
+  void list(const std::string& key, std::size_t n, const fields::ListCount& count, std::string_view,
+            Fn&& fn) {
+    std::vector<ConfigSection> subs = s_.sections(key);
+    if (subs.size() != n) s_.fail(key, count.text(subs.size()));
+    elements(subs, fn);
+  }
+  template <class Fn>
+  void list_up_to(const std::string& key, int& count, std::size_t max, const fields::ListCount& c,
+                  std::string_view, Fn&& fn) {
+    std::vector<ConfigSection> subs = s_.sections(key);
+    if (subs.size() > max) s_.fail(key, c.text(subs.size()));
+    count = static_cast<int>(subs.size());
+    elements(subs, fn);
+  }
 
  private:
+  template <class Fn>
+  static void elements(std::vector<ConfigSection>& subs, Fn& fn) {
+    for (std::size_t i = 0; i < subs.size(); ++i) {
+      TableReader r(subs[i]);
+      fn(r, i);
+      subs[i].finish();
+    }
+  }
+
   ConfigSection& s_;
 };
 
-// Reads `c`'s table from `s` (absent keys keep c's values: its defaults), then its rules,
-// then s.finish(). Parsers end with `return validated(s, c);`.
+// Reads `c`'s table from `s` (absent keys keep c's values: its defaults), then its rules, and
+// leaves s open: for a parser that reads further keys of s by hand (a pilot profile's maps),
+// then calls s.finish().
 template <class C>
-void read_table(ConfigSection& s, C& c) {
+void read_fields(ConfigSection& s, C& c) {
   TableReader r(s);
   visit_fields(r, c);
   fields::run_rules(c, fields::RuleCheck([&s](std::string_view field, const std::string& what) {
                       fail_at(s, field, what);
                     }));
+}
+
+// read_fields, then s.finish() (unknown keys refused). Parsers end with
+// `return validated(s, c);`.
+template <class C>
+void read_table(ConfigSection& s, C& c) {
+  read_fields(s, c);
   s.finish();
 }
 
