@@ -69,5 +69,10 @@ count realtime common/include/satyrr/common/realtime_config.hpp \
   common/config/src/realtime_config_yaml.cpp common/src/realtime_config.cpp
 count recording common/agent/include/satyrr/agent/recording_config.hpp \
   common/agent/src/recording_config.cpp
+e=experiment/core
 count experiment experiment/config/src/experiment_config_yaml.cpp \
-  experiment/core/src/harness_config.cpp
+  $e/include/satyrr/experiment/harness_config.hpp $e/src/harness_config.cpp \
+  $e/include/satyrr/experiment/pilot_model.hpp $e/src/pilot_model.cpp \
+  $e/include/satyrr/experiment/path_planner.hpp \
+  $e/include/satyrr/experiment/transport_model.hpp $e/src/transport_model.cpp \
+  $e/include/satyrr/experiment/course.hpp $e/src/course.cpp

@@ -106,8 +106,8 @@ int main(int argc, char** argv) {
         if (std::find(seen.begin(), seen.end(), k.name) != seen.end()) continue;
         seen.push_back(k.name);
         const std::string head =
-            k.name + "," + std::to_string(k.finish_x_m) + "," + std::to_string(k.region_y_min_m) +
-            "," + std::to_string(k.region_y_max_m) + "," + std::to_string(k.cone_radius_m) + "," +
+            k.name + "," + std::to_string(k.finish_x_m) + "," + std::to_string(k.region_y_m[0]) +
+            "," + std::to_string(k.region_y_m[1]) + "," + std::to_string(k.cone_radius_m) + "," +
             std::to_string(k.footprint_radius_m) + ",";
         if (k.cone_count == 0) courses << head << ",\n";
         for (int i = 0; i < k.cone_count; ++i) {

@@ -72,8 +72,8 @@ TEST(ExperimentChain, when_the_pilot_steers_at_the_cones_expect_cone_contact) {
 
 TEST(ExperimentChain, when_the_weave_is_wider_than_the_lane_expect_region_exit) {
   const RunOutput r = run({"cone", "joystick", "velocity", "a", 1.0}, 1, [](RunSpec& s) {
-    s.course.region_y_min_m = -0.3;
-    s.course.region_y_max_m = 0.3;  // the gates lie 0.45 m beside the cones
+    s.course.region_y_m[0] = -0.3;
+    s.course.region_y_m[1] = 0.3;  // the gates lie 0.45 m beside the cones
   });
   EXPECT_EQ(r.result.failure, Failure::kRegionExit) << why(r);
 }

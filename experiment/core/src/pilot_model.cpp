@@ -7,32 +7,7 @@
 
 namespace satyrr::experiment {
 
-void PilotParams::validate() const {
-  const FieldCheck f("pilot");
-  f.range("perception_delay_s", perception_delay_s, Range::closed(0.0, 1.5));
-  f.range("pose_noise_m", pose_noise_m, Range::closed(0.0, 0.5));
-  f.range("yaw_noise_rad", yaw_noise_rad, Range::closed(0.0, 0.5));
-  f.range("prediction_s", prediction_s, Range::closed(0.0, 2.0));
-  f.range("start_delay_s", start_delay_s, Range::closed(-0.5, 2.0));
-  const FieldCheck pl = f.at("planner");
-  pl.range("cruise_speed_mps", planner.cruise_speed_mps, Range::closed(0.05, 3.0));
-  pl.range("lateral_accel_mps2", planner.lateral_accel_mps2, Range::closed(0.05, 10.0));
-  pl.range("lookahead_m", planner.lookahead_m, Range::closed(0.1, 5.0));
-  pl.range("preview_m", planner.preview_m, Range::closed(0.0, 5.0));
-  pl.range("gate_offset_m", planner.gate_offset_m, Range::closed(0.0, 2.0));
-  pl.range("gate_half_length_m", planner.gate_half_length_m, Range::closed(0.0, 1.0));
-  pl.range("run_out_m", planner.run_out_m, Range::closed(0.0, 10.0));
-  f.range("speed_gain_per_s", speed_gain_per_s, Range::closed(0.05, 20.0));
-  f.range("max_lean_m", max_lean_m, Range::closed(0.0, 1.0));
-  f.range("max_twist_rad", max_twist_rad, Range::closed(0.0, 1.5));
-  f.range("lean_noise_m", lean_noise_m, Range::closed(0.0, 0.1));
-  f.range("twist_noise_rad", twist_noise_rad, Range::closed(0.0, 0.5));
-  f.range("reaction_lag_s", reaction_lag_s, Range::closed(0.0, 1.0));
-  f.range("lean_bandwidth_hz", lean_bandwidth_hz, Range::closed(0.1, 20.0));
-  f.range("twist_bandwidth_hz", twist_bandwidth_hz, Range::closed(0.1, 20.0));
-  f.range("hand_lag_s", hand_lag_s, Range::closed(0.0, 1.0));
-  f.range("variability", variability, Range::closed(0.0, 0.5));
-}
+void PilotParams::validate() const { fields::validate_fields(*this, FieldCheck("pilot")); }
 
 PilotParams vary_for_run(const PilotParams& p, std::uint64_t seed) {
   std::mt19937_64 rng(seed ^ 0x9E3779B97F4A7C15ULL);

@@ -49,8 +49,8 @@ const JudgeState& RunJudge::step(const JudgeInput& in) noexcept {
       }
     }
   }
-  if (in.x_m < course_.region_x_min_m || in.x_m > course_.region_x_max_m ||
-      in.y_m < course_.region_y_min_m || in.y_m > course_.region_y_max_m) {
+  if (in.x_m < course_.region_x_m[0] || in.x_m > course_.region_x_m[1] ||
+      in.y_m < course_.region_y_m[0] || in.y_m > course_.region_y_m[1]) {
     fail(Failure::kRegionExit, in.t_s);
     return s_;
   }

@@ -7,12 +7,7 @@
 
 namespace satyrr::experiment {
 
-void TransportParams::validate() const {
-  const FieldCheck f("transport");
-  f.range("delay_s", delay_s, Range::closed(0.0, 0.2));
-  f.range("jitter_s", jitter_s, Range::closed(0.0, 0.1));
-  f.range("loss_probability", loss_probability, Range::closed(0.0, 0.9));
-}
+void TransportParams::validate() const { fields::validate_fields(*this, FieldCheck("transport")); }
 
 TransportModel::TransportModel(const TransportParams& params, std::uint64_t seed)
     : p_(params), rng_(seed) {

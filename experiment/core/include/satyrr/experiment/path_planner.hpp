@@ -10,6 +10,8 @@
 // After the finish line the plan is a stop (v = 0, r = 0): the pilot brakes and holds.
 #include <array>
 
+#include "satyrr/common/config_fields.hpp"
+#include "satyrr/common/range.hpp"
 #include "satyrr/experiment/course.hpp"
 
 namespace satyrr::experiment {
@@ -23,6 +25,25 @@ struct PlannerParams {
   double gate_half_length_m = 0.2;  // the gate is a straight this long either side of the cone
   double run_out_m = 2.0;           // the path continues this far beyond the line
 };
+
+// The field table of a pilot's `planner:` section (satyrr/common/config_fields.hpp).
+template <class V, fields::Of<PlannerParams> C>
+void visit_fields(V& v, C& c) {
+  v.number("cruise_speed_mps", c.cruise_speed_mps, Range::closed(0.05, 3.0),
+           "the speed the pilot aims for on a free path");
+  v.number("lateral_accel_mps2", c.lateral_accel_mps2, Range::closed(0.05, 10.0),
+           "the turn speed the pilot accepts: v^2 kappa below this");
+  v.number("lookahead_m", c.lookahead_m, Range::closed(0.1, 5.0),
+           "pure pursuit's target point this far ahead along the path");
+  v.number("preview_m", c.preview_m, Range::closed(0.0, 5.0),
+           "the sharpest turn within this far ahead sets the speed");
+  v.number("gate_offset_m", c.gate_offset_m, Range::closed(0.0, 2.0),
+           "from the cone's centre to the gate the pilot aims through");
+  v.number("gate_half_length_m", c.gate_half_length_m, Range::closed(0.0, 1.0),
+           "the gate is a straight this long either side of the cone");
+  v.number("run_out_m", c.run_out_m, Range::closed(0.0, 10.0),
+           "the path continues this far beyond the line");
+}
 
 struct PlannerPose {
   double x_m = 0.0, y_m = 0.0, yaw_rad = 0.0;

@@ -16,6 +16,8 @@
 #include <cstdint>
 #include <random>
 
+#include "satyrr/common/config_fields.hpp"
+#include "satyrr/common/range.hpp"
 #include "satyrr/experiment/path_planner.hpp"
 
 namespace satyrr::experiment {
@@ -49,6 +51,39 @@ struct PilotParams {
 
   void validate() const;  // throws std::invalid_argument naming the field
 };
+
+// The field table of a pilot's section (harness.yaml pilots.<name>): each key once; the
+// member initialisers are the defaults.
+template <class V, fields::Of<PilotParams> C>
+void visit_fields(V& v, C& c) {
+  v.number("perception_delay_s", c.perception_delay_s, Range::closed(0.0, 1.5),
+           "the pose the pilot sees is this old (video latency + visual reaction)");
+  v.number("pose_noise_m", c.pose_noise_m, Range::closed(0.0, 0.5), "white noise on the seen pose");
+  v.number("yaw_noise_rad", c.yaw_noise_rad, Range::closed(0.0, 0.5),
+           "white noise on the seen heading");
+  v.number("prediction_s", c.prediction_s, Range::closed(0.0, 2.0),
+           "the seen pose extrapolated this far ahead before planning");
+  v.number("start_delay_s", c.start_delay_s, Range::closed(-0.5, 2.0),
+           "start after the countdown's end (< 0: leans a little early)");
+  v.number("speed_gain_per_s", c.speed_gain_per_s, Range::closed(0.05, 20.0),
+           "acceleration mapping: desired accel = gain x speed error");
+  v.number("max_lean_m", c.max_lean_m, Range::closed(0.0, 1.0), "|p_x| the pilot reaches at most");
+  v.number("max_twist_rad", c.max_twist_rad, Range::closed(0.0, 1.5), "|gamma_h| at most");
+  v.number("lean_noise_m", c.lean_noise_m, Range::closed(0.0, 0.1),
+           "white, per 1 ms step (the body low-passes it)");
+  v.number("twist_noise_rad", c.twist_noise_rad, Range::closed(0.0, 0.5), "white, per 1 ms step");
+  v.number("reaction_lag_s", c.reaction_lag_s, Range::closed(0.0, 1.0),
+           "HMI body: neuromuscular lag (hmi_sim::PilotBodyParams)");
+  v.number("lean_bandwidth_hz", c.lean_bandwidth_hz, Range::closed(0.1, 20.0),
+           "HMI body: postural loop bandwidth");
+  v.number("twist_bandwidth_hz", c.twist_bandwidth_hz, Range::closed(0.1, 20.0),
+           "HMI body: twist loop bandwidth");
+  v.number("hand_lag_s", c.hand_lag_s, Range::closed(0.0, 1.0),
+           "joystick: first-order lag of the thumb");
+  v.number("variability", c.variability, Range::closed(0.0, 0.5),
+           "each run draws factors uniform in [1 - v, 1 + v]");
+  v.section("planner", c.planner, "the pilot's plan through the course (path_planner.hpp)");
+}
 
 // The params of one run: delay, lateral acceleration, cruise speed (never above the
 // given) and gate offset scaled by the run's draws (seeded), the start delay shifted by up

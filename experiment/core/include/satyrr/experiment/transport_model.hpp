@@ -10,6 +10,9 @@
 #include <random>
 #include <span>
 
+#include "satyrr/common/config_fields.hpp"
+#include "satyrr/common/range.hpp"
+
 namespace satyrr::experiment {
 
 struct TransportParams {
@@ -18,6 +21,16 @@ struct TransportParams {
   double loss_probability = 0.0;
   void validate() const;  // throws std::invalid_argument naming the field
 };
+
+// The field table of harness.yaml's `transport:` section.
+template <class V, fields::Of<TransportParams> C>
+void visit_fields(V& v, C& c) {
+  v.number("delay_s", c.delay_s, Range::closed(0.0, 0.2), "one way");
+  v.number("jitter_s", c.jitter_s, Range::closed(0.0, 0.1),
+           "a uniform extra delay in [0, jitter_s]");
+  v.number("loss_probability", c.loss_probability, Range::closed(0.0, 0.9),
+           "each message is lost with this probability");
+}
 
 class TransportModel {
  public:
