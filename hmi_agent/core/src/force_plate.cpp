@@ -105,34 +105,24 @@ Wrench ForcePlate::wrench_for_load(const Eigen::Vector3d& force_n, double cop_x_
 }
 
 void ForcePlateConfig::validate() const {
-  const FieldCheck f("force_plate");
-  f.range("surface_height_m", surface_height_m, Range::closed(-0.2, 0.2));
-  f.range("max_condition_number", max_condition_number, Range{1.0, 1e9, false, true});
-  f.range("occupied_on_n", occupied_on_n, Range::positive());
-  f.range("occupied_off_n", occupied_off_n, Range::positive());
-  f.require(occupied_off_n < occupied_on_n, "occupied_off_n", "must be below occupied_on_n");
-  f.range("home_cop_x_m", home_cop_x_m, Range::closed(-0.5, 0.5));
-  f.range("home_cop_y_m", home_cop_y_m, Range::closed(-0.5, 0.5));
-  for (std::size_t i = 0; i < cells.size(); ++i) {
-    const FieldCheck c = f.at("cells[" + std::to_string(i) + "]");
-    const LoadCell& cell = cells[i];
-    for (int k = 0; k < 3; ++k) {
-      c.range("position_m[" + std::to_string(k) + "]", cell.position_m(k),
-              Range::closed(-2.0, 2.0));
-      c.range("axis[" + std::to_string(k) + "]", cell.axis(k), Range::closed(-1.0, 1.0));
-    }
-    c.require(std::fabs(cell.axis.norm() - 1.0) <= 0.01, "axis",
+  fields::validate_fields(*this, FieldCheck("force_plate"));
+}
+
+void check_rules(const ForcePlateConfig& c, const fields::RuleCheck& r) {
+  r.require(c.occupied_off_n < c.occupied_on_n, "occupied_off_n", "must be below occupied_on_n");
+  ForcePlateConfig unit = c;
+  for (std::size_t i = 0; i < c.cells.size(); ++i) {
+    const Eigen::Vector3d& axis = c.cells[i].axis;
+    r.require(std::fabs(axis.norm() - 1.0) <= 0.01, "cells[" + std::to_string(i) + "].axis",
               "must be a unit vector (norm within 1 %)");
-    c.range("gain_n_per_v", cell.gain_n_per_v, Range{0.0, 1e6, false, true});
-    c.range("offset_v", cell.offset_v, Range::closed(-100.0, 100.0));
-    c.range("tare_n", cell.tare_n, Range::closed(-1000.0, 1000.0));
+    unit.cells[i].axis = axis.normalized();
   }
-  const double cond = force_plate_condition_number(*this);
-  if (!(cond <= max_condition_number)) {
+  const double cond = force_plate_condition_number(unit);
+  if (!(cond <= c.max_condition_number)) {
     std::ostringstream o;
     o << "load-cell geometry is singular or ill-conditioned (condition number " << cond << " > "
-      << max_condition_number << "): the six cells cannot resolve the wrench";
-    f.fail("cells", o.str());
+      << c.max_condition_number << "): the six cells cannot resolve the wrench";
+    r.require(false, "cells", o.str());
   }
 }
 

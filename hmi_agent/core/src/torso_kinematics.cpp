@@ -82,25 +82,17 @@ bool TorsoKinematics::solve(const Eigen::Vector2d& lengths_m,
   return false;
 }
 
-void TorsoGeometry::validate() const {
-  const FieldCheck f("torso");
-  for (int k = 0; k < 3; ++k) {
-    f.range("rest_point_m[" + std::to_string(k) + "]", rest_point_m(k), Range::closed(-3.0, 3.0));
-  }
-  f.range("harness_half_width_m", harness_half_width_m, Range{0.0, 0.5, false, true});
+void TorsoGeometry::validate() const { fields::validate_fields(*this, FieldCheck("torso")); }
+
+void check_rules(const TorsoGeometry& c, const fields::RuleCheck& r) {
   for (std::size_t i = 0; i < 2; ++i) {
-    const FieldCheck a = f.at("actuators[" + std::to_string(i) + "]");
-    for (int k = 0; k < 3; ++k) {
-      a.range("base_m[" + std::to_string(k) + "]", base_m[i](k), Range::closed(-3.0, 3.0));
-    }
-    a.range("min_length_m", min_length_m[i], Range::positive());
-    a.range("max_length_m", max_length_m[i], Range::positive());
-    a.require(max_length_m[i] > min_length_m[i], "max_length_m", "must exceed min_length_m");
+    r.require(c.max_length_m[i] > c.min_length_m[i],
+              "actuators[" + std::to_string(i) + "].max_length_m", "must exceed min_length_m");
   }
   try {
-    const TorsoKinematics check(*this);
+    const TorsoKinematics check(c);
   } catch (const std::invalid_argument& e) {
-    f.fail("actuators", e.what());
+    r.require(false, "actuators", e.what());
   }
 }
 

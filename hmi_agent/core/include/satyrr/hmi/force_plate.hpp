@@ -17,12 +17,16 @@
 // Parsed from YAML by satyrr::hmi_core_config (satyrr/hmi/hmi_config_yaml.hpp).
 #include <Eigen/Dense>
 #include <array>
+#include <cstddef>
+
+#include "satyrr/common/config_fields.hpp"
+#include "satyrr/common/range.hpp"
 
 namespace satyrr::hmi {
 
 struct LoadCell {
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // normalised at parse
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // normalised by parse_force_plate
   double gain_n_per_v = 1.0;
   double offset_v = 0.0;
   double tare_n = 0.0;
@@ -41,6 +45,43 @@ struct ForcePlateConfig {
   // std::invalid_argument naming the field ("force_plate.cells[3].axis") and the value.
   void validate() const;
 };
+
+// The field tables of the `force_plate:` section (satyrr/common/config_fields.hpp): each key
+// once; the member initialisers are the defaults (the six cells' geometry has none that
+// works: the shipped file gives it).
+template <class V, fields::Of<LoadCell> C>
+void visit_fields(V& v, C& c) {
+  v.numbers("position_m", c.position_m, Range::closed(-2.0, 2.0),
+            "r_i in the plate frame (origin: the top surface's centre, x forward, z up)");
+  v.numbers("axis", c.axis, Range::closed(-1.0, 1.0),
+            "u_i, the measuring axis (a unit vector, compression positive)");
+  v.required("gain_n_per_v", c.gain_n_per_v, Range{0.0, 1e6, false, true},
+             "calibration: f_i = gain_i * (raw_i - offset_i) - tare_i");
+  v.number("offset_v", c.offset_v, Range::closed(-100.0, 100.0), "calibration offset");
+  v.number("tare_n", c.tare_n, Range::closed(-1000.0, 1000.0), "calibration tare");
+}
+
+template <class V, fields::Of<ForcePlateConfig> C>
+void visit_fields(V& v, C& c) {
+  v.number("surface_height_m", c.surface_height_m, Range::closed(-0.2, 0.2),
+           "h_s: the surface the centre of pressure lies on");
+  v.number("max_condition_number", c.max_condition_number, Range{1.0, 1e9, false, true},
+           "of A with moment rows divided by the largest lever arm");
+  v.number("occupied_on_n", c.occupied_on_n, Range::positive(),
+           "somebody on the plate above this vertical force ...");
+  v.number("occupied_off_n", c.occupied_off_n, Range::positive(),
+           "... until it drops below this one (then: stop)");
+  v.number("home_cop_x_m", c.home_cop_x_m, Range::closed(-0.5, 0.5),
+           "CoP of the operator standing upright (p_x source origin)");
+  v.number("home_cop_y_m", c.home_cop_y_m, Range::closed(-0.5, 0.5),
+           "CoP of the operator standing upright, lateral");
+  v.list("cells", 6, {"needs exactly 6 load cells", true}, "the six load cells",
+         [&c](auto& e, std::size_t i) { visit_fields(e, c.cells[i]); });
+}
+
+// The occupancy hysteresis, unit cell axes, then a well-conditioned geometry (of the axes
+// normalised, as parse_force_plate leaves them).
+void check_rules(const ForcePlateConfig& c, const fields::RuleCheck& r);
 
 struct Wrench {
   Eigen::Vector3d force_n = Eigen::Vector3d::Zero();

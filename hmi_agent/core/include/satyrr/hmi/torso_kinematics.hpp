@@ -15,6 +15,10 @@
 // Parsed from YAML by satyrr::hmi_core_config (satyrr/hmi/hmi_config_yaml.hpp).
 #include <Eigen/Dense>
 #include <array>
+#include <cstddef>
+
+#include "satyrr/common/config_fields.hpp"
+#include "satyrr/common/range.hpp"
 
 namespace satyrr::hmi {
 
@@ -30,6 +34,26 @@ struct TorsoGeometry {
   // throws std::invalid_argument naming the field ("torso.actuators[1].base_m[0]") and the value.
   void validate() const;
 };
+
+// The field table of the `torso:` section (satyrr/common/config_fields.hpp): each key once;
+// the member initialisers are the defaults.
+template <class V, fields::Of<TorsoGeometry> C>
+void visit_fields(V& v, C& c) {
+  v.numbers("rest_point_m", c.rest_point_m, Range::closed(-3.0, 3.0),
+            "torso point (harness centre) of the upright operator, T0");
+  v.number("harness_half_width_m", c.harness_half_width_m, Range{0.0, 0.5, false, true},
+           "half-width w of the harness bar");
+  v.list("actuators", 2, {"needs exactly 2 actuators (left, right)"},
+         "the two linear actuators: left, right", [&c](auto& e, std::size_t i) {
+           e.numbers("base_m", c.base_m[i], Range::closed(-3.0, 3.0),
+                     "gimbal centre behind the operator");
+           e.number("min_length_m", c.min_length_m[i], Range::positive(), "stroke: shortest");
+           e.number("max_length_m", c.max_length_m[i], Range::positive(), "stroke: longest");
+         });
+}
+
+// Each stroke, then the rest pose inside the strokes and non-singular (TorsoKinematics).
+void check_rules(const TorsoGeometry& c, const fields::RuleCheck& r);
 
 class TorsoKinematics {
  public:
