@@ -5,7 +5,8 @@ add_library(satyrr_config_examples STATIC src/config_examples.cpp)
 target_include_directories(satyrr_config_examples PUBLIC include)
 target_link_libraries(satyrr_config_examples PUBLIC satyrr::common
                       PRIVATE satyrr::robot_safety satyrr::robot_control satyrr::robot_sim
-                              satyrr::robot_sim_io
+                              satyrr::robot_sim_io satyrr::robot_io
+                              satyrr::experiment_core
                               satyrr::hmi_core satyrr::link
                               satyrr::agent
                               satyrr::warnings)

@@ -3,12 +3,19 @@
 #include "satyrr/agent/recording_config.hpp"
 #include "satyrr/common/config_example.hpp"
 #include "satyrr/common/realtime_config.hpp"
+#include "satyrr/experiment/course.hpp"
+#include "satyrr/experiment/harness_config.hpp"
 #include "satyrr/hmi/force_feedback_renderer.hpp"
+#include "satyrr/hmi/force_plate.hpp"
+#include "satyrr/hmi/hmi_config.hpp"
+#include "satyrr/hmi/pilot_profile.hpp"
+#include "satyrr/hmi/torso_kinematics.hpp"
 #include "satyrr/link/link_monitor_config.hpp"
 #include "satyrr/robot/control/control_config.hpp"
 #include "satyrr/robot/control/robot_model.hpp"
 #include "satyrr/robot/safety/safety_config.hpp"
 #include "satyrr/robot/sim/sim_config.hpp"
+#include "satyrr/robot_io/robot_io_config.hpp"
 #include "satyrr/robot_sim_io/sim_bus_config.hpp"
 
 namespace satyrr::tools {
@@ -24,6 +31,15 @@ std::vector<ExampleSection> agent_sections() {
       {"recording",
        example_yaml("recording", agent::RecordingConfig{}, "in-agent recording (default off)")},
   };
+}
+
+// A course with one cone (the default course has none: the cones' keys shown).
+experiment::Course example_course() {
+  experiment::Course c;
+  c.name = "example";
+  c.cone_count = 1;
+  c.cones[0] = {1.0, 0.0, 1};
+  return c;
 }
 
 template <class T>
@@ -44,7 +60,11 @@ std::vector<ExampleFile> config_examples() {
                                        "safety supervisor (robot_agent/safety/SAFETY.md)")},
                {"sim_bus", example_yaml("sim_bus", robot_sim_io::SimBusConfig{},
                                         "frame-level simulated devices (io backends sim_can, "
-                                        "sim_packets)")}})},
+                                        "sim_packets)")},
+               {"io", example_yaml("io", robot_io::RobotIoConfig{},
+                                   "robot hardware I/O (the keys of robot_io.yaml)")}})},
+      {"robot_io.yaml",
+       {{"", fields::example_yaml_top(robot_io::RobotIoConfig{}, "robot hardware I/O")}}},
       {"hmi.yaml", agent_sections()},
       {"robot_model.yaml",
        {{"model", example_yaml("model", model, "physical parameters of SATYRR")},
@@ -53,9 +73,24 @@ std::vector<ExampleFile> config_examples() {
         {"sim", example_yaml("sim", robot::sim::default_sim_config(model),
                              "plant simulation (the plant is the model section above)")}}},
       {"hmi_devices.yaml",
-       {{"force_feedback", example_yaml("force_feedback", hmi::ForceFeedbackConfig{},
+       {{"force_plate", example_yaml("force_plate", hmi::ForcePlateConfig{},
+                                     "the force plate (give the six cells' geometry)")},
+        {"torso", example_yaml("torso", hmi::TorsoGeometry{}, "the torso's two actuators")},
+        {"actuators", fields::example_yaml_top(hmi::HmiConfig{})},
+        {"force_feedback", example_yaml("force_feedback", hmi::ForceFeedbackConfig{},
                                         "the robot's disturbance rendered on the torso "
                                         "(robot_agent/safety/FORCE_FEEDBACK.md)")}}},
+      {"pilots/profile.yaml",
+       {{"", fields::example_yaml_top(hmi::PilotProfile{},
+                                      "a pilot profile (pilots/*.yaml) without its three maps "
+                                      "(velocity_mapping, yaw_mapping, acceleration_mapping)")}}},
+      {"experiments/harness.yaml",
+       {{"", fields::example_yaml_top(experiment::HarnessConfig{},
+                                      "the experiment harness (deploy/experiments)")}}},
+      {"experiments/course.yaml",
+       {{"", fields::example_yaml_top(example_course(),
+                                      "a course (deploy/experiments: straight_line.yaml, "
+                                      "three_cone_weave.yaml), here with one cone")}}},
   };
 }
 

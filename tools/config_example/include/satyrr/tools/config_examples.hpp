@@ -7,7 +7,8 @@
 namespace satyrr::tools {
 
 struct ExampleSection {
-  std::string key;   // top-level key of the file, e.g. "safety"
+  std::string key;   // top-level key of the file, e.g. "safety"; "" for a file that is one
+                     // config (robot_io.yaml, harness.yaml): its keys at the top level
   std::string yaml;  // "key:\n  ...", commented
 };
 
