@@ -313,7 +313,7 @@
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_reader>
-    <!-- satyrr/hello (idl/Hello.idl, never versioned): each agent's protocol and software
+    <!-- satyrr/hello/ROBOT (idl/Hello.idl, never versioned): each agent's protocol and software
          version. Reliable and transient-local, keep-last 1 per instance (one instance per
          agent session), so a peer that starts later still reads every agent's hello. -->
     <data_writer profile_name="hello_writer">

@@ -20,6 +20,8 @@ RobotStateSample to_robot_state_sample(const msg::RobotState& m, std::int64_t rx
   s.controller_session_id = m.controller_session_id();
   s.motors_damped = m.motors_damped();
   s.device_fault_flags = m.device_fault_flags();
+  s.top_speed_mps = m.top_speed_mps();
+  s.max_yaw_rate_radps = m.max_yaw_rate_radps();
   return s;
 }
 

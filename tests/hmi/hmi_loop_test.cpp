@@ -288,6 +288,42 @@ TEST(SimulatedOperatorDevice,
   EXPECT_EQ(device.counters().received, 9000U) << "reads go to the wrapped simulated HMI";
 }
 
+TEST(HmiLoop, when_the_robot_announces_limits_below_the_command_expect_the_command_capped) {
+  HmiLoop loop(scripted_config(), nullptr, nullptr);  // asks for 0.5 m/s, 0.1 rad/s
+  Robot robot;
+  robot.driven();
+  robot.in.robot.top_speed_mps = 0.3;  // this robot's reference cap (RobotState, wire v2)
+  robot.in.robot.max_yaw_rate_radps = 0.05;
+  std::int64_t now = kT0;
+  for (int k = 0; k < 2000; ++k) tick(loop, robot, now);
+  EXPECT_DOUBLE_EQ(loop.output().setpoint.forward_velocity_mps, 0.3);
+  EXPECT_DOUBLE_EQ(loop.output().setpoint.yaw_rate_radps, 0.05);
+  EXPECT_TRUE(loop.output().capped_by_robot);
+  // A robot above the command (the paper's 1.4 m/s) caps nothing.
+  robot.in.robot.top_speed_mps = 1.4;
+  robot.in.robot.max_yaw_rate_radps = 2.0;
+  tick(loop, robot, now);
+  EXPECT_DOUBLE_EQ(loop.output().setpoint.forward_velocity_mps, 0.5);
+  EXPECT_FALSE(loop.output().capped_by_robot);
+}
+
+TEST(HmiLoop, when_the_robot_announces_no_limits_expect_the_command_unchanged) {
+  bool capped = true;
+  const TeleopSetpoint s{TeleopMode::kVelocity, -2.5, 3.0, 0.0, 0.0, 0.0, false};
+  const TeleopSetpoint out = within_robot_limits(s, RobotStateSample{}, capped);
+  EXPECT_DOUBLE_EQ(out.forward_velocity_mps, -2.5);
+  EXPECT_DOUBLE_EQ(out.yaw_rate_radps, 3.0);
+  EXPECT_FALSE(capped);
+  RobotStateSample slow;
+  slow.top_speed_mps = 1.0;
+  EXPECT_DOUBLE_EQ(within_robot_limits(s, slow, capped).forward_velocity_mps, -1.0);
+  EXPECT_TRUE(capped);
+  // Acceleration mode commands a tilt: the robot's own tilt clamp judges it, not this.
+  const TeleopSetpoint acc{TeleopMode::kAcceleration, 0.0, 0.0, 0.08, 0.0, 0.0, false};
+  EXPECT_DOUBLE_EQ(within_robot_limits(acc, slow, capped).tilt_des_rad, 0.08);
+  EXPECT_FALSE(capped);
+}
+
 TEST(HmiLoop, when_devices_input_lacks_a_device_expect_a_setup_error) {
   EXPECT_THROW(HmiLoop(devices_config(), nullptr, nullptr), std::invalid_argument);
   HmiLoopConfig joystick = devices_config();

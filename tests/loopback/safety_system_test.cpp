@@ -296,7 +296,7 @@ TEST(SafetySystem, when_a_motor_goes_silent_or_the_imu_stalls_expect_faulted_dam
     const auto damped = sys.observer().wait_robot(
         [&](const RobotStateRecord& r) { return r.t_s >= fault.t_s && r.motors_damped; }, 2.0);
     EXPECT_GE(damped.t_s, 0.0) << "motors not damped in the fault state";
-    // RobotState names the fault as itself only (idl/RobotState.idl's layout, no overlaps).
+    // RobotState names the fault as itself only (RobotState.msg's layout, no overlaps).
     const auto flagged = sys.observer().wait_robot(
         [&](const RobotStateRecord& r) {
           return r.t_s >= fault.t_s && (r.device_fault_flags & c.expected_flag) != 0;

@@ -1,8 +1,25 @@
 #include "satyrr/hmi/loop/hmi_loop.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace satyrr::hmi {
+
+TeleopSetpoint within_robot_limits(const TeleopSetpoint& s, const RobotStateSample& robot,
+                                   bool& capped) noexcept {
+  capped = false;
+  if (s.mode != TeleopMode::kVelocity) return s;
+  TeleopSetpoint out = s;
+  const auto cap = [&capped](double v, double limit) {
+    if (!(limit > 0.0)) return v;
+    const double c = std::clamp(v, -limit, limit);
+    if (c != v) capped = true;
+    return c;
+  };
+  out.forward_velocity_mps = cap(s.forward_velocity_mps, robot.top_speed_mps);
+  out.yaw_rate_radps = cap(s.yaw_rate_radps, robot.max_yaw_rate_radps);
+  return out;
+}
 
 HmiLoop::HmiLoop(const HmiLoopConfig& config, HmiDevice* device, JoystickInput* joystick)
     : config_(config),
@@ -25,6 +42,7 @@ const HmiLoopOutput& HmiLoop::step(std::int64_t now, const HmiLoopInput& in) noe
       in.robot_samples > 0 &&
       static_cast<double>(now - in.robot.receive_mono_ns) * 1e-9 < config_.op.link_timeout_s;
   compute_setpoint(now, in);
+  out_.setpoint = within_robot_limits(out_.setpoint, in.robot, out_.capped_by_robot);
   if (!out_.link_up) {
     // Link down: stop commanding motion (the robot safe-stops on its own as well).
     out_.setpoint = stopped(out_.setpoint);

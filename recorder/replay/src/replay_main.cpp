@@ -5,6 +5,7 @@
 #include <satyrr_msgs/TeleopCommandPubSubTypes.h>
 #include <time.h>
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <iostream>
@@ -77,6 +78,12 @@ struct LatestState {
   msg::RobotState state;
 };
 
+bool valid_robot(const std::string& robot, std::string& error) {
+  if (topics::valid_robot_name(robot)) return true;
+  error = "--robot '" + robot + "' is not a ROS 2 name token ([a-z][a-z0-9_]*)";
+  return false;
+}
+
 }  // namespace
 
 void add_replay_options(CLI::App& app, ReplayOptions& o) {
@@ -86,6 +93,9 @@ void add_replay_options(CLI::App& app, ReplayOptions& o) {
   app.add_option("--profile", o.profile,
                  "participant profile: satyrr_loopback* only (this host's simulated robot)");
   app.add_option("--domain-id", o.domain_id, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--robot", o.robot,
+                 "the recorded robot whose commands to replay, to the robot of that name "
+                 "(default: the bag's only robot)");
   app.add_option("--session", o.session_id,
                  "the recorded HMI session to replay (default: the first)");
   app.add_option("--wait-s", o.wait_s, "wait this long for a robot ready to arm")
@@ -115,10 +125,29 @@ int replay_main(const ReplayOptions& o) {
   std::vector<Timed<msg::OperatorControl>> ops;
   std::vector<Timed<msg::RobotState>> states;
   ReplayPlan plan;
-  if (!bag.open(o.bag, error) ||
-      !load<msg::TeleopCommandPubSubType>(bag, topics::kTeleopCommand.name, commands, error) ||
-      !load<msg::OperatorControlPubSubType>(bag, topics::kOperatorControl.name, ops, error) ||
-      !load<msg::RobotStatePubSubType>(bag, topics::kRobotState.name, states, error) ||
+  std::string robot = o.robot;
+  if (bag.open(o.bag, error) && robot.empty()) {
+    // The robots whose commands the bag holds: one is replayed without asking.
+    std::vector<std::string> robots;
+    for (const auto& t : bag.topics()) {
+      const std::string r = topics::robot_of(topics::kTeleopCommand, t.name);
+      if (!r.empty() && std::find(robots.begin(), robots.end(), r) == robots.end())
+        robots.push_back(r);
+    }
+    if (robots.size() == 1) robot = robots.front();
+    if (robots.size() > 1) {
+      error = "the bag holds the commands of " + std::to_string(robots.size()) +
+              " robots: name one with --robot";
+    }
+    if (robots.empty()) error = "the bag holds no TeleopCommand";
+  }
+  if (!error.empty() || !valid_robot(robot, error) ||
+      !load<msg::TeleopCommandPubSubType>(bag, topics::dds_name(topics::kTeleopCommand, robot),
+                                          commands, error) ||
+      !load<msg::OperatorControlPubSubType>(
+          bag, topics::dds_name(topics::kOperatorControl, robot), ops, error) ||
+      !load<msg::RobotStatePubSubType>(bag, topics::dds_name(topics::kRobotState, robot), states,
+                                       error) ||
       !make_replay_plan(commands, ops, states,
                         o.session_id ? std::optional<std::uint64_t>(o.session_id) : std::nullopt,
                         plan, error)) {
@@ -138,6 +167,7 @@ int replay_main(const ReplayOptions& o) {
     cfg.profiles_file = o.profiles_file;
     cfg.participant_profile = o.profile;
     cfg.domain_id = o.domain_id;
+    cfg.robot_name = robot;  // the recorded robot's name: its simulated twin on this host
     if (!o.config_file.empty())
       cfg.security = dds::load_security_config_file(o.config_file, o.overrides);
     if (o.config_file.empty() && !o.overrides.empty())

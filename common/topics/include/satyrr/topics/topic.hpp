@@ -85,6 +85,21 @@ inline std::string dds_name(const Topic& row, std::string_view robot) {
   return resolve(row.name, robot);
 }
 
+// The robot whose `row` topic `dds` names ("rt/alpha/robot_state" -> "alpha"), or "" when
+// `dds` is not a name of `row` (another topic, or no valid robot name in it).
+inline std::string robot_of(const Topic& row, std::string_view dds) {
+  const std::string_view pattern(row.name);
+  const std::size_t at = pattern.find(kRobotPlaceholder);
+  if (at == std::string_view::npos) return {};
+  const std::string_view head = pattern.substr(0, at);
+  const std::string_view tail = pattern.substr(at + kRobotPlaceholder.size());
+  if (dds.size() <= head.size() + tail.size() || dds.substr(0, head.size()) != head ||
+      dds.substr(dds.size() - tail.size()) != tail)
+    return {};
+  const std::string_view robot = dds.substr(head.size(), dds.size() - head.size() - tail.size());
+  return valid_robot_name(robot) ? std::string(robot) : std::string();
+}
+
 // The same for the default robot (kDefaultRobotName): tests, and the experiment harness's
 // trace, which has one robot and no DDS config.
 inline std::string dds_name(const Topic& row) { return dds_name(row, kDefaultRobotName); }

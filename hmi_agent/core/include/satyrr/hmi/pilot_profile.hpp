@@ -17,7 +17,7 @@
 namespace satyrr::hmi {
 
 enum class MappingMode { kVelocity, kAcceleration };
-// Values equal idl/TeleopCommand.idl's InputSource (0 there is the scripted input, no pilot);
+// Values equal TeleopCommand.msg's INPUT_SOURCE_* (0 there is the scripted input, no pilot);
 // static_asserts at the HMI's DDS edge.
 enum class InputSource : std::uint8_t { kTorso = 1, kForcePlate = 2, kJoystick = 3 };
 

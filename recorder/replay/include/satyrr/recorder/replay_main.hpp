@@ -23,6 +23,7 @@ struct ReplayOptions {
   std::string profile = "satyrr_loopback";
   int domain_id = 0;
   std::uint64_t session_id = 0;  // 0: the first session with commands
+  std::string robot;             // the recorded robot to replay; empty: the bag's only one
   double wait_s = 30.0;          // for a robot ready to arm
   double tail_s = 3.0;           // observing after the last command
   std::string summary_file;

@@ -39,7 +39,7 @@ struct IdlField {
 };
 
 struct IdlStruct {
-  std::string name;  // fully scoped, e.g. "satyrr::msg::v1::TeleopCommand"
+  std::string name;  // fully scoped, e.g. "satyrr_v2_msgs::msg::dds_::TeleopCommand_"
   std::vector<IdlField> fields;
 };
 
@@ -62,8 +62,8 @@ class IdlSchema {
   // A rosbag2 "ros2idl" complete definition: parts separated by a line of 80 '=' and a line
   // "IDL: <resource name>", in any order (a part may use types of a later one).
   void add_ros2idl(const std::string& text);
-  // By fully scoped name ("satyrr::msg::v1::RobotState") or by its rosbag2 resource form
-  // ("satyrr/msg/v1/RobotState"); nullptr when unknown.
+  // By fully scoped name ("satyrr_v2_msgs::msg::dds_::RobotState_") or by its rosbag2 resource form
+  // ("satyrr_v2_msgs/msg/dds_/RobotState_"); nullptr when unknown.
   const IdlStruct* find_struct(const std::string& name) const;
   const IdlEnum* find_enum(const std::string& name) const;
 
@@ -72,7 +72,7 @@ class IdlSchema {
   std::map<std::string, IdlEnum> enums_;
 };
 
-// "satyrr/msg/v1/RobotState" <-> "satyrr::msg::v1::RobotState".
+// "satyrr_v2_msgs/msg/dds_/RobotState_" <-> "satyrr_v2_msgs::msg::dds_::RobotState_".
 std::string scoped_from_resource(const std::string& resource);
 std::string resource_from_scoped(const std::string& scoped);
 

@@ -71,8 +71,16 @@ struct HmiLoopOutput {
   std::int64_t sample_stamp_realtime_ns = 0;
   StopReason stop_reason = StopReason::kNone;
   bool link_up = false;
+  // The velocity set-point was cut to the robot's announced limits this step (its top speed
+  // or yaw-rate cap, RobotState): the operator asks for more than this robot can do.
+  bool capped_by_robot = false;
   HmiStepOutput pipeline;  // input kDevices: this step's pipeline output (default when scripted)
 };
+
+// `s` within the limits `robot` announces (velocity mode; 0: not announced, not capped);
+// `capped` tells whether anything was cut.
+TeleopSetpoint within_robot_limits(const TeleopSetpoint& s, const RobotStateSample& robot,
+                                   bool& capped) noexcept;
 
 class HmiLoop {
  public:

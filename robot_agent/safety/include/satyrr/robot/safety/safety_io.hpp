@@ -97,7 +97,7 @@ struct SafetyInput {
 };
 
 // Bits of SafetyOutput::fault_flags: the supervisor's judgements, bits 0..7 of
-// RobotState.device_fault_flags (idl/RobotState.idl; the devices' own bits are above them,
+// RobotState.device_fault_flags (RobotState.msg; the devices' own bits are above them,
 // device_fault_flags.hpp). A silent motor is its own motor's no-reply bit there.
 inline constexpr std::uint32_t kFaultImuStale = 1u << 0;
 inline constexpr std::uint32_t kFaultCanBusOff = 1u << 1;
