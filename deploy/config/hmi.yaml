@@ -12,6 +12,7 @@ dds:
   profiles_file: ../dds/satyrr_profiles.xml
   participant_profile: satyrr_loopback
   domain_id: 42
+  robot_name: satyrr     # the robot this HMI drives (its dds.robot_name)
 link:
   window_s: 2.0
   clocks_synchronised: true  # one machine: one clock (two computers: only with chrony/PTP)

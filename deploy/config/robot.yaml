@@ -14,6 +14,7 @@ dds:
   profiles_file: ../dds/satyrr_profiles.xml
   participant_profile: satyrr_loopback
   domain_id: 42
+  robot_name: satyrr     # this robot's name: every topic lives under it (rt/satyrr/...)
 link:
   window_s: 1.0              # sliding window of the loss and latency figures
   latency_min_samples: 500   # the window's latency p99 counts only over >= 500 samples

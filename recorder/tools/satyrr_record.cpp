@@ -21,6 +21,7 @@
 #include "satyrr/recorder/dds_recording.hpp"
 #include "satyrr/recorder/recorder.hpp"
 #include "satyrr/recorder/recorder_summary.hpp"
+#include "satyrr/topics/topic.hpp"
 
 int main(int argc, char** argv) {
   satyrr::agent::block_shutdown_signals();
@@ -44,6 +45,13 @@ int main(int argc, char** argv) {
   app.add_option("--set", overrides,
                  "override a key of --config, e.g. security.dir=/etc/satyrr/recorder-security");
   app.add_option("--domain-id", domain_id, "DDS domain id")->check(CLI::Range(0, 232));
+  std::string robot{satyrr::topics::kDefaultRobotName};
+  app.add_option("--robot", robot, "the robot whose topics to record (its dds.robot_name)")
+      ->check([](const std::string& n) {
+        return satyrr::topics::valid_robot_name(n)
+                   ? std::string()
+                   : "'" + n + "' is not a ROS 2 name token ([a-z][a-z0-9_]*)";
+      });
   app.add_option("--duration", duration_s, "seconds to record (0: until SIGINT/SIGTERM)")
       ->check(CLI::Range(0.0, 1e7));
   app.add_option("--max-file-mb", max_file_mb, "start a new .db3 file once one is this big")
@@ -65,6 +73,7 @@ int main(int argc, char** argv) {
     cfg.profiles_file = profiles;
     cfg.participant_profile = profile;
     cfg.domain_id = domain_id;
+    cfg.robot_name = robot;
     if (!config_file.empty())
       cfg.security = satyrr::dds::load_security_config_file(config_file, overrides);
     if (config_file.empty() && !overrides.empty()) throw std::runtime_error("--set needs --config");

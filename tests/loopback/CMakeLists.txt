@@ -57,6 +57,6 @@ set_tests_properties(checkin_system_test PROPERTIES RUN_SERIAL TRUE)
 
 # Issue 25: two named robots and their HMIs on one domain; a third HMI naming a controlled
 # robot refused, one naming an absent robot arms nothing. Five agents at once: run alone.
-satyrr_agent_test(named_robots_test 150 SOURCES named_robots_test.cpp LIBS satyrr::test_dds
+satyrr_agent_test(named_robots_test 175 SOURCES named_robots_test.cpp LIBS satyrr::test_dds
                   LABELS loopback TIMEOUT 120)
 set_tests_properties(named_robots_test PROPERTIES RUN_SERIAL TRUE)

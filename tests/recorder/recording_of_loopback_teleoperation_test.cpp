@@ -72,7 +72,7 @@ TEST(Recording,
   const std::string exported =
       run_tool(SATYRR_BAG, {"export", "--csv", dir + "/csv", bag}, dir + "/export", &rc);
   EXPECT_EQ(rc, 0) << exported;
-  const std::string csv = satyrr::testing::read_file(dir + "/csv/satyrr_teleop_command.csv");
+  const std::string csv = satyrr::testing::read_file(dir + "/csv/rt_satyrr_teleop_command.csv");
   EXPECT_EQ(static_cast<std::uint64_t>(std::count(csv.begin(), csv.end(), '\n')),
             rows.at(satyrr::topics::dds_name(satyrr::topics::kTeleopCommand)) + 1);
 }

@@ -78,6 +78,9 @@ class SecureAgents : public ::testing::Test {
       pki(dir_, {"-d", lab, "host", role, "localhost"});
       pki(dir_, {"-d", lab, "export", role, "localhost", dir_ + "/" + role});
     }
+    // An HMI identity for robot alpha only (issue 25 item 6: per-robot grants).
+    pki(dir_, {"-d", lab, "host", "hmi", "alpha-hmi", "--robot", "alpha"});
+    pki(dir_, {"-d", lab, "export", "hmi", "alpha-hmi", dir_ + "/alpha_hmi"});
     pki(dir_, {"-d", other, "init", "--org", "Other Lab"});
     pki(dir_, {"-d", other, "host", "hmi", "localhost"});
     pki(dir_, {"-d", other, "export", "hmi", "localhost", dir_ + "/other_hmi"});
@@ -233,6 +236,26 @@ TEST_F(SecureAgents,
   EXPECT_EQ(rs["link"]["foreign_session"].as<std::uint64_t>(), 0U);
   EXPECT_FALSE(reached(rs, "TELEOPERATED"));
   EXPECT_LT(std::abs(rs["balance"]["distance_m"].as<double>()), 0.05);
+}
+
+TEST_F(SecureAgents,
+       when_an_hmi_identity_of_robot_alpha_names_robot_beta_expect_its_writers_refused_locally) {
+  const int domain = SATYRR_TEST_DOMAIN_ID + 4;
+  // Its own robot: it starts (and runs its short duration).
+  auto own = hmi(domain, "alpha_hmi_alpha", 2,
+                 {"--set", "security.enabled=true", "--set", "security.dir=" + dir_ + "/alpha_hmi",
+                  "--set", "dds.robot_name=alpha"});
+  expect_exit_0(*own, "hmi_agent for alpha");
+  // beta's topics: the local permission check refuses creating them, a setup error (exit 1).
+  auto other = hmi(domain, "alpha_hmi_beta", 2,
+                   {"--set", "security.enabled=true", "--set",
+                    "security.dir=" + dir_ + "/alpha_hmi", "--set", "dds.robot_name=beta"});
+  const auto rc = other->wait(40);
+  ASSERT_TRUE(rc.has_value()) << "hmi_agent for beta did not stop";
+  EXPECT_EQ(*rc, 1) << other->stderr_text();
+  const std::string err = other->stderr_text();
+  std::printf("alpha's HMI identity naming beta: %s\n", err.c_str());
+  EXPECT_NE(err.find("rt/beta/"), std::string::npos) << err;
 }
 
 TEST_F(SecureAgents, when_a_participant_has_a_certificate_of_another_ca_expect_it_is_refused) {

@@ -85,7 +85,7 @@ inline std::string dds_name(const Topic& row, std::string_view robot) {
   return resolve(row.name, robot);
 }
 
-// The robot whose `row` topic `dds` names ("rt/alpha/robot_state" -> "alpha"), or "" when
+// The robot whose `row` topic `dds` names (rt/alpha/robot_state -> alpha), or "" when
 // `dds` is not a name of `row` (another topic, or no valid robot name in it).
 inline std::string robot_of(const Topic& row, std::string_view dds) {
   const std::string_view pattern(row.name);
