@@ -64,7 +64,8 @@ TEST(NamedRobots,
   std::filesystem::create_directories(sys.dir() + "/beta.state");
   auto alpha = sys.start_robot_in(sys.dir() + "/alpha.state", named("alpha"), "alpha");
   auto beta = sys.start_robot_in(sys.dir() + "/beta.state", named("beta"), "beta");
-  auto hmi_a = sys.start_hmi(named("alpha", SystemFixture::scripted_speed(kAlphaSpeedMps)), "hmi_a");
+  auto hmi_a =
+      sys.start_hmi(named("alpha", SystemFixture::scripted_speed(kAlphaSpeedMps)), "hmi_a");
   auto hmi_b = sys.start_hmi(named("beta", SystemFixture::scripted_speed(kBetaSpeedMps)), "hmi_b");
   auto hmi_g = sys.start_hmi(named("gamma", SystemFixture::scripted_speed(0.5)), "hmi_g");
 
@@ -115,7 +116,8 @@ TEST(NamedRobots,
   EXPECT_FALSE(g["robot_seen"].as<bool>()) << "an HMI naming an absent robot saw a robot";
   const YAML::Node a = YAML::LoadFile(sys.dir() + "/alpha_summary.yaml")["robot_agent"];
   EXPECT_EQ(a["robot_name"].as<std::string>(), "alpha");
-  EXPECT_EQ(YAML::LoadFile(sys.dir() + "/hmi_a_summary.yaml")["hmi_agent"]["robot_name"].as<std::string>(),
+  EXPECT_EQ(YAML::LoadFile(sys.dir() + "/hmi_a_summary.yaml")["hmi_agent"]["robot_name"]
+                .as<std::string>(),
             "alpha");
 }
 

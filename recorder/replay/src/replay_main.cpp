@@ -144,8 +144,8 @@ int replay_main(const ReplayOptions& o) {
   if (!error.empty() || !valid_robot(robot, error) ||
       !load<msg::TeleopCommandPubSubType>(bag, topics::dds_name(topics::kTeleopCommand, robot),
                                           commands, error) ||
-      !load<msg::OperatorControlPubSubType>(
-          bag, topics::dds_name(topics::kOperatorControl, robot), ops, error) ||
+      !load<msg::OperatorControlPubSubType>(bag, topics::dds_name(topics::kOperatorControl, robot),
+                                            ops, error) ||
       !load<msg::RobotStatePubSubType>(bag, topics::dds_name(topics::kRobotState, robot), states,
                                        error) ||
       !make_replay_plan(commands, ops, states,

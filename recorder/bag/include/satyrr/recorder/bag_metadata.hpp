@@ -15,8 +15,8 @@ inline constexpr int kRosbag2SqliteSchemaVersion = 4;
 inline constexpr const char* kRosDistro = "jazzy";  // the rosbag2 release whose layout this follows
 
 struct BagTopic {
-  std::string name;              // DDS topic (a name of the topic table, idl/topics.tsv)
-  std::string type;              // rosbag2 resource form, e.g. "satyrr_v2_msgs/msg/dds_/TeleopCommand_"
+  std::string name;  // DDS topic (a name of the topic table, idl/topics.tsv)
+  std::string type;  // rosbag2 resource form, e.g. "satyrr_v2_msgs/msg/dds_/TeleopCommand_"
   std::string offered_qos_yaml;  // rosbag2's QoS profile list (YAML text)
   std::string idl_definition;    // complete ros2idl definition (message_definitions)
 };

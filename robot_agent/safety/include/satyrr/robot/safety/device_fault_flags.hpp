@@ -1,6 +1,7 @@
 #pragma once
-// RobotState.device_fault_flags, one layout without overlaps (ros2/satyrr_v2_msgs/msg/RobotState.msg
-// DEVICE_FAULT_*; src/safety_wire.cpp static_asserts the values):
+// RobotState.device_fault_flags, one layout without overlaps
+// (ros2/satyrr_v2_msgs/msg/RobotState.msg DEVICE_FAULT_*; src/safety_wire.cpp static_asserts the
+// values):
 //   bits  0..7   SafetyOutput::fault_flags (kFaultImuStale..kFaultFallen, safety_io.hpp)
 //   bits  8..23  motor i's fault code (robot::MotorFault, 4 bits) << (8 + 4 i)
 //   bits 24..27  the CAN bus fault bits (robot::BusFault)
