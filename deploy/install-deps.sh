@@ -38,6 +38,12 @@ packages=(
   # the wire's types are the ROS 2 interface package ros2/satyrr_v<major>_msgs: its .msg files
   # are read by rosidl's own parser (python3-rosidl) into the IDL fastddsgen and idlc compile
   python3-rosidl
+  # ROS 2 conformance (tests/ros2_conformance): colcon builds that package as a ROS 2 workspace
+  # would (colcon-ros reads package.xml, colcon-cmake runs CMake), with Debian's ament and
+  # rosidl generators: C and C++ code and the introspection typesupports (Debian 12 has no
+  # rosidl_default_generators; the package's CMakeLists.txt names these directly)
+  colcon python3-colcon-cmake python3-colcon-ros ament-cmake rosidl-cmake rosidl-generator-c-cpp
+  librosidl-typesupport-introspection-c-cpp-dev
   # style, enforced by the test command: the formatter (tests/style, deploy/format.sh)
   clang-format
 )
