@@ -55,8 +55,24 @@ for p in "${packages[@]}"; do
   fi
 done
 
+# Node.js and npm for tests/ros2_conformance (Foxglove's ROS 2 readers, npm ci of a committed
+# lock file into the build tree): Debian's nodejs and npm only when `node` / `npm` are missing.
+# A node already installed (e.g. NodeSource's nodejs, which bundles npm and conflicts with
+# Debian's npm package) is used as it is, never replaced.
+if ! command -v node >/dev/null; then
+  missing+=(nodejs)
+  command -v npm >/dev/null || missing+=(npm)
+elif ! command -v npm >/dev/null; then
+  if dpkg-query -W -f='${Version}' nodejs 2>/dev/null | grep -q nodesource; then
+    echo "install-deps: node is NodeSource's ($(command -v node)) but npm is missing; Debian's npm" \
+         "conflicts with it: reinstall NodeSource's nodejs (it bundles npm)" >&2
+    exit 1
+  fi
+  missing+=(npm)
+fi
+
 if [ ${#missing[@]} -eq 0 ]; then
-  echo "install-deps: all ${#packages[@]} packages present"
+  echo "install-deps: all ${#packages[@]} packages present (and node, npm)"
   exit 0
 fi
 

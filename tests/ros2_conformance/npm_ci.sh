@@ -1,0 +1,28 @@
+#!/bin/bash
+# Installs the Node packages of ros2_wire_decode_test (foxglove/package-lock.json, exact
+# versions and hashes) into the build tree, once per lock file:
+#   npm_ci.sh <npm> <source foxglove dir> <build foxglove dir>
+# The CTest fixture ros2_conformance_npm_ci runs it; node_modules is never in the sources.
+# Without the npm registry (and nothing in npm's cache) it fails and says so.
+set -euo pipefail
+npm=$1 src=$2 dst=$3
+mkdir -p "$dst"
+stamp="$dst/npm_ci.stamp"
+if [ -f "$stamp" ] && [ -d "$dst/node_modules" ] && cmp -s "$src/package-lock.json" "$stamp"; then
+  echo "npm_ci: node_modules of $(basename "$src")/package-lock.json already installed in $dst"
+  exit 0
+fi
+rm -f "$stamp"
+cp "$src/package.json" "$src/package-lock.json" "$dst/"
+cd "$dst"
+if ! "$npm" ci --no-audit --no-fund --ignore-scripts --prefer-offline >npm_ci.log 2>&1; then
+  cat npm_ci.log
+  echo "FAIL: npm ci could not install @foxglove/rosmsg and @foxglove/rosmsg2-serialization" \
+       "(tests/ros2_conformance/foxglove/package-lock.json) from the npm registry" \
+       "$("$npm" config get registry 2>/dev/null || echo '?'): it must be reachable from this machine" \
+       "(or the packages in npm's cache, ~/.npm) for ros2_wire_decode_test"
+  exit 1
+fi
+cat npm_ci.log
+cp "$src/package-lock.json" "$stamp"
+echo "npm_ci: installed in $dst/node_modules"
