@@ -38,6 +38,12 @@ packages=(
   # the wire's types are the ROS 2 interface package ros2/satyrr_v<major>_msgs: its .msg files
   # are read by rosidl's own parser (python3-rosidl) into the IDL fastddsgen and idlc compile
   python3-rosidl
+  # ROS 2 conformance (tests/ros2_conformance): colcon builds that package as a ROS 2 workspace
+  # would (colcon-ros reads package.xml, colcon-cmake runs CMake), with Debian's ament and
+  # rosidl generators: C and C++ code and the introspection typesupports (Debian 12 has no
+  # rosidl_default_generators; the package's CMakeLists.txt names these directly)
+  colcon python3-colcon-cmake python3-colcon-ros ament-cmake rosidl-cmake rosidl-generator-c-cpp
+  librosidl-typesupport-introspection-c-cpp-dev
   # style, enforced by the test command: the formatter (tests/style, deploy/format.sh)
   clang-format
 )
@@ -49,8 +55,24 @@ for p in "${packages[@]}"; do
   fi
 done
 
+# Node.js and npm for tests/ros2_conformance (Foxglove's ROS 2 readers, npm ci of a committed
+# lock file into the build tree): Debian's nodejs and npm only when `node` / `npm` are missing.
+# A node already installed (e.g. NodeSource's nodejs, which bundles npm and conflicts with
+# Debian's npm package) is used as it is, never replaced.
+if ! command -v node >/dev/null; then
+  missing+=(nodejs)
+  command -v npm >/dev/null || missing+=(npm)
+elif ! command -v npm >/dev/null; then
+  if dpkg-query -W -f='${Version}' nodejs 2>/dev/null | grep -q nodesource; then
+    echo "install-deps: node is NodeSource's ($(command -v node)) but npm is missing; Debian's npm" \
+         "conflicts with it: reinstall NodeSource's nodejs (it bundles npm)" >&2
+    exit 1
+  fi
+  missing+=(npm)
+fi
+
 if [ ${#missing[@]} -eq 0 ]; then
-  echo "install-deps: all ${#packages[@]} packages present"
+  echo "install-deps: all ${#packages[@]} packages present (and node, npm)"
   exit 0
 fi
 
