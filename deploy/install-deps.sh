@@ -35,6 +35,11 @@ packages=(
   # the MuJoCo contact plant (robot_agent/sim_mujoco, devices.sim_plant: mujoco): Debian's
   # MuJoCo 2.2, headless (models are loaded and stepped without GL)
   libmujoco-dev
+  # ... whose CMake config (mujocoConfig.cmake) calls find_dependency(OpenGL) although the
+  # plant never renders: without GL's development files `find_package(mujoco)` fails on a
+  # fresh Debian 12 (Could NOT find OpenGL: OPENGL_opengl_LIBRARY OPENGL_glx_LIBRARY
+  # OPENGL_INCLUDE_DIR; found by ../shared/tools/fresh-debian-check)
+  libgl-dev libopengl-dev
   # the wire's types are the ROS 2 interface package ros2/satyrr_v<major>_msgs: its .msg files
   # are read by rosidl's own parser (python3-rosidl) into the IDL fastddsgen and idlc compile
   python3-rosidl
