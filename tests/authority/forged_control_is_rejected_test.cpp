@@ -58,6 +58,11 @@ struct LivePair {
     }
   }
   RobotStateRecord last() { return sys.observer().robot_states().back(); }
+  // How long the RobotStates since t_s span (s).
+  double rs_span_s(double t_s) {
+    const auto rs = since(t_s);
+    return rs.size() < 2 ? 0.0 : rs.back().t_s - rs.front().t_s;
+  }
   // The robot's RobotState records since t_s.
   std::vector<RobotStateRecord> since(double t_s) {
     std::vector<RobotStateRecord> out;
@@ -73,6 +78,23 @@ struct LivePair {
   HeldWindow expect_held_by_the_hmi_since(double t_s, const char* what, bool attack = true) {
     HeldWindow v = judge_held_window(since(t_s), hmi_session, attack, what);
     std::printf("%s\n", v.summary.c_str());
+    if (v.only_overruns_over_budget) {
+      // Held, but over the overrun budget: a quiet window as long, right after, tells a loaded
+      // host (over the budget too) from overruns the attack added (held_window.hpp).
+      const double quiet_from = sys.observer().now_s();
+      const double length_s = rs_span_s(t_s);
+      std::this_thread::sleep_for(std::chrono::duration<double>(length_s));
+      const HeldWindow quiet =
+          judge_held_window(since(quiet_from), hmi_session, true, std::string(what) + " (quiet)");
+      std::printf("%s\n", quiet.summary.c_str());
+      if (loaded_host_explains(v, quiet)) {
+        std::printf(
+            "%s: the quiet window after it is over the budget too: a loaded host, "
+            "excused\n",
+            what);
+        v.failures.clear();
+      }
+    }
     for (const auto& f : v.failures) ADD_FAILURE() << f;
     if (!v.failures.empty()) std::printf("%s transitions:\n%s", what, v.transitions.c_str());
     return v;

@@ -115,10 +115,18 @@ HeldWindow judge_held_window(const std::vector<RobotStateRecord>& rs, std::uint6
   if (out.stall_departure_excused)
     out.summary += "; its stale SAFE_STOP and the HMI's re-arm excused";
   const std::size_t allowed = std::max<std::size_t>(2, rs.size() / 100);
-  if (attack && overruns - stall > allowed)
+  out.steps = rs.size();
+  if (attack && overruns - stall > allowed) {
+    out.only_overruns_over_budget = out.failures.empty();
     out.failures.push_back(what + ": loop overruns " + std::to_string(overruns - stall) + " > " +
                            std::to_string(allowed));
+  }
   return out;
+}
+
+bool loaded_host_explains(const HeldWindow& attack, const HeldWindow& quiet) noexcept {
+  return attack.only_overruns_over_budget && quiet.only_overruns_over_budget &&
+         quiet.steps * 2 >= attack.steps;
 }
 
 }  // namespace satyrr::testing

@@ -36,6 +36,10 @@ struct HeldWindow {
   std::string summary;                // "<what>: N loop overruns in M steps[, ...]"
   std::uint32_t stall_overruns = 0;   // the excused jump, 0 if none
   bool stall_departure_excused = false;
+  // The only failure is the loop overruns beyond the attack's budget (state and motion held):
+  // the caller may tell a loaded host from the attack with a quiet window (below).
+  bool only_overruns_over_budget = false;
+  std::size_t steps = 0;  // RobotStates in the window
   // Every change of state, reason or controller in the window, and the stall's record:
   // "t 4.885 SAFE_STOP/5 ctl 1a2b", one per line (printed with a failure).
   std::string transitions;
@@ -43,6 +47,12 @@ struct HeldWindow {
 
 // `attack`: the window is an attack's (its loop overruns are judged; after an attack only the
 // state and the motion are). `hmi_session`: the controlling session that must keep control.
+// A window of an attack that failed only on overruns, judged beside a quiet window of as many
+// steps taken right after it (no attack, the same pair): when the quiet window is over the
+// same budget too, the host was loaded (other real-time loops, a busy VM), not attacked; the
+// attack's overruns are then excused. A quiet window within the budget keeps the failure.
+bool loaded_host_explains(const HeldWindow& attack, const HeldWindow& quiet) noexcept;
+
 HeldWindow judge_held_window(const std::vector<RobotStateRecord>& rs, std::uint64_t hmi_session,
                              bool attack, const std::string& what);
 

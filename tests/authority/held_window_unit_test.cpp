@@ -155,6 +155,28 @@ TEST(HeldWindow, when_the_attack_adds_overruns_expect_a_failure_and_after_an_att
   EXPECT_TRUE(judge_held_window(rs, kHmi, false, "w").failures.empty());
 }
 
+TEST(HeldWindow, when_a_quiet_window_after_it_is_as_overrun_expect_the_loaded_host_to_explain_it) {
+  auto busy = held_run();
+  for (std::size_t i = 0; i < busy.size(); ++i)
+    busy[i].loop_overruns += static_cast<std::uint32_t>(i / 20);  // 9 over 200 steps: > 2
+  const auto attack = judge_held_window(busy, kHmi, true, "attack");
+  ASSERT_TRUE(attack.only_overruns_over_budget);
+  const auto quiet_busy = judge_held_window(busy, kHmi, true, "quiet");
+  EXPECT_TRUE(loaded_host_explains(attack, quiet_busy));
+  // A clean quiet window: the attack added them, the failure stands.
+  const auto quiet_clean = judge_held_window(held_run(), kHmi, true, "quiet");
+  EXPECT_FALSE(loaded_host_explains(attack, quiet_clean));
+  // A window that also lost control is never explained by load.
+  auto lost = busy;
+  for (std::size_t i = 100; i < lost.size(); ++i) lost[i].controller_session_id = kAttacker;
+  const auto moved = judge_held_window(lost, kHmi, true, "attack");
+  EXPECT_FALSE(moved.only_overruns_over_budget);
+  EXPECT_FALSE(loaded_host_explains(moved, quiet_busy));
+  // Too short a quiet window proves nothing.
+  const std::vector<RobotStateRecord> few(busy.begin(), busy.begin() + 60);
+  EXPECT_FALSE(loaded_host_explains(attack, judge_held_window(few, kHmi, true, "quiet")));
+}
+
 TEST(HeldWindow, when_only_the_stall_adds_overruns_expect_them_excused) {
   auto rs = held_run();
   stall(rs, 80, 40);

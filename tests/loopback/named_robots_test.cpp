@@ -57,9 +57,17 @@ Drive drive_since(const DdsObserver& o, double t_s) {
 
 TEST(NamedRobots,
      when_two_robots_and_two_hmis_share_a_domain_expect_each_robot_driven_by_its_own_hmi_only) {
-  SystemFixture sys(SATYRR_TEST_DOMAIN_ID);
-  DdsObserver alpha_obs(SATYRR_TEST_DOMAIN_ID, SATYRR_PROFILES_FILE, "alpha", 6);
+  // Two observers in this process (the fixture's follows alpha): the fewer participants, the
+  // less discovery and teardown under load.
+  SystemFixture sys(SATYRR_TEST_DOMAIN_ID, "alpha");
+  DdsObserver& alpha_obs = sys.observer();
   DdsObserver beta_obs(SATYRR_TEST_DOMAIN_ID, SATYRR_PROFILES_FILE, "beta", 7);
+  // Each phase said as it starts (flushed), so a run stopped by the timeout shows where.
+  const auto phase = [](const char* what) {
+    std::printf("phase: %s\n", what);
+    std::fflush(stdout);
+  };
+  phase("start the agents");
   std::filesystem::create_directories(sys.dir() + "/alpha.state");
   std::filesystem::create_directories(sys.dir() + "/beta.state");
   auto alpha = sys.start_robot_in(sys.dir() + "/alpha.state", named("alpha"), "alpha");
@@ -72,6 +80,7 @@ TEST(NamedRobots,
   const auto armed = [](const RobotStateRecord& r) {
     return r.state == msg::SAFETY_STATE_TELEOPERATED && r.controller_session_id != 0;
   };
+  phase("wait for both robots armed");
   const RobotStateRecord a0 = alpha_obs.wait_robot(armed, 30.0);
   const RobotStateRecord b0 = beta_obs.wait_robot(armed, 30.0);
   ASSERT_GE(a0.t_s, 0.0) << "alpha was never armed";
@@ -84,6 +93,7 @@ TEST(NamedRobots,
   EXPECT_EQ(a0.controller_session_id, session_a) << "alpha is controlled by another HMI";
   EXPECT_EQ(b0.controller_session_id, session_b) << "beta is controlled by another HMI";
 
+  phase("a second HMI naming alpha");
   // A third HMI naming alpha while alpha is controlled: refused (foreign session), counted.
   const std::uint32_t foreign_before = alpha_obs.robot_states().back().rejected_foreign_commands;
   auto hmi_a2 =
@@ -106,11 +116,13 @@ TEST(NamedRobots,
   EXPECT_NEAR(da.mean_velocity_mps, kAlphaSpeedMps, 0.08);
   EXPECT_NEAR(db.mean_velocity_mps, kBetaSpeedMps, 0.08);
 
+  phase("stop the agents");
   // gamma: no robot of that name; its HMI armed nothing and says so.
   for (auto* h : {&hmi_g, &hmi_a2, &hmi_a, &hmi_b}) (*h)->signal(SIGTERM);
   for (auto* h : {&hmi_g, &hmi_a2, &hmi_a, &hmi_b}) EXPECT_EQ((*h)->wait(15), 0);
   for (auto* r : {&alpha, &beta}) (*r)->signal(SIGTERM);
   for (auto* r : {&alpha, &beta}) EXPECT_EQ((*r)->wait(15), 0);
+  phase("read the summaries");
   const YAML::Node g = YAML::LoadFile(sys.dir() + "/hmi_g_summary.yaml")["hmi_agent"];
   EXPECT_EQ(g["robot_name"].as<std::string>(), "gamma");
   EXPECT_FALSE(g["robot_seen"].as<bool>()) << "an HMI naming an absent robot saw a robot";
@@ -119,6 +131,7 @@ TEST(NamedRobots,
   EXPECT_EQ(YAML::LoadFile(sys.dir() + "/hmi_a_summary.yaml")["hmi_agent"]["robot_name"]
                 .as<std::string>(),
             "alpha");
+  phase("done (teardown follows)");
 }
 
 }  // namespace

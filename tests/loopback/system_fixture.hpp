@@ -23,6 +23,11 @@ class SystemFixture {
       : dir_(make_temp_dir("system")),
         domain_(std::to_string(domain_id)),
         observer_(domain_id, SATYRR_PROFILES_FILE) {}
+  // Its observer follows the robot named `robot_name` (dds.robot_name).
+  SystemFixture(int domain_id, const std::string& robot_name)
+      : dir_(make_temp_dir("system")),
+        domain_(std::to_string(domain_id)),
+        observer_(domain_id, SATYRR_PROFILES_FILE, robot_name, 5) {}
 
   std::unique_ptr<ChildProcess> start_robot(const std::vector<std::string>& extra = {},
                                             const std::string& tag = "robot") {

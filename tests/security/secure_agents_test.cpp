@@ -255,7 +255,11 @@ TEST_F(SecureAgents,
   EXPECT_EQ(*rc, 1) << other->stderr_text();
   const std::string err = other->stderr_text();
   std::printf("alpha's HMI identity naming beta: %s\n", err.c_str());
-  EXPECT_NE(err.find("rt/beta/"), std::string::npos) << err;
+  // The first endpoint it makes is refused: beta's hello reader or one of beta's wire topics.
+  EXPECT_TRUE(err.find("of topic satyrr/hello/beta ") != std::string::npos ||
+              err.find("of topic rt/beta/") != std::string::npos)
+      << err;
+  EXPECT_NE(err.find("permissions"), std::string::npos) << err;
 }
 
 TEST_F(SecureAgents, when_a_participant_has_a_certificate_of_another_ca_expect_it_is_refused) {

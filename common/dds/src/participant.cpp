@@ -226,8 +226,11 @@ fdds::Topic* Participant::topic(const std::string& name, fdds::TypeSupport type)
 fdds::DataWriter* Participant::writer(fdds::Topic* t, const std::string& profile) {
   auto* w = publisher_->create_datawriter_with_profile(t, profile);
   if (w == nullptr) {
-    throw std::runtime_error("could not create a DataWriter with profile '" + profile + "' from " +
-                             profiles_file_);
+    // Named by topic: with DDS Security the usual cause is a permissions file that does not
+    // grant it (another robot's topics, a role that may not write it).
+    throw std::runtime_error("could not create a DataWriter of topic " + t->get_name() +
+                             " with profile '" + profile + "' from " + profiles_file_ +
+                             (secure_ ? " (does this identity's permissions grant it?)" : ""));
   }
   return w;
 }
@@ -237,8 +240,9 @@ fdds::DataReader* Participant::reader(fdds::Topic* t, const std::string& profile
   auto* r =
       subscriber_->create_datareader_with_profile(t, profile, listener, fdds::StatusMask::all());
   if (r == nullptr) {
-    throw std::runtime_error("could not create a DataReader with profile '" + profile + "' from " +
-                             profiles_file_);
+    throw std::runtime_error("could not create a DataReader of topic " + t->get_name() +
+                             " with profile '" + profile + "' from " + profiles_file_ +
+                             (secure_ ? " (does this identity's permissions grant it?)" : ""));
   }
   const std::string name = t->get_name();
   if (std::find(read_topics_.begin(), read_topics_.end(), name) == read_topics_.end())
