@@ -43,6 +43,8 @@ packages=(
   # the wire's types are the ROS 2 interface package ros2/satyrr_v<major>_msgs: its .msg files
   # are read by rosidl's own parser (python3-rosidl) into the IDL fastddsgen and idlc compile
   python3-rosidl
+  # ... whose command line (rosidl_cli, rosidl_parse_test) imports yaml without depending on it
+  python3-yaml
   # ROS 2 conformance (tests/ros2_conformance): colcon builds that package as a ROS 2 workspace
   # would (colcon-ros reads package.xml, colcon-cmake runs CMake), with Debian's ament and
   # rosidl generators: C and C++ code and the introspection typesupports (Debian 12 has no

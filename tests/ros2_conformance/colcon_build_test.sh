@@ -23,7 +23,7 @@ cp -r "$pkg" "$work/src/$name"
 cp -r "$consumer" "$work/src/consumer"
 sed -i "s/satyrr_v2_msgs/$name/g" "$work"/src/consumer/*
 cd "$work"
-if ! colcon build --event-handlers console_cohesion+ --cmake-args -G Ninja >colcon.log 2>&1; then
+if ! colcon build --event-handlers console_direct+ --cmake-args -G Ninja >colcon.log 2>&1; then
   tail -n 80 colcon.log
   echo "FAIL: colcon build of $name (log above, $work/log)"
   exit 1

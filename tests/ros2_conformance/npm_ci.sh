@@ -15,7 +15,16 @@ fi
 rm -f "$stamp"
 cp "$src/package.json" "$src/package-lock.json" "$dst/"
 cd "$dst"
-if ! "$npm" ci --no-audit --no-fund --ignore-scripts --prefer-offline >npm_ci.log 2>&1; then
+# TLS: npm trusts only its own bundled CAs unless told otherwise. With none configured
+# (npm config cafile), trust the system's store (Debian's ca-certificates plus any CA the
+# machine's admin added, e.g. a lab's TLS-inspecting proxy): on a fresh Debian 12 behind such a
+# proxy npm ci otherwise fails with SELF_SIGNED_CERT_IN_CHAIN (found by fresh-debian-check).
+ca_args=()
+system_ca=/etc/ssl/certs/ca-certificates.crt
+if [ -z "$("$npm" config get cafile 2>/dev/null | grep -v '^null$' || true)" ] && [ -f "$system_ca" ]; then
+  ca_args=(--cafile "$system_ca")
+fi
+if ! "$npm" ci --no-audit --no-fund --ignore-scripts --prefer-offline "${ca_args[@]}" >npm_ci.log 2>&1; then
   cat npm_ci.log
   echo "FAIL: npm ci could not install @foxglove/rosmsg and @foxglove/rosmsg2-serialization" \
        "(tests/ros2_conformance/foxglove/package-lock.json) from the npm registry" \
